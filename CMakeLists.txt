@@ -1,0 +1,37 @@
+cmake_minimum_required(VERSION 3.25)
+project(lightpack VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Real-time multi-light shading with OpenGL")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(LIGHTPACK_BUILD_GL "Build lightpack::gl and the lightpack tool (needs OpenGL headers)" ON)
+option(LIGHTPACK_BUILD_TESTS "Build the test suite" ON)
+option(LIGHTPACK_WERROR "Treat compiler warnings as errors" OFF)
+option(LIGHTPACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Warnings apply to lightpack's own targets only (third-party headers are included as SYSTEM).
+add_library(lightpack_warnings INTERFACE)
+target_compile_options(lightpack_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion
+                       # GCC 12 false positive on std::string concatenation at -O3 (GCC bug 105329)
+                       -Wno-restrict $<$<BOOL:${LIGHTPACK_WERROR}>:-Werror>)
+if(LIGHTPACK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(glm REQUIRED)
+find_package(fmt REQUIRED)
+
+add_subdirectory(src)
+
+if(LIGHTPACK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+add_executable(four_lights_packed examples/packed/four_lights_packed.cpp)
+target_link_libraries(four_lights_packed PRIVATE lightpack::core lightpack_warnings)

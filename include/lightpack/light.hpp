@@ -1,0 +1,114 @@
+// Light value types: directional, point and spot lights, and their validation.
+//
+// Conventions (DESIGN §1, §4):
+//  - `direction` is always the direction in which the light travels (sun rays, spot axis).
+//    The packer stores its negation for directional lights (the direction *to* the light).
+//  - Angles are half-angles in degrees, measured from the spot axis. Inside `innerAngle` a spot
+//    is fully lit, outside `outerAngle` it is dark, and between the two it fades linearly in
+//    cosine: spotF = clamp((dot(-L, axis) - cos(outer)) / (cos(inner) - cos(outer)), 0, 1).
+//    `innerAngle` unset means innerAngle == outerAngle: a hard edge, the lecture's first spotlight.
+//  - Attenuation (positional lights only), with d the distance to the light:
+//        f = min(1, 1 / (d * (d * A2 + A1) + A0))        Horner's rule; f is *at most* 1
+//    and, with a finite `range` R, rebased so that it reaches exactly 0 at R:
+//        fr = f(R),  f' = max(0, (f - fr) / (1 - fr))     (fr must be below 1)
+//  - `color` is linear RGB; the shader receives color * intensity, which may exceed 1.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include <iosfwd>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace lightpack {
+
+enum class LightType {
+  Directional,  ///< infinitely far away (the sun): packed with w = 0, never attenuated
+  Point,        ///< positional, shines in all directions
+  Spot,         ///< positional, shines into a cone around `direction`
+};
+
+/// Name used in messages and scene files: "directional", "point", "spot".
+const char* toString(LightType type);
+
+/// The three terms of f = 1 / (A2 d² + A1 d + A0). Default: no falloff.
+struct Attenuation {
+  float constant = 1;   ///< A0, ≥ 0
+  float linear = 0;     ///< A1, ≥ 0, per world unit
+  float quadratic = 0;  ///< A2, ≥ 0, per world unit²
+  friend bool operator==(const Attenuation&, const Attenuation&) = default;
+};
+
+/// One light. A plain value: copy it, compare it, print it. Build one with the named
+/// constructors and the chainable `with*` setters:
+///
+///     auto spot = Light::spot({0, 4, 0}, {0, -1, 0}).withOuterAngle(30).withInnerAngle(24);
+struct Light {
+  LightType type = LightType::Point;
+  /// World position. Ignored by directional lights.
+  glm::vec3 position{0, 0, 0};
+  /// Direction the light travels (need not be unit length, must not be zero).
+  /// Used by directional and spot lights; ignored by point lights.
+  glm::vec3 direction{0, -1, 0};
+  /// Linear RGB, each component ≥ 0. Default white.
+  glm::vec3 color{1, 1, 1};
+  /// Scales `color`; ≥ 0. Default 1.
+  float intensity = 1;
+  /// Positional lights only; a directional light must keep the default (1, 0, 0).
+  Attenuation attenuation{};
+  /// Positional lights only: distance (world units, > 0) at which the light reaches exactly 0.
+  /// Unset: the lecture's attenuation, unchanged.
+  std::optional<float> range{};
+  /// Spot lights only: half-angle of the cone in degrees, in (0, 90]. Default 45.
+  float outerAngle = 45;
+  /// Spot lights only: half-angle in degrees where the fade begins, in [0, outerAngle].
+  /// Unset: equal to `outerAngle` (a hard edge).
+  std::optional<float> innerAngle{};
+
+  static Light directional(glm::vec3 direction);
+  static Light point(glm::vec3 position);
+  static Light spot(glm::vec3 position, glm::vec3 direction);
+
+  Light& withColor(glm::vec3 c) { color = c; return *this; }
+  Light& withIntensity(float i) { intensity = i; return *this; }
+  Light& withAttenuation(float a0, float a1, float a2) { attenuation = {a0, a1, a2}; return *this; }
+  Light& withRange(float r) { range = r; return *this; }
+  Light& withOuterAngle(float degrees) { outerAngle = degrees; return *this; }
+  Light& withInnerAngle(float degrees) { innerAngle = degrees; return *this; }
+
+  /// innerAngle, or outerAngle when it is unset.
+  float effectiveInnerAngle() const { return innerAngle.value_or(outerAngle); }
+  bool isPositional() const { return type != LightType::Directional; }
+
+  friend bool operator==(const Light&, const Light&) = default;
+};
+
+std::ostream& operator<<(std::ostream& out, const Light& light);
+
+/// One broken rule. `field` is the name of the field ("innerAngle", "attenuation", ...);
+/// `detail` completes the sentence "<field> <detail>", e.g. "35° is larger than outerAngle 30°".
+struct Problem {
+  std::string field;
+  std::string detail;
+  friend bool operator==(const Problem&, const Problem&) = default;
+};
+
+/// Every rule of DESIGN §1 that `light` breaks; empty when it is valid.
+std::vector<Problem> validate(const Light& light);
+
+/// "light 2: innerAngle 35° is larger than outerAngle 30°" — the form the API reports.
+std::string describe(int lightIndex, const Problem& problem);
+
+/// Throws lightpack::Error naming the light and the first broken rule; does nothing if valid.
+void requireValid(const Light& light, int lightIndex);
+
+/// The unranged attenuation f(d) = min(1, 1 / (d (d A2 + A1) + A0)) (DESIGN §1).
+/// The denominator is kept ≥ 1e-30 so that A0 = 0 at d = 0 gives 1, not 1/0.
+float attenuationAt(const Attenuation& a, float distance);
+
+/// fr = f(range), the value the range rebase subtracts; 0 when the light has no range.
+float attenuationAtRange(const Light& light);
+
+}  // namespace lightpack

@@ -1,0 +1,63 @@
+// The CPU reference of lightpack's lighting model (DESIGN §1): Blinn-Phong ambient + diffuse +
+// specular over packed lights. It is the oracle the GLSL is tested against, so it follows the
+// shader (shaders/lightpack/lighting.glsl) operation by operation, in float.
+#pragma once
+
+#include "lightpack/light.hpp"
+#include "lightpack/packing.hpp"
+
+#include <glm/vec3.hpp>
+
+#include <span>
+#include <vector>
+
+namespace lightpack {
+
+/// Blinn-Phong material. Colours are linear RGB.
+struct Material {
+  glm::vec3 baseColor{1, 1, 1};     ///< multiplies the texture; ≥ 0
+  glm::vec3 specularColor{0, 0, 0}; ///< colour of highlights; ≥ 0
+  float shininess = 32;             ///< Blinn-Phong exponent; > 0 (pow(0, 0) is undefined in GLSL)
+  friend bool operator==(const Material&, const Material&) = default;
+};
+
+/// Every rule a material breaks (negative colours, shininess ≤ 0, non-finite numbers).
+std::vector<Problem> validate(const Material& material);
+
+/// What one fragment knows: where it is, which way it faces, its texel.
+struct SurfacePoint {
+  glm::vec3 position{0, 0, 0};  ///< world position P
+  glm::vec3 normal{0, 1, 0};    ///< world normal N (normalized here; zero length gives no light)
+  glm::vec3 texel{1, 1, 1};     ///< texture(tex, vec3(uv, layer)).rgb, linear; white if untextured
+};
+
+/// normalize(v), except that a vector shorter than 1e-20 gives 0 instead of NaN (a fragment at
+/// a light's position, a degenerate normal). Branchless: v * step(1e-20, |v|) / max(|v|, 1e-20).
+glm::vec3 safeNormalize(glm::vec3 v);
+
+/// The distance factor of one packed light at distance d (DESIGN §1): the lecture's clamped
+/// attenuation f = min(1, 1 / (d (d A2 + A1) + A0)), then the range rebase
+/// max(0, (f - fr) / (1 - fr)), which leaves f unchanged when fr = 0 (no range).
+float distanceFactor(const PackedLight& light, float d);
+
+/// The spot factor for the unit vector L from the surface to the light (DESIGN §1):
+/// spotF = clamp((dot(-L, axis) - cosOuter) / (cosInner - cosOuter), 0, 1); 1 for non-spots.
+float spotFactor(const PackedLight& light, glm::vec3 L);
+
+/// The diffuse and specular light arriving at one fragment, before materials.
+struct LightSum {
+  glm::vec3 diffuse{0, 0, 0};
+  glm::vec3 specular{0, 0, 0};
+};
+
+/// Sums DESIGN §1's loop over `lights` for a fragment seen from `eye`.
+LightSum accumulateLights(const SurfacePoint& point, glm::vec3 eye, float shininess,
+                          std::span<const PackedLight> lights);
+
+/// The linear colour of one fragment:
+///   base = baseColor * texel
+///   out  = ambient * base + diffuse * base + specular * specularColor
+glm::vec3 shade(const SurfacePoint& point, glm::vec3 eye, const Material& material,
+                glm::vec3 ambient, std::span<const PackedLight> lights);
+
+}  // namespace lightpack

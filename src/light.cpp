@@ -1,0 +1,148 @@
+#include "lightpack/light.hpp"
+
+#include "lightpack/error.hpp"
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <ostream>
+
+namespace lightpack {
+
+const char* toString(LightType type) {
+  switch (type) {
+    case LightType::Directional: return "directional";
+    case LightType::Point: return "point";
+    case LightType::Spot: return "spot";
+  }
+  return "?";
+}
+
+Light Light::directional(glm::vec3 direction) {
+  Light light;
+  light.type = LightType::Directional;
+  light.direction = direction;
+  return light;
+}
+
+Light Light::point(glm::vec3 position) {
+  Light light;
+  light.type = LightType::Point;
+  light.position = position;
+  return light;
+}
+
+Light Light::spot(glm::vec3 position, glm::vec3 direction) {
+  Light light;
+  light.type = LightType::Spot;
+  light.position = position;
+  light.direction = direction;
+  return light;
+}
+
+namespace {
+
+std::string vec(glm::vec3 v) { return fmt::format("({:g}, {:g}, {:g})", v.x, v.y, v.z); }
+
+bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+bool anyNegative(glm::vec3 v) { return v.x < 0 || v.y < 0 || v.z < 0; }
+
+}  // namespace
+
+std::ostream& operator<<(std::ostream& out, const Light& light) {
+  out << toString(light.type) << " light {";
+  if (light.isPositional()) out << " position " << vec(light.position);
+  if (light.type != LightType::Point) out << " direction " << vec(light.direction);
+  out << " color " << vec(light.color) << " intensity " << light.intensity;
+  if (light.isPositional()) {
+    const Attenuation& a = light.attenuation;
+    out << fmt::format(" attenuation ({:g}, {:g}, {:g})", a.constant, a.linear, a.quadratic);
+  }
+  if (light.range) out << " range " << *light.range;
+  if (light.type == LightType::Spot) {
+    out << " outerAngle " << light.outerAngle << " innerAngle " << light.effectiveInnerAngle();
+  }
+  return out << " }";
+}
+
+float attenuationAt(const Attenuation& a, float d) {
+  const float denominator = d * (d * a.quadratic + a.linear) + a.constant;  // Horner's rule
+  return std::min(1.0f, 1.0f / std::max(denominator, 1e-30f));
+}
+
+float attenuationAtRange(const Light& light) {
+  return light.range ? attenuationAt(light.attenuation, *light.range) : 0.0f;
+}
+
+std::vector<Problem> validate(const Light& light) {
+  std::vector<Problem> problems;
+  auto fail = [&](const char* field, std::string detail) {
+    problems.push_back({field, std::move(detail)});
+  };
+  const bool positional = light.isPositional();
+  const bool directed = light.type != LightType::Point;
+
+  if (positional && !finite(light.position)) fail("position", vec(light.position) + " is not finite");
+  if (directed) {
+    if (!finite(light.direction)) fail("direction", vec(light.direction) + " is not finite");
+    else if (glm::length(light.direction) == 0.0f) fail("direction", "has zero length");
+  }
+
+  if (!finite(light.color)) fail("color", vec(light.color) + " is not finite");
+  else if (anyNegative(light.color)) fail("color", vec(light.color) + " has a negative component");
+  if (!std::isfinite(light.intensity)) fail("intensity", fmt::format("{:g} is not finite", light.intensity));
+  else if (light.intensity < 0) fail("intensity", fmt::format("{:g} is negative", light.intensity));
+  else if (finite(light.color) && !finite(light.color * light.intensity)) {
+    fail("intensity", fmt::format("{:g} times color {} overflows a float", light.intensity, vec(light.color)));
+  }
+
+  const Attenuation& a = light.attenuation;
+  const glm::vec3 terms{a.constant, a.linear, a.quadratic};
+  if (!positional) {
+    if (a != Attenuation{}) fail("attenuation", "is set on a directional light (it has no distance)");
+    if (light.range) fail("range", "is set on a directional light (it has no distance)");
+  } else {
+    if (!finite(terms)) fail("attenuation", vec(terms) + " is not finite");
+    else if (anyNegative(terms)) fail("attenuation", vec(terms) + " has a negative term");
+    else if (terms == glm::vec3(0)) fail("attenuation", "(0, 0, 0) divides by zero at every distance");
+    if (light.range) {
+      const float r = *light.range;
+      if (!std::isfinite(r)) fail("range", fmt::format("{:g} is not finite", r));
+      else if (r <= 0) fail("range", fmt::format("{:g} must be greater than 0", r));
+      else if (finite(terms) && !anyNegative(terms) && terms != glm::vec3(0) &&
+               attenuationAt(a, r) >= 1.0f) {
+        fail("range", fmt::format("{:g} ends the light where its attenuation is still 1 (the clamp); "
+                                  "the range must lie beyond it", r));
+      }
+    }
+  }
+
+  if (light.type == LightType::Spot) {
+    const float outer = light.outerAngle;
+    if (!std::isfinite(outer)) fail("outerAngle", fmt::format("{:g} is not finite", outer));
+    else if (!(outer > 0 && outer <= 90)) fail("outerAngle", fmt::format("{:g}° is outside (0°, 90°]", outer));
+    if (light.innerAngle) {
+      const float inner = *light.innerAngle;
+      if (!std::isfinite(inner)) fail("innerAngle", fmt::format("{:g} is not finite", inner));
+      else if (inner < 0) fail("innerAngle", fmt::format("{:g}° is negative", inner));
+      else if (inner > outer) {
+        fail("innerAngle", fmt::format("{:g}° is larger than outerAngle {:g}°", inner, outer));
+      }
+    }
+  }
+  return problems;
+}
+
+std::string describe(int lightIndex, const Problem& problem) {
+  return fmt::format("light {}: {} {}", lightIndex, problem.field, problem.detail);
+}
+
+void requireValid(const Light& light, int lightIndex) {
+  const auto problems = validate(light);
+  if (!problems.empty()) throw Error(describe(lightIndex, problems.front()));
+}
+
+}  // namespace lightpack
