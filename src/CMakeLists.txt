@@ -4,6 +4,7 @@ add_library(lightpack_core STATIC
   packing.cpp
   shading.cpp
   light_manager.cpp
+  log.cpp
 )
 add_library(lightpack::core ALIAS lightpack_core)
 set_target_properties(lightpack_core PROPERTIES EXPORT_NAME core OUTPUT_NAME lightpack_core
@@ -11,3 +12,38 @@ set_target_properties(lightpack_core PROPERTIES EXPORT_NAME core OUTPUT_NAME lig
 target_include_directories(lightpack_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(lightpack_core PUBLIC glm::glm PRIVATE fmt::fmt $<BUILD_INTERFACE:lightpack_warnings>)
+
+if(NOT LIGHTPACK_BUILD_GL)
+  return()
+endif()
+
+# lightpack::gl — contexts, RAII objects, Program, the renderers. Shaders are embedded.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+find_package(glfw3 REQUIRED)
+
+file(GLOB_RECURSE LIGHTPACK_SHADER_FILES CONFIGURE_DEPENDS
+     ${PROJECT_SOURCE_DIR}/shaders/*.glsl ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+set(embedded ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
+add_custom_command(
+  OUTPUT ${embedded}
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}/shaders -DOUTPUT=${embedded}
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  DEPENDS ${LIGHTPACK_SHADER_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  COMMENT "Embedding GLSL from shaders/")
+
+add_library(lightpack_gl STATIC
+  gl/context_common.cpp
+  gl/context_egl.cpp
+  gl/context_glfw.cpp
+  gl/objects.cpp
+  gl/shader_library.cpp
+  gl/program.cpp
+  gl/light_uniforms.cpp
+  ${embedded}
+)
+add_library(lightpack::gl ALIAS lightpack_gl)
+set_target_properties(lightpack_gl PROPERTIES EXPORT_NAME gl OUTPUT_NAME lightpack_gl
+                      POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(lightpack_gl PUBLIC lightpack_core PkgConfig::EPOXY
+                      PRIVATE glfw fmt::fmt $<BUILD_INTERFACE:lightpack_warnings>)

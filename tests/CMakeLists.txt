@@ -12,3 +12,17 @@ add_executable(lightpack_unit_tests
 )
 target_link_libraries(lightpack_unit_tests PRIVATE lightpack::core GTest::gtest_main lightpack_warnings)
 gtest_discover_tests(lightpack_unit_tests DISCOVERY_MODE PRE_TEST)
+
+if(NOT LIGHTPACK_BUILD_GL)
+  return()
+endif()
+
+# GL tests: a real headless EGL context (llvmpipe here), never skipped.
+add_executable(lightpack_gl_tests
+  gl/gl_test.cpp
+  gl/program_gl_test.cpp
+  gl/parity_gl_test.cpp
+)
+target_compile_definitions(lightpack_gl_tests PRIVATE LIGHTPACK_TEST_SHADER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders")
+target_link_libraries(lightpack_gl_tests PRIVATE lightpack::gl GTest::gtest_main lightpack_warnings)
+gtest_discover_tests(lightpack_gl_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl)

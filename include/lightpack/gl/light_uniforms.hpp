@@ -1,0 +1,28 @@
+// The glue between LightManager (no GL) and Program: the lecture's LightManager.setUniforms().
+#pragma once
+
+#include "lightpack/gl/program.hpp"
+#include "lightpack/light_manager.hpp"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace lightpack::gl {
+
+/// The `#define`s a program including "lightpack/lights.glsl" needs: MAX_LIGHTS = capacity.
+std::vector<std::pair<std::string, std::string>> lightDefines(const LightManager& lights);
+
+/// Vec4 slots the classic layout takes for `capacity` lights (four arrays plus lightCount).
+int classicLayoutVectors(int capacity);
+
+/// Throws lightpack::Error when `capacity` lights do not fit this GL's fragment uniform budget
+/// (GL_MAX_FRAGMENT_UNIFORM_VECTORS, 256 vec4 guaranteed on GL 3.3 hardware), leaving
+/// `reserved` vec4 for the shader's other uniforms. Call it before compiling.
+void checkUniformBudget(int capacity, int reserved = 16);
+
+/// Hands the arrays (only the ranges that changed) and lightCount to `program`, then marks the
+/// manager uploaded. The upload itself happens in program.updateUniforms() (deferred).
+void setLightUniforms(LightManager& lights, Program& program);
+
+}  // namespace lightpack::gl

@@ -1,0 +1,159 @@
+// Move-only RAII owners of OpenGL object names (the Magnum habit): each frees its name exactly
+// once, copies are impossible, a moved-from object owns nothing. Construct them with a current
+// context; `NoCreate` makes an empty one before a context exists.
+#pragma once
+
+#include <epoxy/gl.h>
+
+#include <glm/vec2.hpp>
+
+#include <cstddef>
+#include <span>
+#include <utility>
+#include <vector>
+
+namespace lightpack::gl {
+
+struct NoCreateT {};
+inline constexpr NoCreateT NoCreate{};
+
+/// Counts GL objects alive, per kind summed (tests check for leaks with it).
+int liveObjectCount();
+
+namespace detail {
+void noteCreated();
+void noteDeleted();
+
+template <class Traits>
+class Name {
+ public:
+  Name() : id_(Traits::create()) { if (id_) noteCreated(); }
+  explicit Name(NoCreateT) {}
+  ~Name() { reset(); }
+  Name(const Name&) = delete;
+  Name& operator=(const Name&) = delete;
+  Name(Name&& other) noexcept : id_(std::exchange(other.id_, 0)) {}
+  Name& operator=(Name&& other) noexcept {
+    if (this != &other) {
+      reset();
+      id_ = std::exchange(other.id_, 0);
+    }
+    return *this;
+  }
+  GLuint id() const { return id_; }
+  explicit operator bool() const { return id_ != 0; }
+
+ private:
+  void reset() {
+    if (id_) {
+      Traits::destroy(id_);
+      noteDeleted();
+      id_ = 0;
+    }
+  }
+  GLuint id_ = 0;
+};
+
+struct BufferTraits {
+  static GLuint create() { GLuint id = 0; glGenBuffers(1, &id); return id; }
+  static void destroy(GLuint id) { glDeleteBuffers(1, &id); }
+};
+struct VertexArrayTraits {
+  static GLuint create() { GLuint id = 0; glGenVertexArrays(1, &id); return id; }
+  static void destroy(GLuint id) { glDeleteVertexArrays(1, &id); }
+};
+struct TextureTraits {
+  static GLuint create() { GLuint id = 0; glGenTextures(1, &id); return id; }
+  static void destroy(GLuint id) { glDeleteTextures(1, &id); }
+};
+struct FramebufferTraits {
+  static GLuint create() { GLuint id = 0; glGenFramebuffers(1, &id); return id; }
+  static void destroy(GLuint id) { glDeleteFramebuffers(1, &id); }
+};
+struct RenderbufferTraits {
+  static GLuint create() { GLuint id = 0; glGenRenderbuffers(1, &id); return id; }
+  static void destroy(GLuint id) { glDeleteRenderbuffers(1, &id); }
+};
+}  // namespace detail
+
+/// A buffer object. `upload` replaces its contents (glBufferData).
+class Buffer {
+ public:
+  Buffer() = default;
+  explicit Buffer(NoCreateT) : name_(NoCreate) {}
+  GLuint id() const { return name_.id(); }
+  void upload(GLenum target, std::span<const std::byte> bytes, GLenum usage = GL_STATIC_DRAW);
+  template <class T>
+  void upload(GLenum target, std::span<const T> values, GLenum usage = GL_STATIC_DRAW) {
+    upload(target, std::as_bytes(values), usage);
+  }
+  std::size_t size() const { return size_; }
+
+ private:
+  detail::Name<detail::BufferTraits> name_;
+  std::size_t size_ = 0;
+};
+
+class VertexArray {
+ public:
+  VertexArray() = default;
+  explicit VertexArray(NoCreateT) : name_(NoCreate) {}
+  GLuint id() const { return name_.id(); }
+  void bind() const { glBindVertexArray(name_.id()); }
+
+ private:
+  detail::Name<detail::VertexArrayTraits> name_;
+};
+
+/// A 2D array texture (the lecture's `texture(tex, vec3(uv, layer))`), RGBA8 or sRGB8_A8,
+/// mipmapped, repeating.
+class Texture2DArray {
+ public:
+  Texture2DArray() = default;
+  explicit Texture2DArray(NoCreateT) : name_(NoCreate) {}
+  /// `rgba` holds layers × height × width texels, 4 bytes each; row 0 is sampled at v = 0.
+  Texture2DArray(glm::ivec2 size, int layers, std::span<const unsigned char> rgba, bool srgb);
+  GLuint id() const { return name_.id(); }
+  void bind(int unit) const;
+  glm::ivec2 size() const { return size_; }
+  int layers() const { return layers_; }
+
+ private:
+  detail::Name<detail::TextureTraits> name_;
+  glm::ivec2 size_{0, 0};
+  int layers_ = 0;
+};
+
+/// A 2D RGBA32F texture: float data for shaders (tests feed positions and normals with it).
+class FloatTexture2D {
+ public:
+  FloatTexture2D() = default;
+  explicit FloatTexture2D(NoCreateT) : name_(NoCreate) {}
+  /// `rgba`: width × height × 4 floats, row 0 at the bottom (GL order), nearest filtering.
+  FloatTexture2D(glm::ivec2 size, std::span<const float> rgba);
+  GLuint id() const { return name_.id(); }
+  void bind(int unit) const;
+
+ private:
+  detail::Name<detail::TextureTraits> name_;
+};
+
+/// An offscreen target: RGBA32F colour (linear values, no clamping) and a 24-bit depth buffer.
+class Framebuffer {
+ public:
+  explicit Framebuffer(NoCreateT) : fbo_(NoCreate), color_(NoCreate), depth_(NoCreate) {}
+  explicit Framebuffer(glm::ivec2 size);
+  void bind() const;
+  glm::ivec2 size() const { return size_; }
+  /// width × height × 4 floats, row 0 at the bottom (GL order).
+  std::vector<float> readRgba() const;
+  GLuint id() const { return fbo_.id(); }
+
+ private:
+  detail::Name<detail::FramebufferTraits> fbo_;
+  detail::Name<detail::RenderbufferTraits> color_;
+  detail::Name<detail::RenderbufferTraits> depth_;
+  glm::ivec2 size_{0, 0};
+};
+
+}  // namespace lightpack::gl

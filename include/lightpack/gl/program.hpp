@@ -1,0 +1,132 @@
+// Program: a linked GLSL program that knows its uniforms (the lecture's Program, which "must
+// handle uniform arrays").
+//
+//  - Sources come from a ShaderLibrary; `#include` is resolved and `#define`s are injected from
+//    C++ (MAX_LIGHTS comes from the LightManager's capacity, never typed twice).
+//  - Compile and link errors name the file and line the author wrote, the stage and the GLSL
+//    version.
+//  - Every active uniform is reflected; arrays answer to `name` and `name[0]`.
+//  - setUniform checks the value's type and length against the reflection, caches the value
+//    and marks what changed; updateUniforms() uploads only that (the lecture's deferred update).
+#pragma once
+
+#include "lightpack/gl/objects.hpp"
+#include "lightpack/gl/shader_library.hpp"
+
+#include <epoxy/gl.h>
+#include <glm/mat3x3.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace lightpack::gl {
+
+struct ProgramSources {
+  std::string vertex;    ///< name of the vertex stage file in `library`
+  std::string fragment;  ///< name of the fragment stage file in `library`
+  std::vector<std::pair<std::string, std::string>> defines;
+  /// Used for the stage files and their includes; nullptr: ShaderLibrary::builtin().
+  const ShaderLibrary* library = nullptr;
+};
+
+/// One active uniform of the default block.
+struct UniformInfo {
+  std::string name;       ///< without "[0]"
+  GLenum type = 0;        ///< GL_FLOAT_VEC4, GL_SAMPLER_2D_ARRAY, ...
+  int size = 1;           ///< array length (1 for a non-array)
+  bool isArray = false;
+  GLint location = -1;
+  bool referencedByFragment = true;
+};
+
+/// A member of an active uniform block, with the offsets the linker chose.
+struct UniformBlockMember {
+  std::string name;
+  GLenum type = 0;
+  int size = 1;
+  int offset = 0;
+  int arrayStride = 0;
+  int matrixStride = 0;
+};
+
+struct UniformBlockInfo {
+  std::string name;
+  GLuint index = 0;
+  int dataSize = 0;
+  std::vector<UniformBlockMember> members;
+};
+
+/// "vec4", "sampler2DArray", ... for messages.
+const char* glslTypeName(GLenum type);
+
+class Program {
+ public:
+  explicit Program(NoCreateT) {}
+  explicit Program(const ProgramSources& sources);
+  ~Program();
+  Program(Program&& other) noexcept;
+  Program& operator=(Program&& other) noexcept;
+  Program(const Program&) = delete;
+  Program& operator=(const Program&) = delete;
+
+  GLuint id() const { return id_; }
+  void use() const { glUseProgram(id_); }
+
+  /// `name` or `name[0]`; nullptr if the program has no such active uniform.
+  const UniformInfo* uniform(std::string_view name) const;
+  std::span<const UniformInfo> uniforms() const { return uniforms_; }
+  std::span<const UniformBlockInfo> uniformBlocks() const { return blocks_; }
+  /// Vec4 slots the fragment stage's default-block uniforms take (the uniform budget's unit).
+  int fragmentUniformVectors() const { return fragmentVectors_; }
+
+  // Typed setters. Each checks type and length; a name the sources never declared is an
+  // error, one declared but optimized out is a warning (once) and is ignored. Values are
+  // cached: nothing reaches GL before updateUniforms().
+  void setUniform(std::string_view name, float value);
+  void setUniform(std::string_view name, int value);
+  void setUniform(std::string_view name, glm::vec2 value);
+  void setUniform(std::string_view name, glm::vec3 value);
+  void setUniform(std::string_view name, glm::vec4 value);
+  void setUniform(std::string_view name, const glm::mat3& value);
+  void setUniform(std::string_view name, const glm::mat4& value);
+  /// Elements [first, first + values.size()) of an array uniform.
+  void setUniform(std::string_view name, std::span<const glm::vec4> values, int first = 0);
+  void setUniform(std::string_view name, std::span<const float> values, int first = 0);
+
+  /// Uploads what changed since the last call (binds the program). Returns the number of
+  /// glUniform* calls it made.
+  int updateUniforms();
+
+  /// Test hook: glUniform* calls made by updateUniforms() over this program's life.
+  long uploadCalls() const { return uploadCalls_; }
+
+ private:
+  struct Cached {
+    std::vector<std::byte> bytes;   // size × element size
+    int dirtyFirst = -1, dirtyEnd = -1;  // element range to upload; -1: clean
+  };
+
+  void setRaw(std::string_view name, GLenum type, const void* data, int count, int first);
+  void reflect();
+  void release();
+
+  GLuint id_ = 0;
+  std::vector<UniformInfo> uniforms_;
+  std::vector<Cached> cache_;
+  std::vector<UniformBlockInfo> blocks_;
+  std::vector<std::string> declared_;   // uniform names found in the assembled sources
+  std::vector<std::string> warnedAbout_;
+  int fragmentVectors_ = 0;
+  long uploadCalls_ = 0;
+};
+
+}  // namespace lightpack::gl

@@ -1,0 +1,23 @@
+#version 330 core
+// The lecture's forward shader: every light in the classic uniform arrays, Blinn-Phong ambient +
+// diffuse + specular, base colour from a layer of a 2D array texture (DESIGN §1).
+#include "lightpack/lights.glsl"
+
+uniform vec3 eyePos;
+uniform vec3 ambient;
+uniform vec3 baseColor;
+uniform vec3 specularColor;
+uniform float shininess;
+uniform sampler2DArray tex;   // sRGB layers, sampled as linear
+uniform float texLayer;       // layer 0 is white (untextured materials)
+
+in vec3 v_worldPos;
+in vec3 v_normal;
+in vec2 v_texCoord;
+
+out vec4 color;
+
+void main() {
+  vec3 base = baseColor * texture(tex, vec3(v_texCoord, texLayer)).rgb;
+  color = vec4(lp_shade(v_worldPos, v_normal, eyePos, base, specularColor, shininess, ambient), 1.0);
+}

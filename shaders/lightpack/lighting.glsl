@@ -1,0 +1,48 @@
+// lightpack's lighting model (DESIGN §1) for one packed light, branchless. Include it from any
+// shader: #include "lightpack/lighting.glsl". The CPU reference (src/shading.cpp) mirrors it
+// operation by operation; tests/gl checks the two agree on llvmpipe.
+//
+// A light is four vec4 (the classic layout of DESIGN §2):
+//   position      xyz = position (w = 1) or unit direction *to* the light (w = 0)
+//   color         rgb = colour * intensity, w = cos(innerAngle)   (-1: not a spot)
+//   spotDirection xyz = unit spot axis,      w = cos(outerAngle)   (-2: not a spot)
+//   attenuation   xyz = A0, A1, A2,          w = fr = f(range)     (0: no range)
+
+// normalize(v), but 0 instead of NaN for a zero vector (a fragment at a light's position, a
+// degenerate normal): v * step(1e-20, |v|) / max(|v|, 1e-20).
+vec3 lp_safeNormalize(vec3 v) {
+  float len = length(v);
+  return v * (step(1e-20, len) / max(len, 1e-20));
+}
+
+// f = min(1, 1 / (d (d A2 + A1) + A0)) by Horner's rule, at most 1 (the lecture's min(1.0, f));
+// the denominator is kept >= 1e-30 so A0 = 0 at d = 0 gives 1, not 1/0. Then the range rebase
+// max(0, (f - fr) / (1 - fr)), which reaches exactly 0 at the range and is a no-op for fr = 0.
+float lp_distanceFactor(vec4 attenuation, float d) {
+  float f = min(1.0, 1.0 / max(d * (d * attenuation.z + attenuation.y) + attenuation.x, 1e-30));
+  return max(0.0, (f - attenuation.w) / (1.0 - attenuation.w));
+}
+
+// spotF = clamp((spotDot - cosOuter) / (cosInner - cosOuter), 0, 1): the lecture's fade. The
+// packer keeps cosInner - cosOuter >= 1e-4 (a hard edge never divides by 0), and non-spots
+// pack -1 / -2 so that spotF = 1 for every spotDot.
+float lp_spotFactor(vec4 color, vec4 spotDirection, vec3 L) {
+  float spotDot = dot(-L, spotDirection.xyz);
+  return clamp((spotDot - spotDirection.w) / (color.w - spotDirection.w), 0.0, 1.0);
+}
+
+// Adds one light's Blinn-Phong diffuse and specular at world point P with unit normal N and
+// unit view vector V (from P to the eye).
+void lp_addLight(inout vec3 diffuse, inout vec3 specular, vec3 P, vec3 N, vec3 V, float shininess,
+                 vec4 position, vec4 color, vec4 spotDirection, vec4 attenuation) {
+  float w = position.w;
+  vec3 toLight = position.xyz - w * P;      // the lecture's branchless positional/directional
+  float d = w * length(toLight);            // directional lights: d = 0, so f = 1
+  vec3 L = lp_safeNormalize(toLight);
+  float k = lp_distanceFactor(attenuation, d) * lp_spotFactor(color, spotDirection, L);
+  float NdotL = dot(N, L);
+  diffuse += k * max(0.0, NdotL) * color.rgb;
+  vec3 H = lp_safeNormalize(L + V);
+  float facing = float(NdotL > 0.0);        // no highlight on a surface facing away
+  specular += k * facing * pow(max(0.0, dot(N, H)), shininess) * color.rgb;
+}

@@ -1,0 +1,48 @@
+#include "lightpack/gl/light_uniforms.hpp"
+
+#include "lightpack/error.hpp"
+#include "lightpack/packing.hpp"
+
+#include <epoxy/gl.h>
+#include <fmt/format.h>
+
+namespace lightpack::gl {
+
+std::vector<std::pair<std::string, std::string>> lightDefines(const LightManager& lights) {
+  return {{"MAX_LIGHTS", std::to_string(lights.capacity())}};
+}
+
+int classicLayoutVectors(int capacity) { return 4 * capacity + 1; }
+
+void checkUniformBudget(int capacity, int reserved) {
+  GLint budget = 0;
+  glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_VECTORS, &budget);
+  const int needed = classicLayoutVectors(capacity) + reserved;
+  if (needed > budget) {
+    throw Error(fmt::format(
+        "{} lights need {} vec4 of fragment uniforms (4 per light + {} for the rest), but this GL "
+        "allows {} (GL_MAX_FRAGMENT_UNIFORM_VECTORS); use at most {} lights on the forward path, or "
+        "the clustered renderer, which keeps lights in a buffer texture",
+        capacity, needed, reserved + 1, budget, (budget - reserved - 1) / 4));
+  }
+}
+
+void setLightUniforms(LightManager& lights, Program& program) {
+  namespace names = uniform_names;
+  const std::pair<LightArray, const char*> arrays[] = {
+      {LightArray::Positions, names::kPositions},
+      {LightArray::Colors, names::kColors},
+      {LightArray::SpotDirections, names::kSpotDirections},
+      {LightArray::Attenuations, names::kAttenuations}};
+  for (const auto& [which, name] : arrays) {
+    if (const auto range = lights.dirty(which)) {
+      const auto values = lights.array(which).subspan(static_cast<std::size_t>(range->first),
+                                                      static_cast<std::size_t>(range->count));
+      program.setUniform(name, values, range->first);
+    }
+  }
+  if (lights.countDirty()) program.setUniform(names::kCount, lights.lightCount());
+  lights.markUploaded();
+}
+
+}  // namespace lightpack::gl

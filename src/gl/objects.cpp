@@ -1,0 +1,102 @@
+#include "lightpack/gl/objects.hpp"
+
+#include "lightpack/error.hpp"
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <vector>
+
+namespace lightpack::gl {
+
+namespace {
+std::atomic<int> live{0};
+}
+
+int liveObjectCount() { return live.load(); }
+void detail::noteCreated() { ++live; }
+void detail::noteDeleted() { --live; }
+
+void Buffer::upload(GLenum target, std::span<const std::byte> bytes, GLenum usage) {
+  glBindBuffer(target, id());
+  glBufferData(target, static_cast<GLsizeiptr>(bytes.size()), bytes.data(), usage);
+  size_ = bytes.size();
+}
+
+Texture2DArray::Texture2DArray(glm::ivec2 size, int layers, std::span<const unsigned char> rgba, bool srgb)
+    : size_(size), layers_(layers) {
+  const std::size_t expected = static_cast<std::size_t>(size.x) * size.y * layers * 4;
+  if (size.x <= 0 || size.y <= 0 || layers <= 0 || rgba.size() != expected) {
+    throw Error(fmt::format("Texture2DArray: {}x{}x{} layers needs {} bytes, got {}", size.x, size.y,
+                            layers, expected, rgba.size()));
+  }
+  glBindTexture(GL_TEXTURE_2D_ARRAY, id());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, size.x, size.y, layers, 0,
+               GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+  glGenerateMipmap(GL_TEXTURE_2D_ARRAY);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_REPEAT);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_REPEAT);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+}
+
+void Texture2DArray::bind(int unit) const {
+  glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+  glBindTexture(GL_TEXTURE_2D_ARRAY, id());
+}
+
+FloatTexture2D::FloatTexture2D(glm::ivec2 size, std::span<const float> rgba) {
+  if (rgba.size() != static_cast<std::size_t>(size.x) * size.y * 4) {
+    throw Error("FloatTexture2D: data size does not match width x height x 4");
+  }
+  glBindTexture(GL_TEXTURE_2D, id());
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, size.x, size.y, 0, GL_RGBA, GL_FLOAT, rgba.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void FloatTexture2D::bind(int unit) const {
+  glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+  glBindTexture(GL_TEXTURE_2D, id());
+}
+
+Framebuffer::Framebuffer(glm::ivec2 size) : size_(size) {
+  GLint maxSize = 0;
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
+  if (size.x < 1 || size.y < 1 || size.x > maxSize || size.y > maxSize) {
+    throw Error(fmt::format("framebuffer size {}x{} is outside 1..{} (GL_MAX_RENDERBUFFER_SIZE)", size.x,
+                            size.y, maxSize));
+  }
+  glBindRenderbuffer(GL_RENDERBUFFER, color_.id());
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, size.x, size.y);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_.id());
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, size.x, size.y);
+  glBindRenderbuffer(GL_RENDERBUFFER, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.id());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_.id());
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    throw Error(fmt::format("RGBA32F framebuffer {}x{} is incomplete (0x{:x})", size.x, size.y, status));
+  }
+}
+
+void Framebuffer::bind() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
+  glViewport(0, 0, size_.x, size_.y);
+}
+
+std::vector<float> Framebuffer::readRgba() const {
+  std::vector<float> pixels(static_cast<std::size_t>(size_.x) * size_.y * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, size_.x, size_.y, GL_RGBA, GL_FLOAT, pixels.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  return pixels;
+}
+
+}  // namespace lightpack::gl

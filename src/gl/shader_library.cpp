@@ -1,0 +1,156 @@
+#include "lightpack/gl/shader_library.hpp"
+
+#include "lightpack/error.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace lightpack::gl {
+
+namespace detail {
+std::vector<std::pair<std::string, std::string>> embeddedShaders();  // generated at build time
+}
+
+const ShaderLibrary& ShaderLibrary::builtin() {
+  static const ShaderLibrary library = [] {
+    ShaderLibrary l;
+    for (auto& [name, source] : detail::embeddedShaders()) l.add(name, source);
+    return l;
+  }();
+  return library;
+}
+
+void ShaderLibrary::add(std::string name, std::string source) { files_[std::move(name)] = std::move(source); }
+
+void ShaderLibrary::addFile(const std::filesystem::path& path, std::string name) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(fmt::format("{}: cannot read shader file", path.string()));
+  std::ostringstream text;
+  text << in.rdbuf();
+  add(name.empty() ? path.filename().string() : std::move(name), text.str());
+}
+
+const std::string* ShaderLibrary::find(std::string_view name) const {
+  const auto it = files_.find(name);
+  return it == files_.end() ? nullptr : &it->second;
+}
+
+std::vector<std::string> ShaderLibrary::names() const {
+  std::vector<std::string> out;
+  for (const auto& entry : files_) out.push_back(entry.first);
+  return out;
+}
+
+namespace {
+
+// Line numbers in the assembled source are file index * kLineBase + line, and the source string
+// number is the file index too. Two encodings because Mesa 22.3 reports errors inside
+// expressions with source string 0 (seen in tests/gl: "0:4(13): `x' undeclared" for an
+// included file) while keeping the line: the line alone still names the file.
+constexpr int kLineBase = 100000;
+
+struct Assembler {
+  const ShaderLibrary& library;
+  AssembledSource out;
+  std::vector<std::string> stack;  // files being expanded, for cycle detection
+
+  int indexOf(const std::string& file) {
+    const auto it = std::find(out.files.begin(), out.files.end(), file);
+    if (it != out.files.end()) return static_cast<int>(it - out.files.begin());
+    out.files.push_back(file);
+    return static_cast<int>(out.files.size() - 1);
+  }
+
+  // Appends `name`'s lines from `firstLine` (1-based) on, expanding includes.
+  void expand(const std::string& name, const std::string& source, int firstLine) {
+    const int index = indexOf(name);
+    stack.push_back(name);
+    std::istringstream lines(source);
+    std::string line;
+    int number = 0;
+    static const std::regex include(R"re(^\s*#\s*include\s*"([^"]+)"\s*(//.*)?$)re");
+    static const std::regex version(R"(^\s*#\s*version\b)");
+    out.text += fmt::format("#line {} {}\n", index * kLineBase + firstLine, index);
+    while (std::getline(lines, line)) {
+      ++number;
+      if (number < firstLine) continue;
+      if (number >= kLineBase) throw Error(fmt::format("{}: more than {} lines", name, kLineBase - 1));
+      std::smatch match;
+      if (std::regex_match(line, match, include)) {
+        const std::string target = match[1];
+        if (std::find(stack.begin(), stack.end(), target) != stack.end()) {
+          throw Error(fmt::format("{}:{}: #include \"{}\" is a cycle", name, number, target));
+        }
+        const std::string* text = library.find(target);
+        if (!text) throw Error(fmt::format("{}:{}: #include \"{}\": no such shader file", name, number, target));
+        if (std::find(out.files.begin(), out.files.end(), target) == out.files.end()) {
+          expand(target, *text, 1);
+        }
+        out.text += fmt::format("#line {} {}\n", index * kLineBase + number + 1, index);
+      } else if (std::regex_search(line, version)) {
+        throw Error(fmt::format("{}:{}: #version belongs only on the first line of a stage file", name, number));
+      } else {
+        out.text += line;
+        out.text += '\n';
+      }
+    }
+    stack.pop_back();
+  }
+};
+
+}  // namespace
+
+AssembledSource assemble(const ShaderLibrary& library, std::string_view name,
+                         const std::vector<std::pair<std::string, std::string>>& defines) {
+  const std::string* source = library.find(name);
+  if (!source) throw Error(fmt::format("no shader file named \"{}\"", name));
+  const std::string first = source->substr(0, source->find('\n'));
+  static const std::regex versionLine(R"(^\s*#\s*version\s+(\d+(\s+\w+)?)\s*$)");
+  std::smatch match;
+  if (!std::regex_match(first, match, versionLine)) {
+    throw Error(fmt::format("{}:1: a stage file must start with #version", name));
+  }
+  Assembler assembler{library, {}, {}};
+  assembler.out.version = match[1];
+  assembler.out.text = first + "\n";
+  for (const auto& [key, value] : defines) assembler.out.text += fmt::format("#define {} {}\n", key, value);
+  assembler.expand(std::string(name), *source, 2);
+  return std::move(assembler.out);
+}
+
+std::string mapCompileLog(const std::string& log, const std::vector<std::string>& files) {
+  // "file:line" for a reported source string number and line (see kLineBase).
+  auto where = [&](const std::string& sourceText, const std::string& lineText) {
+    std::size_t source = std::stoul(sourceText);
+    unsigned long line = std::stoul(lineText);
+    if (line >= static_cast<unsigned long>(kLineBase)) {
+      source = line / kLineBase;
+      line %= kLineBase;
+    }
+    const std::string file = source < files.size() ? files[source] : "<source " + sourceText + ">";
+    return fmt::format("{}:{}", file, line);
+  };
+  static const std::regex mesa(R"(^(\d+):(\d+)\((\d+)\): (.*)$)");
+  static const std::regex nvidia(R"(^(\d+)\((\d+)\) : (.*)$)");
+  static const std::regex amd(R"(^(ERROR|WARNING): (\d+):(\d+): (.*)$)");
+  std::istringstream lines(log);
+  std::string line, result;
+  while (std::getline(lines, line)) {
+    std::smatch m;
+    if (std::regex_match(line, m, mesa)) {
+      line = fmt::format("{}:{}: {}", where(m[1], m[2]), m[3].str(), m[4].str());
+    } else if (std::regex_match(line, m, nvidia)) {
+      line = fmt::format("{}: {}", where(m[1], m[2]), m[3].str());
+    } else if (std::regex_match(line, m, amd)) {
+      line = fmt::format("{}: {}: {}", m[1].str(), where(m[2], m[3]), m[4].str());
+    }
+    if (!line.empty()) result += line + "\n";
+  }
+  return result;
+}
+
+}  // namespace lightpack::gl

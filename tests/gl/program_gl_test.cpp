@@ -1,0 +1,178 @@
+// Program on llvmpipe: reflection, checked setters, deferred uploads, errors at file and line.
+#include "gl_test.hpp"
+
+#include "lightpack/error.hpp"
+#include "lightpack/gl/light_uniforms.hpp"
+#include "lightpack/gl/program.hpp"
+#include "lightpack/light_manager.hpp"
+#include "lightpack/log.hpp"
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace lightpack::testing {
+namespace {
+
+using gl::Program;
+using gl::ProgramSources;
+
+std::string errorOf(auto&& call) {
+  try {
+    call();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+class ProgramGLTest : public GLTest {
+ protected:
+  Program reflectionProgram(int maxLights = 8) {
+    return Program(ProgramSources{"fullscreen.vert", "reflection.frag",
+                                  {{"MAX_LIGHTS", std::to_string(maxLights)}}, &testShaders()});
+  }
+};
+
+TEST_F(ProgramGLTest, ArraysAnswerToBothNames) {
+  Program program = reflectionProgram();
+  for (const char* name : {"lightPositions", "lightColors", "spotlightDirections", "lightAttenuations"}) {
+    const gl::UniformInfo* plain = program.uniform(name);
+    ASSERT_NE(plain, nullptr) << name;
+    EXPECT_EQ(program.uniform(std::string(name) + "[0]"), plain) << name;
+    EXPECT_EQ(plain->type, static_cast<GLenum>(GL_FLOAT_VEC4));
+    EXPECT_EQ(plain->size, 8);
+    EXPECT_TRUE(plain->isArray);
+  }
+  const gl::UniformInfo* count = program.uniform("lightCount");
+  ASSERT_NE(count, nullptr);
+  EXPECT_EQ(count->type, static_cast<GLenum>(GL_INT));
+  EXPECT_FALSE(count->isArray);
+}
+
+TEST_F(ProgramGLTest, MaxLightsComesFromTheDefine) {
+  Program program = reflectionProgram(3);
+  EXPECT_EQ(program.uniform("lightColors")->size, 3);
+}
+
+TEST_F(ProgramGLTest, UniformBlockOffsetsFollowStd140) {
+  Program program = reflectionProgram();
+  ASSERT_EQ(program.uniformBlocks().size(), 1u);
+  const gl::UniformBlockInfo& block = program.uniformBlocks()[0];
+  EXPECT_EQ(block.name, "Material");
+  // std140: vec4 at 0; float at 16; mat4 aligned to 16 -> 32, column stride 16; size 32 + 64.
+  ASSERT_EQ(block.members.size(), 3u);
+  EXPECT_EQ(block.members[0].name, "tint");
+  EXPECT_EQ(block.members[0].offset, 0);
+  EXPECT_EQ(block.members[1].name, "gloss");
+  EXPECT_EQ(block.members[1].offset, 16);
+  EXPECT_EQ(block.members[2].name, "extra");
+  EXPECT_EQ(block.members[2].offset, 32);
+  EXPECT_EQ(block.members[2].matrixStride, 16);
+  EXPECT_EQ(block.dataSize, 96);
+}
+
+TEST_F(ProgramGLTest, TypeAndLengthMismatchesAreReported) {
+  Program program = reflectionProgram();
+  const std::vector<glm::vec4> nine(9);
+  EXPECT_EQ(errorOf([&] { program.setUniform("lightColors", nine); }),
+            "setUniform: lightColors is vec4[8]; got 9 values");
+  const std::vector<glm::vec4> two(2);
+  EXPECT_EQ(errorOf([&] { program.setUniform("lightColors", two, 7); }),
+            "setUniform: lightColors is vec4[8]; got 2 values starting at element 7");
+  EXPECT_EQ(errorOf([&] { program.setUniform("lightCount", 1.5f); }), "setUniform: lightCount is int; got float");
+  EXPECT_EQ(errorOf([&] { program.setUniform("eyePos", glm::vec4(1)); }), "setUniform: eyePos is vec3; got vec4");
+  EXPECT_EQ(errorOf([&] { program.setUniform("eyePos", glm::vec3(1)); }), "(no error)");
+}
+
+TEST_F(ProgramGLTest, UnknownNameIsAnErrorOptimizedOutIsAWarning) {
+  Program program = reflectionProgram();
+  EXPECT_EQ(errorOf([&] { program.setUniform("lightColours", glm::vec4(1)); }),
+            "setUniform: the program has no uniform named lightColours");
+  std::vector<std::string> warnings;
+  const LogSink previous = setLogSink([&](LogLevel, const std::string& m) { warnings.push_back(m); });
+  program.setUniform("unusedButDeclared", 1.0f);
+  program.setUniform("unusedButDeclared", 2.0f);  // warned once only
+  setLogSink(previous);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("unusedButDeclared is declared but not used"), std::string::npos) << warnings[0];
+}
+
+TEST_F(ProgramGLTest, CompileErrorInAnIncludedFileNamesThatFileAndLine) {
+  const std::string message =
+      errorOf([&] { Program(ProgramSources{"fullscreen.vert", "broken.frag", {}, &testShaders()}); });
+  EXPECT_NE(message.find("fragment shader broken.frag (GLSL 330 core) failed to compile"), std::string::npos)
+      << message;
+  EXPECT_NE(message.find("broken_include.glsl:4:"), std::string::npos) << message;
+  EXPECT_NE(message.find("undeclaredThing"), std::string::npos) << message;
+  EXPECT_EQ(message.find("broken.frag:4"), std::string::npos) << "blamed the wrong file:\n" << message;
+}
+
+TEST_F(ProgramGLTest, MissingIncludeAndMissingMaxLightsAreNamed) {
+  gl::ShaderLibrary library = gl::ShaderLibrary::withBuiltins();
+  library.add("a.frag", "#version 330 core\n\n#include \"nope.glsl\"\nvoid main() {}\n");
+  EXPECT_EQ(errorOf([&] { Program(ProgramSources{"a.frag", "a.frag", {}, &library}); }),
+            "a.frag:3: #include \"nope.glsl\": no such shader file");
+  const std::string message = errorOf([&] { Program(ProgramSources{"fullscreen.vert", "reflection.frag", {}, &testShaders()}); });
+  EXPECT_NE(message.find("lightpack/lights.glsl:4:"), std::string::npos) << message;
+  EXPECT_NE(message.find("MAX_LIGHTS must be defined"), std::string::npos) << message;
+}
+
+TEST_F(ProgramGLTest, UniformBudgetErrorNamesTheBudgetAndTheClusteredPath) {
+  GLint budget = 0;
+  glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_VECTORS, &budget);
+  const int tooMany = budget / 4 + 1;
+  const std::string message = errorOf([&] { gl::checkUniformBudget(tooMany); });
+  EXPECT_NE(message.find("GL_MAX_FRAGMENT_UNIFORM_VECTORS"), std::string::npos) << message;
+  EXPECT_NE(message.find("clustered renderer"), std::string::npos) << message;
+  EXPECT_EQ(errorOf([] { gl::checkUniformBudget(8); }), "(no error)");
+  // The link-time check counts what the fragment stage really uses.
+  Program program = reflectionProgram();
+  EXPECT_GE(program.fragmentUniformVectors(), gl::classicLayoutVectors(8));
+  EXPECT_LE(program.fragmentUniformVectors(), budget);
+}
+
+TEST_F(ProgramGLTest, DeferredUpdatesUploadOnlyWhatChanged) {
+  LightManager lights;
+  Program program = reflectionProgram(lights.capacity());
+  program.setUniform("eyePos", glm::vec3(0, 1, 0));
+  lights.add(Light::point({0, 2, 0}));
+  const LightHandle second = lights.add(Light::point({1, 2, 0}));
+  gl::setLightUniforms(lights, program);
+  const int firstUpload = program.updateUniforms();
+  EXPECT_EQ(firstUpload, 6);  // eyePos, lightCount and the four arrays
+
+  EXPECT_EQ(program.updateUniforms(), 0) << "nothing changed, nothing uploaded";
+  gl::setLightUniforms(lights, program);
+  EXPECT_EQ(program.updateUniforms(), 0) << "the manager had nothing new either";
+
+  lights.update(second, Light::point({1, 2, 0}).withColor({1, 0, 0}));
+  gl::setLightUniforms(lights, program);
+  EXPECT_EQ(program.updateUniforms(), 1) << "only lightColors";
+
+  // The upload reached GL: read element 1 of lightColors back.
+  glm::vec4 stored{};
+  glGetUniformfv(program.id(), glGetUniformLocation(program.id(), "lightColors[1]"), glm::value_ptr(stored));
+  EXPECT_EQ(stored, glm::vec4(1, 0, 0, -1));
+  glGetUniformfv(program.id(), glGetUniformLocation(program.id(), "lightPositions[0]"), glm::value_ptr(stored));
+  EXPECT_EQ(stored, glm::vec4(0, 2, 0, 1));
+  GLint count = 0;
+  glGetUniformiv(program.id(), program.uniform("lightCount")->location, &count);
+  EXPECT_EQ(count, 2);
+}
+
+TEST_F(ProgramGLTest, ProgramsAreMoveOnlyAndFreedOnce) {
+  const int before = gl::liveObjectCount();
+  {
+    Program a = reflectionProgram();
+    EXPECT_EQ(gl::liveObjectCount(), before + 1);
+    Program b = std::move(a);
+    EXPECT_EQ(a.id(), 0u);
+    EXPECT_NE(b.id(), 0u);
+    EXPECT_TRUE(glIsProgram(b.id()));
+    EXPECT_EQ(gl::liveObjectCount(), before + 1);
+  }
+  EXPECT_EQ(gl::liveObjectCount(), before);
+  static_assert(!std::is_copy_constructible_v<Program>);
+}
+
+}  // namespace
+}  // namespace lightpack::testing
