@@ -35,3 +35,23 @@ endif()
 
 add_executable(four_lights_packed examples/packed/four_lights_packed.cpp)
 target_link_libraries(four_lights_packed PRIVATE lightpack::core lightpack_warnings)
+
+# Installation: headers, libraries, the GLSL include files and a CMake package.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set(lightpack_targets lightpack_core)
+if(LIGHTPACK_BUILD_GL)
+  list(APPEND lightpack_targets lightpack_gl)
+endif()
+install(TARGETS ${lightpack_targets} EXPORT lightpackTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/lightpack DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/lightpack/shaders)
+install(EXPORT lightpackTargets NAMESPACE lightpack:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lightpack)
+configure_package_config_file(cmake/lightpackConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/lightpackConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lightpack
+                              PATH_VARS CMAKE_INSTALL_DATADIR)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/lightpackConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/lightpackConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/lightpackConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lightpack)

@@ -1,3 +1,7 @@
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(tinyexr REQUIRED)
+
 # lightpack::core — lights, packing, the CPU reference, scenes. No OpenGL in here.
 add_library(lightpack_core STATIC
   light.cpp
@@ -5,20 +9,21 @@ add_library(lightpack_core STATIC
   shading.cpp
   light_manager.cpp
   log.cpp
+  image_io.cpp
 )
 add_library(lightpack::core ALIAS lightpack_core)
 set_target_properties(lightpack_core PROPERTIES EXPORT_NAME core OUTPUT_NAME lightpack_core
                       POSITION_INDEPENDENT_CODE ON)
 target_include_directories(lightpack_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(lightpack_core PUBLIC glm::glm PRIVATE fmt::fmt $<BUILD_INTERFACE:lightpack_warnings>)
+target_link_libraries(lightpack_core PUBLIC glm::glm
+                      PRIVATE fmt::fmt PkgConfig::STB tinyexr::tinyexr $<BUILD_INTERFACE:lightpack_warnings>)
 
 if(NOT LIGHTPACK_BUILD_GL)
   return()
 endif()
 
 # lightpack::gl — contexts, RAII objects, Program, the renderers. Shaders are embedded.
-find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
 find_package(glfw3 REQUIRED)
 

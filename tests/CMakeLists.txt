@@ -22,7 +22,22 @@ add_executable(lightpack_gl_tests
   gl/gl_test.cpp
   gl/program_gl_test.cpp
   gl/parity_gl_test.cpp
+  gl/objects_gl_test.cpp
 )
 target_compile_definitions(lightpack_gl_tests PRIVATE LIGHTPACK_TEST_SHADER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders")
 target_link_libraries(lightpack_gl_tests PRIVATE lightpack::gl GTest::gtest_main lightpack_warnings)
 gtest_discover_tests(lightpack_gl_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl)
+
+# Every shipped shader, assembled as Program assembles it, passes the reference compiler.
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+add_executable(dump_shaders tools/dump_shaders.cpp)
+target_link_libraries(dump_shaders PRIVATE lightpack::gl lightpack_warnings)
+add_test(NAME ShippedShadersPassGlslangValidator
+         COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:dump_shaders> -DVALIDATOR=${GLSLANG_VALIDATOR}
+                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/assembled_shaders -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_shaders.cmake)
+
+# Another project builds against the installed package and draws with lightpack's GLSL.
+add_test(NAME InstalledPackageExampleBuildsAndRenders
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/embed_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/embed_example)
+set_tests_properties(InstalledPackageExampleBuildsAndRenders PROPERTIES LABELS gl TIMEOUT 300)
