@@ -23,21 +23,21 @@ if(LIGHTPACK_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+include(GNUInstallDirs)
 find_package(glm REQUIRED)
 find_package(fmt REQUIRED)
 
 add_subdirectory(src)
+if(LIGHTPACK_BUILD_GL)
+  add_subdirectory(apps/lightpack)
+endif()
 
 if(LIGHTPACK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
 
-add_executable(four_lights_packed examples/packed/four_lights_packed.cpp)
-target_link_libraries(four_lights_packed PRIVATE lightpack::core lightpack_warnings)
-
 # Installation: headers, libraries, the GLSL include files and a CMake package.
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 set(lightpack_targets lightpack_core)
 if(LIGHTPACK_BUILD_GL)

@@ -1,6 +1,8 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(tinyexr REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(tinyobjloader REQUIRED)
 
 # lightpack::core — lights, packing, the CPU reference, scenes. No OpenGL in here.
 add_library(lightpack_core STATIC
@@ -10,6 +12,11 @@ add_library(lightpack_core STATIC
   light_manager.cpp
   log.cpp
   image_io.cpp
+  scene.cpp
+  scene_io.cpp
+  mesh.cpp
+  texture.cpp
+  scene_assets.cpp
 )
 add_library(lightpack::core ALIAS lightpack_core)
 set_target_properties(lightpack_core PROPERTIES EXPORT_NAME core OUTPUT_NAME lightpack_core
@@ -17,7 +24,8 @@ set_target_properties(lightpack_core PROPERTIES EXPORT_NAME core OUTPUT_NAME lig
 target_include_directories(lightpack_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(lightpack_core PUBLIC glm::glm
-                      PRIVATE fmt::fmt PkgConfig::STB tinyexr::tinyexr $<BUILD_INTERFACE:lightpack_warnings>)
+                      PRIVATE fmt::fmt PkgConfig::STB tinyexr::tinyexr nlohmann_json::nlohmann_json
+                              tinyobjloader::tinyobjloader $<BUILD_INTERFACE:lightpack_warnings>)
 
 if(NOT LIGHTPACK_BUILD_GL)
   return()
@@ -45,6 +53,7 @@ add_library(lightpack_gl STATIC
   gl/shader_library.cpp
   gl/program.cpp
   gl/light_uniforms.cpp
+  gl/forward_renderer.cpp
   ${embedded}
 )
 add_library(lightpack::gl ALIAS lightpack_gl)

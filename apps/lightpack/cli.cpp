@@ -1,0 +1,50 @@
+#include "cli.hpp"
+
+#include "lightpack/error.hpp"
+#include "lightpack/gl/context.hpp"
+#include "lightpack/scene_io.hpp"
+
+#include <cstdio>
+#include <regex>
+
+namespace lightpack::cli {
+
+glm::ivec2 parseSize(const std::string& text) {
+  static const std::regex pattern(R"(^(\d{1,9})x(\d{1,9})$)");
+  std::smatch m;
+  if (!std::regex_match(text, m, pattern)) {
+    throw UsageError("--size \"" + text + "\" must look like 1280x720");
+  }
+  const int w = std::stoi(m[1]), h = std::stoi(m[2]);
+  if (w < 1 || h < 1 || w > 16384 || h > 16384) {
+    throw UsageError("--size " + text + " must be 1 to 16384 on a side");
+  }
+  return {w, h};
+}
+
+void printError(const std::string& command, const std::string& message) {
+  std::fprintf(stderr, "lightpack %s: %s\n", command.c_str(), message.c_str());
+}
+
+int runGuarded(const std::string& command, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const UsageError& e) {
+    printError(command, e.what());
+    return kUsage;
+  } catch (const gl::ContextError& e) {
+    printError(command, std::string("no usable OpenGL: ") + e.what());
+    return kNoOpenGL;
+  } catch (const SceneError& e) {
+    for (const std::string& problem : e.problems()) std::fprintf(stderr, "%s\n", problem.c_str());
+    return kBadInput;
+  } catch (const Error& e) {
+    printError(command, e.what());
+    return kBadInput;
+  } catch (const std::bad_alloc&) {
+    printError(command, "out of memory");
+    return kBadInput;
+  }
+}
+
+}  // namespace lightpack::cli

@@ -1,0 +1,32 @@
+// lightpack: the command line (DESIGN §5). Each subcommand lives in its own file.
+#include "cli.hpp"
+
+int main(int argc, char** argv) {
+  using namespace lightpack::cli;
+  CLI::App app{"lightpack: real-time multi-light shading with OpenGL", "lightpack"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "lightpack 0.1.0");
+  std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
+  auto add = [&](std::function<int()> (*adder)(CLI::App&)) {
+    const std::size_t before = app.get_subcommands({}).size();
+    auto run = adder(app);
+    commands.emplace_back(app.get_subcommands({})[before], std::move(run));
+  };
+  add(addRender);
+  add(addValidate);
+  add(addInfo);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);  // prints the message and a hint
+    return kUsage;
+  }
+  for (auto& [command, run] : commands) {
+    if (command->parsed()) return runGuarded(command->get_name(), run);
+  }
+  return kUsage;
+}

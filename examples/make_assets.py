@@ -1,0 +1,48 @@
+#!/usr/bin/env python3
+"""Regenerates the example assets (textures/*.png, models/torus.obj) from code, so that every
+byte in examples/ can be reproduced. Needs only Python's standard library."""
+import math, struct, zlib, pathlib
+
+here = pathlib.Path(__file__).resolve().parent
+
+def write_png(path, width, height, pixel):
+    rows = b''.join(b'\x00' + b''.join(bytes(pixel(x, y)) for x in range(width)) for y in range(height))
+    def chunk(tag, data):
+        return struct.pack('>I', len(data)) + tag + data + struct.pack('>I', zlib.crc32(tag + data) & 0xffffffff)
+    png = (b'\x89PNG\r\n\x1a\n' + chunk(b'IHDR', struct.pack('>IIBBBBB', width, height, 8, 2, 0, 0, 0))
+           + chunk(b'IDAT', zlib.compress(rows, 9)) + chunk(b'IEND', b''))
+    path.write_bytes(png)
+
+def checker(x, y):  # 8 x 8 squares over 256 px, two greys
+    light = ((x // 32) + (y // 32)) % 2 == 0
+    return (220, 220, 215) if light else (90, 90, 95)
+
+def bricks(x, y):  # 128 x 64 px: running-bond bricks with mortar
+    row = y // 16
+    offset = 16 if row % 2 else 0
+    mortar = y % 16 < 2 or (x + offset) % 32 < 2
+    shade = 150 + ((x + offset) // 32 * 37 + row * 53) % 40
+    return (200, 195, 185) if mortar else (shade, 70 + shade // 6, 55)
+
+write_png(here / 'textures' / 'checker.png', 256, 256, checker)
+write_png(here / 'textures' / 'bricks.png', 128, 64, bricks)
+
+# A torus (major radius 0.4, minor 0.15) with positions and UVs but no normals: lightpack
+# generates smooth normals for it, as it does for any OBJ without them.
+R, r, U, V = 0.4, 0.15, 32, 16
+lines = ['# torus for lightpack examples (made by make_assets.py)']
+for i in range(U):
+    for j in range(V):
+        a, b = 2 * math.pi * i / U, 2 * math.pi * j / V
+        lines.append('v %.6f %.6f %.6f' % ((R + r * math.cos(b)) * math.cos(a), r * math.sin(b),
+                                           -(R + r * math.cos(b)) * math.sin(a)))
+for i in range(U + 1):
+    for j in range(V + 1):
+        lines.append('vt %.6f %.6f' % (i / U, j / V))
+for i in range(U):
+    for j in range(V):
+        def v(ii, jj): return (ii % U) * V + (jj % V) + 1
+        def t(ii, jj): return ii * (V + 1) + jj + 1
+        a, b, c, d = (i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)
+        lines.append('f ' + ' '.join('%d/%d' % (v(*p), t(*p)) for p in (a, b, c, d)))
+(here / 'models' / 'torus.obj').write_text('\n'.join(lines) + '\n')

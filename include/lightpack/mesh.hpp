@@ -1,0 +1,41 @@
+// Triangle meshes on the CPU: the built-in plane, cube and sphere (DESIGN §4) and OBJ files.
+#pragma once
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace lightpack {
+
+struct MeshData {
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;  ///< one per position, unit length
+  std::vector<glm::vec2> uvs;      ///< one per position (0 where the file has none)
+  std::vector<std::uint32_t> indices;  ///< triangles, counter-clockwise seen from outside
+  bool closed = false;  ///< every edge shared by exactly two triangles: back faces may be culled
+};
+
+/// The unit square [-0.5, 0.5]² in XZ at y = 0, normal +Y, UVs 0..1 (u along +X, v along -Z).
+MeshData makePlane();
+/// The unit cube centred at the origin, flat normals, UVs 0..1 on every face.
+MeshData makeCube();
+/// A UV sphere of radius 0.5 centred at the origin.
+MeshData makeSphere(int segments = 64, int rings = 32);
+
+/// Largest OBJ file read.
+inline constexpr std::uintmax_t kMaxMeshFileBytes = 256u << 20;
+
+/// Loads an OBJ file (triangulated; smooth normals generated when the file has none).
+/// Throws lightpack::Error naming the file (and line, where the parser gives one).
+MeshData loadObj(const std::filesystem::path& path);
+
+/// True when every edge (vertices welded by position) is used by exactly two triangles.
+bool isClosed(const MeshData& mesh);
+
+/// Area-weighted smooth normals, vertices welded by position.
+void generateSmoothNormals(MeshData& mesh);
+
+}  // namespace lightpack

@@ -1,0 +1,48 @@
+// Scene files (JSON, DESIGN §4): strict reading with every problem reported at its JSON path
+// (or line and column for syntax errors), and a writer whose output reads back to the same scene.
+#pragma once
+
+#include "lightpack/error.hpp"
+#include "lightpack/scene.hpp"
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace lightpack {
+
+/// A scene (or its assets) had problems. what() lists them all, one per line; each line starts
+/// with the file name and names the place: "four-lights.json: lights[2].innerAngle 35° is ...".
+class SceneError : public Error {
+ public:
+  explicit SceneError(std::vector<std::string> problems);
+  const std::vector<std::string>& problems() const { return problems_; }
+
+ private:
+  std::vector<std::string> problems_;
+};
+
+/// Largest scene file read (a guard against feeding lightpack something that is not a scene).
+inline constexpr std::uintmax_t kMaxSceneFileBytes = 64u << 20;
+
+/// Reads and validates a scene file. Relative paths in it resolve against its folder.
+/// Throws SceneError listing every problem found.
+Scene loadScene(const std::filesystem::path& path);
+
+/// Parses scene JSON text; `fileName` prefixes messages, `baseDir` becomes Scene::baseDir.
+Scene parseScene(std::string_view json, const std::filesystem::path& baseDir, std::string_view fileName);
+
+/// The scene as JSON text (2-space indented). parseScene(toJson(s)) == s.
+std::string toJson(const Scene& scene);
+
+/// Writes toJson(scene) atomically (temporary file, then rename).
+void writeScene(const std::filesystem::path& path, const Scene& scene);
+
+/// Checks that `relative` (a path from a scene or glTF file) stays inside `baseDir`: no absolute
+/// paths, no `..` escapes (also through symbolic links), no URI schemes. Returns the resolved path
+/// or throws Error naming `where` (e.g. "materials.floor.texture").
+std::filesystem::path resolveInside(const std::filesystem::path& baseDir, const std::string& relative,
+                                    const std::string& where);
+
+}  // namespace lightpack

@@ -1,0 +1,37 @@
+// Textures on the CPU: PNG and JPEG files (only those), decoded by stb_image with a size cap,
+// and the scene's texture array: every texture a layer, all at one size.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace lightpack {
+
+/// 8-bit RGBA, sRGB-encoded, row 0 at v = 0 (the bottom of the image, OpenGL's convention).
+struct TextureData {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgba;
+};
+
+inline constexpr int kMaxTextureSide = 8192;
+inline constexpr std::uintmax_t kMaxTextureFileBytes = 64u << 20;
+/// Layers of the texture array are at most this large on a side (bigger ones are scaled down).
+inline constexpr int kMaxLayerSide = 2048;
+
+/// Decodes a PNG or JPEG file. Throws lightpack::Error naming the file and the problem (not
+/// PNG/JPEG, corrupt, larger than kMaxTextureSide or kMaxTextureFileBytes).
+TextureData loadTexture(const std::filesystem::path& path);
+
+/// Layers for a 2D array texture: layer 0 is white (untextured materials), then `textures` in
+/// order, each resized (in linear light) to the largest width and height among them.
+struct TextureArrayData {
+  int width = 1;
+  int height = 1;
+  int layers = 1;
+  std::vector<std::uint8_t> rgba;  ///< layers × height × width × 4
+};
+TextureArrayData buildTextureArray(const std::vector<TextureData>& textures);
+
+}  // namespace lightpack

@@ -1,0 +1,67 @@
+#include "lightpack/scene.hpp"
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace lightpack {
+
+namespace {
+bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+}  // namespace
+
+glm::mat4 Camera::view() const { return glm::lookAt(position, target, up); }
+
+glm::mat4 Camera::projection(float aspect) const {
+  if (type == Type::Orthographic) {
+    const float halfHeight = height / 2, halfWidth = halfHeight * aspect;
+    return glm::ortho(-halfWidth, halfWidth, -halfHeight, halfHeight, near, far);
+  }
+  return glm::perspective(glm::radians(fovY), aspect, near, far);
+}
+
+std::vector<Problem> validate(const Camera& c) {
+  std::vector<Problem> problems;
+  auto fail = [&](const char* field, std::string detail) { problems.push_back({field, std::move(detail)}); };
+  if (!finite(c.position)) fail("position", "is not finite");
+  if (!finite(c.target)) fail("target", "is not finite");
+  if (!finite(c.up)) fail("up", "is not finite");
+  if (c.type == Camera::Type::Perspective && !(c.fovY > 0 && c.fovY < 180)) {
+    fail("fovY", fmt::format("{:g}° is outside (0°, 180°)", c.fovY));
+  }
+  if (c.type == Camera::Type::Orthographic && !(c.height > 0 && std::isfinite(c.height))) {
+    fail("height", fmt::format("{:g} must be greater than 0", c.height));
+  }
+  if (!(c.near > 0 && std::isfinite(c.near))) fail("near", fmt::format("{:g} must be greater than 0", c.near));
+  else if (!(c.far > c.near && std::isfinite(c.far))) {
+    fail("far", fmt::format("{:g} must be greater than near ({:g})", c.far, c.near));
+  }
+  if (finite(c.position) && finite(c.target) && finite(c.up)) {
+    const glm::vec3 forward = c.target - c.position;
+    if (glm::length(forward) == 0.0f) {
+      fail("target", "equals position: the camera looks nowhere");
+    } else if (glm::length(c.up) == 0.0f ||
+               glm::length(glm::cross(glm::normalize(forward), glm::normalize(c.up))) < 1e-6f) {
+      fail("up", "is zero or parallel to the view direction");
+    }
+  }
+  return problems;
+}
+
+bool isBuiltinMesh(const std::string& mesh) {
+  return std::find(std::begin(kBuiltinMeshes), std::end(kBuiltinMeshes), mesh) != std::end(kBuiltinMeshes);
+}
+
+glm::mat4 SceneObject::worldMatrix() const {
+  if (matrix) return *matrix;
+  glm::mat4 m = glm::translate(glm::mat4(1), position);
+  m = glm::rotate(m, glm::radians(rotation.z), {0, 0, 1});  // R = Rz * Ry * Rx: X applies first
+  m = glm::rotate(m, glm::radians(rotation.y), {0, 1, 0});
+  m = glm::rotate(m, glm::radians(rotation.x), {1, 0, 0});
+  return glm::scale(m, scale);
+}
+
+}  // namespace lightpack

@@ -1,0 +1,75 @@
+#include "lightpack/texture.hpp"
+
+#include "lightpack/error.hpp"
+
+#include <fmt/format.h>
+#include <stb_image.h>
+#include <stb_image_resize.h>
+
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+#include <memory>
+
+namespace lightpack {
+
+TextureData loadTexture(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(fmt::format("{}: no such texture file", name));
+  const auto size = std::filesystem::file_size(path, ec);
+  if (size > kMaxTextureFileBytes) throw Error(fmt::format("{}: larger than {} MiB", name, kMaxTextureFileBytes >> 20));
+  std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
+  std::ifstream in(path, std::ios::binary);
+  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  if (!in) throw Error(fmt::format("{}: cannot read", name));
+
+  // Only PNG and JPEG, by their signatures (stb_image would also take BMP, GIF, PSD, ...).
+  const unsigned char png[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  const bool isPng = bytes.size() >= 8 && std::memcmp(bytes.data(), png, 8) == 0;
+  const bool isJpeg = bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF;
+  if (!isPng && !isJpeg) throw Error(fmt::format("{}: not a PNG or JPEG file", name));
+
+  const int length = static_cast<int>(bytes.size());
+  int w = 0, h = 0, channels = 0;
+  if (!stbi_info_from_memory(bytes.data(), length, &w, &h, &channels)) {
+    throw Error(fmt::format("{}: corrupt {} ({})", name, isPng ? "PNG" : "JPEG", stbi_failure_reason()));
+  }
+  if (w > kMaxTextureSide || h > kMaxTextureSide) {
+    throw Error(fmt::format("{}: {}x{} is larger than {} on a side", name, w, h, kMaxTextureSide));
+  }
+  std::unique_ptr<stbi_uc, void (*)(void*)> pixels(stbi_load_from_memory(bytes.data(), length, &w, &h, &channels, 4),
+                                                  stbi_image_free);
+  if (!pixels) throw Error(fmt::format("{}: corrupt {} ({})", name, isPng ? "PNG" : "JPEG", stbi_failure_reason()));
+  TextureData texture{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h * 4)};
+  const std::size_t row = static_cast<std::size_t>(w) * 4;
+  for (int y = 0; y < h; ++y) {  // files start at the top; v = 0 is the bottom
+    std::memcpy(&texture.rgba[static_cast<std::size_t>(h - 1 - y) * row], pixels.get() + static_cast<std::size_t>(y) * row, row);
+  }
+  return texture;
+}
+
+TextureArrayData buildTextureArray(const std::vector<TextureData>& textures) {
+  TextureArrayData array;
+  for (const TextureData& t : textures) {
+    array.width = std::max(array.width, std::min(t.width, kMaxLayerSide));
+    array.height = std::max(array.height, std::min(t.height, kMaxLayerSide));
+  }
+  array.layers = static_cast<int>(textures.size()) + 1;
+  const std::size_t layerBytes = static_cast<std::size_t>(array.width) * array.height * 4;
+  array.rgba.assign(layerBytes * static_cast<std::size_t>(array.layers), 255);  // layer 0: white
+  for (std::size_t i = 0; i < textures.size(); ++i) {
+    const TextureData& t = textures[i];
+    std::uint8_t* layer = array.rgba.data() + layerBytes * (i + 1);
+    if (t.width == array.width && t.height == array.height) {
+      std::memcpy(layer, t.rgba.data(), layerBytes);
+    } else if (!stbir_resize_uint8_srgb(t.rgba.data(), t.width, t.height, 0, layer, array.width, array.height, 0, 4,
+                                        3 /* alpha channel */, 0)) {
+      throw Error(fmt::format("texture {}: could not resize {}x{} to {}x{}", i, t.width, t.height, array.width,
+                              array.height));
+    }
+  }
+  return array;
+}
+
+}  // namespace lightpack
