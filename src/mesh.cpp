@@ -157,15 +157,15 @@ MeshData loadObj(const std::filesystem::path& path) {
         const tinyobj::index_t idx = shape.mesh.indices[corner];
         // tinyobjloader does not check references against the data it read (a truncated file).
         if (idx.vertex_index < 0 || static_cast<std::size_t>(idx.vertex_index) >= vertexCount) {
-          throw Error(fmt::format("{}: face {} refers to vertex {} but the file has {}", name, f,
+          throw Error(fmt::format("{}: face {} refers to vertex {} but the file has {}", name, f + 1,
                                   idx.vertex_index + 1, vertexCount));
         }
         if (idx.normal_index >= 0 && static_cast<std::size_t>(idx.normal_index) >= normalCount) {
-          throw Error(fmt::format("{}: face {} refers to normal {} but the file has {}", name, f,
+          throw Error(fmt::format("{}: face {} refers to normal {} but the file has {}", name, f + 1,
                                   idx.normal_index + 1, normalCount));
         }
         if (idx.texcoord_index >= 0 && static_cast<std::size_t>(idx.texcoord_index) >= uvCount) {
-          throw Error(fmt::format("{}: face {} refers to texture coordinate {} but the file has {}", name, f,
+          throw Error(fmt::format("{}: face {} refers to texture coordinate {} but the file has {}", name, f + 1,
                                   idx.texcoord_index + 1, uvCount));
         }
         if (idx.normal_index < 0) hasNormals = false;

@@ -302,7 +302,7 @@ std::filesystem::path resolveInside(const std::filesystem::path& baseDir, const 
   const fs::path full = fs::weakly_canonical(base / normal, ec);
   const auto [b, f] = std::mismatch(base.begin(), base.end(), full.begin(), full.end());
   if (b != base.end()) throw Error(fmt::format("{} \"{}\" leads outside the scene's folder", where, relative));
-  return full;
+  return baseDir / normal;  // as the user wrote it, for messages
 }
 
 Scene parseScene(std::string_view text, const std::filesystem::path& baseDir, std::string_view fileName) {

@@ -32,6 +32,18 @@ TextureData loadTexture(const std::filesystem::path& path) {
 
   const int length = static_cast<int>(bytes.size());
   int w = 0, h = 0, channels = 0;
+  if (isPng && bytes.size() >= 24) {
+    // The size cap is checked on the IHDR chunk itself: stb_image refuses absurd sizes with an
+    // unhelpful "unknown image type".
+    auto be32 = [&](std::size_t at) {
+      return (std::uint32_t(bytes[at]) << 24) | (std::uint32_t(bytes[at + 1]) << 16) |
+             (std::uint32_t(bytes[at + 2]) << 8) | std::uint32_t(bytes[at + 3]);
+    };
+    const std::uint32_t pw = be32(16), ph = be32(20);
+    if (pw > static_cast<std::uint32_t>(kMaxTextureSide) || ph > static_cast<std::uint32_t>(kMaxTextureSide)) {
+      throw Error(fmt::format("{}: {}x{} is larger than {} on a side", name, pw, ph, kMaxTextureSide));
+    }
+  }
   if (!stbi_info_from_memory(bytes.data(), length, &w, &h, &channels)) {
     throw Error(fmt::format("{}: corrupt {} ({})", name, isPng ? "PNG" : "JPEG", stbi_failure_reason()));
   }

@@ -41,3 +41,13 @@ add_test(NAME InstalledPackageExampleBuildsAndRenders
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/embed_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/embed_example)
 set_tests_properties(InstalledPackageExampleBuildsAndRenders PROPERTIES LABELS gl TIMEOUT 300)
+
+# The command line as users run it: bad input, usage errors, goldens, the float reference check.
+add_executable(lightpack_cli_tests cli/cli_test.cpp)
+target_compile_definitions(lightpack_cli_tests PRIVATE
+  LIGHTPACK_EXE="$<TARGET_FILE:lightpack>" LIGHTPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LIGHTPACK_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work")
+find_package(tinyexr REQUIRED)
+target_link_libraries(lightpack_cli_tests PRIVATE lightpack::core tinyexr::tinyexr GTest::gtest_main lightpack_warnings)
+add_dependencies(lightpack_cli_tests lightpack)
+gtest_discover_tests(lightpack_cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS cli)

@@ -1,6 +1,8 @@
 // lightpack: the command line (DESIGN §5). Each subcommand lives in its own file.
 #include "cli.hpp"
 
+#include <cstdio>
+
 int main(int argc, char** argv) {
   using namespace lightpack::cli;
   CLI::App app{"lightpack: real-time multi-light shading with OpenGL", "lightpack"};
@@ -15,6 +17,16 @@ int main(int argc, char** argv) {
   add(addRender);
   add(addValidate);
   add(addInfo);
+  const auto known = [&](const std::string& name) {
+    for (const auto& [command, run] : commands) {
+      if (command->get_name() == name) return true;
+    }
+    return false;
+  };
+  if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
+    std::fprintf(stderr, "lightpack: \"%s\" is not a command (render, validate, info); see lightpack --help\n", argv[1]);
+    return kUsage;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

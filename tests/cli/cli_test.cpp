@@ -1,0 +1,349 @@
+// The `lightpack` command line, run as a user runs it: exit codes, messages, no partial files,
+// golden images, determinism, and a check of the rendered floats that trusts no golden.
+#include "lightpack/image_io.hpp"
+#include "lightpack/packing.hpp"
+#include "lightpack/shading.hpp"
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <tinyexr.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace lightpack {
+namespace {
+
+const fs::path kSource = LIGHTPACK_SOURCE_DIR;
+const fs::path kWork = fs::path(LIGHTPACK_TEST_WORK_DIR) / "cli";
+
+struct RunResult {
+  int exitCode = -1;
+  std::string output;  // stdout and stderr
+  double seconds = 0;
+};
+
+std::string quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+RunResult lightpack(const std::vector<std::string>& args, const fs::path& cwd = kSource) {
+  std::string command = "cd " + quote(cwd.string()) + " && " + quote(LIGHTPACK_EXE);
+  for (const std::string& a : args) command += " " + quote(a);
+  command += " 2>&1";
+  const auto start = std::chrono::steady_clock::now();
+  RunResult run;
+  FILE* pipe = popen(command.c_str(), "r");
+  std::array<char, 4096> buffer;
+  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) run.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return run;
+}
+
+fs::path freshDir(const std::string& name) {
+  const fs::path dir = kWork / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string readBytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Bad input: exit 1 within 5 s, a message naming the problem and the place, no output file.
+
+struct BadScene {
+  const char* file;
+  const char* message;
+};
+
+void PrintTo(const BadScene& b, std::ostream* out) { *out << b.file; }
+
+class BadSceneTest : public testing::TestWithParam<BadScene> {};
+
+TEST_P(BadSceneTest, RenderExitsOneWithItsMessageAndWritesNothing) {
+  const fs::path dir = freshDir(std::string("bad-") + GetParam().file);
+  const fs::path out = dir / "out.png";
+  const RunResult run = lightpack({"render", GetParam().file, "-o", out.string()}, kSource / "tests/bad_scenes");
+  EXPECT_EQ(run.exitCode, 1) << run.output;
+  EXPECT_NE(run.output.find(GetParam().message), std::string::npos) << run.output;
+  EXPECT_LT(run.seconds, 5.0);
+  EXPECT_TRUE(fs::is_empty(dir)) << "render left a file behind";
+
+  const RunResult check = lightpack({"validate", GetParam().file}, kSource / "tests/bad_scenes");
+  if (std::string(GetParam().file) != "too_many_lights.json") {  // a valid scene the forward path can't hold
+    EXPECT_EQ(check.exitCode, 1) << check.output;
+    EXPECT_NE(check.output.find(GetParam().message), std::string::npos) << check.output;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Files, BadSceneTest,
+    testing::Values(
+        BadScene{"syntax_missing_comma.json", "syntax_missing_comma.json:3:10: syntax error"},
+        BadScene{"syntax_truncated.json", "syntax_truncated.json:4:1: syntax error"},
+        BadScene{"not_an_object.json", "not_an_object.json: the scene must be a JSON object"},
+        BadScene{"unknown_top_key.json", "light is an unknown key; did you mean lights?"},
+        BadScene{"unknown_light_key.json", "lights[0].outerAngel is an unknown key; did you mean outerAngle?"},
+        BadScene{"wrong_type_color.json", "lights[0].color must be an array of 3 numbers, not a string"},
+        BadScene{"wrong_length_position.json", "lights[0].position must be an array of 3 numbers, not 2 values"},
+        BadScene{"light_without_type.json", "lights[0] has no type"},
+        BadScene{"light_bad_type.json", "lights[0].type \"area\" must be"},
+        BadScene{"point_without_position.json", "lights[0] (point light) has no position"},
+        BadScene{"directional_zero_direction.json", "lights[0].direction has zero length"},
+        BadScene{"negative_color.json", "lights[0].color (1, -1, 0) has a negative component"},
+        BadScene{"negative_intensity.json", "lights[1].intensity -2 is negative"},
+        BadScene{"negative_attenuation.json", "lights[0].attenuation (1, -0.5, 0) has a negative term"},
+        BadScene{"zero_attenuation.json", "lights[0].attenuation (0, 0, 0) divides by zero"},
+        BadScene{"attenuation_on_directional.json", "lights[0].attenuation is set on a directional light"},
+        BadScene{"range_on_directional.json", "lights[0].range is set on a directional light"},
+        BadScene{"outer_angle_too_wide.json", "lights[0].outerAngle 120° is outside (0°, 90°]"},
+        BadScene{"inner_larger_than_outer.json", "lights[0].innerAngle 35° is larger than outerAngle 30°"},
+        BadScene{"negative_range.json", "lights[0].range -3 must be greater than 0"},
+        BadScene{"range_inside_clamp.json", "lights[0].range 1 ends the light where its attenuation is still 1"},
+        BadScene{"number_too_large.json", "lights[0].intensity 1e+39 is not a finite 32-bit float"},
+        BadScene{"point_with_cone.json", "lights[0].outerAngle is an unknown key (point lights have no direction"},
+        BadScene{"material_negative_base.json", "materials.m.baseColor (-0.5, 0.5, 0.5) has a negative component"},
+        BadScene{"material_zero_shininess.json", "materials.m.shininess 0 must be greater than 0"},
+        BadScene{"unknown_material.json", "objects[0].material \"gold\" is not in materials"},
+        BadScene{"object_without_mesh.json", "objects[0] has no mesh"},
+        BadScene{"matrix_and_position.json", "objects[0].matrix replaces position, rotation and scale"},
+        BadScene{"zero_scale.json", "objects[0].scale makes the object flat"},
+        BadScene{"camera_fov_180.json", "camera.fovY 180° is outside (0°, 180°)"},
+        BadScene{"camera_far_before_near.json", "camera.far 0.05 must be greater than near (0.1)"},
+        BadScene{"camera_target_is_position.json", "camera.target equals position"},
+        BadScene{"camera_up_parallel.json", "camera.up is zero or parallel to the view direction"},
+        BadScene{"camera_ortho_with_fov.json", "camera.fovY is an unknown key (orthographic cameras take height"},
+        BadScene{"mesh_escapes_folder.json", "objects[0].mesh \"../outside.obj\" leaves the scene's folder"},
+        BadScene{"texture_absolute_path.json", "materials.m.texture \"/etc/passwd\" is absolute"},
+        BadScene{"texture_uri.json", "materials.m.texture \"http://example.com/a.png\" is a URI"},
+        BadScene{"missing_mesh_file.json", "objects[0].mesh: assets/nothere.obj: no such mesh file"},
+        BadScene{"missing_texture_file.json", "materials.m.texture: assets/nothere.png: no such texture file"},
+        BadScene{"corrupt_png.json", "materials.m.texture: assets/corrupt.png: corrupt PNG"},
+        BadScene{"text_named_png.json", "assets/not_an_image.png: not a PNG or JPEG file"},
+        BadScene{"absurd_png_size.json", "assets/huge.png: 100000x100000 is larger than 8192 on a side"},
+        BadScene{"truncated_obj.json", "assets/truncated.obj: face 3 refers to vertex 5 but the file has 4"},
+        BadScene{"too_many_lights.json", "9 lights, but the forward renderer holds at most 8"}),
+    [](const testing::TestParamInfo<BadScene>& p) {
+      std::string name = fs::path(p.param.file).stem().string();
+      for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+      return name;
+    });
+
+TEST(Cli, ValidatePrintsEveryProblem) {
+  const RunResult run = lightpack({"validate", "three_problems.json"}, kSource / "tests/bad_scenes");
+  EXPECT_EQ(run.exitCode, 1);
+  EXPECT_NE(run.output.find("lights[0].color (-1, 0, 0) has a negative component"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("lights[1].innerAngle 40° is larger than outerAngle 30°"), std::string::npos);
+  EXPECT_NE(run.output.find("objects[0].material \"nope\" is not in materials"), std::string::npos);
+}
+
+TEST(Cli, ValidateAcceptsEveryExample) {
+  for (const char* scene : {"four-lights.json", "sun.json", "spotlights.json", "stage.json"}) {
+    const RunResult run = lightpack({"validate", std::string("examples/") + scene});
+    EXPECT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find(": OK"), std::string::npos) << run.output;
+  }
+}
+
+TEST(Cli, MissingSceneIsBadInput) {
+  const RunResult run = lightpack({"render", "no/such/scene.json", "-o", (kWork / "x.png").string()});
+  EXPECT_EQ(run.exitCode, 1);
+  EXPECT_NE(run.output.find("no/such/scene.json: no such file"), std::string::npos) << run.output;
+}
+
+TEST(Cli, UsageErrorsExitTwo) {
+  const fs::path dir = freshDir("usage");
+  const std::string out = (dir / "out.png").string();
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"render", "examples/sun.json", "-o", out, "--size", "0x10"}, "must be 1 to 16384 on a side"},
+      {{"render", "examples/sun.json", "-o", out, "--size", "16385x10"}, "must be 1 to 16384 on a side"},
+      {{"render", "examples/sun.json", "-o", out, "--size", "big"}, "must look like 1280x720"},
+      {{"render", "examples/sun.json", "-o", out, "--size", "-5x10"}, "must look like 1280x720"},
+      {{"render", "examples/sun.json", "-o", (dir / "out.bmp").string()}, "unknown image format \".bmp\""},
+      {{"render", "examples/sun.json"}, "--output is required"},
+      {{"render", "examples/sun.json", "-o", out, "--renderer", "raytracer"}, "raytracer"},
+      {{"render", "examples/sun.json", "-o", out, "--frobnicate"}, "frobnicate"},
+      {{}, "A subcommand is required"},
+      {{"explode"}, "explode"}};
+  for (const auto& [args, message] : cases) {
+    const RunResult run = lightpack(args);
+    EXPECT_EQ(run.exitCode, 2) << testing::PrintToString(args) << "\n" << run.output;
+    EXPECT_NE(run.output.find(message), std::string::npos) << testing::PrintToString(args) << "\n" << run.output;
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(Cli, UnwritableOutputIsBadInputAndLeavesNothing) {
+  const fs::path dir = freshDir("unwritable");
+  const RunResult run = lightpack({"render", "examples/sun.json", "-o", (dir / "missing-dir/out.png").string(),
+                             "--size", "32x32"});
+  EXPECT_EQ(run.exitCode, 1) << run.output;
+  EXPECT_NE(run.output.find("could not write"), std::string::npos) << run.output;
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(Cli, InfoReportsTheContext) {
+  const RunResult run = lightpack({"info"});
+  EXPECT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("OpenGL:"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("MAX_LIGHTS 8"), std::string::npos) << run.output;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Golden images (Filament's render-diff rule) and determinism.
+
+constexpr const char* kExamples[] = {"four-lights", "sun", "spotlights", "stage"};
+
+TEST(Golden, ExamplesMatchTheirGoldenImages) {
+  const fs::path dir = freshDir("golden");
+  for (const char* name : kExamples) {
+    const fs::path out = dir / (std::string(name) + ".png");
+    const RunResult run = lightpack({"render", std::string("examples/") + name + ".json", "-o", out.string(), "--size", "640x360"});
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const Image actual = readPng8(out);
+    const Image golden = readPng8(kSource / "tests/golden" / (std::string(name) + ".png"));
+    ASSERT_EQ(actual.width, golden.width);
+    ASSERT_EQ(actual.height, golden.height);
+    // Filament's rule: a pixel fails when a channel differs by more than 5/255; at most 0.1 %
+    // of pixels may fail. (llvmpipe renders these bit-exactly from run to run; the slack is for
+    // other Mesa versions and drivers.)
+    Image diff{actual.width, actual.height, std::vector<float>(actual.rgba.size(), 1.0f)};
+    long failing = 0;
+    for (std::size_t p = 0; p < actual.rgba.size(); p += 4) {
+      bool fails = false;
+      for (int c = 0; c < 3; ++c) fails |= std::abs(actual.rgba[p + c] - golden.rgba[p + c]) > 5.5f / 255.0f;
+      failing += fails;
+      for (int c = 0; c < 3; ++c) diff.rgba[p + c] = fails ? (c == 0 ? 1.0f : 0.0f) : golden.rgba[p + c] * 0.1f;
+    }
+    const long allowed = static_cast<long>(actual.width) * actual.height / 1000;
+    if (failing > allowed) writeImage(dir / (std::string(name) + "-diff.png"), diff);
+    EXPECT_LE(failing, allowed) << name << ": " << failing << " pixels differ; diff image in " << dir;
+  }
+}
+
+TEST(Golden, RendersAreDeterministic) {
+  const fs::path dir = freshDir("determinism");
+  for (const char* ext : {".png", ".pfm", ".exr"}) {
+    std::string first;
+    for (int i = 0; i < 2; ++i) {
+      const fs::path out = dir / (std::to_string(i) + ext);
+      const RunResult run = lightpack({"render", "examples/four-lights.json", "-o", out.string(), "--size", "320x180"});
+      ASSERT_EQ(run.exitCode, 0) << run.output;
+      if (i == 0) first = readBytes(out);
+      else EXPECT_TRUE(first == readBytes(out)) << ext << " renders differ";
+    }
+  }
+}
+
+TEST(Golden, ExrAndPfmHoldTheSameLinearFloats) {
+  const fs::path dir = freshDir("formats");
+  ASSERT_EQ(lightpack({"render", "examples/stage.json", "-o", (dir / "a.pfm").string(), "--size", "64x36"}).exitCode, 0);
+  ASSERT_EQ(lightpack({"render", "examples/stage.json", "-o", (dir / "a.exr").string(), "--size", "64x36"}).exitCode, 0);
+  ASSERT_EQ(lightpack({"render", "examples/stage.json", "-o", (dir / "a.png").string(), "--size", "64x36"}).exitCode, 0);
+  const Image pfm = readPfm(dir / "a.pfm");
+  float* rgba = nullptr;
+  int w = 0, h = 0;
+  const char* err = nullptr;
+  ASSERT_EQ(LoadEXR(&rgba, &w, &h, (dir / "a.exr").c_str(), &err), TINYEXR_SUCCESS);
+  ASSERT_EQ(w, 64);
+  ASSERT_EQ(h, 36);
+  const Image png = readPng8(dir / "a.png");
+  float maxValue = 0;
+  for (std::size_t i = 0; i < pfm.rgba.size(); i += 4) {
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(pfm.rgba[i + c], rgba[i + c]);  // both top row first after reading
+      maxValue = std::max(maxValue, pfm.rgba[i + c]);
+      EXPECT_NEAR(png.rgba[i + c] * 255.0f, linearToSrgb8(pfm.rgba[i + c]), 0.51f);  // PNG = sRGB(float)
+    }
+  }
+  free(rgba);
+  EXPECT_GT(maxValue, 0.1f) << "the image is black";
+}
+
+// ---------------------------------------------------------------------------------------------
+// The check that trusts no golden: an orthographic camera straight down at a tilted plane; the
+// .pfm value at every pixel equals the CPU reference at that pixel's surface point.
+
+TEST(Reference, OrthographicTiltedPlaneEqualsCpuReferenceAtEveryPixel) {
+  const fs::path dir = freshDir("reference");
+  const int W = 160, H = 120;
+  const float viewHeight = 6;
+  std::ofstream(dir / "plane.json") << R"({
+    "camera": { "type": "orthographic", "position": [0, 10, 0], "target": [0, 0, 0], "up": [0, 0, -1],
+                "height": 6, "near": 1, "far": 20 },
+    "ambient": [0.05, 0.04, 0.03],
+    "lights": [
+      { "type": "directional", "direction": [-0.3, -1, 0.2], "color": [0.5, 0.45, 0.4] },
+      { "type": "point", "position": [1.5, 1.2, 0.5], "color": [1, 0.2, 0.1], "intensity": 2, "attenuation": [1, 0.3, 0.6] },
+      { "type": "point", "position": [-1, 0.8, -1], "color": [0.1, 0.9, 0.3], "attenuation": [0.5, 0, 1], "range": 3 },
+      { "type": "spot", "position": [0, 3, 1], "direction": [0.2, -1, -0.3], "color": [0.3, 0.4, 1], "intensity": 3,
+        "attenuation": [1, 0, 0.1], "outerAngle": 35, "innerAngle": 15 }
+    ],
+    "materials": { "m": { "baseColor": [0.8, 0.7, 0.6], "specular": [0.5, 0.5, 0.5], "shininess": 24 } },
+    "objects": [ { "mesh": "plane", "material": "m", "rotation": [20, 0, -12], "scale": [12, 1, 12] } ]
+  })";
+  const RunResult run = lightpack({"render", (dir / "plane.json").string(), "-o", (dir / "plane.pfm").string(), "--size",
+                             std::to_string(W) + "x" + std::to_string(H)});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const Image image = readPfm(dir / "plane.pfm");
+
+  // The same scene, built here by hand (no scene loader involved).
+  const std::vector<PackedLight> lights = pack(std::vector<Light>{
+      Light::directional({-0.3f, -1, 0.2f}).withColor({0.5f, 0.45f, 0.4f}),
+      Light::point({1.5f, 1.2f, 0.5f}).withColor({1, 0.2f, 0.1f}).withIntensity(2).withAttenuation(1, 0.3f, 0.6f),
+      Light::point({-1, 0.8f, -1}).withColor({0.1f, 0.9f, 0.3f}).withAttenuation(0.5f, 0, 1).withRange(3),
+      Light::spot({0, 3, 1}, {0.2f, -1, -0.3f}).withColor({0.3f, 0.4f, 1}).withIntensity(3)
+          .withAttenuation(1, 0, 0.1f).withOuterAngle(35).withInnerAngle(15)});
+  const Material material{{0.8f, 0.7f, 0.6f}, {0.5f, 0.5f, 0.5f}, 24};
+  const glm::vec3 ambient{0.05f, 0.04f, 0.03f}, eye{0, 10, 0};
+  // World = Rz(-12°) Rx(20°): the plane's normal and a point on it (the origin).
+  const glm::mat4 world = glm::rotate(glm::rotate(glm::mat4(1), glm::radians(-12.0f), {0, 0, 1}),
+                                      glm::radians(20.0f), {1, 0, 0});
+  const glm::vec3 normal = glm::normalize(glm::vec3(world * glm::vec4(0, 1, 0, 0)));
+
+  double worst = 0;
+  int compared = 0;
+  for (int y = 0; y < H; ++y) {
+    for (int x = 0; x < W; ++x) {
+      // Camera looks down -Y with up = -Z: image right = +X, image up = -Z. Pixel centres.
+      const float fx = static_cast<float>(x), fy = static_cast<float>(y), fw = float(W), fh = float(H);
+      const float wx = ((fx + 0.5f) / fw - 0.5f) * viewHeight * fw / fh;
+      const float wz = ((fy + 0.5f) / fh - 0.5f) * viewHeight;  // image row 0 is the top (-Z)
+      // Ray (wx, ·, wz) going -Y hits the plane dot(n, p) = 0 at y = -(n.x wx + n.z wz) / n.y.
+      const glm::vec3 p{wx, -(normal.x * wx + normal.z * wz) / normal.y, wz};
+      const glm::vec3 expected = shade({p, normal, {1, 1, 1}}, eye, material, ambient, lights);
+      const float* actual = image.pixel(x, y);
+      for (int c = 0; c < 3; ++c) {
+        const double error = std::abs(double(actual[c]) - expected[c]) / std::max(1.0, std::abs(double(expected[c])));
+        worst = std::max(worst, error);
+        ASSERT_LE(error, 1e-4) << "pixel (" << x << ", " << y << ") channel " << c << ": rendered " << actual[c]
+                               << ", reference " << expected[c];
+      }
+      ++compared;
+    }
+  }
+  std::printf("orthographic plane: %d pixels, max relative error %.3g\n", compared, worst);
+}
+
+}  // namespace
+}  // namespace lightpack
