@@ -9,7 +9,10 @@ add_executable(lightpack_unit_tests
   unit/validation_test.cpp
   unit/packing_test.cpp
   unit/light_manager_test.cpp
+  unit/scene_io_test.cpp
+  unit/assets_test.cpp
 )
+target_compile_definitions(lightpack_unit_tests PRIVATE LIGHTPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(lightpack_unit_tests PRIVATE lightpack::core GTest::gtest_main lightpack_warnings)
 gtest_discover_tests(lightpack_unit_tests DISCOVERY_MODE PRE_TEST)
 

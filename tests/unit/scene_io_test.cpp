@@ -1,0 +1,144 @@
+// Scene files: defaults, rotation order, matrix, round trip, messages with JSON paths.
+#include "lightpack/scene_io.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace lightpack {
+namespace {
+
+Scene parse(const std::string& json) { return parseScene(json, ".", "test.json"); }
+
+std::string problemsOf(const std::string& json) {
+  try {
+    parse(json);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "(no problem)";
+}
+
+TEST(SceneIo, DefaultsFollowDesignSection4) {
+  const Scene s = parse(R"({
+    "lights": [ { "type": "point", "position": [1, 2, 3] },
+                { "type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0], "outerAngle": 30 } ],
+    "materials": { "m": {} },
+    "objects": [ { "mesh": "cube", "material": "m" } ] })");
+  EXPECT_EQ(s.ambient, glm::vec3(0));
+  ASSERT_EQ(s.lights.size(), 2u);
+  EXPECT_EQ(s.lights[0].color, glm::vec3(1));
+  EXPECT_EQ(s.lights[0].intensity, 1.0f);
+  EXPECT_EQ(s.lights[0].attenuation, (Attenuation{1, 0, 0}));
+  EXPECT_FALSE(s.lights[0].range);
+  EXPECT_EQ(s.lights[1].effectiveInnerAngle(), 30.0f);  // innerAngle defaults to outerAngle
+  const Material& m = s.materials.at("m").material;
+  EXPECT_EQ(m.baseColor, glm::vec3(1));
+  EXPECT_EQ(m.specularColor, glm::vec3(0));
+  EXPECT_EQ(m.shininess, 32.0f);
+  EXPECT_EQ(s.objects[0].scale, glm::vec3(1));
+}
+
+TEST(SceneIo, RotationIsXThenYThenZ) {
+  const Scene s = parse(R"({ "objects": [ { "mesh": "cube", "rotation": [90, 90, 0] } ] })");
+  // Rx(90) takes +Y to +Z; then Ry(90) takes +Z to +X. So R * (0, 1, 0) = (1, 0, 0).
+  const glm::vec4 y = s.objects[0].worldMatrix() * glm::vec4(0, 1, 0, 0);
+  EXPECT_NEAR(y.x, 1, 1e-6);
+  EXPECT_NEAR(y.y, 0, 1e-6);
+  EXPECT_NEAR(y.z, 0, 1e-6);
+  // And with Z: Rz(90) after Rx(90): +Y -> +Z (Rx) -> +Z (Rz keeps Z).
+  const Scene t = parse(R"({ "objects": [ { "mesh": "cube", "rotation": [90, 0, 90] } ] })");
+  const glm::vec4 y2 = t.objects[0].worldMatrix() * glm::vec4(0, 1, 0, 0);
+  EXPECT_NEAR(y2.z, 1, 1e-6);
+}
+
+TEST(SceneIo, MatrixIsColumnMajorAndReplacesTheRest) {
+  const Scene s = parse(R"({ "objects": [ { "mesh": "cube", "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 5,6,7,1] } ] })");
+  const glm::vec4 origin = s.objects[0].worldMatrix() * glm::vec4(0, 0, 0, 1);
+  EXPECT_EQ(origin, glm::vec4(5, 6, 7, 1));  // the last four numbers are the translation column
+}
+
+TEST(SceneIo, OrthographicCamera) {
+  const Scene s = parse(R"({ "camera": { "type": "orthographic", "position": [0, 5, 0.001], "target": [0, 0, 0],
+                                         "height": 4, "near": 1, "far": 10 } })");
+  EXPECT_EQ(s.camera.type, Camera::Type::Orthographic);
+  // Visible width = height * aspect: x = +4 (aspect 2, half-width 4) maps to NDC +1.
+  const glm::vec4 edge = s.camera.projection(2.0f) * glm::vec4(4, 0, -5, 1);
+  EXPECT_NEAR(edge.x / edge.w, 1.0f, 1e-6f);
+}
+
+TEST(SceneIo, RoundTripGivesTheSameScene) {
+  const std::string source = R"({
+    "camera": { "type": "perspective", "position": [0, 4, 8], "target": [0, 0.5, 0], "up": [0, 1, 0],
+                "fovY": 50, "near": 0.2, "far": 80 },
+    "ambient": [0.05, 0.04, 0.03],
+    "lights": [
+      { "type": "directional", "direction": [-0.3, -1, -0.2], "color": [1, 0.95, 0.9], "intensity": 0.5 },
+      { "type": "point", "position": [2, 1, 0], "color": [1, 0.2, 0.2], "attenuation": [1, 0.09, 0.032] },
+      { "type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0], "color": [1, 1, 1],
+        "attenuation": [1, 0, 0.05], "outerAngle": 30, "innerAngle": 24, "range": 12 } ],
+    "materials": { "floor": { "baseColor": [0.8, 0.8, 0.8], "texture": "textures/checker.png",
+                              "specular": [0.4, 0.4, 0.4], "shininess": 32 } },
+    "objects": [
+      { "mesh": "plane", "material": "floor", "scale": [10, 1, 10] },
+      { "mesh": "sphere", "material": "floor", "position": [0, 1, 0], "rotation": [10, 20, 30] },
+      { "mesh": "cube", "matrix": [1,0,0,0, 0,1,0,0, 0,0,1,0, 0.1,0.2,0.3,1] } ] })";
+  const Scene first = parse(source);
+  const std::string written = toJson(first);
+  const Scene second = parse(written);
+  EXPECT_EQ(first, second) << written;
+  EXPECT_NE(written.find("0.09"), std::string::npos) << "floats are written in their short form";
+  EXPECT_EQ(toJson(second), written);  // a fixed point
+}
+
+TEST(SceneIo, WriteSceneIsAtomicAndReadable) {
+  const auto dir = std::filesystem::temp_directory_path() / "lightpack-scene-io-test";
+  std::filesystem::create_directories(dir);
+  const Scene s = parse(R"({ "lights": [ { "type": "point", "position": [1, 2, 3] } ] })");
+  writeScene(dir / "out.json", s);
+  EXPECT_EQ(loadScene(dir / "out.json"), s);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1) << "no temporary left";
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SceneIo, SyntaxErrorsGiveLineAndColumn) {
+  EXPECT_EQ(problemsOf("{\n  \"ambient\": [0, 0, 0],\n  \"lights\": [ oops ]\n}"),
+            "test.json:3:15: syntax error while parsing value - invalid literal; last read: '\"lights\": [ o'");
+}
+
+TEST(SceneIo, EveryProblemIsListedWithItsPath) {
+  const std::string problems = problemsOf(R"({
+    "ambient": [0, 0],
+    "lights": [ { "type": "spot", "position": [0, 1, 0], "direction": [0, -1, 0], "outerAngle": 30, "innerAngle": 40 } ],
+    "objects": [ { "mesh": "cube", "colour": [1, 0, 0] } ] })");
+  EXPECT_EQ(problems,
+            "test.json: ambient must be an array of 3 numbers, not 2 values\n"
+            "test.json: lights[0].innerAngle 40° is larger than outerAngle 30°\n"
+            "test.json: objects[0].colour is an unknown key");
+}
+
+TEST(SceneIo, PathsStayInsideTheScenesFolder) {
+  EXPECT_NO_THROW(resolveInside(".", "textures/a.png", "t"));
+  EXPECT_NO_THROW(resolveInside(".", "textures/../textures/a.png", "t"));
+  EXPECT_THROW(resolveInside(".", "../a.png", "t"), Error);
+  EXPECT_THROW(resolveInside(".", "textures/../../a.png", "t"), Error);
+  EXPECT_THROW(resolveInside(".", "/etc/passwd", "t"), Error);
+  EXPECT_THROW(resolveInside(".", "file:///etc/passwd", "t"), Error);
+  EXPECT_THROW(resolveInside(".", "C:/Windows/a.png", "t"), Error);
+  EXPECT_THROW(resolveInside(".", "", "t"), Error);
+}
+
+TEST(SceneIo, SymbolicLinksCannotEscape) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "lightpack-symlink-test";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "scene");
+  fs::create_directory_symlink("/etc", dir / "scene" / "link");
+  EXPECT_THROW(resolveInside(dir / "scene", "link/passwd", "objects[0].mesh"), Error);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace lightpack
