@@ -15,6 +15,8 @@ add_executable(lightpack_unit_tests
 target_compile_definitions(lightpack_unit_tests PRIVATE LIGHTPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(lightpack_unit_tests PRIVATE lightpack::core GTest::gtest_main lightpack_warnings)
 gtest_discover_tests(lightpack_unit_tests DISCOVERY_MODE PRE_TEST)
+add_test(NAME CoreHasNoOpenGLDependency
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/core_has_no_gl.cmake)
 
 if(NOT LIGHTPACK_BUILD_GL)
   return()

@@ -4,7 +4,7 @@
 #include "lightpack/error.hpp"
 #include "lightpack/gl/context.hpp"
 #include "lightpack/image_io.hpp"
-#include "lightpack/renderer.hpp"
+#include "lightpack/gl/forward_renderer.hpp"
 #include "lightpack/scene_assets.hpp"
 #include "lightpack/scene_io.hpp"
 

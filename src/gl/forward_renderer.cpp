@@ -1,4 +1,4 @@
-#include "lightpack/renderer.hpp"
+#include "lightpack/gl/forward_renderer.hpp"
 
 #include "lightpack/error.hpp"
 #include "lightpack/gl/light_uniforms.hpp"

@@ -39,8 +39,8 @@ std::string quote(const std::string& s) {
   return out + "'";
 }
 
-RunResult lightpack(const std::vector<std::string>& args, const fs::path& cwd = kSource) {
-  std::string command = "cd " + quote(cwd.string()) + " && " + quote(LIGHTPACK_EXE);
+RunResult lightpack(const std::vector<std::string>& args, const fs::path& cwd = kSource, const std::string& env = "") {
+  std::string command = "cd " + quote(cwd.string()) + " && " + env + " " + quote(LIGHTPACK_EXE);
   for (const std::string& a : args) command += " " + quote(a);
   command += " 2>&1";
   const auto start = std::chrono::steady_clock::now();
@@ -199,6 +199,18 @@ TEST(Cli, UnwritableOutputIsBadInputAndLeavesNothing) {
                              "--size", "32x32"});
   EXPECT_EQ(run.exitCode, 1) << run.output;
   EXPECT_NE(run.output.find("could not write"), std::string::npos) << run.output;
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(Cli, NoUsableOpenGLExitsThree) {
+  // Mesa caps the context at 3.1 when told to; lightpack needs 3.3 core (DESIGN §3).
+  const fs::path dir = freshDir("no-gl");
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"info"}, {"render", "examples/sun.json", "-o", (dir / "a.png").string()}}) {
+    const RunResult run = lightpack(args, kSource, "MESA_GL_VERSION_OVERRIDE=3.1");
+    EXPECT_EQ(run.exitCode, 3) << run.output;
+    EXPECT_NE(run.output.find("no usable OpenGL"), std::string::npos) << run.output;
+  }
   EXPECT_TRUE(fs::is_empty(dir));
 }
 

@@ -1,0 +1,18 @@
+# lightpack::core must not depend on OpenGL: none of its sources or public headers may include
+# an OpenGL, EGL, epoxy or GLFW header (src/gl/ and include/lightpack/gl/ are lightpack::gl).
+file(GLOB core_files ${ROOT}/src/*.cpp ${ROOT}/include/lightpack/*.hpp)
+set(bad "")
+foreach(file IN LISTS core_files)
+  file(STRINGS ${file} lines REGEX "#include[ \t]*[<\"](epoxy/|GL/|GLES|EGL/|GLFW/|glad/|lightpack/gl/)")
+  if(lines)
+    list(APPEND bad "${file}: ${lines}")
+  endif()
+endforeach()
+list(LENGTH core_files count)
+if(count LESS 10)
+  message(FATAL_ERROR "found only ${count} core files under ${ROOT}: wrong folder?")
+endif()
+if(bad)
+  message(FATAL_ERROR "lightpack::core includes OpenGL headers:\n${bad}")
+endif()
+message(STATUS "${count} core files, none includes an OpenGL header")
