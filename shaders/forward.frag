@@ -18,6 +18,19 @@ in vec2 v_texCoord;
 out vec4 color;
 
 void main() {
+#ifdef LP_COUNT_LIGHTS
+  // The light-count debug view: (lights evaluated, lights that add something).
+  vec3 N = lp_safeNormalize(v_normal);
+  float affecting = 0.0;
+  for (int i = 0; i < lightCount; ++i) {
+    vec3 L;
+    float k = lp_lightFactor(v_worldPos, lightPositions[i], lightColors[i], spotlightDirections[i],
+                             lightAttenuations[i], L);
+    affecting += float(k > 0.0 && dot(N, L) > 0.0 && max(lightColors[i].r, max(lightColors[i].g, lightColors[i].b)) > 0.0);
+  }
+  color = vec4(float(lightCount), affecting, 0.0, 1.0);
+#else
   vec3 base = baseColor * texture(tex, vec3(v_texCoord, texLayer)).rgb;
   color = vec4(lp_shade(v_worldPos, v_normal, eyePos, base, specularColor, shininess, ambient), 1.0);
+#endif
 }

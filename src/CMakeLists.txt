@@ -17,6 +17,9 @@ add_library(lightpack_core STATIC
   mesh.cpp
   texture.cpp
   scene_assets.cpp
+  clustering.cpp
+  heat_map.cpp
+  grid_scene.cpp
 )
 add_library(lightpack::core ALIAS lightpack_core)
 set_target_properties(lightpack_core PROPERTIES EXPORT_NAME core OUTPUT_NAME lightpack_core
@@ -53,7 +56,10 @@ add_library(lightpack_gl STATIC
   gl/shader_library.cpp
   gl/program.cpp
   gl/light_uniforms.cpp
+  gl/scene_geometry.cpp
+  gl/renderer.cpp
   gl/forward_renderer.cpp
+  gl/clustered_renderer.cpp
   ${embedded}
 )
 add_library(lightpack::gl ALIAS lightpack_gl)

@@ -11,6 +11,7 @@ add_executable(lightpack_unit_tests
   unit/light_manager_test.cpp
   unit/scene_io_test.cpp
   unit/assets_test.cpp
+  unit/clustering_test.cpp
 )
 target_compile_definitions(lightpack_unit_tests PRIVATE LIGHTPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(lightpack_unit_tests PRIVATE lightpack::core GTest::gtest_main lightpack_warnings)
@@ -28,8 +29,10 @@ add_executable(lightpack_gl_tests
   gl/program_gl_test.cpp
   gl/parity_gl_test.cpp
   gl/objects_gl_test.cpp
+  gl/clustered_gl_test.cpp
 )
-target_compile_definitions(lightpack_gl_tests PRIVATE LIGHTPACK_TEST_SHADER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders")
+target_compile_definitions(lightpack_gl_tests PRIVATE LIGHTPACK_TEST_SHADER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders"
+                           LIGHTPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(lightpack_gl_tests PRIVATE lightpack::gl GTest::gtest_main lightpack_warnings)
 gtest_discover_tests(lightpack_gl_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl)
 

@@ -30,5 +30,6 @@ int runGuarded(const std::string& command, const std::function<int()>& body);
 std::function<int()> addRender(CLI::App& app);
 std::function<int()> addValidate(CLI::App& app);
 std::function<int()> addInfo(CLI::App& app);
+std::function<int()> addBench(CLI::App& app);
 
 }  // namespace lightpack::cli

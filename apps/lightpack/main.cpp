@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   add(addRender);
   add(addValidate);
   add(addInfo);
+  add(addBench);
   const auto known = [&](const std::string& name) {
     for (const auto& [command, run] : commands) {
       if (command->get_name() == name) return true;
@@ -24,7 +25,7 @@ int main(int argc, char** argv) {
     return false;
   };
   if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
-    std::fprintf(stderr, "lightpack: \"%s\" is not a command (render, validate, info); see lightpack --help\n", argv[1]);
+    std::fprintf(stderr, "lightpack: \"%s\" is not a command (render, validate, info, bench); see lightpack --help\n", argv[1]);
     return kUsage;
   }
   try {

@@ -1,10 +1,11 @@
-// lightpack render SCENE -o OUT.png|OUT.exr|OUT.pfm [--size WxH] [--renderer forward]
+// lightpack render SCENE -o OUT.png|OUT.exr|OUT.pfm [--size WxH] [--renderer ...] [--debug light-count]
 #include "cli.hpp"
 
 #include "lightpack/error.hpp"
 #include "lightpack/gl/context.hpp"
+#include "lightpack/gl/renderer.hpp"
+#include "lightpack/heat_map.hpp"
 #include "lightpack/image_io.hpp"
-#include "lightpack/gl/forward_renderer.hpp"
 #include "lightpack/scene_assets.hpp"
 #include "lightpack/scene_io.hpp"
 
@@ -21,7 +22,8 @@ struct RenderArgs {
   std::string scene;
   std::string output;
   std::string size = "1280x720";
-  std::string renderer = "forward";
+  std::string renderer = "auto";
+  std::string debug;
 };
 }  // namespace
 
@@ -32,9 +34,15 @@ std::function<int()> addRender(CLI::App& app) {
   command->add_option("-o,--output", args->output, "Output image: .png (8-bit sRGB), .exr or .pfm (linear float)")
       ->required();
   command->add_option("--size", args->size, "Image size WxH, 1 to 16384 on a side")->capture_default_str();
-  command->add_option("--renderer", args->renderer, "Which renderer draws the scene")
-      ->check(CLI::IsMember({"forward"}))
+  command->add_option("--renderer", args->renderer,
+                      "forward (the lecture's uniform arrays), clustered (thousands of lights), bruteforce, or "
+                      "auto (forward while the lights fit 8, clustered above)")
+      ->check(CLI::IsMember({"forward", "clustered", "bruteforce", "auto"}))
       ->capture_default_str();
+  command->add_option("--debug", args->debug,
+                      "light-count: a heat map of the lights each pixel evaluates (.pfm/.exr: R = evaluated, "
+                      "G = lights that add something)")
+      ->check(CLI::IsMember({"light-count"}));
 
   return [args]() {
     const glm::ivec2 size = parseSize(args->size);
@@ -46,10 +54,7 @@ std::function<int()> addRender(CLI::App& app) {
     const auto start = std::chrono::steady_clock::now();
     const Scene scene = loadScene(args->scene);
     const SceneAssets assets = loadAssets(scene, args->scene);
-    if (static_cast<int>(scene.lights.size()) > kDefaultMaxLights) {
-      throw Error(fmt::format("{}: {} lights, but the forward renderer holds at most {} (MAX_LIGHTS)",
-                              args->scene, scene.lights.size(), kDefaultMaxLights));
-    }
+    const gl::RendererKind kind = gl::rendererKindFor(args->renderer, scene.lights.size());
 
     const auto context = gl::createHeadlessContext();
     GLint maxSize = 0, viewport[2] = {0, 0};
@@ -59,12 +64,25 @@ std::function<int()> addRender(CLI::App& app) {
     if (size.x > limit || size.y > limit) {
       throw UsageError(fmt::format("--size {}x{} is larger than this GL allows ({} on a side)", size.x, size.y, limit));
     }
-    ForwardRenderer renderer(scene, assets);
-    const Image image = renderer.render(scene.camera, size);
+    std::unique_ptr<gl::Renderer> renderer;
+    try {
+      renderer = gl::makeRenderer(kind, scene, assets);
+    } catch (const Error& e) {
+      throw Error(fmt::format("{}: {}", args->scene, e.what()));
+    }
+    Image image;
+    if (args->debug == "light-count") {
+      const Image counts = renderer->renderLightCounts(scene.camera, size);
+      const float most = maxCount(counts);
+      image = imageFormatFor(args->output) == ImageFormat::Png ? heatMap(counts, most) : counts;
+      std::printf("light count: at most %g lights evaluated per pixel\n", static_cast<double>(most));
+    } else {
+      image = renderer->render(scene.camera, size);
+    }
     writeImage(args->output, image);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::printf("wrote %s (%dx%d, %zu lights, %zu objects, %s renderer, %.0f ms)\n", args->output.c_str(), size.x,
-                size.y, scene.lights.size(), scene.objects.size(), args->renderer.c_str(), ms);
+                size.y, scene.lights.size(), scene.objects.size(), gl::toString(renderer->kind()), ms);
     return kSuccess;
   };
 }

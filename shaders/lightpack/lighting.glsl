@@ -31,15 +31,21 @@ float lp_spotFactor(vec4 color, vec4 spotDirection, vec3 L) {
   return clamp((spotDot - spotDirection.w) / (color.w - spotDirection.w), 0.0, 1.0);
 }
 
+// The light's weight k = f * spotF at world point P, and L, the unit vector to the light.
+float lp_lightFactor(vec3 P, vec4 position, vec4 color, vec4 spotDirection, vec4 attenuation, out vec3 L) {
+  float w = position.w;
+  vec3 toLight = position.xyz - w * P;      // the lecture's branchless positional/directional
+  float d = w * length(toLight);            // directional lights: d = 0, so f = 1
+  L = lp_safeNormalize(toLight);
+  return lp_distanceFactor(attenuation, d) * lp_spotFactor(color, spotDirection, L);
+}
+
 // Adds one light's Blinn-Phong diffuse and specular at world point P with unit normal N and
 // unit view vector V (from P to the eye).
 void lp_addLight(inout vec3 diffuse, inout vec3 specular, vec3 P, vec3 N, vec3 V, float shininess,
                  vec4 position, vec4 color, vec4 spotDirection, vec4 attenuation) {
-  float w = position.w;
-  vec3 toLight = position.xyz - w * P;      // the lecture's branchless positional/directional
-  float d = w * length(toLight);            // directional lights: d = 0, so f = 1
-  vec3 L = lp_safeNormalize(toLight);
-  float k = lp_distanceFactor(attenuation, d) * lp_spotFactor(color, spotDirection, L);
+  vec3 L;
+  float k = lp_lightFactor(P, position, color, spotDirection, attenuation, L);
   float NdotL = dot(N, L);
   diffuse += k * max(0.0, NdotL) * color.rgb;
   vec3 H = lp_safeNormalize(L + V);

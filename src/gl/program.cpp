@@ -25,6 +25,8 @@ constexpr TypeFacts kTypes[] = {
     {GL_FLOAT, "float", 4, 1},           {GL_FLOAT_VEC2, "vec2", 8, 1},
     {GL_FLOAT_VEC3, "vec3", 12, 1},      {GL_FLOAT_VEC4, "vec4", 16, 1},
     {GL_INT, "int", 4, 1},               {GL_BOOL, "bool", 4, 1},
+    {GL_INT_VEC2, "ivec2", 8, 1},        {GL_INT_VEC3, "ivec3", 12, 1},
+    {GL_INT_VEC4, "ivec4", 16, 1},
     {GL_FLOAT_MAT3, "mat3", 36, 3},      {GL_FLOAT_MAT4, "mat4", 64, 4},
     {GL_SAMPLER_2D, "sampler2D", 4, 0},  {GL_SAMPLER_2D_ARRAY, "sampler2DArray", 4, 0},
     {GL_SAMPLER_BUFFER, "samplerBuffer", 4, 0}, {GL_INT_SAMPLER_BUFFER, "isamplerBuffer", 4, 0},
@@ -98,7 +100,7 @@ const char* glslTypeName(GLenum type) {
   return f ? f->name : "an unsupported type";
 }
 
-Program::Program(const ProgramSources& sources) {
+Program::Program(const ProgramSources& sources) : warnUnused_(sources.warnUnused) {
   const ShaderLibrary& library = sources.library ? *sources.library : ShaderLibrary::builtin();
   const AssembledSource vertex = assemble(library, sources.vertex, sources.defines);
   const AssembledSource fragment = assemble(library, sources.fragment, sources.defines);
@@ -162,6 +164,7 @@ Program& Program::operator=(Program&& other) noexcept {
     declared_ = std::move(other.declared_);
     warnedAbout_ = std::move(other.warnedAbout_);
     fragmentVectors_ = other.fragmentVectors_;
+    warnUnused_ = other.warnUnused_;
     uploadCalls_ = other.uploadCalls_;
   }
   return *this;
@@ -258,7 +261,7 @@ void Program::setRaw(std::string_view requested, GLenum type, const void* data, 
   if (!info) {
     const bool declared = std::find(declared_.begin(), declared_.end(), name) != declared_.end();
     if (!declared) throw Error(fmt::format("setUniform: the program has no uniform named {}", name));
-    if (std::find(warnedAbout_.begin(), warnedAbout_.end(), name) == warnedAbout_.end()) {
+    if (warnUnused_ && std::find(warnedAbout_.begin(), warnedAbout_.end(), name) == warnedAbout_.end()) {
       warnedAbout_.emplace_back(name);
       logWarning(fmt::format("uniform {} is declared but not used by the shader (optimized out); "
                              "setting it does nothing", name));
@@ -293,6 +296,7 @@ void Program::setRaw(std::string_view requested, GLenum type, const void* data, 
 
 void Program::setUniform(std::string_view n, float v) { setRaw(n, GL_FLOAT, &v, 1, 0); }
 void Program::setUniform(std::string_view n, int v) { setRaw(n, GL_INT, &v, 1, 0); }
+void Program::setUniform(std::string_view n, glm::ivec3 v) { setRaw(n, GL_INT_VEC3, glm::value_ptr(v), 1, 0); }
 void Program::setUniform(std::string_view n, glm::vec2 v) { setRaw(n, GL_FLOAT_VEC2, glm::value_ptr(v), 1, 0); }
 void Program::setUniform(std::string_view n, glm::vec3 v) { setRaw(n, GL_FLOAT_VEC3, glm::value_ptr(v), 1, 0); }
 void Program::setUniform(std::string_view n, glm::vec4 v) { setRaw(n, GL_FLOAT_VEC4, glm::value_ptr(v), 1, 0); }
@@ -329,6 +333,9 @@ int Program::updateUniforms() {
       case GL_FLOAT_VEC4: glUniform4fv(location, count, f); break;
       case GL_FLOAT_MAT3: glUniformMatrix3fv(location, count, GL_FALSE, f); break;
       case GL_FLOAT_MAT4: glUniformMatrix4fv(location, count, GL_FALSE, f); break;
+      case GL_INT_VEC2: glUniform2iv(location, count, n); break;
+      case GL_INT_VEC3: glUniform3iv(location, count, n); break;
+      case GL_INT_VEC4: glUniform4iv(location, count, n); break;
       default: glUniform1iv(location, count, n); break;  // int, bool, samplers
     }
     cached.dirtyFirst = cached.dirtyEnd = -1;

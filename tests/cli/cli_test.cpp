@@ -90,10 +90,25 @@ TEST_P(BadSceneTest, RenderExitsOneWithItsMessageAndWritesNothing) {
   EXPECT_TRUE(fs::is_empty(dir)) << "render left a file behind";
 
   const RunResult check = lightpack({"validate", GetParam().file}, kSource / "tests/bad_scenes");
-  if (std::string(GetParam().file) != "too_many_lights.json") {  // a valid scene the forward path can't hold
-    EXPECT_EQ(check.exitCode, 1) << check.output;
-    EXPECT_NE(check.output.find(GetParam().message), std::string::npos) << check.output;
-  }
+  EXPECT_EQ(check.exitCode, 1) << check.output;
+  EXPECT_NE(check.output.find(GetParam().message), std::string::npos) << check.output;
+}
+
+TEST(Cli, ForwardRendererRefusesMoreLightsThanTheUniformBudget) {
+  // 1,100 lights need 4,400 vec4 of uniforms; llvmpipe allows 4,096 (GL 3.3 hardware: 256).
+  const fs::path dir = freshDir("too-many-lights");
+  const RunResult run = lightpack({"render", "too_many_lights.json", "-o", (dir / "out.png").string(), "--renderer",
+                                   "forward", "--size", "64x64"}, kSource / "tests/bad_scenes");
+  EXPECT_EQ(run.exitCode, 1) << run.output;
+  EXPECT_NE(run.output.find("too_many_lights.json: 1100 lights need"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("GL_MAX_FRAGMENT_UNIFORM_VECTORS"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("clustered renderer"), std::string::npos) << run.output;
+  EXPECT_TRUE(fs::is_empty(dir));
+  // The same scene renders with the default renderer (auto: clustered above 8 lights).
+  const RunResult clustered = lightpack({"render", "too_many_lights.json", "-o", (dir / "out.png").string(),
+                                         "--size", "64x64"}, kSource / "tests/bad_scenes");
+  EXPECT_EQ(clustered.exitCode, 0) << clustered.output;
+  EXPECT_NE(clustered.output.find("clustered renderer"), std::string::npos) << clustered.output;
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -141,8 +156,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"corrupt_png.json", "materials.m.texture: assets/corrupt.png: corrupt PNG"},
         BadScene{"text_named_png.json", "assets/not_an_image.png: not a PNG or JPEG file"},
         BadScene{"absurd_png_size.json", "assets/huge.png: 100000x100000 is larger than 8192 on a side"},
-        BadScene{"truncated_obj.json", "assets/truncated.obj: face 3 refers to vertex 5 but the file has 4"},
-        BadScene{"too_many_lights.json", "9 lights, but the forward renderer holds at most 8"}),
+        BadScene{"truncated_obj.json", "assets/truncated.obj: face 3 refers to vertex 5 but the file has 4"}),
     [](const testing::TestParamInfo<BadScene>& p) {
       std::string name = fs::path(p.param.file).stem().string();
       for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';

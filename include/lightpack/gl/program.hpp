@@ -36,6 +36,9 @@ struct ProgramSources {
   std::vector<std::pair<std::string, std::string>> defines;
   /// Used for the stage files and their includes; nullptr: ShaderLibrary::builtin().
   const ShaderLibrary* library = nullptr;
+  /// Warn when a declared uniform is set but optimized out (off for internal variants, such as
+  /// debug views, that deliberately leave uniforms unused).
+  bool warnUnused = true;
 };
 
 /// One active uniform of the default block.
@@ -93,6 +96,7 @@ class Program {
   // cached: nothing reaches GL before updateUniforms().
   void setUniform(std::string_view name, float value);
   void setUniform(std::string_view name, int value);
+  void setUniform(std::string_view name, glm::ivec3 value);
   void setUniform(std::string_view name, glm::vec2 value);
   void setUniform(std::string_view name, glm::vec3 value);
   void setUniform(std::string_view name, glm::vec4 value);
@@ -126,6 +130,7 @@ class Program {
   std::vector<std::string> declared_;   // uniform names found in the assembled sources
   std::vector<std::string> warnedAbout_;
   int fragmentVectors_ = 0;
+  bool warnUnused_ = true;
   long uploadCalls_ = 0;
 };
 

@@ -1,0 +1,147 @@
+// lightpack bench: frame times over the grid scene (include/lightpack/grid_scene.hpp) for each
+// renderer and light count. Frame time is the median of --frames frames after --warmup frames,
+// each ended by glFinish; the lights move a little every frame so that assignment runs each time.
+#include "cli.hpp"
+
+#include "lightpack/error.hpp"
+#include "lightpack/gl/context.hpp"
+#include "lightpack/gl/light_uniforms.hpp"
+#include "lightpack/gl/renderer.hpp"
+#include "lightpack/grid_scene.hpp"
+#include "lightpack/mesh.hpp"
+
+#include <epoxy/gl.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <sstream>
+
+namespace lightpack::cli {
+
+namespace {
+
+struct BenchArgs {
+  std::string renderers = "forward,bruteforce,clustered";
+  std::string lights = "8,64,256,1024,4096";
+  std::string size = "1280x720";
+  int frames = 10;
+  int warmup = 2;
+  bool json = false;
+  int tileSize = ClusterConfig{}.tileSize;
+  int slices = ClusterConfig{}.slices;
+};
+
+std::vector<std::string> split(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream s(list);
+  for (std::string item; std::getline(s, item, ',');) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
+}
+
+}  // namespace
+
+std::function<int()> addBench(CLI::App& app) {
+  auto args = std::make_shared<BenchArgs>();
+  CLI::App* command = app.add_subcommand("bench", "Frame-time sweeps over the grid scene");
+  command->add_option("--renderers", args->renderers, "Comma-separated: forward, bruteforce, clustered")
+      ->capture_default_str();
+  command->add_option("--lights", args->lights, "Comma-separated light counts")->capture_default_str();
+  command->add_option("--size", args->size, "Image size WxH")->capture_default_str();
+  command->add_option("--frames", args->frames, "Timed frames per run (median and minimum)")
+      ->check(CLI::Range(1, 100000))->capture_default_str();
+  command->add_option("--warmup", args->warmup, "Untimed frames first")->check(CLI::Range(0, 1000))->capture_default_str();
+  command->add_flag("--json", args->json, "One JSON object per run instead of a table");
+  command->add_option("--tile-size", args->tileSize, "Clustered: pixels on a side of a tile")
+      ->check(CLI::Range(4, 512))->capture_default_str();
+  command->add_option("--slices", args->slices, "Clustered: depth slices")->check(CLI::Range(1, 1024))->capture_default_str();
+
+  return [args]() {
+    const glm::ivec2 size = parseSize(args->size);
+    std::vector<int> counts;
+    for (const std::string& n : split(args->lights)) {
+      char* end = nullptr;
+      const long value = std::strtol(n.c_str(), &end, 10);
+      if (*end != '\0' || value < 1 || value > 1000000) throw UsageError("--lights \"" + n + "\" must be 1 to 1000000");
+      counts.push_back(static_cast<int>(value));
+    }
+    std::vector<gl::RendererKind> kinds;
+    for (const std::string& r : split(args->renderers)) {
+      if (r == "auto") throw UsageError("--renderers takes forward, bruteforce or clustered");
+      try {
+        kinds.push_back(gl::rendererKindFor(r, 0));
+      } catch (const Error& e) {
+        throw UsageError(e.what());
+      }
+    }
+    const auto context = gl::createHeadlessContext();
+    GLint budget = 0;
+    glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_VECTORS, &budget);
+    if (!args->json) {
+      std::printf("%s, %dx%d, median of %d frames after %d warm-up\n", context->info().renderer.c_str(), size.x, size.y,
+                  args->frames, args->warmup);
+      std::printf("| renderer | lights | ms median | ms min | assign ms | pairs evaluated | pairs affecting | "
+                  "evaluated / affecting |\n|---|---|---|---|---|---|---|---|\n");
+    }
+    SceneAssets assets;
+    assets.meshes["plane"] = makePlane();
+    assets.textures = buildTextureArray({});
+    for (const int n : counts) {
+      const Scene original = makeGridScene(n);
+      Scene scene = original;
+      for (const gl::RendererKind kind : kinds) {
+        if (kind == gl::RendererKind::Forward && gl::classicLayoutVectors(n) + 16 > budget) {
+          if (!args->json) {
+            std::printf("| forward | %d | — | — | — | — | — | does not fit %d uniform vec4 |\n", n, budget);
+          }
+          continue;
+        }
+        gl::RendererOptions options;
+        options.clusters.tileSize = args->tileSize;
+        options.clusters.slices = args->slices;
+        const auto renderer = gl::makeRenderer(kind, scene, assets, options);
+        gl::Framebuffer target(size);
+        target.bind();
+        std::vector<double> frameMs, assignMs;
+        for (int frame = 0; frame < args->warmup + args->frames; ++frame) {
+          animateGridLights(scene, original, frame);
+          const auto start = std::chrono::steady_clock::now();
+          renderer->setLights(scene.lights);
+          renderer->draw(scene.camera, size);
+          glFinish();
+          const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+          if (frame >= args->warmup) {
+            frameMs.push_back(ms);
+            assignMs.push_back(renderer->stats().assignMs);
+          }
+        }
+        const Image pairs = renderer->renderLightCounts(scene.camera, size);
+        double evaluated = 0, affecting = 0;
+        for (std::size_t p = 0; p < pairs.rgba.size(); p += 4) evaluated += pairs.rgba[p], affecting += pairs.rgba[p + 1];
+        const double msMedian = median(frameMs), msMin = *std::min_element(frameMs.begin(), frameMs.end());
+        if (args->json) {
+          std::printf("{\"renderer\": \"%s\", \"lights\": %d, \"width\": %d, \"height\": %d, \"frames\": %d, "
+                      "\"ms_median\": %.3f, \"ms_min\": %.3f, \"assign_ms_median\": %.3f, \"pairs_evaluated\": %.0f, "
+                      "\"pairs_affecting\": %.0f}\n", gl::toString(kind), n, size.x, size.y, args->frames, msMedian,
+                      msMin, median(assignMs), evaluated, affecting);
+        } else {
+          std::printf("| %s | %d | %.1f | %.1f | %.2f | %.0f | %.0f | %.2f |\n", gl::toString(kind), n, msMedian, msMin,
+                      median(assignMs), evaluated, affecting, affecting > 0 ? evaluated / affecting : 0.0);
+        }
+        std::fflush(stdout);
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+      }
+    }
+    return kSuccess;
+  };
+}
+
+}  // namespace lightpack::cli

@@ -1,0 +1,103 @@
+// Clustered light assignment on the CPU: the scalable layout of DESIGN §2 (docs/clustered.md).
+//
+// The view frustum is cut into screen tiles × exponential depth slices ("clusters"). Each light
+// gets a bounding volume (a sphere for point lights, a cone for spotlights) from its range; every
+// cluster it may touch lists it. A fragment then loops only over its cluster's list, plus the
+// "global" lights that reach everywhere (directional lights, and positional lights whose
+// attenuation never falls to 1/1024).
+//
+// Unranged positional lights get an automatic range (DESIGN §1): the distance where
+// f(d) * max(colour) = 1/1024, rebased like a ranged light, so the picture moves by at most
+// 1/1024 per light compared with the forward path.
+#pragma once
+
+#include "lightpack/light.hpp"
+#include "lightpack/packing.hpp"
+#include "lightpack/scene.hpp"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace lightpack {
+
+/// Where the unranged attenuation, times the brightest colour channel, falls to 1/1024.
+/// +infinity when it never does (no linear or quadratic term): such a light is global.
+/// 0 for a black light (it adds nothing anywhere).
+float automaticRange(const Light& light);
+
+/// The range the clustered path culls with: the light's own range, else automaticRange().
+float cullingRange(const Light& light);
+
+struct ClusterConfig {
+  int tileSize = 32;  ///< pixels on a side of a screen tile
+  int slices = 128;   ///< exponential depth slices between near and far (see docs/clustered.md)
+  /// Largest light index list; 0 = no limit beyond memory. When a frame needs more, the renderer
+  /// falls back to looping over every light (and says so once).
+  std::size_t maxIndices = 0;
+};
+
+/// The grid's shape, as the shader needs it.
+struct ClusterGrid {
+  glm::ivec2 tiles{1, 1};
+  int slices = 1;
+  int tileSize = 32;
+  /// slice = floor(log(viewDepth) * sliceScale + sliceBias), clamped to [0, slices).
+  float sliceScale = 1;
+  float sliceBias = 0;
+  int clusterCount() const { return tiles.x * tiles.y * slices; }
+  /// tile x fastest, then tile y (from the bottom row of pixels), then slice.
+  int clusterIndex(int tx, int ty, int slice) const { return (slice * tiles.y + ty) * tiles.x + tx; }
+};
+
+/// The CPU side of the scalable layout for one frame.
+struct ClusteredLights {
+  /// Packed lights (same encoding as the classic layout, automatic ranges applied):
+  /// the global lights first, [0, globalCount), then the culled ones.
+  std::vector<PackedLight> lights;
+  /// For each packed light, its index in the input span.
+  std::vector<std::uint32_t> sourceIndex;
+  int globalCount = 0;
+  ClusterGrid grid;
+  /// Two per cluster: offset into `indices`, count.
+  std::vector<std::uint32_t> clusters;
+  /// Light indices (into `lights`), cluster by cluster.
+  std::vector<std::uint32_t> indices;
+  /// True when the index list would exceed ClusterConfig::maxIndices: `clusters` and `indices`
+  /// are then empty and every fragment must loop over every light.
+  bool overflowed = false;
+};
+
+/// Packs `lights` for the scalable layout without assigning them (the brute-force mode).
+ClusteredLights packForBuffer(std::span<const Light> lights);
+
+/// Assigns lights to clusters frame after frame, keeping the grid's geometry (tile planes and
+/// cluster boxes) while the projection and viewport stay the same.
+class ClusterAssigner {
+ public:
+  explicit ClusterAssigner(ClusterConfig config = {});
+  ~ClusterAssigner();
+  ClusterAssigner(ClusterAssigner&&) noexcept;
+  ClusterAssigner& operator=(ClusterAssigner&&) noexcept;
+
+  /// Packs and assigns `lights` to the clusters of `camera` at `viewport` pixels.
+  /// Throws lightpack::Error (naming the light) for an invalid light.
+  ClusteredLights assign(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport);
+  const ClusterConfig& config() const { return config_; }
+
+ private:
+  struct Geometry;
+  ClusterConfig config_;
+  std::unique_ptr<Geometry> geometry_;
+};
+
+/// One-off assignment (no cached geometry).
+ClusteredLights assignLights(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport,
+                             const ClusterConfig& config = {});
+
+}  // namespace lightpack

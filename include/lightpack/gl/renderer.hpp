@@ -1,0 +1,81 @@
+// Renderers: what draws a scene. All share the scene's geometry and the lighting GLSL.
+//  - forward:    the lecture's classic uniform arrays, every light for every fragment
+//                (at most MAX_LIGHTS lights, within the fragment uniform budget);
+//  - clustered:  lights in a buffer texture, assigned to screen tiles × depth slices on the
+//                CPU each frame; a fragment loops over its cluster's lights (docs/clustered.md);
+//  - bruteforce: the buffer layout, every fragment over every light (tests and benchmarks).
+#pragma once
+
+#include "lightpack/clustering.hpp"
+#include "lightpack/gl/objects.hpp"
+#include "lightpack/gl/scene_geometry.hpp"
+#include "lightpack/image_io.hpp"
+#include "lightpack/scene.hpp"
+#include "lightpack/scene_assets.hpp"
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+
+namespace lightpack::gl {
+
+enum class RendererKind { Forward, Clustered, BruteForce };
+
+/// "forward", "clustered", "bruteforce"; "auto" picks forward while the lights fit
+/// kDefaultMaxLights and clustered above. Throws lightpack::Error for anything else.
+RendererKind rendererKindFor(const std::string& name, std::size_t lightCount);
+const char* toString(RendererKind kind);
+
+/// What the last frame did, for benchmarks and the log.
+struct FrameStats {
+  double assignMs = 0;          ///< CPU light assignment and upload (clustered)
+  std::size_t indexCount = 0;   ///< light index list entries (clustered)
+  bool fellBack = false;        ///< the index list overflowed: every fragment looped over every light
+};
+
+/// Flips a framebuffer's rows (GL: bottom first) into an Image (top first).
+Image readImage(const Framebuffer& framebuffer);
+
+class Renderer {
+ public:
+  virtual ~Renderer() = default;
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  virtual RendererKind kind() const = 0;
+  /// Replaces the lights (validated; throws lightpack::Error naming the light or the limit).
+  virtual void setLights(std::span<const Light> lights) = 0;
+  void setAmbient(glm::vec3 ambient) { ambient_ = ambient; }
+
+  /// Draws into the bound framebuffer's `viewport` (clears colour and depth first).
+  void draw(const Camera& camera, glm::ivec2 viewport) { drawFrame(camera, viewport, false); }
+  /// The light-count debug view into the bound framebuffer: R = lights evaluated per pixel,
+  /// G = lights whose contribution there is not zero.
+  void drawLightCounts(const Camera& camera, glm::ivec2 viewport) { drawFrame(camera, viewport, true); }
+
+  /// Renders offscreen into an RGBA32F target: the linear values the shader computed.
+  Image render(const Camera& camera, glm::ivec2 size);
+  Image renderLightCounts(const Camera& camera, glm::ivec2 size);
+
+  const FrameStats& stats() const { return stats_; }
+
+ protected:
+  Renderer(const Scene& scene, const SceneAssets& assets) : geometry_(scene, assets), ambient_(scene.ambient) {}
+  virtual void drawFrame(const Camera& camera, glm::ivec2 viewport, bool counts) = 0;
+
+  SceneGeometry geometry_;
+  glm::vec3 ambient_;
+  FrameStats stats_;
+};
+
+struct RendererOptions {
+  int maxLights = 0;        ///< forward: MAX_LIGHTS; 0 = max(kDefaultMaxLights, the scene's lights)
+  ClusterConfig clusters;   ///< clustered
+};
+
+/// Makes a renderer for `scene` (needs a current context for its whole life).
+std::unique_ptr<Renderer> makeRenderer(RendererKind kind, const Scene& scene, const SceneAssets& assets,
+                                       const RendererOptions& options = {});
+
+}  // namespace lightpack::gl

@@ -1,0 +1,345 @@
+#include "lightpack/clustering.hpp"
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace lightpack {
+
+float automaticRange(const Light& light) {
+  const glm::vec3 radiance = light.color * light.intensity;
+  const float brightest = std::max({radiance.x, radiance.y, radiance.z});
+  if (brightest <= 0) return 0;
+  // f(d) * brightest = 1/1024  <=>  A2 d² + A1 d + A0 = 1024 * brightest  (f below the clamp).
+  const double target = 1024.0 * brightest;
+  const double a0 = light.attenuation.constant, a1 = light.attenuation.linear, a2 = light.attenuation.quadratic;
+  if (a0 >= target) return 0;  // never brighter than 1/1024 anywhere
+  double d = 0;
+  if (a2 > 0) {
+    d = (-a1 + std::sqrt(a1 * a1 + 4 * a2 * (target - a0))) / (2 * a2);
+  } else if (a1 > 0) {
+    d = (target - a0) / a1;
+  } else {
+    return std::numeric_limits<float>::infinity();
+  }
+  return static_cast<float>(d);
+}
+
+float cullingRange(const Light& light) { return light.range ? *light.range : automaticRange(light); }
+
+namespace {
+
+bool isGlobal(const Light& light) {
+  return light.type == LightType::Directional || std::isinf(cullingRange(light));
+}
+
+PackedLight packForCulling(const Light& light, int index) {
+  Light ranged = light;
+  if (light.isPositional() && !light.range) {
+    const float r = automaticRange(light);
+    // A black or everywhere-dim light keeps no range (it contributes at most 1/1024, and is
+    // never assigned); an infinite one stays unranged and global.
+    if (std::isfinite(r) && r > 0 && attenuationAt(light.attenuation, r) < 1.0f) ranged.range = r;
+  }
+  return pack(ranged, index);
+}
+
+struct Sphere {
+  glm::vec3 center;
+  float radius;
+};
+
+// The smallest simple sphere around a spotlight's lit region (a cone of half-angle θ capped by
+// the sphere of radius R): through the apex and the rim for θ < 45°, around the rim beyond.
+Sphere boundingSphere(const Light& light, float range) {
+  if (light.type != LightType::Spot) return {light.position, range};
+  const glm::vec3 axis = glm::normalize(light.direction);
+  const float theta = glm::radians(light.outerAngle);
+  if (theta < glm::radians(45.0f)) {
+    const float r = range / (2 * std::cos(theta));
+    return {light.position + axis * r, r};
+  }
+  return {light.position + axis * (range * std::cos(theta)), range * std::sin(theta)};
+}
+
+struct Box {
+  glm::vec3 lo, hi;
+};
+
+float distanceSquared(const Box& box, glm::vec3 p) {
+  const glm::vec3 q = glm::clamp(p, box.lo, box.hi);
+  return glm::dot(p - q, p - q);
+}
+
+// Bart Wronski's cone test ("Cull that cone!", 2017): can a sphere touch the cone of `apex`,
+// unit `axis`, half-angle θ and length `range`?
+bool sphereTouchesCone(glm::vec3 center, float radius, glm::vec3 apex, glm::vec3 axis, float theta, float range) {
+  const glm::vec3 v = center - apex;
+  const float lengthSq = glm::dot(v, v);
+  const float along = glm::dot(v, axis);
+  const float closest = std::cos(theta) * std::sqrt(std::max(0.0f, lengthSq - along * along)) - along * std::sin(theta);
+  return !(closest > radius || along > radius + range || along < -radius);
+}
+
+}  // namespace
+
+ClusteredLights packForBuffer(std::span<const Light> lights) {
+  ClusteredLights out;
+  for (int pass = 0; pass < 2; ++pass) {  // globals first
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+      if (isGlobal(lights[i]) != (pass == 0)) continue;
+      out.lights.push_back(packForCulling(lights[i], static_cast<int>(i)));
+      out.sourceIndex.push_back(static_cast<std::uint32_t>(i));
+      if (pass == 0) ++out.globalCount;
+    }
+  }
+  return out;
+}
+
+namespace {
+
+struct Plane {
+  glm::vec3 normal;  // pointing into the tile's frustum
+  float offset;      // dot(normal, p) + offset >= 0 inside
+  float signedDistance(glm::vec3 p) const { return glm::dot(normal, p) + offset; }
+};
+
+// The plane through three points a, b, c, oriented so that `inside` is on its positive side.
+Plane planeThrough(glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 inside) {
+  glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+  Plane plane{n, -glm::dot(n, a)};
+  if (plane.signedDistance(inside) < 0) plane = {-n, -plane.offset};
+  return plane;
+}
+
+}  // namespace
+
+// Tiles (corner rays and side planes) and cluster boxes for one projection and viewport.
+struct ClusterAssigner::Geometry {
+  struct Tile {
+    glm::vec3 nearCorner[4], farCorner[4];  // corners 0..3: (x0,y0) (x1,y0) (x0,y1) (x1,y1)
+    Plane sides[4];
+  };
+  glm::mat4 projection{0};
+  glm::ivec2 viewport{0, 0};
+  std::vector<Tile> tiles;
+  std::vector<Box> boxes;  // by cluster index
+};
+
+ClusterAssigner::ClusterAssigner(ClusterConfig config) : config_(config), geometry_(std::make_unique<Geometry>()) {}
+ClusterAssigner::~ClusterAssigner() = default;
+ClusterAssigner::ClusterAssigner(ClusterAssigner&&) noexcept = default;
+ClusterAssigner& ClusterAssigner::operator=(ClusterAssigner&&) noexcept = default;
+
+ClusteredLights assignLights(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport,
+                             const ClusterConfig& config) {
+  return ClusterAssigner(config).assign(lights, camera, viewport);
+}
+
+ClusteredLights ClusterAssigner::assign(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport) {
+  const ClusterConfig& config = config_;
+  for (std::size_t i = 0; i < lights.size(); ++i) requireValid(lights[i], static_cast<int>(i));
+  ClusteredLights out;
+  ClusterGrid grid;
+  grid.tileSize = config.tileSize;
+  grid.tiles = (viewport + config.tileSize - 1) / config.tileSize;
+  grid.slices = config.slices;
+  const float logRatio = std::log(camera.far / camera.near);
+  grid.sliceScale = static_cast<float>(grid.slices) / logRatio;
+  grid.sliceBias = -static_cast<float>(grid.slices) * std::log(camera.near) / logRatio;
+  const float aspect = static_cast<float>(viewport.x) / static_cast<float>(viewport.y);
+  const glm::mat4 view = camera.view();
+  const glm::mat4 projection = camera.projection(aspect);
+  const glm::mat4 inverseProjection = glm::inverse(projection);
+
+  // The grid geometry depends only on the projection and the viewport (the config is fixed):
+  // it is rebuilt when one of them changes, not every frame.
+  using Tile = Geometry::Tile;
+  Geometry& cache = *geometry_;
+  std::vector<Tile>& tiles = cache.tiles;
+  std::vector<Box>& boxes = cache.boxes;
+  if (cache.projection != projection || cache.viewport != viewport) {
+  // Each tile's corner rays in view space (unprojected at the near and far planes: this works
+  // for perspective and orthographic cameras alike) and its four side planes.
+  auto unproject = [&](float ndcX, float ndcY, float ndcZ) {
+    const glm::vec4 p = inverseProjection * glm::vec4(ndcX, ndcY, ndcZ, 1);
+    return glm::vec3(p) / p.w;
+  };
+  tiles.assign(static_cast<std::size_t>(grid.tiles.x * grid.tiles.y), Tile{});
+  for (int ty = 0; ty < grid.tiles.y; ++ty) {
+    for (int tx = 0; tx < grid.tiles.x; ++tx) {
+      Tile& tile = tiles[static_cast<std::size_t>(ty * grid.tiles.x + tx)];
+      for (int c = 0; c < 4; ++c) {
+        const float px = float(std::min((tx + (c & 1)) * grid.tileSize, viewport.x));
+        const float py = float(std::min((ty + (c >> 1)) * grid.tileSize, viewport.y));
+        const float ndcX = px / float(viewport.x) * 2 - 1, ndcY = py / float(viewport.y) * 2 - 1;
+        tile.nearCorner[c] = unproject(ndcX, ndcY, -1);
+        tile.farCorner[c] = unproject(ndcX, ndcY, 1);
+      }
+      glm::vec3 centre(0);
+      for (int c = 0; c < 4; ++c) centre += (tile.nearCorner[c] + tile.farCorner[c]) * 0.125f;
+      const int edges[4][2] = {{0, 1}, {1, 3}, {3, 2}, {2, 0}};
+      for (int e = 0; e < 4; ++e) {
+        const int a = edges[e][0], b = edges[e][1];
+        tile.sides[e] = planeThrough(tile.nearCorner[a], tile.nearCorner[b], tile.farCorner[a], centre);
+      }
+    }
+  }
+  std::vector<float> sliceDepths(static_cast<std::size_t>(grid.slices + 1));
+  for (int k = 0; k <= grid.slices; ++k) {
+    sliceDepths[static_cast<std::size_t>(k)] =
+        camera.near * std::pow(camera.far / camera.near, static_cast<float>(k) / static_cast<float>(grid.slices));
+  }
+  // The view-space box of one cluster: its tile's rays cut at the slice's depths, padded a
+  // little so that a fragment on a boundary still finds its lights.
+  auto clusterBox = [&](const Tile& tile, int k) {
+    Box box{glm::vec3(1e30f), glm::vec3(-1e30f)};
+    for (const float depth : {sliceDepths[static_cast<std::size_t>(k)], sliceDepths[static_cast<std::size_t>(k + 1)]}) {
+      for (int c = 0; c < 4; ++c) {
+        const glm::vec3 a = tile.nearCorner[c], b = tile.farCorner[c];
+        const glm::vec3 p = a + (b - a) * ((depth + a.z) / (a.z - b.z));
+        box.lo = glm::min(box.lo, p);
+        box.hi = glm::max(box.hi, p);
+      }
+    }
+    const glm::vec3 pad = 1e-4f * (glm::abs(box.lo) + glm::abs(box.hi)) + 1e-6f;
+    return Box{box.lo - pad, box.hi + pad};
+  };
+  boxes.resize(static_cast<std::size_t>(grid.clusterCount()));
+  for (int ty = 0; ty < grid.tiles.y; ++ty) {
+    for (int tx = 0; tx < grid.tiles.x; ++tx) {
+      for (int k = 0; k < grid.slices; ++k) {
+        boxes[static_cast<std::size_t>(grid.clusterIndex(tx, ty, k))] =
+            clusterBox(tiles[static_cast<std::size_t>(ty * grid.tiles.x + tx)], k);
+      }
+    }
+  }
+  cache.projection = projection;
+  cache.viewport = viewport;
+  }
+
+  // Each light's candidate clusters: its bounding sphere's depth range picks slices and its
+  // screen rectangle picks tiles.
+  struct Candidate {
+    std::uint32_t light;  // input index
+    int k0, k1, x0, x1, y0, y1;
+  };
+  std::vector<Candidate> candidates;
+  std::vector<bool> global(lights.size());
+  const auto clusterTotal = static_cast<std::size_t>(grid.clusterCount());
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    const Light& light = lights[i];
+    global[i] = isGlobal(light);
+    if (global[i]) continue;
+    const float range = cullingRange(light);
+    if (!(range > 0)) continue;  // black: adds nothing anywhere
+    const Sphere world = boundingSphere(light, range);
+    const glm::vec3 center = glm::vec3(view * glm::vec4(world.center, 1));
+    const float depth = -center.z;
+    if (depth + world.radius < camera.near || depth - world.radius > camera.far) continue;
+    const float zLo = std::max(camera.near, depth - world.radius), zHi = std::min(camera.far, depth + world.radius);
+    Candidate c{static_cast<std::uint32_t>(i), 0, 0, 0, grid.tiles.x - 1, 0, grid.tiles.y - 1};
+    c.k0 = std::clamp(int(std::floor(std::log(zLo) * grid.sliceScale + grid.sliceBias)), 0, grid.slices - 1);
+    c.k1 = std::clamp(int(std::floor(std::log(zHi) * grid.sliceScale + grid.sliceBias)), 0, grid.slices - 1);
+    // Screen rectangle: the projected corners of the sphere's view-space box, cut at the near
+    // plane (the part of a box in front of the camera projects inside its corners' hull).
+    {
+      glm::vec2 lo(1e30f), hi(-1e30f);
+      for (int corner = 0; corner < 8; ++corner) {
+        const float cornerDepth = corner & 4 ? zHi : zLo;
+        const glm::vec3 p{center.x + (corner & 1 ? world.radius : -world.radius),
+                          center.y + (corner & 2 ? world.radius : -world.radius), -cornerDepth};
+        const glm::vec4 clip = projection * glm::vec4(p, 1);
+        const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+        lo = glm::min(lo, ndc);
+        hi = glm::max(hi, ndc);
+      }
+      if (hi.x < -1 || lo.x > 1 || hi.y < -1 || lo.y > 1) continue;  // off screen
+      const glm::vec2 size(viewport);
+      const float t = static_cast<float>(grid.tileSize);
+      c.x0 = std::clamp(int(std::floor((lo.x * 0.5f + 0.5f) * size.x / t)), 0, grid.tiles.x - 1);
+      c.x1 = std::clamp(int(std::floor((hi.x * 0.5f + 0.5f) * size.x / t)), 0, grid.tiles.x - 1);
+      c.y0 = std::clamp(int(std::floor((lo.y * 0.5f + 0.5f) * size.y / t)), 0, grid.tiles.y - 1);
+      c.y1 = std::clamp(int(std::floor((hi.y * 0.5f + 0.5f) * size.y / t)), 0, grid.tiles.y - 1);
+    }
+    // A light that would be listed in most clusters is cheaper to evaluate everywhere than to
+    // list everywhere: it joins the global lights (as in a scene of a few large lights).
+    const auto covered = static_cast<std::size_t>(c.k1 - c.k0 + 1) * static_cast<std::size_t>(c.x1 - c.x0 + 1) *
+                         static_cast<std::size_t>(c.y1 - c.y0 + 1);
+    if (2 * covered > clusterTotal) {
+      global[i] = true;
+      continue;
+    }
+    candidates.push_back(c);
+  }
+
+  // Pack: global lights first, then the culled ones, in input order within each group.
+  out = ClusteredLights{};
+  out.grid = grid;
+  std::vector<std::uint32_t> packedIndex(lights.size());
+  for (int pass = 0; pass < 2; ++pass) {
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+      if (global[i] != (pass == 0)) continue;
+      packedIndex[i] = static_cast<std::uint32_t>(out.lights.size());
+      out.lights.push_back(packForCulling(lights[i], static_cast<int>(i)));
+      out.sourceIndex.push_back(static_cast<std::uint32_t>(i));
+      if (pass == 0) ++out.globalCount;
+    }
+  }
+
+  // Each candidate cluster must pass (1) the light's range sphere against the tile's four side
+  // planes, (2) the range sphere against the cluster's box, and (3) for a spot, its cone against
+  // the box's bounding sphere. Pairs are collected flat, then sorted by cluster.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // (cluster, packed light)
+  for (const Candidate& c : candidates) {
+    const Light& light = lights[c.light];
+    const float range = cullingRange(light);
+    const bool spot = light.type == LightType::Spot;
+    const glm::vec3 lightCenter = glm::vec3(view * glm::vec4(light.position, 1));
+    const glm::vec3 axis = spot ? glm::normalize(glm::mat3(view) * glm::normalize(light.direction)) : glm::vec3(0);
+    const float theta = glm::radians(light.outerAngle);
+    const float slack = 1e-4f * (std::abs(lightCenter.z) + range);  // the same padding as the boxes
+    for (int ty = c.y0; ty <= c.y1; ++ty) {
+      for (int tx = c.x0; tx <= c.x1; ++tx) {
+        const Tile& tile = tiles[static_cast<std::size_t>(ty * grid.tiles.x + tx)];
+        bool outside = false;
+        for (const Plane& side : tile.sides) outside |= side.signedDistance(lightCenter) < -(range + slack);
+        if (outside) continue;
+        for (int k = c.k0; k <= c.k1; ++k) {
+          const int cluster = grid.clusterIndex(tx, ty, k);
+          const Box& box = boxes[static_cast<std::size_t>(cluster)];
+          if (distanceSquared(box, lightCenter) > range * range) continue;
+          if (spot) {
+            const glm::vec3 boxCenter = (box.lo + box.hi) * 0.5f;
+            if (!sphereTouchesCone(boxCenter, glm::length(box.hi - boxCenter), lightCenter, axis, theta, range)) continue;
+          }
+          pairs.emplace_back(static_cast<std::uint32_t>(cluster), packedIndex[c.light]);
+        }
+      }
+    }
+  }
+
+  if (config.maxIndices != 0 && pairs.size() > config.maxIndices) {
+    out.overflowed = true;
+    return out;
+  }
+  // Counting sort by cluster; within a cluster, lights stay in packed order.
+  const auto clusterCount = static_cast<std::size_t>(grid.clusterCount());
+  out.clusters.assign(clusterCount * 2, 0);
+  for (const auto& [cluster, light] : pairs) ++out.clusters[2 * cluster + 1];
+  std::uint32_t offset = 0;
+  for (std::size_t c = 0; c < clusterCount; ++c) {
+    out.clusters[2 * c] = offset;
+    offset += out.clusters[2 * c + 1];
+  }
+  out.indices.resize(pairs.size());
+  std::vector<std::uint32_t> cursor(clusterCount);
+  for (std::size_t c = 0; c < clusterCount; ++c) cursor[c] = out.clusters[2 * c];
+  for (const auto& [cluster, light] : pairs) out.indices[cursor[cluster]++] = light;
+  return out;
+}
+
+}  // namespace lightpack

@@ -1,0 +1,159 @@
+// The clustered forward renderer (and its brute-force mode): lights in a buffer texture,
+// assigned to clusters on the CPU every frame (docs/clustered.md).
+#include "lightpack/error.hpp"
+#include "lightpack/gl/renderer.hpp"
+#include "lightpack/log.hpp"
+
+#include <epoxy/gl.h>
+#include <fmt/format.h>
+
+#include <chrono>
+#include <vector>
+
+namespace lightpack::gl {
+namespace {
+
+// A buffer object seen by shaders as a texture buffer (GL 3.1 core).
+class TextureBuffer {
+ public:
+  explicit TextureBuffer(GLenum format) : format_(format) {}
+  void upload(std::span<const std::byte> bytes) {
+    // Never empty: a texture buffer over zero bytes is incomplete on some drivers.
+    static const std::byte zero[16] = {};
+    if (bytes.empty()) bytes = std::span<const std::byte>(zero, sizeof zero);
+    buffer_.upload(GL_TEXTURE_BUFFER, bytes, GL_STREAM_DRAW);
+    glBindTexture(GL_TEXTURE_BUFFER, texture_.id());
+    glTexBuffer(GL_TEXTURE_BUFFER, format_, buffer_.id());
+    glBindTexture(GL_TEXTURE_BUFFER, 0);
+    glBindBuffer(GL_TEXTURE_BUFFER, 0);
+  }
+  void bind(int unit) const {
+    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+    glBindTexture(GL_TEXTURE_BUFFER, texture_.id());
+  }
+
+ private:
+  GLenum format_;
+  Buffer buffer_;
+  detail::Name<detail::TextureTraits> texture_;
+};
+
+class ClusteredRenderer final : public Renderer {
+ public:
+  ClusteredRenderer(const Scene& scene, const SceneAssets& assets, bool bruteForce, const ClusterConfig& config)
+      : Renderer(scene, assets),
+        bruteForce_(bruteForce),
+        config_(config),
+        program_(sources(bruteForce, false)),
+        countProgram_(sources(bruteForce, true)) {
+    GLint texels = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
+    maxTexels_ = static_cast<std::size_t>(texels);
+    setLights(scene.lights);
+  }
+
+  RendererKind kind() const override { return bruteForce_ ? RendererKind::BruteForce : RendererKind::Clustered; }
+
+  void setLights(std::span<const Light> lights) override {
+    for (std::size_t i = 0; i < lights.size(); ++i) requireValid(lights[i], static_cast<int>(i));
+    if (lights.size() * 4 > maxTexels_) {
+      throw Error(fmt::format("{} lights need {} texels, but this GL's buffer textures hold {} "
+                              "(GL_MAX_TEXTURE_BUFFER_SIZE)", lights.size(), lights.size() * 4, maxTexels_));
+    }
+    lights_.assign(lights.begin(), lights.end());
+  }
+
+ private:
+  static ProgramSources sources(bool bruteForce, bool counts) {
+    std::vector<std::pair<std::string, std::string>> defines;
+    if (bruteForce) defines.emplace_back("LP_BRUTE_FORCE", "1");
+    if (counts) defines.emplace_back("LP_COUNT_LIGHTS", "1");
+    return {"forward.vert", "clustered.frag", defines, nullptr, !counts};
+  }
+
+  void drawFrame(const Camera& camera, glm::ivec2 viewport, bool counts) override {
+    const auto start = std::chrono::steady_clock::now();
+    ClusterConfig config = config_;
+    // The index list may not outgrow what a buffer texture holds on this GL.
+    if (config.maxIndices == 0 || config.maxIndices > maxTexels_) config.maxIndices = maxTexels_;
+    const ClusteredLights assigned =
+        bruteForce_ ? packForBuffer(lights_) : assignLights(lights_, camera, viewport, config);
+    const bool fallBack = !bruteForce_ && assigned.overflowed;
+    if (fallBack && !warnedOverflow_) {
+      warnedOverflow_ = true;
+      logWarning(fmt::format("clustered renderer: the light index list needs more than {} entries; "
+                             "looping over all {} lights for such frames instead (no light is dropped)",
+                             config.maxIndices, lights_.size()));
+    }
+    lightTexels_.upload(std::as_bytes(std::span(assigned.lights)));
+    if (!bruteForce_ && !fallBack) {
+      clusterRanges_.upload(std::as_bytes(std::span(assigned.clusters)));
+      clusterLights_.upload(std::as_bytes(std::span(assigned.indices)));
+    }
+    stats_.assignMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    stats_.indexCount = assigned.indices.size();
+    stats_.fellBack = fallBack;
+
+    glViewport(0, 0, viewport.x, viewport.y);
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    Program& program = fallBack ? fallbackProgram(counts) : counts ? countProgram_ : program_;
+    const float aspect = static_cast<float>(viewport.x) / static_cast<float>(viewport.y);
+    const glm::mat4 view = camera.view();
+    program.setUniform("viewProjMatrix", camera.projection(aspect) * view);
+    program.setUniform("eyePos", camera.position);
+    program.setUniform("ambient", ambient_);
+    program.setUniform("lightTexels", 1);
+    program.setUniform("globalLightCount", assigned.globalCount);
+    lightTexels_.bind(1);
+    if (bruteForce_ || fallBack) {
+      program.setUniform("lightTotal", static_cast<int>(assigned.lights.size()));
+    } else {
+      program.setUniform("clusterRanges", 2);
+      program.setUniform("clusterLights", 3);
+      program.setUniform("viewMatrix", view);
+      program.setUniform("gridSize", glm::ivec3(assigned.grid.tiles, assigned.grid.slices));
+      program.setUniform("tileSize", assigned.grid.tileSize);
+      program.setUniform("sliceScaleBias", glm::vec2(assigned.grid.sliceScale, assigned.grid.sliceBias));
+      clusterRanges_.bind(2);
+      clusterLights_.bind(3);
+    }
+    geometry_.draw(program, 0);
+    for (int unit : {3, 2, 1}) {
+      glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+      glBindTexture(GL_TEXTURE_BUFFER, 0);
+    }
+    glActiveTexture(GL_TEXTURE0);
+  }
+
+  // The brute-force programs, made the first time a frame overflows.
+  Program& fallbackProgram(bool counts) {
+    std::optional<Program>& p = counts ? fallbackCounts_ : fallback_;
+    if (!p) p.emplace(sources(true, counts));
+    return *p;
+  }
+
+  bool bruteForce_;
+  ClusterConfig config_;
+  std::size_t maxTexels_ = 0;
+  std::vector<Light> lights_;
+  Program program_;
+  Program countProgram_;
+  std::optional<Program> fallback_, fallbackCounts_;
+  TextureBuffer lightTexels_{GL_RGBA32F};
+  TextureBuffer clusterRanges_{GL_RG32UI};
+  TextureBuffer clusterLights_{GL_R32UI};
+  bool warnedOverflow_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Renderer> makeForwardRenderer(const Scene& scene, const SceneAssets& assets, int maxLights);
+
+std::unique_ptr<Renderer> makeRenderer(RendererKind kind, const Scene& scene, const SceneAssets& assets,
+                                       const RendererOptions& options) {
+  if (kind == RendererKind::Forward) return makeForwardRenderer(scene, assets, options.maxLights);
+  return std::make_unique<ClusteredRenderer>(scene, assets, kind == RendererKind::BruteForce, options.clusters);
+}
+
+}  // namespace lightpack::gl

@@ -1,0 +1,189 @@
+// The clustered renderer against its brute-force mode (same buffer layout, every light for every
+// fragment), the light-count view against a CPU recount, and index-list overflow.
+#include "gl_test.hpp"
+
+#include "lightpack/clustering.hpp"
+#include "lightpack/gl/renderer.hpp"
+#include "lightpack/grid_scene.hpp"
+#include "lightpack/log.hpp"
+#include "lightpack/mesh.hpp"
+#include "lightpack/scene_assets.hpp"
+#include "lightpack/scene_io.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <random>
+
+namespace lightpack::testing {
+namespace {
+
+constexpr glm::ivec2 kSize{192, 108};
+
+SceneAssets planeAndSphere() {
+  SceneAssets assets;
+  assets.meshes["plane"] = makePlane();
+  assets.meshes["sphere"] = makeSphere(24, 12);
+  assets.meshes["cube"] = makeCube();
+  assets.textures = buildTextureArray({});
+  return assets;
+}
+
+// Largest per-channel difference between the clustered and brute-force renders.
+float clusteredVersusBruteForce(const Scene& scene, const SceneAssets& assets, glm::ivec2 size = kSize) {
+  const auto clustered = gl::makeRenderer(gl::RendererKind::Clustered, scene, assets);
+  const auto brute = gl::makeRenderer(gl::RendererKind::BruteForce, scene, assets);
+  const Image a = clustered->render(scene.camera, size);
+  const Image b = brute->render(scene.camera, size);
+  float worst = 0;
+  for (std::size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, std::abs(a.rgba[i] - b.rgba[i]));
+  return worst;
+}
+
+TEST_F(GLTest, ClusteredEqualsBruteForceOnTheGridScene) {
+  for (int n : {64, 1024}) {
+    const Scene scene = makeGridScene(n);
+    EXPECT_LE(clusteredVersusBruteForce(scene, planeAndSphere(), {320, 180}), 1.0f / 255) << n << " lights";
+  }
+}
+
+TEST_F(GLTest, ClusteredEqualsBruteForceOnEveryExample) {
+  for (const char* name : {"four-lights", "sun", "spotlights", "stage"}) {
+    const std::string path = std::string(LIGHTPACK_SOURCE_DIR) + "/examples/" + name + ".json";
+    const Scene scene = loadScene(path);
+    EXPECT_LE(clusteredVersusBruteForce(scene, loadAssets(scene, path)), 1.0f / 255) << name;
+  }
+}
+
+// Random scenes: every light type, ranges and automatic ranges, spots with fades and hard
+// edges, lights behind the camera, across the near plane, and cameras inside light volumes.
+TEST_F(GLTest, ClusteredEqualsBruteForceOnRandomScenes) {
+  std::mt19937 rng(777);
+  auto uniform = [&](float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); };
+  auto vec = [&](float lo, float hi) { return glm::vec3(uniform(lo, hi), uniform(lo, hi), uniform(lo, hi)); };
+  const SceneAssets assets = planeAndSphere();
+  for (int s = 0; s < 20; ++s) {
+    Scene scene;
+    scene.camera.position = vec(-6, 6) + glm::vec3(0, 4, 0);
+    scene.camera.target = vec(-2, 2);
+    scene.camera.near = uniform(0.05f, 0.5f);
+    scene.camera.far = uniform(20, 80);
+    if (s % 5 == 4) {
+      scene.camera.type = Camera::Type::Orthographic;
+      scene.camera.height = uniform(4, 12);
+    }
+    scene.ambient = glm::vec3(0.02f);
+    scene.materials["m"] = {Material{glm::vec3(0.8f), glm::vec3(0.3f), 24}, ""};
+    SceneObject plane;
+    plane.mesh = "plane";
+    plane.material = "m";
+    plane.scale = {20, 1, 20};
+    scene.objects.push_back(plane);
+    for (int o = 0; o < 4; ++o) {
+      SceneObject ball;
+      ball.mesh = "sphere";
+      ball.material = "m";
+      ball.position = vec(-4, 4) * glm::vec3(1, 0.3f, 1) + glm::vec3(0, 0.5f, 0);
+      scene.objects.push_back(ball);
+    }
+    const int count = 1 + static_cast<int>(rng() % 40);
+    for (int i = 0; i < count; ++i) {
+      const glm::vec3 where = i == 0 ? scene.camera.position + glm::vec3(0.01f)   // camera inside its volume
+                              : i == 1 ? scene.camera.position - 2.0f * glm::normalize(scene.camera.target - scene.camera.position)  // behind
+                              : vec(-8, 8) * glm::vec3(1, 0.5f, 1) + glm::vec3(0, 2, 0);
+      Light light = rng() % 3 == 0 ? Light::spot(where, vec(-1, 1) + glm::vec3(0, -1.5f, 0)).withOuterAngle(uniform(10, 90))
+                                   : Light::point(where);
+      if (light.type == LightType::Spot && rng() % 2) light.innerAngle = light.outerAngle * uniform(0, 1);
+      if (rng() % 7 == 0) light = Light::directional(vec(-1, 1) + glm::vec3(0, -1.5f, 0));
+      light.color = vec(0.2f, 1);
+      light.intensity = uniform(0.5f, 3);
+      if (light.isPositional()) {
+        light.attenuation = {1, uniform(0, 0.5f), uniform(0.05f, 1)};
+        if (rng() % 2) light.range = uniform(1, 8);
+      }
+      scene.lights.push_back(light);
+    }
+    EXPECT_LE(clusteredVersusBruteForce(scene, assets), 1.0f / 255) << "random scene " << s;
+  }
+}
+
+TEST_F(GLTest, LightCountViewEqualsACpuRecountOfTheClusterLists) {
+  // Straight down at a horizontal plane with an orthographic camera: every fragment lies at
+  // view depth 10, so its cluster is known on the CPU: its pixel's tile, the slice of depth 10.
+  Scene scene;
+  scene.camera.type = Camera::Type::Orthographic;
+  scene.camera.position = {0, 10, 0};
+  scene.camera.target = {0, 0, 0};
+  scene.camera.up = {0, 0, -1};
+  scene.camera.height = 8;
+  scene.camera.near = 1;
+  scene.camera.far = 50;
+  scene.materials["m"] = {};
+  SceneObject plane;
+  plane.mesh = "plane";
+  plane.material = "m";
+  plane.scale = {40, 1, 40};
+  scene.objects.push_back(plane);
+  scene.lights.push_back(Light::directional({0, -1, 0}));
+  std::mt19937 rng(5);
+  for (int i = 0; i < 30; ++i) {
+    const float x = std::uniform_real_distribution<float>(-8, 8)(rng), z = std::uniform_real_distribution<float>(-5, 5)(rng);
+    scene.lights.push_back(Light::point({x, 0.5f, z}).withAttenuation(1, 0, 1).withRange(1.5f));
+  }
+  const glm::ivec2 size{160, 96};
+  const auto renderer = gl::makeRenderer(gl::RendererKind::Clustered, scene, planeAndSphere());
+  const Image counts = renderer->renderLightCounts(scene.camera, size);
+  const ClusteredLights cpu = assignLights(scene.lights, scene.camera, size);
+  const int slice = static_cast<int>(std::floor(std::log(10.0f) * cpu.grid.sliceScale + cpu.grid.sliceBias));
+  int mismatches = 0;
+  std::size_t listed = 0;
+  for (int y = 0; y < size.y; ++y) {
+    for (int x = 0; x < size.x; ++x) {
+      const int glY = size.y - 1 - y;  // the image's row 0 is the top; tiles count from the bottom
+      const int cluster = cpu.grid.clusterIndex(x / cpu.grid.tileSize, glY / cpu.grid.tileSize, slice);
+      const std::uint32_t expected = static_cast<std::uint32_t>(cpu.globalCount) + cpu.clusters[2 * cluster + 1];
+      listed += cpu.clusters[2 * cluster + 1];
+      mismatches += counts.pixel(x, y)[0] != static_cast<float>(expected);
+    }
+  }
+  EXPECT_EQ(mismatches, 0);
+  EXPECT_EQ(cpu.globalCount, 1);  // the directional light
+  EXPECT_GT(listed, 0u);
+}
+
+TEST_F(GLTest, IndexListOverflowStillRendersEveryLight) {
+  const Scene scene = makeGridScene(256);
+  const SceneAssets assets = planeAndSphere();
+  gl::RendererOptions tiny;
+  tiny.clusters.maxIndices = 100;  // far fewer than the ~50,000 entries this frame needs
+  std::vector<std::string> warnings;
+  const LogSink previous = setLogSink([&](LogLevel, const std::string& m) { warnings.push_back(m); });
+  const auto clustered = gl::makeRenderer(gl::RendererKind::Clustered, scene, assets, tiny);
+  const Image a = clustered->render(scene.camera, kSize);
+  clustered->render(scene.camera, kSize);  // a second overflowing frame: no second warning
+  setLogSink(previous);
+  EXPECT_TRUE(clustered->stats().fellBack);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("no light is dropped"), std::string::npos) << warnings[0];
+  const Image b = gl::makeRenderer(gl::RendererKind::BruteForce, scene, assets)->render(scene.camera, kSize);
+  float worst = 0;
+  for (std::size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, std::abs(a.rgba[i] - b.rgba[i]));
+  EXPECT_LE(worst, 1.0f / 255);
+}
+
+TEST_F(GLTest, ClusteredMatchesForwardWithinTheAutomaticRangeBound) {
+  // four-lights.json has unranged lights: the clustered path gives them automatic ranges, so the
+  // picture may move by at most 1/1024 per light (DESIGN §1), 4/1024 here, times material colour.
+  const std::string path = std::string(LIGHTPACK_SOURCE_DIR) + "/examples/four-lights.json";
+  const Scene scene = loadScene(path);
+  const SceneAssets assets = loadAssets(scene, path);
+  const Image f = gl::makeRenderer(gl::RendererKind::Forward, scene, assets)->render(scene.camera, kSize);
+  const Image c = gl::makeRenderer(gl::RendererKind::Clustered, scene, assets)->render(scene.camera, kSize);
+  float worst = 0;
+  for (std::size_t i = 0; i < f.rgba.size(); ++i) worst = std::max(worst, std::abs(f.rgba[i] - c.rgba[i]));
+  EXPECT_LE(worst, 4.0f / 1024 * 1.0001f);
+  EXPECT_GT(worst, 0.0f) << "automatic ranges should change something";
+}
+
+}  // namespace
+}  // namespace lightpack::testing
