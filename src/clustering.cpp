@@ -9,12 +9,14 @@
 
 namespace lightpack {
 
-float automaticRange(const Light& light) {
+float automaticRange(const Light& light) { return distanceWhereBelow(light, 1.0f / 1024); }
+
+float distanceWhereBelow(const Light& light, float fraction) {
   const glm::vec3 radiance = light.color * light.intensity;
   const float brightest = std::max({radiance.x, radiance.y, radiance.z});
   if (brightest <= 0) return 0;
-  // f(d) * brightest = 1/1024  <=>  A2 d² + A1 d + A0 = 1024 * brightest  (f below the clamp).
-  const double target = 1024.0 * brightest;
+  // f(d) * brightest = fraction  <=>  A2 d² + A1 d + A0 = brightest / fraction  (f below the clamp).
+  const double target = static_cast<double>(brightest) / fraction;
   const double a0 = light.attenuation.constant, a1 = light.attenuation.linear, a2 = light.attenuation.quadratic;
   if (a0 >= target) return 0;  // never brighter than 1/1024 anywhere
   double d = 0;

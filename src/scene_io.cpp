@@ -397,8 +397,68 @@ double tidy(float value) {
   return std::strtod(std::string(buffer, result.ptr).c_str(), nullptr);
 }
 Json array(glm::vec3 v) { return Json::array({tidy(v.x), tidy(v.y), tidy(v.z)}); }
+Json array(const Attenuation& a) { return array(glm::vec3(a.constant, a.linear, a.quadratic)); }
+
+// Every field a light of this type has, as a scene file writes it.
+Json lightJson(const Light& l) {
+  Json j;
+  j["type"] = toString(l.type);
+  if (l.isPositional()) j["position"] = array(l.position);
+  if (l.type != LightType::Point) j["direction"] = array(l.direction);
+  j["color"] = array(l.color);
+  j["intensity"] = tidy(l.intensity);
+  if (l.isPositional()) {
+    j["attenuation"] = array(l.attenuation);
+    if (l.range) j["range"] = tidy(*l.range);
+  }
+  if (l.type == LightType::Spot) {
+    j["outerAngle"] = tidy(l.outerAngle);
+    if (l.innerAngle) j["innerAngle"] = tidy(*l.innerAngle);
+  }
+  return j;
+}
+
+// Writes into `j` only the fields in which `after` differs from `before` (same type).
+void patchLight(Json& j, const Light& before, const Light& after) {
+  auto set = [&](const char* key, bool changed, const Json& value) {
+    if (changed) j[key] = value;
+  };
+  set("position", before.position != after.position, array(after.position));
+  set("direction", before.direction != after.direction, array(after.direction));
+  set("color", before.color != after.color, array(after.color));
+  set("intensity", before.intensity != after.intensity, tidy(after.intensity));
+  set("attenuation", before.attenuation != after.attenuation, array(after.attenuation));
+  set("outerAngle", before.outerAngle != after.outerAngle, tidy(after.outerAngle));
+  if (before.range != after.range) {
+    if (after.range) j["range"] = tidy(*after.range); else j.erase("range");
+  }
+  if (before.innerAngle != after.innerAngle) {
+    if (after.innerAngle) j["innerAngle"] = tidy(*after.innerAngle); else j.erase("innerAngle");
+  }
+}
 
 }  // namespace
+
+std::string updateSceneJson(std::string_view originalJson, const Scene& original, const Scene& edited) {
+  Json root = Json::parse(originalJson.begin(), originalJson.end());
+  if (original.ambient != edited.ambient) root["ambient"] = array(edited.ambient);
+  if (original.lights != edited.lights) {
+    Json& lights = root["lights"];
+    if (!lights.is_array()) lights = Json::array();
+    for (std::size_t i = 0; i < edited.lights.size(); ++i) {
+      const Light& after = edited.lights[i];
+      if (i >= original.lights.size() || i >= lights.size()) {
+        lights.push_back(lightJson(after));
+      } else if (original.lights[i].type != after.type) {
+        lights[i] = lightJson(after);
+      } else if (original.lights[i] != after) {
+        patchLight(lights[i], original.lights[i], after);
+      }
+    }
+    while (lights.size() > edited.lights.size()) lights.erase(lights.size() - 1);
+  }
+  return root.dump(2) + "\n";
+}
 
 std::string toJson(const Scene& scene) {
   Json root;
@@ -414,23 +474,7 @@ std::string toJson(const Scene& scene) {
   root["camera"] = camera;
   root["ambient"] = array(scene.ambient);
   root["lights"] = Json::array();
-  for (const Light& l : scene.lights) {
-    Json j;
-    j["type"] = toString(l.type);
-    if (l.isPositional()) j["position"] = array(l.position);
-    if (l.type != LightType::Point) j["direction"] = array(l.direction);
-    j["color"] = array(l.color);
-    j["intensity"] = tidy(l.intensity);
-    if (l.isPositional()) {
-      j["attenuation"] = array({l.attenuation.constant, l.attenuation.linear, l.attenuation.quadratic});
-      if (l.range) j["range"] = tidy(*l.range);
-    }
-    if (l.type == LightType::Spot) {
-      j["outerAngle"] = tidy(l.outerAngle);
-      if (l.innerAngle) j["innerAngle"] = tidy(*l.innerAngle);
-    }
-    root["lights"].push_back(j);
-  }
+  for (const Light& l : scene.lights) root["lights"].push_back(lightJson(l));
   root["materials"] = Json::object();
   for (const auto& [name, m] : scene.materials) {
     Json j;
@@ -458,8 +502,9 @@ std::string toJson(const Scene& scene) {
   return root.dump(2) + "\n";
 }
 
-void writeScene(const std::filesystem::path& path, const Scene& scene) {
-  const std::string text = toJson(scene);
+void writeScene(const std::filesystem::path& path, const Scene& scene) { writeText(path, toJson(scene)); }
+
+void writeText(const std::filesystem::path& path, const std::string& text) {
   std::filesystem::path temporary = path;
   temporary += fmt::format(".partial-{}", ::getpid());
   {

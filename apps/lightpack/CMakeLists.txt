@@ -1,4 +1,19 @@
 find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+# The windowed tools' shared layer: a GLFW window with Dear ImGui, scripting options, 3D view.
+add_library(lightpack_ui STATIC
+  ui/tool_window.cpp
+  ui/plot.cpp
+  explore/attenuation_explorer.cpp
+  explore/spotlight_explorer.cpp
+)
+target_include_directories(lightpack_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lightpack_ui PUBLIC lightpack::gl CLI11::CLI11 PkgConfig::IMGUI glfw
+                      PRIVATE fmt::fmt PkgConfig::STB lightpack_warnings)
+
 add_executable(lightpack
   main.cpp
   cli.cpp
@@ -6,6 +21,7 @@ add_executable(lightpack
   validate_command.cpp
   info_command.cpp
   bench_command.cpp
+  explore_command.cpp
 )
-target_link_libraries(lightpack PRIVATE lightpack::gl CLI11::CLI11 fmt::fmt lightpack_warnings)
+target_link_libraries(lightpack PRIVATE lightpack_ui lightpack::gl CLI11::CLI11 fmt::fmt lightpack_warnings)
 install(TARGETS lightpack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

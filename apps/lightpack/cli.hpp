@@ -31,5 +31,7 @@ std::function<int()> addRender(CLI::App& app);
 std::function<int()> addValidate(CLI::App& app);
 std::function<int()> addInfo(CLI::App& app);
 std::function<int()> addBench(CLI::App& app);
+std::function<int()> addExplore(CLI::App& app);
+std::function<int()> addView(CLI::App& app);
 
 }  // namespace lightpack::cli

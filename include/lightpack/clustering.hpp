@@ -26,6 +26,10 @@
 
 namespace lightpack {
 
+/// Where the unranged attenuation times the brightest channel of colour × intensity falls to
+/// `fraction` (e.g. 1/256); +infinity when it never does, 0 when it never reaches it.
+float distanceWhereBelow(const Light& light, float fraction);
+
 /// Where the unranged attenuation, times the brightest colour channel, falls to 1/1024.
 /// +infinity when it never does (no linear or quadratic term): such a light is global.
 /// 0 for a black light (it adds nothing anywhere).

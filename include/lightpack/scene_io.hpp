@@ -39,6 +39,14 @@ std::string toJson(const Scene& scene);
 /// Writes toJson(scene) atomically (temporary file, then rename).
 void writeScene(const std::filesystem::path& path, const Scene& scene);
 
+/// The file `originalJson` (which parsed to `original`) with the lights and ambient of
+/// `edited`: only what changed is written (a changed field of a light, an added or removed
+/// light); every other key, and every unchanged light, stays as the author wrote it.
+std::string updateSceneJson(std::string_view originalJson, const Scene& original, const Scene& edited);
+
+/// Writes `text` atomically (temporary file in the same folder, then rename).
+void writeText(const std::filesystem::path& path, const std::string& text);
+
 /// Checks that `relative` (a path from a scene or glTF file) stays inside `baseDir`: no absolute
 /// paths, no `..` escapes (also through symbolic links), no URI schemes. Returns the resolved path
 /// or throws Error naming `where` (e.g. "materials.floor.texture").

@@ -138,7 +138,8 @@ class FloatTexture2D {
   detail::Name<detail::TextureTraits> name_;
 };
 
-/// An offscreen target: RGBA32F colour (linear values, no clamping) and a 24-bit depth buffer.
+/// An offscreen target: an RGBA32F colour texture (linear values, no clamping; sample it to show
+/// it) and a 24-bit depth buffer.
 class Framebuffer {
  public:
   explicit Framebuffer(NoCreateT) : fbo_(NoCreate), color_(NoCreate), depth_(NoCreate) {}
@@ -148,10 +149,11 @@ class Framebuffer {
   /// width × height × 4 floats, row 0 at the bottom (GL order).
   std::vector<float> readRgba() const;
   GLuint id() const { return fbo_.id(); }
+  GLuint colorTexture() const { return color_.id(); }
 
  private:
   detail::Name<detail::FramebufferTraits> fbo_;
-  detail::Name<detail::RenderbufferTraits> color_;
+  detail::Name<detail::TextureTraits> color_;
   detail::Name<detail::RenderbufferTraits> depth_;
   glm::ivec2 size_{0, 0};
 };

@@ -1,0 +1,178 @@
+// lightpack explore spotlight: the lecture's spotlight explorer. Sliders for the outer angle,
+// the inner (fade) angle, the spot's direction and position; the plot of
+// spotF = clamp((spotDot - cosOuter) / (cosInner - cosOuter), 0, 1) against the angle from the
+// axis with both angles marked; a lit plane and sphere through the library's renderer; the
+// packed values; and the hard-edge switch that shows the lecture's two forms are one formula.
+#include "cli.hpp"
+#include "explore/explorers.hpp"
+#include "ui/plot.hpp"
+#include "ui/tool_window.hpp"
+
+#include "lightpack/error.hpp"
+#include "lightpack/gl/renderer.hpp"
+#include "lightpack/mesh.hpp"
+#include "lightpack/packing.hpp"
+#include "lightpack/shading.hpp"
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+#include <imgui.h>
+
+#include <cmath>
+
+namespace lightpack::explore {
+
+namespace {
+
+struct State {
+  float outerAngle = 30;
+  float innerAngle = 20;
+  bool hardEdge = false;
+  glm::vec3 position{0, 4, 0};
+  glm::vec3 direction{0, -1, 0};
+  glm::vec3 color{1, 0.95f, 0.85f};
+  float intensity = 1;
+};
+
+Light lightOf(const State& s) {
+  Light light = Light::spot(s.position, s.direction).withColor(s.color).withIntensity(s.intensity)
+                    .withOuterAngle(s.outerAngle);
+  if (!s.hardEdge) light.innerAngle = s.innerAngle;  // hard edge: inner unset, i.e. = outer
+  return light;
+}
+
+void apply(State& s, const std::string& name, const std::string& value) {
+  if (name == "outerAngle") s.outerAngle = ui::parseFloat(name, value);
+  else if (name == "innerAngle") s.innerAngle = ui::parseFloat(name, value);
+  else if (name == "hardEdge") s.hardEdge = ui::parseFloat(name, value) != 0;
+  else if (name == "position") s.position = ui::parseVec3(name, value);
+  else if (name == "direction") s.direction = ui::parseVec3(name, value);
+  else if (name == "color") s.color = ui::parseVec3(name, value);
+  else if (name == "intensity") s.intensity = ui::parseFloat(name, value);
+  else {
+    throw cli::UsageError(fmt::format("--set {}: unknown control (outerAngle, innerAngle, hardEdge, position, "
+                                      "direction, color, intensity)", name));
+  }
+}
+
+// spotF at each angle (degrees from the axis), from the CPU reference.
+std::vector<ui::Curve> curvesFor(const Light& light, const std::vector<float>& angles) {
+  const PackedLight packed = pack(light);
+  const glm::vec3 axis = glm::normalize(light.direction);
+  const glm::vec3 side = glm::normalize(glm::cross(axis, std::abs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
+  ui::Curve spotF{"spotF", IM_COL32(255, 200, 80, 255), {}};
+  for (float degrees : angles) {
+    const float a = glm::radians(degrees);
+    const glm::vec3 fromLight = std::cos(a) * axis + std::sin(a) * side;  // -L
+    spotF.values.push_back(spotFactor(packed, -fromLight));
+  }
+  return {spotF};
+}
+
+Scene stageScene(const Light& light) {
+  Scene scene;
+  scene.camera.position = {0, 8, 9};
+  scene.camera.target = {0, 0, 0};
+  scene.camera.fovY = 45;
+  scene.ambient = glm::vec3(0.02f);
+  scene.materials["floor"] = {Material{glm::vec3(0.85f), glm::vec3(0.2f), 32}, ""};
+  scene.materials["ball"] = {Material{glm::vec3(0.9f, 0.5f, 0.4f), glm::vec3(0.5f), 64}, ""};
+  SceneObject plane;
+  plane.mesh = "plane";
+  plane.material = "floor";
+  plane.scale = {20, 1, 20};
+  SceneObject ball;
+  ball.mesh = "sphere";
+  ball.material = "ball";
+  ball.position = {1.6f, 0.6f, -0.6f};  // at the cone's edge: the fade shows on a curved surface
+  ball.scale = glm::vec3(1.2f);
+  scene.objects = {plane, ball};
+  scene.lights = {light};
+  return scene;
+}
+
+}  // namespace
+
+int runSpotlightExplorer(const ui::ScriptOptions& script) {
+  State state;
+  for (const auto& [name, value] : ui::parseSets(script.sets)) apply(state, name, value);
+  Light shown = lightOf(state);
+  if (const auto problems = validate(shown); !problems.empty()) throw Error(describe(0, problems.front()));
+
+  const std::vector<float> angles = ui::samples(0, 90, 361);  // every quarter degree
+  if (!script.plotCsv.empty()) ui::writeCsv(script.plotCsv, "angle", angles, curvesFor(shown, angles));
+
+  ui::ToolWindow window("lightpack: spotlight explorer", {1280, 720}, script);
+  SceneAssets assets;
+  assets.meshes["plane"] = makePlane();
+  assets.meshes["sphere"] = makeSphere();
+  assets.textures = buildTextureArray({});
+  Scene scene = stageScene(shown);
+  const auto renderer = gl::makeRenderer(gl::RendererKind::Forward, scene, assets);
+  ui::SceneView view;
+  constexpr float kPanel = 460;
+  bool printed = false;
+
+  while (window.beginFrame()) {
+    const glm::ivec2 size = window.framebufferSize();
+    ImGui::SetNextWindowPos({0, 0});
+    ImGui::SetNextWindowSize({kPanel, static_cast<float>(size.y)});
+    ImGui::Begin("Spotlight", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+    ImGui::TextWrapped("spotF = clamp((spotDot - cosOuter) / (cosInner - cosOuter), 0, 1), spotDot = dot(-L, axis)");
+    ImGui::SliderFloat("outerAngle", &state.outerAngle, 0.5f, 90.0f, "%.3g deg");
+    ImGui::BeginDisabled(state.hardEdge);
+    ImGui::SliderFloat("innerAngle", &state.innerAngle, 0.0f, state.outerAngle, "%.3g deg");
+    ImGui::EndDisabled();
+    ImGui::Checkbox("hard edge (innerAngle = outerAngle)", &state.hardEdge);
+    ImGui::SliderFloat3("position", &state.position.x, -6, 6, "%.2f");
+    ImGui::SliderFloat3("direction", &state.direction.x, -1, 1, "%.2f");
+    ImGui::ColorEdit3("color", &state.color.x);
+    ImGui::SliderFloat("intensity", &state.intensity, 0.0f, 10.0f, "%.3g");
+    state.innerAngle = std::min(state.innerAngle, state.outerAngle);  // clamp, never crash
+
+    const Light candidate = lightOf(state);
+    const auto problems = validate(candidate);
+    if (problems.empty()) shown = candidate;
+    else ImGui::TextColored({1, 0.4f, 0.4f, 1}, "%s (not applied)", describe(0, problems.front()).c_str());
+
+    const PackedLight packed = pack(shown);
+    const float inner = shown.effectiveInnerAngle();
+    ui::plot("spotF", angles, curvesFor(shown, angles), 1.1f,
+             {{inner, fmt::format("inner {:.3g} deg, cos {:.4f}", inner, packed.color.w)},
+              {shown.outerAngle, fmt::format("outer {:.3g} deg, cos {:.4f}", shown.outerAngle, packed.spotDirection.w)}},
+             {kPanel - 20, 200}, "deg from axis");
+    if (state.hardEdge) {
+      ImGui::TextWrapped("Hard edge: the packer keeps cosInner - cosOuter = 1e-4, so the same clamp is a step at the "
+                         "outer angle: the lecture's spotF = float(spotDot >= cosineMaxSpotAngle).");
+    } else {
+      ImGui::TextWrapped("Fade: spotF falls linearly in cosine from 1 at the inner angle to 0 at the outer angle.");
+    }
+    ImGui::Separator();
+    ImGui::Text("What the shader receives (classic layout):");
+    ImGui::Text("lightPositions[0]      = (%.3g, %.3g, %.3g, %.3g)", packed.position.x, packed.position.y,
+                packed.position.z, packed.position.w);
+    ImGui::Text("lightColors[0]         = (%.3g, %.3g, %.3g, %.5g)", packed.color.x, packed.color.y, packed.color.z,
+                packed.color.w);
+    ImGui::Text("spotlightDirections[0] = (%.3g, %.3g, %.3g, %.5g)", packed.spotDirection.x, packed.spotDirection.y,
+                packed.spotDirection.z, packed.spotDirection.w);
+    ImGui::Text("lightAttenuations[0]   = (%.3g, %.3g, %.3g, %.3g)", packed.attenuation.x, packed.attenuation.y,
+                packed.attenuation.z, packed.attenuation.w);
+    ImGui::End();
+
+    scene.lights = {shown};
+    renderer->setLights(scene.lights);
+    const glm::ivec4 rect{static_cast<int>(kPanel), 0, size.x - static_cast<int>(kPanel), size.y};
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    view.draw(*renderer, scene.camera, rect);
+    if (script.printView && !printed) {
+      ui::printView(rect, size, scene.camera);
+      printed = true;
+    }
+    window.endFrame();
+  }
+  return cli::kSuccess;
+}
+
+}  // namespace lightpack::explore

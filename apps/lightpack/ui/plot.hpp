@@ -1,0 +1,34 @@
+// Curves drawn with ImGui's draw list (Debian's ImGui 1.86 has no ImPlot), and their CSV.
+#pragma once
+
+#include <imgui.h>
+
+#include <string>
+#include <vector>
+
+namespace lightpack::ui {
+
+struct Curve {
+  std::string name;  ///< legend and CSV header
+  ImU32 color;
+  std::vector<float> values;  ///< one per sample of x
+  bool dashed = false;
+};
+
+struct Marker {
+  float x;
+  std::string label;
+};
+
+/// Samples x uniformly over [x0, x1] (count points, both ends included).
+std::vector<float> samples(float x0, float x1, int count);
+
+/// Draws `curves` over `xs` in a box `size` pixels large, y over [0, yMax], with vertical markers.
+void plot(const char* id, const std::vector<float>& xs, const std::vector<Curve>& curves, float yMax,
+          const std::vector<Marker>& markers, ImVec2 size, const char* xLabel);
+
+/// Header "xName,curve1,curve2,..." then one row per sample; written atomically.
+void writeCsv(const std::string& path, const std::string& xName, const std::vector<float>& xs,
+              const std::vector<Curve>& curves);
+
+}  // namespace lightpack::ui

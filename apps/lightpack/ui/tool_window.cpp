@@ -1,0 +1,159 @@
+#include "ui/tool_window.hpp"
+
+#include "cli.hpp"
+#include "lightpack/error.hpp"
+#include "lightpack/image_io.hpp"
+
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <fmt/format.h>
+#include <imgui.h>
+#include <stb_image_write.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <unistd.h>
+
+namespace lightpack::ui {
+
+void addScriptOptions(CLI::App& command, ScriptOptions& options, bool plots) {
+  command.add_option("--frames", options.frames, "Draw this many frames, then exit (for scripts and tests)")
+      ->check(CLI::Range(1, 1000000));
+  command.add_option("--screenshot", options.screenshot, "Write a PNG of the window after the last frame");
+  command.add_option("--set", options.sets, "NAME=VALUE: set a control before the first frame (repeatable)");
+  if (plots) command.add_option("--plot-csv", options.plotCsv, "Write the plotted curves as CSV");
+  command.add_flag("--print-view", options.printView, "Print the 3D view's rectangle and camera as JSON");
+}
+
+std::vector<std::pair<std::string, std::string>> parseSets(const std::vector<std::string>& sets) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const std::string& s : sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) throw cli::UsageError(fmt::format("--set \"{}\" must look like NAME=VALUE", s));
+    out.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+  }
+  return out;
+}
+
+float parseFloat(const std::string& name, const std::string& value) {
+  char* end = nullptr;
+  const float v = std::strtof(value.c_str(), &end);
+  if (value.empty() || *end != '\0' || !std::isfinite(v)) {
+    throw cli::UsageError(fmt::format("--set {}={}: \"{}\" is not a number", name, value, value));
+  }
+  return v;
+}
+
+glm::vec3 parseVec3(const std::string& name, const std::string& value) {
+  glm::vec3 v;
+  std::size_t start = 0;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t comma = value.find(',', start);
+    if ((i < 2) != (comma != std::string::npos)) {
+      throw cli::UsageError(fmt::format("--set {}={}: expected three numbers like 1,0.5,0", name, value));
+    }
+    v[i] = parseFloat(name, value.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    start = comma + 1;
+  }
+  return v;
+}
+
+ToolWindow::ToolWindow(const std::string& title, glm::ivec2 size, const ScriptOptions& script)
+    : context_(size.x, size.y, title), script_(script) {
+  glfwSwapInterval(script.frames > 0 ? 0 : 1);  // scripted runs go as fast as they can
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the working folder
+  ImGui::StyleColorsDark();
+  ImGui_ImplGlfw_InitForOpenGL(context_.window(), true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+}
+
+ToolWindow::~ToolWindow() {
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+}
+
+bool ToolWindow::beginFrame() {
+  ++frame_;
+  if (script_.frames > 0 && frame_ >= script_.frames) return false;
+  if (script_.frames == 0 && glfwWindowShouldClose(context_.window())) return false;
+  glfwPollEvents();
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  return true;
+}
+
+bool ToolWindow::closeRequested() const { return glfwWindowShouldClose(context_.window()); }
+void ToolWindow::cancelClose() { glfwSetWindowShouldClose(context_.window(), GLFW_FALSE); }
+
+glm::ivec2 ToolWindow::framebufferSize() const {
+  glm::ivec2 size;
+  glfwGetFramebufferSize(context_.window(), &size.x, &size.y);
+  return size;
+}
+
+void ToolWindow::endFrame() {
+  ImGui::Render();
+  const glm::ivec2 size = framebufferSize();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, size.x, size.y);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (!script_.screenshot.empty() && script_.frames > 0 && frame_ == script_.frames - 1) {
+    // The back buffer holds what the window shows, already 8-bit sRGB: store it as it is.
+    std::vector<unsigned char> pixels(static_cast<std::size_t>(size.x) * size.y * 4);
+    glReadBuffer(GL_BACK);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+    stbi_flip_vertically_on_write(1);
+    const std::filesystem::path target = script_.screenshot;
+    std::filesystem::path temporary = target;
+    temporary.replace_filename(fmt::format(".{}.partial-{}.png", target.stem().string(), ::getpid()));
+    const bool ok = stbi_write_png(temporary.c_str(), size.x, size.y, 4, pixels.data(), size.x * 4);
+    stbi_flip_vertically_on_write(0);
+    std::error_code ec;
+    if (ok) std::filesystem::rename(temporary, target, ec);
+    if (!ok || ec) {
+      std::filesystem::remove(temporary, ec);
+      throw Error(fmt::format("{}: could not write the screenshot", target.string()));
+    }
+  }
+  glfwSwapBuffers(context_.window());
+}
+
+SceneView::SceneView() : present_(gl::ProgramSources{"present.vert", "present.frag", {}, nullptr}) {}
+
+void SceneView::draw(gl::Renderer& renderer, const Camera& camera, glm::ivec4 rect) {
+  const glm::ivec2 size{std::max(rect.z, 1), std::max(rect.w, 1)};
+  if (!target_ || target_->size() != size) target_ = std::make_unique<gl::Framebuffer>(size);
+  target_->bind();
+  renderer.draw(camera, size);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(rect.x, rect.y, size.x, size.y);
+  glDisable(GL_DEPTH_TEST);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, target_->colorTexture());
+  present_.setUniform("image", 0);
+  present_.updateUniforms();
+  empty_.bind();
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glUseProgram(0);
+}
+
+void printView(glm::ivec4 rect, glm::ivec2 window, const Camera& camera) {
+  const auto v3 = [](glm::vec3 v) { return fmt::format("[{}, {}, {}]", v.x, v.y, v.z); };
+  std::printf("{\"view\": [%d, %d, %d, %d], \"window\": [%d, %d], \"camera\": {\"type\": \"%s\", \"position\": %s, "
+              "\"target\": %s, \"up\": %s, \"fovY\": %g, \"height\": %g, \"near\": %g, \"far\": %g}}\n",
+              rect.x, rect.y, rect.z, rect.w, window.x, window.y,
+              camera.type == Camera::Type::Perspective ? "perspective" : "orthographic", v3(camera.position).c_str(),
+              v3(camera.target).c_str(), v3(camera.up).c_str(), static_cast<double>(camera.fovY),
+              static_cast<double>(camera.height), static_cast<double>(camera.near), static_cast<double>(camera.far));
+  std::fflush(stdout);
+}
+
+}  // namespace lightpack::ui

@@ -1,0 +1,82 @@
+// The small layer the windowed tools share (explorers, viewer): a GLFW window with Dear ImGui,
+// the scripting options that let tests and docs drive them with no person, and a 3D view that
+// shows a lightpack renderer's linear image sRGB-encoded.
+#pragma once
+
+#include "lightpack/gl/context.hpp"
+#include "lightpack/gl/objects.hpp"
+#include "lightpack/gl/program.hpp"
+#include "lightpack/gl/renderer.hpp"
+
+#include <CLI/CLI.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace lightpack::ui {
+
+/// --frames, --screenshot, --set, --plot-csv, --print-view.
+struct ScriptOptions {
+  int frames = 0;                 ///< stop after this many frames (0: until the window closes)
+  std::string screenshot;         ///< PNG of the window after the last frame
+  std::vector<std::string> sets;  ///< NAME=VALUE, applied before the first frame
+  std::string plotCsv;            ///< the plotted curve as CSV (explorers)
+  bool printView = false;         ///< print the 3D view's rectangle and camera as JSON (tests)
+};
+void addScriptOptions(CLI::App& command, ScriptOptions& options, bool plots);
+
+/// NAME=VALUE pairs; a malformed one is a usage error.
+std::vector<std::pair<std::string, std::string>> parseSets(const std::vector<std::string>& sets);
+
+/// A float, or "r,g,b" as three floats; throws a usage error naming `name` otherwise.
+float parseFloat(const std::string& name, const std::string& value);
+glm::vec3 parseVec3(const std::string& name, const std::string& value);
+
+/// A window with an OpenGL 3.3 core context and Dear ImGui (GLFW and OpenGL 3 backends).
+class ToolWindow {
+ public:
+  ToolWindow(const std::string& title, glm::ivec2 size, const ScriptOptions& script);
+  ~ToolWindow();
+  ToolWindow(const ToolWindow&) = delete;
+  ToolWindow& operator=(const ToolWindow&) = delete;
+
+  /// Polls events and starts an ImGui frame; false when the tool should stop (window closed,
+  /// or --frames reached).
+  bool beginFrame();
+  /// Draws ImGui, takes the screenshot after the last scripted frame, swaps.
+  void endFrame();
+
+  glm::ivec2 framebufferSize() const;
+  GLFWwindow* window() const { return context_.window(); }
+  int frame() const { return frame_; }
+  /// Asks to close; `onClose` may veto it (the viewer asks about unsaved changes).
+  bool closeRequested() const;
+  void cancelClose();
+
+ private:
+  gl::WindowContext context_;
+  ScriptOptions script_;
+  int frame_ = -1;
+};
+
+/// Shows a renderer's image in a rectangle of the window (x, y, width, height in framebuffer
+/// pixels, origin bottom-left), clamped and sRGB-encoded like a PNG from `lightpack render`.
+class SceneView {
+ public:
+  SceneView();
+  void draw(gl::Renderer& renderer, const Camera& camera, glm::ivec4 rect);
+
+ private:
+  std::unique_ptr<gl::Framebuffer> target_;
+  gl::Program present_;
+  gl::VertexArray empty_;
+};
+
+/// {"view": [x, y, w, h], "window": [w, h], "camera": {...}}: for tests that probe pixels.
+void printView(glm::ivec4 rect, glm::ivec2 window, const Camera& camera);
+
+}  // namespace lightpack::ui
