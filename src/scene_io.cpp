@@ -390,8 +390,10 @@ Scene loadScene(const std::filesystem::path& path) {
 
 namespace {
 
-// The shortest decimal that reads back as the same float, so files stay readable ("0.1").
-double tidy(float value) {
+// The shortest decimal that reads back as the same float, so files stay readable ("0.1", and
+// "5" rather than "5.0").
+Json tidy(float value) {
+  if (std::floor(value) == value && std::abs(value) < 1e9f) return static_cast<std::int64_t>(value);
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
   return std::strtod(std::string(buffer, result.ptr).c_str(), nullptr);
@@ -503,6 +505,59 @@ std::string toJson(const Scene& scene) {
 }
 
 void writeScene(const std::filesystem::path& path, const Scene& scene) { writeText(path, toJson(scene)); }
+
+Scene applySetting(const Scene& scene, const std::string& name, const std::string& value) {
+  Json root = Json::parse(toJson(scene));
+  Json parsed;
+  try {
+    parsed = Json::parse(value);
+  } catch (const Json::parse_error&) {
+    if (value.find(',') != std::string::npos) {
+      try {
+        parsed = Json::parse("[" + value + "]");
+      } catch (const Json::parse_error&) {
+        throw SceneError({fmt::format("--set {}: \"{}\" is neither JSON nor a list of numbers", name, value)});
+      }
+    } else {
+      parsed = value;  // a bare word: a string
+    }
+  }
+  // Walk "a.b[2].c": keys and indices, each of which must exist except the last key.
+  static const std::regex part(R"(([A-Za-z_][A-Za-z0-9_]*)|\[(\d+)\])");
+  Json* node = &root;
+  std::string walked;
+  auto it = std::sregex_iterator(name.begin(), name.end(), part);
+  std::size_t consumed = 0;
+  std::vector<std::smatch> parts;
+  for (; it != std::sregex_iterator(); ++it) {
+    const std::string token = (*it)[0];
+    consumed += token.size() + (name.size() > consumed + token.size() && name[consumed + token.size()] == '.' ? 1 : 0);
+    parts.push_back(*it);
+  }
+  if (parts.empty() || consumed != name.size() || parts.back()[1].length() == 0) {
+    throw SceneError({fmt::format("--set {}: not a path like lights[0].intensity", name)});
+  }
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (parts[i][1].length() > 0) {
+      walked += (walked.empty() ? "" : ".") + parts[i][1].str();
+      if (!node->is_object() || !node->contains(parts[i][1].str())) {
+        throw SceneError({fmt::format("--set {}: the scene has no {}", name, walked)});
+      }
+      node = &(*node)[parts[i][1].str()];
+    } else {
+      const std::size_t index = std::stoul(parts[i][2].str());
+      if (!node->is_array() || index >= node->size()) {
+        throw SceneError({fmt::format("--set {}: {} has no element {}", name, walked, index)});
+      }
+      walked += "[" + parts[i][2].str() + "]";
+      node = &(*node)[index];
+    }
+  }
+  if (!node->is_object()) throw SceneError({fmt::format("--set {}: {} is not an object", name, walked)});
+  (*node)[parts.back()[1].str()] = parsed;
+  Scene edited = parseScene(root.dump(), scene.baseDir, "--set " + name + "=" + value);
+  return edited;
+}
 
 void writeText(const std::filesystem::path& path, const std::string& text) {
   std::filesystem::path temporary = path;

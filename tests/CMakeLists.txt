@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(nlohmann_json REQUIRED)
 include(GoogleTest)
 
 # Unit tests: no OpenGL. They build and run with LIGHTPACK_BUILD_GL=OFF.
@@ -51,11 +52,23 @@ add_test(NAME InstalledPackageExampleBuildsAndRenders
 set_tests_properties(InstalledPackageExampleBuildsAndRenders PROPERTIES LABELS gl TIMEOUT 300)
 
 # The command line as users run it: bad input, usage errors, goldens, the float reference check.
-add_executable(lightpack_cli_tests cli/cli_test.cpp)
-target_compile_definitions(lightpack_cli_tests PRIVATE
+add_library(run_lightpack STATIC cli/run_lightpack.cpp)
+target_compile_definitions(run_lightpack PUBLIC
   LIGHTPACK_EXE="$<TARGET_FILE:lightpack>" LIGHTPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   LIGHTPACK_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/work")
+target_link_libraries(run_lightpack PRIVATE lightpack_warnings)
+add_dependencies(run_lightpack lightpack)
+
+add_executable(lightpack_cli_tests cli/cli_test.cpp)
 find_package(tinyexr REQUIRED)
-target_link_libraries(lightpack_cli_tests PRIVATE lightpack::core tinyexr::tinyexr GTest::gtest_main lightpack_warnings)
-add_dependencies(lightpack_cli_tests lightpack)
+target_link_libraries(lightpack_cli_tests PRIVATE run_lightpack lightpack::core tinyexr::tinyexr GTest::gtest_main
+                      lightpack_warnings)
 gtest_discover_tests(lightpack_cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS cli)
+
+# The windowed tools under Xvfb (one X server at a time: xvfb-run -a can race for a display).
+find_program(XVFB_RUN xvfb-run REQUIRED)
+add_executable(lightpack_tool_tests cli/tool_test.cpp)
+target_compile_definitions(lightpack_tool_tests PRIVATE XVFB_RUN="${XVFB_RUN}")
+target_link_libraries(lightpack_tool_tests PRIVATE run_lightpack lightpack::core nlohmann_json::nlohmann_json
+                      GTest::gtest_main lightpack_warnings)
+gtest_discover_tests(lightpack_tool_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS tools RESOURCE_LOCK xvfb)

@@ -9,6 +9,7 @@ add_library(lightpack_ui STATIC
   ui/plot.cpp
   explore/attenuation_explorer.cpp
   explore/spotlight_explorer.cpp
+  view/viewer.cpp
 )
 target_include_directories(lightpack_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightpack_ui PUBLIC lightpack::gl CLI11::CLI11 PkgConfig::IMGUI glfw
@@ -22,6 +23,7 @@ add_executable(lightpack
   info_command.cpp
   bench_command.cpp
   explore_command.cpp
+  view_command.cpp
 )
 target_link_libraries(lightpack PRIVATE lightpack_ui lightpack::gl CLI11::CLI11 fmt::fmt lightpack_warnings)
 install(TARGETS lightpack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   add(addInfo);
   add(addBench);
   add(addExplore);
+  add(addView);
   const auto known = [&](const std::string& name) {
     for (const auto& [command, run] : commands) {
       if (command->get_name() == name) return true;

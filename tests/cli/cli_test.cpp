@@ -1,72 +1,29 @@
 // The `lightpack` command line, run as a user runs it: exit codes, messages, no partial files,
 // golden images, determinism, and a check of the rendered floats that trusts no golden.
+#include "run_lightpack.hpp"
+
 #include "lightpack/image_io.hpp"
 #include "lightpack/packing.hpp"
 #include "lightpack/shading.hpp"
 
 #include <glm/geometric.hpp>
-#include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <tinyexr.h>
 
-#include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
-#include <sstream>
-
-namespace fs = std::filesystem;
 
 namespace lightpack {
 namespace {
 
-const fs::path kSource = LIGHTPACK_SOURCE_DIR;
-const fs::path kWork = fs::path(LIGHTPACK_TEST_WORK_DIR) / "cli";
-
-struct RunResult {
-  int exitCode = -1;
-  std::string output;  // stdout and stderr
-  double seconds = 0;
-};
-
-std::string quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-RunResult lightpack(const std::vector<std::string>& args, const fs::path& cwd = kSource, const std::string& env = "") {
-  std::string command = "cd " + quote(cwd.string()) + " && " + env + " " + quote(LIGHTPACK_EXE);
-  for (const std::string& a : args) command += " " + quote(a);
-  command += " 2>&1";
-  const auto start = std::chrono::steady_clock::now();
-  RunResult run;
-  FILE* pipe = popen(command.c_str(), "r");
-  std::array<char, 4096> buffer;
-  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) run.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  run.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return run;
-}
-
-fs::path freshDir(const std::string& name) {
-  const fs::path dir = kWork / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string readBytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using clitest::freshDir;
+using clitest::kSource;
+using clitest::lightpack;
+using clitest::readBytes;
+using clitest::RunResult;
+namespace fs = std::filesystem;
 
 // ---------------------------------------------------------------------------------------------
 // Bad input: exit 1 within 5 s, a message naming the problem and the place, no output file.
@@ -180,7 +137,7 @@ TEST(Cli, ValidateAcceptsEveryExample) {
 }
 
 TEST(Cli, MissingSceneIsBadInput) {
-  const RunResult run = lightpack({"render", "no/such/scene.json", "-o", (kWork / "x.png").string()});
+  const RunResult run = lightpack({"render", "no/such/scene.json", "-o", (clitest::kWork / "x.png").string()});
   EXPECT_EQ(run.exitCode, 1);
   EXPECT_NE(run.output.find("no/such/scene.json: no such file"), std::string::npos) << run.output;
 }

@@ -124,20 +124,36 @@ void ToolWindow::endFrame() {
   glfwSwapBuffers(context_.window());
 }
 
-SceneView::SceneView() : present_(gl::ProgramSources{"present.vert", "present.frag", {}, nullptr}) {}
+SceneView::SceneView()
+    : present_(gl::ProgramSources{"present.vert", "present.frag", {}, nullptr}),
+      heatMap_(gl::ProgramSources{"present.vert", "present.frag", {{"LP_HEAT_MAP", "1"}}, nullptr}) {}
 
-void SceneView::draw(gl::Renderer& renderer, const Camera& camera, glm::ivec4 rect) {
+gl::Framebuffer& SceneView::target(glm::ivec4 rect) {
   const glm::ivec2 size{std::max(rect.z, 1), std::max(rect.w, 1)};
   if (!target_ || target_->size() != size) target_ = std::make_unique<gl::Framebuffer>(size);
   target_->bind();
-  renderer.draw(camera, size);
+  return *target_;
+}
+
+void SceneView::draw(gl::Renderer& renderer, const Camera& camera, glm::ivec4 rect) {
+  renderer.draw(camera, target(rect).size());
+  present(present_, rect);
+}
+
+void SceneView::drawLightCounts(gl::Renderer& renderer, const Camera& camera, glm::ivec4 rect, float maxCount) {
+  renderer.drawLightCounts(camera, target(rect).size());
+  heatMap_.setUniform("heatMax", maxCount);
+  present(heatMap_, rect);
+}
+
+void SceneView::present(gl::Program& program, glm::ivec4 rect) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glViewport(rect.x, rect.y, size.x, size.y);
+  glViewport(rect.x, rect.y, std::max(rect.z, 1), std::max(rect.w, 1));
   glDisable(GL_DEPTH_TEST);
   glActiveTexture(GL_TEXTURE0);
   glBindTexture(GL_TEXTURE_2D, target_->colorTexture());
-  present_.setUniform("image", 0);
-  present_.updateUniforms();
+  program.setUniform("image", 0);
+  program.updateUniforms();
   empty_.bind();
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);

@@ -69,10 +69,15 @@ class SceneView {
  public:
   SceneView();
   void draw(gl::Renderer& renderer, const Camera& camera, glm::ivec4 rect);
+  /// The light-count debug view as a heat map: black 0, red `maxCount` lights or more.
+  void drawLightCounts(gl::Renderer& renderer, const Camera& camera, glm::ivec4 rect, float maxCount);
 
  private:
+  void present(gl::Program& program, glm::ivec4 rect);
+  gl::Framebuffer& target(glm::ivec4 rect);
   std::unique_ptr<gl::Framebuffer> target_;
   gl::Program present_;
+  gl::Program heatMap_;
   gl::VertexArray empty_;
 };
 

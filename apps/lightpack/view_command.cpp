@@ -1,0 +1,32 @@
+// lightpack view SCENE: orbit camera, edit every light live, save back.
+#include "cli.hpp"
+#include "explore/explorers.hpp"
+
+#include <memory>
+
+namespace lightpack::cli {
+
+namespace {
+struct ViewArgs {
+  std::string scene;
+  std::string renderer = "auto";
+  std::string saveAs;
+  bool save = false;
+  ui::ScriptOptions script;
+};
+}  // namespace
+
+std::function<int()> addView(CLI::App& app) {
+  auto args = std::make_shared<ViewArgs>();
+  CLI::App* command = app.add_subcommand("view", "Show a scene in a window and edit its lights live");
+  command->add_option("scene", args->scene, "Scene file (.json)")->required();
+  command->add_option("--renderer", args->renderer, "forward, clustered, bruteforce or auto")
+      ->check(CLI::IsMember({"forward", "clustered", "bruteforce", "auto"}))
+      ->capture_default_str();
+  command->add_flag("--save", args->save, "Save the lights back to SCENE when the window closes (for scripts)");
+  command->add_option("--save-as", args->saveAs, "Save the edited scene to this file when the window closes");
+  ui::addScriptOptions(*command, args->script, /*plots=*/false);
+  return [args]() { return explore::runViewer(args->scene, args->renderer, args->script, args->saveAs, args->save); };
+}
+
+}  // namespace lightpack::cli

@@ -1,0 +1,234 @@
+// The windowed tools (explorers and viewer) driven with no person, under Xvfb on llvmpipe:
+// screenshots, --set, --plot-csv against the CPU reference, and the viewer's save round trip.
+#include "run_lightpack.hpp"
+
+#include "lightpack/image_io.hpp"
+#include "lightpack/packing.hpp"
+#include "lightpack/shading.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace lightpack {
+namespace {
+
+using clitest::freshDir;
+using clitest::kSource;
+using clitest::readBytes;
+using clitest::RunResult;
+namespace fs = std::filesystem;
+using Json = nlohmann::json;
+
+const std::string kXvfb = std::string(XVFB_RUN) + " -a -s '-screen 0 1280x720x24'";
+
+RunResult tool(const std::vector<std::string>& args, const fs::path& cwd = kSource) {
+  return clitest::lightpack(args, cwd, kXvfb);
+}
+
+// The JSON line --print-view wrote.
+Json viewOf(const std::string& output) {
+  std::istringstream lines(output);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("{\"view\"", 0) == 0) return Json::parse(line);
+  }
+  ADD_FAILURE() << "no --print-view line in:\n" << output;
+  return {};
+}
+
+// The screenshot pixel (row 0 at the top) where `world` appears in the 3D view.
+glm::ivec2 pixelOf(const Json& view, glm::vec3 world) {
+  const auto v = [](const Json& j) { return glm::vec3(j[0].get<float>(), j[1].get<float>(), j[2].get<float>()); };
+  const Json& c = view["camera"];
+  const glm::ivec4 rect{view["view"][0].get<int>(), view["view"][1].get<int>(), view["view"][2].get<int>(),
+                        view["view"][3].get<int>()};
+  const int windowHeight = view["window"][1].get<int>();
+  const glm::mat4 viewProj =
+      glm::perspective(glm::radians(c["fovY"].get<float>()), float(rect.z) / float(rect.w), c["near"].get<float>(),
+                       c["far"].get<float>()) *
+      glm::lookAt(v(c["position"]), v(c["target"]), v(c["up"]));
+  const glm::vec4 clip = viewProj * glm::vec4(world, 1);
+  const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+  const float x = float(rect.x) + (ndc.x * 0.5f + 0.5f) * float(rect.z);
+  const float yUp = float(rect.y) + (ndc.y * 0.5f + 0.5f) * float(rect.w);
+  return {static_cast<int>(x), windowHeight - 1 - static_cast<int>(yUp)};
+}
+
+TEST(Tools, EachToolDrawsFramesAndWritesANonBlankScreenshot) {
+  const fs::path dir = freshDir("tools-screenshots");
+  const std::vector<std::vector<std::string>> tools = {
+      {"explore", "attenuation"}, {"explore", "spotlight"}, {"view", "examples/four-lights.json"}};
+  for (std::size_t t = 0; t < tools.size(); ++t) {
+    const fs::path shot = dir / (std::to_string(t) + ".png");
+    std::vector<std::string> args = tools[t];
+    args.insert(args.end(), {"--frames", "3", "--screenshot", shot.string()});
+    const RunResult run = tool(args);
+    ASSERT_EQ(run.exitCode, 0) << testing::PrintToString(args) << "\n" << run.output;
+    const Image image = readPng8(shot);
+    EXPECT_EQ(image.width, 1280);
+    EXPECT_EQ(image.height, 720);
+    std::set<std::uint32_t> colours;
+    for (std::size_t p = 0; p < image.rgba.size(); p += 4) {
+      colours.insert(static_cast<std::uint32_t>(image.rgba[p] * 255) << 16 |
+                     static_cast<std::uint32_t>(image.rgba[p + 1] * 255) << 8 | static_cast<std::uint32_t>(image.rgba[p + 2] * 255));
+    }
+    EXPECT_GT(colours.size(), 200u) << tools[t][0] << ": the screenshot looks blank";
+  }
+}
+
+// The spotlight explorer's floor at angle θ from the spot's axis: the spot sits at (0, 4, 0)
+// pointing down, so the point (4 tan θ, 0, 0). Its expected colour comes from the CPU reference
+// with the explorer's documented scene values.
+glm::vec3 expectedFloor(float outerAngle, float innerAngle, float thetaDegrees) {
+  const glm::vec3 p{4 * std::tan(glm::radians(thetaDegrees)), 0, 0};
+  const PackedLight light = pack(Light::spot({0, 4, 0}, {0, -1, 0}).withColor({1, 0.95f, 0.85f})
+                                     .withOuterAngle(outerAngle).withInnerAngle(innerAngle));
+  return shade({p, {0, 1, 0}, {1, 1, 1}}, {0, 8, 9}, Material{glm::vec3(0.85f), glm::vec3(0.2f), 32},
+               glm::vec3(0.02f), {&light, 1});
+}
+
+TEST(Tools, SetChangesWhatTheSpotlightExplorerDraws) {
+  const fs::path dir = freshDir("tools-set");
+  for (const float outer : {25.0f, 40.0f}) {
+    const fs::path shot = dir / ("outer" + std::to_string(int(outer)) + ".png");
+    const RunResult run = tool({"explore", "spotlight", "--frames", "2", "--screenshot", shot.string(), "--print-view",
+                                "--set", "outerAngle=" + std::to_string(outer), "--set", "innerAngle=10"});
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const Json view = viewOf(run.output);
+    const Image image = readPng8(shot);
+    for (const float theta : {15.0f, 32.0f}) {  // inside both cones; inside only the 40° one
+      const glm::ivec2 px = pixelOf(view, {4 * std::tan(glm::radians(theta)), 0, 0});
+      const glm::vec3 expected = expectedFloor(outer, 10, theta);
+      const bool lit = expected.x > 0.1f;
+      EXPECT_EQ(lit, theta < outer) << "the reference itself disagrees with the cone";
+      for (int c = 0; c < 3; ++c) {
+        const float shown = image.pixel(px.x, px.y)[c] * 255;
+        EXPECT_NEAR(shown, linearToSrgb8(expected[c]), 4.0f)
+            << "outer " << outer << ", " << theta << "° from the axis, pixel (" << px.x << ", " << px.y << ")";
+      }
+    }
+  }
+}
+
+std::vector<std::vector<std::string>> readCsv(const fs::path& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream lines(readBytes(path));
+  for (std::string line; std::getline(lines, line);) {
+    std::vector<std::string> row;
+    std::stringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) row.push_back(cell);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(Tools, AttenuationPlotEqualsTheCpuReferenceAtEverySample) {
+  const fs::path csv = freshDir("tools-csv") / "attenuation.csv";
+  const RunResult run = tool({"explore", "attenuation", "--frames", "1", "--plot-csv", csv.string(), "--set", "A0=0.5",
+                              "--set", "A1=0.2", "--set", "A2=0.05", "--set", "range=20", "--set", "maxDistance=40"});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const auto rows = readCsv(csv);
+  ASSERT_EQ(rows.size(), 258u);  // header + 257 samples
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"distance", "f", "unclamped", "rebased"}));
+  const Light light = Light::point({0, 1, 0}).withAttenuation(0.5f, 0.2f, 0.05f).withRange(20);
+  const PackedLight packed = pack(light);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const float d = std::stof(rows[i][0]);
+    EXPECT_FLOAT_EQ(d, 40.0f * float(i - 1) / 256.0f);
+    // By hand: the clamp and Horner's polynomial, and the rebase with fr = f(20) = 1 / 24.5.
+    const double unclamped = 1.0 / (0.05 * d * d + 0.2 * d + 0.5);
+    const double f = std::min(1.0, unclamped);
+    const double fr = 1.0 / 24.5;
+    EXPECT_NEAR(std::stod(rows[i][1]), f, 1e-6 * f + 1e-9) << "d = " << d;
+    EXPECT_NEAR(std::stod(rows[i][2]), unclamped, 1e-6 * unclamped) << "d = " << d;
+    EXPECT_NEAR(std::stod(rows[i][3]), std::max(0.0, (f - fr) / (1 - fr)), 1e-6) << "d = " << d;
+    EXPECT_EQ(std::stof(rows[i][3]), distanceFactor(packed, d)) << "the shader's own function, exactly";
+  }
+}
+
+TEST(Tools, SpotlightPlotEqualsTheCpuReferenceAtEverySample) {
+  const fs::path csv = freshDir("tools-csv-spot") / "spot.csv";
+  const RunResult run = tool({"explore", "spotlight", "--frames", "1", "--plot-csv", csv.string(), "--set",
+                              "outerAngle=40", "--set", "innerAngle=10"});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const auto rows = readCsv(csv);
+  ASSERT_EQ(rows.size(), 362u);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"angle", "spotF"}));
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const double angle = std::stod(rows[i][0]);
+    EXPECT_NEAR(angle, 0.25 * double(i - 1), 1e-5);
+    const double c = std::cos(angle * M_PI / 180), cosOuter = std::cos(40 * M_PI / 180), cosInner = std::cos(10 * M_PI / 180);
+    const double expected = std::clamp((c - cosOuter) / (cosInner - cosOuter), 0.0, 1.0);
+    EXPECT_NEAR(std::stod(rows[i][1]), expected, 2e-5) << angle << "°";
+  }
+}
+
+fs::path copyFourLights(const std::string& name) {
+  const fs::path dir = freshDir(name);
+  fs::copy(kSource / "examples/four-lights.json", dir / "scene.json");
+  fs::copy(kSource / "examples/textures", dir / "textures");
+  fs::copy(kSource / "examples/models", dir / "models");
+  return dir;
+}
+
+Json readJson(const fs::path& path) { return Json::parse(readBytes(path)); }
+
+TEST(Tools, ViewerSavesExactlyTheEditAndNothingElse) {
+  const fs::path dir = copyFourLights("viewer-save");
+  const Json before = readJson(dir / "scene.json");
+  const RunResult run = tool({"view", "scene.json", "--frames", "2", "--set", "lights[1].intensity=5", "--set",
+                              "lights[2].color=0,0,1", "--save"}, dir);
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  Json expected = before;
+  expected["lights"][1]["intensity"] = 5;
+  expected["lights"][2]["color"] = Json::array({0, 0, 1});
+  EXPECT_EQ(readJson(dir / "scene.json"), expected);
+  const RunResult check = clitest::lightpack({"validate", "scene.json"}, dir);
+  EXPECT_EQ(check.exitCode, 0) << check.output;
+}
+
+TEST(Tools, ViewerRefusesAnInvalidEditWithItsMessage) {
+  const fs::path dir = copyFourLights("viewer-invalid");
+  const std::string before = readBytes(dir / "scene.json");
+  const RunResult run = tool({"view", "scene.json", "--frames", "1", "--set", "lights[0].intensity=-1", "--save"}, dir);
+  EXPECT_EQ(run.exitCode, 1) << run.output;
+  EXPECT_NE(run.output.find("lights[0].intensity -1 is negative"), std::string::npos) << run.output;
+  EXPECT_EQ(readBytes(dir / "scene.json"), before);
+  const RunResult unknown = tool({"view", "scene.json", "--frames", "1", "--set", "lights[9].intensity=1"}, dir);
+  EXPECT_EQ(unknown.exitCode, 1) << unknown.output;
+  EXPECT_NE(unknown.output.find("lights has no element 9"), std::string::npos) << unknown.output;
+}
+
+TEST(Tools, ViewerNeverLosesChangesSilently) {
+  const fs::path dir = copyFourLights("viewer-unsaved");
+  const std::string before = readBytes(dir / "scene.json");
+  const RunResult run = tool({"view", "scene.json", "--frames", "1", "--set", "lights[0].intensity=2"}, dir);
+  EXPECT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("has changes that were not saved"), std::string::npos) << run.output;
+  EXPECT_EQ(readBytes(dir / "scene.json"), before);
+  // --save-as leaves the original alone and writes the edit elsewhere.
+  const RunResult saveAs = tool({"view", "scene.json", "--frames", "1", "--set", "ambient=0.1,0.1,0.1", "--save-as",
+                                 "copy.json"}, dir);
+  EXPECT_EQ(saveAs.exitCode, 0) << saveAs.output;
+  EXPECT_EQ(readBytes(dir / "scene.json"), before);
+  EXPECT_EQ(readJson(dir / "copy.json")["ambient"], Json::array({0.1, 0.1, 0.1}));
+}
+
+TEST(Tools, ExplorersRejectBadSettings) {
+  const RunResult inner = tool({"explore", "spotlight", "--frames", "1", "--set", "innerAngle=50"});
+  EXPECT_EQ(inner.exitCode, 1) << inner.output;
+  EXPECT_NE(inner.output.find("light 0: innerAngle 50° is larger than outerAngle 30°"), std::string::npos) << inner.output;
+  const RunResult unknown = tool({"explore", "attenuation", "--frames", "1", "--set", "A3=1"});
+  EXPECT_EQ(unknown.exitCode, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("--set A3: unknown control"), std::string::npos) << unknown.output;
+  const RunResult malformed = tool({"explore", "attenuation", "--frames", "1", "--set", "A0"});
+  EXPECT_EQ(malformed.exitCode, 2) << malformed.output;
+}
+
+}  // namespace
+}  // namespace lightpack
