@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Makes the README's screenshots of the windowed tools, under Xvfb, with their scripting options.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+lightpack=${1:-build/release/apps/lightpack/lightpack}
+run() { xvfb-run -a -s "-screen 0 1280x720x24" "$lightpack" "$@"; }
+run explore attenuation --frames 3 --set preset=13 --set A0=0.4 --set range=10 --set height=0.6 --set maxDistance=12 \
+    --screenshot docs/images/attenuation-explorer.png
+run explore spotlight --frames 3 --set outerAngle=30 --set innerAngle=18 --screenshot docs/images/spotlight-explorer.png
+run view examples/stage.json --frames 3 --screenshot docs/images/viewer.png
+"$lightpack" render examples/stage.json -o docs/images/stage-light-count.png --size 640x360 --renderer clustered \
+    --debug light-count
