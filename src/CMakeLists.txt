@@ -3,6 +3,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(tinyexr REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(tinyobjloader REQUIRED)
+find_package(TinyGLTF REQUIRED)
 
 # lightpack::core — lights, packing, the CPU reference, scenes. No OpenGL in here.
 add_library(lightpack_core STATIC
@@ -20,6 +21,8 @@ add_library(lightpack_core STATIC
   clustering.cpp
   heat_map.cpp
   grid_scene.cpp
+  gltf_import.cpp
+  gltf_export.cpp
 )
 add_library(lightpack::core ALIAS lightpack_core)
 set_target_properties(lightpack_core PROPERTIES EXPORT_NAME core OUTPUT_NAME lightpack_core
@@ -28,7 +31,7 @@ target_include_directories(lightpack_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(lightpack_core PUBLIC glm::glm
                       PRIVATE fmt::fmt PkgConfig::STB tinyexr::tinyexr nlohmann_json::nlohmann_json
-                              tinyobjloader::tinyobjloader $<BUILD_INTERFACE:lightpack_warnings>)
+                              tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF $<BUILD_INTERFACE:lightpack_warnings>)
 
 if(NOT LIGHTPACK_BUILD_GL)
   return()

@@ -1,5 +1,6 @@
 #include "lightpack/scene_assets.hpp"
 
+#include "lightpack/gltf.hpp"
 #include "lightpack/scene_io.hpp"
 
 #include <fmt/format.h>
@@ -16,7 +17,10 @@ SceneAssets loadAssets(const Scene& scene, const std::string& sceneName) {
       if (mesh == "plane") assets.meshes[mesh] = makePlane();
       else if (mesh == "cube") assets.meshes[mesh] = makeCube();
       else if (mesh == "sphere") assets.meshes[mesh] = makeSphere();
-      else assets.meshes[mesh] = loadObj(resolveInside(scene.baseDir, mesh, fmt::format("objects[{}].mesh", i)));
+      else {
+        const auto file = resolveInside(scene.baseDir, mesh, fmt::format("objects[{}].mesh", i));
+        assets.meshes[mesh] = isGltfPath(file) ? loadGltfMesh(file) : loadObj(file);
+      }
     } catch (const Error& e) {
       problems.push_back(fmt::format("{}: objects[{}].mesh: {}", sceneName, i, e.what()));
     }
@@ -44,6 +48,16 @@ SceneAssets loadAssets(const Scene& scene, const std::string& sceneName) {
   if (!problems.empty()) throw SceneError(problems);
   assets.textures = buildTextureArray(textures);
   return assets;
+}
+
+LoadedScene loadSceneFile(const std::filesystem::path& path) {
+  if (isGltfPath(path)) {
+    GltfScene gltf = loadGltf(path);
+    return {std::move(gltf.scene), std::move(gltf.assets), std::move(gltf.warnings)};
+  }
+  Scene scene = loadScene(path);
+  SceneAssets assets = loadAssets(scene, path.string());
+  return {std::move(scene), std::move(assets), {}};
 }
 
 }  // namespace lightpack

@@ -310,6 +310,10 @@ Scene parseScene(std::string_view text, const std::filesystem::path& baseDir, st
   Json root;
   try {
     root = Json::parse(text.begin(), text.end());
+  } catch (const Json::out_of_range& e) {  // number overflow while parsing (1e999)
+    std::string message = e.what();
+    message = message.substr(message.find(']') + 2);
+    throw SceneError({fmt::format("{}: {}", fileName, message)});
   } catch (const Json::parse_error& e) {
     const auto [line, column] = lineAndColumn(text, e.byte);
     std::string message = e.what();

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <fstream>
 #include <memory>
+#include <span>
 
 namespace lightpack {
 
@@ -23,6 +24,12 @@ TextureData loadTexture(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   if (!in) throw Error(fmt::format("{}: cannot read", name));
+  return decodeTexture(bytes.data(), bytes.size(), name);
+}
+
+TextureData decodeTexture(const unsigned char* data, std::size_t size, const std::string& name) {
+  if (size > kMaxTextureFileBytes) throw Error(fmt::format("{}: larger than {} MiB", name, kMaxTextureFileBytes >> 20));
+  const std::span<const unsigned char> bytes(data, size);
 
   // Only PNG and JPEG, by their signatures (stb_image would also take BMP, GIF, PSD, ...).
   const unsigned char png[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
@@ -44,13 +51,13 @@ TextureData loadTexture(const std::filesystem::path& path) {
       throw Error(fmt::format("{}: {}x{} is larger than {} on a side", name, pw, ph, kMaxTextureSide));
     }
   }
-  if (!stbi_info_from_memory(bytes.data(), length, &w, &h, &channels)) {
+  if (!stbi_info_from_memory(data, length, &w, &h, &channels)) {
     throw Error(fmt::format("{}: corrupt {} ({})", name, isPng ? "PNG" : "JPEG", stbi_failure_reason()));
   }
   if (w > kMaxTextureSide || h > kMaxTextureSide) {
     throw Error(fmt::format("{}: {}x{} is larger than {} on a side", name, w, h, kMaxTextureSide));
   }
-  std::unique_ptr<stbi_uc, void (*)(void*)> pixels(stbi_load_from_memory(bytes.data(), length, &w, &h, &channels, 4),
+  std::unique_ptr<stbi_uc, void (*)(void*)> pixels(stbi_load_from_memory(data, length, &w, &h, &channels, 4),
                                                   stbi_image_free);
   if (!pixels) throw Error(fmt::format("{}: corrupt {} ({})", name, isPng ? "PNG" : "JPEG", stbi_failure_reason()));
   TextureData texture{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h * 4)};

@@ -13,8 +13,10 @@ add_executable(lightpack_unit_tests
   unit/scene_io_test.cpp
   unit/assets_test.cpp
   unit/clustering_test.cpp
+  unit/gltf_test.cpp
 )
-target_compile_definitions(lightpack_unit_tests PRIVATE LIGHTPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+find_program(GLTFPACK gltfpack REQUIRED)
+target_compile_definitions(lightpack_unit_tests PRIVATE LIGHTPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLTFPACK="${GLTFPACK}")
 target_link_libraries(lightpack_unit_tests PRIVATE lightpack::core GTest::gtest_main lightpack_warnings)
 gtest_discover_tests(lightpack_unit_tests DISCOVERY_MODE PRE_TEST)
 add_test(NAME CoreHasNoOpenGLDependency
@@ -31,6 +33,7 @@ add_executable(lightpack_gl_tests
   gl/parity_gl_test.cpp
   gl/objects_gl_test.cpp
   gl/clustered_gl_test.cpp
+  gl/gltf_gl_test.cpp
 )
 target_compile_definitions(lightpack_gl_tests PRIVATE LIGHTPACK_TEST_SHADER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders"
                            LIGHTPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -72,3 +75,19 @@ target_compile_definitions(lightpack_tool_tests PRIVATE XVFB_RUN="${XVFB_RUN}")
 target_link_libraries(lightpack_tool_tests PRIVATE run_lightpack lightpack::core nlohmann_json::nlohmann_json
                       GTest::gtest_main lightpack_warnings)
 gtest_discover_tests(lightpack_tool_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS tools RESOURCE_LOCK xvfb)
+
+# The Khronos glTF validator (from the npm registry, pinned in tests/gltf/validator) on the
+# fixtures and on lightpack's own exports: 0 errors.
+find_program(NPM npm REQUIRED)
+find_program(NODE node REQUIRED)
+add_test(NAME GltfFixturesAndExportsPassTheKhronosValidator
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/khronos_validator.sh $<TARGET_FILE:lightpack> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/gltf_validator)
+set_tests_properties(GltfFixturesAndExportsPassTheKhronosValidator PROPERTIES LABELS gltf TIMEOUT 300)
+
+# A glTF file made by another tool: meshoptimizer's gltfpack, quantized (KHR_mesh_quantization)
+# as it writes by default, and not quantized.
+add_test(NAME GltfFromGltfpackRendersLikeTheUnquantizedFile
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/gltfpack_file.sh $<TARGET_FILE:lightpack> ${GLTFPACK} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/gltfpack)
+set_tests_properties(GltfFromGltfpackRendersLikeTheUnquantizedFile PROPERTIES LABELS gltf)

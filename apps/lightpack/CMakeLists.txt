@@ -24,6 +24,7 @@ add_executable(lightpack
   bench_command.cpp
   explore_command.cpp
   view_command.cpp
+  convert_command.cpp
 )
 target_link_libraries(lightpack PRIVATE lightpack_ui lightpack::gl CLI11::CLI11 fmt::fmt lightpack_warnings)
 install(TARGETS lightpack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -33,5 +33,6 @@ std::function<int()> addInfo(CLI::App& app);
 std::function<int()> addBench(CLI::App& app);
 std::function<int()> addExplore(CLI::App& app);
 std::function<int()> addView(CLI::App& app);
+std::function<int()> addConvert(CLI::App& app);
 
 }  // namespace lightpack::cli

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   add(addBench);
   add(addExplore);
   add(addView);
+  add(addConvert);
   const auto known = [&](const std::string& name) {
     for (const auto& [command, run] : commands) {
       if (command->get_name() == name) return true;
@@ -27,7 +28,7 @@ int main(int argc, char** argv) {
     return false;
   };
   if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
-    std::fprintf(stderr, "lightpack: \"%s\" is not a command (render, validate, info, bench, explore, view); see lightpack --help\n", argv[1]);
+    std::fprintf(stderr, "lightpack: \"%s\" is not a command (render, validate, view, explore, convert, info, bench); see lightpack --help\n", argv[1]);
     return kUsage;
   }
   try {

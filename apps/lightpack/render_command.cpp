@@ -30,7 +30,7 @@ struct RenderArgs {
 std::function<int()> addRender(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* command = app.add_subcommand("render", "Render a scene file to an image, headless");
-  command->add_option("scene", args->scene, "Scene file (.json)")->required();
+  command->add_option("scene", args->scene, "Scene file (.json, .gltf or .glb)")->required();
   command->add_option("-o,--output", args->output, "Output image: .png (8-bit sRGB), .exr or .pfm (linear float)")
       ->required();
   command->add_option("--size", args->size, "Image size WxH, 1 to 16384 on a side")->capture_default_str();
@@ -52,8 +52,13 @@ std::function<int()> addRender(CLI::App& app) {
       throw UsageError(e.what());
     }
     const auto start = std::chrono::steady_clock::now();
-    const Scene scene = loadScene(args->scene);
-    const SceneAssets assets = loadAssets(scene, args->scene);
+    const LoadedScene loaded = loadSceneFile(args->scene);
+    for (const std::string& warning : loaded.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    const Scene& scene = loaded.scene;
+    const SceneAssets& assets = loaded.assets;
+    if (scene.lights.empty() && scene.ambient == glm::vec3(0) && args->debug.empty()) {
+      std::fprintf(stderr, "warning: %s has no lights and no ambient light: the image will be black\n", args->scene.c_str());
+    }
     const gl::RendererKind kind = gl::rendererKindFor(args->renderer, scene.lights.size());
 
     const auto context = gl::createHeadlessContext();

@@ -6,7 +6,9 @@
 #include "lightpack/scene.hpp"
 #include "lightpack/texture.hpp"
 
+#include <filesystem>
 #include <map>
+#include <vector>
 #include <string>
 
 namespace lightpack {
@@ -20,5 +22,13 @@ struct SceneAssets {
 /// Loads every mesh and texture the scene names. Throws SceneError listing every problem,
 /// each naming the JSON path that referenced the file ("objects[3].mesh: teapot.obj: ...").
 SceneAssets loadAssets(const Scene& scene, const std::string& sceneName);
+
+/// A scene file of any kind lightpack reads, with its assets: scene JSON, or glTF (.gltf, .glb).
+struct LoadedScene {
+  Scene scene;
+  SceneAssets assets;
+  std::vector<std::string> warnings;
+};
+LoadedScene loadSceneFile(const std::filesystem::path& path);
 
 }  // namespace lightpack

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 namespace lightpack {
@@ -23,6 +24,10 @@ inline constexpr int kMaxLayerSide = 2048;
 /// Decodes a PNG or JPEG file. Throws lightpack::Error naming the file and the problem (not
 /// PNG/JPEG, corrupt, larger than kMaxTextureSide or kMaxTextureFileBytes).
 TextureData loadTexture(const std::filesystem::path& path);
+
+/// Decodes PNG or JPEG bytes (a glTF image, say); `name` is used in messages. Same checks and
+/// orientation as loadTexture.
+TextureData decodeTexture(const unsigned char* bytes, std::size_t size, const std::string& name);
 
 /// Layers for a 2D array texture: layer 0 is white (untextured materials), then `textures` in
 /// order, each resized (in linear light) to the largest width and height among them.

@@ -185,6 +185,32 @@ TEST(Cli, NoUsableOpenGLExitsThree) {
   EXPECT_TRUE(fs::is_empty(dir));
 }
 
+TEST(Cli, RendersAndValidatesGltfFiles) {
+  const fs::path dir = freshDir("gltf");
+  for (const char* file : {"tests/gltf/good/lights.gltf", "tests/gltf/good/lights-embedded.gltf", "tests/gltf/good/lights.glb"}) {
+    const RunResult run = lightpack({"render", file, "-o", (dir / "out.png").string(), "--size", "96x54"});
+    EXPECT_EQ(run.exitCode, 0) << file << "\n" << run.output;
+    EXPECT_EQ(lightpack({"validate", file}).exitCode, 0) << file;
+  }
+  const RunResult hostile = lightpack({"render", "tests/gltf/hostile/uri-escapes.gltf", "-o", (dir / "bad.png").string()});
+  EXPECT_EQ(hostile.exitCode, 1) << hostile.output;
+  EXPECT_NE(hostile.output.find("leaves the scene's folder"), std::string::npos) << hostile.output;
+  EXPECT_FALSE(fs::exists(dir / "bad.png"));
+  // convert writes glTF; a bad output extension is a usage error.
+  const RunResult convert = lightpack({"convert", "examples/sun.json", (dir / "sun.glb").string()});
+  EXPECT_EQ(convert.exitCode, 0) << convert.output;
+  EXPECT_EQ(lightpack({"render", (dir / "sun.glb").string(), "-o", (dir / "sun.png").string(), "--size", "64x36"}).exitCode, 0);
+  EXPECT_EQ(lightpack({"convert", "examples/sun.json", (dir / "sun.obj").string()}).exitCode, 2);
+}
+
+TEST(Cli, WarnsWhenTheImageWillBeBlack) {
+  const fs::path dir = freshDir("black");
+  std::ofstream(dir / "dark.json") << R"({ "objects": [ { "mesh": "cube" } ] })";
+  const RunResult run = lightpack({"render", (dir / "dark.json").string(), "-o", (dir / "dark.png").string(), "--size", "32x32"});
+  EXPECT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("no lights and no ambient light: the image will be black"), std::string::npos) << run.output;
+}
+
 TEST(Cli, InfoReportsTheContext) {
   const RunResult run = lightpack({"info"});
   EXPECT_EQ(run.exitCode, 0) << run.output;

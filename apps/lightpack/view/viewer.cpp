@@ -8,6 +8,7 @@
 #include "ui/tool_window.hpp"
 
 #include "lightpack/error.hpp"
+#include "lightpack/gltf.hpp"
 #include "lightpack/gl/renderer.hpp"
 #include "lightpack/scene_assets.hpp"
 #include "lightpack/scene_io.hpp"
@@ -130,6 +131,10 @@ struct Viewer {
   }
 
   void save(const std::string& target) {
+    if (isGltfPath(path)) {  // its meshes live in the glTF file; lightpack writes scene JSON only
+      status = "glTF scenes are shown read-only here; use lightpack convert to write glTF";
+      return;
+    }
     const std::string text = updateSceneJson(savedText, saved, scene);
     writeText(target, text);
     if (target == path) {
@@ -258,9 +263,10 @@ int runViewer(const std::string& scenePath, const std::string& rendererName, con
   Viewer v;
   v.path = scenePath;
   v.rendererName = rendererName;
-  v.saved = loadScene(scenePath);
+  LoadedScene loaded = loadSceneFile(scenePath);
+  v.saved = std::move(loaded.scene);
   v.savedText = readText(scenePath);
-  v.assets = loadAssets(v.saved, scenePath);
+  v.assets = std::move(loaded.assets);
   v.scene = v.saved;
   for (const auto& [name, value] : ui::parseSets(script.sets)) v.scene = applySetting(v.scene, name, value);
   v.orbit = Orbit::from(v.scene.camera);

@@ -1,0 +1,39 @@
+// lightpack convert SCENE.json OUT.gltf|OUT.glb [--embed]: a scene as glTF 2.0 with
+// KHR_lights_punctual, for other tools; warns about what glTF cannot express.
+#include "cli.hpp"
+
+#include "lightpack/error.hpp"
+#include "lightpack/gltf.hpp"
+#include "lightpack/scene_assets.hpp"
+
+#include <cstdio>
+#include <memory>
+
+namespace lightpack::cli {
+
+namespace {
+struct ConvertArgs {
+  std::string scene, output;
+  bool embed = false;
+};
+}  // namespace
+
+std::function<int()> addConvert(CLI::App& app) {
+  auto args = std::make_shared<ConvertArgs>();
+  CLI::App* command = app.add_subcommand("convert", "Write a scene as glTF 2.0 (.gltf or .glb) with KHR_lights_punctual");
+  command->add_option("scene", args->scene, "Scene file (.json, .gltf or .glb)")->required();
+  command->add_option("output", args->output, "Output: .glb, or .gltf (with OUT.bin beside it unless --embed)")->required();
+  command->add_flag("--embed", args->embed, ".gltf: put the buffer in a data URI instead of OUT.bin");
+  return [args]() {
+    if (!isGltfPath(args->output)) throw UsageError("output \"" + args->output + "\" must end in .gltf or .glb");
+    const LoadedScene loaded = loadSceneFile(args->scene);
+    for (const std::string& warning : writeGltf(loaded.scene, loaded.assets, args->output, args->embed)) {
+      std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    }
+    std::printf("wrote %s (%zu lights, %zu objects)\n", args->output.c_str(), loaded.scene.lights.size(),
+                loaded.scene.objects.size());
+    return kSuccess;
+  };
+}
+
+}  // namespace lightpack::cli

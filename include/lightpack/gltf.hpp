@@ -1,0 +1,57 @@
+// glTF 2.0 (.gltf, .glb) as scenes and as meshes, with KHR_lights_punctual, through tinygltf.
+//
+// Import (DESIGN §4): meshes (positions, normals — generated when missing —, UVs, indices of
+// every legal component type), node transforms (matrix or TRS), metallic-roughness materials
+// mapped to Blinn-Phong:
+//     baseColor = baseColorFactor.rgb × (1 − metallic)      (times the base colour texture)
+//     specular  = 0.04 × (1 − metallic) + baseColorFactor.rgb × metallic
+//     shininess = max(1, 2 / roughness⁴ − 2)               (capped at kMaxGltfShininess)
+// the first camera (or a default framing of the scene's bounds), and KHR_lights_punctual lights:
+//     position = the node's world translation; direction = world rotation × (0, 0, −1)
+//     colour × intensity taken 1:1 (candela and lux as unitless radiance)
+//     point and spot lights: attenuation (0, 0, 1), the extension's inverse square law,
+//     clamped to at most 1 by lightpack's formula; range → range;
+//     innerConeAngle / outerConeAngle (radians) → innerAngle / outerAngle (degrees).
+//
+// Hostile files are expected: URIs that are absolute, escape the file's folder, use a scheme
+// other than a data URI or name a directory are rejected; external files and buffers are
+// size-capped; every accessor is bounds-checked against its buffer view and buffer; node cycles
+// and absurd depths, non-finite numbers and invalid light fields are rejected. Every problem is
+// a SceneError naming the file and the JSON path.
+#pragma once
+
+#include "lightpack/scene.hpp"
+#include "lightpack/scene_assets.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace lightpack {
+
+inline constexpr std::uintmax_t kMaxGltfFileBytes = 256u << 20;  ///< .gltf/.glb and each external buffer
+inline constexpr int kMaxGltfNodeDepth = 64;
+inline constexpr float kMaxGltfShininess = 4096;  ///< roughness 0 would make it infinite
+
+/// True for a .gltf or .glb path (any case).
+bool isGltfPath(const std::filesystem::path& path);
+
+struct GltfScene {
+  Scene scene;          ///< objects name their meshes "#mesh<i>.<primitive>"
+  SceneAssets assets;   ///< those meshes, the texture array and the material layers
+  std::vector<std::string> warnings;  ///< what was skipped (non-triangle primitives, ...)
+};
+
+/// Loads a glTF file as a scene. Throws SceneError listing the problems.
+GltfScene loadGltf(const std::filesystem::path& path);
+
+/// Loads a glTF file as one mesh: every triangle primitive of its default scene, in world space.
+MeshData loadGltfMesh(const std::filesystem::path& path);
+
+/// Writes `scene` as glTF 2.0 with KHR_lights_punctual: `.glb` (binary) or `.gltf` (with the
+/// buffer in OUT.bin next to it, or, with `embed`, in a data URI). Returns warnings for what glTF
+/// cannot express (A0 and A1 attenuation terms, specular colours, hard-edged spots).
+std::vector<std::string> writeGltf(const Scene& scene, const SceneAssets& assets, const std::filesystem::path& path,
+                                   bool embed = false);
+
+}  // namespace lightpack

@@ -1,0 +1,44 @@
+// A glTF scene and the equivalent JSON scene render to the same floats.
+#include "gl_test.hpp"
+
+#include "lightpack/gl/renderer.hpp"
+#include "lightpack/gltf.hpp"
+#include "lightpack/scene_io.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+namespace lightpack::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST_F(GLTest, GltfAndEquivalentJsonSceneRenderTheSame) {
+  // tests/gltf/equivalent.json uses only what glTF expresses exactly: inverse-square lights,
+  // specular 0.04 (a dielectric), textures. Export it, import it, render both.
+  const fs::path json = fs::path(LIGHTPACK_SOURCE_DIR) / "tests/gltf/equivalent.json";
+  const LoadedScene original = loadSceneFile(json);
+  const fs::path gltf = fs::temp_directory_path() / "lightpack-equivalent.glb";
+  EXPECT_EQ(writeGltf(original.scene, original.assets, gltf), std::vector<std::string>{});
+  const GltfScene imported = loadGltf(gltf);
+  fs::remove(gltf);
+  ASSERT_EQ(imported.scene.lights.size(), 3u);
+
+  // One camera for both (the camera's own round trip is tested in tests/unit/gltf_test.cpp):
+  // a 1-ulp change in the view matrix could move a silhouette by a pixel.
+  const glm::ivec2 size{240, 135};
+  const Image a = gl::makeRenderer(gl::RendererKind::Forward, original.scene, original.assets)->render(original.scene.camera, size);
+  const Image b = gl::makeRenderer(gl::RendererKind::Forward, imported.scene, imported.assets)->render(original.scene.camera, size);
+  double worst = 0;
+  float brightest = 0;
+  for (std::size_t i = 0; i < a.rgba.size(); ++i) {
+    worst = std::max(worst, std::abs(double(a.rgba[i]) - b.rgba[i]) / std::max(1.0, std::abs(double(a.rgba[i]))));
+    brightest = std::max(brightest, a.rgba[i] * float(i % 4 != 3));
+  }
+  EXPECT_LE(worst, 1e-4);
+  EXPECT_GT(brightest, 0.2f) << "the scene is dark: the comparison proves little";
+  std::printf("glTF vs JSON scene: max relative difference %.3g\n", worst);
+}
+
+}  // namespace
+}  // namespace lightpack::testing

@@ -1,0 +1,237 @@
+// glTF import against hand-computed expectations, export round trips, and hostile files.
+#include "lightpack/gltf.hpp"
+#include "lightpack/scene_io.hpp"
+
+#include <glm/geometric.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+namespace lightpack {
+namespace {
+
+namespace fs = std::filesystem;
+const fs::path kFixtures = fs::path(LIGHTPACK_SOURCE_DIR) / "tests/gltf";
+
+void expectNear(glm::vec3 a, glm::vec3 b, const std::string& what, float tolerance = 1e-5f) {
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(a[i], b[i], tolerance) << what << "[" << i << "]";
+}
+
+class GoodFixture : public testing::TestWithParam<const char*> {};
+
+TEST_P(GoodFixture, LightsAreTheExpectedLightpackLights) {
+  const GltfScene g = loadGltf(kFixtures / "good" / GetParam());
+  const std::vector<Light>& l = g.scene.lights;
+  ASSERT_EQ(l.size(), 4u);
+  // Light 0, point, on node 2 under node 1 (T(0,1,0) S(2)) under node 0 (T(1,2,3) Ry(90°)):
+  // position = T(1,2,3) Ry(90°) (0, 1, 0) = (1, 3, 3).
+  EXPECT_EQ(l[0].type, LightType::Point);
+  expectNear(l[0].position, {1, 3, 3}, "light 0 position");
+  expectNear(l[0].color, {1, 0.5f, 0.25f}, "light 0 color");
+  EXPECT_FLOAT_EQ(l[0].intensity, 3);
+  EXPECT_EQ(l[0].attenuation, (Attenuation{0, 0, 1}));  // the extension's inverse square law
+  ASSERT_TRUE(l[0].range);
+  EXPECT_FLOAT_EQ(*l[0].range, 10);
+  // Light 1, spot with the extension's defaults (inner 0, outer pi/4), node rotation Rx(-90°)
+  // under Ry(90°): direction = Ry(90°) Rx(-90°) (0, 0, -1) = Ry(90°) (0, -1, 0) = (0, -1, 0).
+  EXPECT_EQ(l[1].type, LightType::Spot);
+  expectNear(l[1].position, {1, 2, 3}, "light 1 position");
+  expectNear(glm::normalize(l[1].direction), {0, -1, 0}, "light 1 direction");
+  EXPECT_NEAR(l[1].outerAngle, 45, 1e-4);
+  ASSERT_TRUE(l[1].innerAngle);
+  EXPECT_NEAR(*l[1].innerAngle, 0, 1e-6);
+  EXPECT_FALSE(l[1].range);
+  // Light 2, directional, rotation Rx(-45°): (0, 0, -1) -> (0, -sin 45°, -cos 45°).
+  EXPECT_EQ(l[2].type, LightType::Directional);
+  expectNear(glm::normalize(l[2].direction), {0, -0.70710678f, -0.70710678f}, "light 2 direction");
+  EXPECT_FLOAT_EQ(l[2].intensity, 2);
+  EXPECT_EQ(l[2].attenuation, Attenuation{});
+  // Light 3, spot with outer = pi/2 (accepted) and inner 0.5 rad = 28.6479°.
+  expectNear(l[3].position, {0, 5, 0}, "light 3 position");
+  expectNear(glm::normalize(l[3].direction), {0, 0, -1}, "light 3 direction");
+  EXPECT_NEAR(l[3].outerAngle, 90, 1e-4);
+  EXPECT_NEAR(*l[3].innerAngle, 28.647890f, 1e-4);
+}
+
+TEST_P(GoodFixture, MeshesMaterialsAndCamera) {
+  const GltfScene g = loadGltf(kFixtures / "good" / GetParam());
+  ASSERT_EQ(g.scene.objects.size(), 4u);
+  // Object 0: the quad with unsigned-byte indices, placed by a matrix at z = -2.
+  const SceneObject& quad = g.scene.objects[0];
+  const MeshData& mesh = g.assets.meshes.at(quad.mesh);
+  EXPECT_EQ(mesh.indices, (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3}));
+  EXPECT_EQ(glm::vec3(quad.worldMatrix() * glm::vec4(mesh.positions[0], 1)), glm::vec3(-0.5f, -0.5f, -2));
+  expectNear(mesh.normals[0], {0, 0, 1}, "generated normal");  // counter-clockwise in XY faces +Z
+  EXPECT_EQ(mesh.uvs[0], glm::vec2(0, 0));  // glTF (0, 1) is the image's bottom-left: v flipped
+  EXPECT_EQ(mesh.uvs[2], glm::vec2(1, 1));
+  // The normalized unsigned byte and short UVs, and the uint indices, read the same.
+  for (int o : {1, 2}) {
+    const MeshData& m = g.assets.meshes.at(g.scene.objects[static_cast<std::size_t>(o)].mesh);
+    EXPECT_EQ(m.uvs, mesh.uvs) << "object " << o;
+    EXPECT_EQ(m.indices, mesh.indices) << "object " << o;
+  }
+  EXPECT_EQ(g.assets.meshes.at(g.scene.objects[3].mesh).indices, (std::vector<std::uint32_t>{0, 1, 2}));  // no indices
+  // Material: base (0.8, 0.6, 0.4), metallic 0.25, roughness 0.5:
+  //   baseColor = base x 0.75 = (0.6, 0.45, 0.3); specular = 0.04 x 0.75 + base x 0.25 = (0.23, 0.18, 0.13)
+  //   shininess = 2 / 0.5^4 - 2 = 30
+  const Material& m = g.scene.materials.at(quad.material).material;
+  expectNear(m.baseColor, {0.6f, 0.45f, 0.3f}, "baseColor");
+  expectNear(m.specularColor, {0.23f, 0.18f, 0.13f}, "specular");
+  EXPECT_NEAR(m.shininess, 30, 1e-4);
+  // Camera on a node at (0, 1, 6) looking down its -Z, yfov 0.8 rad = 45.8366°.
+  expectNear(g.scene.camera.position, {0, 1, 6}, "camera position");
+  expectNear(g.scene.camera.target, {0, 1, 5}, "camera target");
+  EXPECT_NEAR(g.scene.camera.fovY, 45.836624f, 1e-4);
+}
+
+INSTANTIATE_TEST_SUITE_P(ExternalBufferDataUriAndGlb, GoodFixture,
+                         testing::Values("lights.gltf", "lights-embedded.gltf", "lights.glb"),
+                         [](const testing::TestParamInfo<const char*>& p) {
+                           std::string n = p.param;
+                           for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+                           return n;
+                         });
+
+TEST(GltfExport, RoundTripGivesTheSameLights) {
+  Scene scene = parseScene(R"({
+    "lights": [
+      { "type": "directional", "direction": [-0.3, -1, -0.2], "color": [1, 0.9, 0.8], "intensity": 0.7 },
+      { "type": "point", "position": [2, 1, -3], "color": [1, 0.2, 0.2], "intensity": 4, "attenuation": [0, 0, 1], "range": 9 },
+      { "type": "spot", "position": [0, 4, 0], "direction": [0.2, -1, 0.1], "intensity": 6, "attenuation": [0, 0, 1],
+        "outerAngle": 35, "innerAngle": 20 },
+      { "type": "spot", "position": [1, 3, 1], "direction": [0, 0, 1], "attenuation": [0, 0, 1], "outerAngle": 90, "innerAngle": 0 },
+      { "type": "directional", "direction": [0, 0, 1] } ],
+    "objects": [ { "mesh": "cube", "position": [0, 0.5, 0] } ] })", kFixtures, "roundtrip.json");
+  const SceneAssets assets = loadAssets(scene, "roundtrip.json");
+  const fs::path out = fs::temp_directory_path() / "lightpack-roundtrip.glb";
+  const std::vector<std::string> warnings = writeGltf(scene, assets, out);
+  const GltfScene back = loadGltf(out);
+  ASSERT_EQ(back.scene.lights.size(), scene.lights.size());
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    const Light& a = scene.lights[i];
+    const Light& b = back.scene.lights[i];
+    EXPECT_EQ(a.type, b.type) << i;
+    if (a.isPositional()) {
+      expectNear(a.position, b.position, "position " + std::to_string(i));
+    }
+    if (a.type != LightType::Point) {
+      expectNear(glm::normalize(a.direction), glm::normalize(b.direction), "direction " + std::to_string(i));
+    }
+    expectNear(a.color, b.color, "color " + std::to_string(i));
+    EXPECT_NEAR(a.intensity, b.intensity, 1e-5f) << i;
+    EXPECT_EQ(a.range.has_value(), b.range.has_value()) << i;
+    if (a.range) {
+      EXPECT_NEAR(*a.range, *b.range, 1e-5f) << i;
+    }
+    if (a.type == LightType::Spot) {
+      EXPECT_NEAR(a.outerAngle, b.outerAngle, 1e-4f) << i;
+      EXPECT_NEAR(a.effectiveInnerAngle(), b.effectiveInnerAngle(), 1e-4f) << i;
+    }
+  }
+  fs::remove(out);
+  // Every light here is expressible in glTF (inverse square, inner < outer), and no material is
+  // named: nothing to warn about.
+  EXPECT_EQ(warnings, std::vector<std::string>{});
+}
+
+TEST(GltfExport, WarnsAboutWhatGltfCannotExpress) {
+  const Scene scene = loadScene(fs::path(LIGHTPACK_SOURCE_DIR) / "examples/spotlights.json");
+  const SceneAssets assets = loadAssets(scene, "spotlights.json");
+  const fs::path out = fs::temp_directory_path() / "lightpack-spotlights.gltf";
+  const std::vector<std::string> warnings = writeGltf(scene, assets, out, /*embed=*/true);
+  auto has = [&](const std::string& text) {
+    return std::any_of(warnings.begin(), warnings.end(), [&](const std::string& w) { return w.find(text) != std::string::npos; });
+  };
+  EXPECT_TRUE(has("lights[2]: attenuation (1, 0.7, 1.8) has A0 or A1 terms")) << testing::PrintToString(warnings);
+  EXPECT_TRUE(has("lights[0]: a hard-edged spot"));
+  EXPECT_TRUE(has("materials.floor: specular (0.2, 0.2, 0.2) becomes glTF's dielectric 0.04"));
+  EXPECT_NO_THROW(loadGltf(out));
+  fs::remove(out);
+}
+
+struct Hostile {
+  const char* file;
+  const char* message;
+};
+void PrintTo(const Hostile& h, std::ostream* out) { *out << h.file; }
+
+class HostileFile : public testing::TestWithParam<Hostile> {};
+
+TEST_P(HostileFile, IsRejectedWithItsMessage) {
+  try {
+    loadGltf(kFixtures / "hostile" / GetParam().file);
+    FAIL() << "accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find(GetParam().message), std::string::npos) << e.what();
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Guards, HostileFile,
+    testing::Values(
+        Hostile{"uri-absolute.gltf", "buffers[0].uri \"/etc/passwd\" is absolute"},
+        Hostile{"uri-escapes.gltf", "buffers[0].uri \"../good/lights.bin\" leaves the scene's folder"},
+        Hostile{"uri-http.gltf", "buffers[0].uri \"http://example.com/lights.bin\" is a URI"},
+        Hostile{"uri-file-scheme.gltf", "buffers[0].uri \"file:///etc/passwd\" is a URI"},
+        Hostile{"uri-directory.gltf", "buffers[0].uri \"a-directory.bin\" names a directory"},
+        Hostile{"uri-missing.gltf", "buffers[0].uri \"no-such-file.bin\": no such file"},
+        Hostile{"uri-data-not-base64.gltf", "buffers[0].uri is a data URI that is not base64"},
+        Hostile{"image-uri-escapes.gltf", "images[0].uri \"../../../etc/x.png\" leaves the scene's folder"},
+        Hostile{"accessor-past-view.gltf", "accessors[0] offset 0 + 400 elements x stride 12 runs past its buffer view"},
+        Hostile{"accessor-offset-past-view.gltf", "accessors[0] offset 1000 + 4 elements x stride 12 runs past"},
+        Hostile{"view-past-buffer.gltf", "bufferViews[0] offset 0 + length 100000 runs past its buffer"},
+        Hostile{"view-index-invalid.gltf", "accessors[0] has no valid bufferView"},
+        Hostile{"node-cycle.gltf", "nodes[2].children[0] node 1 already has parent 0"},
+        Hostile{"node-self-child.gltf", "nodes[2].children[0] is the node itself (a cycle)"},
+        Hostile{"node-depth-absurd.gltf", "is nested more than 64 deep"},
+        Hostile{"non-finite-number.gltf", "number overflow parsing '1e999'"},
+        Hostile{"light-intensity-negative.gltf", "lights[0].intensity must be a number >= 0"},
+        Hostile{"light-range-zero.gltf", "lights[0].range must be a number > 0"},
+        Hostile{"light-inner-not-below-outer.gltf", "innerConeAngle 0.8 must be less than outerConeAngle 0.8"},
+        Hostile{"light-outer-beyond-half-pi.gltf", "outerConeAngle 2 must be at most pi/2"},
+        Hostile{"light-type-unknown.gltf", "lights[0].type \"area\" must be"},
+        Hostile{"light-index-invalid.gltf", "nodes[2].extensions.KHR_lights_punctual.light is not a light index"},
+        Hostile{"mesh-index-invalid.gltf", "nodes[6].mesh is not a mesh index"},
+        Hostile{"sparse-accessor.gltf", "accessors[0] is sparse (not supported)"},
+        Hostile{"index-out-of-range.gltf", "index 200 at position 5 is not below the vertex count 4"},
+        Hostile{"indices-not-triangles.gltf", "has 5 indices, not a multiple of 3"},
+        Hostile{"not-json.gltf", "is not valid JSON"},
+        Hostile{"glb-bad-magic.glb", "is not a GLB file (no glTF magic)"},
+        Hostile{"glb-truncated.glb", "GLB's JSON chunk runs past the end of the file"}),
+    [](const testing::TestParamInfo<Hostile>& p) {
+      std::string n = fs::path(p.param.file).stem().string();
+      for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+      return n;
+    });
+
+TEST(GltfMesh, SceneObjectsCanUseGltfFilesAsMeshes) {
+  // All triangle primitives of the default scene, in world space: 2 + 2 + 2 + 1 triangles.
+  const MeshData mesh = loadGltfMesh(kFixtures / "good/lights.glb");
+  EXPECT_EQ(mesh.indices.size(), 7u * 3u);
+}
+
+TEST(GltfMesh, GltfpackOutputIsTheSameTorusAsItsObj) {
+  // A file made by another tool: meshoptimizer's gltfpack, quantized (its default) and not.
+  const fs::path dir = fs::temp_directory_path() / "lightpack-gltfpack";
+  fs::create_directories(dir);
+  const fs::path obj = fs::path(LIGHTPACK_SOURCE_DIR) / "examples/models/torus.obj";
+  for (const char* flags : {"", " -noq"}) {
+    const std::string command = std::string(GLTFPACK) + " -i " + obj.string() + " -o " + (dir / "t.glb").string() + flags + " > /dev/null";
+    ASSERT_EQ(std::system(command.c_str()), 0) << command;
+    const MeshData a = loadObj(obj), b = loadGltfMesh(dir / "t.glb");
+    EXPECT_EQ(a.indices.size(), b.indices.size()) << flags;
+    glm::vec3 loA(1e9f), hiA(-1e9f), loB(1e9f), hiB(-1e9f);
+    for (const glm::vec3& p : a.positions) loA = glm::min(loA, p), hiA = glm::max(hiA, p);
+    for (const glm::vec3& p : b.positions) loB = glm::min(loB, p), hiB = glm::max(hiB, p);
+    const float tolerance = *flags ? 1e-6f : 1e-3f;  // 14-bit quantized positions over ~1.1 units
+    expectNear(loA, loB, std::string("min") + flags, tolerance);
+    expectNear(hiA, hiB, std::string("max") + flags, tolerance);
+    EXPECT_TRUE(b.closed) << flags;
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace lightpack
