@@ -219,6 +219,41 @@ void checkLights(const Json& root, Problems& p) {
   }
 }
 
+// Writes "spot": {} into spot lights that omit it; true when it changed anything.
+bool addSpotDefaults(Json& root) {
+  if (!root.contains("extensions") || !root["extensions"].is_object()) return false;
+  Json& ext = root["extensions"];
+  if (!ext.contains("KHR_lights_punctual") || !ext["KHR_lights_punctual"].is_object()) return false;
+  Json& lights = ext["KHR_lights_punctual"]["lights"];
+  bool changed = false;
+  for (Json& light : lights) {
+    if (light.is_object() && light.value("type", "") == "spot" && !light.contains("spot")) {
+      light["spot"] = Json::object();
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+// A GLB with its JSON chunk replaced by `json` (padded with spaces, glTF §4.4.3.1).
+std::vector<unsigned char> replaceGlbJson(const std::vector<unsigned char>& glb, std::string json) {
+  while (json.size() % 4) json += ' ';
+  const std::uint32_t oldChunk = le32(glb.data() + 12);
+  const std::size_t rest = 20 + oldChunk;
+  std::vector<unsigned char> out(12);
+  auto put = [&](std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) out.push_back(static_cast<unsigned char>(v >> (8 * i)));
+  };
+  put(static_cast<std::uint32_t>(json.size()));
+  put(0x4E4F534Au);
+  out.insert(out.end(), json.begin(), json.end());
+  out.insert(out.end(), glb.begin() + static_cast<std::ptrdiff_t>(std::min(rest, glb.size())), glb.end());
+  std::memcpy(out.data(), glb.data(), 8);  // magic, version
+  const auto length = static_cast<std::uint32_t>(out.size());
+  for (int i = 0; i < 4; ++i) out[static_cast<std::size_t>(8 + i)] = static_cast<unsigned char>(length >> (8 * i));
+  return out;
+}
+
 // --- tinygltf's file access, confined to the file's folder ---------------------------------
 
 struct Confinement {
@@ -448,16 +483,25 @@ Loaded loadModel(const fs::path& path) {
   checkLights(root, p);
   p.throwIfAny();
 
+  // KHR_lights_punctual lets a spot light omit "spot" (defaults apply); tinygltf 2.7 refuses
+  // such a light ("Spot light description not found"), so the defaults are written in.
+  std::string patchedText = text;
+  std::vector<unsigned char> patchedBytes = bytes;
+  if (addSpotDefaults(root)) {
+    patchedText = root.dump();
+    if (binary) patchedBytes = replaceGlbJson(bytes, patchedText);
+  }
+
   Confinement confinement{fs::weakly_canonical(baseDir)};
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks({fileExists, expandFilePath, readWholeFile, writeWholeFile, &confinement});
   loader.SetImageLoader(loadImage, nullptr);
   Loaded loaded;
   std::string err, warn;
-  const bool ok = binary ? loader.LoadBinaryFromMemory(&loaded.model, &err, &warn, bytes.data(),
-                                                       static_cast<unsigned int>(bytes.size()), baseDir.string())
-                         : loader.LoadASCIIFromString(&loaded.model, &err, &warn, text.c_str(),
-                                                      static_cast<unsigned int>(text.size()), baseDir.string());
+  const bool ok = binary ? loader.LoadBinaryFromMemory(&loaded.model, &err, &warn, patchedBytes.data(),
+                                                       static_cast<unsigned int>(patchedBytes.size()), baseDir.string())
+                         : loader.LoadASCIIFromString(&loaded.model, &err, &warn, patchedText.c_str(),
+                                                      static_cast<unsigned int>(patchedText.size()), baseDir.string());
   if (!ok || !err.empty()) {
     std::string why = err.empty() ? "tinygltf could not load it" : err;
     while (!why.empty() && why.back() == '\n') why.pop_back();

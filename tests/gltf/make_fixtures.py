@@ -54,7 +54,7 @@ doc = {
     'extensionsUsed': ['KHR_lights_punctual'],
     'extensions': {'KHR_lights_punctual': {'lights': [
         {'type': 'point', 'color': [1, 0.5, 0.25], 'intensity': 3, 'range': 10},
-        {'type': 'spot', 'spot': {}},                    # spot defaults (the object is required)
+        {'type': 'spot', 'spot': {}},                  # spot defaults (the validator wants the object)
         {'type': 'directional', 'color': [0.9, 0.9, 1], 'intensity': 2},
         {'type': 'spot', 'intensity': 5, 'spot': {'innerConeAngle': 0.5, 'outerConeAngle': math.pi / 2}},
     ]}},
@@ -102,6 +102,14 @@ js = json.dumps(glb).encode()
 js += b' ' * (-len(js) % 4)
 (good / 'lights.glb').write_bytes(struct.pack('<III', 0x46546C67, 2, 12 + 8 + len(js) + 8 + len(buf))
                                   + struct.pack('<II', len(js), 0x4E4F534A) + js + struct.pack('<II', len(buf), 0x004E4942) + buf)
+
+# Lenient: a spot light without its "spot" object (the extension's text allows it; the Khronos
+# validator and tinygltf 2.7 do not). lightpack reads it with the default cone angles.
+lenient = here / 'lenient'
+lenient.mkdir(exist_ok=True)
+no_spot = copy.deepcopy(embedded)
+del no_spot['extensions']['KHR_lights_punctual']['lights'][1]['spot']
+write(lenient / 'spot-without-spot-object.gltf', no_spot)
 
 # Hostile files: each the good embedded file with one thing broken. name -> (mutation)
 def mutate(name, change):

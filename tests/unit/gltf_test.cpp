@@ -94,6 +94,13 @@ INSTANTIATE_TEST_SUITE_P(ExternalBufferDataUriAndGlb, GoodFixture,
                            return n;
                          });
 
+TEST(GltfImport, SpotWithoutItsSpotObjectGetsTheDefaultCone) {
+  const GltfScene g = loadGltf(kFixtures / "lenient/spot-without-spot-object.gltf");
+  ASSERT_EQ(g.scene.lights.size(), 4u);
+  EXPECT_NEAR(g.scene.lights[1].outerAngle, 45, 1e-4);  // pi/4
+  EXPECT_NEAR(g.scene.lights[1].effectiveInnerAngle(), 0, 1e-6);
+}
+
 TEST(GltfExport, RoundTripGivesTheSameLights) {
   Scene scene = parseScene(R"({
     "lights": [
