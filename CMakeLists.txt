@@ -11,13 +11,21 @@ option(LIGHTPACK_BUILD_GL "Build lightpack::gl and the lightpack tool (needs Ope
 option(LIGHTPACK_BUILD_TESTS "Build the test suite" ON)
 option(LIGHTPACK_WERROR "Treat compiler warnings as errors" OFF)
 option(LIGHTPACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LIGHTPACK_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 
 # Warnings apply to lightpack's own targets only (third-party headers are included as SYSTEM).
 add_library(lightpack_warnings INTERFACE)
 target_compile_options(lightpack_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                        -Wno-sign-conversion
                        # GCC 12 false positive on std::string concatenation at -O3 (GCC bug 105329)
-                       -Wno-restrict $<$<BOOL:${LIGHTPACK_WERROR}>:-Werror>)
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
+                       # GCC 12 reports false "may be used uninitialized" inside libstdc++'s std::regex
+                       # and std::function when instrumenting; the release preset keeps it on.
+                       $<$<AND:$<BOOL:${LIGHTPACK_SANITIZE}>,$<CXX_COMPILER_ID:GNU>>:-Wno-maybe-uninitialized>
+                       $<$<BOOL:${LIGHTPACK_WERROR}>:-Werror>)
+if(LIGHTPACK_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(LIGHTPACK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
@@ -35,6 +43,9 @@ endif()
 if(LIGHTPACK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(LIGHTPACK_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # Installation: headers, libraries, the GLSL include files and a CMake package.

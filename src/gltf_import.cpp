@@ -459,13 +459,8 @@ struct Loaded {
   std::vector<std::string> warnings;
 };
 
-Loaded loadModel(const fs::path& path) {
-  const std::string name = path.string();
+Loaded loadModel(const std::vector<unsigned char>& bytes, bool binary, const fs::path& baseDirIn, const std::string& name) {
   Problems p{name, {}};
-  const std::vector<unsigned char> bytes = readFile(path, name);
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  const bool binary = ext == ".glb";
   const std::string text = jsonText(bytes, binary, p);
   Json root;
   try {
@@ -476,7 +471,7 @@ Loaded loadModel(const fs::path& path) {
   }
   if (!root.is_object()) p.add("", "is not a glTF JSON object");
   p.throwIfAny();
-  const fs::path baseDir = path.parent_path().empty() ? fs::path(".") : path.parent_path();
+  const fs::path baseDir = baseDirIn.empty() ? fs::path(".") : baseDirIn;
   checkFinite(root, "", p);
   checkUris(root, baseDir, p);
   checkNodeGraph(root, p);
@@ -618,13 +613,20 @@ void appendTransformed(MeshData& into, const MeshData& part, const glm::mat4& wo
 }  // namespace
 
 GltfScene loadGltf(const fs::path& path) {
-  Loaded loaded = loadModel(path);
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return loadGltfFromMemory(readFile(path, path.string()), ext == ".glb", path.parent_path(), path.string());
+}
+
+GltfScene loadGltfFromMemory(const std::vector<unsigned char>& bytes, bool binary, const fs::path& baseDir,
+                             const std::string& name) {
+  Loaded loaded = loadModel(bytes, binary, baseDir, name);
   const tinygltf::Model& m = loaded.model;
-  Problems p{path.string(), {}};
+  Problems p{name, {}};
   GltfScene out;
   out.warnings = loaded.warnings;
   Scene& scene = out.scene;
-  scene.baseDir = path.parent_path();
+  scene.baseDir = baseDir;
 
   // Materials (DESIGN §4's metallic-roughness mapping) and their textures.
   std::vector<TextureData> textures;
@@ -640,7 +642,7 @@ GltfScene loadGltf(const fs::path& path) {
     material.material.specularColor = glm::vec3(0.04f * (1 - metallic)) + base * metallic;
     const float r4 = roughness * roughness * roughness * roughness;
     material.material.shininess = r4 > 0 ? std::clamp(2 / r4 - 2, 1.0f, kMaxGltfShininess) : kMaxGltfShininess;
-    const std::string name = fmt::format("#material{}", i);
+    const std::string materialName = fmt::format("#material{}", i);
     int layer = 0;
     if (pbr.baseColorTexture.index >= 0) {
       const int t = pbr.baseColorTexture.index;
@@ -660,12 +662,12 @@ GltfScene loadGltf(const fs::path& path) {
         }
       }
       if (pbr.baseColorTexture.texCoord != 0) {
-        out.warnings.push_back(fmt::format("{}: materials[{}] uses TEXCOORD_{}; lightpack reads TEXCOORD_0", path.string(), i,
+        out.warnings.push_back(fmt::format("{}: materials[{}] uses TEXCOORD_{}; lightpack reads TEXCOORD_0", name, i,
                                            pbr.baseColorTexture.texCoord));
       }
     }
-    scene.materials[name] = material;
-    out.assets.materialLayers[name] = layer;
+    scene.materials[materialName] = material;
+    out.assets.materialLayers[materialName] = layer;
   }
 
   const std::vector<Visit> visits = traverse(m);
@@ -684,7 +686,7 @@ GltfScene loadGltf(const fs::path& path) {
           const std::string key = fmt::format("#mesh{}.{}", node.mesh, k);
           const std::string primWhere = fmt::format("meshes[{}].primitives[{}]", node.mesh, k);
           if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) {
-            out.warnings.push_back(fmt::format("{}: {} has mode {}; only triangles are drawn", path.string(), primWhere, prim.mode));
+            out.warnings.push_back(fmt::format("{}: {} has mode {}; only triangles are drawn", name, primWhere, prim.mode));
             continue;
           }
           if (!out.assets.meshes.contains(key)) {

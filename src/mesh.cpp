@@ -132,6 +132,10 @@ MeshData loadObj(const std::filesystem::path& path) {
     throw Error(fmt::format("{}: larger than {} MiB", name, kMaxMeshFileBytes >> 20));
   }
   std::ifstream in(path, std::ios::binary);
+  return parseObj(in, name);
+}
+
+MeshData parseObj(std::istream& in, const std::string& name) {
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
   std::string warning, error;

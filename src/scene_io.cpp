@@ -66,7 +66,8 @@ class Reader {
   // Reports keys of `object` that are not in `allowed`, with a suggestion when one is close.
   void onlyKeys(const Json& object, const std::string& where, std::initializer_list<const char*> allowed,
                 const char* context = nullptr) {
-    for (const auto& [key, value] : object.items()) {
+    for (const auto& item : object.items()) {
+      const std::string& key = item.key();
       if (std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) continue;
       std::string suggestion;
       std::size_t best = 3;

@@ -14,9 +14,12 @@ add_executable(lightpack_unit_tests
   unit/assets_test.cpp
   unit/clustering_test.cpp
   unit/gltf_test.cpp
+  unit/fuzz_regression_test.cpp
+  ${PROJECT_SOURCE_DIR}/fuzz/targets.cpp
 )
 find_program(GLTFPACK gltfpack REQUIRED)
 target_compile_definitions(lightpack_unit_tests PRIVATE LIGHTPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLTFPACK="${GLTFPACK}")
+target_include_directories(lightpack_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
 target_link_libraries(lightpack_unit_tests PRIVATE lightpack::core GTest::gtest_main lightpack_warnings)
 gtest_discover_tests(lightpack_unit_tests DISCOVERY_MODE PRE_TEST)
 add_test(NAME CoreHasNoOpenGLDependency
@@ -34,6 +37,7 @@ add_executable(lightpack_gl_tests
   gl/objects_gl_test.cpp
   gl/clustered_gl_test.cpp
   gl/gltf_gl_test.cpp
+  gl/soak_gl_test.cpp
 )
 target_compile_definitions(lightpack_gl_tests PRIVATE LIGHTPACK_TEST_SHADER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders"
                            LIGHTPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -52,7 +56,8 @@ add_test(NAME ShippedShadersPassGlslangValidator
 add_test(NAME InstalledPackageExampleBuildsAndRenders
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/embed_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/embed_example)
-set_tests_properties(InstalledPackageExampleBuildsAndRenders PROPERTIES LABELS gl TIMEOUT 300)
+# Label "package": an instrumented (sanitizer) install cannot be linked by a plain consumer.
+set_tests_properties(InstalledPackageExampleBuildsAndRenders PROPERTIES LABELS "gl;package" TIMEOUT 300)
 
 # The command line as users run it: bad input, usage errors, goldens, the float reference check.
 add_library(run_lightpack STATIC cli/run_lightpack.cpp)

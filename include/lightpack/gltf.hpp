@@ -45,6 +45,11 @@ struct GltfScene {
 /// Loads a glTF file as a scene. Throws SceneError listing the problems.
 GltfScene loadGltf(const std::filesystem::path& path);
 
+/// The same from bytes: a .glb container when `binary`, else .gltf JSON; relative URIs resolve
+/// (confined) against `baseDir`; `name` is used in messages.
+GltfScene loadGltfFromMemory(const std::vector<unsigned char>& bytes, bool binary, const std::filesystem::path& baseDir,
+                             const std::string& name);
+
 /// Loads a glTF file as one mesh: every triangle primitive of its default scene, in world space.
 MeshData loadGltfMesh(const std::filesystem::path& path);
 

@@ -6,6 +6,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <iosfwd>
+#include <string>
 #include <vector>
 
 namespace lightpack {
@@ -31,6 +33,9 @@ inline constexpr std::uintmax_t kMaxMeshFileBytes = 256u << 20;
 /// Loads an OBJ file (triangulated; smooth normals generated when the file has none).
 /// Throws lightpack::Error naming the file (and line, where the parser gives one).
 MeshData loadObj(const std::filesystem::path& path);
+
+/// Parses OBJ text from `in`; `name` is used in messages. No .mtl files are followed.
+MeshData parseObj(std::istream& in, const std::string& name);
 
 /// True when every edge (vertices welded by position) is used by exactly two triangles.
 bool isClosed(const MeshData& mesh);
