@@ -15,6 +15,15 @@
 #include <fstream>
 #include <memory>
 
+// AddressSanitizer's quarantine holds freed memory, so resident size says nothing under it.
+#if defined(__SANITIZE_ADDRESS__)  // GCC
+#define LIGHTPACK_UNDER_ASAN 1
+#elif defined(__has_feature)       // clang
+#if __has_feature(address_sanitizer)
+#define LIGHTPACK_UNDER_ASAN 1
+#endif
+#endif
+
 namespace lightpack::testing {
 namespace {
 
@@ -79,7 +88,7 @@ TEST_F(GLTest, SoakTwoThousandFramesWithEditsAndReloads) {
   EXPECT_GT(switches, 0) << "the soak never crossed the forward / clustered boundary";
   std::printf("soak: 2000 frames, %d reloads, %d renderer switches, resident %.1f MiB at frame 200, %.1f MiB at frame "
               "2000 (+%.2f MiB)\n", reloads, switches, rssAt200, rssAt2000, rssAt2000 - rssAt200);
-#if defined(__SANITIZE_ADDRESS__)
+#ifdef LIGHTPACK_UNDER_ASAN
   std::printf("soak: built with AddressSanitizer, whose quarantine holds freed memory: memory growth not checked\n");
 #else
   EXPECT_LT(rssAt2000 - rssAt200, 5.0) << "resident memory grew";
