@@ -19,6 +19,7 @@
 #include <fstream>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -310,37 +311,43 @@ bool loadImage(tinygltf::Image* image, const int index, std::string* err, std::s
 
 // --- Accessors ------------------------------------------------------------------------------
 
-// Reads accessor `index` as floats (`components` per element), converting normalized integers;
-// every byte it touches is checked against its buffer view and buffer.
-std::vector<float> readFloats(const tinygltf::Model& m, int index, int components, const std::string& where, Problems& p,
-                              const std::vector<int>& allowedComponentTypes) {
-  std::vector<float> out;
+// Where accessor `index`'s elements lie, after checking every byte they span against its buffer
+// view and buffer; nullopt (with the problem reported) when anything is out of bounds.
+struct AccessorBytes {
+  const unsigned char* base;
+  std::uint64_t stride, count;
+  int componentType, componentSize;
+  bool normalized;
+};
+
+std::optional<AccessorBytes> accessorBytes(const tinygltf::Model& m, int index, int components, const std::string& where,
+                                           Problems& p, const std::vector<int>& allowedComponentTypes) {
   if (index < 0 || index >= static_cast<int>(m.accessors.size())) {
     p.add(where, fmt::format("accessor {} does not exist", index));
-    return out;
+    return std::nullopt;
   }
   const tinygltf::Accessor& a = m.accessors[static_cast<std::size_t>(index)];
   const std::string at = fmt::format("accessors[{}]", index);
   if (a.sparse.isSparse) {
     p.add(at, "is sparse (not supported)");
-    return out;
+    return std::nullopt;
   }
   if (tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type)) != components) {
     p.add(at, fmt::format("has {} components, {} needs {}", tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(a.type)), where, components));
-    return out;
+    return std::nullopt;
   }
   if (std::find(allowedComponentTypes.begin(), allowedComponentTypes.end(), a.componentType) == allowedComponentTypes.end()) {
     p.add(at, fmt::format("component type {} is not allowed for {}", a.componentType, where));
-    return out;
+    return std::nullopt;
   }
   if (a.bufferView < 0 || a.bufferView >= static_cast<int>(m.bufferViews.size())) {
     p.add(at, "has no valid bufferView");
-    return out;
+    return std::nullopt;
   }
   const tinygltf::BufferView& view = m.bufferViews[static_cast<std::size_t>(a.bufferView)];
   if (view.buffer < 0 || view.buffer >= static_cast<int>(m.buffers.size())) {
     p.add(fmt::format("bufferViews[{}]", a.bufferView), "has no valid buffer");
-    return out;
+    return std::nullopt;
   }
   const std::vector<unsigned char>& data = m.buffers[static_cast<std::size_t>(view.buffer)].data;
   const int componentSize = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(a.componentType));
@@ -348,57 +355,67 @@ std::vector<float> readFloats(const tinygltf::Model& m, int index, int component
   const std::uint64_t stride = view.byteStride ? view.byteStride : elementSize;
   if (stride < elementSize) {
     p.add(fmt::format("bufferViews[{}]", a.bufferView), "byteStride is smaller than an element");
-    return out;
+    return std::nullopt;
   }
   const std::uint64_t count = a.count;
-  if (count == 0) return out;
-  const std::uint64_t end = std::uint64_t(a.byteOffset) + (count - 1) * stride + elementSize;
-  if (end > view.byteLength) {
-    p.add(at, fmt::format("offset {} + {} elements x stride {} runs past its buffer view ({} bytes)", a.byteOffset, count,
-                          stride, view.byteLength));
-    return out;
+  if (count > 0) {
+    // (count - 1) * stride cannot overflow: count and stride come from size_t fields below 2^40
+    // in any file under the size cap, and the check fails long before.
+    if (count > (std::uint64_t(1) << 40) || stride > (std::uint64_t(1) << 20)) {
+      p.add(at, fmt::format("count {} x stride {} is absurd", count, stride));
+      return std::nullopt;
+    }
+    const std::uint64_t end = std::uint64_t(a.byteOffset) + (count - 1) * stride + elementSize;
+    if (end > view.byteLength) {
+      p.add(at, fmt::format("offset {} + {} elements x stride {} runs past its buffer view ({} bytes)", a.byteOffset, count,
+                            stride, view.byteLength));
+      return std::nullopt;
+    }
   }
   if (std::uint64_t(view.byteOffset) + view.byteLength > data.size()) {
     p.add(fmt::format("bufferViews[{}]", a.bufferView),
           fmt::format("offset {} + length {} runs past its buffer ({} bytes)", view.byteOffset, view.byteLength, data.size()));
-    return out;
+    return std::nullopt;
   }
-  out.resize(static_cast<std::size_t>(count) * static_cast<std::size_t>(components));
-  const unsigned char* base = data.data() + view.byteOffset + a.byteOffset;
-  for (std::uint64_t e = 0; e < count; ++e) {
+  return AccessorBytes{data.data() + view.byteOffset + a.byteOffset, stride, count, a.componentType, componentSize,
+                       a.normalized};
+}
+
+// Reads accessor `index` as floats (`components` per element), converting normalized integers.
+std::vector<float> readFloats(const tinygltf::Model& m, int index, int components, const std::string& where, Problems& p,
+                              const std::vector<int>& allowedComponentTypes) {
+  const auto bytes = accessorBytes(m, index, components, where, p, allowedComponentTypes);
+  if (!bytes) return {};
+  std::vector<float> out(static_cast<std::size_t>(bytes->count) * static_cast<std::size_t>(components));
+  for (std::uint64_t e = 0; e < bytes->count; ++e) {
     for (int c = 0; c < components; ++c) {
-      const unsigned char* src = base + e * stride + std::uint64_t(c) * std::uint64_t(componentSize);
+      const unsigned char* src = bytes->base + e * bytes->stride + std::uint64_t(c) * std::uint64_t(bytes->componentSize);
+      const bool normalized = bytes->normalized;
       float v = 0;
-      switch (a.componentType) {
+      switch (bytes->componentType) {
         case TINYGLTF_COMPONENT_TYPE_FLOAT: std::memcpy(&v, src, 4); break;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: v = a.normalized ? float(*src) / 255.0f : float(*src); break;
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-          std::uint16_t s;
-          std::memcpy(&s, src, 2);
-          v = a.normalized ? float(s) / 65535.0f : float(s);
-          break;
-        }
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: v = normalized ? float(*src) / 255.0f : float(*src); break;
         case TINYGLTF_COMPONENT_TYPE_BYTE: {
           const auto b = static_cast<std::int8_t>(*src);
-          v = a.normalized ? std::max(float(b) / 127.0f, -1.0f) : float(b);  // glTF §3.11
+          v = normalized ? std::max(float(b) / 127.0f, -1.0f) : float(b);  // glTF §3.11
           break;
         }
         case TINYGLTF_COMPONENT_TYPE_SHORT: {
-          std::int16_t s;
-          std::memcpy(&s, src, 2);
-          v = a.normalized ? std::max(float(s) / 32767.0f, -1.0f) : float(s);
+          std::int16_t s16;
+          std::memcpy(&s16, src, 2);
+          v = normalized ? std::max(float(s16) / 32767.0f, -1.0f) : float(s16);
           break;
         }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-          std::uint32_t u;
-          std::memcpy(&u, src, 4);
-          v = static_cast<float>(u);
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
+          std::uint16_t u16;
+          std::memcpy(&u16, src, 2);
+          v = normalized ? float(u16) / 65535.0f : float(u16);
           break;
         }
         default: break;
       }
       if (!std::isfinite(v)) {
-        p.add(at, fmt::format("element {} is not finite", e));
+        p.add(fmt::format("accessors[{}]", index), fmt::format("element {} is not finite", e));
         return {};
       }
       out[static_cast<std::size_t>(e) * components + c] = v;
@@ -407,29 +424,25 @@ std::vector<float> readFloats(const tinygltf::Model& m, int index, int component
   return out;
 }
 
+// Reads an index accessor exactly (as integers) and checks each index against the vertex count.
 std::vector<std::uint32_t> readIndices(const tinygltf::Model& m, int index, std::size_t vertexCount, const std::string& where,
                                        Problems& p) {
-  const std::vector<float> raw = readFloats(m, index, 1, where, p,
-                                            {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
-                                             TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT});
-  std::vector<std::uint32_t> out;
-  out.reserve(raw.size());
-  for (std::size_t i = 0; i < raw.size(); ++i) {
-    // Exact for indices below 2^24; larger ones are re-read exactly below.
-    out.push_back(static_cast<std::uint32_t>(raw[i]));
-  }
-  if (!out.empty() && m.accessors[static_cast<std::size_t>(index)].componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
-    const tinygltf::Accessor& a = m.accessors[static_cast<std::size_t>(index)];
-    const tinygltf::BufferView& view = m.bufferViews[static_cast<std::size_t>(a.bufferView)];
-    const unsigned char* base = m.buffers[static_cast<std::size_t>(view.buffer)].data.data() + view.byteOffset + a.byteOffset;
-    const std::size_t stride = view.byteStride ? view.byteStride : 4;
-    for (std::size_t i = 0; i < out.size(); ++i) std::memcpy(&out[i], base + i * stride, 4);
-  }
+  const auto bytes = accessorBytes(m, index, 1, where, p,
+                                   {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
+                                    TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT});
+  if (!bytes) return {};
+  std::vector<std::uint32_t> out(static_cast<std::size_t>(bytes->count));
   for (std::size_t i = 0; i < out.size(); ++i) {
-    if (out[i] >= vertexCount) {
-      p.add(where, fmt::format("index {} at position {} is not below the vertex count {}", out[i], i, vertexCount));
+    const unsigned char* src = bytes->base + i * bytes->stride;
+    std::uint32_t v = 0;
+    if (bytes->componentSize == 1) v = *src;
+    else if (bytes->componentSize == 2) v = std::uint32_t(src[0]) | std::uint32_t(src[1]) << 8;
+    else std::memcpy(&v, src, 4);
+    if (v >= vertexCount) {
+      p.add(where, fmt::format("index {} at position {} is not below the vertex count {}", v, i, vertexCount));
       return {};
     }
+    out[i] = v;
   }
   if (out.size() % 3 != 0) p.add(where, fmt::format("has {} indices, not a multiple of 3", out.size()));
   return out;

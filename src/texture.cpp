@@ -14,6 +14,28 @@
 
 namespace lightpack {
 
+namespace {
+
+// Every PNG chunk must lie inside the file. stb_image sizes its buffer from a chunk's declared
+// length before reading it, so a 300-byte file declaring a 1.7 GB IDAT made it allocate 1.7 GB
+// (found by fuzz/run.sh; kept in fuzz/regressions/texture/).
+void checkPngChunks(std::span<const unsigned char> bytes, const std::string& name) {
+  std::size_t at = 8;
+  while (at + 12 <= bytes.size()) {
+    const std::uint64_t length = (std::uint64_t(bytes[at]) << 24) | (std::uint64_t(bytes[at + 1]) << 16) |
+                                 (std::uint64_t(bytes[at + 2]) << 8) | std::uint64_t(bytes[at + 3]);
+    const std::string type(reinterpret_cast<const char*>(bytes.data() + at + 4), 4);
+    if (at + 12 + length > bytes.size()) {
+      throw Error(fmt::format("{}: corrupt PNG (chunk \"{}\" of {} bytes runs past the end of the file)", name, type, length));
+    }
+    if (type == "IEND") return;
+    at += 12 + static_cast<std::size_t>(length);
+  }
+  throw Error(fmt::format("{}: corrupt PNG (it ends before its IEND chunk)", name));
+}
+
+}  // namespace
+
 TextureData loadTexture(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
@@ -39,6 +61,7 @@ TextureData decodeTexture(const unsigned char* data, std::size_t size, const std
 
   const int length = static_cast<int>(bytes.size());
   int w = 0, h = 0, channels = 0;
+  if (isPng) checkPngChunks(bytes, name);
   if (isPng && bytes.size() >= 24) {
     // The size cap is checked on the IHDR chunk itself: stb_image refuses absurd sizes with an
     // unhelpful "unknown image type".
