@@ -126,16 +126,6 @@ Scene planeScene(const Light& light) {
   return scene;
 }
 
-void showPacked(const Light& light) {
-  const PackedLight p = pack(light);
-  ImGui::Text("lightPositions[0]      = (%.3g, %.3g, %.3g, %.3g)", p.position.x, p.position.y, p.position.z, p.position.w);
-  ImGui::Text("lightColors[0]         = (%.3g, %.3g, %.3g, %.3g)", p.color.x, p.color.y, p.color.z, p.color.w);
-  ImGui::Text("spotlightDirections[0] = (%.3g, %.3g, %.3g, %.3g)", p.spotDirection.x, p.spotDirection.y,
-              p.spotDirection.z, p.spotDirection.w);
-  ImGui::Text("lightAttenuations[0]   = (%.3g, %.3g, %.3g, %.3g)", p.attenuation.x, p.attenuation.y, p.attenuation.z,
-              p.attenuation.w);
-}
-
 }  // namespace
 
 int runAttenuationExplorer(const ui::ScriptOptions& script) {
@@ -193,13 +183,12 @@ int runAttenuationExplorer(const ui::ScriptOptions& script) {
     ImGui::Text("f x max(color x intensity) < 1/256  beyond d = %.4g", below256);
     ImGui::Text("f x max(color x intensity) < 1/1024 beyond d = %.4g", below1024);
     ImGui::Separator();
-    ImGui::Text("What the shader receives (classic layout):");
-    showPacked(shown);
+    ui::showPackedLight(pack(shown));
     ImGui::End();
 
     scene.lights = {shown};
     renderer->setLights(scene.lights);
-    const glm::ivec4 rect{static_cast<int>(kPanel), 0, size.x - static_cast<int>(kPanel), size.y};
+    const glm::ivec4 rect = ui::viewRectRightOf(kPanel, size);
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     view.draw(*renderer, scene.camera, rect);

@@ -149,20 +149,12 @@ int runSpotlightExplorer(const ui::ScriptOptions& script) {
       ImGui::TextWrapped("Fade: spotF falls linearly in cosine from 1 at the inner angle to 0 at the outer angle.");
     }
     ImGui::Separator();
-    ImGui::Text("What the shader receives (classic layout):");
-    ImGui::Text("lightPositions[0]      = (%.3g, %.3g, %.3g, %.3g)", packed.position.x, packed.position.y,
-                packed.position.z, packed.position.w);
-    ImGui::Text("lightColors[0]         = (%.3g, %.3g, %.3g, %.5g)", packed.color.x, packed.color.y, packed.color.z,
-                packed.color.w);
-    ImGui::Text("spotlightDirections[0] = (%.3g, %.3g, %.3g, %.5g)", packed.spotDirection.x, packed.spotDirection.y,
-                packed.spotDirection.z, packed.spotDirection.w);
-    ImGui::Text("lightAttenuations[0]   = (%.3g, %.3g, %.3g, %.3g)", packed.attenuation.x, packed.attenuation.y,
-                packed.attenuation.z, packed.attenuation.w);
+    ui::showPackedLight(packed);
     ImGui::End();
 
     scene.lights = {shown};
     renderer->setLights(scene.lights);
-    const glm::ivec4 rect{static_cast<int>(kPanel), 0, size.x - static_cast<int>(kPanel), size.y};
+    const glm::ivec4 rect = ui::viewRectRightOf(kPanel, size);
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     view.draw(*renderer, scene.camera, rect);

@@ -161,6 +161,21 @@ void SceneView::present(gl::Program& program, glm::ivec4 rect) {
   glUseProgram(0);
 }
 
+glm::ivec4 viewRectRightOf(float panelWidth, glm::ivec2 window) {
+  const int panel = static_cast<int>(panelWidth);
+  return {panel, 0, std::max(window.x - panel, 1), window.y};
+}
+
+void showPackedLight(const PackedLight& p) {
+  ImGui::Text("What the shader receives (classic layout):");
+  ImGui::Text("lightPositions[0]      = (%.3g, %.3g, %.3g, %.3g)", p.position.x, p.position.y, p.position.z, p.position.w);
+  ImGui::Text("lightColors[0]         = (%.3g, %.3g, %.3g, %.5g)", p.color.x, p.color.y, p.color.z, p.color.w);
+  ImGui::Text("spotlightDirections[0] = (%.3g, %.3g, %.3g, %.5g)", p.spotDirection.x, p.spotDirection.y,
+              p.spotDirection.z, p.spotDirection.w);
+  ImGui::Text("lightAttenuations[0]   = (%.3g, %.3g, %.3g, %.3g)", p.attenuation.x, p.attenuation.y, p.attenuation.z,
+              p.attenuation.w);
+}
+
 void printView(glm::ivec4 rect, glm::ivec2 window, const Camera& camera) {
   const auto v3 = [](glm::vec3 v) { return fmt::format("[{}, {}, {}]", v.x, v.y, v.z); };
   std::printf("{\"view\": [%d, %d, %d, %d], \"window\": [%d, %d], \"camera\": {\"type\": \"%s\", \"position\": %s, "

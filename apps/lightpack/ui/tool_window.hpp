@@ -7,6 +7,7 @@
 #include "lightpack/gl/objects.hpp"
 #include "lightpack/gl/program.hpp"
 #include "lightpack/gl/renderer.hpp"
+#include "lightpack/packing.hpp"
 
 #include <CLI/CLI.hpp>
 #include <glm/vec2.hpp>
@@ -83,5 +84,11 @@ class SceneView {
 
 /// {"view": [x, y, w, h], "window": [w, h], "camera": {...}}: for tests that probe pixels.
 void printView(glm::ivec4 rect, glm::ivec2 window, const Camera& camera);
+
+/// The window right of a control panel `panelWidth` pixels wide: where the tools' 3D view goes.
+glm::ivec4 viewRectRightOf(float panelWidth, glm::ivec2 window);
+
+/// The four vec4 of the classic layout the shader receives for `light`, as ImGui text.
+void showPackedLight(const PackedLight& light);
 
 }  // namespace lightpack::ui

@@ -328,7 +328,7 @@ int runViewer(const std::string& scenePath, const std::string& rendererName, con
     renderer->setLights(shown);
     renderer->setAmbient(v.scene.ambient);
     const Camera camera = v.orbit.apply(v.scene.camera);
-    const glm::ivec4 rect{static_cast<int>(kPanel), 0, size.x - static_cast<int>(kPanel), size.y};
+    const glm::ivec4 rect = ui::viewRectRightOf(kPanel, size);
     glClearColor(0, 0, 0, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     if (v.heatMap) view.drawLightCounts(*renderer, camera, rect, 16);
