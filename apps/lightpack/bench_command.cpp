@@ -52,7 +52,7 @@ double median(std::vector<double> v) {
 std::function<int()> addBench(CLI::App& app) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* command = app.add_subcommand("bench", "Frame-time sweeps over the grid scene");
-  command->add_option("--renderers", args->renderers, "Comma-separated: forward, bruteforce, clustered")
+  command->add_option("--renderers,--renderer", args->renderers, "Comma-separated: forward, bruteforce, clustered")
       ->capture_default_str();
   command->add_option("--lights", args->lights, "Comma-separated light counts")->capture_default_str();
   command->add_option("--size", args->size, "Image size WxH")->capture_default_str();
