@@ -16,7 +16,8 @@ for target in scene_json obj gltf texture lights; do
   work=build/fuzz/corpus/$target artifacts=build/fuzz/artifacts/$target
   mkdir -p "$work" "$artifacts"
   log=build/fuzz/$target.log
-  if build/fuzz/fuzz/fuzz_$target -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 -print_final_stats=1 \
+  # A fixed seed makes a run repeatable (the same mutations in the same order).
+  if build/fuzz/fuzz/fuzz_$target -seed="${LIGHTPACK_FUZZ_SEED:-1}" -max_total_time="$seconds" -timeout=1 -rss_limit_mb=2048 -print_final_stats=1 \
        -artifact_prefix="$artifacts/" "$work" "fuzz/corpus/$target" > "$log" 2>&1; then
     result=clean
   else
