@@ -14,7 +14,8 @@ void emit(LogLevel level, const std::string& message) {
   if (currentSink) {
     currentSink(level, message);
   } else {
-    std::fprintf(stderr, "lightpack: %s%s\n", level == LogLevel::Warning ? "warning: " : "", message.c_str());
+    (void)level;  // warnings are the only level; sinks receive it so that more can follow
+    std::fprintf(stderr, "lightpack: warning: %s\n", message.c_str());
   }
 }
 
@@ -27,7 +28,6 @@ LogSink setLogSink(LogSink sink) {
   return previous;
 }
 
-void logInfo(const std::string& message) { emit(LogLevel::Info, message); }
 void logWarning(const std::string& message) { emit(LogLevel::Warning, message); }
 
 }  // namespace lightpack

@@ -7,14 +7,13 @@
 
 namespace lightpack {
 
-enum class LogLevel { Info, Warning };
+enum class LogLevel { Warning };
 
 using LogSink = std::function<void(LogLevel, const std::string&)>;
 
 /// Replaces the sink; returns the previous one. An empty sink restores the default.
 LogSink setLogSink(LogSink sink);
 
-void logInfo(const std::string& message);
 void logWarning(const std::string& message);
 
 }  // namespace lightpack

@@ -27,8 +27,6 @@ void GLTest::SetUpTestSuite() {
   }
 }
 
-void GLTest::TearDownTestSuite() {}
-
 void GLTest::SetUp() {
   context_->makeCurrent();
   debugErrors.clear();

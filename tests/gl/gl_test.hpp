@@ -16,7 +16,6 @@ namespace lightpack::testing {
 class GLTest : public ::testing::Test {
  public:
   static void SetUpTestSuite();
-  static void TearDownTestSuite();
 
  protected:
   void SetUp() override;

@@ -157,6 +157,7 @@ TEST_F(ProgramGLTest, DeferredUpdatesUploadOnlyWhatChanged) {
   GLint count = 0;
   glGetUniformiv(program.id(), program.uniform("lightCount")->location, &count);
   EXPECT_EQ(count, 2);
+  EXPECT_EQ(program.uploadCalls(), 7) << "the test hook: 6 calls, then 0, 0, then 1";
 }
 
 TEST_F(ProgramGLTest, ProgramsAreMoveOnlyAndFreedOnce) {
