@@ -9,6 +9,7 @@ add_library(lightpack_ui STATIC
   ui/plot.cpp
   explore/attenuation_explorer.cpp
   explore/spotlight_explorer.cpp
+  explore/explorer_frame.cpp
   view/viewer.cpp
 )
 target_include_directories(lightpack_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

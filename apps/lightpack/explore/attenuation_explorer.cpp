@@ -186,17 +186,7 @@ int runAttenuationExplorer(const ui::ScriptOptions& script) {
     ui::showPackedLight(pack(shown));
     ImGui::End();
 
-    scene.lights = {shown};
-    renderer->setLights(scene.lights);
-    const glm::ivec4 rect = ui::viewRectRightOf(kPanel, size);
-    glClearColor(0, 0, 0, 1);
-    glClear(GL_COLOR_BUFFER_BIT);
-    view.draw(*renderer, scene.camera, rect);
-    if (script.printView && !printed) {
-      ui::printView(rect, size, scene.camera);
-      printed = true;
-    }
-    window.endFrame();
+    finishExplorerFrame(window, view, *renderer, scene, shown, kPanel, script, printed);
   }
   return cli::kSuccess;
 }
