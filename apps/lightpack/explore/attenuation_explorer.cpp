@@ -149,9 +149,7 @@ int runAttenuationExplorer(const ui::ScriptOptions& script) {
 
   while (window.beginFrame()) {
     const glm::ivec2 size = window.framebufferSize();
-    ImGui::SetNextWindowPos({0, 0});
-    ImGui::SetNextWindowSize({kPanel, static_cast<float>(size.y)});
-    ImGui::Begin("Attenuation", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+    ui::beginSidePanel("Attenuation", kPanel, size);
     ImGui::TextWrapped("f = min(1, 1 / (d (d A2 + A1) + A0)): Horner's rule, clamped to at most 1.");
     if (ImGui::BeginCombo("preset", "by range")) {
       for (const Preset& p : kPresets) {

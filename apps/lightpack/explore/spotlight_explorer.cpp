@@ -116,9 +116,7 @@ int runSpotlightExplorer(const ui::ScriptOptions& script) {
 
   while (window.beginFrame()) {
     const glm::ivec2 size = window.framebufferSize();
-    ImGui::SetNextWindowPos({0, 0});
-    ImGui::SetNextWindowSize({kPanel, static_cast<float>(size.y)});
-    ImGui::Begin("Spotlight", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+    ui::beginSidePanel("Spotlight", kPanel, size);
     ImGui::TextWrapped("spotF = clamp((spotDot - cosOuter) / (cosInner - cosOuter), 0, 1), spotDot = dot(-L, axis)");
     ImGui::SliderFloat("outerAngle", &state.outerAngle, 0.5f, 90.0f, "%.3g deg");
     ImGui::BeginDisabled(state.hardEdge);

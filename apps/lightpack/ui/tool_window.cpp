@@ -161,6 +161,12 @@ void SceneView::present(gl::Program& program, glm::ivec4 rect) {
   glUseProgram(0);
 }
 
+void beginSidePanel(const char* title, float width, glm::ivec2 window) {
+  ImGui::SetNextWindowPos({0, 0});
+  ImGui::SetNextWindowSize({width, static_cast<float>(window.y)});
+  ImGui::Begin(title, nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+}
+
 glm::ivec4 viewRectRightOf(float panelWidth, glm::ivec2 window) {
   const int panel = static_cast<int>(panelWidth);
   return {panel, 0, std::max(window.x - panel, 1), window.y};

@@ -85,6 +85,10 @@ class SceneView {
 /// {"view": [x, y, w, h], "window": [w, h], "camera": {...}}: for tests that probe pixels.
 void printView(glm::ivec4 rect, glm::ivec2 window, const Camera& camera);
 
+/// Begins the tools' fixed control panel: an ImGui window at the left edge, full height (pair it
+/// with ImGui::End()).
+void beginSidePanel(const char* title, float width, glm::ivec2 window);
+
 /// The window right of a control panel `panelWidth` pixels wide: where the tools' 3D view goes.
 glm::ivec4 viewRectRightOf(float panelWidth, glm::ivec2 window);
 

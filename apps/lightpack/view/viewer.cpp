@@ -299,9 +299,7 @@ int runViewer(const std::string& scenePath, const std::string& rendererName, con
     // ImGui 1.86 indexes keys by the backend's key codes (GLFW here).
     if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_S)) v.save(v.path);
 
-    ImGui::SetNextWindowPos({0, 0});
-    ImGui::SetNextWindowSize({kPanel, static_cast<float>(size.y)});
-    ImGui::Begin("Lights", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+    ui::beginSidePanel("Lights", kPanel, size);
     lightPanel(v);
     ImGui::End();
 
