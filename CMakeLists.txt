@@ -36,6 +36,7 @@ find_package(glm REQUIRED)
 find_package(fmt REQUIRED)
 
 add_subdirectory(src)
+add_subdirectory(bench)
 if(LIGHTPACK_BUILD_GL)
   add_subdirectory(apps/lightpack)
 endif()

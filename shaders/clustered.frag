@@ -72,6 +72,6 @@ void main() {
   color = vec4(evaluated, affecting, 0.0, 1.0);
 #else
   vec3 base = baseColor * texture(tex, vec3(v_texCoord, texLayer)).rgb;
-  color = vec4(ambient * base + diffuse * base + specular * specularColor, 1.0);
+  color = vec4(lp_combine(ambient, base, diffuse, specular, specularColor), 1.0);
 #endif
 }

@@ -1,6 +1,6 @@
 #version 330 core
 // The lecture's forward shader: every light in the classic uniform arrays, Blinn-Phong ambient +
-// diffuse + specular, base colour from a layer of a 2D array texture (DESIGN §1).
+// diffuse + specular, base colour from a layer of a 2D array texture (docs/lighting-model.md).
 #include "lightpack/lights.glsl"
 
 uniform vec3 eyePos;
@@ -23,10 +23,8 @@ void main() {
   vec3 N = lp_safeNormalize(v_normal);
   float affecting = 0.0;
   for (int i = 0; i < lightCount; ++i) {
-    vec3 L;
-    float k = lp_lightFactor(v_worldPos, lightPositions[i], lightColors[i], spotlightDirections[i],
-                             lightAttenuations[i], L);
-    affecting += float(k > 0.0 && dot(N, L) > 0.0 && max(lightColors[i].r, max(lightColors[i].g, lightColors[i].b)) > 0.0);
+    affecting += lp_lightAffects(v_worldPos, N, lightPositions[i], lightColors[i], spotlightDirections[i],
+                                 lightAttenuations[i]);
   }
   color = vec4(float(lightCount), affecting, 0.0, 1.0);
 #else

@@ -7,6 +7,7 @@ find_package(TinyGLTF REQUIRED)
 
 # lightpack::core — lights, packing, the CPU reference, scenes. No OpenGL in here.
 add_library(lightpack_core STATIC
+  file_io.cpp
   light.cpp
   packing.cpp
   shading.cpp
@@ -19,8 +20,6 @@ add_library(lightpack_core STATIC
   texture.cpp
   scene_assets.cpp
   clustering.cpp
-  heat_map.cpp
-  grid_scene.cpp
   gltf_import.cpp
   gltf_export.cpp
 )
@@ -61,6 +60,7 @@ add_library(lightpack_gl STATIC
   gl/light_uniforms.cpp
   gl/scene_geometry.cpp
   gl/renderer.cpp
+  gl/presenter.cpp
   gl/forward_renderer.cpp
   gl/clustered_renderer.cpp
   ${embedded}

@@ -3,6 +3,7 @@
 #include "lightpack/gltf.hpp"
 
 #include "lightpack/error.hpp"
+#include "lightpack/file_io.hpp"
 #include "lightpack/scene_io.hpp"
 
 #include <fmt/format.h>
@@ -82,8 +83,7 @@ constexpr int kFloat = 5126, kUInt = 5125, kArrayBuffer = 34962, kElementBuffer 
 
 std::vector<std::string> writeGltf(const Scene& scene, const SceneAssets& assets, const fs::path& path, bool embed) {
   std::vector<std::string> warnings;
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = lowercaseExtension(path);
   if (ext != ".gltf" && ext != ".glb") throw Error(fmt::format("{}: write .gltf or .glb", path.string()));
   const bool binary = ext == ".glb";
 

@@ -3,7 +3,9 @@
 #include "lightpack/gltf.hpp"
 
 #include "lightpack/error.hpp"
+#include "lightpack/file_io.hpp"
 #include "lightpack/scene_io.hpp"
+#include "problem_list.hpp"
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -28,8 +30,7 @@ namespace lightpack {
 using Json = nlohmann::json;
 
 bool isGltfPath(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = lowercaseExtension(path);
   return ext == ".gltf" || ext == ".glb";
 }
 
@@ -37,16 +38,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Problems {
-  std::string file;
-  std::vector<std::string> list;
-  void add(const std::string& where, const std::string& what) {
-    list.push_back(fmt::format("{}: {}{}{}", file, where, where.empty() ? "" : " ", what));
-  }
-  void throwIfAny() const {
-    if (!list.empty()) throw SceneError(list);
-  }
-};
+using Problems = ProblemList;
 
 std::vector<unsigned char> readFile(const fs::path& path, const std::string& name) {
   std::error_code ec;
@@ -473,7 +465,7 @@ struct Loaded {
 };
 
 Loaded loadModel(const std::vector<unsigned char>& bytes, bool binary, const fs::path& baseDirIn, const std::string& name) {
-  Problems p{name, {}};
+  Problems p(name);
   const std::string text = jsonText(bytes, binary, p);
   Json root;
   try {
@@ -626,8 +618,7 @@ void appendTransformed(MeshData& into, const MeshData& part, const glm::mat4& wo
 }  // namespace
 
 GltfScene loadGltf(const fs::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = lowercaseExtension(path);
   return loadGltfFromMemory(readFile(path, path.string()), ext == ".glb", path.parent_path(), path.string());
 }
 
@@ -635,7 +626,7 @@ GltfScene loadGltfFromMemory(const std::vector<unsigned char>& bytes, bool binar
                              const std::string& name) {
   Loaded loaded = loadModel(bytes, binary, baseDir, name);
   const tinygltf::Model& m = loaded.model;
-  Problems p{name, {}};
+  Problems p(name);
   GltfScene out;
   out.warnings = loaded.warnings;
   Scene& scene = out.scene;

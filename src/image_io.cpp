@@ -1,15 +1,14 @@
 #include "lightpack/image_io.hpp"
 
 #include "lightpack/error.hpp"
+#include "lightpack/file_io.hpp"
 
 #include <fmt/format.h>
 #include <stb_image.h>
 #include <stb_image_write.h>
 #include <tinyexr.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -19,8 +18,7 @@
 namespace lightpack {
 
 ImageFormat imageFormatFor(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = lowercaseExtension(path);
   if (ext == ".png") return ImageFormat::Png;
   if (ext == ".exr") return ImageFormat::Exr;
   if (ext == ".pfm") return ImageFormat::Pfm;
@@ -76,24 +74,14 @@ void writeImage(const std::filesystem::path& path, const Image& image) {
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
     throw Error(fmt::format("{}: image has no pixels or a wrong size", path.string()));
   }
-  // Same folder, so the rename is atomic; the extension stays last for tinyexr and stb.
-  std::filesystem::path temporary = path;
-  temporary.replace_filename(fmt::format(".{}.partial-{}{}", path.stem().string(), ::getpid(),
-                                         path.extension().string()));
-  try {
+  writeAtomically(path, [&](const std::filesystem::path& temporary) {
     switch (format) {
       case ImageFormat::Png: writePng(temporary, image); break;
       case ImageFormat::Exr: writeExr(temporary, image); break;
       case ImageFormat::Pfm: writePfm(temporary, image); break;
     }
-    std::error_code ec;
-    std::filesystem::rename(temporary, path, ec);
-    if (ec) throw Error(fmt::format("{}: could not write ({})", path.string(), ec.message()));
-  } catch (...) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
-    throw;
-  }
+    return true;
+  });
 }
 
 Image readPfm(const std::filesystem::path& path) {

@@ -77,14 +77,7 @@ void LightManager::write(int index, LightArray which, glm::vec4 value) {
   glm::vec4& stored = arrays_[at(which)][static_cast<std::size_t>(index)];
   if (stored == value) return;
   stored = value;
-  std::optional<DirtyRange>& range = dirty_[at(which)];
-  if (!range) {
-    range = DirtyRange{index, 1};
-  } else {
-    const int first = std::min(range->first, index);
-    const int end = std::max(range->first + range->count, index + 1);
-    range = DirtyRange{first, end - first};
-  }
+  markDirty(dirty_[at(which)], index, 1);
 }
 
 void LightManager::writePacked(int index, const PackedLight& value) {

@@ -7,6 +7,7 @@
 #include <glm/gtc/constants.hpp>
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -122,6 +123,33 @@ void generateSmoothNormals(MeshData& mesh) {
     const float len = glm::length(n);
     mesh.normals[i] = len > 0 ? n / len : glm::vec3(0, 1, 0);
   }
+}
+
+namespace {
+struct BuiltinMesh {
+  const char* name;
+  MeshData (*make)();
+};
+// The one list of built-in meshes: the scene reader, the asset loader and messages use it.
+const BuiltinMesh kBuiltinMeshes[] = {
+    {"plane", makePlane}, {"cube", makeCube}, {"sphere", [] { return makeSphere(); }}};
+}  // namespace
+
+std::vector<std::string> builtinMeshNames() {
+  std::vector<std::string> names;
+  for (const BuiltinMesh& m : kBuiltinMeshes) names.emplace_back(m.name);
+  return names;
+}
+
+bool isBuiltinMesh(std::string_view name) {
+  return std::any_of(std::begin(kBuiltinMeshes), std::end(kBuiltinMeshes), [&](const BuiltinMesh& m) { return name == m.name; });
+}
+
+MeshData makeBuiltinMesh(std::string_view name) {
+  for (const BuiltinMesh& m : kBuiltinMeshes) {
+    if (name == m.name) return m.make();
+  }
+  throw Error(fmt::format("\"{}\" is not a built-in mesh", name));
 }
 
 MeshData loadObj(const std::filesystem::path& path) {

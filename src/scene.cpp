@@ -51,10 +51,6 @@ std::vector<Problem> validate(const Camera& c) {
   return problems;
 }
 
-bool isBuiltinMesh(const std::string& mesh) {
-  return std::find(std::begin(kBuiltinMeshes), std::end(kBuiltinMeshes), mesh) != std::end(kBuiltinMeshes);
-}
-
 glm::mat4 SceneObject::worldMatrix() const {
   if (matrix) return *matrix;
   glm::mat4 m = glm::translate(glm::mat4(1), position);

@@ -14,10 +14,9 @@ SceneAssets loadAssets(const Scene& scene, const std::string& sceneName) {
     const std::string& mesh = scene.objects[i].mesh;
     if (assets.meshes.contains(mesh)) continue;
     try {
-      if (mesh == "plane") assets.meshes[mesh] = makePlane();
-      else if (mesh == "cube") assets.meshes[mesh] = makeCube();
-      else if (mesh == "sphere") assets.meshes[mesh] = makeSphere();
-      else {
+      if (isBuiltinMesh(mesh)) {
+        assets.meshes[mesh] = makeBuiltinMesh(mesh);
+      } else {
         const auto file = resolveInside(scene.baseDir, mesh, fmt::format("objects[{}].mesh", i));
         assets.meshes[mesh] = isGltfPath(file) ? loadGltfMesh(file) : loadObj(file);
       }

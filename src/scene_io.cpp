@@ -1,5 +1,8 @@
 #include "lightpack/scene_io.hpp"
 
+#include "lightpack/file_io.hpp"
+#include "problem_list.hpp"
+
 #include <fmt/format.h>
 #include <glm/matrix.hpp>
 #include <nlohmann/json.hpp>
@@ -11,7 +14,6 @@
 #include <regex>
 #include <set>
 #include <sstream>
-#include <unistd.h>
 
 namespace lightpack {
 
@@ -56,12 +58,10 @@ const char* typeName(const Json& j) {
 // Reads one scene, collecting every problem instead of stopping at the first.
 class Reader {
  public:
-  explicit Reader(std::string_view fileName) : file_(fileName) {}
+  explicit Reader(std::string_view fileName) : problems_(std::string(fileName)) {}
 
-  void problem(const std::string& where, const std::string& message) {
-    problems_.push_back(fmt::format("{}: {}{}{}", file_, where, where.empty() ? "" : " ", message));
-  }
-  const std::vector<std::string>& problems() const { return problems_; }
+  void problem(const std::string& where, const std::string& message) { problems_.add(where, message); }
+  const ProblemList& problems() const { return problems_; }
 
   // Reports keys of `object` that are not in `allowed`, with a suggestion when one is close.
   void onlyKeys(const Json& object, const std::string& where, std::initializer_list<const char*> allowed,
@@ -144,8 +144,7 @@ class Reader {
   }
 
  private:
-  std::string file_;
-  std::vector<std::string> problems_;
+  ProblemList problems_;
 };
 
 void readCamera(Reader& r, const Json& j, Camera& camera) {
@@ -372,7 +371,7 @@ Scene parseScene(std::string_view text, const std::filesystem::path& baseDir, st
       }
     }
   }
-  if (!r.problems().empty()) throw SceneError(r.problems());
+  r.problems().throwIfAny();
   return scene;
 }
 
@@ -521,7 +520,7 @@ Scene applySetting(const Scene& scene, const std::string& name, const std::strin
       try {
         parsed = Json::parse("[" + value + "]");
       } catch (const Json::parse_error&) {
-        throw SceneError({fmt::format("--set {}: \"{}\" is neither JSON nor a list of numbers", name, value)});
+        throw SceneError({fmt::format("{}: \"{}\" is neither JSON nor a list of numbers", name, value)});
       }
     } else {
       parsed = value;  // a bare word: a string
@@ -540,47 +539,28 @@ Scene applySetting(const Scene& scene, const std::string& name, const std::strin
     parts.push_back(*it);
   }
   if (parts.empty() || consumed != name.size() || parts.back()[1].length() == 0) {
-    throw SceneError({fmt::format("--set {}: not a path like lights[0].intensity", name)});
+    throw SceneError({fmt::format("{}: not a path like lights[0].intensity", name)});
   }
   for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
     if (parts[i][1].length() > 0) {
       walked += (walked.empty() ? "" : ".") + parts[i][1].str();
       if (!node->is_object() || !node->contains(parts[i][1].str())) {
-        throw SceneError({fmt::format("--set {}: the scene has no {}", name, walked)});
+        throw SceneError({fmt::format("{}: the scene has no {}", name, walked)});
       }
       node = &(*node)[parts[i][1].str()];
     } else {
       const std::size_t index = std::stoul(parts[i][2].str());
       if (!node->is_array() || index >= node->size()) {
-        throw SceneError({fmt::format("--set {}: {} has no element {}", name, walked, index)});
+        throw SceneError({fmt::format("{}: {} has no element {}", name, walked, index)});
       }
       walked += "[" + parts[i][2].str() + "]";
       node = &(*node)[index];
     }
   }
-  if (!node->is_object()) throw SceneError({fmt::format("--set {}: {} is not an object", name, walked)});
+  if (!node->is_object()) throw SceneError({fmt::format("{}: {} is not an object", name, walked)});
   (*node)[parts.back()[1].str()] = parsed;
-  Scene edited = parseScene(root.dump(), scene.baseDir, "--set " + name + "=" + value);
+  Scene edited = parseScene(root.dump(), scene.baseDir, name + "=" + value);
   return edited;
-}
-
-void writeText(const std::filesystem::path& path, const std::string& text) {
-  std::filesystem::path temporary = path;
-  temporary += fmt::format(".partial-{}", ::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text;
-    if (!out.flush()) {
-      std::filesystem::remove(temporary);
-      throw Error(fmt::format("{}: cannot write", path.string()));
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) {
-    std::filesystem::remove(temporary, ec);
-    throw Error(fmt::format("{}: cannot write ({})", path.string(), ec.message()));
-  }
 }
 
 }  // namespace lightpack

@@ -20,7 +20,7 @@ add_executable(lightpack_unit_tests
 find_program(GLTFPACK gltfpack REQUIRED)
 target_compile_definitions(lightpack_unit_tests PRIVATE LIGHTPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLTFPACK="${GLTFPACK}")
 target_include_directories(lightpack_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
-target_link_libraries(lightpack_unit_tests PRIVATE lightpack::core GTest::gtest_main lightpack_warnings)
+target_link_libraries(lightpack_unit_tests PRIVATE lightpack::core lightpack_bench_scene GTest::gtest_main lightpack_warnings)
 gtest_discover_tests(lightpack_unit_tests DISCOVERY_MODE PRE_TEST)
 add_test(NAME CoreHasNoOpenGLDependency
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/core_has_no_gl.cmake)
@@ -41,7 +41,7 @@ add_executable(lightpack_gl_tests
 )
 target_compile_definitions(lightpack_gl_tests PRIVATE LIGHTPACK_TEST_SHADER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders"
                            LIGHTPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(lightpack_gl_tests PRIVATE lightpack::gl GTest::gtest_main lightpack_warnings)
+target_link_libraries(lightpack_gl_tests PRIVATE lightpack::gl lightpack_bench_scene GTest::gtest_main lightpack_warnings)
 gtest_discover_tests(lightpack_gl_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl)
 
 # Every shipped shader, assembled as Program assembles it, passes the reference compiler.

@@ -27,5 +27,5 @@ add_executable(lightpack
   view_command.cpp
   convert_command.cpp
 )
-target_link_libraries(lightpack PRIVATE lightpack_ui lightpack::gl CLI11::CLI11 fmt::fmt lightpack_warnings)
+target_link_libraries(lightpack PRIVATE lightpack_ui lightpack::gl lightpack_bench_scene CLI11::CLI11 fmt::fmt lightpack_warnings)
 install(TARGETS lightpack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

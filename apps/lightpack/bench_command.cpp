@@ -7,7 +7,7 @@
 #include "lightpack/gl/context.hpp"
 #include "lightpack/gl/light_uniforms.hpp"
 #include "lightpack/gl/renderer.hpp"
-#include "lightpack/grid_scene.hpp"
+#include "bench/grid_scene.hpp"
 #include "lightpack/mesh.hpp"
 
 #include <epoxy/gl.h>
@@ -98,7 +98,7 @@ std::function<int()> addBench(CLI::App& app) {
       const Scene original = makeGridScene(n);
       Scene scene = original;
       for (const gl::RendererKind kind : kinds) {
-        if (kind == gl::RendererKind::Forward && gl::classicLayoutVectors(n) + 16 > budget) {
+        if (kind == gl::RendererKind::Forward && !gl::fitsUniformBudget(n, budget)) {
           if (!args->json) {
             std::printf("| forward | %d | — | — | — | — | — | does not fit %d uniform vec4 |\n", n, budget);
           }

@@ -2,6 +2,7 @@
 
 #include "lightpack/error.hpp"
 #include "lightpack/gl/context.hpp"
+#include "lightpack/gl/renderer.hpp"
 #include "lightpack/scene_io.hpp"
 
 #include <cstdio>
@@ -20,6 +21,12 @@ glm::ivec2 parseSize(const std::string& text) {
     throw UsageError("--size " + text + " must be 1 to 16384 on a side");
   }
   return {w, h};
+}
+
+std::vector<std::string> rendererChoices() {
+  std::vector<std::string> names(gl::kRendererNames.begin(), gl::kRendererNames.end());
+  names.emplace_back("auto");
+  return names;
 }
 
 void printError(const std::string& command, const std::string& message) {

@@ -1,29 +1,32 @@
 // The small layer the `lightpack` subcommands share: exit codes, argument parsing, messages.
 #pragma once
 
+#include "ui/exit_codes.hpp"
+
 #include <CLI/CLI.hpp>
 #include <glm/vec2.hpp>
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace lightpack::cli {
 
-/// DESIGN §5: 0 success, 1 bad input (with a message), 2 usage error, 3 no usable OpenGL.
-enum ExitCode : int { kSuccess = 0, kBadInput = 1, kUsage = 2, kNoOpenGL = 3 };
-
-/// A usage error found after CLI11 parsed the line (exit 2).
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+// Exit codes and UsageError live in the tool layer, which throws them (docs/command-line.md).
+using ui::ExitCode;
+using ui::UsageError;
+using ui::kSuccess, ui::kBadInput, ui::kUsage, ui::kNoOpenGL;
 
 /// "1280x720" -> (1280, 720); 1..16384 on a side, else UsageError.
 glm::ivec2 parseSize(const std::string& text);
 
+/// --renderer's choices: the library's renderer names and "auto".
+std::vector<std::string> rendererChoices();
+
 /// Prints "lightpack <command>: <message>" on standard error.
 void printError(const std::string& command, const std::string& message);
 
-/// Runs a command body, turning lightpack's exceptions into DESIGN §5's exit codes.
+/// Runs a command body, turning lightpack's exceptions into exit codes (docs/command-line.md).
 int runGuarded(const std::string& command, const std::function<int()>& body);
 
 // Each subcommand registers itself and returns the function that runs it once parsed.

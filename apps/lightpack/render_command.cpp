@@ -4,7 +4,6 @@
 #include "lightpack/error.hpp"
 #include "lightpack/gl/context.hpp"
 #include "lightpack/gl/renderer.hpp"
-#include "lightpack/heat_map.hpp"
 #include "lightpack/image_io.hpp"
 #include "lightpack/scene_assets.hpp"
 #include "lightpack/scene_io.hpp"
@@ -12,6 +11,7 @@
 #include <epoxy/gl.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 
@@ -37,7 +37,7 @@ std::function<int()> addRender(CLI::App& app) {
   command->add_option("--renderer", args->renderer,
                       "forward (the lecture's uniform arrays), clustered (thousands of lights), bruteforce, or "
                       "auto (forward while the lights fit 8, clustered above)")
-      ->check(CLI::IsMember({"forward", "clustered", "bruteforce", "auto"}))
+      ->check(CLI::IsMember(rendererChoices()))
       ->capture_default_str();
   command->add_option("--debug", args->debug,
                       "light-count: a heat map of the lights each pixel evaluates (.pfm/.exr: R = evaluated, "
@@ -73,13 +73,18 @@ std::function<int()> addRender(CLI::App& app) {
     try {
       renderer = gl::makeRenderer(kind, scene, assets);
     } catch (const Error& e) {
-      throw Error(fmt::format("{}: {}", args->scene, e.what()));
+      const bool forward = kind == gl::RendererKind::Forward;
+      throw Error(fmt::format("{}: {}{}", args->scene, e.what(), forward ? " (try --renderer clustered, or auto)" : ""));
     }
     Image image;
     if (args->debug == "light-count") {
-      const Image counts = renderer->renderLightCounts(scene.camera, size);
-      const float most = maxCount(counts);
-      image = imageFormatFor(args->output) == ImageFormat::Png ? heatMap(counts, most) : counts;
+      float most = 0;
+      if (imageFormatFor(args->output) == ImageFormat::Png) {
+        image = renderer->renderHeatMap(scene.camera, size, 0, &most);
+      } else {
+        image = renderer->renderLightCounts(scene.camera, size);
+        for (std::size_t p = 0; p < image.rgba.size(); p += 4) most = std::max(most, image.rgba[p]);
+      }
       std::printf("light count: at most %g lights evaluated per pixel\n", static_cast<double>(most));
     } else {
       image = renderer->render(scene.camera, size);

@@ -13,6 +13,7 @@
 // kDarkLight, which adds exactly nothing.
 #pragma once
 
+#include "lightpack/dirty_range.hpp"
 #include "lightpack/light.hpp"
 #include "lightpack/packing.hpp"
 
@@ -37,13 +38,6 @@ struct LightHandle {
 /// The four uniform arrays of the classic layout, plus lightCount.
 enum class LightArray { Positions, Colors, SpotDirections, Attenuations };
 inline constexpr int kLightArrayCount = 4;
-
-/// Slots [first, first + count) of one array changed since the last markUploaded().
-struct DirtyRange {
-  int first = 0;
-  int count = 0;
-  friend bool operator==(const DirtyRange&, const DirtyRange&) = default;
-};
 
 class LightManager {
  public:

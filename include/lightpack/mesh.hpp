@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iosfwd>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace lightpack {
@@ -26,6 +27,14 @@ MeshData makePlane();
 MeshData makeCube();
 /// A UV sphere of radius 0.5 centred at the origin.
 MeshData makeSphere(int segments = 64, int rings = 32);
+
+/// The built-in meshes' names, "plane", "cube" and "sphere"; any other mesh string in a scene
+/// is a file relative to the scene (docs/scene-format.md).
+std::vector<std::string> builtinMeshNames();
+bool isBuiltinMesh(std::string_view name);
+/// The built-in mesh called `name` (makePlane, makeCube or makeSphere); throws lightpack::Error
+/// for any other name.
+MeshData makeBuiltinMesh(std::string_view name);
 
 /// Largest OBJ file read.
 inline constexpr std::uintmax_t kMaxMeshFileBytes = 256u << 20;

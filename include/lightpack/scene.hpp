@@ -3,6 +3,7 @@
 #pragma once
 
 #include "lightpack/light.hpp"
+#include "lightpack/mesh.hpp"
 #include "lightpack/shading.hpp"
 
 #include <glm/mat4x4.hpp>
@@ -42,10 +43,6 @@ struct SceneMaterial {
   std::string texture;  ///< empty: untextured (a white layer)
   friend bool operator==(const SceneMaterial&, const SceneMaterial&) = default;
 };
-
-/// Built-in mesh names (DESIGN §4); any other mesh string is a file relative to the scene.
-inline constexpr const char* kBuiltinMeshes[] = {"plane", "cube", "sphere"};
-bool isBuiltinMesh(const std::string& mesh);
 
 struct SceneObject {
   std::string mesh;      ///< "plane", "cube", "sphere" or a path relative to the scene file

@@ -1,4 +1,4 @@
-// Scene files (JSON, DESIGN §4): strict reading with every problem reported at its JSON path
+// Scene files (JSON, docs/scene-format.md): strict reading with every problem reported at its JSON path
 // (or line and column for syntax errors), and a writer whose output reads back to the same scene.
 #pragma once
 
@@ -44,15 +44,12 @@ void writeScene(const std::filesystem::path& path, const Scene& scene);
 /// light); every other key, and every unchanged light, stays as the author wrote it.
 std::string updateSceneJson(std::string_view originalJson, const Scene& original, const Scene& edited);
 
-/// `scene` with one value changed, as `lightpack view --set NAME=VALUE` does: NAME is a JSON
-/// path ("ambient", "lights[1].intensity", "lights[0].type", "camera.fovY"); VALUE is JSON ("2",
-/// "[1, 0, 0]", "\"spot\""), or comma-separated numbers ("1,0,0"), or a bare word ("spot").
-/// The result goes through the scene reader, so an invalid edit throws SceneError with the
-/// reader's message.
+/// `scene` with one value changed: NAME is a JSON path ("ambient", "lights[1].intensity",
+/// "lights[0].type", "camera.fovY"); VALUE is JSON ("2", "[1, 0, 0]", "\"spot\""), or
+/// comma-separated numbers ("1,0,0"), or a bare word ("spot"). The result goes through the scene
+/// reader, so an invalid edit throws SceneError with the reader's message, each line starting
+/// with "NAME=VALUE: " (or "NAME: " when the path itself is wrong).
 Scene applySetting(const Scene& scene, const std::string& name, const std::string& value);
-
-/// Writes `text` atomically (temporary file in the same folder, then rename).
-void writeText(const std::filesystem::path& path, const std::string& text);
 
 /// Checks that `relative` (a path from a scene or glTF file) stays inside `baseDir`: no absolute
 /// paths, no `..` escapes (also through symbolic links), no URI schemes. Returns the resolved path

@@ -1,4 +1,4 @@
-// The scalable light layout (DESIGN §2, docs/clustered.md): lights in an RGBA32F buffer texture,
+// The scalable light layout (docs/light-layouts.md, docs/clustered.md): lights in an RGBA32F buffer texture,
 // four texels a light, the same fields and encoding as the classic arrays:
 //   texel 4i+0 position, 4i+1 color, 4i+2 spotDirection, 4i+3 attenuation.
 // Lights [0, globalLightCount) reach every pixel (directional, or never falling to 1/1024).
@@ -12,11 +12,8 @@ void lp_addBufferLight(inout vec3 diffuse, inout vec3 specular, vec3 P, vec3 N, 
               texelFetch(lightTexels, 4 * i + 2), texelFetch(lightTexels, 4 * i + 3));
 }
 
-// For the light-count debug view: 1 when light i adds anything at P (k > 0 and N.L > 0).
+// For the light-count debug view: 1 when light i adds anything at P.
 float lp_bufferLightAffects(vec3 P, vec3 N, int i) {
-  vec3 L;
-  vec4 color = texelFetch(lightTexels, 4 * i + 1);
-  float k = lp_lightFactor(P, texelFetch(lightTexels, 4 * i), color, texelFetch(lightTexels, 4 * i + 2),
-                           texelFetch(lightTexels, 4 * i + 3), L);
-  return float(k > 0.0 && dot(N, L) > 0.0 && max(color.r, max(color.g, color.b)) > 0.0);
+  return lp_lightAffects(P, N, texelFetch(lightTexels, 4 * i), texelFetch(lightTexels, 4 * i + 1),
+                         texelFetch(lightTexels, 4 * i + 2), texelFetch(lightTexels, 4 * i + 3));
 }

@@ -1,8 +1,8 @@
-// lightpack's lighting model (DESIGN §1) for one packed light, branchless. Include it from any
+// lightpack's lighting model (docs/lighting-model.md) for one packed light, branchless. Include it from any
 // shader: #include "lightpack/lighting.glsl". The CPU reference (src/shading.cpp) mirrors it
 // operation by operation; tests/gl checks the two agree on llvmpipe.
 //
-// A light is four vec4 (the classic layout of DESIGN §2):
+// A light is four vec4 (the classic layout, docs/light-layouts.md):
 //   position      xyz = position (w = 1) or unit direction *to* the light (w = 0)
 //   color         rgb = colour * intensity, w = cos(innerAngle)   (-1: not a spot)
 //   spotDirection xyz = unit spot axis,      w = cos(outerAngle)   (-2: not a spot)
@@ -51,4 +51,18 @@ void lp_addLight(inout vec3 diffuse, inout vec3 specular, vec3 P, vec3 N, vec3 V
   vec3 H = lp_safeNormalize(L + V);
   float facing = float(NdotL > 0.0);        // no highlight on a surface facing away
   specular += k * facing * pow(max(0.0, dot(N, H)), shininess) * color.rgb;
+}
+
+// 1 when the light adds anything at P (k > 0, N.L > 0 and a colour that is not black), else 0:
+// the light-count view's "lights that add something", for either layout.
+float lp_lightAffects(vec3 P, vec3 N, vec4 position, vec4 color, vec4 spotDirection, vec4 attenuation) {
+  vec3 L;
+  float k = lp_lightFactor(P, position, color, spotDirection, attenuation, L);
+  return float(k > 0.0 && dot(N, L) > 0.0 && max(color.r, max(color.g, color.b)) > 0.0);
+}
+
+// The fragment's colour from the summed light (docs/lighting-model.md):
+// out = ambient * base + diffuse * base + specular * specularColor.
+vec3 lp_combine(vec3 ambient, vec3 base, vec3 diffuse, vec3 specular, vec3 specularColor) {
+  return ambient * base + diffuse * base + specular * specularColor;
 }

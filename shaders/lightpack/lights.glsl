@@ -1,4 +1,4 @@
-// The classic light layout (DESIGN §2): the lecture's uniform arrays plus per-light attenuation.
+// The classic light layout (docs/light-layouts.md): the lecture's uniform arrays plus per-light attenuation.
 // MAX_LIGHTS is injected by the C++ side (LightManager::capacity()), never typed here.
 #ifndef MAX_LIGHTS
 #error "MAX_LIGHTS must be defined by the program (lightpack injects it from the LightManager)"
@@ -22,12 +22,11 @@ void lp_accumulateLights(vec3 P, vec3 N, vec3 V, float shininess, out vec3 diffu
   }
 }
 
-// DESIGN §1's output for one fragment: base = baseColor * texel, then
-// out = ambient * base + diffuse * base + specular * specularColor.
+// The output for one fragment (docs/lighting-model.md): base = baseColor * texel, then lp_combine.
 vec3 lp_shade(vec3 P, vec3 normal, vec3 eye, vec3 base, vec3 specularColor, float shininess, vec3 ambient) {
   vec3 N = lp_safeNormalize(normal);
   vec3 V = lp_safeNormalize(eye - P);
   vec3 diffuse, specular;
   lp_accumulateLights(P, N, V, shininess, diffuse, specular);
-  return ambient * base + diffuse * base + specular * specularColor;
+  return lp_combine(ambient, base, diffuse, specular, specularColor);
 }

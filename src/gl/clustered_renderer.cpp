@@ -1,8 +1,8 @@
 // The clustered forward renderer (and its brute-force mode): lights in a buffer texture,
 // assigned to clusters on the CPU every frame (docs/clustered.md).
 #include "lightpack/error.hpp"
-#include "lightpack/gl/renderer.hpp"
 #include "lightpack/log.hpp"
+#include "renderer_base.hpp"
 
 #include <epoxy/gl.h>
 #include <fmt/format.h>
@@ -38,10 +38,10 @@ class TextureBuffer {
   detail::Name<detail::TextureTraits> texture_;
 };
 
-class ClusteredRenderer final : public Renderer {
+class ClusteredRenderer final : public RendererBase {
  public:
   ClusteredRenderer(const Scene& scene, const SceneAssets& assets, bool bruteForce, const ClusterConfig& config)
-      : Renderer(scene, assets),
+      : RendererBase(scene, assets),
         bruteForce_(bruteForce),
         config_(config),
         program_(sources(bruteForce, false)),
@@ -73,36 +73,16 @@ class ClusteredRenderer final : public Renderer {
 
   void drawFrame(const Camera& camera, glm::ivec2 viewport, bool counts) override {
     const auto start = std::chrono::steady_clock::now();
-    ClusterConfig config = config_;
-    // The index list may not outgrow what a buffer texture holds on this GL.
-    if (config.maxIndices == 0 || config.maxIndices > maxTexels_) config.maxIndices = maxTexels_;
-    const ClusteredLights assigned =
-        bruteForce_ ? packForBuffer(lights_) : assignLights(lights_, camera, viewport, config);
+    const ClusteredLights assigned = assign(camera, viewport);
     const bool fallBack = !bruteForce_ && assigned.overflowed;
-    if (fallBack && !warnedOverflow_) {
-      warnedOverflow_ = true;
-      logWarning(fmt::format("clustered renderer: the light index list needs more than {} entries; "
-                             "looping over all {} lights for such frames instead (no light is dropped)",
-                             config.maxIndices, lights_.size()));
-    }
-    lightTexels_.upload(std::as_bytes(std::span(assigned.lights)));
-    if (!bruteForce_ && !fallBack) {
-      clusterRanges_.upload(std::as_bytes(std::span(assigned.clusters)));
-      clusterLights_.upload(std::as_bytes(std::span(assigned.indices)));
-    }
+    upload(assigned, fallBack);
     stats_.assignMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     stats_.indexCount = assigned.indices.size();
     stats_.fellBack = fallBack;
 
-    glViewport(0, 0, viewport.x, viewport.y);
-    glClearColor(0, 0, 0, 1);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    Program& program = fallBack ? fallbackProgram(counts) : counts ? countProgram_ : program_;
-    const float aspect = static_cast<float>(viewport.x) / static_cast<float>(viewport.y);
-    const glm::mat4 view = camera.view();
-    program.setUniform("viewProjMatrix", camera.projection(aspect) * view);
-    program.setUniform("eyePos", camera.position);
-    program.setUniform("ambient", ambient_);
+    GeometryProgram& target = fallBack ? fallbackProgram(counts) : counts ? countProgram_ : program_;
+    beginFrame(target, camera, viewport);
+    Program& program = target.program;
     program.setUniform("lightTexels", 1);
     program.setUniform("globalLightCount", assigned.globalCount);
     lightTexels_.bind(1);
@@ -111,14 +91,14 @@ class ClusteredRenderer final : public Renderer {
     } else {
       program.setUniform("clusterRanges", 2);
       program.setUniform("clusterLights", 3);
-      program.setUniform("viewMatrix", view);
+      program.setUniform("viewMatrix", camera.view());
       program.setUniform("gridSize", glm::ivec3(assigned.grid.tiles, assigned.grid.slices));
       program.setUniform("tileSize", assigned.grid.tileSize);
       program.setUniform("sliceScaleBias", glm::vec2(assigned.grid.sliceScale, assigned.grid.sliceBias));
       clusterRanges_.bind(2);
       clusterLights_.bind(3);
     }
-    geometry_.draw(program, 0);
+    geometry_.draw(target, 0);
     for (int unit : {3, 2, 1}) {
       glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
       glBindTexture(GL_TEXTURE_BUFFER, 0);
@@ -126,9 +106,32 @@ class ClusteredRenderer final : public Renderer {
     glActiveTexture(GL_TEXTURE0);
   }
 
+  // This frame's packed lights and, unless brute force, their cluster tables.
+  ClusteredLights assign(const Camera& camera, glm::ivec2 viewport) {
+    ClusterConfig config = config_;
+    // The index list may not outgrow what a buffer texture holds on this GL.
+    if (config.maxIndices == 0 || config.maxIndices > maxTexels_) config.maxIndices = maxTexels_;
+    ClusteredLights assigned = bruteForce_ ? packForBuffer(lights_) : assignLights(lights_, camera, viewport, config);
+    if (!bruteForce_ && assigned.overflowed && !warnedOverflow_) {
+      warnedOverflow_ = true;
+      logWarning(fmt::format("clustered renderer: the light index list needs more than {} entries; "
+                             "looping over all {} lights for such frames instead (no light is dropped)",
+                             config.maxIndices, lights_.size()));
+    }
+    return assigned;
+  }
+
+  void upload(const ClusteredLights& assigned, bool fallBack) {
+    lightTexels_.upload(std::as_bytes(std::span(assigned.lights)));
+    if (!bruteForce_ && !fallBack) {
+      clusterRanges_.upload(std::as_bytes(std::span(assigned.clusters)));
+      clusterLights_.upload(std::as_bytes(std::span(assigned.indices)));
+    }
+  }
+
   // The brute-force programs, made the first time a frame overflows.
-  Program& fallbackProgram(bool counts) {
-    std::optional<Program>& p = counts ? fallbackCounts_ : fallback_;
+  GeometryProgram& fallbackProgram(bool counts) {
+    std::optional<GeometryProgram>& p = counts ? fallbackCounts_ : fallback_;
     if (!p) p.emplace(sources(true, counts));
     return *p;
   }
@@ -137,9 +140,9 @@ class ClusteredRenderer final : public Renderer {
   ClusterConfig config_;
   std::size_t maxTexels_ = 0;
   std::vector<Light> lights_;
-  Program program_;
-  Program countProgram_;
-  std::optional<Program> fallback_, fallbackCounts_;
+  GeometryProgram program_;
+  GeometryProgram countProgram_;
+  std::optional<GeometryProgram> fallback_, fallbackCounts_;
   TextureBuffer lightTexels_{GL_RGBA32F};
   TextureBuffer clusterRanges_{GL_RG32UI};
   TextureBuffer clusterLights_{GL_R32UI};
@@ -148,12 +151,9 @@ class ClusteredRenderer final : public Renderer {
 
 }  // namespace
 
-std::unique_ptr<Renderer> makeForwardRenderer(const Scene& scene, const SceneAssets& assets, int maxLights);
-
-std::unique_ptr<Renderer> makeRenderer(RendererKind kind, const Scene& scene, const SceneAssets& assets,
-                                       const RendererOptions& options) {
-  if (kind == RendererKind::Forward) return makeForwardRenderer(scene, assets, options.maxLights);
-  return std::make_unique<ClusteredRenderer>(scene, assets, kind == RendererKind::BruteForce, options.clusters);
+std::unique_ptr<Renderer> makeClusteredRenderer(const Scene& scene, const SceneAssets& assets, bool bruteForce,
+                                                const ClusterConfig& config) {
+  return std::make_unique<ClusteredRenderer>(scene, assets, bruteForce, config);
 }
 
 }  // namespace lightpack::gl

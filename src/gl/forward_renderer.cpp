@@ -1,8 +1,8 @@
-// The forward renderer: the lecture's classic uniform arrays and loop (DESIGN §2).
+// The forward renderer: the lecture's classic uniform arrays and loop (docs/light-layouts.md).
 #include "lightpack/error.hpp"
 #include "lightpack/gl/light_uniforms.hpp"
-#include "lightpack/gl/renderer.hpp"
 #include "lightpack/light_manager.hpp"
+#include "renderer_base.hpp"
 
 #include <fmt/format.h>
 
@@ -11,10 +11,10 @@
 namespace lightpack::gl {
 namespace {
 
-class ForwardRenderer final : public Renderer {
+class ForwardRenderer final : public RendererBase {
  public:
   ForwardRenderer(const Scene& scene, const SceneAssets& assets, int maxLights)
-      : Renderer(scene, assets),
+      : RendererBase(scene, assets),
         lights_(maxLights),
         program_(sources(lights_, false)),
         countProgram_(sources(lights_, true)) {
@@ -26,7 +26,7 @@ class ForwardRenderer final : public Renderer {
   void setLights(std::span<const Light> lights) override {
     if (static_cast<int>(lights.size()) > lights_.capacity()) {
       throw Error(fmt::format("{} lights, but the forward renderer holds at most {} (MAX_LIGHTS, the lecture's "
-                              "uniform arrays); the clustered renderer (--renderer clustered) takes thousands",
+                              "uniform arrays); the clustered renderer takes thousands",
                               lights.size(), lights_.capacity()));
     }
     LightManager next(lights_.capacity());
@@ -46,22 +46,16 @@ class ForwardRenderer final : public Renderer {
   }
 
   void drawFrame(const Camera& camera, glm::ivec2 viewport, bool counts) override {
-    glViewport(0, 0, viewport.x, viewport.y);
-    glClearColor(0, 0, 0, 1);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    Program& program = counts ? countProgram_ : program_;
-    const float aspect = static_cast<float>(viewport.x) / static_cast<float>(viewport.y);
-    program.setUniform("viewProjMatrix", camera.projection(aspect) * camera.view());
-    program.setUniform("eyePos", camera.position);
-    program.setUniform("ambient", ambient_);
-    setLightUniforms(counts ? countLights_ : lights_, program);
+    GeometryProgram& program = counts ? countProgram_ : program_;
+    beginFrame(program, camera, viewport);
+    setLightUniforms(counts ? countLights_ : lights_, program.program);
     geometry_.draw(program);
   }
 
   LightManager lights_;
   LightManager countLights_;  // its own change tracking for the second program
-  Program program_;
-  Program countProgram_;
+  GeometryProgram program_;
+  GeometryProgram countProgram_;
 };
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <epoxy/gl.h>
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace lightpack::gl {
 
 std::vector<std::pair<std::string, std::string>> lightDefines(const LightManager& lights) {
@@ -14,16 +16,22 @@ std::vector<std::pair<std::string, std::string>> lightDefines(const LightManager
 
 int classicLayoutVectors(int capacity) { return 4 * capacity + 1; }
 
+bool fitsUniformBudget(int capacity, int budget, int reserved) {
+  return classicLayoutVectors(capacity) + reserved <= budget;
+}
+
+int forwardCapacity(int budget, int reserved) { return std::max(0, (budget - reserved - classicLayoutVectors(0)) / 4); }
+
 void checkUniformBudget(int capacity, int reserved) {
   GLint budget = 0;
   glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_VECTORS, &budget);
   const int needed = classicLayoutVectors(capacity) + reserved;
-  if (needed > budget) {
+  if (!fitsUniformBudget(capacity, budget, reserved)) {
     throw Error(fmt::format(
         "{} lights need {} vec4 of fragment uniforms (4 per light + {} for the rest), but this GL "
         "allows {} (GL_MAX_FRAGMENT_UNIFORM_VECTORS); use at most {} lights on the forward path, or "
         "the clustered renderer, which keeps lights in a buffer texture",
-        capacity, needed, reserved + 1, budget, (budget - reserved - 1) / 4));
+        capacity, needed, reserved + classicLayoutVectors(0), budget, forwardCapacity(budget, reserved)));
   }
 }
 

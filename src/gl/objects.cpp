@@ -1,10 +1,12 @@
 #include "lightpack/gl/objects.hpp"
+#include "lightpack/gl/testing.hpp"
 
 #include "lightpack/error.hpp"
 
 #include <fmt/format.h>
 
 #include <atomic>
+#include <cstring>
 #include <vector>
 
 namespace lightpack::gl {
@@ -13,7 +15,7 @@ namespace {
 std::atomic<int> live{0};
 }
 
-int liveObjectCount() { return live.load(); }
+int testing::liveObjectCount() { return live.load(); }
 void detail::noteCreated() { ++live; }
 void detail::noteDeleted() { --live; }
 
@@ -47,7 +49,7 @@ void Texture2DArray::bind(int unit) const {
   glBindTexture(GL_TEXTURE_2D_ARRAY, id());
 }
 
-FloatTexture2D::FloatTexture2D(glm::ivec2 size, std::span<const float> rgba) {
+testing::FloatTexture2D::FloatTexture2D(glm::ivec2 size, std::span<const float> rgba) {
   if (rgba.size() != static_cast<std::size_t>(size.x) * size.y * 4) {
     throw Error("FloatTexture2D: data size does not match width x height x 4");
   }
@@ -58,7 +60,7 @@ FloatTexture2D::FloatTexture2D(glm::ivec2 size, std::span<const float> rgba) {
   glBindTexture(GL_TEXTURE_2D, 0);
 }
 
-void FloatTexture2D::bind(int unit) const {
+void testing::FloatTexture2D::bind(int unit) const {
   glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
   glBindTexture(GL_TEXTURE_2D, id());
 }
@@ -91,6 +93,16 @@ Framebuffer::Framebuffer(glm::ivec2 size) : size_(size) {
 void Framebuffer::bind() const {
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
   glViewport(0, 0, size_.x, size_.y);
+}
+
+Image Framebuffer::readImage() const {
+  const std::vector<float> pixels = readRgba();
+  Image image{size_.x, size_.y, std::vector<float>(pixels.size())};
+  const std::size_t row = static_cast<std::size_t>(size_.x) * 4;
+  for (int y = 0; y < size_.y; ++y) {
+    std::memcpy(image.pixel(0, y), &pixels[static_cast<std::size_t>(size_.y - 1 - y) * row], row * sizeof(float));
+  }
+  return image;
 }
 
 std::vector<float> Framebuffer::readRgba() const {

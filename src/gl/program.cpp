@@ -160,6 +160,7 @@ Program& Program::operator=(Program&& other) noexcept {
     id_ = std::exchange(other.id_, 0);
     uniforms_ = std::move(other.uniforms_);
     cache_ = std::move(other.cache_);
+    indexOf_ = std::move(other.indexOf_);
     blocks_ = std::move(other.blocks_);
     declared_ = std::move(other.declared_);
     warnedAbout_ = std::move(other.warnedAbout_);
@@ -177,6 +178,8 @@ void Program::release() {
     id_ = 0;
   }
 }
+
+long testing::uploadCalls(const Program& program) { return program.uploadCalls_; }
 
 void Program::reflect() {
   const bool interfaceQuery = epoxy_gl_version() >= 43 || epoxy_has_gl_extension("GL_ARB_program_interface_query");
@@ -212,10 +215,24 @@ void Program::reflect() {
     }
     const TypeFacts* f = facts(type);
     if (info.referencedByFragment) fragmentVectors_ += (f ? f->vectors : 1) * size;
+    Cached cached{std::vector<std::byte>(static_cast<std::size_t>((f ? f->bytes : 16) * size)), std::nullopt, {}};
+    // Element k's location is not promised to be location + k (GL 3.3 §2.11.4), so each is
+    // looked up here, once, for ranged uploads.
+    if (info.isArray) {
+      cached.elementLocations.push_back(info.location);
+      for (int k = 1; k < size; ++k) {
+        cached.elementLocations.push_back(glGetUniformLocation(id_, fmt::format("{}[{}]", info.name, k).c_str()));
+      }
+    }
+    indexOf_[info.name] = static_cast<int>(uniforms_.size());
     uniforms_.push_back(info);
-    cache_.push_back(Cached{std::vector<std::byte>(static_cast<std::size_t>((f ? f->bytes : 16) * size)), -1, -1});
+    cache_.push_back(std::move(cached));
   }
+  reflectBlocks(maxLength);
+}
 
+void Program::reflectBlocks(GLint maxLength) {
+  std::string buffer(static_cast<std::size_t>(maxLength + 1), '\0');
   GLint blockCount = 0;
   glGetProgramiv(id_, GL_ACTIVE_UNIFORM_BLOCKS, &blockCount);
   for (GLuint b = 0; b < static_cast<GLuint>(blockCount); ++b) {
@@ -249,96 +266,92 @@ void Program::reflect() {
 
 const UniformInfo* Program::uniform(std::string_view name) const {
   if (name.ends_with("[0]")) name.remove_suffix(3);
-  for (const UniformInfo& u : uniforms_) {
-    if (u.name == name) return &u;
-  }
-  return nullptr;
+  const auto it = indexOf_.find(name);
+  return it == indexOf_.end() ? nullptr : &uniforms_[static_cast<std::size_t>(it->second)];
 }
 
-void Program::setRaw(std::string_view requested, GLenum type, const void* data, int count, int first) {
-  const UniformInfo* info = uniform(requested);
-  std::string_view name = requested.ends_with("[0]") ? requested.substr(0, requested.size() - 3) : requested;
-  if (!info) {
-    const bool declared = std::find(declared_.begin(), declared_.end(), name) != declared_.end();
-    if (!declared) throw Error(fmt::format("setUniform: the program has no uniform named {}", name));
-    if (warnUnused_ && std::find(warnedAbout_.begin(), warnedAbout_.end(), name) == warnedAbout_.end()) {
-      warnedAbout_.emplace_back(name);
-      logWarning(fmt::format("uniform {} is declared but not used by the shader (optimized out); "
-                             "setting it does nothing", name));
-    }
-    return;
+UniformSlot Program::slot(std::string_view requested) {
+  const std::string_view name = requested.ends_with("[0]") ? requested.substr(0, requested.size() - 3) : requested;
+  if (const auto it = indexOf_.find(name); it != indexOf_.end()) return UniformSlot(it->second);
+  const bool declared = std::find(declared_.begin(), declared_.end(), name) != declared_.end();
+  if (!declared) throw Error(fmt::format("setUniform: the program has no uniform named {}", name));
+  if (warnUnused_ && std::find(warnedAbout_.begin(), warnedAbout_.end(), name) == warnedAbout_.end()) {
+    warnedAbout_.emplace_back(name);
+    logWarning(fmt::format("uniform {} is declared but not used by the shader (optimized out); "
+                           "setting it does nothing", name));
   }
-  const bool typeMatches = info->type == type || (type == GL_INT && takesInt(info->type));
+  return UniformSlot();
+}
+
+void Program::setRaw(UniformSlot slot, GLenum type, const void* data, int count, int first) {
+  if (!slot.active()) return;  // optimized out: warned when the slot was resolved
+  const auto index = static_cast<std::size_t>(slot.index_);
+  const UniformInfo& info = uniforms_.at(index);
+  const bool typeMatches = info.type == type || (type == GL_INT && takesInt(info.type));
   if (!typeMatches) {
-    throw Error(fmt::format("setUniform: {}; got {}", describeUniform(*info), glslTypeName(type)));
+    throw Error(fmt::format("setUniform: {}; got {}", describeUniform(info), glslTypeName(type)));
   }
-  if (first < 0 || first + count > info->size || count < 1) {
-    throw Error(first == 0 ? fmt::format("setUniform: {}; got {} value{}", describeUniform(*info), count,
+  if (first < 0 || first + count > info.size || count < 1) {
+    throw Error(first == 0 ? fmt::format("setUniform: {}; got {} value{}", describeUniform(info), count,
                                          count == 1 ? "" : "s")
                            : fmt::format("setUniform: {}; got {} values starting at element {}",
-                                         describeUniform(*info), count, first));
+                                         describeUniform(info), count, first));
   }
-  Cached& cached = cache_[static_cast<std::size_t>(info - uniforms_.data())];
-  const std::size_t element = cached.bytes.size() / static_cast<std::size_t>(info->size);
+  Cached& cached = cache_[index];
+  const std::size_t element = cached.bytes.size() / static_cast<std::size_t>(info.size);
   std::byte* target = cached.bytes.data() + element * static_cast<std::size_t>(first);
   const std::size_t bytes = element * static_cast<std::size_t>(count);
-  // The cache starts at zero, as GL initializes default-block uniforms at link.
   if (std::memcmp(target, data, bytes) == 0) return;
   std::memcpy(target, data, bytes);
-  if (cached.dirtyFirst < 0) {
-    cached.dirtyFirst = first;
-    cached.dirtyEnd = first + count;
-  } else {
-    cached.dirtyFirst = std::min(cached.dirtyFirst, first);
-    cached.dirtyEnd = std::max(cached.dirtyEnd, first + count);
-  }
+  markDirty(cached.dirty, first, count);
 }
 
-void Program::setUniform(std::string_view n, float v) { setRaw(n, GL_FLOAT, &v, 1, 0); }
-void Program::setUniform(std::string_view n, int v) { setRaw(n, GL_INT, &v, 1, 0); }
-void Program::setUniform(std::string_view n, glm::ivec3 v) { setRaw(n, GL_INT_VEC3, glm::value_ptr(v), 1, 0); }
-void Program::setUniform(std::string_view n, glm::vec2 v) { setRaw(n, GL_FLOAT_VEC2, glm::value_ptr(v), 1, 0); }
-void Program::setUniform(std::string_view n, glm::vec3 v) { setRaw(n, GL_FLOAT_VEC3, glm::value_ptr(v), 1, 0); }
-void Program::setUniform(std::string_view n, glm::vec4 v) { setRaw(n, GL_FLOAT_VEC4, glm::value_ptr(v), 1, 0); }
-void Program::setUniform(std::string_view n, const glm::mat3& v) { setRaw(n, GL_FLOAT_MAT3, glm::value_ptr(v), 1, 0); }
-void Program::setUniform(std::string_view n, const glm::mat4& v) { setRaw(n, GL_FLOAT_MAT4, glm::value_ptr(v), 1, 0); }
-void Program::setUniform(std::string_view n, std::span<const glm::vec4> v, int first) {
-  setRaw(n, GL_FLOAT_VEC4, v.data(), static_cast<int>(v.size()), first);
+void Program::setUniform(UniformSlot s, float v) { setRaw(s, GL_FLOAT, &v, 1, 0); }
+void Program::setUniform(UniformSlot s, int v) { setRaw(s, GL_INT, &v, 1, 0); }
+void Program::setUniform(UniformSlot s, glm::ivec3 v) { setRaw(s, GL_INT_VEC3, glm::value_ptr(v), 1, 0); }
+void Program::setUniform(UniformSlot s, glm::vec2 v) { setRaw(s, GL_FLOAT_VEC2, glm::value_ptr(v), 1, 0); }
+void Program::setUniform(UniformSlot s, glm::vec3 v) { setRaw(s, GL_FLOAT_VEC3, glm::value_ptr(v), 1, 0); }
+void Program::setUniform(UniformSlot s, glm::vec4 v) { setRaw(s, GL_FLOAT_VEC4, glm::value_ptr(v), 1, 0); }
+void Program::setUniform(UniformSlot s, const glm::mat3& v) { setRaw(s, GL_FLOAT_MAT3, glm::value_ptr(v), 1, 0); }
+void Program::setUniform(UniformSlot s, const glm::mat4& v) { setRaw(s, GL_FLOAT_MAT4, glm::value_ptr(v), 1, 0); }
+void Program::setUniform(UniformSlot s, std::span<const glm::vec4> v, int first) {
+  setRaw(s, GL_FLOAT_VEC4, v.data(), static_cast<int>(v.size()), first);
 }
-void Program::setUniform(std::string_view n, std::span<const float> v, int first) {
-  setRaw(n, GL_FLOAT, v.data(), static_cast<int>(v.size()), first);
+void Program::setUniform(UniformSlot s, std::span<const float> v, int first) {
+  setRaw(s, GL_FLOAT, v.data(), static_cast<int>(v.size()), first);
+}
+
+void Program::upload(const UniformInfo& u, Cached& cached) {
+  const int first = cached.dirty->first;
+  const auto count = static_cast<GLsizei>(cached.dirty->count);
+  // Loading `count` elements from element `first`'s location fills the following elements
+  // too (OpenGL 3.3 §2.11.6, "Loading Uniform Variables").
+  const GLint location = u.isArray ? cached.elementLocations[static_cast<std::size_t>(first)] : u.location;
+  const std::size_t element = cached.bytes.size() / static_cast<std::size_t>(u.size);
+  const void* data = cached.bytes.data() + element * static_cast<std::size_t>(first);
+  const auto* f = static_cast<const GLfloat*>(data);
+  const auto* n = static_cast<const GLint*>(data);
+  switch (u.type) {
+    case GL_FLOAT: glUniform1fv(location, count, f); break;
+    case GL_FLOAT_VEC2: glUniform2fv(location, count, f); break;
+    case GL_FLOAT_VEC3: glUniform3fv(location, count, f); break;
+    case GL_FLOAT_VEC4: glUniform4fv(location, count, f); break;
+    case GL_FLOAT_MAT3: glUniformMatrix3fv(location, count, GL_FALSE, f); break;
+    case GL_FLOAT_MAT4: glUniformMatrix4fv(location, count, GL_FALSE, f); break;
+    case GL_INT_VEC2: glUniform2iv(location, count, n); break;
+    case GL_INT_VEC3: glUniform3iv(location, count, n); break;
+    case GL_INT_VEC4: glUniform4iv(location, count, n); break;
+    default: glUniform1iv(location, count, n); break;  // int, bool, samplers
+  }
+  cached.dirty.reset();
 }
 
 int Program::updateUniforms() {
   use();
   int calls = 0;
   for (std::size_t i = 0; i < uniforms_.size(); ++i) {
-    Cached& cached = cache_[i];
-    if (cached.dirtyFirst < 0) continue;
-    const UniformInfo& u = uniforms_[i];
-    const int first = cached.dirtyFirst;
-    const auto count = static_cast<GLsizei>(cached.dirtyEnd - first);
-    // Loading `count` elements from element `first`'s location fills the following elements
-    // too (OpenGL 3.3 §2.11.6, "Loading Uniform Variables").
-    const GLint location =
-        first == 0 ? u.location : glGetUniformLocation(id_, fmt::format("{}[{}]", u.name, first).c_str());
-    const std::size_t element = cached.bytes.size() / static_cast<std::size_t>(u.size);
-    const void* data = cached.bytes.data() + element * static_cast<std::size_t>(first);
-    const auto* f = static_cast<const GLfloat*>(data);
-    const auto* n = static_cast<const GLint*>(data);
-    switch (u.type) {
-      case GL_FLOAT: glUniform1fv(location, count, f); break;
-      case GL_FLOAT_VEC2: glUniform2fv(location, count, f); break;
-      case GL_FLOAT_VEC3: glUniform3fv(location, count, f); break;
-      case GL_FLOAT_VEC4: glUniform4fv(location, count, f); break;
-      case GL_FLOAT_MAT3: glUniformMatrix3fv(location, count, GL_FALSE, f); break;
-      case GL_FLOAT_MAT4: glUniformMatrix4fv(location, count, GL_FALSE, f); break;
-      case GL_INT_VEC2: glUniform2iv(location, count, n); break;
-      case GL_INT_VEC3: glUniform3iv(location, count, n); break;
-      case GL_INT_VEC4: glUniform4iv(location, count, n); break;
-      default: glUniform1iv(location, count, n); break;  // int, bool, samplers
-    }
-    cached.dirtyFirst = cached.dirtyEnd = -1;
+    if (!cache_[i].dirty) continue;
+    upload(uniforms_[i], cache_[i]);
     ++calls;
   }
   uploadCalls_ += calls;

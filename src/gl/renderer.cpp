@@ -1,62 +1,82 @@
-#include "lightpack/gl/renderer.hpp"
-
 #include "lightpack/error.hpp"
+#include "lightpack/gl/objects.hpp"
+#include "lightpack/gl/presenter.hpp"
+#include "renderer_base.hpp"
 
 #include <fmt/format.h>
 
-#include <cstring>
+#include <algorithm>
 #include <functional>
 
 namespace lightpack::gl {
 
 RendererKind rendererKindFor(const std::string& name, std::size_t lightCount) {
-  if (name == "forward") return RendererKind::Forward;
-  if (name == "clustered") return RendererKind::Clustered;
-  if (name == "bruteforce") return RendererKind::BruteForce;
+  for (std::size_t i = 0; i < kRendererNames.size(); ++i) {
+    if (name == kRendererNames[i]) return static_cast<RendererKind>(i);
+  }
   if (name == "auto") {
     return lightCount <= static_cast<std::size_t>(kDefaultMaxLights) ? RendererKind::Forward : RendererKind::Clustered;
   }
-  throw Error(fmt::format("unknown renderer \"{}\" (forward, clustered, bruteforce or auto)", name));
+  throw Error(fmt::format("unknown renderer \"{}\" ({}, {}, {} or auto)", name, kRendererNames[0], kRendererNames[1],
+                          kRendererNames[2]));
 }
 
-const char* toString(RendererKind kind) {
-  switch (kind) {
-    case RendererKind::Forward: return "forward";
-    case RendererKind::Clustered: return "clustered";
-    case RendererKind::BruteForce: return "bruteforce";
-  }
-  return "?";
+const char* toString(RendererKind kind) { return kRendererNames.at(static_cast<std::size_t>(kind)); }
+
+std::unique_ptr<Renderer> makeRenderer(RendererKind kind, const Scene& scene, const SceneAssets& assets,
+                                       const RendererOptions& options) {
+  if (kind == RendererKind::Forward) return makeForwardRenderer(scene, assets, options.maxLights);
+  return makeClusteredRenderer(scene, assets, kind == RendererKind::BruteForce, options.clusters);
 }
 
-Image readImage(const Framebuffer& framebuffer) {
-  const glm::ivec2 size = framebuffer.size();
-  const std::vector<float> pixels = framebuffer.readRgba();
-  Image image{size.x, size.y, std::vector<float>(pixels.size())};
-  const std::size_t row = static_cast<std::size_t>(size.x) * 4;
-  for (int y = 0; y < size.y; ++y) {
-    std::memcpy(image.pixel(0, y), &pixels[static_cast<std::size_t>(size.y - 1 - y) * row], row * sizeof(float));
-  }
-  return image;
+void RendererBase::beginFrame(GeometryProgram& program, const Camera& camera, glm::ivec2 viewport) const {
+  glViewport(0, 0, viewport.x, viewport.y);
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  program.setFrame(camera, viewport, ambient_);
 }
 
 namespace {
-Image offscreen(glm::ivec2 size, const std::function<void()>& draw) {
+
+// Draws into a fresh RGBA32F target of `size` and reads it back.
+Image offscreen(glm::ivec2 size, const std::function<void(const Framebuffer&)>& draw) {
   Framebuffer target(size);
   target.bind();
-  draw();
-  glFinish();
-  Image image = readImage(target);
+  draw(target);
+  Image image = target.readImage();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return image;
 }
+
+float largestRed(const Image& image) {
+  float largest = 0;
+  for (std::size_t p = 0; p < image.rgba.size(); p += 4) largest = std::max(largest, image.rgba[p]);
+  return largest;
+}
+
 }  // namespace
 
 Image Renderer::render(const Camera& camera, glm::ivec2 size) {
-  return offscreen(size, [&] { draw(camera, size); });
+  return offscreen(size, [&](const Framebuffer&) { draw(camera, size); });
 }
 
 Image Renderer::renderLightCounts(const Camera& camera, glm::ivec2 size) {
-  return offscreen(size, [&] { drawLightCounts(camera, size); });
+  return offscreen(size, [&](const Framebuffer&) { drawLightCounts(camera, size); });
+}
+
+Image Renderer::renderHeatMap(const Camera& camera, glm::ivec2 size, float maxCount, float* largest) {
+  Framebuffer counts(size);
+  counts.bind();
+  drawLightCounts(camera, size);
+  if (maxCount <= 0 || largest) {
+    const float most = largestRed(counts.readImage());
+    if (largest) *largest = most;
+    if (maxCount <= 0) maxCount = most;
+  }
+  ImagePresenter presenter;
+  return offscreen(size, [&](const Framebuffer&) {
+    presenter.drawHeatMap(counts.colorTexture(), {0, 0, size.x, size.y}, maxCount, /*linear=*/true);
+  });
 }
 
 }  // namespace lightpack::gl

@@ -1,8 +1,28 @@
-#include "lightpack/gl/scene_geometry.hpp"
+#include "scene_geometry.hpp"
 
 #include <glm/gtc/matrix_inverse.hpp>
 
 namespace lightpack::gl {
+
+GeometryProgram::GeometryProgram(const ProgramSources& sources) : program(sources) {
+  viewProj = program.slot("viewProjMatrix");
+  eye = program.slot("eyePos");
+  ambient = program.slot("ambient");
+  world = program.slot("worldMatrix");
+  normal = program.slot("normalMatrix");
+  baseColor = program.slot("baseColor");
+  specularColor = program.slot("specularColor");
+  shininess = program.slot("shininess");
+  layer = program.slot("texLayer");
+  texture = program.slot("tex");
+}
+
+void GeometryProgram::setFrame(const Camera& camera, glm::ivec2 viewport, glm::vec3 ambientLight) {
+  const float aspect = static_cast<float>(viewport.x) / static_cast<float>(viewport.y);
+  program.setUniform(viewProj, camera.projection(aspect) * camera.view());
+  program.setUniform(eye, camera.position);
+  program.setUniform(ambient, ambientLight);
+}
 
 SceneGeometry::SceneGeometry(const Scene& scene, const SceneAssets& assets)
     : objects_(scene.objects),
@@ -34,13 +54,14 @@ SceneGeometry::SceneGeometry(const Scene& scene, const SceneAssets& assets)
   }
 }
 
-void SceneGeometry::draw(Program& program, int textureUnit) const {
+void SceneGeometry::draw(GeometryProgram& target, int textureUnit) const {
+  Program& program = target.program;
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);
   textures_.bind(textureUnit);
-  program.setUniform("tex", textureUnit);
+  program.setUniform(target.texture, textureUnit);
   const SceneMaterial defaultMaterial{};
   for (const SceneObject& object : objects_) {
     const auto mesh = meshes_.find(object.mesh);
@@ -49,12 +70,12 @@ void SceneGeometry::draw(Program& program, int textureUnit) const {
     const SceneMaterial& m = material == materials_.end() ? defaultMaterial : material->second;
     const auto layer = materialLayers_.find(object.material);
     const glm::mat4 world = object.worldMatrix();
-    program.setUniform("worldMatrix", world);
-    program.setUniform("normalMatrix", glm::inverseTranspose(glm::mat3(world)));
-    program.setUniform("baseColor", m.material.baseColor);
-    program.setUniform("specularColor", m.material.specularColor);
-    program.setUniform("shininess", m.material.shininess);
-    program.setUniform("texLayer", static_cast<float>(layer == materialLayers_.end() ? 0 : layer->second));
+    program.setUniform(target.world, world);
+    program.setUniform(target.normal, glm::inverseTranspose(glm::mat3(world)));
+    program.setUniform(target.baseColor, m.material.baseColor);
+    program.setUniform(target.specularColor, m.material.specularColor);
+    program.setUniform(target.shininess, m.material.shininess);
+    program.setUniform(target.layer, static_cast<float>(layer == materialLayers_.end() ? 0 : layer->second));
     program.updateUniforms();
     if (mesh->second.closed) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
     mesh->second.vao.bind();

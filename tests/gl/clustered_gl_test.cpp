@@ -4,7 +4,7 @@
 
 #include "lightpack/clustering.hpp"
 #include "lightpack/gl/renderer.hpp"
-#include "lightpack/grid_scene.hpp"
+#include "bench/grid_scene.hpp"
 #include "lightpack/log.hpp"
 #include "lightpack/mesh.hpp"
 #include "lightpack/scene_assets.hpp"

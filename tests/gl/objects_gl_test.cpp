@@ -1,6 +1,8 @@
 // RAII GL objects: move-only, each name freed exactly once; the float target keeps values > 1.
 #include "gl_test.hpp"
 
+#include "lightpack/gl/testing.hpp"
+
 #include "lightpack/error.hpp"
 #include "lightpack/gl/objects.hpp"
 
@@ -13,10 +15,10 @@ template <class T>
 constexpr bool kMoveOnly = !std::is_copy_constructible_v<T> && !std::is_copy_assignable_v<T> &&
                            std::is_nothrow_move_constructible_v<T>;
 static_assert(kMoveOnly<gl::Buffer> && kMoveOnly<gl::VertexArray> && kMoveOnly<gl::Texture2DArray> &&
-              kMoveOnly<gl::FloatTexture2D> && kMoveOnly<gl::Framebuffer>);
+              kMoveOnly<gl::testing::FloatTexture2D> && kMoveOnly<gl::Framebuffer>);
 
 TEST_F(GLTest, ObjectsFreeTheirNamesExactlyOnce) {
-  const int before = gl::liveObjectCount();
+  const int before = gl::testing::liveObjectCount();
   GLuint bufferId = 0, textureId = 0, vaoId = 0;
   {
     gl::Buffer buffer;
@@ -38,22 +40,22 @@ TEST_F(GLTest, ObjectsFreeTheirNamesExactlyOnce) {
     vaoId = vao.id();
     EXPECT_TRUE(glIsVertexArray(vaoId));
     glBindVertexArray(0);
-    EXPECT_EQ(gl::liveObjectCount(), before + 3);
+    EXPECT_EQ(gl::testing::liveObjectCount(), before + 3);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
   }
-  EXPECT_EQ(gl::liveObjectCount(), before);
+  EXPECT_EQ(gl::testing::liveObjectCount(), before);
   EXPECT_FALSE(glIsBuffer(bufferId));
   EXPECT_FALSE(glIsTexture(textureId));
   EXPECT_FALSE(glIsVertexArray(vaoId));
 }
 
 TEST_F(GLTest, NoCreateMakesNothing) {
-  const int before = gl::liveObjectCount();
+  const int before = gl::testing::liveObjectCount();
   gl::Buffer buffer(gl::NoCreate);
   gl::Framebuffer framebuffer(gl::NoCreate);
   EXPECT_EQ(buffer.id(), 0u);
   EXPECT_EQ(framebuffer.id(), 0u);
-  EXPECT_EQ(gl::liveObjectCount(), before);
+  EXPECT_EQ(gl::testing::liveObjectCount(), before);
 }
 
 TEST_F(GLTest, FloatFramebufferKeepsLinearValuesAboveOne) {

@@ -2,6 +2,8 @@
 // (src/shading.cpp) on llvmpipe, over 200 random light sets of every type and option.
 #include "gl_test.hpp"
 
+#include "lightpack/gl/testing.hpp"
+
 #include "lightpack/gl/light_uniforms.hpp"
 #include "lightpack/gl/objects.hpp"
 #include "lightpack/gl/program.hpp"
@@ -104,9 +106,9 @@ TEST_F(GLTest, ParityGpuEqualsCpuReference) {
       normals.insert(normals.end(), {p.normal.x, p.normal.y, p.normal.z, 0});
       texels.insert(texels.end(), {p.texel.x, p.texel.y, p.texel.z, 1});
     }
-    gl::FloatTexture2D positionTexture({kSize, kSize}, positions);
-    gl::FloatTexture2D normalTexture({kSize, kSize}, normals);
-    gl::FloatTexture2D texelTexture({kSize, kSize}, texels);
+    gl::testing::FloatTexture2D positionTexture({kSize, kSize}, positions);
+    gl::testing::FloatTexture2D normalTexture({kSize, kSize}, normals);
+    gl::testing::FloatTexture2D texelTexture({kSize, kSize}, texels);
     positionTexture.bind(0);
     normalTexture.bind(1);
     texelTexture.bind(2);

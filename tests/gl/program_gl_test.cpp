@@ -1,6 +1,8 @@
 // Program on llvmpipe: reflection, checked setters, deferred uploads, errors at file and line.
 #include "gl_test.hpp"
 
+#include "lightpack/gl/testing.hpp"
+
 #include "lightpack/error.hpp"
 #include "lightpack/gl/light_uniforms.hpp"
 #include "lightpack/gl/program.hpp"
@@ -157,21 +159,21 @@ TEST_F(ProgramGLTest, DeferredUpdatesUploadOnlyWhatChanged) {
   GLint count = 0;
   glGetUniformiv(program.id(), program.uniform("lightCount")->location, &count);
   EXPECT_EQ(count, 2);
-  EXPECT_EQ(program.uploadCalls(), 7) << "the test hook: 6 calls, then 0, 0, then 1";
+  EXPECT_EQ(gl::testing::uploadCalls(program), 7) << "the test hook: 6 calls, then 0, 0, then 1";
 }
 
 TEST_F(ProgramGLTest, ProgramsAreMoveOnlyAndFreedOnce) {
-  const int before = gl::liveObjectCount();
+  const int before = gl::testing::liveObjectCount();
   {
     Program a = reflectionProgram();
-    EXPECT_EQ(gl::liveObjectCount(), before + 1);
+    EXPECT_EQ(gl::testing::liveObjectCount(), before + 1);
     Program b = std::move(a);
     EXPECT_EQ(a.id(), 0u);
     EXPECT_NE(b.id(), 0u);
     EXPECT_TRUE(glIsProgram(b.id()));
-    EXPECT_EQ(gl::liveObjectCount(), before + 1);
+    EXPECT_EQ(gl::testing::liveObjectCount(), before + 1);
   }
-  EXPECT_EQ(gl::liveObjectCount(), before);
+  EXPECT_EQ(gl::testing::liveObjectCount(), before);
   static_assert(!std::is_copy_constructible_v<Program>);
 }
 

@@ -4,6 +4,8 @@
 // memory grows by less than 5 MiB from frame 200 to frame 2,000.
 #include "gl_test.hpp"
 
+#include "lightpack/gl/testing.hpp"
+
 #include "lightpack/gl/objects.hpp"
 #include "lightpack/gl/renderer.hpp"
 #include "lightpack/scene_assets.hpp"
@@ -36,7 +38,7 @@ double residentMiB() {
 
 TEST_F(GLTest, SoakTwoThousandFramesWithEditsAndReloads) {
   const std::string path = std::string(LIGHTPACK_SOURCE_DIR) + "/examples/four-lights.json";
-  const int baseline = gl::liveObjectCount();
+  const int baseline = gl::testing::liveObjectCount();
   std::unique_ptr<gl::Renderer> renderer;
   std::unique_ptr<gl::Framebuffer> target;
   LoadedScene scene;
@@ -48,7 +50,7 @@ TEST_F(GLTest, SoakTwoThousandFramesWithEditsAndReloads) {
     if (frame % 100 == 0) {  // reload: everything GL goes, then comes back from the file
       renderer.reset();
       target.reset();
-      ASSERT_EQ(gl::liveObjectCount(), baseline) << "GL objects leaked by the renderer before frame " << frame;
+      ASSERT_EQ(gl::testing::liveObjectCount(), baseline) << "GL objects leaked by the renderer before frame " << frame;
       scene = loadSceneFile(path);
       target = std::make_unique<gl::Framebuffer>(glm::ivec2(64, 36));
       ++reloads;
@@ -83,7 +85,7 @@ TEST_F(GLTest, SoakTwoThousandFramesWithEditsAndReloads) {
   renderer.reset();
   target.reset();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  EXPECT_EQ(gl::liveObjectCount(), baseline);
+  EXPECT_EQ(gl::testing::liveObjectCount(), baseline);
   EXPECT_EQ(reloads, 20);
   EXPECT_GT(switches, 0) << "the soak never crossed the forward / clustered boundary";
   std::printf("soak: 2000 frames, %d reloads, %d renderer switches, resident %.1f MiB at frame 200, %.1f MiB at frame "

@@ -1,6 +1,6 @@
 // Automatic ranges (DESIGN §1's 1/1024 rule) and the CPU side of cluster assignment.
 #include "lightpack/clustering.hpp"
-#include "lightpack/grid_scene.hpp"
+#include "bench/grid_scene.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // light's colour, intensity, height and range; the plot of f(d) = min(1, 1 / (d (d A2 + A1) + A0))
 // with the clamp visible and the range-rebased curve; where the light falls below 1/256 and
 // 1/1024; presets by range; a lit plane through the library's renderer; the packed vec4s.
-#include "cli.hpp"
+#include "ui/exit_codes.hpp"
 #include "explore/explorers.hpp"
 #include "ui/plot.hpp"
 #include "ui/tool_window.hpp"
@@ -69,12 +69,12 @@ void apply(State& s, const std::string& name, const std::string& value) {
         return;
       }
     }
-    throw cli::UsageError(fmt::format("--set preset={}: presets are 7, 13, 20, 32, 50, 65, 100, 160, 200, 325, 600, 3250", value));
+    throw ui::UsageError(fmt::format("--set preset={}: presets are 7, 13, 20, 32, 50, 65, 100, 160, 200, 325, 600, 3250", value));
   } else {
-    throw cli::UsageError(fmt::format("--set {}: unknown control (A0, A1, A2, color, intensity, height, range, "
+    throw ui::UsageError(fmt::format("--set {}: unknown control (A0, A1, A2, color, intensity, height, range, "
                                       "maxDistance, preset)", name));
   }
-  if (!(s.maxDistance > 0)) throw cli::UsageError("--set maxDistance must be greater than 0");
+  if (!(s.maxDistance > 0)) throw ui::UsageError("--set maxDistance must be greater than 0");
 }
 
 // The curves of the plot, from the CPU reference: the plain factor f(d) first (no colour).
@@ -186,7 +186,7 @@ int runAttenuationExplorer(const ui::ScriptOptions& script) {
 
     finishExplorerFrame(window, view, *renderer, scene, shown, kPanel, script, printed);
   }
-  return cli::kSuccess;
+  return ui::kSuccess;
 }
 
 }  // namespace lightpack::explore

@@ -3,7 +3,7 @@
 // spotF = clamp((spotDot - cosOuter) / (cosInner - cosOuter), 0, 1) against the angle from the
 // axis with both angles marked; a lit plane and sphere through the library's renderer; the
 // packed values; and the hard-edge switch that shows the lecture's two forms are one formula.
-#include "cli.hpp"
+#include "ui/exit_codes.hpp"
 #include "explore/explorers.hpp"
 #include "ui/plot.hpp"
 #include "ui/tool_window.hpp"
@@ -51,7 +51,7 @@ void apply(State& s, const std::string& name, const std::string& value) {
   else if (name == "color") s.color = ui::parseVec3(name, value);
   else if (name == "intensity") s.intensity = ui::parseFloat(name, value);
   else {
-    throw cli::UsageError(fmt::format("--set {}: unknown control (outerAngle, innerAngle, hardEdge, position, "
+    throw ui::UsageError(fmt::format("--set {}: unknown control (outerAngle, innerAngle, hardEdge, position, "
                                       "direction, color, intensity)", name));
   }
 }
@@ -152,7 +152,7 @@ int runSpotlightExplorer(const ui::ScriptOptions& script) {
 
     finishExplorerFrame(window, view, *renderer, scene, shown, kPanel, script, printed);
   }
-  return cli::kSuccess;
+  return ui::kSuccess;
 }
 
 }  // namespace lightpack::explore

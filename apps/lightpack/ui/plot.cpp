@@ -1,6 +1,6 @@
 #include "ui/plot.hpp"
 
-#include "lightpack/scene_io.hpp"
+#include "lightpack/file_io.hpp"
 
 #include <fmt/format.h>
 

@@ -1,8 +1,8 @@
 #include "ui/tool_window.hpp"
 
-#include "cli.hpp"
+#include "ui/exit_codes.hpp"
 #include "lightpack/error.hpp"
-#include "lightpack/image_io.hpp"
+#include "lightpack/file_io.hpp"
 
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
@@ -13,7 +13,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <unistd.h>
 
 namespace lightpack::ui {
 
@@ -30,7 +29,7 @@ std::vector<std::pair<std::string, std::string>> parseSets(const std::vector<std
   std::vector<std::pair<std::string, std::string>> out;
   for (const std::string& s : sets) {
     const auto eq = s.find('=');
-    if (eq == std::string::npos || eq == 0) throw cli::UsageError(fmt::format("--set \"{}\" must look like NAME=VALUE", s));
+    if (eq == std::string::npos || eq == 0) throw ui::UsageError(fmt::format("--set \"{}\" must look like NAME=VALUE", s));
     out.emplace_back(s.substr(0, eq), s.substr(eq + 1));
   }
   return out;
@@ -40,7 +39,7 @@ float parseFloat(const std::string& name, const std::string& value) {
   char* end = nullptr;
   const float v = std::strtof(value.c_str(), &end);
   if (value.empty() || *end != '\0' || !std::isfinite(v)) {
-    throw cli::UsageError(fmt::format("--set {}={}: \"{}\" is not a number", name, value, value));
+    throw ui::UsageError(fmt::format("--set {}={}: \"{}\" is not a number", name, value, value));
   }
   return v;
 }
@@ -51,7 +50,7 @@ glm::vec3 parseVec3(const std::string& name, const std::string& value) {
   for (int i = 0; i < 3; ++i) {
     const std::size_t comma = value.find(',', start);
     if ((i < 2) != (comma != std::string::npos)) {
-      throw cli::UsageError(fmt::format("--set {}={}: expected three numbers like 1,0.5,0", name, value));
+      throw ui::UsageError(fmt::format("--set {}={}: expected three numbers like 1,0.5,0", name, value));
     }
     v[i] = parseFloat(name, value.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
     start = comma + 1;
@@ -59,8 +58,19 @@ glm::vec3 parseVec3(const std::string& name, const std::string& value) {
   return v;
 }
 
+namespace {
+// A screenshot is PNG data; a name that promises another format is a usage error, caught before
+// the window opens.
+const ScriptOptions& checked(const ScriptOptions& script) {
+  if (!script.screenshot.empty() && lowercaseExtension(script.screenshot) != ".png") {
+    throw UsageError(fmt::format("--screenshot {}: screenshots are PNG files; name it .png", script.screenshot));
+  }
+  return script;
+}
+}  // namespace
+
 ToolWindow::ToolWindow(const std::string& title, glm::ivec2 size, const ScriptOptions& script)
-    : context_(size.x, size.y, title), script_(script) {
+    : script_(checked(script)), context_(size.x, size.y, title) {
   glfwSwapInterval(script.frames > 0 ? 0 : 1);  // scripted runs go as fast as they can
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
@@ -108,25 +118,15 @@ void ToolWindow::endFrame() {
     glReadBuffer(GL_BACK);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, size.x, size.y, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
-    stbi_flip_vertically_on_write(1);
-    const std::filesystem::path target = script_.screenshot;
-    std::filesystem::path temporary = target;
-    temporary.replace_filename(fmt::format(".{}.partial-{}.png", target.stem().string(), ::getpid()));
-    const bool ok = stbi_write_png(temporary.c_str(), size.x, size.y, 4, pixels.data(), size.x * 4);
-    stbi_flip_vertically_on_write(0);
-    std::error_code ec;
-    if (ok) std::filesystem::rename(temporary, target, ec);
-    if (!ok || ec) {
-      std::filesystem::remove(temporary, ec);
-      throw Error(fmt::format("{}: could not write the screenshot", target.string()));
-    }
+    writeAtomically(script_.screenshot, [&](const std::filesystem::path& temporary) {
+      stbi_flip_vertically_on_write(1);
+      const bool ok = stbi_write_png(temporary.c_str(), size.x, size.y, 4, pixels.data(), size.x * 4);
+      stbi_flip_vertically_on_write(0);
+      return ok != 0;
+    });
   }
   glfwSwapBuffers(context_.window());
 }
-
-SceneView::SceneView()
-    : present_(gl::ProgramSources{"present.vert", "present.frag", {}, nullptr}),
-      heatMap_(gl::ProgramSources{"present.vert", "present.frag", {{"LP_HEAT_MAP", "1"}}, nullptr}) {}
 
 gl::Framebuffer& SceneView::target(glm::ivec4 rect) {
   const glm::ivec2 size{std::max(rect.z, 1), std::max(rect.w, 1)};
@@ -137,28 +137,14 @@ gl::Framebuffer& SceneView::target(glm::ivec4 rect) {
 
 void SceneView::draw(gl::Renderer& renderer, const Camera& camera, glm::ivec4 rect) {
   renderer.draw(camera, target(rect).size());
-  present(present_, rect);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  presenter_.drawImage(target_->colorTexture(), rect);
 }
 
 void SceneView::drawLightCounts(gl::Renderer& renderer, const Camera& camera, glm::ivec4 rect, float maxCount) {
   renderer.drawLightCounts(camera, target(rect).size());
-  heatMap_.setUniform("heatMax", maxCount);
-  present(heatMap_, rect);
-}
-
-void SceneView::present(gl::Program& program, glm::ivec4 rect) {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glViewport(rect.x, rect.y, std::max(rect.z, 1), std::max(rect.w, 1));
-  glDisable(GL_DEPTH_TEST);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, target_->colorTexture());
-  program.setUniform("image", 0);
-  program.updateUniforms();
-  empty_.bind();
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glBindVertexArray(0);
-  glBindTexture(GL_TEXTURE_2D, 0);
-  glUseProgram(0);
+  presenter_.drawHeatMap(target_->colorTexture(), rect, maxCount);
 }
 
 void beginSidePanel(const char* title, float width, glm::ivec2 window) {

@@ -5,6 +5,7 @@
 
 #include "lightpack/gl/context.hpp"
 #include "lightpack/gl/objects.hpp"
+#include "lightpack/gl/presenter.hpp"
 #include "lightpack/gl/program.hpp"
 #include "lightpack/gl/renderer.hpp"
 #include "lightpack/packing.hpp"
@@ -59,8 +60,8 @@ class ToolWindow {
   void cancelClose();
 
  private:
+  ScriptOptions script_;  // first: checked before the window opens
   gl::WindowContext context_;
-  ScriptOptions script_;
   int frame_ = -1;
 };
 
@@ -68,18 +69,14 @@ class ToolWindow {
 /// pixels, origin bottom-left), clamped and sRGB-encoded like a PNG from `lightpack render`.
 class SceneView {
  public:
-  SceneView();
   void draw(gl::Renderer& renderer, const Camera& camera, glm::ivec4 rect);
   /// The light-count debug view as a heat map: black 0, red `maxCount` lights or more.
   void drawLightCounts(gl::Renderer& renderer, const Camera& camera, glm::ivec4 rect, float maxCount);
 
  private:
-  void present(gl::Program& program, glm::ivec4 rect);
   gl::Framebuffer& target(glm::ivec4 rect);
   std::unique_ptr<gl::Framebuffer> target_;
-  gl::Program present_;
-  gl::Program heatMap_;
-  gl::VertexArray empty_;
+  gl::ImagePresenter presenter_;
 };
 
 /// {"view": [x, y, w, h], "window": [w, h], "camera": {...}}: for tests that probe pixels.

@@ -3,7 +3,7 @@
 // can be added, duplicated, removed and soloed, gizmos show positions, directions and cones,
 // and the scene saves back to its file (only what changed) or to another. Quitting with unsaved
 // changes asks first; a scripted run says what it did not save.
-#include "cli.hpp"
+#include "ui/exit_codes.hpp"
 #include "explore/explorers.hpp"
 #include "ui/tool_window.hpp"
 
@@ -11,6 +11,7 @@
 #include "lightpack/gltf.hpp"
 #include "lightpack/gl/renderer.hpp"
 #include "lightpack/scene_assets.hpp"
+#include "lightpack/file_io.hpp"
 #include "lightpack/scene_io.hpp"
 
 #include <GLFW/glfw3.h>
@@ -256,10 +257,65 @@ void lightPanel(Viewer& v) {
   if (!v.status.empty()) ImGui::TextUnformatted(v.status.c_str());
 }
 
-}  // namespace
+// Orbit (left drag), pan (right or middle drag), zoom (wheel), unless ImGui has the mouse.
+void handleMouse(Viewer& v) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantCaptureMouse) return;
+  if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+    v.orbit.yaw -= io.MouseDelta.x * 0.01f;
+    v.orbit.pitch = std::clamp(v.orbit.pitch + io.MouseDelta.y * 0.01f, -1.5f, 1.5f);
+  }
+  if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle)) {
+    const Camera c = v.orbit.apply(v.scene.camera);
+    const glm::vec3 forward = glm::normalize(c.target - c.position);
+    const glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 1, 0)));
+    const glm::vec3 up = glm::cross(right, forward);
+    const float scale = v.orbit.distance * 0.002f;
+    v.orbit.target += (-io.MouseDelta.x * right + io.MouseDelta.y * up) * scale;
+  }
+  v.orbit.distance = std::clamp(v.orbit.distance * std::pow(0.9f, io.MouseWheel), 0.05f, 1e4f);
+}
 
-int runViewer(const std::string& scenePath, const std::string& rendererName, const ui::ScriptOptions& script,
-              const std::string& saveAs, bool saveBack) {
+// Quitting with unsaved changes asks first (a scripted run reports them instead). True once the
+// person chose to quit.
+bool unsavedChangesDialog(Viewer& v, ui::ToolWindow& window, bool scripted, bool& asking) {
+  if (window.closeRequested() && !scripted && v.dirty()) {
+    window.cancelClose();
+    asking = true;
+  }
+  if (asking) ImGui::OpenPopup("Unsaved changes");
+  bool quit = false;
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("%s has unsaved changes.", v.path.c_str());
+    if (ImGui::Button("save and quit")) v.save(v.path), quit = true;
+    ImGui::SameLine();
+    if (ImGui::Button("quit without saving")) quit = true;
+    ImGui::SameLine();
+    if (ImGui::Button("cancel")) asking = false, ImGui::CloseCurrentPopup();
+    if (quit) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+  return quit;
+}
+
+// The 3D view right of the panel: the scene (or its heat map) with the shown lights, and gizmos.
+void drawView(Viewer& v, std::unique_ptr<gl::Renderer>& renderer, ui::SceneView& view, glm::ivec4 rect,
+              glm::ivec2 window) {
+  std::vector<Light> shown = v.scene.lights;
+  if (v.solo && v.selected >= 0) shown = {v.scene.lights[static_cast<std::size_t>(v.selected)]};
+  v.ensureRenderer(renderer);
+  renderer->setLights(shown);
+  renderer->setAmbient(v.scene.ambient);
+  const Camera camera = v.orbit.apply(v.scene.camera);
+  glClearColor(0, 0, 0, 1);
+  glClear(GL_COLOR_BUFFER_BIT);
+  if (v.heatMap) view.drawLightCounts(*renderer, camera, rect, 16);
+  else view.draw(*renderer, camera, rect);
+  drawGizmos(v, camera, rect, window);
+}
+
+// The scene file with the script's --set edits applied; the messages name the --set.
+Viewer loadViewer(const std::string& scenePath, const std::string& rendererName, const ui::ScriptOptions& script) {
   Viewer v;
   v.path = scenePath;
   v.rendererName = rendererName;
@@ -268,77 +324,21 @@ int runViewer(const std::string& scenePath, const std::string& rendererName, con
   v.savedText = readText(scenePath);
   v.assets = std::move(loaded.assets);
   v.scene = v.saved;
-  for (const auto& [name, value] : ui::parseSets(script.sets)) v.scene = applySetting(v.scene, name, value);
-  v.orbit = Orbit::from(v.scene.camera);
-
-  ui::ToolWindow window("lightpack view: " + scenePath, {1280, 720}, script);
-  // GL objects live inside the window's lifetime: declared after it, destroyed before it.
-  std::unique_ptr<gl::Renderer> renderer;
-  ui::SceneView view;
-  constexpr float kPanel = 420;
-  bool printed = false, askToQuit = false, quit = false;
-
-  while (!quit && window.beginFrame()) {
-    const glm::ivec2 size = window.framebufferSize();
-    const ImGuiIO& io = ImGui::GetIO();
-    if (!io.WantCaptureMouse) {  // orbit (left), pan (right / middle), zoom (wheel)
-      if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
-        v.orbit.yaw -= io.MouseDelta.x * 0.01f;
-        v.orbit.pitch = std::clamp(v.orbit.pitch + io.MouseDelta.y * 0.01f, -1.5f, 1.5f);
-      }
-      if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle)) {
-        const Camera c = v.orbit.apply(v.scene.camera);
-        const glm::vec3 forward = glm::normalize(c.target - c.position);
-        const glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 1, 0)));
-        const glm::vec3 up = glm::cross(right, forward);
-        const float scale = v.orbit.distance * 0.002f;
-        v.orbit.target += (-io.MouseDelta.x * right + io.MouseDelta.y * up) * scale;
-      }
-      v.orbit.distance = std::clamp(v.orbit.distance * std::pow(0.9f, io.MouseWheel), 0.05f, 1e4f);
+  for (const auto& [name, value] : ui::parseSets(script.sets)) {
+    try {
+      v.scene = applySetting(v.scene, name, value);
+    } catch (const SceneError& e) {
+      std::vector<std::string> problems;
+      for (const std::string& problem : e.problems()) problems.push_back("--set " + problem);
+      throw SceneError(problems);
     }
-    // ImGui 1.86 indexes keys by the backend's key codes (GLFW here).
-    if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_S)) v.save(v.path);
-
-    ui::beginSidePanel("Lights", kPanel, size);
-    lightPanel(v);
-    ImGui::End();
-
-    // Quitting with unsaved changes asks first (a scripted run reports them instead).
-    if (window.closeRequested() && script.frames == 0 && v.dirty()) {
-      window.cancelClose();
-      askToQuit = true;
-    }
-    if (askToQuit) ImGui::OpenPopup("Unsaved changes");
-    if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-      ImGui::Text("%s has unsaved changes.", v.path.c_str());
-      if (ImGui::Button("save and quit")) v.save(v.path), quit = true;
-      ImGui::SameLine();
-      if (ImGui::Button("quit without saving")) quit = true;
-      ImGui::SameLine();
-      if (ImGui::Button("cancel")) askToQuit = false, ImGui::CloseCurrentPopup();
-      if (quit) ImGui::CloseCurrentPopup();
-      ImGui::EndPopup();
-    }
-
-    std::vector<Light> shown = v.scene.lights;
-    if (v.solo && v.selected >= 0) shown = {v.scene.lights[static_cast<std::size_t>(v.selected)]};
-    v.ensureRenderer(renderer);
-    renderer->setLights(shown);
-    renderer->setAmbient(v.scene.ambient);
-    const Camera camera = v.orbit.apply(v.scene.camera);
-    const glm::ivec4 rect = ui::viewRectRightOf(kPanel, size);
-    glClearColor(0, 0, 0, 1);
-    glClear(GL_COLOR_BUFFER_BIT);
-    if (v.heatMap) view.drawLightCounts(*renderer, camera, rect, 16);
-    else view.draw(*renderer, camera, rect);
-    drawGizmos(v, camera, rect, size);
-    if (script.printView && !printed) {
-      ui::printView(rect, size, camera);
-      printed = true;
-    }
-    window.endFrame();
   }
+  v.orbit = Orbit::from(v.scene.camera);
+  return v;
+}
 
+// What a scripted run leaves: --save, --save-as, and a word about edits that were not saved.
+void finish(Viewer& v, const ui::ScriptOptions& script, const std::string& saveAs, bool saveBack) {
   if (saveBack) v.save(v.path);
   if (!saveAs.empty()) v.save(saveAs);
   if (v.dirty() && saveAs.empty()) {
@@ -346,7 +346,39 @@ int runViewer(const std::string& scenePath, const std::string& rendererName, con
                  v.path.c_str());
   }
   if (!v.status.empty() && script.frames > 0) std::printf("%s\n", v.status.c_str());
-  return cli::kSuccess;
+}
+
+}  // namespace
+
+int runViewer(const std::string& scenePath, const std::string& rendererName, const ui::ScriptOptions& script,
+              const std::string& saveAs, bool saveBack) {
+  Viewer v = loadViewer(scenePath, rendererName, script);
+  ui::ToolWindow window("lightpack view: " + scenePath, {1280, 720}, script);
+  // GL objects live inside the window's lifetime: declared after it, destroyed before it.
+  std::unique_ptr<gl::Renderer> renderer;
+  ui::SceneView view;
+  constexpr float kPanel = 420;
+  bool printed = false, asking = false, quit = false;
+
+  while (!quit && window.beginFrame()) {
+    const glm::ivec2 size = window.framebufferSize();
+    handleMouse(v);
+    // ImGui 1.86 indexes keys by the backend's key codes (GLFW here).
+    if (ImGui::GetIO().KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_S)) v.save(v.path);
+    ui::beginSidePanel("Lights", kPanel, size);
+    lightPanel(v);
+    ImGui::End();
+    quit = unsavedChangesDialog(v, window, script.frames > 0, asking);
+    const glm::ivec4 rect = ui::viewRectRightOf(kPanel, size);
+    drawView(v, renderer, view, rect, size);
+    if (script.printView && !printed) {
+      ui::printView(rect, size, v.orbit.apply(v.scene.camera));
+      printed = true;
+    }
+    window.endFrame();
+  }
+  finish(v, script, saveAs, saveBack);
+  return ui::kSuccess;
 }
 
 }  // namespace lightpack::explore

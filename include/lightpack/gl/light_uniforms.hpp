@@ -16,10 +16,19 @@ std::vector<std::pair<std::string, std::string>> lightDefines(const LightManager
 /// Vec4 slots the classic layout takes for `capacity` lights (four arrays plus lightCount).
 int classicLayoutVectors(int capacity);
 
+/// Vec4 slots the forward shader keeps for its other uniforms (material, eye, ambient, …).
+inline constexpr int kReservedUniformVectors = 16;
+
+/// True when `capacity` lights and `reserved` other vec4 fit `budget` vec4 of fragment uniforms.
+bool fitsUniformBudget(int capacity, int budget, int reserved = kReservedUniformVectors);
+
+/// The most lights that fit `budget` vec4 of fragment uniforms beside `reserved` others.
+int forwardCapacity(int budget, int reserved = kReservedUniformVectors);
+
 /// Throws lightpack::Error when `capacity` lights do not fit this GL's fragment uniform budget
 /// (GL_MAX_FRAGMENT_UNIFORM_VECTORS, 256 vec4 guaranteed on GL 3.3 hardware), leaving
 /// `reserved` vec4 for the shader's other uniforms. Call it before compiling.
-void checkUniformBudget(int capacity, int reserved = 16);
+void checkUniformBudget(int capacity, int reserved = kReservedUniformVectors);
 
 /// Hands the arrays (only the ranges that changed) and lightCount to `program`, then marks the
 /// manager uploaded. The upload itself happens in program.updateUniforms() (deferred).

@@ -3,6 +3,8 @@
 // context; `NoCreate` makes an empty one before a context exists.
 #pragma once
 
+#include "lightpack/image_io.hpp"
+
 #include <epoxy/gl.h>
 
 #include <glm/vec2.hpp>
@@ -16,9 +18,6 @@ namespace lightpack::gl {
 
 struct NoCreateT {};
 inline constexpr NoCreateT NoCreate{};
-
-/// Counts GL objects alive, per kind summed (tests check for leaks with it).
-int liveObjectCount();
 
 namespace detail {
 void noteCreated();
@@ -124,20 +123,6 @@ class Texture2DArray {
   int layers_ = 0;
 };
 
-/// A 2D RGBA32F texture: float data for shaders (tests feed positions and normals with it).
-class FloatTexture2D {
- public:
-  FloatTexture2D() = default;
-  explicit FloatTexture2D(NoCreateT) : name_(NoCreate) {}
-  /// `rgba`: width × height × 4 floats, row 0 at the bottom (GL order), nearest filtering.
-  FloatTexture2D(glm::ivec2 size, std::span<const float> rgba);
-  GLuint id() const { return name_.id(); }
-  void bind(int unit) const;
-
- private:
-  detail::Name<detail::TextureTraits> name_;
-};
-
 /// An offscreen target: an RGBA32F colour texture (linear values, no clamping; sample it to show
 /// it) and a 24-bit depth buffer.
 class Framebuffer {
@@ -146,6 +131,9 @@ class Framebuffer {
   explicit Framebuffer(glm::ivec2 size);
   void bind() const;
   glm::ivec2 size() const { return size_; }
+  /// The colour texture as an Image: linear RGBA floats, row 0 at the top (as image files
+  /// store it). Waits for drawing to finish.
+  Image readImage() const;
   /// width × height × 4 floats, row 0 at the bottom (GL order).
   std::vector<float> readRgba() const;
   GLuint id() const { return fbo_.id(); }

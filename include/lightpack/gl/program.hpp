@@ -6,10 +6,13 @@
 //  - Compile and link errors name the file and line the author wrote, the stage and the GLSL
 //    version.
 //  - Every active uniform is reflected; arrays answer to `name` and `name[0]`.
+//  - Uniforms are resolved once at link time (slot(name) gives a UniformSlot; locations of
+//    array elements are looked up then too); setUniform by name is a convenience over slots.
 //  - setUniform checks the value's type and length against the reflection, caches the value
 //    and marks what changed; updateUniforms() uploads only that (the lecture's deferred update).
 #pragma once
 
+#include "lightpack/dirty_range.hpp"
 #include "lightpack/gl/objects.hpp"
 #include "lightpack/gl/shader_library.hpp"
 
@@ -21,6 +24,7 @@
 #include <glm/vec4.hpp>
 
 #include <cstddef>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -71,6 +75,25 @@ struct UniformBlockInfo {
 /// "vec4", "sampler2DArray", ... for messages.
 const char* glslTypeName(GLenum type);
 
+class Program;
+namespace testing {
+long uploadCalls(const Program& program);
+}
+
+/// A uniform of one Program, resolved once (Program::slot): setting through a slot is an index,
+/// not a name lookup. An inactive slot (a uniform the compiler optimized out) ignores values.
+class UniformSlot {
+ public:
+  UniformSlot() = default;
+  bool active() const { return index_ >= 0; }
+  friend bool operator==(const UniformSlot&, const UniformSlot&) = default;
+
+ private:
+  friend class Program;
+  explicit UniformSlot(int index) : index_(index) {}
+  int index_ = -1;
+};
+
 class Program {
  public:
   explicit Program(NoCreateT) {}
@@ -91,41 +114,54 @@ class Program {
   /// Vec4 slots the fragment stage's default-block uniforms take (the uniform budget's unit).
   int fragmentUniformVectors() const { return fragmentVectors_; }
 
-  // Typed setters. Each checks type and length; a name the sources never declared is an
-  // error, one declared but optimized out is a warning (once) and is ignored. Values are
-  // cached: nothing reaches GL before updateUniforms().
-  void setUniform(std::string_view name, float value);
-  void setUniform(std::string_view name, int value);
-  void setUniform(std::string_view name, glm::ivec3 value);
-  void setUniform(std::string_view name, glm::vec2 value);
-  void setUniform(std::string_view name, glm::vec3 value);
-  void setUniform(std::string_view name, glm::vec4 value);
-  void setUniform(std::string_view name, const glm::mat3& value);
-  void setUniform(std::string_view name, const glm::mat4& value);
+  /// Resolves `name` (or `name[0]`) once. A name the sources never declared is an error; one
+  /// declared but optimized out gives an inactive slot and a warning (once per name).
+  UniformSlot slot(std::string_view name);
+
+  // Typed setters. Each checks type and length against the reflection. Values are cached:
+  // nothing reaches GL before updateUniforms(), and a value equal to the cached one is no change.
+  void setUniform(UniformSlot slot, float value);
+  void setUniform(UniformSlot slot, int value);
+  void setUniform(UniformSlot slot, glm::ivec3 value);
+  void setUniform(UniformSlot slot, glm::vec2 value);
+  void setUniform(UniformSlot slot, glm::vec3 value);
+  void setUniform(UniformSlot slot, glm::vec4 value);
+  void setUniform(UniformSlot slot, const glm::mat3& value);
+  void setUniform(UniformSlot slot, const glm::mat4& value);
   /// Elements [first, first + values.size()) of an array uniform.
-  void setUniform(std::string_view name, std::span<const glm::vec4> values, int first = 0);
-  void setUniform(std::string_view name, std::span<const float> values, int first = 0);
+  void setUniform(UniformSlot slot, std::span<const glm::vec4> values, int first = 0);
+  void setUniform(UniformSlot slot, std::span<const float> values, int first = 0);
+
+  /// The by-name convenience: setUniform(slot(name), ...).
+  template <class... Args>
+    requires requires(Program& p, UniformSlot s, Args&&... args) { p.setUniform(s, std::forward<Args>(args)...); }
+  void setUniform(std::string_view name, Args&&... args) {
+    setUniform(slot(name), std::forward<Args>(args)...);
+  }
 
   /// Uploads what changed since the last call (binds the program). Returns the number of
   /// glUniform* calls it made.
   int updateUniforms();
 
-  /// Test hook: glUniform* calls made by updateUniforms() over this program's life.
-  long uploadCalls() const { return uploadCalls_; }
-
  private:
+  friend long testing::uploadCalls(const Program& program);
+
   struct Cached {
-    std::vector<std::byte> bytes;   // size × element size
-    int dirtyFirst = -1, dirtyEnd = -1;  // element range to upload; -1: clean
+    std::vector<std::byte> bytes;          // size × element size; starts at zero, as GL does
+    std::optional<DirtyRange> dirty;       // elements to upload
+    std::vector<GLint> elementLocations;   // arrays: the location of each element
   };
 
-  void setRaw(std::string_view name, GLenum type, const void* data, int count, int first);
+  void setRaw(UniformSlot slot, GLenum type, const void* data, int count, int first);
+  void upload(const UniformInfo& uniform, Cached& cached);
   void reflect();
+  void reflectBlocks(GLint maxNameLength);
   void release();
 
   GLuint id_ = 0;
   std::vector<UniformInfo> uniforms_;
   std::vector<Cached> cache_;
+  std::map<std::string, int, std::less<>> indexOf_;  // uniform name -> index into uniforms_
   std::vector<UniformBlockInfo> blocks_;
   std::vector<std::string> declared_;   // uniform names found in the assembled sources
   std::vector<std::string> warnedAbout_;

@@ -4,17 +4,18 @@
 //  - clustered:  lights in a buffer texture, assigned to screen tiles × depth slices on the
 //                CPU each frame; a fragment loops over its cluster's lights (docs/clustered.md);
 //  - bruteforce: the buffer layout, every fragment over every light (tests and benchmarks).
+// This header is the interface; the implementations are private to the library.
 #pragma once
 
 #include "lightpack/clustering.hpp"
-#include "lightpack/gl/objects.hpp"
-#include "lightpack/gl/scene_geometry.hpp"
 #include "lightpack/image_io.hpp"
 #include "lightpack/scene.hpp"
 #include "lightpack/scene_assets.hpp"
 
+#include <glm/vec2.hpp>
+
+#include <array>
 #include <memory>
-#include <optional>
 #include <span>
 #include <string>
 
@@ -22,8 +23,11 @@ namespace lightpack::gl {
 
 enum class RendererKind { Forward, Clustered, BruteForce };
 
-/// "forward", "clustered", "bruteforce"; "auto" picks forward while the lights fit
-/// kDefaultMaxLights and clustered above. Throws lightpack::Error for anything else.
+/// Every renderer's name, in RendererKind order: "forward", "clustered", "bruteforce".
+inline constexpr std::array<const char*, 3> kRendererNames = {"forward", "clustered", "bruteforce"};
+
+/// A name of kRendererNames, or "auto": forward while the lights fit kDefaultMaxLights,
+/// clustered above. Throws lightpack::Error for anything else.
 RendererKind rendererKindFor(const std::string& name, std::size_t lightCount);
 const char* toString(RendererKind kind);
 
@@ -34,9 +38,6 @@ struct FrameStats {
   bool fellBack = false;        ///< the index list overflowed: every fragment looped over every light
 };
 
-/// Flips a framebuffer's rows (GL: bottom first) into an Image (top first).
-Image readImage(const Framebuffer& framebuffer);
-
 class Renderer {
  public:
   virtual ~Renderer() = default;
@@ -46,27 +47,26 @@ class Renderer {
   virtual RendererKind kind() const = 0;
   /// Replaces the lights (validated; throws lightpack::Error naming the light or the limit).
   virtual void setLights(std::span<const Light> lights) = 0;
-  void setAmbient(glm::vec3 ambient) { ambient_ = ambient; }
+  virtual void setAmbient(glm::vec3 ambient) = 0;
 
   /// Draws into the bound framebuffer's `viewport` (clears colour and depth first).
-  void draw(const Camera& camera, glm::ivec2 viewport) { drawFrame(camera, viewport, false); }
+  virtual void draw(const Camera& camera, glm::ivec2 viewport) = 0;
   /// The light-count debug view into the bound framebuffer: R = lights evaluated per pixel,
   /// G = lights whose contribution there is not zero.
-  void drawLightCounts(const Camera& camera, glm::ivec2 viewport) { drawFrame(camera, viewport, true); }
+  virtual void drawLightCounts(const Camera& camera, glm::ivec2 viewport) = 0;
 
   /// Renders offscreen into an RGBA32F target: the linear values the shader computed.
   Image render(const Camera& camera, glm::ivec2 size);
   Image renderLightCounts(const Camera& camera, glm::ivec2 size);
+  /// The light-count view as a heat map (linear RGB; shaders/lightpack/heat_map.glsl's ramp):
+  /// black for 0 lights, red for `maxCount` or more; `maxCount` 0: the image's largest count.
+  /// `largest`, when given, receives the largest count.
+  Image renderHeatMap(const Camera& camera, glm::ivec2 size, float maxCount = 0, float* largest = nullptr);
 
-  const FrameStats& stats() const { return stats_; }
+  virtual const FrameStats& stats() const = 0;
 
  protected:
-  Renderer(const Scene& scene, const SceneAssets& assets) : geometry_(scene, assets), ambient_(scene.ambient) {}
-  virtual void drawFrame(const Camera& camera, glm::ivec2 viewport, bool counts) = 0;
-
-  SceneGeometry geometry_;
-  glm::vec3 ambient_;
-  FrameStats stats_;
+  Renderer() = default;
 };
 
 struct RendererOptions {

@@ -1,4 +1,4 @@
-#include "lightpack/grid_scene.hpp"
+#include "bench/grid_scene.hpp"
 
 #include <cmath>
 #include <random>

@@ -1,4 +1,4 @@
-// The benchmark's grid scene (issue 6, chosen to match a published peer setup; keep it exact):
+// The benchmark's grid scene (chosen to match the Filament peer's setup; keep it exact):
 // 1280×720, camera at (0, 14, 22) looking at the origin, fovY 45°, near 0.1, far 200; a ground
 // plane over [-30, 30]² (base 0.8, specular 0.2, shininess 32); N point lights on a grid 0.5
 // above it, side = ceil(√N), spacing = 60 / side, light k at

@@ -1,0 +1,31 @@
+// Draws a float image (a renderer's RGBA32F target) into part of the bound framebuffer: the way
+// the windowed tools show a renderer's picture, and the way light counts become a heat map.
+#pragma once
+
+#include "lightpack/gl/objects.hpp"
+#include "lightpack/gl/program.hpp"
+
+#include <glm/vec4.hpp>
+
+#include <optional>
+
+namespace lightpack::gl {
+
+class ImagePresenter {
+ public:
+  ImagePresenter() = default;
+
+  /// Draws the linear RGBA `texture` into `rect` (x, y, width, height, origin bottom-left) of
+  /// the bound framebuffer: clamped to [0, 1] and sRGB-encoded, as a PNG from lightpack render.
+  void drawImage(GLuint texture, glm::ivec4 rect);
+  /// The heat map of a light-count texture (R = lights evaluated) into `rect`, on the ramp of
+  /// shaders/lightpack/heat_map.glsl: sRGB-encoded for a window, or `linear` for a float target.
+  void drawHeatMap(GLuint counts, glm::ivec4 rect, float maxCount, bool linear = false);
+
+ private:
+  void draw(Program& program, GLuint texture, glm::ivec4 rect);
+  std::optional<Program> image_, heatMap_, linearHeatMap_;  // compiled when first used
+  VertexArray empty_;
+};
+
+}  // namespace lightpack::gl

@@ -1,0 +1,37 @@
+#include "lightpack/gl/presenter.hpp"
+
+#include <algorithm>
+
+namespace lightpack::gl {
+
+namespace {
+Program& compiled(std::optional<Program>& program, std::vector<std::pair<std::string, std::string>> defines) {
+  if (!program) program.emplace(ProgramSources{"present.vert", "present.frag", std::move(defines), nullptr});
+  return *program;
+}
+}  // namespace
+
+void ImagePresenter::drawImage(GLuint texture, glm::ivec4 rect) { draw(compiled(image_, {}), texture, rect); }
+
+void ImagePresenter::drawHeatMap(GLuint counts, glm::ivec4 rect, float maxCount, bool linear) {
+  Program& program = linear ? compiled(linearHeatMap_, {{"LP_HEAT_MAP", "1"}, {"LP_LINEAR_OUTPUT", "1"}})
+                            : compiled(heatMap_, {{"LP_HEAT_MAP", "1"}});
+  program.setUniform("heatMax", maxCount);
+  draw(program, counts, rect);
+}
+
+void ImagePresenter::draw(Program& program, GLuint texture, glm::ivec4 rect) {
+  glViewport(rect.x, rect.y, std::max(rect.z, 1), std::max(rect.w, 1));
+  glDisable(GL_DEPTH_TEST);
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, texture);
+  program.setUniform("image", 0);
+  program.updateUniforms();
+  empty_.bind();
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glUseProgram(0);
+}
+
+}  // namespace lightpack::gl

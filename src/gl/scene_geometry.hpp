@@ -1,0 +1,53 @@
+// A scene's meshes and textures on the GPU, and the per-object draw loop every renderer shares.
+// Private to lightpack::gl: users draw through gl::Renderer.
+#pragma once
+
+#include "lightpack/gl/objects.hpp"
+#include "lightpack/gl/program.hpp"
+#include "lightpack/scene.hpp"
+#include "lightpack/scene_assets.hpp"
+
+#include <map>
+#include <string>
+
+namespace lightpack::gl {
+
+/// A program that draws scene geometry (forward.vert with a lighting fragment stage), with the
+/// uniforms set per frame and per object resolved once.
+struct GeometryProgram {
+  explicit GeometryProgram(const ProgramSources& sources);
+
+  /// viewProjMatrix, eyePos and ambient for one frame.
+  void setFrame(const Camera& camera, glm::ivec2 viewport, glm::vec3 ambient);
+
+  Program program;
+  UniformSlot viewProj, eye, ambient;                                     // per frame
+  UniformSlot world, normal, baseColor, specularColor, shininess, layer;  // per object
+  UniformSlot texture;
+};
+
+class SceneGeometry {
+ public:
+  SceneGeometry(const Scene& scene, const SceneAssets& assets);
+
+  /// Binds the texture array to `textureUnit` and draws every object with `target`, setting
+  /// its per-object uniforms. Depth test on; back faces culled on closed meshes. Restores cull
+  /// and depth state.
+  void draw(GeometryProgram& target, int textureUnit = 0) const;
+
+ private:
+  struct GpuMesh {
+    VertexArray vao;
+    Buffer vertices;
+    Buffer indices;
+    GLsizei indexCount = 0;
+    bool closed = false;
+  };
+  std::vector<SceneObject> objects_;
+  std::map<std::string, SceneMaterial> materials_;
+  std::map<std::string, int> materialLayers_;
+  std::map<std::string, GpuMesh> meshes_;
+  Texture2DArray textures_;
+};
+
+}  // namespace lightpack::gl
