@@ -24,6 +24,7 @@ add_library(lightpack_core STATIC
   gltf_export.cpp
 )
 add_library(lightpack::core ALIAS lightpack_core)
+target_compile_definitions(lightpack_core PRIVATE LIGHTPACK_VERSION="${PROJECT_VERSION}")
 set_target_properties(lightpack_core PROPERTIES EXPORT_NAME core OUTPUT_NAME lightpack_core
                       POSITION_INDEPENDENT_CODE ON)
 target_include_directories(lightpack_core PUBLIC

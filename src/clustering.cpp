@@ -120,7 +120,7 @@ Plane planeThrough(glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 inside) {
 }  // namespace
 
 // Tiles (corner rays and side planes) and cluster boxes for one projection and viewport.
-struct ClusterAssigner::Geometry {
+struct detail::ClusterGeometry {
   struct Tile {
     glm::vec3 nearCorner[4], farCorner[4];  // corners 0..3: (x0,y0) (x1,y0) (x0,y1) (x1,y1)
     Plane sides[4];
@@ -129,77 +129,72 @@ struct ClusterAssigner::Geometry {
   glm::ivec2 viewport{0, 0};
   std::vector<Tile> tiles;
   std::vector<Box> boxes;  // by cluster index
-};
 
-ClusterAssigner::ClusterAssigner(ClusterConfig config) : config_(config), geometry_(std::make_unique<Geometry>()) {}
-ClusterAssigner::~ClusterAssigner() = default;
-ClusterAssigner::ClusterAssigner(ClusterAssigner&&) noexcept = default;
-ClusterAssigner& ClusterAssigner::operator=(ClusterAssigner&&) noexcept = default;
-
-ClusteredLights assignLights(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport,
-                             const ClusterConfig& config) {
-  return ClusterAssigner(config).assign(lights, camera, viewport);
-}
-
-ClusteredLights ClusterAssigner::assign(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport) {
-  const ClusterConfig& config = config_;
-  for (std::size_t i = 0; i < lights.size(); ++i) requireValid(lights[i], static_cast<int>(i));
-  ClusteredLights out;
-  ClusterGrid grid;
-  grid.tileSize = config.tileSize;
-  grid.tiles = (viewport + config.tileSize - 1) / config.tileSize;
-  grid.slices = config.slices;
-  const float logRatio = std::log(camera.far / camera.near);
-  grid.sliceScale = static_cast<float>(grid.slices) / logRatio;
-  grid.sliceBias = -static_cast<float>(grid.slices) * std::log(camera.near) / logRatio;
-  const float aspect = static_cast<float>(viewport.x) / static_cast<float>(viewport.y);
-  const glm::mat4 view = camera.view();
-  const glm::mat4 projection = camera.projection(aspect);
-  const glm::mat4 inverseProjection = glm::inverse(projection);
+  const Tile& tile(const ClusterGrid& grid, int tx, int ty) const {
+    return tiles[static_cast<std::size_t>(ty * grid.tiles.x + tx)];
+  }
 
   // The grid geometry depends only on the projection and the viewport (the config is fixed):
   // it is rebuilt when one of them changes, not every frame.
-  using Tile = Geometry::Tile;
-  Geometry& cache = *geometry_;
-  std::vector<Tile>& tiles = cache.tiles;
-  std::vector<Box>& boxes = cache.boxes;
-  if (cache.projection != projection || cache.viewport != viewport) {
+  void update(const ClusterGrid& grid, const Camera& camera, const glm::mat4& proj, glm::ivec2 size) {
+    if (projection == proj && viewport == size) return;
+    buildTiles(grid, glm::inverse(proj), size);
+    buildBoxes(grid, camera);
+    projection = proj;
+    viewport = size;
+  }
+
   // Each tile's corner rays in view space (unprojected at the near and far planes: this works
   // for perspective and orthographic cameras alike) and its four side planes.
-  auto unproject = [&](float ndcX, float ndcY, float ndcZ) {
-    const glm::vec4 p = inverseProjection * glm::vec4(ndcX, ndcY, ndcZ, 1);
-    return glm::vec3(p) / p.w;
-  };
-  tiles.assign(static_cast<std::size_t>(grid.tiles.x * grid.tiles.y), Tile{});
-  for (int ty = 0; ty < grid.tiles.y; ++ty) {
-    for (int tx = 0; tx < grid.tiles.x; ++tx) {
-      Tile& tile = tiles[static_cast<std::size_t>(ty * grid.tiles.x + tx)];
-      for (int c = 0; c < 4; ++c) {
-        const float px = float(std::min((tx + (c & 1)) * grid.tileSize, viewport.x));
-        const float py = float(std::min((ty + (c >> 1)) * grid.tileSize, viewport.y));
-        const float ndcX = px / float(viewport.x) * 2 - 1, ndcY = py / float(viewport.y) * 2 - 1;
-        tile.nearCorner[c] = unproject(ndcX, ndcY, -1);
-        tile.farCorner[c] = unproject(ndcX, ndcY, 1);
-      }
-      glm::vec3 centre(0);
-      for (int c = 0; c < 4; ++c) centre += (tile.nearCorner[c] + tile.farCorner[c]) * 0.125f;
-      const int edges[4][2] = {{0, 1}, {1, 3}, {3, 2}, {2, 0}};
-      for (int e = 0; e < 4; ++e) {
-        const int a = edges[e][0], b = edges[e][1];
-        tile.sides[e] = planeThrough(tile.nearCorner[a], tile.nearCorner[b], tile.farCorner[a], centre);
+  void buildTiles(const ClusterGrid& grid, const glm::mat4& inverseProjection, glm::ivec2 size) {
+    auto unproject = [&](float ndcX, float ndcY, float ndcZ) {
+      const glm::vec4 p = inverseProjection * glm::vec4(ndcX, ndcY, ndcZ, 1);
+      return glm::vec3(p) / p.w;
+    };
+    tiles.assign(static_cast<std::size_t>(grid.tiles.x * grid.tiles.y), Tile{});
+    for (int ty = 0; ty < grid.tiles.y; ++ty) {
+      for (int tx = 0; tx < grid.tiles.x; ++tx) {
+        Tile& t = tiles[static_cast<std::size_t>(ty * grid.tiles.x + tx)];
+        for (int c = 0; c < 4; ++c) {
+          const float px = float(std::min((tx + (c & 1)) * grid.tileSize, size.x));
+          const float py = float(std::min((ty + (c >> 1)) * grid.tileSize, size.y));
+          const float ndcX = px / float(size.x) * 2 - 1, ndcY = py / float(size.y) * 2 - 1;
+          t.nearCorner[c] = unproject(ndcX, ndcY, -1);
+          t.farCorner[c] = unproject(ndcX, ndcY, 1);
+        }
+        glm::vec3 centre(0);
+        for (int c = 0; c < 4; ++c) centre += (t.nearCorner[c] + t.farCorner[c]) * 0.125f;
+        const int edges[4][2] = {{0, 1}, {1, 3}, {3, 2}, {2, 0}};
+        for (int e = 0; e < 4; ++e) {
+          const int a = edges[e][0], b = edges[e][1];
+          t.sides[e] = planeThrough(t.nearCorner[a], t.nearCorner[b], t.farCorner[a], centre);
+        }
       }
     }
   }
-  std::vector<float> sliceDepths(static_cast<std::size_t>(grid.slices + 1));
-  for (int k = 0; k <= grid.slices; ++k) {
-    sliceDepths[static_cast<std::size_t>(k)] =
-        camera.near * std::pow(camera.far / camera.near, static_cast<float>(k) / static_cast<float>(grid.slices));
-  }
-  // The view-space box of one cluster: its tile's rays cut at the slice's depths, padded a
+
+  // The view-space box of each cluster: its tile's rays cut at the slice's depths, padded a
   // little so that a fragment on a boundary still finds its lights.
-  auto clusterBox = [&](const Tile& tile, int k) {
+  void buildBoxes(const ClusterGrid& grid, const Camera& camera) {
+    std::vector<float> sliceDepths(static_cast<std::size_t>(grid.slices + 1));
+    for (int k = 0; k <= grid.slices; ++k) {
+      sliceDepths[static_cast<std::size_t>(k)] =
+          camera.near * std::pow(camera.far / camera.near, static_cast<float>(k) / static_cast<float>(grid.slices));
+    }
+    boxes.resize(static_cast<std::size_t>(grid.clusterCount()));
+    for (int ty = 0; ty < grid.tiles.y; ++ty) {
+      for (int tx = 0; tx < grid.tiles.x; ++tx) {
+        for (int k = 0; k < grid.slices; ++k) {
+          const float depths[2] = {sliceDepths[static_cast<std::size_t>(k)], sliceDepths[static_cast<std::size_t>(k + 1)]};
+          boxes[static_cast<std::size_t>(grid.clusterIndex(tx, ty, k))] = clusterBox(tile(grid, tx, ty), depths);
+        }
+      }
+    }
+  }
+
+  static Box clusterBox(const Tile& tile, const float (&depths)[2]) {
     Box box{glm::vec3(1e30f), glm::vec3(-1e30f)};
-    for (const float depth : {sliceDepths[static_cast<std::size_t>(k)], sliceDepths[static_cast<std::size_t>(k + 1)]}) {
+    for (const float depth : depths) {
       for (int c = 0; c < 4; ++c) {
         const glm::vec3 a = tile.nearCorner[c], b = tile.farCorner[c];
         const glm::vec3 p = a + (b - a) * ((depth + a.z) / (a.z - b.z));
@@ -209,29 +204,82 @@ ClusteredLights ClusterAssigner::assign(std::span<const Light> lights, const Cam
     }
     const glm::vec3 pad = 1e-4f * (glm::abs(box.lo) + glm::abs(box.hi)) + 1e-6f;
     return Box{box.lo - pad, box.hi + pad};
-  };
-  boxes.resize(static_cast<std::size_t>(grid.clusterCount()));
-  for (int ty = 0; ty < grid.tiles.y; ++ty) {
-    for (int tx = 0; tx < grid.tiles.x; ++tx) {
-      for (int k = 0; k < grid.slices; ++k) {
-        boxes[static_cast<std::size_t>(grid.clusterIndex(tx, ty, k))] =
-            clusterBox(tiles[static_cast<std::size_t>(ty * grid.tiles.x + tx)], k);
-      }
-    }
   }
-  cache.projection = projection;
-  cache.viewport = viewport;
-  }
+};
 
-  // Each light's candidate clusters: its bounding sphere's depth range picks slices and its
-  // screen rectangle picks tiles.
-  struct Candidate {
-    std::uint32_t light;  // input index
-    int k0, k1, x0, x1, y0, y1;
+ClusterAssigner::ClusterAssigner(ClusterConfig config) : config_(config), geometry_(std::make_unique<detail::ClusterGeometry>()) {}
+ClusterAssigner::~ClusterAssigner() = default;
+ClusterAssigner::ClusterAssigner(ClusterAssigner&&) noexcept = default;
+ClusterAssigner& ClusterAssigner::operator=(ClusterAssigner&&) noexcept = default;
+
+ClusteredLights assignLights(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport,
+                             const ClusterConfig& config) {
+  return ClusterAssigner(config).assign(lights, camera, viewport);
+}
+
+namespace {
+
+// The grid's shape for a camera and viewport: tiles of config.tileSize, exponential slices.
+ClusterGrid makeGrid(const ClusterConfig& config, const Camera& camera, glm::ivec2 viewport) {
+  ClusterGrid grid;
+  grid.tileSize = config.tileSize;
+  grid.tiles = (viewport + config.tileSize - 1) / config.tileSize;
+  grid.slices = config.slices;
+  const float logRatio = std::log(camera.far / camera.near);
+  grid.sliceScale = static_cast<float>(grid.slices) / logRatio;
+  grid.sliceBias = -static_cast<float>(grid.slices) * std::log(camera.near) / logRatio;
+  return grid;
+}
+
+// A light's candidate clusters: the slices and tiles its bounding sphere may touch.
+struct Candidate {
+  std::uint32_t light;  // input index
+  int k0, k1, x0, x1, y0, y1;
+  std::size_t clusterCount() const {
+    return static_cast<std::size_t>(k1 - k0 + 1) * static_cast<std::size_t>(x1 - x0 + 1) *
+           static_cast<std::size_t>(y1 - y0 + 1);
+  }
+};
+
+struct Frame {
+  const Camera& camera;
+  glm::mat4 view, projection;
+  glm::ivec2 viewport;
+  const ClusterGrid& grid;
+};
+
+// The tile rectangle of a view-space sphere: the projected corners of its view-space box cut at
+// [zLo, zHi] (the part of a box in front of the camera projects inside its corners' hull).
+// False when it is off screen.
+bool tileRectangle(const Frame& f, glm::vec3 center, float radius, float zLo, float zHi, Candidate& c) {
+  glm::vec2 lo(1e30f), hi(-1e30f);
+  for (int corner = 0; corner < 8; ++corner) {
+    const float cornerDepth = corner & 4 ? zHi : zLo;
+    const glm::vec3 p{center.x + (corner & 1 ? radius : -radius), center.y + (corner & 2 ? radius : -radius),
+                      -cornerDepth};
+    const glm::vec4 clip = f.projection * glm::vec4(p, 1);
+    const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+    lo = glm::min(lo, ndc);
+    hi = glm::max(hi, ndc);
+  }
+  if (hi.x < -1 || lo.x > 1 || hi.y < -1 || lo.y > 1) return false;
+  const glm::vec2 size(f.viewport);
+  const float t = static_cast<float>(f.grid.tileSize);
+  auto tileOf = [&](float ndc, float pixels, int tiles) {
+    return std::clamp(int(std::floor((ndc * 0.5f + 0.5f) * pixels / t)), 0, tiles - 1);
   };
+  c.x0 = tileOf(lo.x, size.x, f.grid.tiles.x);
+  c.x1 = tileOf(hi.x, size.x, f.grid.tiles.x);
+  c.y0 = tileOf(lo.y, size.y, f.grid.tiles.y);
+  c.y1 = tileOf(hi.y, size.y, f.grid.tiles.y);
+  return true;
+}
+
+// Each culled light's candidate clusters; lights that reach everywhere are marked in `global`.
+std::vector<Candidate> findCandidates(std::span<const Light> lights, const Frame& f, std::vector<bool>& global) {
   std::vector<Candidate> candidates;
-  std::vector<bool> global(lights.size());
-  const auto clusterTotal = static_cast<std::size_t>(grid.clusterCount());
+  global.assign(lights.size(), false);
+  const auto clusterTotal = static_cast<std::size_t>(f.grid.clusterCount());
   for (std::size_t i = 0; i < lights.size(); ++i) {
     const Light& light = lights[i];
     global[i] = isGlobal(light);
@@ -239,48 +287,32 @@ ClusteredLights ClusterAssigner::assign(std::span<const Light> lights, const Cam
     const float range = cullingRange(light);
     if (!(range > 0)) continue;  // black: adds nothing anywhere
     const Sphere world = boundingSphere(light, range);
-    const glm::vec3 center = glm::vec3(view * glm::vec4(world.center, 1));
-    const float depth = -center.z;
-    if (depth + world.radius < camera.near || depth - world.radius > camera.far) continue;
-    const float zLo = std::max(camera.near, depth - world.radius), zHi = std::min(camera.far, depth + world.radius);
-    Candidate c{static_cast<std::uint32_t>(i), 0, 0, 0, grid.tiles.x - 1, 0, grid.tiles.y - 1};
-    c.k0 = std::clamp(int(std::floor(std::log(zLo) * grid.sliceScale + grid.sliceBias)), 0, grid.slices - 1);
-    c.k1 = std::clamp(int(std::floor(std::log(zHi) * grid.sliceScale + grid.sliceBias)), 0, grid.slices - 1);
-    // Screen rectangle: the projected corners of the sphere's view-space box, cut at the near
-    // plane (the part of a box in front of the camera projects inside its corners' hull).
-    {
-      glm::vec2 lo(1e30f), hi(-1e30f);
-      for (int corner = 0; corner < 8; ++corner) {
-        const float cornerDepth = corner & 4 ? zHi : zLo;
-        const glm::vec3 p{center.x + (corner & 1 ? world.radius : -world.radius),
-                          center.y + (corner & 2 ? world.radius : -world.radius), -cornerDepth};
-        const glm::vec4 clip = projection * glm::vec4(p, 1);
-        const glm::vec2 ndc = glm::vec2(clip) / clip.w;
-        lo = glm::min(lo, ndc);
-        hi = glm::max(hi, ndc);
-      }
-      if (hi.x < -1 || lo.x > 1 || hi.y < -1 || lo.y > 1) continue;  // off screen
-      const glm::vec2 size(viewport);
-      const float t = static_cast<float>(grid.tileSize);
-      c.x0 = std::clamp(int(std::floor((lo.x * 0.5f + 0.5f) * size.x / t)), 0, grid.tiles.x - 1);
-      c.x1 = std::clamp(int(std::floor((hi.x * 0.5f + 0.5f) * size.x / t)), 0, grid.tiles.x - 1);
-      c.y0 = std::clamp(int(std::floor((lo.y * 0.5f + 0.5f) * size.y / t)), 0, grid.tiles.y - 1);
-      c.y1 = std::clamp(int(std::floor((hi.y * 0.5f + 0.5f) * size.y / t)), 0, grid.tiles.y - 1);
-    }
+    const glm::vec3 center = glm::vec3(f.view * glm::vec4(world.center, 1));
+    const float depth = -center.z, near = f.camera.near, far = f.camera.far;
+    if (depth + world.radius < near || depth - world.radius > far) continue;
+    const float zLo = std::max(near, depth - world.radius), zHi = std::min(far, depth + world.radius);
+    Candidate c{static_cast<std::uint32_t>(i), 0, 0, 0, 0, 0, 0};
+    auto sliceOf = [&](float z) {
+      return std::clamp(int(std::floor(std::log(z) * f.grid.sliceScale + f.grid.sliceBias)), 0, f.grid.slices - 1);
+    };
+    c.k0 = sliceOf(zLo);
+    c.k1 = sliceOf(zHi);
+    if (!tileRectangle(f, center, world.radius, zLo, zHi, c)) continue;
     // A light that would be listed in most clusters is cheaper to evaluate everywhere than to
     // list everywhere: it joins the global lights (as in a scene of a few large lights).
-    const auto covered = static_cast<std::size_t>(c.k1 - c.k0 + 1) * static_cast<std::size_t>(c.x1 - c.x0 + 1) *
-                         static_cast<std::size_t>(c.y1 - c.y0 + 1);
-    if (2 * covered > clusterTotal) {
+    if (2 * c.clusterCount() > clusterTotal) {
       global[i] = true;
       continue;
     }
     candidates.push_back(c);
   }
+  return candidates;
+}
 
-  // Pack: global lights first, then the culled ones, in input order within each group.
-  out = ClusteredLights{};
-  out.grid = grid;
+// Packs global lights first, then the culled ones, in input order within each group; returns
+// each input light's packed index.
+std::vector<std::uint32_t> packGlobalsFirst(std::span<const Light> lights, const std::vector<bool>& global,
+                                            ClusteredLights& out) {
   std::vector<std::uint32_t> packedIndex(lights.size());
   for (int pass = 0; pass < 2; ++pass) {
     for (std::size_t i = 0; i < lights.size(); ++i) {
@@ -291,45 +323,47 @@ ClusteredLights ClusterAssigner::assign(std::span<const Light> lights, const Cam
       if (pass == 0) ++out.globalCount;
     }
   }
+  return packedIndex;
+}
 
-  // Each candidate cluster must pass (1) the light's range sphere against the tile's four side
-  // planes, (2) the range sphere against the cluster's box, and (3) for a spot, its cone against
-  // the box's bounding sphere. Pairs are collected flat, then sorted by cluster.
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // (cluster, packed light)
-  for (const Candidate& c : candidates) {
-    const Light& light = lights[c.light];
-    const float range = cullingRange(light);
-    const bool spot = light.type == LightType::Spot;
-    const glm::vec3 lightCenter = glm::vec3(view * glm::vec4(light.position, 1));
-    const glm::vec3 axis = spot ? glm::normalize(glm::mat3(view) * glm::normalize(light.direction)) : glm::vec3(0);
-    const float theta = glm::radians(light.outerAngle);
-    const float slack = 1e-4f * (std::abs(lightCenter.z) + range);  // the same padding as the boxes
-    for (int ty = c.y0; ty <= c.y1; ++ty) {
-      for (int tx = c.x0; tx <= c.x1; ++tx) {
-        const Tile& tile = tiles[static_cast<std::size_t>(ty * grid.tiles.x + tx)];
-        bool outside = false;
-        for (const Plane& side : tile.sides) outside |= side.signedDistance(lightCenter) < -(range + slack);
-        if (outside) continue;
-        for (int k = c.k0; k <= c.k1; ++k) {
-          const int cluster = grid.clusterIndex(tx, ty, k);
-          const Box& box = boxes[static_cast<std::size_t>(cluster)];
-          if (distanceSquared(box, lightCenter) > range * range) continue;
-          if (spot) {
-            const glm::vec3 boxCenter = (box.lo + box.hi) * 0.5f;
-            if (!sphereTouchesCone(boxCenter, glm::length(box.hi - boxCenter), lightCenter, axis, theta, range)) continue;
-          }
-          pairs.emplace_back(static_cast<std::uint32_t>(cluster), packedIndex[c.light]);
+using Pairs = std::vector<std::pair<std::uint32_t, std::uint32_t>>;  // (cluster, packed light)
+
+// Each candidate cluster must pass (1) the light's range sphere against the tile's four side
+// planes, (2) the range sphere against the cluster's box, and (3) for a spot, its cone against
+// the box's bounding sphere.
+void collectPairs(const Light& light, std::uint32_t packed, const Candidate& c, const Frame& f,
+                  const detail::ClusterGeometry& geometry, Pairs& pairs) {
+  const float range = cullingRange(light);
+  const bool spot = light.type == LightType::Spot;
+  const glm::vec3 lightCenter = glm::vec3(f.view * glm::vec4(light.position, 1));
+  const glm::vec3 axis = spot ? glm::normalize(glm::mat3(f.view) * glm::normalize(light.direction)) : glm::vec3(0);
+  const float theta = glm::radians(light.outerAngle);
+  const float slack = 1e-4f * (std::abs(lightCenter.z) + range);  // the same padding as the boxes
+  for (int ty = c.y0; ty <= c.y1; ++ty) {
+    for (int tx = c.x0; tx <= c.x1; ++tx) {
+      bool outside = false;
+      for (const Plane& side : geometry.tile(f.grid, tx, ty).sides) {
+        outside |= side.signedDistance(lightCenter) < -(range + slack);
+      }
+      if (outside) continue;
+      for (int k = c.k0; k <= c.k1; ++k) {
+        const int cluster = f.grid.clusterIndex(tx, ty, k);
+        const Box& box = geometry.boxes[static_cast<std::size_t>(cluster)];
+        if (distanceSquared(box, lightCenter) > range * range) continue;
+        if (spot) {
+          const glm::vec3 boxCenter = (box.lo + box.hi) * 0.5f;
+          if (!sphereTouchesCone(boxCenter, glm::length(box.hi - boxCenter), lightCenter, axis, theta, range)) continue;
         }
+        pairs.emplace_back(static_cast<std::uint32_t>(cluster), packed);
       }
     }
   }
+}
 
-  if (config.maxIndices != 0 && pairs.size() > config.maxIndices) {
-    out.overflowed = true;
-    return out;
-  }
-  // Counting sort by cluster; within a cluster, lights stay in packed order.
-  const auto clusterCount = static_cast<std::size_t>(grid.clusterCount());
+// Counting sort of (cluster, packed light) pairs into the two tables; within a cluster, lights
+// stay in packed order.
+void buildTables(const Pairs& pairs, ClusteredLights& out) {
+  const auto clusterCount = static_cast<std::size_t>(out.grid.clusterCount());
   out.clusters.assign(clusterCount * 2, 0);
   for (const auto& [cluster, light] : pairs) ++out.clusters[2 * cluster + 1];
   std::uint32_t offset = 0;
@@ -341,6 +375,30 @@ ClusteredLights ClusterAssigner::assign(std::span<const Light> lights, const Cam
   std::vector<std::uint32_t> cursor(clusterCount);
   for (std::size_t c = 0; c < clusterCount; ++c) cursor[c] = out.clusters[2 * c];
   for (const auto& [cluster, light] : pairs) out.indices[cursor[cluster]++] = light;
+}
+
+}  // namespace
+
+ClusteredLights ClusterAssigner::assign(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport) {
+  for (std::size_t i = 0; i < lights.size(); ++i) requireValid(lights[i], static_cast<int>(i));
+  const ClusterGrid grid = makeGrid(config_, camera, viewport);
+  const float aspect = static_cast<float>(viewport.x) / static_cast<float>(viewport.y);
+  const Frame frame{camera, camera.view(), camera.projection(aspect), viewport, grid};
+  geometry_->update(grid, camera, frame.projection, viewport);
+
+  std::vector<bool> global;
+  const std::vector<Candidate> candidates = findCandidates(lights, frame, global);
+  ClusteredLights out;
+  out.grid = grid;
+  const std::vector<std::uint32_t> packedIndex = packGlobalsFirst(lights, global, out);
+
+  Pairs pairs;
+  for (const Candidate& c : candidates) collectPairs(lights[c.light], packedIndex[c.light], c, frame, *geometry_, pairs);
+  if (config_.maxIndices != 0 && pairs.size() > config_.maxIndices) {
+    out.overflowed = true;
+    return out;
+  }
+  buildTables(pairs, out);
   return out;
 }
 

@@ -79,82 +79,89 @@ class Writer {
 
 constexpr int kFloat = 5126, kUInt = 5125, kArrayBuffer = 34962, kElementBuffer = 34963;
 
-}  // namespace
-
-std::vector<std::string> writeGltf(const Scene& scene, const SceneAssets& assets, const fs::path& path, bool embed) {
-  std::vector<std::string> warnings;
-  const std::string ext = lowercaseExtension(path);
-  if (ext != ".gltf" && ext != ".glb") throw Error(fmt::format("{}: write .gltf or .glb", path.string()));
-  const bool binary = ext == ".glb";
-
+// The parts of the glTF document, filled section by section.
+struct Document {
   Writer w;
-  Json root;
-  root["asset"] = {{"version", "2.0"}, {"generator", "lightpack convert"}};
   Json nodes = Json::array(), meshes = Json::array(), materials = Json::array(), images = Json::array(),
-       textures = Json::array(), lights = Json::array();
+       textures = Json::array(), lights = Json::array(), camera;
+  std::map<std::string, int> materialIndex;
+  std::vector<std::string> warnings;
+};
 
-  // Materials: Blinn-Phong back to metallic-roughness with metallic 0, so that lightpack's own
-  // import mapping gives back baseColor and shininess: roughness = (2 / (shininess + 2))^(1/4).
-  std::map<std::string, int> materialIndex, imageOfFile;
+// The image file of a texture as a buffer view, once per file; returns the texture's index.
+int textureFor(Document& d, const Scene& scene, const std::string& materialName, const std::string& file,
+               std::map<std::string, int>& textureOfFile) {
+  if (const auto it = textureOfFile.find(file); it != textureOfFile.end()) return it->second;
+  const fs::path path = resolveInside(scene.baseDir, file, "materials." + materialName + ".texture");
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  const std::string data = bytes.str();
+  const bool png = data.size() >= 4 && data.compare(1, 3, "PNG") == 0;
+  d.images.push_back({{"bufferView", d.w.view(data.data(), data.size(), 0)}, {"mimeType", png ? "image/png" : "image/jpeg"}});
+  d.textures.push_back({{"source", d.images.size() - 1}});
+  return textureOfFile[file] = static_cast<int>(d.textures.size()) - 1;
+}
+
+// Materials: Blinn-Phong back to metallic-roughness with metallic 0, so that lightpack's own
+// import mapping gives back baseColor and shininess: roughness = (2 / (shininess + 2))^(1/4).
+void writeMaterials(Document& d, const Scene& scene) {
+  std::map<std::string, int> textureOfFile;
   for (const auto& [name, m] : scene.materials) {
     const float roughness = std::pow(2.0f / (m.material.shininess + 2.0f), 0.25f);
     Json pbr{{"baseColorFactor", Json::array({m.material.baseColor.x, m.material.baseColor.y, m.material.baseColor.z, 1.0})},
              {"metallicFactor", 0.0},
              {"roughnessFactor", roughness}};
     if (glm::any(glm::greaterThan(glm::abs(m.material.specularColor - glm::vec3(0.04f)), glm::vec3(1e-6f)))) {
-      warnings.push_back(fmt::format("materials.{}: specular ({:g}, {:g}, {:g}) becomes glTF's dielectric 0.04", name,
-                                     m.material.specularColor.x, m.material.specularColor.y, m.material.specularColor.z));
+      d.warnings.push_back(fmt::format("materials.{}: specular ({:g}, {:g}, {:g}) becomes glTF's dielectric 0.04", name,
+                                       m.material.specularColor.x, m.material.specularColor.y, m.material.specularColor.z));
     }
-    if (!m.texture.empty()) {
-      if (!imageOfFile.contains(m.texture)) {
-        const fs::path file = resolveInside(scene.baseDir, m.texture, "materials." + name + ".texture");
-        std::ifstream in(file, std::ios::binary);
-        std::ostringstream bytes;
-        bytes << in.rdbuf();
-        const std::string data = bytes.str();
-        const bool png = data.size() >= 4 && data.compare(1, 3, "PNG") == 0;
-        images.push_back({{"bufferView", w.view(data.data(), data.size(), 0)}, {"mimeType", png ? "image/png" : "image/jpeg"}});
-        textures.push_back({{"source", images.size() - 1}});
-        imageOfFile[m.texture] = static_cast<int>(textures.size()) - 1;
-      }
-      pbr["baseColorTexture"] = {{"index", imageOfFile[m.texture]}};
-    }
-    materials.push_back({{"name", name}, {"pbrMetallicRoughness", pbr}});
-    materialIndex[name] = static_cast<int>(materials.size()) - 1;
+    if (!m.texture.empty()) pbr["baseColorTexture"] = {{"index", textureFor(d, scene, name, m.texture, textureOfFile)}};
+    d.materials.push_back({{"name", name}, {"pbrMetallicRoughness", pbr}});
+    d.materialIndex[name] = static_cast<int>(d.materials.size()) - 1;
   }
+}
 
-  // Meshes: one glTF mesh per (mesh, material) pair, vertices in the mesh's own space.
+// One glTF mesh with one primitive: vertices in the mesh's own space.
+Json meshJson(Document& d, const std::string& name, const MeshData& mesh, const std::string& material) {
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  for (const glm::vec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  std::vector<glm::vec2> uvs = mesh.uvs;
+  for (glm::vec2& uv : uvs) uv.y = 1 - uv.y;  // glTF's v = 0 is the image's top
+  Writer& w = d.w;
+  const std::size_t n = mesh.positions.size();
+  Json attributes{
+      {"POSITION", w.accessor(w.view(mesh.positions.data(), n * 12, kArrayBuffer), kFloat, n, "VEC3",
+                              {{"min", Json::array({lo.x, lo.y, lo.z})}, {"max", Json::array({hi.x, hi.y, hi.z})}})},
+      {"NORMAL", w.accessor(w.view(mesh.normals.data(), n * 12, kArrayBuffer), kFloat, n, "VEC3")},
+      {"TEXCOORD_0", w.accessor(w.view(uvs.data(), n * 8, kArrayBuffer), kFloat, n, "VEC2")}};
+  Json primitive{{"attributes", attributes},
+                 {"indices", w.accessor(w.view(mesh.indices.data(), mesh.indices.size() * 4, kElementBuffer), kUInt,
+                                        mesh.indices.size(), "SCALAR")},
+                 {"mode", 4}};
+  if (const auto it = d.materialIndex.find(material); it != d.materialIndex.end()) primitive["material"] = it->second;
+  return {{"name", name}, {"primitives", Json::array({primitive})}};
+}
+
+// Meshes: one glTF mesh per (mesh, material) pair, and a node per object.
+void writeObjects(Document& d, const Scene& scene, const SceneAssets& assets) {
   std::map<std::pair<std::string, std::string>, int> meshIndex;
   for (const SceneObject& object : scene.objects) {
     const auto key = std::pair(object.mesh, object.material);
     if (!meshIndex.contains(key)) {
-      const MeshData& mesh = assets.meshes.at(object.mesh);
-      glm::vec3 lo(1e30f), hi(-1e30f);
-      for (const glm::vec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
-      std::vector<glm::vec2> uvs = mesh.uvs;
-      for (glm::vec2& uv : uvs) uv.y = 1 - uv.y;  // glTF's v = 0 is the image's top
-      const std::size_t n = mesh.positions.size();
-      Json attributes{
-          {"POSITION", w.accessor(w.view(mesh.positions.data(), n * 12, kArrayBuffer), kFloat, n, "VEC3",
-                                  {{"min", Json::array({lo.x, lo.y, lo.z})}, {"max", Json::array({hi.x, hi.y, hi.z})}})},
-          {"NORMAL", w.accessor(w.view(mesh.normals.data(), n * 12, kArrayBuffer), kFloat, n, "VEC3")},
-          {"TEXCOORD_0", w.accessor(w.view(uvs.data(), n * 8, kArrayBuffer), kFloat, n, "VEC2")}};
-      Json primitive{{"attributes", attributes},
-                     {"indices", w.accessor(w.view(mesh.indices.data(), mesh.indices.size() * 4, kElementBuffer), kUInt,
-                                            mesh.indices.size(), "SCALAR")},
-                     {"mode", 4}};
-      if (const auto it = materialIndex.find(object.material); it != materialIndex.end()) primitive["material"] = it->second;
-      meshes.push_back({{"name", object.mesh}, {"primitives", Json::array({primitive})}});
-      meshIndex[key] = static_cast<int>(meshes.size()) - 1;
+      d.meshes.push_back(meshJson(d, object.mesh, assets.meshes.at(object.mesh), object.material));
+      meshIndex[key] = static_cast<int>(d.meshes.size()) - 1;
     }
     const glm::mat4 m = object.worldMatrix();
     Json matrix = Json::array();
     for (int i = 0; i < 16; ++i) matrix.push_back(m[i / 4][i % 4]);
-    nodes.push_back({{"name", object.mesh}, {"mesh", meshIndex[key]}, {"matrix", matrix}});
+    d.nodes.push_back({{"name", object.mesh}, {"mesh", meshIndex[key]}, {"matrix", matrix}});
   }
+}
 
-  // Lights. glTF has only the inverse square law: A = (0, 0, A2) maps exactly (intensity / A2);
-  // A0 and A1 terms cannot be expressed.
+// Lights. glTF has only the inverse square law: A = (0, 0, A2) maps exactly (intensity / A2);
+// A0 and A1 terms cannot be expressed.
+void writeLights(Document& d, const Scene& scene) {
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& l = scene.lights[i];
     Json light{{"type", toString(l.type)}, {"color", Json::array({l.color.x, l.color.y, l.color.z})}};
@@ -162,8 +169,8 @@ std::vector<std::string> writeGltf(const Scene& scene, const SceneAssets& assets
     if (l.isPositional()) {
       const Attenuation& a = l.attenuation;
       if (a.constant != 0 || a.linear != 0 || a.quadratic <= 0) {
-        warnings.push_back(fmt::format("lights[{}]: attenuation ({:g}, {:g}, {:g}) has A0 or A1 terms, which glTF cannot "
-                                       "express; exported as the inverse square law", i, a.constant, a.linear, a.quadratic));
+        d.warnings.push_back(fmt::format("lights[{}]: attenuation ({:g}, {:g}, {:g}) has A0 or A1 terms, which glTF cannot "
+                                         "express; exported as the inverse square law", i, a.constant, a.linear, a.quadratic));
       }
       if (a.quadratic > 0) intensity /= a.quadratic;
       if (l.range) light["range"] = *l.range;
@@ -173,62 +180,62 @@ std::vector<std::string> writeGltf(const Scene& scene, const SceneAssets& assets
       float inner = l.effectiveInnerAngle();
       if (inner >= l.outerAngle) {
         inner = l.outerAngle * 0.999f;
-        warnings.push_back(fmt::format("lights[{}]: a hard-edged spot; glTF needs innerConeAngle < outerConeAngle", i));
+        d.warnings.push_back(fmt::format("lights[{}]: a hard-edged spot; glTF needs innerConeAngle < outerConeAngle", i));
       }
       light["spot"] = {{"innerConeAngle", inner * M_PI / 180}, {"outerConeAngle", l.outerAngle * M_PI / 180}};
     }
-    lights.push_back(light);
+    d.lights.push_back(light);
     Json node{{"name", fmt::format("light {}", i)}, {"extensions", {{"KHR_lights_punctual", {{"light", i}}}}}};
     if (l.isPositional()) node["translation"] = Json::array({l.position.x, l.position.y, l.position.z});
     if (l.type != LightType::Point) node["rotation"] = quat(rotationTo(l.direction));
-    nodes.push_back(node);
+    d.nodes.push_back(node);
   }
+}
 
-  // The camera: its node looks down its own -Z with +Y up (glTF §3.10).
-  const Camera& c = scene.camera;
+// The camera: its node looks down its own -Z with +Y up (glTF §3.10).
+void writeCamera(Document& d, const Camera& c) {
   const glm::vec3 forward = glm::normalize(c.target - c.position);
   const glm::vec3 right = glm::normalize(glm::cross(forward, c.up));
   const glm::mat3 basis(right, glm::cross(right, forward), -forward);
-  Json camera = c.type == Camera::Type::Perspective
-                    ? Json{{"type", "perspective"}, {"perspective", {{"yfov", c.fovY * M_PI / 180}, {"znear", c.near}, {"zfar", c.far}}}}
-                    : Json{{"type", "orthographic"},
-                           {"orthographic", {{"xmag", c.height / 2}, {"ymag", c.height / 2}, {"znear", c.near}, {"zfar", c.far}}}};
-  nodes.push_back({{"name", "camera"}, {"camera", 0}, {"translation", Json::array({c.position.x, c.position.y, c.position.z})},
-                   {"rotation", quat(glm::normalize(glm::quat_cast(basis)))}});
+  d.camera = c.type == Camera::Type::Perspective
+                 ? Json{{"type", "perspective"}, {"perspective", {{"yfov", c.fovY * M_PI / 180}, {"znear", c.near}, {"zfar", c.far}}}}
+                 : Json{{"type", "orthographic"},
+                        {"orthographic", {{"xmag", c.height / 2}, {"ymag", c.height / 2}, {"znear", c.near}, {"zfar", c.far}}}};
+  d.nodes.push_back({{"name", "camera"}, {"camera", 0}, {"translation", Json::array({c.position.x, c.position.y, c.position.z})},
+                     {"rotation", quat(glm::normalize(glm::quat_cast(basis)))}});
+}
 
+// The root object; the buffer is referenced as `bufferUri` (empty: the GLB's BIN chunk).
+Json rootJson(const Document& d, const std::string& bufferUri) {
+  Json root;
+  root["asset"] = {{"version", "2.0"}, {"generator", "lightpack " LIGHTPACK_VERSION}};
   Json sceneNodes = Json::array();
-  for (std::size_t i = 0; i < nodes.size(); ++i) sceneNodes.push_back(i);
+  for (std::size_t i = 0; i < d.nodes.size(); ++i) sceneNodes.push_back(i);
   root["scene"] = 0;
   root["scenes"] = Json::array({{{"nodes", sceneNodes}}});
-  root["nodes"] = nodes;
-  if (!meshes.empty()) root["meshes"] = meshes;
-  if (!materials.empty()) root["materials"] = materials;
-  if (!images.empty()) root["images"] = images, root["textures"] = textures;
-  root["cameras"] = Json::array({camera});
-  if (!lights.empty()) {
+  root["nodes"] = d.nodes;
+  if (!d.meshes.empty()) root["meshes"] = d.meshes;
+  if (!d.materials.empty()) root["materials"] = d.materials;
+  if (!d.images.empty()) root["images"] = d.images, root["textures"] = d.textures;
+  root["cameras"] = Json::array({d.camera});
+  if (!d.lights.empty()) {
     root["extensionsUsed"] = Json::array({"KHR_lights_punctual"});
-    root["extensions"] = {{"KHR_lights_punctual", {{"lights", lights}}}};
+    root["extensions"] = {{"KHR_lights_punctual", {{"lights", d.lights}}}};
   }
-  if (!w.buffer().empty()) {
-    root["bufferViews"] = w.views();
-    root["accessors"] = w.accessors();
-    Json buffer{{"byteLength", w.buffer().size()}};
-    const fs::path bin = fs::path(path).replace_extension(".bin");
-    if (!binary) buffer["uri"] = embed ? "data:application/octet-stream;base64," + base64(w.buffer()) : bin.filename().string();
+  if (!d.w.buffer().empty()) {
+    root["bufferViews"] = d.w.views();
+    root["accessors"] = d.w.accessors();
+    Json buffer{{"byteLength", d.w.buffer().size()}};
+    if (!bufferUri.empty()) buffer["uri"] = bufferUri;
     root["buffers"] = Json::array({buffer});
-    if (!binary && !embed) {
-      writeText(bin, std::string(w.buffer().begin(), w.buffer().end()));
-    }
   }
+  return root;
+}
 
-  if (!binary) {
-    writeText(path, root.dump(2) + "\n");
-    return warnings;
-  }
-  // GLB: header, JSON chunk (padded with spaces), BIN chunk (padded with zeros); glTF §4.4.
+// GLB: header, JSON chunk (padded with spaces), BIN chunk (padded with zeros); glTF §4.4.
+std::string glbBytes(const Json& root, std::vector<unsigned char> bin) {
   std::string json = root.dump();
   while (json.size() % 4) json += ' ';
-  std::vector<unsigned char> bin = w.buffer();
   while (bin.size() % 4) bin.push_back(0);
   std::string out;
   auto u32 = [&](std::uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };  // little-endian hosts
@@ -244,8 +251,31 @@ std::vector<std::string> writeGltf(const Scene& scene, const SceneAssets& assets
     u32(0x004E4942u);
     out.append(reinterpret_cast<const char*>(bin.data()), bin.size());
   }
-  writeText(path, out);
-  return warnings;
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> writeGltf(const Scene& scene, const SceneAssets& assets, const fs::path& path, bool embed) {
+  const std::string ext = lowercaseExtension(path);
+  if (ext != ".gltf" && ext != ".glb") throw Error(fmt::format("{}: write .gltf or .glb", path.string()));
+  Document d;
+  writeMaterials(d, scene);
+  writeObjects(d, scene, assets);
+  writeLights(d, scene);
+  writeCamera(d, scene.camera);
+
+  const std::vector<unsigned char>& buffer = d.w.buffer();
+  if (ext == ".glb") {
+    writeText(path, glbBytes(rootJson(d, ""), buffer));
+  } else if (embed || buffer.empty()) {
+    writeText(path, rootJson(d, buffer.empty() ? "" : "data:application/octet-stream;base64," + base64(buffer)).dump(2) + "\n");
+  } else {
+    const fs::path bin = fs::path(path).replace_extension(".bin");
+    writeText(bin, std::string(buffer.begin(), buffer.end()));
+    writeText(path, rootJson(d, bin.filename().string()).dump(2) + "\n");
+  }
+  return d.warnings;
 }
 
 }  // namespace lightpack

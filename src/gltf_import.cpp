@@ -622,18 +622,31 @@ GltfScene loadGltf(const fs::path& path) {
   return loadGltfFromMemory(readFile(path, path.string()), ext == ".glb", path.parent_path(), path.string());
 }
 
-GltfScene loadGltfFromMemory(const std::vector<unsigned char>& bytes, bool binary, const fs::path& baseDir,
-                             const std::string& name) {
-  Loaded loaded = loadModel(bytes, binary, baseDir, name);
-  const tinygltf::Model& m = loaded.model;
-  Problems p(name);
-  GltfScene out;
-  out.warnings = loaded.warnings;
-  Scene& scene = out.scene;
-  scene.baseDir = baseDir;
+namespace {
 
-  // Materials (DESIGN §4's metallic-roughness mapping) and their textures.
-  std::vector<TextureData> textures;
+// The layer of the texture array that holds texture `textureIndex`'s image, adding it the first
+// time; 0 (white) when it names no image.
+int layerFor(const tinygltf::Model& m, int textureIndex, const std::string& where, std::vector<TextureData>& textures,
+             std::map<int, int>& layerOfImage, Problems& p) {
+  const int source =
+      textureIndex < static_cast<int>(m.textures.size()) ? m.textures[static_cast<std::size_t>(textureIndex)].source : -1;
+  if (source < 0 || source >= static_cast<int>(m.images.size())) {
+    p.add(where, "names no image");
+    return 0;
+  }
+  if (const auto it = layerOfImage.find(source); it != layerOfImage.end()) return it->second;
+  const tinygltf::Image& image = m.images[static_cast<std::size_t>(source)];
+  if (image.image.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
+    p.add(fmt::format("images[{}]", source), "was not decoded to RGBA8");
+    return 0;
+  }
+  textures.push_back({image.width, image.height, image.image});
+  return layerOfImage[source] = static_cast<int>(textures.size());
+}
+
+// Materials, by the metallic-roughness mapping of docs/scene-format.md, and their textures.
+void importMaterials(const tinygltf::Model& m, const std::string& name, GltfScene& out, std::vector<TextureData>& textures,
+                     Problems& p) {
   std::map<int, int> layerOfImage;
   for (std::size_t i = 0; i < m.materials.size(); ++i) {
     const tinygltf::PbrMetallicRoughness& pbr = m.materials[i].pbrMetallicRoughness;
@@ -649,134 +662,156 @@ GltfScene loadGltfFromMemory(const std::vector<unsigned char>& bytes, bool binar
     const std::string materialName = fmt::format("#material{}", i);
     int layer = 0;
     if (pbr.baseColorTexture.index >= 0) {
-      const int t = pbr.baseColorTexture.index;
-      const int source = t < static_cast<int>(m.textures.size()) ? m.textures[static_cast<std::size_t>(t)].source : -1;
-      if (source < 0 || source >= static_cast<int>(m.images.size())) {
-        p.add(fmt::format("materials[{}].pbrMetallicRoughness.baseColorTexture", i), "names no image");
-      } else if (const auto it = layerOfImage.find(source); it != layerOfImage.end()) {
-        layer = it->second;
-      } else {
-        const tinygltf::Image& image = m.images[static_cast<std::size_t>(source)];
-        if (image.image.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
-          p.add(fmt::format("images[{}]", source), "was not decoded to RGBA8");
-        } else {
-          textures.push_back({image.width, image.height, image.image});
-          layer = static_cast<int>(textures.size());
-          layerOfImage[source] = layer;
-        }
-      }
+      layer = layerFor(m, pbr.baseColorTexture.index, fmt::format("materials[{}].pbrMetallicRoughness.baseColorTexture", i),
+                       textures, layerOfImage, p);
       if (pbr.baseColorTexture.texCoord != 0) {
         out.warnings.push_back(fmt::format("{}: materials[{}] uses TEXCOORD_{}; lightpack reads TEXCOORD_0", name, i,
                                            pbr.baseColorTexture.texCoord));
       }
     }
-    scene.materials[materialName] = material;
+    out.scene.materials[materialName] = material;
     out.assets.materialLayers[materialName] = layer;
   }
+}
 
-  const std::vector<Visit> visits = traverse(m);
-  glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-  bool haveCamera = false;
-  for (const Visit& v : visits) {
-    const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(v.node)];
-    const std::string where = fmt::format("nodes[{}]", v.node);
-    if (node.mesh >= 0) {
-      if (node.mesh >= static_cast<int>(m.meshes.size())) {
-        p.add(where + ".mesh", "is not a mesh index");
-      } else {
-        const tinygltf::Mesh& mesh = m.meshes[static_cast<std::size_t>(node.mesh)];
-        for (std::size_t k = 0; k < mesh.primitives.size(); ++k) {
-          const tinygltf::Primitive& prim = mesh.primitives[k];
-          const std::string key = fmt::format("#mesh{}.{}", node.mesh, k);
-          const std::string primWhere = fmt::format("meshes[{}].primitives[{}]", node.mesh, k);
-          if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) {
-            out.warnings.push_back(fmt::format("{}: {} has mode {}; only triangles are drawn", name, primWhere, prim.mode));
-            continue;
-          }
-          if (!out.assets.meshes.contains(key)) {
-            MeshData data = primitiveMesh(m, prim, primWhere, p);
-            if (data.indices.empty()) continue;
-            out.assets.meshes[key] = std::move(data);
-          }
-          SceneObject object;
-          object.mesh = key;
-          if (prim.material >= 0 && prim.material < static_cast<int>(m.materials.size())) {
-            object.material = fmt::format("#material{}", prim.material);
-          } else if (prim.material >= 0) {
-            p.add(primWhere + ".material", "is not a material index");
-          }
-          object.matrix = v.world;
-          scene.objects.push_back(object);
-          for (const glm::vec3& pos : out.assets.meshes[key].positions) {
-            const glm::vec3 w = glm::vec3(v.world * glm::vec4(pos, 1));
-            lo = glm::min(lo, w);
-            hi = glm::max(hi, w);
-          }
-        }
-      }
+// The world-space bounds of everything imported so far, for a default camera.
+struct Bounds {
+  glm::vec3 lo{std::numeric_limits<float>::max()}, hi{-std::numeric_limits<float>::max()};
+  void add(const MeshData& mesh, const glm::mat4& world) {
+    for (const glm::vec3& pos : mesh.positions) {
+      const glm::vec3 w = glm::vec3(world * glm::vec4(pos, 1));
+      lo = glm::min(lo, w);
+      hi = glm::max(hi, w);
     }
+  }
+};
+
+// An object per triangle primitive of the node's mesh (primitives are loaded once, by key).
+void importMesh(const tinygltf::Model& m, const Visit& v, const std::string& name, GltfScene& out, Bounds& bounds,
+                Problems& p) {
+  const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(v.node)];
+  if (node.mesh >= static_cast<int>(m.meshes.size())) {
+    p.add(fmt::format("nodes[{}].mesh", v.node), "is not a mesh index");
+    return;
+  }
+  const tinygltf::Mesh& mesh = m.meshes[static_cast<std::size_t>(node.mesh)];
+  for (std::size_t k = 0; k < mesh.primitives.size(); ++k) {
+    const tinygltf::Primitive& prim = mesh.primitives[k];
+    const std::string key = fmt::format("#mesh{}.{}", node.mesh, k);
+    const std::string primWhere = fmt::format("meshes[{}].primitives[{}]", node.mesh, k);
+    if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != -1) {
+      out.warnings.push_back(fmt::format("{}: {} has mode {}; only triangles are drawn", name, primWhere, prim.mode));
+      continue;
+    }
+    if (!out.assets.meshes.contains(key)) {
+      MeshData data = primitiveMesh(m, prim, primWhere, p);
+      if (data.indices.empty()) continue;
+      out.assets.meshes[key] = std::move(data);
+    }
+    SceneObject object;
+    object.mesh = key;
+    if (prim.material >= 0 && prim.material < static_cast<int>(m.materials.size())) {
+      object.material = fmt::format("#material{}", prim.material);
+    } else if (prim.material >= 0) {
+      p.add(primWhere + ".material", "is not a material index");
+    }
+    object.matrix = v.world;
+    out.scene.objects.push_back(object);
+    bounds.add(out.assets.meshes[key], v.world);
+  }
+}
+
+// The node's camera: it looks down its own -Z with +Y up (glTF §3.10).
+void importCamera(const tinygltf::Model& m, const Visit& v, Camera& cam, Problems& p) {
+  const int index = m.nodes[static_cast<std::size_t>(v.node)].camera;
+  const tinygltf::Camera& c = m.cameras[static_cast<std::size_t>(index)];
+  cam.position = glm::vec3(v.world[3]);
+  cam.target = cam.position + glm::normalize(glm::mat3(v.world) * glm::vec3(0, 0, -1));
+  cam.up = glm::normalize(glm::mat3(v.world) * glm::vec3(0, 1, 0));
+  if (c.type == "orthographic") {
+    cam.type = Camera::Type::Orthographic;
+    cam.height = static_cast<float>(2 * c.orthographic.ymag);  // ymag is half the view height
+    cam.near = static_cast<float>(c.orthographic.znear);
+    cam.far = static_cast<float>(c.orthographic.zfar);
+  } else {
+    cam.type = Camera::Type::Perspective;
+    cam.fovY = static_cast<float>(c.perspective.yfov * 180 / M_PI);
+    cam.near = static_cast<float>(c.perspective.znear);
+    cam.far = c.perspective.zfar > 0 ? static_cast<float>(c.perspective.zfar) : cam.near * 1e5f;  // 0: infinite
+  }
+  for (const Problem& problem : validate(cam)) p.add(fmt::format("cameras[{}]", index), problem.field + " " + problem.detail);
+}
+
+// The node's KHR_lights_punctual light (docs/scene-format.md's mapping).
+void importLight(const tinygltf::Model& m, const Visit& v, const tinygltf::Value& value, Scene& scene, Problems& p) {
+  const std::string where = fmt::format("nodes[{}]", v.node);
+  const int index = value.Has("light") && value.Get("light").IsNumber() ? value.Get("light").GetNumberAsInt() : -1;
+  if (index < 0 || index >= static_cast<int>(m.lights.size())) {
+    p.add(where + ".extensions.KHR_lights_punctual.light", "is not a light index");
+    return;
+  }
+  const tinygltf::Light& gl = m.lights[static_cast<std::size_t>(index)];
+  const glm::vec3 position = glm::vec3(v.world[3]);
+  const glm::vec3 direction = glm::normalize(glm::mat3(v.world) * glm::vec3(0, 0, -1));
+  Light light;
+  if (gl.type == "directional") light = Light::directional(direction);
+  else if (gl.type == "spot") light = Light::spot(position, direction);
+  else light = Light::point(position);
+  if (gl.color.size() == 3) light.color = glm::vec3(gl.color[0], gl.color[1], gl.color[2]);
+  light.intensity = static_cast<float>(gl.intensity);
+  if (light.isPositional()) {
+    light.attenuation = {0, 0, 1};  // the extension's inverse square law
+    if (gl.range > 0) light.range = static_cast<float>(gl.range);
+  }
+  if (light.type == LightType::Spot) {
+    light.outerAngle = static_cast<float>(gl.spot.outerConeAngle * 180 / M_PI);
+    light.innerAngle = static_cast<float>(gl.spot.innerConeAngle * 180 / M_PI);
+  }
+  for (const Problem& problem : validate(light)) {
+    p.add(fmt::format("extensions.KHR_lights_punctual.lights[{}] (on {})", index, where), problem.field + " " + problem.detail);
+  }
+  scene.lights.push_back(light);
+}
+
+// A camera that frames the scene's bounds, for files without one.
+void frameBounds(Scene& scene, const Bounds& bounds) {
+  const glm::vec3 center = scene.objects.empty() ? glm::vec3(0) : (bounds.lo + bounds.hi) * 0.5f;
+  const float radius = scene.objects.empty() ? 1.0f : std::max(glm::length(bounds.hi - bounds.lo) * 0.5f, 1e-3f);
+  scene.camera.target = center;
+  scene.camera.position = center + glm::normalize(glm::vec3(0, 0.5f, 1)) * radius * 2.6f;
+  scene.camera.fovY = 45;
+  scene.camera.near = radius * 0.01f;
+  scene.camera.far = radius * 20;
+}
+
+}  // namespace
+
+GltfScene loadGltfFromMemory(const std::vector<unsigned char>& bytes, bool binary, const fs::path& baseDir,
+                             const std::string& name) {
+  Loaded loaded = loadModel(bytes, binary, baseDir, name);
+  const tinygltf::Model& m = loaded.model;
+  Problems p(name);
+  GltfScene out;
+  out.warnings = loaded.warnings;
+  out.scene.baseDir = baseDir;
+  std::vector<TextureData> textures;
+  importMaterials(m, name, out, textures, p);
+
+  Bounds bounds;
+  bool haveCamera = false;
+  for (const Visit& v : traverse(m)) {
+    const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(v.node)];
+    if (node.mesh >= 0) importMesh(m, v, name, out, bounds, p);
     if (node.camera >= 0 && !haveCamera && node.camera < static_cast<int>(m.cameras.size())) {
-      const tinygltf::Camera& c = m.cameras[static_cast<std::size_t>(node.camera)];
-      Camera& cam = scene.camera;
-      cam.position = glm::vec3(v.world[3]);
-      cam.target = cam.position + glm::normalize(glm::mat3(v.world) * glm::vec3(0, 0, -1));
-      cam.up = glm::normalize(glm::mat3(v.world) * glm::vec3(0, 1, 0));
-      if (c.type == "orthographic") {
-        cam.type = Camera::Type::Orthographic;
-        cam.height = static_cast<float>(2 * c.orthographic.ymag);  // ymag is half the view height
-        cam.near = static_cast<float>(c.orthographic.znear);
-        cam.far = static_cast<float>(c.orthographic.zfar);
-      } else {
-        cam.type = Camera::Type::Perspective;
-        cam.fovY = static_cast<float>(c.perspective.yfov * 180 / M_PI);
-        cam.near = static_cast<float>(c.perspective.znear);
-        cam.far = c.perspective.zfar > 0 ? static_cast<float>(c.perspective.zfar) : cam.near * 1e5f;  // 0: infinite
-      }
+      importCamera(m, v, out.scene.camera, p);
       haveCamera = true;
-      for (const Problem& problem : validate(cam)) p.add(fmt::format("cameras[{}]", node.camera), problem.field + " " + problem.detail);
     }
     if (const auto ext = node.extensions.find("KHR_lights_punctual"); ext != node.extensions.end()) {
-      const tinygltf::Value& value = ext->second;
-      const int index = value.Has("light") && value.Get("light").IsNumber() ? value.Get("light").GetNumberAsInt() : -1;
-      if (index < 0 || index >= static_cast<int>(m.lights.size())) {
-        p.add(where + ".extensions.KHR_lights_punctual.light", "is not a light index");
-      } else {
-        const tinygltf::Light& gl = m.lights[static_cast<std::size_t>(index)];
-        const glm::vec3 position = glm::vec3(v.world[3]);
-        const glm::vec3 direction = glm::normalize(glm::mat3(v.world) * glm::vec3(0, 0, -1));
-        Light light;
-        if (gl.type == "directional") light = Light::directional(direction);
-        else if (gl.type == "spot") light = Light::spot(position, direction);
-        else light = Light::point(position);
-        if (gl.color.size() == 3) light.color = glm::vec3(gl.color[0], gl.color[1], gl.color[2]);
-        light.intensity = static_cast<float>(gl.intensity);
-        if (light.isPositional()) {
-          light.attenuation = {0, 0, 1};  // the extension's inverse square law
-          if (gl.range > 0) light.range = static_cast<float>(gl.range);
-        }
-        if (light.type == LightType::Spot) {
-          light.outerAngle = static_cast<float>(gl.spot.outerConeAngle * 180 / M_PI);
-          light.innerAngle = static_cast<float>(gl.spot.innerConeAngle * 180 / M_PI);
-        }
-        for (const Problem& problem : validate(light)) {
-          p.add(fmt::format("extensions.KHR_lights_punctual.lights[{}] (on {})", index, where),
-                problem.field + " " + problem.detail);
-        }
-        scene.lights.push_back(light);
-      }
+      importLight(m, v, ext->second, out.scene, p);
     }
   }
   p.throwIfAny();
-
-  if (!haveCamera) {  // frame the scene's bounds
-    const glm::vec3 center = scene.objects.empty() ? glm::vec3(0) : (lo + hi) * 0.5f;
-    const float radius = scene.objects.empty() ? 1.0f : std::max(glm::length(hi - lo) * 0.5f, 1e-3f);
-    scene.camera.target = center;
-    scene.camera.position = center + glm::normalize(glm::vec3(0, 0.5f, 1)) * radius * 2.6f;
-    scene.camera.fovY = 45;
-    scene.camera.near = radius * 0.01f;
-    scene.camera.far = radius * 20;
-  }
+  if (!haveCamera) frameBounds(out.scene, bounds);
   out.assets.textures = buildTextureArray(textures);
   return out;
 }

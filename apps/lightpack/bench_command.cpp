@@ -1,4 +1,4 @@
-// lightpack bench: frame times over the grid scene (include/lightpack/grid_scene.hpp) for each
+// lightpack bench: frame times over the grid scene (bench/grid_scene.hpp) for each
 // renderer and light count. Frame time is the median of --frames frames after --warmup frames,
 // each ended by glFinish; the lights move a little every frame so that assignment runs each time.
 #include "cli.hpp"
@@ -47,6 +47,108 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
 }
 
+// One renderer at one light count: the timed frames and the light-count pairs after them.
+struct RunResult {
+  double msMedian = 0, msMin = 0, assignMedian = 0, evaluated = 0, affecting = 0;
+};
+
+RunResult runOne(gl::RendererKind kind, int lights, glm::ivec2 size, const BenchArgs& args, const SceneAssets& assets) {
+  const Scene original = makeGridScene(lights);
+  Scene scene = original;
+  gl::RendererOptions options;
+  options.clusters.tileSize = args.tileSize;
+  options.clusters.slices = args.slices;
+  const auto renderer = gl::makeRenderer(kind, scene, assets, options);
+  gl::Framebuffer target(size);
+  target.bind();
+  std::vector<double> frameMs, assignMs;
+  for (int frame = 0; frame < args.warmup + args.frames; ++frame) {
+    animateGridLights(scene, original, frame);
+    const auto start = std::chrono::steady_clock::now();
+    renderer->setLights(scene.lights);
+    renderer->draw(scene.camera, size);
+    glFinish();
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (frame >= args.warmup) {
+      frameMs.push_back(ms);
+      assignMs.push_back(renderer->stats().assignMs);
+    }
+  }
+  RunResult r;
+  const Image pairs = renderer->renderLightCounts(scene.camera, size);
+  for (std::size_t p = 0; p < pairs.rgba.size(); p += 4) r.evaluated += pairs.rgba[p], r.affecting += pairs.rgba[p + 1];
+  r.msMedian = median(frameMs);
+  r.msMin = *std::min_element(frameMs.begin(), frameMs.end());
+  r.assignMedian = median(assignMs);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  return r;
+}
+
+void printRun(const char* renderer, int lights, glm::ivec2 size, const BenchArgs& args, const RunResult& r) {
+  if (args.json) {
+    std::printf("{\"renderer\": \"%s\", \"lights\": %d, \"width\": %d, \"height\": %d, \"frames\": %d, "
+                "\"ms_median\": %.3f, \"ms_min\": %.3f, \"assign_ms_median\": %.3f, \"pairs_evaluated\": %.0f, "
+                "\"pairs_affecting\": %.0f}\n", renderer, lights, size.x, size.y, args.frames, r.msMedian, r.msMin,
+                r.assignMedian, r.evaluated, r.affecting);
+  } else {
+    std::printf("| %s | %d | %.1f | %.1f | %.2f | %.0f | %.0f | %.2f |\n", renderer, lights, r.msMedian, r.msMin,
+                r.assignMedian, r.evaluated, r.affecting, r.affecting > 0 ? r.evaluated / r.affecting : 0.0);
+  }
+  std::fflush(stdout);
+}
+
+std::vector<int> parseCounts(const std::string& list) {
+  std::vector<int> counts;
+  for (const std::string& n : split(list)) {
+    char* end = nullptr;
+    const long value = std::strtol(n.c_str(), &end, 10);
+    if (*end != '\0' || value < 1 || value > 1000000) throw UsageError("--lights \"" + n + "\" must be 1 to 1000000");
+    counts.push_back(static_cast<int>(value));
+  }
+  return counts;
+}
+
+std::vector<gl::RendererKind> parseRenderers(const std::string& list) {
+  std::vector<gl::RendererKind> kinds;
+  for (const std::string& r : split(list)) {
+    if (r == "auto") throw UsageError("--renderers takes forward, bruteforce or clustered");
+    try {
+      kinds.push_back(gl::rendererKindFor(r, 0));
+    } catch (const Error& e) {
+      throw UsageError(e.what());
+    }
+  }
+  return kinds;
+}
+
+int runBench(const BenchArgs& args) {
+  const glm::ivec2 size = parseSize(args.size);
+  const std::vector<int> counts = parseCounts(args.lights);
+  const std::vector<gl::RendererKind> kinds = parseRenderers(args.renderers);
+  const auto context = gl::createHeadlessContext();
+  GLint budget = 0;
+  glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_VECTORS, &budget);
+  if (!args.json) {
+    std::printf("%s, %dx%d, median of %d frames after %d warm-up\n", context->info().renderer.c_str(), size.x, size.y,
+                args.frames, args.warmup);
+    std::printf("| renderer | lights | ms median | ms min | assign ms | pairs evaluated | pairs affecting | "
+                "evaluated / affecting |\n|---|---|---|---|---|---|---|---|\n");
+  }
+  SceneAssets assets;
+  assets.meshes["plane"] = makePlane();
+  assets.textures = buildTextureArray({});
+  for (const int n : counts) {
+    for (const gl::RendererKind kind : kinds) {
+      if (kind == gl::RendererKind::Forward && !gl::fitsUniformBudget(n, budget)) {
+        if (!args.json) std::printf("| forward | %d | — | — | — | — | — | does not fit %d uniform vec4 |\n", n, budget);
+        continue;
+      }
+      printRun(gl::toString(kind), n, size, args, runOne(kind, n, size, args, assets));
+    }
+  }
+  return kSuccess;
+}
+
 }  // namespace
 
 std::function<int()> addBench(CLI::App& app) {
@@ -63,85 +165,7 @@ std::function<int()> addBench(CLI::App& app) {
   command->add_option("--tile-size", args->tileSize, "Clustered: pixels on a side of a tile")
       ->check(CLI::Range(4, 512))->capture_default_str();
   command->add_option("--slices", args->slices, "Clustered: depth slices")->check(CLI::Range(1, 1024))->capture_default_str();
-
-  return [args]() {
-    const glm::ivec2 size = parseSize(args->size);
-    std::vector<int> counts;
-    for (const std::string& n : split(args->lights)) {
-      char* end = nullptr;
-      const long value = std::strtol(n.c_str(), &end, 10);
-      if (*end != '\0' || value < 1 || value > 1000000) throw UsageError("--lights \"" + n + "\" must be 1 to 1000000");
-      counts.push_back(static_cast<int>(value));
-    }
-    std::vector<gl::RendererKind> kinds;
-    for (const std::string& r : split(args->renderers)) {
-      if (r == "auto") throw UsageError("--renderers takes forward, bruteforce or clustered");
-      try {
-        kinds.push_back(gl::rendererKindFor(r, 0));
-      } catch (const Error& e) {
-        throw UsageError(e.what());
-      }
-    }
-    const auto context = gl::createHeadlessContext();
-    GLint budget = 0;
-    glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_VECTORS, &budget);
-    if (!args->json) {
-      std::printf("%s, %dx%d, median of %d frames after %d warm-up\n", context->info().renderer.c_str(), size.x, size.y,
-                  args->frames, args->warmup);
-      std::printf("| renderer | lights | ms median | ms min | assign ms | pairs evaluated | pairs affecting | "
-                  "evaluated / affecting |\n|---|---|---|---|---|---|---|---|\n");
-    }
-    SceneAssets assets;
-    assets.meshes["plane"] = makePlane();
-    assets.textures = buildTextureArray({});
-    for (const int n : counts) {
-      const Scene original = makeGridScene(n);
-      Scene scene = original;
-      for (const gl::RendererKind kind : kinds) {
-        if (kind == gl::RendererKind::Forward && !gl::fitsUniformBudget(n, budget)) {
-          if (!args->json) {
-            std::printf("| forward | %d | — | — | — | — | — | does not fit %d uniform vec4 |\n", n, budget);
-          }
-          continue;
-        }
-        gl::RendererOptions options;
-        options.clusters.tileSize = args->tileSize;
-        options.clusters.slices = args->slices;
-        const auto renderer = gl::makeRenderer(kind, scene, assets, options);
-        gl::Framebuffer target(size);
-        target.bind();
-        std::vector<double> frameMs, assignMs;
-        for (int frame = 0; frame < args->warmup + args->frames; ++frame) {
-          animateGridLights(scene, original, frame);
-          const auto start = std::chrono::steady_clock::now();
-          renderer->setLights(scene.lights);
-          renderer->draw(scene.camera, size);
-          glFinish();
-          const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-          if (frame >= args->warmup) {
-            frameMs.push_back(ms);
-            assignMs.push_back(renderer->stats().assignMs);
-          }
-        }
-        const Image pairs = renderer->renderLightCounts(scene.camera, size);
-        double evaluated = 0, affecting = 0;
-        for (std::size_t p = 0; p < pairs.rgba.size(); p += 4) evaluated += pairs.rgba[p], affecting += pairs.rgba[p + 1];
-        const double msMedian = median(frameMs), msMin = *std::min_element(frameMs.begin(), frameMs.end());
-        if (args->json) {
-          std::printf("{\"renderer\": \"%s\", \"lights\": %d, \"width\": %d, \"height\": %d, \"frames\": %d, "
-                      "\"ms_median\": %.3f, \"ms_min\": %.3f, \"assign_ms_median\": %.3f, \"pairs_evaluated\": %.0f, "
-                      "\"pairs_affecting\": %.0f}\n", gl::toString(kind), n, size.x, size.y, args->frames, msMedian,
-                      msMin, median(assignMs), evaluated, affecting);
-        } else {
-          std::printf("| %s | %d | %.1f | %.1f | %.2f | %.0f | %.0f | %.2f |\n", gl::toString(kind), n, msMedian, msMin,
-                      median(assignMs), evaluated, affecting, affecting > 0 ? evaluated / affecting : 0.0);
-        }
-        std::fflush(stdout);
-        glBindFramebuffer(GL_FRAMEBUFFER, 0);
-      }
-    }
-    return kSuccess;
-  };
+  return [args]() { return runBench(*args); };
 }
 
 }  // namespace lightpack::cli

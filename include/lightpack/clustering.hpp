@@ -80,6 +80,10 @@ struct ClusteredLights {
 /// Packs `lights` for the scalable layout without assigning them (the brute-force mode).
 ClusteredLights packForBuffer(std::span<const Light> lights);
 
+namespace detail {
+struct ClusterGeometry;  // tile planes and cluster boxes (src/clustering.cpp)
+}
+
 /// Assigns lights to clusters frame after frame, keeping the grid's geometry (tile planes and
 /// cluster boxes) while the projection and viewport stay the same.
 class ClusterAssigner {
@@ -95,9 +99,8 @@ class ClusterAssigner {
   const ClusterConfig& config() const { return config_; }
 
  private:
-  struct Geometry;
   ClusterConfig config_;
-  std::unique_ptr<Geometry> geometry_;
+  std::unique_ptr<detail::ClusterGeometry> geometry_;
 };
 
 /// One-off assignment (no cached geometry).
