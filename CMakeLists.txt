@@ -12,6 +12,7 @@ option(LIGHTPACK_BUILD_TESTS "Build the test suite" ON)
 option(LIGHTPACK_WERROR "Treat compiler warnings as errors" OFF)
 option(LIGHTPACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LIGHTPACK_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+option(LIGHTPACK_REQUIRE_TEST_TOOLS "Fail to configure when a tool some test needs is missing (scripts/test, CI)" OFF)
 
 # Warnings apply to lightpack's own targets only (third-party headers are included as SYSTEM).
 add_library(lightpack_warnings INTERFACE)

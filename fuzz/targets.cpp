@@ -102,7 +102,7 @@ void lights(const std::uint8_t* data, std::size_t size) {
   light.outerAngle = in.next();
   if (data[0] & 8) light.innerAngle = in.next();
   if (!validate(light).empty()) return;  // rejected with a message: fine
-  // Accepted: packing and shading must stay finite for any fragment (DESIGN §1: no NaN).
+  // Accepted: packing and shading must stay finite for any fragment (docs/lighting-model.md#no-nan-reaches-the-output).
   const PackedLight packed = pack(light);
   const Material material{{0.8f, 0.8f, 0.8f}, {0.5f, 0.5f, 0.5f}, 32};
   for (int k = 0; k < 4; ++k) {

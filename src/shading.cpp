@@ -49,7 +49,7 @@ float spotFactor(const PackedLight& light, glm::vec3 L) {
   return glm::clamp((spotDot - cosOuter) / (cosInner - cosOuter), 0.0f, 1.0f);
 }
 
-// Mirrors lp_accumulateLights in shaders/lightpack/lighting.glsl line by line (DESIGN §1).
+// Mirrors lp_accumulateLights in shaders/lightpack/lighting.glsl line by line (docs/lighting-model.md).
 LightSum accumulateLights(const SurfacePoint& point, glm::vec3 eye, float shininess,
                           std::span<const PackedLight> lights) {
   const glm::vec3 P = point.position;

@@ -2,6 +2,20 @@ find_package(GTest REQUIRED)
 find_package(nlohmann_json REQUIRED)
 include(GoogleTest)
 
+# A test that needs a tool beyond the build (gltfpack, glslangValidator, xvfb-run, Node.js and
+# npm, universal-ctags) is registered only where the tool is found; configuring says what is
+# skipped. With LIGHTPACK_REQUIRE_TEST_TOOLS (scripts/test, CI) a missing tool is an error, so
+# there every test runs.
+function(lightpack_find_test_tool var program purpose)
+  find_program(${var} ${program})
+  if(NOT ${var})
+    if(LIGHTPACK_REQUIRE_TEST_TOOLS)
+      message(FATAL_ERROR "${program} not found; it is needed for ${purpose} (scripts/install-deps installs it)")
+    endif()
+    message(STATUS "lightpack: ${program} not found; skipping ${purpose}")
+  endif()
+endfunction()
+
 # Unit tests: no OpenGL. They build and run with LIGHTPACK_BUILD_GL=OFF.
 add_executable(lightpack_unit_tests
   unit/attenuation_test.cpp
@@ -17,13 +31,27 @@ add_executable(lightpack_unit_tests
   unit/fuzz_regression_test.cpp
   ${PROJECT_SOURCE_DIR}/fuzz/targets.cpp
 )
-find_program(GLTFPACK gltfpack REQUIRED)
-target_compile_definitions(lightpack_unit_tests PRIVATE LIGHTPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLTFPACK="${GLTFPACK}")
+target_compile_definitions(lightpack_unit_tests PRIVATE LIGHTPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+lightpack_find_test_tool(GLTFPACK gltfpack "the tests of files written by meshoptimizer's gltfpack")
+if(GLTFPACK)
+  target_compile_definitions(lightpack_unit_tests PRIVATE GLTFPACK="${GLTFPACK}")
+endif()
 target_include_directories(lightpack_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
 target_link_libraries(lightpack_unit_tests PRIVATE lightpack::core lightpack_bench_scene GTest::gtest_main lightpack_warnings)
 gtest_discover_tests(lightpack_unit_tests DISCOVERY_MODE PRE_TEST)
 add_test(NAME CoreHasNoOpenGLDependency
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/core_has_no_gl.cmake)
+
+# The structure rules (docs/architecture.md): layers, function lengths, design references; and a
+# self-test that the checker finds each kind of violation.
+find_package(Python3 COMPONENTS Interpreter)
+lightpack_find_test_tool(CTAGS ctags "scripts/check-structure (universal-ctags finds long functions)")
+if(Python3_FOUND AND CTAGS)
+  add_test(NAME StructureChecksPass COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-structure)
+  add_test(NAME StructureChecksFindEachViolation
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_structure_selftest.sh ${PROJECT_SOURCE_DIR}/scripts/check-structure
+                   ${CMAKE_CURRENT_BINARY_DIR}/check_structure_selftest)
+endif()
 
 if(NOT LIGHTPACK_BUILD_GL)
   return()
@@ -45,12 +73,14 @@ target_link_libraries(lightpack_gl_tests PRIVATE lightpack::gl lightpack_bench_s
 gtest_discover_tests(lightpack_gl_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl)
 
 # Every shipped shader, assembled as Program assembles it, passes the reference compiler.
-find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
-add_executable(dump_shaders tools/dump_shaders.cpp)
-target_link_libraries(dump_shaders PRIVATE lightpack::gl lightpack_warnings)
-add_test(NAME ShippedShadersPassGlslangValidator
-         COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:dump_shaders> -DVALIDATOR=${GLSLANG_VALIDATOR}
-                 -DDIR=${CMAKE_CURRENT_BINARY_DIR}/assembled_shaders -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_shaders.cmake)
+lightpack_find_test_tool(GLSLANG_VALIDATOR glslangValidator "checking the shipped shaders with the reference compiler")
+if(GLSLANG_VALIDATOR)
+  add_executable(dump_shaders tools/dump_shaders.cpp)
+  target_link_libraries(dump_shaders PRIVATE lightpack::gl lightpack_warnings)
+  add_test(NAME ShippedShadersPassGlslangValidator
+           COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:dump_shaders> -DVALIDATOR=${GLSLANG_VALIDATOR}
+                   -DDIR=${CMAKE_CURRENT_BINARY_DIR}/assembled_shaders -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_shaders.cmake)
+endif()
 
 # Another project builds against the installed package and draws with lightpack's GLSL.
 add_test(NAME InstalledPackageExampleBuildsAndRenders
@@ -74,25 +104,31 @@ target_link_libraries(lightpack_cli_tests PRIVATE run_lightpack lightpack::core 
 gtest_discover_tests(lightpack_cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS cli)
 
 # The windowed tools under Xvfb (one X server at a time: xvfb-run -a can race for a display).
-find_program(XVFB_RUN xvfb-run REQUIRED)
-add_executable(lightpack_tool_tests cli/tool_test.cpp)
-target_compile_definitions(lightpack_tool_tests PRIVATE XVFB_RUN="${XVFB_RUN}")
-target_link_libraries(lightpack_tool_tests PRIVATE run_lightpack lightpack::core nlohmann_json::nlohmann_json
-                      GTest::gtest_main lightpack_warnings)
-gtest_discover_tests(lightpack_tool_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS tools RESOURCE_LOCK xvfb)
+lightpack_find_test_tool(XVFB_RUN xvfb-run "the windowed tools' tests (they run under Xvfb)")
+if(XVFB_RUN)
+  add_executable(lightpack_tool_tests cli/tool_test.cpp)
+  target_compile_definitions(lightpack_tool_tests PRIVATE XVFB_RUN="${XVFB_RUN}")
+  target_link_libraries(lightpack_tool_tests PRIVATE run_lightpack lightpack::core nlohmann_json::nlohmann_json
+                        GTest::gtest_main lightpack_warnings)
+  gtest_discover_tests(lightpack_tool_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS tools RESOURCE_LOCK xvfb)
+endif()
 
 # The Khronos glTF validator (from the npm registry, pinned in tests/gltf/validator) on the
 # fixtures and on lightpack's own exports: 0 errors.
-find_program(NPM npm REQUIRED)
-find_program(NODE node REQUIRED)
-add_test(NAME GltfFixturesAndExportsPassTheKhronosValidator
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/khronos_validator.sh $<TARGET_FILE:lightpack> ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/gltf_validator)
-set_tests_properties(GltfFixturesAndExportsPassTheKhronosValidator PROPERTIES LABELS gltf TIMEOUT 300)
+lightpack_find_test_tool(NPM npm "the Khronos glTF validator's test (from the npm registry)")
+lightpack_find_test_tool(NODE node "the Khronos glTF validator's test (it runs on Node.js)")
+if(NPM AND NODE)
+  add_test(NAME GltfFixturesAndExportsPassTheKhronosValidator
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/khronos_validator.sh $<TARGET_FILE:lightpack> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/gltf_validator)
+  set_tests_properties(GltfFixturesAndExportsPassTheKhronosValidator PROPERTIES LABELS gltf TIMEOUT 300)
+endif()
 
 # A glTF file made by another tool: meshoptimizer's gltfpack, quantized (KHR_mesh_quantization)
 # as it writes by default, and not quantized.
-add_test(NAME GltfFromGltfpackRendersLikeTheUnquantizedFile
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/gltfpack_file.sh $<TARGET_FILE:lightpack> ${GLTFPACK} ${PROJECT_SOURCE_DIR}
-                 ${CMAKE_CURRENT_BINARY_DIR}/gltfpack)
-set_tests_properties(GltfFromGltfpackRendersLikeTheUnquantizedFile PROPERTIES LABELS gltf)
+if(GLTFPACK)
+  add_test(NAME GltfFromGltfpackRendersLikeTheUnquantizedFile
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/gltfpack_file.sh $<TARGET_FILE:lightpack> ${GLTFPACK} ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/gltfpack)
+  set_tests_properties(GltfFromGltfpackRendersLikeTheUnquantizedFile PROPERTIES LABELS gltf)
+endif()

@@ -1,4 +1,4 @@
-// lightpack: the command line (DESIGN §5). Each subcommand lives in its own file.
+// lightpack: the command line (docs/command-line.md). Each subcommand lives in its own file.
 #include "cli.hpp"
 
 #include <cstdio>

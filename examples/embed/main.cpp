@@ -9,8 +9,6 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include <algorithm>
-
 #include <cstdio>
 #include <exception>
 
@@ -48,13 +46,7 @@ int main(int argc, char** argv) {
     vao.bind();
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 
-    // GL rows start at the bottom; images start at the top.
-    const std::vector<float> pixels = target.readRgba();
-    lightpack::Image image{256, 256, std::vector<float>(pixels.size())};
-    for (int y = 0; y < 256; ++y) {
-      std::copy_n(&pixels[static_cast<std::size_t>(255 - y) * 256 * 4], 256 * 4, image.pixel(0, y));
-    }
-    lightpack::writeImage(argv[1], image);
+    lightpack::writeImage(argv[1], target.readImage());  // top row first, as image files are
     std::printf("wrote %s\n", argv[1]);
     return 0;
   } catch (const std::exception& e) {

@@ -1,4 +1,4 @@
-// Clustered light assignment on the CPU: the scalable layout of DESIGN §2 (docs/clustered.md).
+// Clustered light assignment on the CPU: the scalable layout (docs/light-layouts.md, docs/clustered.md).
 //
 // The view frustum is cut into screen tiles × exponential depth slices ("clusters"). Each light
 // gets a bounding volume (a sphere for point lights, a cone for spotlights) from its range; every
@@ -6,7 +6,7 @@
 // "global" lights that reach everywhere (directional lights, and positional lights whose
 // attenuation never falls to 1/1024).
 //
-// Unranged positional lights get an automatic range (DESIGN §1): the distance where
+// Unranged positional lights get an automatic range (docs/lighting-model.md): the distance where
 // f(d) * max(colour) = 1/1024, rebased like a ranged light, so the picture moves by at most
 // 1/1024 per light compared with the forward path.
 #pragma once

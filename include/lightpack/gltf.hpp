@@ -1,6 +1,6 @@
 // glTF 2.0 (.gltf, .glb) as scenes and as meshes, with KHR_lights_punctual, through tinygltf.
 //
-// Import (DESIGN §4): meshes (positions, normals — generated when missing —, UVs, indices of
+// Import (docs/scene-format.md): meshes (positions, normals — generated when missing —, UVs, indices of
 // every legal component type), node transforms (matrix or TRS), metallic-roughness materials
 // mapped to Blinn-Phong:
 //     baseColor = baseColorFactor.rgb × (1 − metallic)      (times the base colour texture)

@@ -1,6 +1,6 @@
 // Light value types: directional, point and spot lights, and their validation.
 //
-// Conventions (DESIGN §1, §4):
+// Conventions (docs/lighting-model.md, docs/scene-format.md):
 //  - `direction` is always the direction in which the light travels (sun rays, spot axis).
 //    The packer stores its negation for directional lights (the direction *to* the light).
 //  - Angles are half-angles in degrees, measured from the spot axis. Inside `innerAngle` a spot
@@ -95,7 +95,7 @@ struct Problem {
   friend bool operator==(const Problem&, const Problem&) = default;
 };
 
-/// Every rule of DESIGN §1 that `light` breaks; empty when it is valid.
+/// Every rule of docs/lighting-model.md#validation that `light` breaks; empty when it is valid.
 std::vector<Problem> validate(const Light& light);
 
 /// "light 2: innerAngle 35° is larger than outerAngle 30°" — the form the API reports.
@@ -104,7 +104,7 @@ std::string describe(int lightIndex, const Problem& problem);
 /// Throws lightpack::Error naming the light and the first broken rule; does nothing if valid.
 void requireValid(const Light& light, int lightIndex);
 
-/// The unranged attenuation f(d) = min(1, 1 / (d (d A2 + A1) + A0)) (DESIGN §1).
+/// The unranged attenuation f(d) = min(1, 1 / (d (d A2 + A1) + A0)) (docs/lighting-model.md).
 /// The denominator is kept ≥ 1e-30 so that A0 = 0 at d = 0 gives 1, not 1/0.
 float attenuationAt(const Attenuation& a, float distance);
 

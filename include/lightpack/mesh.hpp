@@ -1,4 +1,4 @@
-// Triangle meshes on the CPU: the built-in plane, cube and sphere (DESIGN §4) and OBJ files.
+// Triangle meshes on the CPU: the built-in plane, cube and sphere (docs/scene-format.md) and OBJ files.
 #pragma once
 
 #include <glm/vec2.hpp>

@@ -1,4 +1,4 @@
-// The classic GPU light layout (DESIGN §2): four vec4 per light. This header is the one source
+// The classic GPU light layout (docs/light-layouts.md): four vec4 per light. This header is the one source
 // of truth for it on the C++ side; shaders/lightpack/lights.glsl declares the same arrays, and
 // tests/gl checks the two agree through the linked program's reflection.
 //

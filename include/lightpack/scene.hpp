@@ -1,4 +1,4 @@
-// A scene: camera, ambient light, lights, materials and objects (DESIGN §4). Plain values;
+// A scene: camera, ambient light, lights, materials and objects (docs/scene-format.md). Plain values;
 // scene_io.hpp reads and writes them as JSON.
 #pragma once
 
@@ -34,7 +34,7 @@ struct Camera {
   friend bool operator==(const Camera&, const Camera&) = default;
 };
 
-/// Every rule a camera breaks (DESIGN §4): fovY, height, near/far, position == target, up.
+/// Every rule a camera breaks (docs/scene-format.md): fovY, height, near/far, position == target, up.
 std::vector<Problem> validate(const Camera& camera);
 
 /// A named material: Blinn-Phong values and an optional texture (a path relative to the scene).

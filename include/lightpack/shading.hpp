@@ -1,4 +1,4 @@
-// The CPU reference of lightpack's lighting model (DESIGN §1): Blinn-Phong ambient + diffuse +
+// The CPU reference of lightpack's lighting model (docs/lighting-model.md): Blinn-Phong ambient + diffuse +
 // specular over packed lights. It is the oracle the GLSL is tested against, so it follows the
 // shader (shaders/lightpack/lighting.glsl) operation by operation, in float.
 #pragma once
@@ -35,12 +35,12 @@ struct SurfacePoint {
 /// a light's position, a degenerate normal). Branchless: v * step(1e-20, |v|) / max(|v|, 1e-20).
 glm::vec3 safeNormalize(glm::vec3 v);
 
-/// The distance factor of one packed light at distance d (DESIGN §1): the lecture's clamped
+/// The distance factor of one packed light at distance d (docs/lighting-model.md): the lecture's clamped
 /// attenuation f = min(1, 1 / (d (d A2 + A1) + A0)), then the range rebase
 /// max(0, (f - fr) / (1 - fr)), which leaves f unchanged when fr = 0 (no range).
 float distanceFactor(const PackedLight& light, float d);
 
-/// The spot factor for the unit vector L from the surface to the light (DESIGN §1):
+/// The spot factor for the unit vector L from the surface to the light (docs/lighting-model.md):
 /// spotF = clamp((dot(-L, axis) - cosOuter) / (cosInner - cosOuter), 0, 1); 1 for non-spots.
 float spotFactor(const PackedLight& light, glm::vec3 L);
 
@@ -50,7 +50,7 @@ struct LightSum {
   glm::vec3 specular{0, 0, 0};
 };
 
-/// Sums DESIGN §1's loop over `lights` for a fragment seen from `eye`.
+/// Sums the loop of docs/lighting-model.md over `lights` for a fragment seen from `eye`.
 LightSum accumulateLights(const SurfacePoint& point, glm::vec3 eye, float shininess,
                           std::span<const PackedLight> lights);
 

@@ -1,4 +1,4 @@
-// Headless contexts through EGL (DESIGN §3). Pitfalls on Debian 12 (Mesa 22.3, libepoxy 1.5):
+// Headless contexts through EGL (docs/architecture.md#opengl-baseline). Pitfalls on Debian 12 (Mesa 22.3, libepoxy 1.5):
 // include <epoxy/egl.h> (not <EGL/egl.h>), and use eglGetPlatformDisplayEXT, which is a client
 // extension and so has a provider before any display exists.
 #include "lightpack/gl/context.hpp"

@@ -174,7 +174,7 @@ TEST(Cli, UnwritableOutputIsBadInputAndLeavesNothing) {
 }
 
 TEST(Cli, NoUsableOpenGLExitsThree) {
-  // Mesa caps the context at 3.1 when told to; lightpack needs 3.3 core (DESIGN §3).
+  // Mesa caps the context at 3.1 when told to; lightpack needs 3.3 core (docs/architecture.md#opengl-baseline).
   const fs::path dir = freshDir("no-gl");
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"info"}, {"render", "examples/sun.json", "-o", (dir / "a.png").string()}}) {

@@ -173,7 +173,7 @@ TEST_F(GLTest, IndexListOverflowStillRendersEveryLight) {
 
 TEST_F(GLTest, ClusteredMatchesForwardWithinTheAutomaticRangeBound) {
   // four-lights.json has unranged lights: the clustered path gives them automatic ranges, so the
-  // picture may move by at most 1/1024 per light (DESIGN §1), 4/1024 here, times material colour.
+  // picture may move by at most 1/1024 per light (docs/lighting-model.md), 4/1024 here, times material colour.
   const std::string path = std::string(LIGHTPACK_SOURCE_DIR) + "/examples/four-lights.json";
   const Scene scene = loadScene(path);
   const SceneAssets assets = loadAssets(scene, path);

@@ -56,7 +56,7 @@ Light randomLight(Rng& rng) {
   return light;
 }
 
-// True where DESIGN §1 itself is discontinuous or nearly so, so that a 1-ulp difference in an
+// True where the lighting model itself is discontinuous or nearly so, so that a 1-ulp difference in an
 // input flips the output: the specular gate at N.L = 0, and the 1e-4 cosine band of a hard
 // edge (slope 1e4). Such fragments are regenerated; the unit tests cover those cases exactly.
 bool illConditioned(const SurfacePoint& p, glm::vec3 eye, std::span<const PackedLight> lights) {

@@ -1,4 +1,4 @@
-// Built-in meshes (DESIGN §4), OBJ loading, texture decoding and the texture array, images.
+// Built-in meshes (docs/scene-format.md), OBJ loading, texture decoding and the texture array, images.
 #include "lightpack/error.hpp"
 #include "lightpack/image_io.hpp"
 #include "lightpack/mesh.hpp"

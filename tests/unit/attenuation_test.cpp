@@ -1,4 +1,4 @@
-// Attenuation f = min(1, 1 / (d (d A2 + A1) + A0)) and the range rebase (DESIGN §1).
+// Attenuation f = min(1, 1 / (d (d A2 + A1) + A0)) and the range rebase (docs/lighting-model.md).
 // Expected values are computed by hand in the comments, never by the code under test.
 #include "lightpack/light.hpp"
 #include "lightpack/packing.hpp"

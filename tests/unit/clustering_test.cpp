@@ -1,4 +1,4 @@
-// Automatic ranges (DESIGN §1's 1/1024 rule) and the CPU side of cluster assignment.
+// Automatic ranges (docs/lighting-model.md#ranges: the 1/1024 rule) and the CPU side of cluster assignment.
 #include "lightpack/clustering.hpp"
 #include "bench/grid_scene.hpp"
 

@@ -219,6 +219,7 @@ TEST(GltfMesh, SceneObjectsCanUseGltfFilesAsMeshes) {
   EXPECT_EQ(mesh.indices.size(), 7u * 3u);
 }
 
+#ifdef GLTFPACK  // registered only where gltfpack is installed (tests/CMakeLists.txt)
 TEST(GltfMesh, GltfpackOutputIsTheSameTorusAsItsObj) {
   // A file made by another tool: meshoptimizer's gltfpack, quantized (its default) and not.
   const fs::path dir = fs::temp_directory_path() / "lightpack-gltfpack";
@@ -239,6 +240,7 @@ TEST(GltfMesh, GltfpackOutputIsTheSameTorusAsItsObj) {
   }
   fs::remove_all(dir);
 }
+#endif
 
 }  // namespace
 }  // namespace lightpack

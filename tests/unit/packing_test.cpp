@@ -1,4 +1,4 @@
-// Each light type's packed vec4s against values written by hand (DESIGN §2, classic layout).
+// Each light type's packed vec4s against values written by hand (docs/light-layouts.md, classic layout).
 #include "lightpack/light.hpp"
 #include "lightpack/packing.hpp"
 

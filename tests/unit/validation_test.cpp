@@ -1,4 +1,4 @@
-// Every validation rule of DESIGN §1, each rejected with a message naming the field.
+// Every validation rule of docs/lighting-model.md#validation, each rejected with a message naming the field.
 #include "lightpack/error.hpp"
 #include "lightpack/light.hpp"
 #include "lightpack/packing.hpp"

@@ -1,5 +1,5 @@
 // OpenGL contexts: headless (EGL) and windowed (GLFW) behind one small interface.
-// Floor: OpenGL 3.3 core (DESIGN §3). Functions load through libepoxy.
+// Floor: OpenGL 3.3 core (docs/architecture.md#opengl-baseline). Functions load through libepoxy.
 #pragma once
 
 #include <memory>
