@@ -23,10 +23,14 @@ glm::ivec2 parseSize(const std::string& text) {
   return {w, h};
 }
 
-std::vector<std::string> rendererChoices() {
+void addRendererOption(CLI::App& command, std::string& renderer) {
   std::vector<std::string> names(gl::kRendererNames.begin(), gl::kRendererNames.end());
   names.emplace_back("auto");
-  return names;
+  command.add_option("--renderer", renderer,
+                     "forward (the lecture's uniform arrays), clustered (thousands of lights), bruteforce, or "
+                     "auto (forward while the lights fit 8, clustered above)")
+      ->check(CLI::IsMember(names))
+      ->capture_default_str();
 }
 
 void printError(const std::string& command, const std::string& message) {

@@ -20,8 +20,8 @@ using ui::kSuccess, ui::kBadInput, ui::kUsage, ui::kNoOpenGL;
 /// "1280x720" -> (1280, 720); 1..16384 on a side, else UsageError.
 glm::ivec2 parseSize(const std::string& text);
 
-/// --renderer's choices: the library's renderer names and "auto".
-std::vector<std::string> rendererChoices();
+/// --renderer NAME: the library's renderer names and "auto" (the default).
+void addRendererOption(CLI::App& command, std::string& renderer);
 
 /// Prints "lightpack <command>: <message>" on standard error.
 void printError(const std::string& command, const std::string& message);

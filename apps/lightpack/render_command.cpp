@@ -34,11 +34,7 @@ std::function<int()> addRender(CLI::App& app) {
   command->add_option("-o,--output", args->output, "Output image: .png (8-bit sRGB), .exr or .pfm (linear float)")
       ->required();
   command->add_option("--size", args->size, "Image size WxH, 1 to 16384 on a side")->capture_default_str();
-  command->add_option("--renderer", args->renderer,
-                      "forward (the lecture's uniform arrays), clustered (thousands of lights), bruteforce, or "
-                      "auto (forward while the lights fit 8, clustered above)")
-      ->check(CLI::IsMember(rendererChoices()))
-      ->capture_default_str();
+  addRendererOption(*command, args->renderer);
   command->add_option("--debug", args->debug,
                       "light-count: a heat map of the lights each pixel evaluates (.pfm/.exr: R = evaluated, "
                       "G = lights that add something)")

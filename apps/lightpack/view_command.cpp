@@ -20,9 +20,7 @@ std::function<int()> addView(CLI::App& app) {
   auto args = std::make_shared<ViewArgs>();
   CLI::App* command = app.add_subcommand("view", "Show a scene in a window and edit its lights live");
   command->add_option("scene", args->scene, "Scene file (.json)")->required();
-  command->add_option("--renderer", args->renderer, "forward, clustered, bruteforce or auto")
-      ->check(CLI::IsMember(rendererChoices()))
-      ->capture_default_str();
+  addRendererOption(*command, args->renderer);
   command->add_flag("--save", args->save, "Save the lights back to SCENE when the window closes (for scripts)");
   command->add_option("--save-as", args->saveAs, "Save the edited scene to this file when the window closes");
   ui::addScriptOptions(*command, args->script, /*plots=*/false);

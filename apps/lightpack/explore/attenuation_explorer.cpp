@@ -10,7 +10,6 @@
 #include "lightpack/clustering.hpp"
 #include "lightpack/error.hpp"
 #include "lightpack/gl/renderer.hpp"
-#include "lightpack/mesh.hpp"
 #include "lightpack/packing.hpp"
 #include "lightpack/shading.hpp"
 
@@ -131,21 +130,14 @@ Scene planeScene(const Light& light) {
 int runAttenuationExplorer(const ui::ScriptOptions& script) {
   State state;
   for (const auto& [name, value] : ui::parseSets(script.sets)) apply(state, name, value);
-  Light shown = lightOf(state);
-  if (const auto problems = validate(shown); !problems.empty()) throw Error(describe(0, problems.front()));
+  Light shown = requireValidStart(lightOf(state));
 
   const std::vector<float> distances = ui::samples(0, state.maxDistance, 257);
   if (!script.plotCsv.empty()) ui::writeCsv(script.plotCsv, "distance", distances, curvesFor(shown, distances));
 
   ui::ToolWindow window("lightpack: attenuation explorer", {1280, 720}, script);
-  SceneAssets assets;
-  assets.meshes["plane"] = makePlane();
-  assets.textures = buildTextureArray({});
-  Scene scene = planeScene(shown);
-  const auto renderer = gl::makeRenderer(gl::RendererKind::Forward, scene, assets);
-  ui::SceneView view;
+  ExplorerStage stage(planeScene(shown));
   constexpr float kPanel = 460;
-  bool printed = false;
 
   while (window.beginFrame()) {
     const glm::ivec2 size = window.framebufferSize();
@@ -168,12 +160,7 @@ int runAttenuationExplorer(const ui::ScriptOptions& script) {
     ImGui::SliderFloat("range (0 = none)", &state.range, 0.0f, 200.0f, "%.3g");
     ImGui::SliderFloat("plot to", &state.maxDistance, 1.0f, 500.0f, "%.3g", ImGuiSliderFlags_Logarithmic);
 
-    // Sliders may pass through invalid values (all terms 0, a range inside the clamp): show
-    // the message and keep drawing the last valid light.
-    const Light candidate = lightOf(state);
-    const auto problems = validate(candidate);
-    if (problems.empty()) shown = candidate;
-    else ImGui::TextColored({1, 0.4f, 0.4f, 1}, "%s (not applied)", describe(0, problems.front()).c_str());
+    showIfValid(lightOf(state), shown);
 
     const std::vector<float> xs = ui::samples(0, std::max(state.maxDistance, 1e-3f), 257);
     ui::plot("f(d)", xs, curvesFor(shown, xs), 1.5f, {}, {kPanel - 20, 220}, "distance");
@@ -184,7 +171,7 @@ int runAttenuationExplorer(const ui::ScriptOptions& script) {
     ui::showPackedLight(pack(shown));
     ImGui::End();
 
-    finishExplorerFrame(window, view, *renderer, scene, shown, kPanel, script, printed);
+    stage.finishFrame(window, shown, kPanel, script);
   }
   return ui::kSuccess;
 }

@@ -3,14 +3,34 @@
 
 #include "ui/tool_window.hpp"
 
+#include <memory>
 #include <string>
 
 namespace lightpack::explore {
 
-/// The end of an explorer's frame: `light` alone lights `scene` in the 3D view right of the
-/// control panel (through the library's renderer), --print-view prints once, the frame ends.
-void finishExplorerFrame(ui::ToolWindow& window, ui::SceneView& view, gl::Renderer& renderer, Scene& scene,
-                         const Light& light, float panelWidth, const ui::ScriptOptions& script, bool& printed);
+/// An explorer's 3D view: a small scene of built-in meshes lit by the one light being explored,
+/// drawn right of the control panel through the library's forward renderer.
+class ExplorerStage {
+ public:
+  explicit ExplorerStage(Scene scene);
+  /// The end of a frame: `light` alone lights the scene, --print-view prints once, the frame ends.
+  void finishFrame(ui::ToolWindow& window, const Light& light, float panelWidth, const ui::ScriptOptions& script);
+
+ private:
+  Scene scene_;
+  SceneAssets assets_;
+  std::unique_ptr<gl::Renderer> renderer_;
+  ui::SceneView view_;
+  bool printed_ = false;
+};
+
+/// The light the explorer starts with: `light`, or lightpack::Error (bad input) naming the
+/// broken rule when the --set values made it invalid.
+const Light& requireValidStart(const Light& light);
+
+/// Sliders may pass through invalid values (all attenuation terms 0, a range inside the clamp):
+/// `candidate` replaces `shown` only when valid; otherwise the message shows under the controls.
+void showIfValid(const Light& candidate, Light& shown);
 
 int runAttenuationExplorer(const ui::ScriptOptions& script);
 int runSpotlightExplorer(const ui::ScriptOptions& script);

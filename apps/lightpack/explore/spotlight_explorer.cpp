@@ -10,7 +10,6 @@
 
 #include "lightpack/error.hpp"
 #include "lightpack/gl/renderer.hpp"
-#include "lightpack/mesh.hpp"
 #include "lightpack/packing.hpp"
 #include "lightpack/shading.hpp"
 
@@ -97,22 +96,14 @@ Scene stageScene(const Light& light) {
 int runSpotlightExplorer(const ui::ScriptOptions& script) {
   State state;
   for (const auto& [name, value] : ui::parseSets(script.sets)) apply(state, name, value);
-  Light shown = lightOf(state);
-  if (const auto problems = validate(shown); !problems.empty()) throw Error(describe(0, problems.front()));
+  Light shown = requireValidStart(lightOf(state));
 
   const std::vector<float> angles = ui::samples(0, 90, 361);  // every quarter degree
   if (!script.plotCsv.empty()) ui::writeCsv(script.plotCsv, "angle", angles, curvesFor(shown, angles));
 
   ui::ToolWindow window("lightpack: spotlight explorer", {1280, 720}, script);
-  SceneAssets assets;
-  assets.meshes["plane"] = makePlane();
-  assets.meshes["sphere"] = makeSphere();
-  assets.textures = buildTextureArray({});
-  Scene scene = stageScene(shown);
-  const auto renderer = gl::makeRenderer(gl::RendererKind::Forward, scene, assets);
-  ui::SceneView view;
+  ExplorerStage stage(stageScene(shown));
   constexpr float kPanel = 460;
-  bool printed = false;
 
   while (window.beginFrame()) {
     const glm::ivec2 size = window.framebufferSize();
@@ -129,10 +120,7 @@ int runSpotlightExplorer(const ui::ScriptOptions& script) {
     ImGui::SliderFloat("intensity", &state.intensity, 0.0f, 10.0f, "%.3g");
     state.innerAngle = std::min(state.innerAngle, state.outerAngle);  // clamp, never crash
 
-    const Light candidate = lightOf(state);
-    const auto problems = validate(candidate);
-    if (problems.empty()) shown = candidate;
-    else ImGui::TextColored({1, 0.4f, 0.4f, 1}, "%s (not applied)", describe(0, problems.front()).c_str());
+    showIfValid(lightOf(state), shown);
 
     const PackedLight packed = pack(shown);
     const float inner = shown.effectiveInnerAngle();
@@ -150,7 +138,7 @@ int runSpotlightExplorer(const ui::ScriptOptions& script) {
     ui::showPackedLight(packed);
     ImGui::End();
 
-    finishExplorerFrame(window, view, *renderer, scene, shown, kPanel, script, printed);
+    stage.finishFrame(window, shown, kPanel, script);
   }
   return ui::kSuccess;
 }
