@@ -13,7 +13,7 @@ Scene makeGridScene(int lightCount, std::uint32_t seed) {
   scene.camera.fovY = 45;
   scene.camera.near = 0.1f;
   scene.camera.far = 200;
-  scene.materials["ground"] = {Material{glm::vec3(0.8f), glm::vec3(0.2f), 32}, ""};
+  scene.materials["ground"] = SceneMaterial{.material = blinnPhong(glm::vec3(0.8f), glm::vec3(0.2f), 32)};
   SceneObject ground;
   ground.mesh = "plane";
   ground.material = "ground";

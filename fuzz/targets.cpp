@@ -5,6 +5,7 @@
 #include "lightpack/mesh.hpp"
 #include "lightpack/packing.hpp"
 #include "lightpack/scene_io.hpp"
+#include "lightpack/pbr.hpp"
 #include "lightpack/shading.hpp"
 #include "lightpack/texture.hpp"
 
@@ -41,6 +42,11 @@ struct Floats {
     return f;
   }
   glm::vec3 vec() { return {next(), next(), next()}; }
+  /// A float folded into [0, 1] (a valid metallic or roughness): NaN and infinities become 0.
+  float unit() {
+    const float f = std::abs(next());
+    return std::isfinite(f) ? f - std::floor(f) : 0.0f;
+  }
 };
 
 }  // namespace
@@ -101,10 +107,14 @@ void lights(const std::uint8_t* data, std::size_t size) {
   if (data[0] & 4) light.range = in.next();
   light.outerAngle = in.next();
   if (data[0] & 8) light.innerAngle = in.next();
-  if (!validate(light).empty()) return;  // rejected with a message: fine
-  // Accepted: packing and shading must stay finite for any fragment (docs/lighting-model.md#no-nan-reaches-the-output).
-  const PackedLight packed = pack(light);
-  const Material material{{0.8f, 0.8f, 0.8f}, {0.5f, 0.5f, 0.5f}, 32};
+  const LightFalloff falloff = data[0] & 16 ? LightFalloff::Gltf : LightFalloff::Lecture;
+  if (falloff == LightFalloff::Gltf) light.attenuation = {};
+  if (!validate(light, falloff).empty()) return;  // rejected with a message: fine
+  // Accepted: packing and shading must stay finite for any fragment, in both models
+  // (docs/lighting-model.md#no-nan-reaches-the-output).
+  const PackedLight packed = pack(light, 0, falloff);
+  const Material material = blinnPhong({0.8f, 0.8f, 0.8f}, {0.5f, 0.5f, 0.5f}, 32);
+  const PbrSurface surface{{0.8f, 0.5f, 0.3f}, in.unit(), in.unit(), 1.0f, {0, 0, 0}};
   for (int k = 0; k < 4; ++k) {
     const SurfacePoint p{in.vec(), in.vec(), {1, 1, 1}};
     const glm::vec3 eye = in.vec();
@@ -112,8 +122,9 @@ void lights(const std::uint8_t* data, std::size_t size) {
     // Inputs beyond ~1e18 overflow squared distances by design of float; lightpack scenes are
     // validated finite, and such fragments are outside any sane view.
     if (glm::length(p.position) > 1e15f || glm::length(eye) > 1e15f || glm::length(light.position) > 1e15f) continue;
-    const glm::vec3 out = shade(p, eye, material, glm::vec3(0.01f), {&packed, 1});
-    if (!finite(out)) __builtin_trap();
+    const glm::vec3 out = shade(p, eye, material, glm::vec3(0.01f), {&packed, 1}, falloff);
+    const glm::vec3 physical = shadePbr(p.position, p.normal, eye, surface, glm::vec3(0.01f), {&packed, 1}, falloff);
+    if (!finite(out) || !finite(physical)) __builtin_trap();
   }
 }
 

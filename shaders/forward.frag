@@ -1,26 +1,19 @@
 #version 330 core
-// The lecture's forward shader: every light in the classic uniform arrays, Blinn-Phong ambient +
-// diffuse + specular, base colour from a layer of a 2D array texture (docs/lighting-model.md).
+// The lecture's forward shader: every light in the classic uniform arrays, one formula for all
+// of them (docs/lighting-model.md); per object the lecture's Blinn-Phong with a layer of a 2D
+// array texture, or glTF's metallic-roughness PBR.
 #include "lightpack/lights.glsl"
+#include "scene_surface.glsl"
 
 uniform vec3 eyePos;
 uniform vec3 ambient;
-uniform vec3 baseColor;
-uniform vec3 specularColor;
-uniform float shininess;
-uniform sampler2DArray tex;   // sRGB layers, sampled as linear
-uniform float texLayer;       // layer 0 is white (untextured materials)
-
-in vec3 v_worldPos;
-in vec3 v_normal;
-in vec2 v_texCoord;
 
 out vec4 color;
 
 void main() {
 #ifdef LP_COUNT_LIGHTS
   // The light-count debug view: (lights evaluated, lights that add something).
-  vec3 N = lp_safeNormalize(v_normal);
+  vec3 N = lp_safeNormalize(lp_sceneNormal());
   float affecting = 0.0;
   for (int i = 0; i < lightCount; ++i) {
     affecting += lp_lightAffects(v_worldPos, N, lightPositions[i], lightColors[i], spotlightDirections[i],
@@ -28,7 +21,10 @@ void main() {
   }
   color = vec4(float(lightCount), affecting, 0.0, 1.0);
 #else
-  vec3 base = baseColor * texture(tex, vec3(v_texCoord, texLayer)).rgb;
-  color = vec4(lp_shade(v_worldPos, v_normal, eyePos, base, specularColor, shininess, ambient), 1.0);
+  if (shadingModel == 1) {
+    color = vec4(lp_shadePbr(v_worldPos, lp_sceneNormal(), eyePos, lp_sceneSurface(), ambient), 1.0);
+  } else {
+    color = vec4(lp_shade(v_worldPos, v_normal, eyePos, lp_sceneBaseColor(), specularColor, shininess, ambient), 1.0);
+  }
 #endif
 }

@@ -1,8 +1,10 @@
 #version 330 core
-// The forward path's vertex stage: world position, world normal and UV for the fragment stage.
+// The built-in renderers' vertex stage: world position, world normal, world tangent and UV for
+// the fragment stage.
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_texCoord;
+layout(location = 3) in vec4 a_tangent;   // xyz, w = handedness; (0, 0, 0, 0) where the mesh has none
 
 uniform mat4 worldMatrix;
 uniform mat3 normalMatrix;   // inverse transpose of worldMatrix's upper 3x3
@@ -11,11 +13,14 @@ uniform mat4 viewProjMatrix;
 out vec3 v_worldPos;
 out vec3 v_normal;
 out vec2 v_texCoord;
+out vec4 v_tangent;
 
 void main() {
   vec4 world = worldMatrix * vec4(a_position, 1.0);
   v_worldPos = world.xyz;
   v_normal = normalMatrix * a_normal;
   v_texCoord = a_texCoord;
+  // Tangents follow the surface, as positions do (not the normal matrix); mirrored worlds flip w.
+  v_tangent = vec4(mat3(worldMatrix) * a_tangent.xyz, a_tangent.w * sign(determinant(mat3(worldMatrix))));
   gl_Position = viewProjMatrix * world;
 }

@@ -11,16 +11,24 @@ add_library(lightpack_core STATIC
   light.cpp
   packing.cpp
   shading.cpp
+  material.cpp
+  pbr.cpp
+  tone_mapping.cpp
   light_manager.cpp
   log.cpp
   image_io.cpp
   scene.cpp
-  scene_io.cpp
+  scene_reader.cpp
+  scene_writer.cpp
+  json_fields.cpp
+  json_patch.cpp
   mesh.cpp
   texture.cpp
   scene_assets.cpp
   clustering.cpp
   gltf_import.cpp
+  gltf_model.cpp
+  gltf_accessors.cpp
   gltf_export.cpp
 )
 add_library(lightpack::core ALIAS lightpack_core)

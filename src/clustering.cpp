@@ -9,12 +9,17 @@
 
 namespace lightpack {
 
-float automaticRange(const Light& light) { return distanceWhereBelow(light, 1.0f / 1024); }
+float automaticRange(const Light& light, LightFalloff falloff) { return distanceWhereBelow(light, 1.0f / 1024, falloff); }
 
-float distanceWhereBelow(const Light& light, float fraction) {
+float distanceWhereBelow(const Light& light, float fraction, LightFalloff falloff) {
   const glm::vec3 radiance = light.color * light.intensity;
   const float brightest = std::max({radiance.x, radiance.y, radiance.z});
   if (brightest <= 0) return 0;
+  if (falloff == LightFalloff::Gltf) {
+    // brightest / max(d², 1e-4) = fraction (the unranged inverse square law).
+    const double d2 = static_cast<double>(brightest) / fraction;
+    return d2 <= kGltfMinDistanceSquared ? 0.0f : static_cast<float>(std::sqrt(d2));
+  }
   // f(d) * brightest = fraction  <=>  A2 d² + A1 d + A0 = brightest / fraction  (f below the clamp).
   const double target = static_cast<double>(brightest) / fraction;
   const double a0 = light.attenuation.constant, a1 = light.attenuation.linear, a2 = light.attenuation.quadratic;
@@ -30,23 +35,34 @@ float distanceWhereBelow(const Light& light, float fraction) {
   return static_cast<float>(d);
 }
 
-float cullingRange(const Light& light) { return light.range ? *light.range : automaticRange(light); }
+float cullingRange(const Light& light, LightFalloff falloff) {
+  return light.range ? *light.range : automaticRange(light, falloff);
+}
 
 namespace {
 
-bool isGlobal(const Light& light) {
-  return light.type == LightType::Directional || std::isinf(cullingRange(light));
+bool isGlobal(const Light& light, LightFalloff falloff) {
+  return light.type == LightType::Directional || std::isinf(cullingRange(light, falloff));
 }
 
-PackedLight packForCulling(const Light& light, int index) {
-  Light ranged = light;
-  if (light.isPositional() && !light.range) {
-    const float r = automaticRange(light);
-    // A black or everywhere-dim light keeps no range (it contributes at most 1/1024, and is
-    // never assigned); an infinite one stays unranged and global.
-    if (std::isfinite(r) && r > 0 && attenuationAt(light.attenuation, r) < 1.0f) ranged.range = r;
+// The light as the culling path packs it: an unranged positional light is cut where it falls
+// below 1/1024 (docs/lighting-model.md#ranges). The lecture's falloff rebases f as an explicit
+// range does; the glTF falloff, which has no clamp to keep, subtracts fr = f(r) instead, so that
+// no light changes by more than 1/1024 (its range window would dim the whole light).
+PackedLight packForCulling(const Light& light, int index, LightFalloff falloff) {
+  if (!light.isPositional() || light.range) return pack(light, index, falloff);
+  const float r = automaticRange(light, falloff);
+  // A black or everywhere-dim light keeps no range (it contributes at most 1/1024, and is
+  // never assigned); an infinite one stays unranged and global.
+  if (!std::isfinite(r) || !(r > 0)) return pack(light, index, falloff);
+  if (falloff == LightFalloff::Gltf) {
+    PackedLight packed = pack(light, index, falloff);
+    packed.attenuation.y = 1.0f / std::max(r * r, kGltfMinDistanceSquared);
+    return packed;
   }
-  return pack(ranged, index);
+  Light ranged = light;
+  if (attenuationAt(light.attenuation, r) < 1.0f) ranged.range = r;
+  return pack(ranged, index, falloff);
 }
 
 struct Sphere {
@@ -88,12 +104,12 @@ bool sphereTouchesCone(glm::vec3 center, float radius, glm::vec3 apex, glm::vec3
 
 }  // namespace
 
-ClusteredLights packForBuffer(std::span<const Light> lights) {
+ClusteredLights packForBuffer(std::span<const Light> lights, LightFalloff falloff) {
   ClusteredLights out;
   for (int pass = 0; pass < 2; ++pass) {  // globals first
     for (std::size_t i = 0; i < lights.size(); ++i) {
-      if (isGlobal(lights[i]) != (pass == 0)) continue;
-      out.lights.push_back(packForCulling(lights[i], static_cast<int>(i)));
+      if (isGlobal(lights[i], falloff) != (pass == 0)) continue;
+      out.lights.push_back(packForCulling(lights[i], static_cast<int>(i), falloff));
       out.sourceIndex.push_back(static_cast<std::uint32_t>(i));
       if (pass == 0) ++out.globalCount;
     }
@@ -213,8 +229,8 @@ ClusterAssigner::ClusterAssigner(ClusterAssigner&&) noexcept = default;
 ClusterAssigner& ClusterAssigner::operator=(ClusterAssigner&&) noexcept = default;
 
 ClusteredLights assignLights(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport,
-                             const ClusterConfig& config) {
-  return ClusterAssigner(config).assign(lights, camera, viewport);
+                             const ClusterConfig& config, LightFalloff falloff) {
+  return ClusterAssigner(config).assign(lights, camera, viewport, falloff);
 }
 
 namespace {
@@ -246,6 +262,7 @@ struct Frame {
   glm::mat4 view, projection;
   glm::ivec2 viewport;
   const ClusterGrid& grid;
+  LightFalloff falloff;
 };
 
 // The tile rectangle of a view-space sphere: the projected corners of its view-space box cut at
@@ -282,9 +299,9 @@ std::vector<Candidate> findCandidates(std::span<const Light> lights, const Frame
   const auto clusterTotal = static_cast<std::size_t>(f.grid.clusterCount());
   for (std::size_t i = 0; i < lights.size(); ++i) {
     const Light& light = lights[i];
-    global[i] = isGlobal(light);
+    global[i] = isGlobal(light, f.falloff);
     if (global[i]) continue;
-    const float range = cullingRange(light);
+    const float range = cullingRange(light, f.falloff);
     if (!(range > 0)) continue;  // black: adds nothing anywhere
     const Sphere world = boundingSphere(light, range);
     const glm::vec3 center = glm::vec3(f.view * glm::vec4(world.center, 1));
@@ -312,13 +329,13 @@ std::vector<Candidate> findCandidates(std::span<const Light> lights, const Frame
 // Packs global lights first, then the culled ones, in input order within each group; returns
 // each input light's packed index.
 std::vector<std::uint32_t> packGlobalsFirst(std::span<const Light> lights, const std::vector<bool>& global,
-                                            ClusteredLights& out) {
+                                            LightFalloff falloff, ClusteredLights& out) {
   std::vector<std::uint32_t> packedIndex(lights.size());
   for (int pass = 0; pass < 2; ++pass) {
     for (std::size_t i = 0; i < lights.size(); ++i) {
       if (global[i] != (pass == 0)) continue;
       packedIndex[i] = static_cast<std::uint32_t>(out.lights.size());
-      out.lights.push_back(packForCulling(lights[i], static_cast<int>(i)));
+      out.lights.push_back(packForCulling(lights[i], static_cast<int>(i), falloff));
       out.sourceIndex.push_back(static_cast<std::uint32_t>(i));
       if (pass == 0) ++out.globalCount;
     }
@@ -333,7 +350,7 @@ using Pairs = std::vector<std::pair<std::uint32_t, std::uint32_t>>;  // (cluster
 // the box's bounding sphere.
 void collectPairs(const Light& light, std::uint32_t packed, const Candidate& c, const Frame& f,
                   const detail::ClusterGeometry& geometry, Pairs& pairs) {
-  const float range = cullingRange(light);
+  const float range = cullingRange(light, f.falloff);
   const bool spot = light.type == LightType::Spot;
   const glm::vec3 lightCenter = glm::vec3(f.view * glm::vec4(light.position, 1));
   const glm::vec3 axis = spot ? glm::normalize(glm::mat3(f.view) * glm::normalize(light.direction)) : glm::vec3(0);
@@ -379,18 +396,19 @@ void buildTables(const Pairs& pairs, ClusteredLights& out) {
 
 }  // namespace
 
-ClusteredLights ClusterAssigner::assign(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport) {
-  for (std::size_t i = 0; i < lights.size(); ++i) requireValid(lights[i], static_cast<int>(i));
+ClusteredLights ClusterAssigner::assign(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport,
+                                        LightFalloff falloff) {
+  for (std::size_t i = 0; i < lights.size(); ++i) requireValid(lights[i], static_cast<int>(i), falloff);
   const ClusterGrid grid = makeGrid(config_, camera, viewport);
   const float aspect = static_cast<float>(viewport.x) / static_cast<float>(viewport.y);
-  const Frame frame{camera, camera.view(), camera.projection(aspect), viewport, grid};
+  const Frame frame{camera, camera.view(), camera.projection(aspect), viewport, grid, falloff};
   geometry_->update(grid, camera, frame.projection, viewport);
 
   std::vector<bool> global;
   const std::vector<Candidate> candidates = findCandidates(lights, frame, global);
   ClusteredLights out;
   out.grid = grid;
-  const std::vector<std::uint32_t> packedIndex = packGlobalsFirst(lights, global, out);
+  const std::vector<std::uint32_t> packedIndex = packGlobalsFirst(lights, global, falloff, out);
 
   Pairs pairs;
   for (const Candidate& c : candidates) collectPairs(lights[c.light], packedIndex[c.light], c, frame, *geometry_, pairs);

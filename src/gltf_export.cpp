@@ -5,12 +5,14 @@
 #include "lightpack/error.hpp"
 #include "lightpack/file_io.hpp"
 #include "lightpack/scene_io.hpp"
+#include "scene_json.hpp"
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -21,7 +23,6 @@ namespace lightpack {
 
 namespace {
 
-using Json = nlohmann::ordered_json;
 namespace fs = std::filesystem;
 
 std::string base64(const std::vector<unsigned char>& data) {
@@ -83,41 +84,92 @@ constexpr int kFloat = 5126, kUInt = 5125, kArrayBuffer = 34962, kElementBuffer 
 struct Document {
   Writer w;
   Json nodes = Json::array(), meshes = Json::array(), materials = Json::array(), images = Json::array(),
-       textures = Json::array(), lights = Json::array(), camera;
+       textures = Json::array(), lights = Json::array(), camera, sceneExtras = Json::object();
   std::map<std::string, int> materialIndex;
   std::vector<std::string> warnings;
 };
 
-// The image file of a texture as a buffer view, once per file; returns the texture's index.
-int textureFor(Document& d, const Scene& scene, const std::string& materialName, const std::string& file,
-               std::map<std::string, int>& textureOfFile) {
-  if (const auto it = textureOfFile.find(file); it != textureOfFile.end()) return it->second;
-  const fs::path path = resolveInside(scene.baseDir, file, "materials." + materialName + ".texture");
+std::string vec(glm::vec3 v) { return fmt::format("({:g}, {:g}, {:g})", v.x, v.y, v.z); }
+Json jsonArray(glm::vec3 v) { return Json::array({v.x, v.y, v.z}); }
+
+// The bytes of a material's texture: a file beside the scene, or an image the glTF the scene came
+// from stored ("#image3", kept byte for byte).
+std::string textureBytes(const Scene& scene, const SceneAssets& assets, const std::string& file, const std::string& where) {
+  if (const auto it = assets.embeddedImages.find(file); it != assets.embeddedImages.end()) {
+    return std::string(it->second.begin(), it->second.end());
+  }
+  const fs::path path = resolveInside(scene.baseDir, file, where);
   std::ifstream in(path, std::ios::binary);
   std::ostringstream bytes;
   bytes << in.rdbuf();
-  const std::string data = bytes.str();
-  const bool png = data.size() >= 4 && data.compare(1, 3, "PNG") == 0;
-  d.images.push_back({{"bufferView", d.w.view(data.data(), data.size(), 0)}, {"mimeType", png ? "image/png" : "image/jpeg"}});
-  d.textures.push_back({{"source", d.images.size() - 1}});
-  return textureOfFile[file] = static_cast<int>(d.textures.size()) - 1;
+  if (!in) throw Error(fmt::format("{}: cannot read {}", where, path.string()));
+  return bytes.str();
 }
 
-// Materials: Blinn-Phong back to metallic-roughness with metallic 0, so that lightpack's own
-// import mapping gives back baseColor and shininess: roughness = (2 / (shininess + 2))^(1/4).
-void writeMaterials(Document& d, const Scene& scene) {
+// A texture info object ({"index": i}) for `file`, its image written once per file.
+Json textureInfo(Document& d, const Scene& scene, const SceneAssets& assets, const std::string& file,
+                 const std::string& where, std::map<std::string, int>& textureOfFile) {
+  if (const auto it = textureOfFile.find(file); it == textureOfFile.end()) {
+    const std::string data = textureBytes(scene, assets, file, where);
+    const bool png = data.size() >= 4 && data.compare(1, 3, "PNG") == 0;
+    d.images.push_back({{"bufferView", d.w.view(data.data(), data.size(), 0)}, {"mimeType", png ? "image/png" : "image/jpeg"}});
+    d.textures.push_back({{"source", d.images.size() - 1}});
+    textureOfFile[file] = static_cast<int>(d.textures.size()) - 1;
+  }
+  return {{"index", textureOfFile[file]}};
+}
+
+// A PBR material: glTF's own model, written exactly.
+Json pbrMaterial(Document& d, const Scene& scene, const SceneAssets& assets, const std::string& name,
+                 const SceneMaterial& m, std::map<std::string, int>& textureOfFile) {
+  const Material& mat = m.material;
+  const std::string where = "materials." + name + ".";
+  auto texture = [&](const std::string& file, const char* key) {
+    return textureInfo(d, scene, assets, file, where + key, textureOfFile);
+  };
+  Json pbr{{"baseColorFactor", Json::array({mat.baseColor.x, mat.baseColor.y, mat.baseColor.z, 1.0})},
+           {"metallicFactor", mat.metallic}, {"roughnessFactor", mat.roughness}};
+  if (!m.texture.empty()) pbr["baseColorTexture"] = texture(m.texture, "texture");
+  if (!m.metallicRoughnessTexture.empty()) pbr["metallicRoughnessTexture"] = texture(m.metallicRoughnessTexture, "metallicRoughnessTexture");
+  Json out{{"name", name}, {"pbrMetallicRoughness", pbr}};
+  if (mat.emissive != glm::vec3(0)) out["emissiveFactor"] = jsonArray(mat.emissive);
+  if (!m.emissiveTexture.empty()) out["emissiveTexture"] = texture(m.emissiveTexture, "emissiveTexture");
+  if (!m.normalTexture.empty()) {
+    out["normalTexture"] = texture(m.normalTexture, "normalTexture");
+    out["normalTexture"]["scale"] = mat.normalScale;
+  }
+  if (!m.occlusionTexture.empty()) {
+    out["occlusionTexture"] = texture(m.occlusionTexture, "occlusionTexture");
+    out["occlusionTexture"]["strength"] = mat.occlusionStrength;
+  }
+  return out;
+}
+
+// A Blinn-Phong material: the nearest metallic-roughness for other viewers (metallic 0,
+// roughness = (2 / (shininess + 2))^(1/4), the inverse of the import mapping), and the material
+// itself in extras.lightpack for lightpack.
+Json blinnPhongMaterial(Document& d, const Scene& scene, const SceneAssets& assets, const std::string& name,
+                        const SceneMaterial& m, std::map<std::string, int>& textureOfFile) {
+  const Material& mat = m.material;
+  const float roughness = std::pow(2.0f / (mat.shininess + 2.0f), 0.25f);
+  Json pbr{{"baseColorFactor", Json::array({mat.baseColor.x, mat.baseColor.y, mat.baseColor.z, 1.0})},
+           {"metallicFactor", 0.0}, {"roughnessFactor", roughness}};
+  if (!m.texture.empty()) {
+    pbr["baseColorTexture"] = textureInfo(d, scene, assets, m.texture, "materials." + name + ".texture", textureOfFile);
+  }
+  Json lightpack = scene_json::material(m);
+  lightpack.erase("texture");  // the glTF texture is the same
+  d.warnings.push_back(fmt::format("materials.{}: Blinn-Phong (specular {}, shininess {:g}) is not part of glTF: other "
+                                   "viewers show a dielectric of roughness {:.3g} (lightpack reads the original back "
+                                   "from extras)", name, vec(mat.specularColor), mat.shininess, roughness));
+  return {{"name", name}, {"pbrMetallicRoughness", pbr}, {"extras", {{"lightpack", lightpack}}}};
+}
+
+void writeMaterials(Document& d, const Scene& scene, const SceneAssets& assets) {
   std::map<std::string, int> textureOfFile;
   for (const auto& [name, m] : scene.materials) {
-    const float roughness = std::pow(2.0f / (m.material.shininess + 2.0f), 0.25f);
-    Json pbr{{"baseColorFactor", Json::array({m.material.baseColor.x, m.material.baseColor.y, m.material.baseColor.z, 1.0})},
-             {"metallicFactor", 0.0},
-             {"roughnessFactor", roughness}};
-    if (glm::any(glm::greaterThan(glm::abs(m.material.specularColor - glm::vec3(0.04f)), glm::vec3(1e-6f)))) {
-      d.warnings.push_back(fmt::format("materials.{}: specular ({:g}, {:g}, {:g}) becomes glTF's dielectric 0.04", name,
-                                       m.material.specularColor.x, m.material.specularColor.y, m.material.specularColor.z));
-    }
-    if (!m.texture.empty()) pbr["baseColorTexture"] = {{"index", textureFor(d, scene, name, m.texture, textureOfFile)}};
-    d.materials.push_back({{"name", name}, {"pbrMetallicRoughness", pbr}});
+    d.materials.push_back(m.material.model == ShadingModel::Pbr ? pbrMaterial(d, scene, assets, name, m, textureOfFile)
+                                                                : blinnPhongMaterial(d, scene, assets, name, m, textureOfFile));
     d.materialIndex[name] = static_cast<int>(d.materials.size()) - 1;
   }
 }
@@ -135,6 +187,10 @@ Json meshJson(Document& d, const std::string& name, const MeshData& mesh, const 
                               {{"min", Json::array({lo.x, lo.y, lo.z})}, {"max", Json::array({hi.x, hi.y, hi.z})}})},
       {"NORMAL", w.accessor(w.view(mesh.normals.data(), n * 12, kArrayBuffer), kFloat, n, "VEC3")},
       {"TEXCOORD_0", w.accessor(w.view(uvs.data(), n * 8, kArrayBuffer), kFloat, n, "VEC2")}};
+  // Tangents only where every vertex has one (glTF requires unit xyz and w = ±1).
+  const bool tangents = mesh.tangents.size() == n &&
+                        std::all_of(mesh.tangents.begin(), mesh.tangents.end(), [](const glm::vec4& t) { return t.w != 0; });
+  if (tangents) attributes["TANGENT"] = w.accessor(w.view(mesh.tangents.data(), n * 16, kArrayBuffer), kFloat, n, "VEC4");
   Json primitive{{"attributes", attributes},
                  {"indices", w.accessor(w.view(mesh.indices.data(), mesh.indices.size() * 4, kElementBuffer), kUInt,
                                         mesh.indices.size(), "SCALAR")},
@@ -159,37 +215,74 @@ void writeObjects(Document& d, const Scene& scene, const SceneAssets& assets) {
   }
 }
 
-// Lights. glTF has only the inverse square law: A = (0, 0, A2) maps exactly (intensity / A2);
-// A0 and A1 terms cannot be expressed.
+// glTF's nearest light to one with the lecture's falloff: the inverse square law scaled to match
+// the lecture's 1 / (A2 d²) far away (intensity / A2), or the linear or constant term when there
+// is no quadratic one.
+float nearestGltfIntensity(const Light& l) {
+  const Attenuation& a = l.attenuation;
+  if (a.quadratic > 0) return l.intensity / a.quadratic;
+  if (a.linear > 0) return l.intensity / a.linear;
+  return l.intensity / a.constant;
+}
+
+// One light as KHR_lights_punctual has it. Exact under the glTF falloff; under the lecture's,
+// the nearest glTF light for other viewers, and what glTF cannot say (the attenuation terms, the
+// intensity, a hard edge) in extras.lightpack.
+Json lightJson(Document& d, const Light& l, std::size_t i, LightFalloff falloff) {
+  Json light{{"type", toString(l.type)}, {"color", jsonArray(l.color)}, {"intensity", l.intensity}};
+  Json lightpack = Json::object();
+  if (l.isPositional() && falloff == LightFalloff::Lecture) {
+    const Attenuation& a = l.attenuation;
+    light["intensity"] = nearestGltfIntensity(l);
+    lightpack["attenuation"] = Json::array({a.constant, a.linear, a.quadratic});
+    lightpack["intensity"] = l.intensity;
+    d.warnings.push_back(fmt::format("lights[{}]: attenuation ({:g}, {:g}, {:g}) is the lecture's falloff: other viewers "
+                                     "use the inverse square law with intensity {:g} (lightpack reads the original "
+                                     "back from extras)", i, a.constant, a.linear, a.quadratic, nearestGltfIntensity(l)));
+  }
+  if (l.isPositional() && l.range) light["range"] = *l.range;
+  if (l.type == LightType::Spot) {
+    float inner = l.effectiveInnerAngle();
+    if (inner >= l.outerAngle) {
+      inner = l.outerAngle * 0.999f;
+      lightpack["innerAngle"] = l.effectiveInnerAngle();
+      d.warnings.push_back(fmt::format("lights[{}]: a hard-edged spot is not part of glTF (it needs innerConeAngle < "
+                                       "outerConeAngle): other viewers fade over the outer 0.1% of the cone (lightpack "
+                                       "reads the hard edge back from extras)", i));
+    }
+    light["spot"] = {{"innerConeAngle", inner * M_PI / 180}, {"outerConeAngle", l.outerAngle * M_PI / 180}};
+  }
+  if (!lightpack.empty()) light["extras"] = {{"lightpack", lightpack}};
+  return light;
+}
+
 void writeLights(Document& d, const Scene& scene) {
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& l = scene.lights[i];
-    Json light{{"type", toString(l.type)}, {"color", Json::array({l.color.x, l.color.y, l.color.z})}};
-    float intensity = l.intensity;
-    if (l.isPositional()) {
-      const Attenuation& a = l.attenuation;
-      if (a.constant != 0 || a.linear != 0 || a.quadratic <= 0) {
-        d.warnings.push_back(fmt::format("lights[{}]: attenuation ({:g}, {:g}, {:g}) has A0 or A1 terms, which glTF cannot "
-                                         "express; exported as the inverse square law", i, a.constant, a.linear, a.quadratic));
-      }
-      if (a.quadratic > 0) intensity /= a.quadratic;
-      if (l.range) light["range"] = *l.range;
-    }
-    light["intensity"] = intensity;
-    if (l.type == LightType::Spot) {
-      float inner = l.effectiveInnerAngle();
-      if (inner >= l.outerAngle) {
-        inner = l.outerAngle * 0.999f;
-        d.warnings.push_back(fmt::format("lights[{}]: a hard-edged spot; glTF needs innerConeAngle < outerConeAngle", i));
-      }
-      light["spot"] = {{"innerConeAngle", inner * M_PI / 180}, {"outerConeAngle", l.outerAngle * M_PI / 180}};
-    }
-    d.lights.push_back(light);
+    d.lights.push_back(lightJson(d, l, i, scene.lightFalloff));
     Json node{{"name", fmt::format("light {}", i)}, {"extensions", {{"KHR_lights_punctual", {{"light", i}}}}}};
-    if (l.isPositional()) node["translation"] = Json::array({l.position.x, l.position.y, l.position.z});
+    if (l.isPositional()) node["translation"] = jsonArray(l.position);
     if (l.type != LightType::Point) node["rotation"] = quat(rotationTo(l.direction));
     d.nodes.push_back(node);
   }
+}
+
+// What a glTF scene cannot say: the ambient light, the falloff and 8-bit output settings; kept in
+// scenes[0].extras.lightpack.
+Json sceneExtras(Document& d, const Scene& scene) {
+  Json lightpack = scene_json::rendering(scene);
+  if (scene.ambient != glm::vec3(0)) {
+    lightpack["ambient"] = jsonArray(scene.ambient);
+    d.warnings.push_back(fmt::format("ambient {} is not part of glTF: other viewers show no ambient light (lightpack "
+                                     "reads it back from extras)", vec(scene.ambient)));
+  }
+  if (scene.exposure != 0 || scene.toneMap != ToneMapper::None) {
+    d.warnings.push_back("exposure and toneMap are viewer settings, not part of glTF: other viewers use their own "
+                         "(lightpack reads them back from extras)");
+  }
+  // The falloff is implied: lights with extras are the lecture's; the rest are glTF's.
+  lightpack.erase("lightFalloff");
+  return lightpack;
 }
 
 // The camera: its node looks down its own -Z with +Y up (glTF §3.10).
@@ -212,7 +305,9 @@ Json rootJson(const Document& d, const std::string& bufferUri) {
   Json sceneNodes = Json::array();
   for (std::size_t i = 0; i < d.nodes.size(); ++i) sceneNodes.push_back(i);
   root["scene"] = 0;
-  root["scenes"] = Json::array({{{"nodes", sceneNodes}}});
+  Json scene{{"nodes", sceneNodes}};
+  if (!d.sceneExtras.empty()) scene["extras"] = {{"lightpack", d.sceneExtras}};
+  root["scenes"] = Json::array({scene});
   root["nodes"] = d.nodes;
   if (!d.meshes.empty()) root["meshes"] = d.meshes;
   if (!d.materials.empty()) root["materials"] = d.materials;
@@ -260,10 +355,11 @@ std::vector<std::string> writeGltf(const Scene& scene, const SceneAssets& assets
   const std::string ext = lowercaseExtension(path);
   if (ext != ".gltf" && ext != ".glb") throw Error(fmt::format("{}: write .gltf or .glb", path.string()));
   Document d;
-  writeMaterials(d, scene);
+  writeMaterials(d, scene, assets);
   writeObjects(d, scene, assets);
   writeLights(d, scene);
   writeCamera(d, scene.camera);
+  d.sceneExtras = sceneExtras(d, scene);
 
   const std::vector<unsigned char>& buffer = d.w.buffer();
   if (ext == ".glb") {

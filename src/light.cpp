@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <ostream>
 
 namespace lightpack {
@@ -19,6 +20,8 @@ const char* toString(LightType type) {
   }
   return "?";
 }
+
+const char* toString(LightFalloff falloff) { return falloff == LightFalloff::Gltf ? "gltf" : "lecture"; }
 
 Light Light::directional(glm::vec3 direction) {
   Light light;
@@ -77,20 +80,24 @@ float attenuationAtRange(const Light& light) {
   return light.range ? attenuationAt(light.attenuation, *light.range) : 0.0f;
 }
 
-std::vector<Problem> validate(const Light& light) {
-  std::vector<Problem> problems;
-  auto fail = [&](const char* field, std::string detail) {
-    problems.push_back({field, std::move(detail)});
-  };
-  const bool positional = light.isPositional();
-  const bool directed = light.type != LightType::Point;
+float inverseSquareAt(float d, std::optional<float> range) {
+  const float window = range ? std::clamp(1.0f - std::pow(d / *range, 4.0f), 0.0f, 1.0f) : 1.0f;
+  return window / std::max(d * d, 1e-4f);
+}
 
-  if (positional && !finite(light.position)) fail("position", vec(light.position) + " is not finite");
-  if (directed) {
+namespace {
+
+using Fail = const std::function<void(const char*, std::string)>&;
+
+void checkGeometry(const Light& light, Fail fail) {
+  if (light.isPositional() && !finite(light.position)) fail("position", vec(light.position) + " is not finite");
+  if (light.type != LightType::Point) {
     if (!finite(light.direction)) fail("direction", vec(light.direction) + " is not finite");
     else if (glm::length(light.direction) == 0.0f) fail("direction", "has zero length");
   }
+}
 
+void checkColor(const Light& light, Fail fail) {
   if (!finite(light.color)) fail("color", vec(light.color) + " is not finite");
   else if (anyNegative(light.color)) fail("color", vec(light.color) + " has a negative component");
   if (!std::isfinite(light.intensity)) fail("intensity", fmt::format("{:g} is not finite", light.intensity));
@@ -98,41 +105,59 @@ std::vector<Problem> validate(const Light& light) {
   else if (finite(light.color) && !finite(light.color * light.intensity)) {
     fail("intensity", fmt::format("{:g} times color {} overflows a float", light.intensity, vec(light.color)));
   }
+}
 
+void checkFalloff(const Light& light, LightFalloff falloff, Fail fail) {
   const Attenuation& a = light.attenuation;
   const glm::vec3 terms{a.constant, a.linear, a.quadratic};
-  if (!positional) {
+  if (!light.isPositional()) {
     if (a != Attenuation{}) fail("attenuation", "is set on a directional light (it has no distance)");
     if (light.range) fail("range", "is set on a directional light (it has no distance)");
-  } else {
-    if (!finite(terms)) fail("attenuation", vec(terms) + " is not finite");
-    else if (anyNegative(terms)) fail("attenuation", vec(terms) + " has a negative term");
-    else if (terms == glm::vec3(0)) fail("attenuation", "(0, 0, 0) divides by zero at every distance");
-    if (light.range) {
-      const float r = *light.range;
-      if (!std::isfinite(r)) fail("range", fmt::format("{:g} is not finite", r));
-      else if (r <= 0) fail("range", fmt::format("{:g} must be greater than 0", r));
-      else if (finite(terms) && !anyNegative(terms) && terms != glm::vec3(0) &&
-               attenuationAt(a, r) >= 1.0f) {
-        fail("range", fmt::format("{:g} ends the light where its attenuation is still 1 (the clamp); "
-                                  "the range must lie beyond it", r));
-      }
-    }
+    return;
   }
+  const bool lecture = falloff == LightFalloff::Lecture;
+  const bool termsValid = finite(terms) && !anyNegative(terms) && terms != glm::vec3(0);
+  if (!lecture && a != Attenuation{}) {
+    fail("attenuation", "is the lecture's falloff; with lightFalloff gltf every light falls off as 1 / d² "
+                        "(use range to end it)");
+  } else if (!finite(terms)) {
+    fail("attenuation", vec(terms) + " is not finite");
+  } else if (anyNegative(terms)) {
+    fail("attenuation", vec(terms) + " has a negative term");
+  } else if (terms == glm::vec3(0)) {
+    fail("attenuation", "(0, 0, 0) divides by zero at every distance");
+  }
+  if (!light.range) return;
+  const float r = *light.range;
+  if (!std::isfinite(r)) fail("range", fmt::format("{:g} is not finite", r));
+  else if (r <= 0) fail("range", fmt::format("{:g} must be greater than 0", r));
+  else if (lecture && termsValid && attenuationAt(a, r) >= 1.0f) {
+    fail("range", fmt::format("{:g} ends the light where its attenuation is still 1 (the clamp); "
+                              "the range must lie beyond it", r));
+  }
+}
 
-  if (light.type == LightType::Spot) {
-    const float outer = light.outerAngle;
-    if (!std::isfinite(outer)) fail("outerAngle", fmt::format("{:g} is not finite", outer));
-    else if (!(outer > 0 && outer <= 90)) fail("outerAngle", fmt::format("{:g}° is outside (0°, 90°]", outer));
-    if (light.innerAngle) {
-      const float inner = *light.innerAngle;
-      if (!std::isfinite(inner)) fail("innerAngle", fmt::format("{:g} is not finite", inner));
-      else if (inner < 0) fail("innerAngle", fmt::format("{:g}° is negative", inner));
-      else if (inner > outer) {
-        fail("innerAngle", fmt::format("{:g}° is larger than outerAngle {:g}°", inner, outer));
-      }
-    }
-  }
+void checkCone(const Light& light, Fail fail) {
+  if (light.type != LightType::Spot) return;
+  const float outer = light.outerAngle;
+  if (!std::isfinite(outer)) fail("outerAngle", fmt::format("{:g} is not finite", outer));
+  else if (!(outer > 0 && outer <= 90)) fail("outerAngle", fmt::format("{:g}° is outside (0°, 90°]", outer));
+  if (!light.innerAngle) return;
+  const float inner = *light.innerAngle;
+  if (!std::isfinite(inner)) fail("innerAngle", fmt::format("{:g} is not finite", inner));
+  else if (inner < 0) fail("innerAngle", fmt::format("{:g}° is negative", inner));
+  else if (inner > outer) fail("innerAngle", fmt::format("{:g}° is larger than outerAngle {:g}°", inner, outer));
+}
+
+}  // namespace
+
+std::vector<Problem> validate(const Light& light, LightFalloff falloff) {
+  std::vector<Problem> problems;
+  const auto fail = [&](const char* field, std::string detail) { problems.push_back({field, std::move(detail)}); };
+  checkGeometry(light, fail);
+  checkColor(light, fail);
+  checkFalloff(light, falloff, fail);
+  checkCone(light, fail);
   return problems;
 }
 
@@ -140,8 +165,8 @@ std::string describe(int lightIndex, const Problem& problem) {
   return fmt::format("light {}: {} {}", lightIndex, problem.field, problem.detail);
 }
 
-void requireValid(const Light& light, int lightIndex) {
-  const auto problems = validate(light);
+void requireValid(const Light& light, int lightIndex, LightFalloff falloff) {
+  const auto problems = validate(light, falloff);
   if (!problems.empty()) throw Error(describe(lightIndex, problems.front()));
 }
 

@@ -30,7 +30,7 @@ constexpr LightArray kAllArrays[] = {LightArray::Positions, LightArray::Colors,
 
 }  // namespace
 
-LightManager::LightManager(int capacity) {
+LightManager::LightManager(int capacity, LightFalloff falloff) : falloff_(falloff) {
   if (capacity < 1) throw Error(fmt::format("LightManager capacity {} must be at least 1", capacity));
   const auto n = static_cast<std::size_t>(capacity);
   slots_.resize(n);
@@ -61,6 +61,10 @@ int LightManager::checkedSlotIndex(int index, const char* call) const {
 }
 
 void LightManager::claimForSlotApi(int index, const char* call) {
+  if (falloff_ != LightFalloff::Lecture) {
+    throw Error(fmt::format("LightManager::{}: the slot API packs the lecture's falloff, and this LightManager "
+                            "uses the glTF falloff; add lights with add(Light)", call));
+  }
   Slot& slot = slots_[static_cast<std::size_t>(checkedSlotIndex(index, call))];
   if (slot.owner == Owner::Handle) {
     throw Error(fmt::format("LightManager::{}: light {} is owned by a LightHandle; "
@@ -150,7 +154,7 @@ LightHandle LightManager::add(const Light& light) {
         capacity()));
   }
   const int index = static_cast<int>(free - slots_.begin());
-  const PackedLight packed = pack(light, index);  // validates before anything changes
+  const PackedLight packed = pack(light, index, falloff_);  // validates before anything changes
   const int before = lightCount();
   free->owner = Owner::Handle;
   free->light = light;
@@ -177,7 +181,7 @@ bool LightManager::contains(LightHandle handle) const {
 
 void LightManager::update(LightHandle handle, const Light& light) {
   const int index = requireHandle(handle, "update");
-  const PackedLight packed = pack(light, index);
+  const PackedLight packed = pack(light, index, falloff_);
   slots_[handle.slot].light = light;
   writePacked(index, packed);
 }

@@ -7,20 +7,30 @@
 
 namespace lightpack {
 
-PackedLight pack(const Light& light, int lightIndex) {
-  requireValid(light, lightIndex);
+namespace {
+
+// The attenuation vec4 (see PackedLight::attenuation for both encodings).
+glm::vec4 packAttenuation(const Light& light, LightFalloff falloff) {
+  if (falloff == LightFalloff::Gltf) {
+    if (!light.isPositional()) return {1, 0, 0, 0};  // d = 0: f = 1 / max(0, 1) = 1
+    const float inverseRange4 = light.range ? 1.0f / std::pow(*light.range, 4.0f) : 0.0f;
+    return {kGltfMinDistanceSquared, 0, 0, inverseRange4};
+  }
+  if (!light.isPositional()) return {1, 0, 0, 0};  // f = min(1, 1/1) = 1, no range
+  const Attenuation& a = light.attenuation;
+  return {a.constant, a.linear, a.quadratic, attenuationAtRange(light)};
+}
+
+}  // namespace
+
+PackedLight pack(const Light& light, int lightIndex, LightFalloff falloff) {
+  requireValid(light, lightIndex, falloff);
   PackedLight out;
   const glm::vec3 radiance = light.color * light.intensity;
-
-  if (light.type == LightType::Directional) {
-    // w = 0: xyz is the unit direction *to* the light, so toLight = xyz - 0 * P (lecture).
-    out.position = glm::vec4(-glm::normalize(light.direction), 0.0f);
-    out.attenuation = glm::vec4(1, 0, 0, 0);  // f = min(1, 1/1) = 1, no range
-  } else {
-    out.position = glm::vec4(light.position, 1.0f);
-    const Attenuation& a = light.attenuation;
-    out.attenuation = glm::vec4(a.constant, a.linear, a.quadratic, attenuationAtRange(light));
-  }
+  // w = 0: xyz is the unit direction *to* the light, so toLight = xyz - 0 * P (lecture).
+  out.position = light.type == LightType::Directional ? glm::vec4(-glm::normalize(light.direction), 0.0f)
+                                                      : glm::vec4(light.position, 1.0f);
+  out.attenuation = packAttenuation(light, falloff);
 
   float cosInner = kOmniCosInner;
   if (light.type == LightType::Spot) {
@@ -35,10 +45,10 @@ PackedLight pack(const Light& light, int lightIndex) {
   return out;
 }
 
-std::vector<PackedLight> pack(std::span<const Light> lights) {
+std::vector<PackedLight> pack(std::span<const Light> lights, LightFalloff falloff) {
   std::vector<PackedLight> out;
   out.reserve(lights.size());
-  for (std::size_t i = 0; i < lights.size(); ++i) out.push_back(pack(lights[i], static_cast<int>(i)));
+  for (std::size_t i = 0; i < lights.size(); ++i) out.push_back(pack(lights[i], static_cast<int>(i), falloff));
   return out;
 }
 

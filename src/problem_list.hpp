@@ -21,6 +21,8 @@ class ProblemList {
     list_.push_back(fmt::format("{}: {}{}{}", file_, where, where.empty() ? "" : " ", what));
   }
   const std::vector<std::string>& all() const { return list_; }
+  /// Appends another list's problems as they are (already "FILE: ...").
+  void addAll(const ProblemList& other) { list_.insert(list_.end(), other.list_.begin(), other.list_.end()); }
   std::size_t size() const { return list_.size(); }
   bool empty() const { return list_.empty(); }
   const std::string& file() const { return file_; }

@@ -51,6 +51,37 @@ std::vector<Problem> validate(const Camera& c) {
   return problems;
 }
 
+std::array<std::pair<const char*, std::string*>, 5> texturePaths(SceneMaterial& m) {
+  return {{{"texture", &m.texture},
+           {"metallicRoughnessTexture", &m.metallicRoughnessTexture},
+           {"normalTexture", &m.normalTexture},
+           {"emissiveTexture", &m.emissiveTexture},
+           {"occlusionTexture", &m.occlusionTexture}}};
+}
+
+std::array<std::pair<const char*, const std::string*>, 5> texturePaths(const SceneMaterial& m) {
+  const auto paths = texturePaths(const_cast<SceneMaterial&>(m));
+  std::array<std::pair<const char*, const std::string*>, 5> out;
+  for (std::size_t i = 0; i < paths.size(); ++i) out[i] = {paths[i].first, paths[i].second};
+  return out;
+}
+
+bool isUnlit(const Scene& scene) { return scene.lights.empty() && scene.ambient == glm::vec3(0); }
+
+void addDefaultLights(Scene& scene) {
+  const Camera& c = scene.camera;
+  const glm::vec3 forward = glm::normalize(c.target - c.position);
+  const glm::vec3 right = glm::normalize(glm::cross(forward, c.up));
+  const glm::vec3 up = glm::cross(right, forward);
+  const float unit = scene.lightFalloff == LightFalloff::Gltf ? 3.14159265f : 1.0f;
+  // Directions the light travels: the key from above-left of the camera, the fill from the right.
+  const glm::vec3 key = glm::normalize(forward + 0.6f * right - 0.8f * up);
+  const glm::vec3 fill = glm::normalize(forward - 0.9f * right - 0.2f * up);
+  scene.lights.push_back(Light::directional(key).withColor({1, 0.97f, 0.92f}).withIntensity(0.9f * unit));
+  scene.lights.push_back(Light::directional(fill).withColor({0.85f, 0.9f, 1}).withIntensity(0.3f * unit));
+  scene.ambient = glm::vec3(0.04f);
+}
+
 glm::mat4 SceneObject::worldMatrix() const {
   if (matrix) return *matrix;
   glm::mat4 m = glm::translate(glm::mat4(1), position);

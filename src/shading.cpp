@@ -1,6 +1,5 @@
 #include "lightpack/shading.hpp"
 
-#include <fmt/format.h>
 #include <glm/common.hpp>
 #include <glm/exponential.hpp>
 #include <glm/geometric.hpp>
@@ -10,58 +9,50 @@
 
 namespace lightpack {
 
-std::vector<Problem> validate(const Material& m) {
-  std::vector<Problem> problems;
-  auto check = [&](const char* field, glm::vec3 c) {
-    if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z)) {
-      problems.push_back({field, fmt::format("({:g}, {:g}, {:g}) is not finite", c.x, c.y, c.z)});
-    } else if (c.x < 0 || c.y < 0 || c.z < 0) {
-      problems.push_back({field, fmt::format("({:g}, {:g}, {:g}) has a negative component", c.x, c.y, c.z)});
-    }
-  };
-  check("baseColor", m.baseColor);
-  check("specular", m.specularColor);
-  if (!std::isfinite(m.shininess)) {
-    problems.push_back({"shininess", fmt::format("{:g} is not finite", m.shininess)});
-  } else if (m.shininess <= 0) {
-    problems.push_back({"shininess", fmt::format("{:g} must be greater than 0 (pow(0, 0) is undefined)",
-                                                 m.shininess)});
-  }
-  return problems;
-}
-
 glm::vec3 safeNormalize(glm::vec3 v) {
   const float len = glm::length(v);
   return v * (glm::step(1e-20f, len) / std::max(len, 1e-20f));
 }
 
-float distanceFactor(const PackedLight& light, float d) {
-  const Attenuation terms{light.attenuation.x, light.attenuation.y, light.attenuation.z};
-  const float f = attenuationAt(terms, d);
-  const float fr = light.attenuation.w;
+float distanceFactor(const PackedLight& light, float d, LightFalloff falloff) {
+  const glm::vec4 a = light.attenuation;
+  if (falloff == LightFalloff::Gltf) {
+    const float d2 = d * d;
+    const float window = glm::clamp(1.0f - d2 * d2 * a.w, 0.0f, 1.0f);  // clamp(1 - (d / range)⁴, 0, 1)
+    return std::max(0.0f, window / std::max(d2, a.x) - a.y);
+  }
+  const float f = attenuationAt(Attenuation{a.x, a.y, a.z}, d);
+  const float fr = a.w;
   return std::max(0.0f, (f - fr) / (1.0f - fr));
 }
 
-float spotFactor(const PackedLight& light, glm::vec3 L) {
+float spotFactor(const PackedLight& light, glm::vec3 L, LightFalloff falloff) {
   const float cosInner = light.color.w;
   const float cosOuter = light.spotDirection.w;
   const float spotDot = glm::dot(-L, glm::vec3(light.spotDirection));
-  return glm::clamp((spotDot - cosOuter) / (cosInner - cosOuter), 0.0f, 1.0f);
+  const float t = glm::clamp((spotDot - cosOuter) / (cosInner - cosOuter), 0.0f, 1.0f);
+  return falloff == LightFalloff::Gltf ? t * t : t;
+}
+
+// Mirrors lp_lightFactor in shaders/lightpack/lighting.glsl.
+float lightFactor(const PackedLight& light, glm::vec3 P, LightFalloff falloff, glm::vec3& L) {
+  const float w = light.position.w;
+  const glm::vec3 toLight = glm::vec3(light.position) - w * P;
+  const float d = w * glm::length(toLight);
+  L = safeNormalize(toLight);
+  return distanceFactor(light, d, falloff) * spotFactor(light, L, falloff);
 }
 
 // Mirrors lp_accumulateLights in shaders/lightpack/lighting.glsl line by line (docs/lighting-model.md).
 LightSum accumulateLights(const SurfacePoint& point, glm::vec3 eye, float shininess,
-                          std::span<const PackedLight> lights) {
+                          std::span<const PackedLight> lights, LightFalloff falloff) {
   const glm::vec3 P = point.position;
   const glm::vec3 N = safeNormalize(point.normal);
   const glm::vec3 V = safeNormalize(eye - P);
   LightSum sum;
   for (const PackedLight& light : lights) {
-    const float w = light.position.w;
-    const glm::vec3 toLight = glm::vec3(light.position) - w * P;
-    const float d = w * glm::length(toLight);
-    const glm::vec3 L = safeNormalize(toLight);
-    const float k = distanceFactor(light, d) * spotFactor(light, L);
+    glm::vec3 L;
+    const float k = lightFactor(light, P, falloff, L);
     const glm::vec3 color = glm::vec3(light.color);
     const float NdotL = glm::dot(N, L);
     sum.diffuse += k * std::max(0.0f, NdotL) * color;
@@ -73,9 +64,9 @@ LightSum accumulateLights(const SurfacePoint& point, glm::vec3 eye, float shinin
   return sum;
 }
 
-glm::vec3 shade(const SurfacePoint& point, glm::vec3 eye, const Material& material,
-                glm::vec3 ambient, std::span<const PackedLight> lights) {
-  const LightSum sum = accumulateLights(point, eye, material.shininess, lights);
+glm::vec3 shade(const SurfacePoint& point, glm::vec3 eye, const Material& material, glm::vec3 ambient,
+                std::span<const PackedLight> lights, LightFalloff falloff) {
+  const LightSum sum = accumulateLights(point, eye, material.shininess, lights, falloff);
   const glm::vec3 base = material.baseColor * point.texel;
   return ambient * base + sum.diffuse * base + sum.specular * material.specularColor;
 }

@@ -91,7 +91,7 @@ TextureData decodeTexture(const unsigned char* data, std::size_t size, const std
   return texture;
 }
 
-TextureArrayData buildTextureArray(const std::vector<TextureData>& textures) {
+TextureArrayData buildTextureArray(const std::vector<TextureData>& textures, bool srgb) {
   TextureArrayData array;
   for (const TextureData& t : textures) {
     array.width = std::max(array.width, std::min(t.width, kMaxLayerSide));
@@ -105,8 +105,9 @@ TextureArrayData buildTextureArray(const std::vector<TextureData>& textures) {
     std::uint8_t* layer = array.rgba.data() + layerBytes * (i + 1);
     if (t.width == array.width && t.height == array.height) {
       std::memcpy(layer, t.rgba.data(), layerBytes);
-    } else if (!stbir_resize_uint8_srgb(t.rgba.data(), t.width, t.height, 0, layer, array.width, array.height, 0, 4,
-                                        3 /* alpha channel */, 0)) {
+    } else if (!(srgb ? stbir_resize_uint8_srgb(t.rgba.data(), t.width, t.height, 0, layer, array.width, array.height,
+                                                0, 4, 3 /* alpha channel */, 0)
+                      : stbir_resize_uint8(t.rgba.data(), t.width, t.height, 0, layer, array.width, array.height, 0, 4))) {
       throw Error(fmt::format("texture {}: could not resize {}x{} to {}x{}", i, t.width, t.height, array.width,
                               array.height));
     }

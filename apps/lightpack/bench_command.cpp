@@ -134,9 +134,7 @@ int runBench(const BenchArgs& args) {
     std::printf("| renderer | lights | ms median | ms min | assign ms | pairs evaluated | pairs affecting | "
                 "evaluated / affecting |\n|---|---|---|---|---|---|---|---|\n");
   }
-  SceneAssets assets;
-  assets.meshes["plane"] = makePlane();
-  assets.textures = buildTextureArray({});
+  const SceneAssets assets = builtinAssets(makeGridScene(1));
   for (const int n : counts) {
     for (const gl::RendererKind kind : kinds) {
       if (kind == gl::RendererKind::Forward && !gl::fitsUniformBudget(n, budget)) {

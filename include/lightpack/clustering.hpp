@@ -28,15 +28,15 @@ namespace lightpack {
 
 /// Where the unranged attenuation times the brightest channel of colour × intensity falls to
 /// `fraction` (e.g. 1/256); +infinity when it never does, 0 when it never reaches it.
-float distanceWhereBelow(const Light& light, float fraction);
+float distanceWhereBelow(const Light& light, float fraction, LightFalloff falloff = LightFalloff::Lecture);
 
 /// Where the unranged attenuation, times the brightest colour channel, falls to 1/1024.
 /// +infinity when it never does (no linear or quadratic term): such a light is global.
 /// 0 for a black light (it adds nothing anywhere).
-float automaticRange(const Light& light);
+float automaticRange(const Light& light, LightFalloff falloff = LightFalloff::Lecture);
 
 /// The range the clustered path culls with: the light's own range, else automaticRange().
-float cullingRange(const Light& light);
+float cullingRange(const Light& light, LightFalloff falloff = LightFalloff::Lecture);
 
 struct ClusterConfig {
   int tileSize = 32;  ///< pixels on a side of a screen tile
@@ -78,7 +78,7 @@ struct ClusteredLights {
 };
 
 /// Packs `lights` for the scalable layout without assigning them (the brute-force mode).
-ClusteredLights packForBuffer(std::span<const Light> lights);
+ClusteredLights packForBuffer(std::span<const Light> lights, LightFalloff falloff = LightFalloff::Lecture);
 
 namespace detail {
 struct ClusterGeometry;  // tile planes and cluster boxes (src/clustering.cpp)
@@ -95,7 +95,8 @@ class ClusterAssigner {
 
   /// Packs and assigns `lights` to the clusters of `camera` at `viewport` pixels.
   /// Throws lightpack::Error (naming the light) for an invalid light.
-  ClusteredLights assign(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport);
+  ClusteredLights assign(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport,
+                         LightFalloff falloff = LightFalloff::Lecture);
   const ClusterConfig& config() const { return config_; }
 
  private:
@@ -105,6 +106,6 @@ class ClusterAssigner {
 
 /// One-off assignment (no cached geometry).
 ClusteredLights assignLights(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport,
-                             const ClusterConfig& config = {});
+                             const ClusterConfig& config = {}, LightFalloff falloff = LightFalloff::Lecture);
 
 }  // namespace lightpack

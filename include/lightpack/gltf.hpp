@@ -1,16 +1,17 @@
 // glTF 2.0 (.gltf, .glb) as scenes and as meshes, with KHR_lights_punctual, through tinygltf.
 //
-// Import (docs/scene-format.md): meshes (positions, normals — generated when missing —, UVs, indices of
-// every legal component type), node transforms (matrix or TRS), metallic-roughness materials
-// mapped to Blinn-Phong:
+// Import (docs/scene-format.md#gltf): meshes (positions, normals — generated when missing —,
+// tangents, UVs, indices of every legal component type), node transforms (matrix or TRS),
+// metallic-roughness materials as lightpack's "pbr" model exactly (every factor and texture:
+// base colour, metallic-roughness, normal, occlusion, emissive), or, on request, mapped to
+// Blinn-Phong:
 //     baseColor = baseColorFactor.rgb × (1 − metallic)      (times the base colour texture)
 //     specular  = 0.04 × (1 − metallic) + baseColorFactor.rgb × metallic
 //     shininess = max(1, 2 / roughness⁴ − 2)               (capped at kMaxGltfShininess)
-// the first camera (or a default framing of the scene's bounds), and KHR_lights_punctual lights:
+// the first camera (or a default framing of the scene's bounds), and KHR_lights_punctual lights
+// with the glTF falloff (Scene::lightFalloff = Gltf), exactly as the extension defines them:
 //     position = the node's world translation; direction = world rotation × (0, 0, −1)
-//     colour × intensity taken 1:1 (candela and lux as unitless radiance)
-//     point and spot lights: attenuation (0, 0, 1), the extension's inverse square law,
-//     clamped to at most 1 by lightpack's formula; range → range;
+//     colour × intensity (candela, lux) 1:1; range → range (any range > 0);
 //     innerConeAngle / outerConeAngle (radians) → innerAngle / outerAngle (degrees).
 //
 // Hostile files are expected: URIs that are absolute, escape the file's folder, use a scheme
@@ -42,13 +43,15 @@ struct GltfScene {
   std::vector<std::string> warnings;  ///< what was skipped (non-triangle primitives, ...)
 };
 
-/// Loads a glTF file as a scene. Throws SceneError listing the problems.
-GltfScene loadGltf(const std::filesystem::path& path);
+/// Loads a glTF file as a scene, its materials as `shading` ("pbr": exactly; Blinn-Phong: the
+/// lecture's model by the mapping above) and its lights with the glTF falloff. Throws SceneError
+/// listing the problems.
+GltfScene loadGltf(const std::filesystem::path& path, ShadingModel shading = ShadingModel::Pbr);
 
 /// The same from bytes: a .glb container when `binary`, else .gltf JSON; relative URIs resolve
 /// (confined) against `baseDir`; `name` is used in messages.
 GltfScene loadGltfFromMemory(const std::vector<unsigned char>& bytes, bool binary, const std::filesystem::path& baseDir,
-                             const std::string& name);
+                             const std::string& name, ShadingModel shading = ShadingModel::Pbr);
 
 /// Loads a glTF file as one mesh: every triangle primitive of its default scene, in world space.
 MeshData loadGltfMesh(const std::filesystem::path& path);

@@ -12,6 +12,11 @@
 //    and, with a finite `range` R, rebased so that it reaches exactly 0 at R:
 //        fr = f(R),  f' = max(0, (f - fr) / (1 - fr))     (fr must be below 1)
 //  - `color` is linear RGB; the shader receives color * intensity, which may exceed 1.
+//  - A scene (and a LightManager) may use the glTF falloff instead of the lecture's, for every
+//    positional light (LightFalloff::Gltf, KHR_lights_punctual's reference code):
+//        f = 1 / max(d², 1e-4), times clamp(1 - (d / R)⁴, 0, 1) with a range R (no clamp at 1),
+//        and the spot factor squared: spotF = t², t = the lecture's clamp above.
+//    Attenuation terms do not apply there; any range > 0 is valid.
 #pragma once
 
 #include <glm/vec3.hpp>
@@ -32,6 +37,15 @@ enum class LightType {
 
 /// Name used in messages and scene files: "directional", "point", "spot".
 const char* toString(LightType type);
+
+/// How positional lights fall off with distance (docs/lighting-model.md).
+enum class LightFalloff {
+  Lecture,  ///< f = min(1, 1 / (A2 d² + A1 d + A0)), rebased to 0 at a range; spotF linear in cosine
+  Gltf,     ///< KHR_lights_punctual: f = 1 / max(d², 1e-4) × the range window; spotF squared
+};
+
+/// "lecture" or "gltf", as scene files write it.
+const char* toString(LightFalloff falloff);
 
 /// The three terms of f = 1 / (A2 d² + A1 d + A0). Default: no falloff.
 struct Attenuation {
@@ -95,14 +109,15 @@ struct Problem {
   friend bool operator==(const Problem&, const Problem&) = default;
 };
 
-/// Every rule of docs/lighting-model.md#validation that `light` breaks; empty when it is valid.
-std::vector<Problem> validate(const Light& light);
+/// Every rule of docs/lighting-model.md#validation that `light` breaks under `falloff`; empty
+/// when it is valid.
+std::vector<Problem> validate(const Light& light, LightFalloff falloff = LightFalloff::Lecture);
 
 /// "light 2: innerAngle 35° is larger than outerAngle 30°" — the form the API reports.
 std::string describe(int lightIndex, const Problem& problem);
 
 /// Throws lightpack::Error naming the light and the first broken rule; does nothing if valid.
-void requireValid(const Light& light, int lightIndex);
+void requireValid(const Light& light, int lightIndex, LightFalloff falloff = LightFalloff::Lecture);
 
 /// The unranged attenuation f(d) = min(1, 1 / (d (d A2 + A1) + A0)) (docs/lighting-model.md).
 /// The denominator is kept ≥ 1e-30 so that A0 = 0 at d = 0 gives 1, not 1/0.
@@ -110,5 +125,9 @@ float attenuationAt(const Attenuation& a, float distance);
 
 /// fr = f(range), the value the range rebase subtracts; 0 when the light has no range.
 float attenuationAtRange(const Light& light);
+
+/// The glTF falloff (KHR_lights_punctual): 1 / max(d², 1e-4), times the window
+/// clamp(1 - (d / range)⁴, 0, 1) when `range` is set. Not clamped at 1.
+float inverseSquareAt(float distance, std::optional<float> range = std::nullopt);
 
 }  // namespace lightpack

@@ -7,7 +7,7 @@
 //  - add(Light) / update / remove with typed handles (slot + generation), so that a handle kept
 //    after its light was removed is detected instead of silently editing another light.
 // A slot written through the slot API belongs to that API until clearSlot(); a slot that a
-// handle owns rejects the slot API (use update()).
+// handle owns rejects the slot API (use update()). The slot API packs the lecture's falloff only.
 //
 // The shader loops over lightCount() = 1 + the highest occupied slot; free slots below it hold
 // kDarkLight, which adds exactly nothing.
@@ -41,10 +41,13 @@ inline constexpr int kLightArrayCount = 4;
 
 class LightManager {
  public:
-  /// `capacity` is MAX_LIGHTS of the shader it feeds (default: the lecture's 8), ≥ 1.
-  explicit LightManager(int capacity = kDefaultMaxLights);
+  /// `capacity` is MAX_LIGHTS of the shader it feeds (default: the lecture's 8), ≥ 1. The
+  /// lights are packed for `falloff`; the shader must be built for the same one
+  /// (gl::lightDefines() says which).
+  explicit LightManager(int capacity = kDefaultMaxLights, LightFalloff falloff = LightFalloff::Lecture);
 
   int capacity() const { return static_cast<int>(slots_.size()); }
+  LightFalloff falloff() const { return falloff_; }
   /// 1 + the highest occupied slot: the shader's lightCount.
   int lightCount() const;
   /// How many slots are occupied (by handles or by the slot API).
@@ -102,6 +105,7 @@ class LightManager {
   void writePacked(int index, const PackedLight& value);
   void noteCountChange(int before);
 
+  LightFalloff falloff_ = LightFalloff::Lecture;
   std::vector<Slot> slots_;
   std::vector<glm::vec4> arrays_[kLightArrayCount];
   std::optional<DirtyRange> dirty_[kLightArrayCount];

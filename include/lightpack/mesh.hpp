@@ -3,6 +3,7 @@
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include <cstdint>
 #include <filesystem>
@@ -17,6 +18,10 @@ struct MeshData {
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;  ///< one per position, unit length
   std::vector<glm::vec2> uvs;      ///< one per position (0 where the file has none)
+  /// Empty, or one per position: xyz = tangent (the direction of increasing u), w = ±1, the
+  /// bitangent's handedness (B = cross(N, T) × w), as glTF's TANGENT. (0, 0, 0, 0) where unknown:
+  /// normal maps then derive the frame per pixel from screen-space derivatives.
+  std::vector<glm::vec4> tangents;
   std::vector<std::uint32_t> indices;  ///< triangles, counter-clockwise seen from outside
   bool closed = false;  ///< every edge shared by exactly two triangles: back faces may be culled
 };

@@ -46,8 +46,11 @@ struct PackedLight {
   /// spotlightDirections[i]: xyz = unit spot axis (the way the light travels), w = cos(outerAngle)
   ///                         (-2 for lights that are not spotlights; axis then (0, 0, -1)).
   glm::vec4 spotDirection{0, 0, -1, kOmniCosOuter};
-  /// lightAttenuations[i]: xyz = A0, A1, A2; w = fr = f(range), 0 for no range.
-  ///                       Directional lights: (1, 0, 0, 0), so f = 1.
+  /// lightAttenuations[i], the lecture's falloff: xyz = A0, A1, A2; w = fr = f(range), 0 for no
+  ///                       range. Directional lights: (1, 0, 0, 0), so f = 1.
+  ///                       The glTF falloff: x = the smallest d² (1e-4; directional lights 1, so
+  ///                       f = 1 at d = 0), y = fr, the automatic range's cut (0: none), z = 0,
+  ///                       w = 1 / range⁴ (0: no range), so f = max(0, window / max(d², x) - y).
   glm::vec4 attenuation{1, 0, 0, 0};
 
   friend bool operator==(const PackedLight&, const PackedLight&) = default;
@@ -57,10 +60,14 @@ static_assert(sizeof(PackedLight) == 4 * sizeof(glm::vec4), "four vec4 per light
 /// A slot that contributes exactly nothing (black, unattenuated, not a spot).
 inline constexpr PackedLight kDarkLight{};
 
-/// Packs one light. Throws lightpack::Error (naming `lightIndex`) if the light is invalid.
-PackedLight pack(const Light& light, int lightIndex = 0);
+/// The glTF falloff's floor on d², KHR_lights_punctual's reference code (no 1/0 at the light).
+inline constexpr float kGltfMinDistanceSquared = 1e-4f;
+
+/// Packs one light for `falloff`. Throws lightpack::Error (naming `lightIndex`) if the light is
+/// invalid under it.
+PackedLight pack(const Light& light, int lightIndex = 0, LightFalloff falloff = LightFalloff::Lecture);
 
 /// Packs every light in order.
-std::vector<PackedLight> pack(std::span<const Light> lights);
+std::vector<PackedLight> pack(std::span<const Light> lights, LightFalloff falloff = LightFalloff::Lecture);
 
 }  // namespace lightpack

@@ -4,11 +4,13 @@
 
 #include "lightpack/light.hpp"
 #include "lightpack/mesh.hpp"
-#include "lightpack/shading.hpp"
+#include "lightpack/material.hpp"
+#include "lightpack/tone_mapping.hpp"
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -37,12 +39,22 @@ struct Camera {
 /// Every rule a camera breaks (docs/scene-format.md): fovY, height, near/far, position == target, up.
 std::vector<Problem> validate(const Camera& camera);
 
-/// A named material: Blinn-Phong values and an optional texture (a path relative to the scene).
+/// A named material and its textures (paths relative to the scene; empty: none). The base colour
+/// and emissive textures are sRGB colour; the others are linear data.
 struct SceneMaterial {
-  Material material;
-  std::string texture;  ///< empty: untextured (a white layer)
+  Material material{};
+  std::string texture{};                   ///< base colour (both models); none: a white layer
+  std::string metallicRoughnessTexture{};  ///< pbr: G = roughness, B = metallic (glTF's channels)
+  std::string normalTexture{};             ///< pbr: tangent-space normals, +Y up (glTF's convention)
+  std::string emissiveTexture{};           ///< pbr: multiplies `emissive`
+  std::string occlusionTexture{};          ///< pbr: R = ambient occlusion
   friend bool operator==(const SceneMaterial&, const SceneMaterial&) = default;
 };
+
+/// A material's texture slots with their scene-file keys ("texture", "normalTexture", …), for
+/// code that treats every slot alike (path checks, loading, moving a scene).
+std::array<std::pair<const char*, const std::string*>, 5> texturePaths(const SceneMaterial& material);
+std::array<std::pair<const char*, std::string*>, 5> texturePaths(SceneMaterial& material);
 
 struct SceneObject {
   std::string mesh;      ///< "plane", "cube", "sphere" or a path relative to the scene file
@@ -60,6 +72,9 @@ struct SceneObject {
 struct Scene {
   Camera camera;
   glm::vec3 ambient{0, 0, 0};
+  LightFalloff lightFalloff = LightFalloff::Lecture;  ///< how every positional light falls off
+  float exposure = 0;                                 ///< EV: 8-bit output is scaled by 2^exposure
+  ToneMapper toneMap = ToneMapper::None;              ///< 8-bit output's tone mapper
   std::vector<Light> lights;
   std::map<std::string, SceneMaterial> materials;
   std::vector<SceneObject> objects;
@@ -67,9 +82,18 @@ struct Scene {
   std::filesystem::path baseDir;
 
   friend bool operator==(const Scene& a, const Scene& b) {
-    return a.camera == b.camera && a.ambient == b.ambient && a.lights == b.lights &&
+    return a.camera == b.camera && a.ambient == b.ambient && a.lightFalloff == b.lightFalloff &&
+           a.exposure == b.exposure && a.toneMap == b.toneMap && a.lights == b.lights &&
            a.materials == b.materials && a.objects == b.objects;
   }
 };
+
+/// True when the scene gives no light at all (no lights, no ambient): it would render black.
+bool isUnlit(const Scene& scene);
+
+/// The default rig for an unlit scene (docs/scene-format.md#default-lights): a key light from
+/// the camera's upper left and a soft fill from its right, both directional, and a little
+/// ambient; intensities × π under the glTF falloff, whose lights are physical (irradiance).
+void addDefaultLights(Scene& scene);
 
 }  // namespace lightpack

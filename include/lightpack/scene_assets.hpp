@@ -8,20 +8,46 @@
 
 #include <filesystem>
 #include <map>
-#include <vector>
 #include <string>
+#include <vector>
 
 namespace lightpack {
 
-struct SceneAssets {
-  std::map<std::string, MeshData> meshes;     ///< by SceneObject::mesh
-  TextureArrayData textures;                  ///< layer 0 white, then one per texture file
-  std::map<std::string, int> materialLayers;  ///< material name -> layer
+/// Where a material's textures are in the scene's two texture arrays (the lecture's one array of
+/// colour textures, and one of linear data: GL gives an array a single format).
+struct MaterialLayers {
+  int baseColor = 0;          ///< colour array (sRGB); 0: white
+  int emissive = 0;           ///< colour array; 0: white (the emissive factor alone)
+  int metallicRoughness = 0;  ///< data array (linear); 0: white (the factors alone)
+  int occlusion = 0;          ///< data array; 0: white (no occlusion)
+  int normal = -1;            ///< data array; -1: no normal map
+  friend bool operator==(const MaterialLayers&, const MaterialLayers&) = default;
 };
+
+struct SceneAssets {
+  std::map<std::string, MeshData> meshes;               ///< by SceneObject::mesh
+  TextureArrayData colorTextures;                       ///< sRGB: layer 0 white, then base colour and emissive textures
+  TextureArrayData dataTextures;                        ///< linear: layer 0 white, then normal, metallic-roughness, occlusion
+  std::map<std::string, MaterialLayers> materialLayers; ///< by material name; absent: every default
+  /// glTF scenes: each image file as the glTF stored it (PNG or JPEG bytes), by the name its
+  /// materials' texture fields use ("#image3"), so that converting keeps it byte for byte.
+  std::map<std::string, std::vector<unsigned char>> embeddedImages;
+};
+
+/// Assets with the built-in meshes the scene uses and empty texture arrays (a white layer each):
+/// what a scene made in code, with no files, needs.
+SceneAssets builtinAssets(const Scene& scene);
 
 /// Loads every mesh and texture the scene names. Throws SceneError listing every problem,
 /// each naming the JSON path that referenced the file ("objects[3].mesh: teapot.obj: ...").
 SceneAssets loadAssets(const Scene& scene, const std::string& sceneName);
+
+/// How glTF files are read as scenes.
+struct SceneLoadOptions {
+  /// glTF materials import as "pbr", exactly; BlinnPhong maps them onto the lecture's model
+  /// instead (docs/scene-format.md#gltf).
+  ShadingModel gltfShading = ShadingModel::Pbr;
+};
 
 /// A scene file of any kind lightpack reads, with its assets: scene JSON, or glTF (.gltf, .glb).
 struct LoadedScene {
@@ -29,6 +55,6 @@ struct LoadedScene {
   SceneAssets assets;
   std::vector<std::string> warnings;
 };
-LoadedScene loadSceneFile(const std::filesystem::path& path);
+LoadedScene loadSceneFile(const std::filesystem::path& path, const SceneLoadOptions& options = {});
 
 }  // namespace lightpack

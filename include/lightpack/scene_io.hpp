@@ -26,12 +26,21 @@ class SceneError : public Error {
 /// Largest scene file read (a guard against feeding lightpack something that is not a scene).
 inline constexpr std::uintmax_t kMaxSceneFileBytes = 64u << 20;
 
+/// A setting's path names nothing a scene has ("bogus", "lights[9].intensity"): a usage mistake,
+/// unlike a value that breaks a rule (SceneError).
+class UnknownSettingError : public Error {
+ public:
+  using Error::Error;
+};
+
 /// Reads and validates a scene file. Relative paths in it resolve against its folder.
-/// Throws SceneError listing every problem found.
-Scene loadScene(const std::filesystem::path& path);
+/// Throws SceneError listing every problem found. Values that are valid but probably a mistake
+/// (angles below 2°, colour components above 1) are appended to `warnings` when given.
+Scene loadScene(const std::filesystem::path& path, std::vector<std::string>* warnings = nullptr);
 
 /// Parses scene JSON text; `fileName` prefixes messages, `baseDir` becomes Scene::baseDir.
-Scene parseScene(std::string_view json, const std::filesystem::path& baseDir, std::string_view fileName);
+Scene parseScene(std::string_view json, const std::filesystem::path& baseDir, std::string_view fileName,
+                 std::vector<std::string>* warnings = nullptr);
 
 /// The scene as JSON text (2-space indented). parseScene(toJson(s)) == s.
 std::string toJson(const Scene& scene);
@@ -39,16 +48,21 @@ std::string toJson(const Scene& scene);
 /// Writes toJson(scene) atomically (temporary file, then rename).
 void writeScene(const std::filesystem::path& path, const Scene& scene);
 
-/// The file `originalJson` (which parsed to `original`) with the lights and ambient of
-/// `edited`: only what changed is written (a changed field of a light, an added or removed
-/// light); every other key, and every unchanged light, stays as the author wrote it.
+/// The file `originalJson` (which parsed to `original`) changed into `edited`: only the bytes of
+/// what changed are touched (a changed field, an added or removed light, material or object);
+/// every other line stays byte for byte as the author wrote it.
 std::string updateSceneJson(std::string_view originalJson, const Scene& original, const Scene& edited);
+
+/// `scene` with its relative paths (textures, mesh files) rewritten for a file in `newBaseDir`.
+/// Throws lightpack::Error naming the path when one would leave that folder (paths must stay
+/// inside their scene's folder).
+Scene rebased(const Scene& scene, const std::filesystem::path& newBaseDir);
 
 /// `scene` with one value changed: NAME is a JSON path ("ambient", "lights[1].intensity",
 /// "lights[0].type", "camera.fovY"); VALUE is JSON ("2", "[1, 0, 0]", "\"spot\""), or
 /// comma-separated numbers ("1,0,0"), or a bare word ("spot"). The result goes through the scene
-/// reader, so an invalid edit throws SceneError with the reader's message, each line starting
-/// with "NAME=VALUE: " (or "NAME: " when the path itself is wrong).
+/// reader, so an invalid value throws SceneError with the reader's message, each line starting
+/// with "NAME=VALUE: "; a path that names nothing throws UnknownSettingError ("NAME: ...").
 Scene applySetting(const Scene& scene, const std::string& name, const std::string& value);
 
 /// Checks that `relative` (a path from a scene or glTF file) stays inside `baseDir`: no absolute

@@ -30,13 +30,14 @@ TextureData loadTexture(const std::filesystem::path& path);
 TextureData decodeTexture(const unsigned char* bytes, std::size_t size, const std::string& name);
 
 /// Layers for a 2D array texture: layer 0 is white (untextured materials), then `textures` in
-/// order, each resized (in linear light) to the largest width and height among them.
+/// order, each resized to the largest width and height among them: in linear light for sRGB
+/// colour (`srgb`), as plain numbers for data (normals, metallic-roughness, occlusion).
 struct TextureArrayData {
   int width = 1;
   int height = 1;
   int layers = 1;
   std::vector<std::uint8_t> rgba;  ///< layers × height × width × 4
 };
-TextureArrayData buildTextureArray(const std::vector<TextureData>& textures);
+TextureArrayData buildTextureArray(const std::vector<TextureData>& textures, bool srgb = true);
 
 }  // namespace lightpack

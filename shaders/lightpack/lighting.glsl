@@ -15,20 +15,36 @@ vec3 lp_safeNormalize(vec3 v) {
   return v * (step(1e-20, len) / max(len, 1e-20));
 }
 
-// f = min(1, 1 / (d (d A2 + A1) + A0)) by Horner's rule, at most 1 (the lecture's min(1.0, f));
-// the denominator is kept >= 1e-30 so A0 = 0 at d = 0 gives 1, not 1/0. Then the range rebase
-// max(0, (f - fr) / (1 - fr)), which reaches exactly 0 at the range and is a no-op for fr = 0.
+// The lecture's falloff: f = min(1, 1 / (d (d A2 + A1) + A0)) by Horner's rule, at most 1 (the
+// lecture's min(1.0, f)); the denominator is kept >= 1e-30 so A0 = 0 at d = 0 gives 1, not 1/0.
+// Then the range rebase max(0, (f - fr) / (1 - fr)), which reaches exactly 0 at the range and is
+// a no-op for fr = 0.
+// LP_FALLOFF_GLTF (a whole program's choice, so no light pays for the other): KHR_lights_punctual's
+// f = 1 / max(d², 1e-4) times the window clamp(1 - (d / range)⁴, 0, 1), minus fr, the cut of an
+// automatic culling range. Packed: x = the smallest d², y = fr, w = 1 / range⁴ (0: no range).
 float lp_distanceFactor(vec4 attenuation, float d) {
+#ifdef LP_FALLOFF_GLTF
+  float d2 = d * d;
+  float window = clamp(1.0 - d2 * d2 * attenuation.w, 0.0, 1.0);
+  return max(0.0, window / max(d2, attenuation.x) - attenuation.y);
+#else
   float f = min(1.0, 1.0 / max(d * (d * attenuation.z + attenuation.y) + attenuation.x, 1e-30));
   return max(0.0, (f - attenuation.w) / (1.0 - attenuation.w));
+#endif
 }
 
-// spotF = clamp((spotDot - cosOuter) / (cosInner - cosOuter), 0, 1): the lecture's fade. The
-// packer keeps cosInner - cosOuter >= 1e-4 (a hard edge never divides by 0), and non-spots
-// pack -1 / -2 so that spotF = 1 for every spotDot.
+// t = clamp((spotDot - cosOuter) / (cosInner - cosOuter), 0, 1): the lecture's fade, spotF = t;
+// KHR_lights_punctual's reference code squares it (LP_FALLOFF_GLTF). The packer keeps
+// cosInner - cosOuter >= 1e-4 (a hard edge never divides by 0), and non-spots pack -1 / -2 so
+// that spotF = 1 for every spotDot.
 float lp_spotFactor(vec4 color, vec4 spotDirection, vec3 L) {
   float spotDot = dot(-L, spotDirection.xyz);
-  return clamp((spotDot - spotDirection.w) / (color.w - spotDirection.w), 0.0, 1.0);
+  float t = clamp((spotDot - spotDirection.w) / (color.w - spotDirection.w), 0.0, 1.0);
+#ifdef LP_FALLOFF_GLTF
+  return t * t;
+#else
+  return t;
+#endif
 }
 
 // The light's weight k = f * spotF at world point P, and L, the unit vector to the light.

@@ -11,6 +11,7 @@ uniform vec4 lightAttenuations[MAX_LIGHTS];   // xyz = A0, A1, A2, w = fr (0 = n
 uniform int lightCount;                       // lights in use, <= MAX_LIGHTS
 
 #include "lightpack/lighting.glsl"
+#include "lightpack/pbr.glsl"
 
 // The lecture's loop over every light, one formula for all types.
 void lp_accumulateLights(vec3 P, vec3 N, vec3 V, float shininess, out vec3 diffuse, out vec3 specular) {
@@ -29,4 +30,21 @@ vec3 lp_shade(vec3 P, vec3 normal, vec3 eye, vec3 base, vec3 specularColor, floa
   vec3 diffuse, specular;
   lp_accumulateLights(P, N, V, shininess, diffuse, specular);
   return lp_combine(ambient, base, diffuse, specular, specularColor);
+}
+
+// The same loop for the PBR model: sum of radiance (N.L) f over every light.
+vec3 lp_accumulateLightsPbr(vec3 P, vec3 N, vec3 V, LpPbrSurface s) {
+  vec3 color = vec3(0.0);
+  for (int i = 0; i < lightCount; ++i) {
+    lp_addLightPbr(color, P, N, V, s, lightPositions[i], lightColors[i], spotlightDirections[i], lightAttenuations[i]);
+  }
+  return color;
+}
+
+// One PBR fragment: emissive + the constant environment + every light.
+vec3 lp_shadePbr(vec3 P, vec3 normal, vec3 eye, LpPbrSurface s, vec3 ambient) {
+  vec3 N = lp_safeNormalize(normal);
+  vec3 V = lp_safeNormalize(eye - P);
+  float NdotV = clamp(dot(N, V), 0.0, 1.0);
+  return s.emissive + lp_pbrAmbient(ambient, s, NdotV) + lp_accumulateLightsPbr(P, N, V, s);
 }

@@ -2,6 +2,7 @@
 // assigned to clusters on the CPU every frame (docs/clustered.md).
 #include "lightpack/error.hpp"
 #include "lightpack/log.hpp"
+#include "lightpack/gl/light_uniforms.hpp"
 #include "renderer_base.hpp"
 
 #include <epoxy/gl.h>
@@ -43,9 +44,10 @@ class ClusteredRenderer final : public RendererBase {
   ClusteredRenderer(const Scene& scene, const SceneAssets& assets, bool bruteForce, const ClusterConfig& config)
       : RendererBase(scene, assets),
         bruteForce_(bruteForce),
+        falloff_(scene.lightFalloff),
         config_(config),
-        program_(sources(bruteForce, false)),
-        countProgram_(sources(bruteForce, true)) {
+        program_(sources(bruteForce, false, falloff_)),
+        countProgram_(sources(bruteForce, true, falloff_)) {
     GLint texels = 0;
     glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
     maxTexels_ = static_cast<std::size_t>(texels);
@@ -55,7 +57,7 @@ class ClusteredRenderer final : public RendererBase {
   RendererKind kind() const override { return bruteForce_ ? RendererKind::BruteForce : RendererKind::Clustered; }
 
   void setLights(std::span<const Light> lights) override {
-    for (std::size_t i = 0; i < lights.size(); ++i) requireValid(lights[i], static_cast<int>(i));
+    for (std::size_t i = 0; i < lights.size(); ++i) requireValid(lights[i], static_cast<int>(i), falloff_);
     if (lights.size() * 4 > maxTexels_) {
       throw Error(fmt::format("{} lights need {} texels, but this GL's buffer textures hold {} "
                               "(GL_MAX_TEXTURE_BUFFER_SIZE)", lights.size(), lights.size() * 4, maxTexels_));
@@ -64,8 +66,8 @@ class ClusteredRenderer final : public RendererBase {
   }
 
  private:
-  static ProgramSources sources(bool bruteForce, bool counts) {
-    std::vector<std::pair<std::string, std::string>> defines;
+  static ProgramSources sources(bool bruteForce, bool counts, LightFalloff falloff) {
+    std::vector<std::pair<std::string, std::string>> defines = falloffDefines(falloff);
     if (bruteForce) defines.emplace_back("LP_BRUTE_FORCE", "1");
     if (counts) defines.emplace_back("LP_COUNT_LIGHTS", "1");
     return {"forward.vert", "clustered.frag", defines, nullptr, !counts};
@@ -83,23 +85,24 @@ class ClusteredRenderer final : public RendererBase {
     GeometryProgram& target = fallBack ? fallbackProgram(counts) : counts ? countProgram_ : program_;
     beginFrame(target, camera, viewport);
     Program& program = target.program;
-    program.setUniform("lightTexels", 1);
-    program.setUniform("globalLightCount", assigned.globalCount);
-    lightTexels_.bind(1);
+    // Units 0 and 1 hold the scene's texture arrays; the light tables follow.
+    program.setUniform("lp_lightTexels", 2);
+    program.setUniform("lp_globalLightCount", assigned.globalCount);
+    lightTexels_.bind(2);
     if (bruteForce_ || fallBack) {
-      program.setUniform("lightTotal", static_cast<int>(assigned.lights.size()));
+      program.setUniform("lp_lightTotal", static_cast<int>(assigned.lights.size()));
     } else {
-      program.setUniform("clusterRanges", 2);
-      program.setUniform("clusterLights", 3);
-      program.setUniform("viewMatrix", camera.view());
-      program.setUniform("gridSize", glm::ivec3(assigned.grid.tiles, assigned.grid.slices));
-      program.setUniform("tileSize", assigned.grid.tileSize);
-      program.setUniform("sliceScaleBias", glm::vec2(assigned.grid.sliceScale, assigned.grid.sliceBias));
-      clusterRanges_.bind(2);
-      clusterLights_.bind(3);
+      program.setUniform("lp_clusterRanges", 3);
+      program.setUniform("lp_clusterLights", 4);
+      program.setUniform("lp_viewMatrix", camera.view());
+      program.setUniform("lp_gridSize", glm::ivec3(assigned.grid.tiles, assigned.grid.slices));
+      program.setUniform("lp_tileSize", assigned.grid.tileSize);
+      program.setUniform("lp_sliceScaleBias", glm::vec2(assigned.grid.sliceScale, assigned.grid.sliceBias));
+      clusterRanges_.bind(3);
+      clusterLights_.bind(4);
     }
     geometry_.draw(target, 0);
-    for (int unit : {3, 2, 1}) {
+    for (int unit : {4, 3, 2}) {
       glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
       glBindTexture(GL_TEXTURE_BUFFER, 0);
     }
@@ -111,7 +114,8 @@ class ClusteredRenderer final : public RendererBase {
     ClusterConfig config = config_;
     // The index list may not outgrow what a buffer texture holds on this GL.
     if (config.maxIndices == 0 || config.maxIndices > maxTexels_) config.maxIndices = maxTexels_;
-    ClusteredLights assigned = bruteForce_ ? packForBuffer(lights_) : assignLights(lights_, camera, viewport, config);
+    ClusteredLights assigned =
+        bruteForce_ ? packForBuffer(lights_, falloff_) : assignLights(lights_, camera, viewport, config, falloff_);
     if (!bruteForce_ && assigned.overflowed && !warnedOverflow_) {
       warnedOverflow_ = true;
       logWarning(fmt::format("clustered renderer: the light index list needs more than {} entries; "
@@ -132,11 +136,12 @@ class ClusteredRenderer final : public RendererBase {
   // The brute-force programs, made the first time a frame overflows.
   GeometryProgram& fallbackProgram(bool counts) {
     std::optional<GeometryProgram>& p = counts ? fallbackCounts_ : fallback_;
-    if (!p) p.emplace(sources(true, counts));
+    if (!p) p.emplace(sources(true, counts, falloff_));
     return *p;
   }
 
   bool bruteForce_;
+  LightFalloff falloff_;
   ClusterConfig config_;
   std::size_t maxTexels_ = 0;
   std::vector<Light> lights_;

@@ -15,7 +15,7 @@ class ForwardRenderer final : public RendererBase {
  public:
   ForwardRenderer(const Scene& scene, const SceneAssets& assets, int maxLights)
       : RendererBase(scene, assets),
-        lights_(maxLights),
+        lights_(maxLights, scene.lightFalloff),
         program_(sources(lights_, false)),
         countProgram_(sources(lights_, true)) {
     setLights(scene.lights);
@@ -29,7 +29,7 @@ class ForwardRenderer final : public RendererBase {
                               "uniform arrays); the clustered renderer takes thousands",
                               lights.size(), lights_.capacity()));
     }
-    LightManager next(lights_.capacity());
+    LightManager next(lights_.capacity(), lights_.falloff());
     for (const Light& light : lights) next.add(light);  // validates, naming the light's index
     // A fresh manager marks every slot changed; each Program's cache still uploads only the
     // values that differ from what GL holds.

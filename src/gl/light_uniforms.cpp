@@ -10,8 +10,15 @@
 
 namespace lightpack::gl {
 
+std::vector<std::pair<std::string, std::string>> falloffDefines(LightFalloff falloff) {
+  if (falloff == LightFalloff::Gltf) return {{"LP_FALLOFF_GLTF", "1"}};
+  return {};
+}
+
 std::vector<std::pair<std::string, std::string>> lightDefines(const LightManager& lights) {
-  return {{"MAX_LIGHTS", std::to_string(lights.capacity())}};
+  auto defines = falloffDefines(lights.falloff());
+  defines.emplace_back("MAX_LIGHTS", std::to_string(lights.capacity()));
+  return defines;
 }
 
 int classicLayoutVectors(int capacity) { return 4 * capacity + 1; }

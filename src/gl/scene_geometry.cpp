@@ -10,11 +10,22 @@ GeometryProgram::GeometryProgram(const ProgramSources& sources) : program(source
   ambient = program.slot("ambient");
   world = program.slot("worldMatrix");
   normal = program.slot("normalMatrix");
+  model = program.slot("shadingModel");
   baseColor = program.slot("baseColor");
   specularColor = program.slot("specularColor");
   shininess = program.slot("shininess");
-  layer = program.slot("texLayer");
-  texture = program.slot("tex");
+  metallic = program.slot("metallic");
+  roughness = program.slot("roughness");
+  emissive = program.slot("emissive");
+  normalScale = program.slot("normalScale");
+  occlusionStrength = program.slot("occlusionStrength");
+  baseLayer = program.slot("texLayer");
+  emissiveLayer = program.slot("emissiveLayer");
+  metallicRoughnessLayer = program.slot("metallicRoughnessLayer");
+  occlusionLayer = program.slot("occlusionLayer");
+  normalLayer = program.slot("normalLayer");
+  colorTextures = program.slot("tex");
+  dataTextures = program.slot("dataTex");
 }
 
 void GeometryProgram::setFrame(const Camera& camera, glm::ivec2 viewport, glm::vec3 ambientLight) {
@@ -24,29 +35,65 @@ void GeometryProgram::setFrame(const Camera& camera, glm::ivec2 viewport, glm::v
   program.setUniform(ambient, ambientLight);
 }
 
+namespace {
+
+Texture2DArray upload(const TextureArrayData& data, bool srgb) {
+  return Texture2DArray({data.width, data.height}, data.layers, data.rgba, srgb);
+}
+
+// The vertex stream: position, normal, uv and tangent, 12 floats a vertex.
+std::vector<float> interleave(const MeshData& mesh) {
+  std::vector<float> out;
+  out.reserve(mesh.positions.size() * 12);
+  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+    const glm::vec3 p = mesh.positions[i], n = mesh.normals[i];
+    const glm::vec2 t = mesh.uvs[i];
+    const glm::vec4 tangent = i < mesh.tangents.size() ? mesh.tangents[i] : glm::vec4(0);
+    out.insert(out.end(), {p.x, p.y, p.z, n.x, n.y, n.z, t.x, t.y, tangent.x, tangent.y, tangent.z, tangent.w});
+  }
+  return out;
+}
+
+void setMaterial(GeometryProgram& target, const Material& m, const MaterialLayers& layers) {
+  Program& program = target.program;
+  program.setUniform(target.model, m.model == ShadingModel::Pbr ? 1 : 0);
+  program.setUniform(target.baseColor, m.baseColor);
+  program.setUniform(target.specularColor, m.specularColor);
+  program.setUniform(target.shininess, m.shininess);
+  program.setUniform(target.metallic, m.metallic);
+  program.setUniform(target.roughness, m.roughness);
+  program.setUniform(target.emissive, m.emissive);
+  program.setUniform(target.normalScale, m.normalScale);
+  program.setUniform(target.occlusionStrength, m.occlusionStrength);
+  program.setUniform(target.baseLayer, static_cast<float>(layers.baseColor));
+  program.setUniform(target.emissiveLayer, static_cast<float>(layers.emissive));
+  program.setUniform(target.metallicRoughnessLayer, static_cast<float>(layers.metallicRoughness));
+  program.setUniform(target.occlusionLayer, static_cast<float>(layers.occlusion));
+  program.setUniform(target.normalLayer, static_cast<float>(layers.normal));
+}
+
+}  // namespace
+
 SceneGeometry::SceneGeometry(const Scene& scene, const SceneAssets& assets)
     : objects_(scene.objects),
       materials_(scene.materials),
       materialLayers_(assets.materialLayers),
-      textures_({assets.textures.width, assets.textures.height}, assets.textures.layers, assets.textures.rgba,
-                /*srgb=*/true) {
+      colorTextures_(upload(assets.colorTextures, /*srgb=*/true)),
+      dataTextures_(upload(assets.dataTextures, /*srgb=*/false)) {
   for (const auto& [name, mesh] : assets.meshes) {
     GpuMesh& gpu = meshes_[name];
-    std::vector<float> interleaved;  // position, normal, uv: 8 floats a vertex
-    interleaved.reserve(mesh.positions.size() * 8);
-    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-      const glm::vec3 p = mesh.positions[i], n = mesh.normals[i];
-      const glm::vec2 t = mesh.uvs[i];
-      interleaved.insert(interleaved.end(), {p.x, p.y, p.z, n.x, n.y, n.z, t.x, t.y});
-    }
     gpu.vao.bind();
-    gpu.vertices.upload<float>(GL_ARRAY_BUFFER, interleaved);
+    gpu.vertices.upload<float>(GL_ARRAY_BUFFER, interleave(mesh));
     gpu.indices.upload<std::uint32_t>(GL_ELEMENT_ARRAY_BUFFER, mesh.indices);
-    const GLsizei stride = 8 * sizeof(float);
-    for (GLuint attribute = 0; attribute < 3; ++attribute) glEnableVertexAttribArray(attribute);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(3 * sizeof(float)));
-    glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(6 * sizeof(float)));
+    const GLsizei stride = 12 * sizeof(float);
+    const GLint sizes[4] = {3, 3, 2, 4};
+    std::size_t offset = 0;
+    for (GLuint attribute = 0; attribute < 4; ++attribute) {
+      glEnableVertexAttribArray(attribute);
+      glVertexAttribPointer(attribute, sizes[attribute], GL_FLOAT, GL_FALSE, stride,
+                            reinterpret_cast<const void*>(offset * sizeof(float)));
+      offset += static_cast<std::size_t>(sizes[attribute]);
+    }
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     gpu.indexCount = static_cast<GLsizei>(mesh.indices.size());
@@ -60,22 +107,22 @@ void SceneGeometry::draw(GeometryProgram& target, int textureUnit) const {
   glDepthFunc(GL_LESS);
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);
-  textures_.bind(textureUnit);
-  program.setUniform(target.texture, textureUnit);
+  colorTextures_.bind(textureUnit);
+  dataTextures_.bind(textureUnit + 1);
+  program.setUniform(target.colorTextures, textureUnit);
+  program.setUniform(target.dataTextures, textureUnit + 1);
   const SceneMaterial defaultMaterial{};
+  const MaterialLayers defaultLayers{};
   for (const SceneObject& object : objects_) {
     const auto mesh = meshes_.find(object.mesh);
     if (mesh == meshes_.end()) continue;  // loadAssets reported it; never reached for a loaded scene
     const auto material = materials_.find(object.material);
-    const SceneMaterial& m = material == materials_.end() ? defaultMaterial : material->second;
-    const auto layer = materialLayers_.find(object.material);
+    const auto layers = materialLayers_.find(object.material);
+    setMaterial(target, material == materials_.end() ? defaultMaterial.material : material->second.material,
+                layers == materialLayers_.end() ? defaultLayers : layers->second);
     const glm::mat4 world = object.worldMatrix();
     program.setUniform(target.world, world);
     program.setUniform(target.normal, glm::inverseTranspose(glm::mat3(world)));
-    program.setUniform(target.baseColor, m.material.baseColor);
-    program.setUniform(target.specularColor, m.material.specularColor);
-    program.setUniform(target.shininess, m.material.shininess);
-    program.setUniform(target.layer, static_cast<float>(layer == materialLayers_.end() ? 0 : layer->second));
     program.updateUniforms();
     if (mesh->second.closed) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
     mesh->second.vao.bind();

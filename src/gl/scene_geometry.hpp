@@ -21,18 +21,21 @@ struct GeometryProgram {
   void setFrame(const Camera& camera, glm::ivec2 viewport, glm::vec3 ambient);
 
   Program program;
-  UniformSlot viewProj, eye, ambient;                                     // per frame
-  UniformSlot world, normal, baseColor, specularColor, shininess, layer;  // per object
-  UniformSlot texture;
+  UniformSlot viewProj, eye, ambient;  // per frame
+  UniformSlot world, normal;           // per object
+  UniformSlot model, baseColor, specularColor, shininess, metallic, roughness, emissive, normalScale,
+      occlusionStrength;               // per material
+  UniformSlot baseLayer, emissiveLayer, metallicRoughnessLayer, occlusionLayer, normalLayer;
+  UniformSlot colorTextures, dataTextures;
 };
 
 class SceneGeometry {
  public:
   SceneGeometry(const Scene& scene, const SceneAssets& assets);
 
-  /// Binds the texture array to `textureUnit` and draws every object with `target`, setting
-  /// its per-object uniforms. Depth test on; back faces culled on closed meshes. Restores cull
-  /// and depth state.
+  /// Binds the two texture arrays to `textureUnit` and the next unit and draws every object with
+  /// `target`, setting its per-object uniforms. Depth test on; back faces culled on closed
+  /// meshes. Restores cull and depth state.
   void draw(GeometryProgram& target, int textureUnit = 0) const;
 
  private:
@@ -45,9 +48,9 @@ class SceneGeometry {
   };
   std::vector<SceneObject> objects_;
   std::map<std::string, SceneMaterial> materials_;
-  std::map<std::string, int> materialLayers_;
+  std::map<std::string, MaterialLayers> materialLayers_;
   std::map<std::string, GpuMesh> meshes_;
-  Texture2DArray textures_;
+  Texture2DArray colorTextures_, dataTextures_;
 };
 
 }  // namespace lightpack::gl

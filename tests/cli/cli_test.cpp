@@ -323,7 +323,7 @@ TEST(Reference, OrthographicTiltedPlaneEqualsCpuReferenceAtEveryPixel) {
       Light::point({-1, 0.8f, -1}).withColor({0.1f, 0.9f, 0.3f}).withAttenuation(0.5f, 0, 1).withRange(3),
       Light::spot({0, 3, 1}, {0.2f, -1, -0.3f}).withColor({0.3f, 0.4f, 1}).withIntensity(3)
           .withAttenuation(1, 0, 0.1f).withOuterAngle(35).withInnerAngle(15)});
-  const Material material{{0.8f, 0.7f, 0.6f}, {0.5f, 0.5f, 0.5f}, 24};
+  const Material material = blinnPhong({0.8f, 0.7f, 0.6f}, {0.5f, 0.5f, 0.5f}, 24);
   const glm::vec3 ambient{0.05f, 0.04f, 0.03f}, eye{0, 10, 0};
   // World = Rz(-12°) Rx(20°): the plane's normal and a point on it (the origin).
   const glm::mat4 world = glm::rotate(glm::rotate(glm::mat4(1), glm::radians(-12.0f), {0, 0, 1}),

@@ -88,7 +88,7 @@ glm::vec3 expectedFloor(float outerAngle, float innerAngle, float thetaDegrees) 
   const glm::vec3 p{4 * std::tan(glm::radians(thetaDegrees)), 0, 0};
   const PackedLight light = pack(Light::spot({0, 4, 0}, {0, -1, 0}).withColor({1, 0.95f, 0.85f})
                                      .withOuterAngle(outerAngle).withInnerAngle(innerAngle));
-  return shade({p, {0, 1, 0}, {1, 1, 1}}, {0, 8, 9}, Material{glm::vec3(0.85f), glm::vec3(0.2f), 32},
+  return shade({p, {0, 1, 0}, {1, 1, 1}}, {0, 8, 9}, blinnPhong(glm::vec3(0.85f), glm::vec3(0.2f), 32),
                glm::vec3(0.02f), {&light, 1});
 }
 

@@ -25,7 +25,8 @@ SceneAssets planeAndSphere() {
   assets.meshes["plane"] = makePlane();
   assets.meshes["sphere"] = makeSphere(24, 12);
   assets.meshes["cube"] = makeCube();
-  assets.textures = buildTextureArray({});
+  assets.colorTextures = buildTextureArray({});
+  assets.dataTextures = buildTextureArray({}, false);
   return assets;
 }
 
@@ -73,7 +74,7 @@ TEST_F(GLTest, ClusteredEqualsBruteForceOnRandomScenes) {
       scene.camera.height = uniform(4, 12);
     }
     scene.ambient = glm::vec3(0.02f);
-    scene.materials["m"] = {Material{glm::vec3(0.8f), glm::vec3(0.3f), 24}, ""};
+    scene.materials["m"] = SceneMaterial{.material = blinnPhong(glm::vec3(0.8f), glm::vec3(0.3f), 24)};
     SceneObject plane;
     plane.mesh = "plane";
     plane.material = "m";

@@ -14,8 +14,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST_F(GLTest, GltfAndEquivalentJsonSceneRenderTheSame) {
-  // tests/gltf/equivalent.json uses only what glTF expresses exactly: inverse-square lights,
-  // specular 0.04 (a dielectric), textures. Export it, import it, render both.
+  // tests/gltf/equivalent.json uses only what glTF expresses exactly: the glTF falloff, PBR
+  // materials with textures. Export it, import it, render both: the same floats.
   const fs::path json = fs::path(LIGHTPACK_SOURCE_DIR) / "tests/gltf/equivalent.json";
   const LoadedScene original = loadSceneFile(json);
   const fs::path gltf = fs::temp_directory_path() / "lightpack-equivalent.glb";

@@ -90,7 +90,7 @@ TEST_F(GLTest, ParityGpuEqualsCpuReference) {
     for (const Light& l : scene) lights.add(l);
     const std::vector<PackedLight> packed = pack(scene);
     const glm::vec3 eye = rng.vec(-10, 10);
-    const Material material{rng.vec(0.2f, 1), rng.vec(0, 1), rng.uniform(1, 128)};
+    const Material material = blinnPhong(rng.vec(0.2f, 1), rng.vec(0, 1), rng.uniform(1, 128));
     const glm::vec3 ambient = rng.vec(0, 0.2f);
 
     std::vector<float> positions, normals, texels;

@@ -31,7 +31,8 @@ TEST_P(GoodFixture, LightsAreTheExpectedLightpackLights) {
   expectNear(l[0].position, {1, 3, 3}, "light 0 position");
   expectNear(l[0].color, {1, 0.5f, 0.25f}, "light 0 color");
   EXPECT_FLOAT_EQ(l[0].intensity, 3);
-  EXPECT_EQ(l[0].attenuation, (Attenuation{0, 0, 1}));  // the extension's inverse square law
+  EXPECT_EQ(g.scene.lightFalloff, LightFalloff::Gltf);  // the extension's inverse square law, exactly
+  EXPECT_EQ(l[0].attenuation, Attenuation{});           // the lecture's terms do not apply
   ASSERT_TRUE(l[0].range);
   EXPECT_FLOAT_EQ(*l[0].range, 10);
   // Light 1, spot with the extension's defaults (inner 0, outer pi/4), node rotation Rx(-90°)
@@ -73,13 +74,21 @@ TEST_P(GoodFixture, MeshesMaterialsAndCamera) {
     EXPECT_EQ(m.indices, mesh.indices) << "object " << o;
   }
   EXPECT_EQ(g.assets.meshes.at(g.scene.objects[3].mesh).indices, (std::vector<std::uint32_t>{0, 1, 2}));  // no indices
-  // Material: base (0.8, 0.6, 0.4), metallic 0.25, roughness 0.5:
+  // Material: base (0.8, 0.6, 0.4), metallic 0.25, roughness 0.5, imported as PBR exactly.
+  const Material& m = g.scene.materials.at(quad.material).material;
+  EXPECT_EQ(m.model, ShadingModel::Pbr);
+  expectNear(m.baseColor, {0.8f, 0.6f, 0.4f}, "baseColor");
+  EXPECT_FLOAT_EQ(m.metallic, 0.25f);
+  EXPECT_FLOAT_EQ(m.roughness, 0.5f);
+  // The lecture's mapping, on request (--shading blinn-phong):
   //   baseColor = base x 0.75 = (0.6, 0.45, 0.3); specular = 0.04 x 0.75 + base x 0.25 = (0.23, 0.18, 0.13)
   //   shininess = 2 / 0.5^4 - 2 = 30
-  const Material& m = g.scene.materials.at(quad.material).material;
-  expectNear(m.baseColor, {0.6f, 0.45f, 0.3f}, "baseColor");
-  expectNear(m.specularColor, {0.23f, 0.18f, 0.13f}, "specular");
-  EXPECT_NEAR(m.shininess, 30, 1e-4);
+  const GltfScene mapped = loadGltf(kFixtures / "good" / GetParam(), ShadingModel::BlinnPhong);
+  const Material& b = mapped.scene.materials.at(quad.material).material;
+  EXPECT_EQ(b.model, ShadingModel::BlinnPhong);
+  expectNear(b.baseColor, {0.6f, 0.45f, 0.3f}, "baseColor");
+  expectNear(b.specularColor, {0.23f, 0.18f, 0.13f}, "specular");
+  EXPECT_NEAR(b.shininess, 30, 1e-4);
   // Camera on a node at (0, 1, 6) looking down its -Z, yfov 0.8 rad = 45.8366°.
   expectNear(g.scene.camera.position, {0, 1, 6}, "camera position");
   expectNear(g.scene.camera.target, {0, 1, 5}, "camera target");
@@ -102,13 +111,15 @@ TEST(GltfImport, SpotWithoutItsSpotObjectGetsTheDefaultCone) {
 }
 
 TEST(GltfExport, RoundTripGivesTheSameLights) {
+  // The glTF falloff: every light is KHR_lights_punctual's own, so the file says it exactly.
   Scene scene = parseScene(R"({
+    "lightFalloff": "gltf",
     "lights": [
       { "type": "directional", "direction": [-0.3, -1, -0.2], "color": [1, 0.9, 0.8], "intensity": 0.7 },
-      { "type": "point", "position": [2, 1, -3], "color": [1, 0.2, 0.2], "intensity": 4, "attenuation": [0, 0, 1], "range": 9 },
-      { "type": "spot", "position": [0, 4, 0], "direction": [0.2, -1, 0.1], "intensity": 6, "attenuation": [0, 0, 1],
+      { "type": "point", "position": [2, 1, -3], "color": [1, 0.2, 0.2], "intensity": 4, "range": 0.5 },
+      { "type": "spot", "position": [0, 4, 0], "direction": [0.2, -1, 0.1], "intensity": 6,
         "outerAngle": 35, "innerAngle": 20 },
-      { "type": "spot", "position": [1, 3, 1], "direction": [0, 0, 1], "attenuation": [0, 0, 1], "outerAngle": 90, "innerAngle": 0 },
+      { "type": "spot", "position": [1, 3, 1], "direction": [0, 0, 1], "outerAngle": 90, "innerAngle": 0 },
       { "type": "directional", "direction": [0, 0, 1] } ],
     "objects": [ { "mesh": "cube", "position": [0, 0.5, 0] } ] })", kFixtures, "roundtrip.json");
   const SceneAssets assets = loadAssets(scene, "roundtrip.json");
@@ -138,9 +149,35 @@ TEST(GltfExport, RoundTripGivesTheSameLights) {
     }
   }
   fs::remove(out);
+  EXPECT_EQ(back.scene.lightFalloff, LightFalloff::Gltf);
   // Every light here is expressible in glTF (inverse square, inner < outer), and no material is
   // named: nothing to warn about.
   EXPECT_EQ(warnings, std::vector<std::string>{});
+}
+
+TEST(GltfExport, WhatGltfCannotSayComesBackFromExtras) {
+  // The lecture's falloff, a hard edge, Blinn-Phong materials and ambient light: other viewers get
+  // the nearest glTF; lightpack reads the originals back (extras.lightpack).
+  const Scene scene = loadScene(fs::path(LIGHTPACK_SOURCE_DIR) / "examples/spotlights.json");
+  const SceneAssets assets = loadAssets(scene, "spotlights.json");
+  const fs::path out = fs::temp_directory_path() / "lightpack-extras.glb";
+  writeGltf(scene, assets, out);
+  const GltfScene back = loadGltf(out);
+  fs::remove(out);
+  EXPECT_EQ(back.scene.lightFalloff, LightFalloff::Lecture);
+  EXPECT_EQ(back.scene.ambient, scene.ambient);
+  ASSERT_EQ(back.scene.lights.size(), scene.lights.size());
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    EXPECT_EQ(back.scene.lights[i].attenuation, scene.lights[i].attenuation) << i;
+    EXPECT_FLOAT_EQ(back.scene.lights[i].intensity, scene.lights[i].intensity) << i;
+    EXPECT_NEAR(back.scene.lights[i].effectiveInnerAngle(), scene.lights[i].effectiveInnerAngle(), 1e-5f) << i;
+  }
+  // Materials come back by glTF order (#material0 = floor, #material1 = white, as std::map orders them).
+  const Material& floor = back.scene.materials.at("#material0").material;
+  EXPECT_EQ(floor.model, ShadingModel::BlinnPhong);
+  EXPECT_EQ(floor.specularColor, scene.materials.at("floor").material.specularColor);
+  EXPECT_EQ(floor.shininess, scene.materials.at("floor").material.shininess);
+  EXPECT_EQ(back.scene.materials.at("#material1").material, scene.materials.at("white").material);
 }
 
 TEST(GltfExport, WarnsAboutWhatGltfCannotExpress) {
@@ -151,9 +188,13 @@ TEST(GltfExport, WarnsAboutWhatGltfCannotExpress) {
   auto has = [&](const std::string& text) {
     return std::any_of(warnings.begin(), warnings.end(), [&](const std::string& w) { return w.find(text) != std::string::npos; });
   };
-  EXPECT_TRUE(has("lights[2]: attenuation (1, 0.7, 1.8) has A0 or A1 terms")) << testing::PrintToString(warnings);
-  EXPECT_TRUE(has("lights[0]: a hard-edged spot"));
-  EXPECT_TRUE(has("materials.floor: specular (0.2, 0.2, 0.2) becomes glTF's dielectric 0.04"));
+  // Each says what other viewers will see.
+  EXPECT_TRUE(has("lights[2]: attenuation (1, 0.7, 1.8) is the lecture's falloff: other viewers use the inverse "
+                  "square law with intensity 0.666667")) << testing::PrintToString(warnings);
+  EXPECT_TRUE(has("lights[0]: a hard-edged spot is not part of glTF"));
+  EXPECT_TRUE(has("materials.floor: Blinn-Phong (specular (0.2, 0.2, 0.2), shininess 32) is not part of glTF: other "
+                  "viewers show a dielectric of roughness 0.492"));
+  EXPECT_TRUE(has("ambient (0.02, 0.02, 0.02) is not part of glTF: other viewers show no ambient light"));
   EXPECT_NO_THROW(loadGltf(out));
   fs::remove(out);
 }

@@ -26,7 +26,7 @@ TEST(Shade, HandComputedHeadOn) {
   const PackedLight light = pack(Light::point({0, 2, 0}).withColor({1, 0.5f, 0.25f}).withIntensity(2)
                                      .withAttenuation(1, 0, 0.25f));
   const SurfacePoint p{{0, 0, 0}, {0, 1, 0}, {1, 0.5f, 1}};
-  const Material m{{0.8f, 0.8f, 0.8f}, {0.5f, 0.5f, 0.5f}, 32};
+  const Material m = blinnPhong({0.8f, 0.8f, 0.8f}, {0.5f, 0.5f, 0.5f}, 32);
   const glm::vec3 out = shade(p, {0, 2, 0}, m, glm::vec3(0.1f), {&light, 1});
   EXPECT_NEAR(out.x, 1.38f, 1e-6f);
   EXPECT_NEAR(out.y, 0.49f, 1e-6f);
@@ -127,7 +127,7 @@ TEST(Shade, RandomSweepNeverProducesNaNOrInfinity) {
     const int n = 1 + static_cast<int>(rng() % 8);
     for (int i = 0; i < n; ++i) lights.push_back(randomLight());
     const std::vector<PackedLight> packed = pack(lights);
-    const Material material{glm::vec3(unit(rng)), glm::vec3(unit(rng)), 0.01f + 500 * unit(rng)};
+    const Material material = blinnPhong(glm::vec3(unit(rng)), glm::vec3(unit(rng)), 0.01f + 500 * unit(rng));
     for (int f = 0; f < 8; ++f, ++evaluations) {
       SurfacePoint p{v3(), nonzero(), glm::vec3(unit(rng))};
       if (f == 0) p.position = lights[0].position;        // exactly at a light

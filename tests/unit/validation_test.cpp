@@ -109,13 +109,13 @@ TEST(MaterialRule, NegativeColorsAndShininess) {
     const auto p = validate(m);
     return p.size() == 1 ? p[0].field + " " + p[0].detail : "(" + std::to_string(p.size()) + " problems)";
   };
-  EXPECT_EQ(only(Material{{-0.1f, 0, 0}, {0, 0, 0}, 32}), "baseColor (-0.1, 0, 0) has a negative component");
-  EXPECT_EQ(only(Material{{1, 1, 1}, {0, -2, 0}, 32}), "specular (0, -2, 0) has a negative component");
-  EXPECT_EQ(only(Material{{1, 1, 1}, {0, 0, 0}, 0}),
+  EXPECT_EQ(only(blinnPhong({-0.1f, 0, 0}, {0, 0, 0}, 32)), "baseColor (-0.1, 0, 0) has a negative component");
+  EXPECT_EQ(only(blinnPhong({1, 1, 1}, {0, -2, 0}, 32)), "specular (0, -2, 0) has a negative component");
+  EXPECT_EQ(only(blinnPhong({1, 1, 1}, {0, 0, 0}, 0)),
             "shininess 0 must be greater than 0 (pow(0, 0) is undefined)");
-  EXPECT_EQ(only(Material{{1, 1, 1}, {0, 0, 0}, -4}),
+  EXPECT_EQ(only(blinnPhong({1, 1, 1}, {0, 0, 0}, -4)),
             "shininess -4 must be greater than 0 (pow(0, 0) is undefined)");
-  EXPECT_EQ(only(Material{{1, 1, 1}, {0, 0, 0}, kNaN}), "shininess nan is not finite");
+  EXPECT_EQ(only(blinnPhong({1, 1, 1}, {0, 0, 0}, kNaN)), "shininess nan is not finite");
 }
 
 }  // namespace

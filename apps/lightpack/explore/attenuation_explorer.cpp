@@ -115,7 +115,7 @@ Scene planeScene(const Light& light) {
   scene.camera.target = {0, 0, 0};
   scene.camera.fovY = 45;
   scene.ambient = glm::vec3(0.02f);
-  scene.materials["floor"] = {Material{glm::vec3(0.85f), glm::vec3(0.25f), 32}, ""};
+  scene.materials["floor"] = SceneMaterial{.material = blinnPhong(glm::vec3(0.85f), glm::vec3(0.25f), 32)};
   SceneObject plane;
   plane.mesh = "plane";
   plane.material = "floor";

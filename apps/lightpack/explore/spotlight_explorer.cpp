@@ -75,8 +75,8 @@ Scene stageScene(const Light& light) {
   scene.camera.target = {0, 0, 0};
   scene.camera.fovY = 45;
   scene.ambient = glm::vec3(0.02f);
-  scene.materials["floor"] = {Material{glm::vec3(0.85f), glm::vec3(0.2f), 32}, ""};
-  scene.materials["ball"] = {Material{glm::vec3(0.9f, 0.5f, 0.4f), glm::vec3(0.5f), 64}, ""};
+  scene.materials["floor"] = SceneMaterial{.material = blinnPhong(glm::vec3(0.85f), glm::vec3(0.2f), 32)};
+  scene.materials["ball"] = SceneMaterial{.material = blinnPhong(glm::vec3(0.9f, 0.5f, 0.4f), glm::vec3(0.5f), 64)};
   SceneObject plane;
   plane.mesh = "plane";
   plane.material = "floor";

@@ -10,8 +10,13 @@
 
 namespace lightpack::gl {
 
-/// The `#define`s a program including "lightpack/lights.glsl" needs: MAX_LIGHTS = capacity.
+/// The `#define`s a program including "lightpack/lights.glsl" needs: MAX_LIGHTS = capacity,
+/// and the manager's falloff (falloffDefines).
 std::vector<std::pair<std::string, std::string>> lightDefines(const LightManager& lights);
+
+/// The `#define` that selects `falloff` in lighting.glsl: LP_FALLOFF_GLTF for the glTF falloff,
+/// none for the lecture's.
+std::vector<std::pair<std::string, std::string>> falloffDefines(LightFalloff falloff);
 
 /// Vec4 slots the classic layout takes for `capacity` lights (four arrays plus lightCount).
 int classicLayoutVectors(int capacity);

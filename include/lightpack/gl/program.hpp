@@ -134,7 +134,6 @@ class Program {
 
   /// The by-name convenience: setUniform(slot(name), ...).
   template <class... Args>
-    requires requires(Program& p, UniformSlot s, Args&&... args) { p.setUniform(s, std::forward<Args>(args)...); }
   void setUniform(std::string_view name, Args&&... args) {
     setUniform(slot(name), std::forward<Args>(args)...);
   }

@@ -1,0 +1,60 @@
+// Materials: the lecture's Blinn-Phong, or glTF 2.0's metallic-roughness ("pbr"), chosen per
+// material. Colours are linear RGB. docs/lighting-model.md gives both models' formulas;
+// docs/scene-format.md the scene-file keys.
+#pragma once
+
+#include "lightpack/light.hpp"
+
+#include <glm/vec3.hpp>
+
+#include <vector>
+
+namespace lightpack {
+
+enum class ShadingModel {
+  BlinnPhong,  ///< the lecture's: ambient·base + diffuse·base + specular·specularColor
+  Pbr,         ///< glTF 2.0 metallic-roughness (Appendix B's BRDF)
+};
+
+/// "blinn-phong" or "pbr", as scene files write it.
+const char* toString(ShadingModel model);
+
+struct Material {
+  ShadingModel model = ShadingModel::BlinnPhong;
+  glm::vec3 baseColor{1, 1, 1};     ///< multiplies the base colour texture; ≥ 0
+  // Blinn-Phong
+  glm::vec3 specularColor{0, 0, 0}; ///< colour of highlights; ≥ 0
+  float shininess = 32;             ///< the exponent; > 0 (pow(0, 0) is undefined in GLSL)
+  // PBR: glTF's factors (each multiplies its texture, where one is given)
+  float metallic = 0;               ///< in [0, 1]; blue channel of the metallic-roughness texture
+  float roughness = 0.5f;           ///< perceptual, in [0, 1] (α = roughness²); green channel
+  glm::vec3 emissive{0, 0, 0};      ///< linear, added as it is; ≥ 0
+  float normalScale = 1;            ///< scales the normal texture's X and Y
+  float occlusionStrength = 1;      ///< in [0, 1]: 1 + strength × (occlusion − 1), ambient only
+  friend bool operator==(const Material&, const Material&) = default;
+};
+
+/// A Blinn-Phong material (the lecture's).
+inline Material blinnPhong(glm::vec3 baseColor, glm::vec3 specularColor, float shininess) {
+  Material m;
+  m.baseColor = baseColor;
+  m.specularColor = specularColor;
+  m.shininess = shininess;
+  return m;
+}
+
+/// A PBR (glTF metallic-roughness) material with no emission.
+inline Material pbr(glm::vec3 baseColor, float metallic, float roughness) {
+  Material m;
+  m.model = ShadingModel::Pbr;
+  m.baseColor = baseColor;
+  m.metallic = metallic;
+  m.roughness = roughness;
+  return m;
+}
+
+/// Every rule a material breaks (negative colours, shininess ≤ 0, factors outside [0, 1],
+/// non-finite numbers).
+std::vector<Problem> validate(const Material& material);
+
+}  // namespace lightpack

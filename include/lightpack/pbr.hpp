@@ -1,0 +1,62 @@
+// The CPU reference of the physically based model (docs/lighting-model.md#the-pbr-model): glTF
+// 2.0's metallic-roughness BRDF (the specification's Appendix B, in its fresnel_mix form) over
+// the lecture's lights, plus emission and a constant ambient environment. It mirrors
+// shaders/lightpack/pbr.glsl operation by operation, in float; tests/gl checks the two agree.
+#pragma once
+
+#include "lightpack/material.hpp"
+#include "lightpack/packing.hpp"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <span>
+
+namespace lightpack {
+
+inline constexpr float kPi = 3.14159265358979f;
+
+/// A PBR material at one fragment, its textures applied: factor × texel for each.
+struct PbrSurface {
+  glm::vec3 baseColor{1, 1, 1};  ///< linear
+  float metallic = 0;            ///< [0, 1]
+  float roughness = 0.5f;        ///< perceptual, [0, 1]; α = roughness²
+  float occlusion = 1;           ///< 1 + strength × (texel − 1); scales the ambient term only
+  glm::vec3 emissive{0, 0, 0};   ///< linear, added as it is
+};
+
+/// The surface of `material` with no textures (every texel white, occlusion 1).
+PbrSurface untexturedSurface(const Material& material);
+
+/// GGX: D = α² / (π ((N·H)² (α² − 1) + 1)²); the denominator is kept ≥ 1e-30, so α = 0
+/// (roughness 0, a perfect mirror that a point light never hits) gives 0 instead of 0 / 0.
+float ggxDistribution(float NdotH, float alpha);
+
+/// The height-correlated Smith visibility term:
+/// Vis = 0.5 / (N·L √((N·V)² (1 − α²) + α²) + N·V √((N·L)² (1 − α²) + α²)), 0 where that
+/// denominator is 0.
+float smithVisibility(float NdotL, float NdotV, float alpha);
+
+/// glTF's f(L, V) for unit N, V, L, every dot product clamped to [0, 1], H = normalize(L + V):
+///   F_dielectric = 0.04 + 0.96 (1 − V·H)⁵,  F_metal = base + (1 − base) (1 − V·H)⁵
+///   f = mix(mix(base / π, Vis·D, F_dielectric), F_metal · Vis·D, metallic)
+glm::vec3 pbrBrdf(glm::vec3 N, glm::vec3 V, glm::vec3 L, const PbrSurface& surface);
+
+/// Karis' analytic environment BRDF ("Physically Based Shading on Mobile", 2014): (A, B) such
+/// that the split-sum specular of a constant environment is f0 · A + B.
+glm::vec2 environmentBrdf(float roughness, float NdotV);
+
+/// The constant environment `ambient`:
+///   ambient × occlusion × (base (1 − metallic) + f0 · A + B),  f0 = mix(0.04, base, metallic).
+glm::vec3 pbrAmbient(glm::vec3 ambient, const PbrSurface& surface, float NdotV);
+
+/// Σ over `lights` of radiance · (N·L) · f, radiance = colour × intensity × falloff × spot
+/// factor, at world `position` with `normal`, seen from `eye`.
+glm::vec3 accumulatePbr(glm::vec3 position, glm::vec3 normal, glm::vec3 eye, const PbrSurface& surface,
+                        std::span<const PackedLight> lights, LightFalloff falloff = LightFalloff::Lecture);
+
+/// The linear colour of one PBR fragment: emissive + pbrAmbient + accumulatePbr.
+glm::vec3 shadePbr(glm::vec3 position, glm::vec3 normal, glm::vec3 eye, const PbrSurface& surface, glm::vec3 ambient,
+                   std::span<const PackedLight> lights, LightFalloff falloff = LightFalloff::Lecture);
+
+}  // namespace lightpack

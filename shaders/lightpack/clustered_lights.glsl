@@ -1,0 +1,66 @@
+// Clustered lights for any fragment shader (docs/clustered.md): #include this, let
+// gl::ClusteredLights set its uniforms, and call lp_accumulateClusteredLights (Blinn-Phong) or
+// lp_accumulateClusteredLightsPbr. Each fragment finds its cluster (screen tile × exponential depth
+// slice) and loops over that cluster's lights only, plus the global ones. The built-in clustered
+// renderer draws through exactly these functions.
+// LP_BRUTE_FORCE loops over every light in the buffer instead (for tests and benchmarks).
+#include "lightpack/light_buffer.glsl"
+
+uniform usamplerBuffer lp_clusterRanges;  // RG32UI per cluster: offset into lp_clusterLights, count
+uniform usamplerBuffer lp_clusterLights;  // R32UI light indices
+uniform int lp_lightTotal;                // lights in the buffer (brute force)
+uniform mat4 lp_viewMatrix;               // world to view space: the depth slices
+uniform ivec3 lp_gridSize;                // tiles x, tiles y, slices
+uniform int lp_tileSize;                  // pixels on a side of a tile
+uniform vec2 lp_sliceScaleBias;           // slice = floor(log(depth) * x + y)
+
+// The culled lights this fragment visits: indices [x, x + y) of lp_clusterLights (brute force:
+// of the buffer itself, after the global lights).
+ivec2 lp_clusterRange(vec3 P) {
+#ifdef LP_BRUTE_FORCE
+  return ivec2(lp_globalLightCount, lp_lightTotal - lp_globalLightCount);
+#else
+  float depth = -(lp_viewMatrix * vec4(P, 1.0)).z;
+  int slice = clamp(int(floor(log(max(depth, 1e-30)) * lp_sliceScaleBias.x + lp_sliceScaleBias.y)), 0, lp_gridSize.z - 1);
+  ivec2 tile = min(ivec2(gl_FragCoord.xy) / lp_tileSize, lp_gridSize.xy - 1);
+  uvec2 range = texelFetch(lp_clusterRanges, (slice * lp_gridSize.y + tile.y) * lp_gridSize.x + tile.x).xy;
+  return ivec2(range);
+#endif
+}
+
+// The buffer index of the j-th culled light from `first`.
+int lp_clusterLight(int first, int j) {
+#ifdef LP_BRUTE_FORCE
+  return first + j;
+#else
+  return int(texelFetch(lp_clusterLights, first + j).r);
+#endif
+}
+
+// Blinn-Phong diffuse and specular from every light that reaches P: the lecture's loop, over the
+// global lights and this fragment's cluster.
+void lp_accumulateClusteredLights(vec3 P, vec3 N, vec3 V, float shininess, out vec3 diffuse, out vec3 specular) {
+  diffuse = vec3(0.0);
+  specular = vec3(0.0);
+  for (int g = 0; g < lp_globalLightCount; ++g) lp_addBufferLight(diffuse, specular, P, N, V, shininess, g);
+  ivec2 range = lp_clusterRange(P);
+  for (int j = 0; j < range.y; ++j) lp_addBufferLight(diffuse, specular, P, N, V, shininess, lp_clusterLight(range.x, j));
+}
+
+// The PBR form: sum of radiance (N.L) f over the same lights.
+vec3 lp_accumulateClusteredLightsPbr(vec3 P, vec3 N, vec3 V, LpPbrSurface s) {
+  vec3 color = vec3(0.0);
+  for (int g = 0; g < lp_globalLightCount; ++g) lp_addBufferLightPbr(color, P, N, V, s, g);
+  ivec2 range = lp_clusterRange(P);
+  for (int j = 0; j < range.y; ++j) lp_addBufferLightPbr(color, P, N, V, s, lp_clusterLight(range.x, j));
+  return color;
+}
+
+// The light-count view: x = lights evaluated at P, y = lights that add something there.
+vec2 lp_countClusteredLights(vec3 P, vec3 N) {
+  vec2 counts = vec2(0.0);
+  for (int g = 0; g < lp_globalLightCount; ++g) counts += vec2(1.0, lp_bufferLightAffects(P, N, g));
+  ivec2 range = lp_clusterRange(P);
+  for (int j = 0; j < range.y; ++j) counts += vec2(1.0, lp_bufferLightAffects(P, N, lp_clusterLight(range.x, j)));
+  return counts;
+}

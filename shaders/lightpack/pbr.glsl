@@ -1,0 +1,79 @@
+// The physically based model (docs/lighting-model.md#the-pbr-model): glTF 2.0's
+// metallic-roughness BRDF (the specification's Appendix B, fresnel_mix form) for one packed
+// light, with the lecture's lights and factors. Include it from any shader after
+// lighting.glsl. The CPU reference (src/pbr.cpp) mirrors it operation by operation.
+
+const float LP_PI = 3.14159265358979;
+
+// A PBR material at one fragment, textures applied (factor × texel for each).
+struct LpPbrSurface {
+  vec3 baseColor;   // linear
+  float metallic;   // [0, 1]
+  float roughness;  // perceptual, [0, 1]; alpha = roughness²
+  float occlusion;  // scales the ambient term only
+  vec3 emissive;    // added as it is
+};
+
+// GGX: D = a² / (pi ((N.H)² (a² - 1) + 1)²); the denominator is kept >= 1e-30, so roughness 0 (a
+// perfect mirror, which a point light never hits) gives 0 instead of 0 / 0.
+float lp_ggxDistribution(float NdotH, float alpha) {
+  float a2 = alpha * alpha;
+  float f = NdotH * NdotH * (a2 - 1.0) + 1.0;
+  return a2 / max(LP_PI * f * f, 1e-30);
+}
+
+// Height-correlated Smith: 0.5 / (N.L sqrt((N.V)² (1 - a²) + a²) + N.V sqrt((N.L)² (1 - a²) + a²)),
+// 0 where that denominator is 0.
+float lp_smithVisibility(float NdotL, float NdotV, float alpha) {
+  float a2 = alpha * alpha;
+  float ggxV = NdotL * sqrt(NdotV * NdotV * (1.0 - a2) + a2);
+  float ggxL = NdotV * sqrt(NdotL * NdotL * (1.0 - a2) + a2);
+  float denominator = ggxV + ggxL;
+  return denominator > 0.0 ? 0.5 / denominator : 0.0;
+}
+
+// f(L, V): every dot product clamped to [0, 1], H = normalize(L + V);
+// F_dielectric = 0.04 + 0.96 (1 - V.H)^5, F_metal = base + (1 - base) (1 - V.H)^5,
+// f = mix(mix(base / pi, Vis D, F_dielectric), F_metal Vis D, metallic).
+vec3 lp_pbrBrdf(vec3 N, vec3 V, vec3 L, LpPbrSurface s) {
+  vec3 H = lp_safeNormalize(L + V);
+  float NdotL = clamp(dot(N, L), 0.0, 1.0);
+  float NdotV = clamp(dot(N, V), 0.0, 1.0);
+  float NdotH = clamp(dot(N, H), 0.0, 1.0);
+  float VdotH = clamp(dot(V, H), 0.0, 1.0);
+  float alpha = s.roughness * s.roughness;
+  float x = 1.0 - VdotH;
+  float schlick = x * x * x * x * x;
+  float fDielectric = 0.04 + 0.96 * schlick;
+  vec3 fMetal = s.baseColor + (vec3(1.0) - s.baseColor) * schlick;
+  float specular = lp_smithVisibility(NdotL, NdotV, alpha) * lp_ggxDistribution(NdotH, alpha);
+  vec3 dielectric = mix(s.baseColor / LP_PI, vec3(specular), fDielectric);
+  return mix(dielectric, fMetal * specular, s.metallic);
+}
+
+// Karis' analytic environment BRDF ("Physically Based Shading on Mobile", 2014): (A, B) with the
+// split-sum specular of a constant environment f0 A + B.
+vec2 lp_environmentBrdf(float roughness, float NdotV) {
+  vec4 c0 = vec4(-1.0, -0.0275, -0.572, 0.022);
+  vec4 c1 = vec4(1.0, 0.0425, 1.04, -0.04);
+  vec4 r = roughness * c0 + c1;
+  float a004 = min(r.x * r.x, exp2(-9.28 * NdotV)) * r.x + r.y;
+  return vec2(-1.04, 1.04) * a004 + r.zw;
+}
+
+// The constant environment: ambient × occlusion × (base (1 - metallic) + f0 A + B),
+// f0 = mix(0.04, base, metallic).
+vec3 lp_pbrAmbient(vec3 ambient, LpPbrSurface s, float NdotV) {
+  vec3 f0 = mix(vec3(0.04), s.baseColor, s.metallic);
+  vec2 ab = lp_environmentBrdf(s.roughness, NdotV);
+  return ambient * s.occlusion * (s.baseColor * (1.0 - s.metallic) + f0 * ab.x + ab.y);
+}
+
+// Adds one light: radiance (N.L) f, radiance = colour × intensity × falloff × spot factor.
+void lp_addLightPbr(inout vec3 color, vec3 P, vec3 N, vec3 V, LpPbrSurface s, vec4 position, vec4 lightColor,
+                    vec4 spotDirection, vec4 attenuation) {
+  vec3 L;
+  float k = lp_lightFactor(P, position, lightColor, spotDirection, attenuation, L);
+  float NdotL = clamp(dot(N, L), 0.0, 1.0);
+  color += lightColor.rgb * k * NdotL * lp_pbrBrdf(N, V, L, s);
+}

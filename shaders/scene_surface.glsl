@@ -1,0 +1,64 @@
+// The built-in renderers' materials (docs/scene-format.md#materials): the uniforms SceneGeometry
+// sets per object, the scene's two texture arrays, and normal mapping. Needs lighting.glsl and
+// pbr.glsl before it.
+uniform int shadingModel;           // 0 Blinn-Phong (the lecture's), 1 PBR (glTF metallic-roughness)
+uniform vec3 baseColor;
+uniform vec3 specularColor;         // Blinn-Phong
+uniform float shininess;            // Blinn-Phong
+uniform float metallic;             // PBR factors
+uniform float roughness;
+uniform vec3 emissive;
+uniform float normalScale;
+uniform float occlusionStrength;
+uniform sampler2DArray tex;         // colour textures: sRGB layers, sampled as linear; layer 0 white
+uniform sampler2DArray dataTex;     // data textures (normals, metallic-roughness, occlusion): linear; layer 0 white
+uniform float texLayer;             // base colour, in tex
+uniform float emissiveLayer;        // in tex
+uniform float metallicRoughnessLayer;  // in dataTex
+uniform float occlusionLayer;       // in dataTex
+uniform float normalLayer;          // in dataTex; < 0: no normal map
+
+in vec3 v_worldPos;
+in vec3 v_normal;
+in vec2 v_texCoord;
+in vec4 v_tangent;                  // xyz world tangent, w handedness; 0: derive from derivatives
+
+// The base colour: factor × texel.
+vec3 lp_sceneBaseColor() { return baseColor * texture(tex, vec3(v_texCoord, texLayer)).rgb; }
+
+// The tangent frame from screen-space derivatives where the mesh has no tangents (Christian
+// Schüler, "Normal Mapping Without Precomputed Tangents", 2013): T and B follow increasing u and v.
+mat3 lp_cotangentFrame(vec3 N, vec3 p, vec2 uv) {
+  vec3 dp1 = dFdx(p), dp2 = dFdy(p);
+  vec2 duv1 = dFdx(uv), duv2 = dFdy(uv);
+  vec3 dp2perp = cross(dp2, N), dp1perp = cross(N, dp1);
+  vec3 T = dp2perp * duv1.x + dp1perp * duv2.x;
+  vec3 B = dp2perp * duv1.y + dp1perp * duv2.y;
+  float scale = inversesqrt(max(max(dot(T, T), dot(B, B)), 1e-30));
+  return mat3(T * scale, B * scale, N);
+}
+
+// The shading normal: the interpolated one, or the normal map's in its tangent frame
+// (glTF: n = normalize((texel * 2 - 1) * (scale, scale, 1))).
+vec3 lp_sceneNormal() {
+  if (normalLayer < 0.0) return v_normal;
+  vec3 N = lp_safeNormalize(v_normal);
+  mat3 frame;
+  if (dot(v_tangent.xyz, v_tangent.xyz) > 0.0) {
+    vec3 T = lp_safeNormalize(v_tangent.xyz - N * dot(N, v_tangent.xyz));
+    frame = mat3(T, cross(N, T) * v_tangent.w, N);
+  } else {
+    frame = lp_cotangentFrame(N, v_worldPos, v_texCoord);
+  }
+  vec3 n = texture(dataTex, vec3(v_texCoord, normalLayer)).xyz * 2.0 - 1.0;
+  return lp_safeNormalize(frame * (n * vec3(normalScale, normalScale, 1.0)));
+}
+
+// The PBR material at this fragment: each factor times its texel (glTF: metallic in B,
+// roughness in G; occlusion in R, mixed in by its strength).
+LpPbrSurface lp_sceneSurface() {
+  vec4 mr = texture(dataTex, vec3(v_texCoord, metallicRoughnessLayer));
+  float ao = texture(dataTex, vec3(v_texCoord, occlusionLayer)).r;
+  vec3 e = emissive * texture(tex, vec3(v_texCoord, emissiveLayer)).rgb;
+  return LpPbrSurface(lp_sceneBaseColor(), metallic * mr.b, roughness * mr.g, 1.0 + occlusionStrength * (ao - 1.0), e);
+}

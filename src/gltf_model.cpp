@@ -1,0 +1,342 @@
+// glTF files into a checked tinygltf model: our own checks on the raw JSON first (URIs, node
+// graph, numbers, lights), then tinygltf with file access confined to the file's folder and
+// lightpack's own image decoder.
+#include "gltf_model.hpp"
+
+#include "lightpack/error.hpp"
+#include "lightpack/gltf.hpp"
+#include "lightpack/scene_io.hpp"
+#include "lightpack/texture.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <set>
+
+namespace lightpack::gltf {
+
+using Json = nlohmann::ordered_json;
+namespace fs = std::filesystem;
+
+std::vector<unsigned char> readFile(const fs::path& path, const std::string& name) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw SceneError({fmt::format("{}: no such file", name)});
+  const auto size = fs::file_size(path, ec);
+  if (size > kMaxGltfFileBytes) throw SceneError({fmt::format("{}: larger than {} MiB", name, kMaxGltfFileBytes >> 20)});
+  std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
+  std::ifstream in(path, std::ios::binary);
+  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  if (!in) throw SceneError({fmt::format("{}: cannot read", name)});
+  return bytes;
+}
+
+namespace {
+
+std::uint32_t le32(const unsigned char* p) {
+  return std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 | std::uint32_t(p[3]) << 24;
+}
+
+// The JSON chunk of a GLB container (header and chunk bounds checked), or the whole .gltf text.
+std::string jsonText(const std::vector<unsigned char>& bytes, bool binary, Problems& p) {
+  if (!binary) return std::string(bytes.begin(), bytes.end());
+  if (bytes.size() < 20 || le32(bytes.data()) != 0x46546C67u) {
+    p.add("", "is not a GLB file (no glTF magic)");
+    p.throwIfAny();
+  }
+  if (le32(bytes.data() + 4) != 2) p.add("", fmt::format("GLB version {} is not 2", le32(bytes.data() + 4)));
+  const std::uint32_t length = le32(bytes.data() + 8), chunkLength = le32(bytes.data() + 12);
+  if (length > bytes.size()) p.add("", fmt::format("GLB header says {} bytes but the file has {}", length, bytes.size()));
+  if (le32(bytes.data() + 16) != 0x4E4F534Au) p.add("", "GLB's first chunk is not JSON");
+  if (std::uint64_t(chunkLength) + 20 > bytes.size()) p.add("", "GLB's JSON chunk runs past the end of the file");
+  p.throwIfAny();
+  return std::string(bytes.begin() + 20, bytes.begin() + 20 + chunkLength);
+}
+
+std::string percentDecode(const std::string& uri) {
+  std::string out;
+  for (std::size_t i = 0; i < uri.size(); ++i) {
+    if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+        std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+      out += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      out += uri[i];
+    }
+  }
+  return out;
+}
+
+// Every number finite (JSON has no NaN, but 1e999 parses to infinity).
+void checkFinite(const Json& j, const std::string& where, Problems& p) {
+  if (j.is_number_float() && !std::isfinite(j.get<double>())) {
+    p.add(where, "is not a finite number");
+  } else if (j.is_object()) {
+    for (const auto& [key, value] : j.items()) checkFinite(value, where.empty() ? key : where + "." + key, p);
+  } else if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i) checkFinite(j[i], fmt::format("{}[{}]", where, i), p);
+  }
+}
+
+void checkUris(const Json& root, const fs::path& baseDir, Problems& p) {
+  for (const char* section : {"buffers", "images"}) {
+    const auto it = root.find(section);
+    if (it == root.end() || !it->is_array()) continue;
+    for (std::size_t i = 0; i < it->size(); ++i) {
+      const Json& entry = (*it)[i];
+      if (!entry.is_object() || !entry.contains("uri")) continue;
+      const std::string where = fmt::format("{}[{}].uri", section, i);
+      if (!entry["uri"].is_string()) {
+        p.add(where, "must be a string");
+        continue;
+      }
+      const std::string uri = entry["uri"].get<std::string>();
+      if (uri.rfind("data:", 0) == 0) {
+        if (uri.find(";base64,") == std::string::npos) p.add(where, "is a data URI that is not base64");
+        if (uri.size() > kMaxGltfFileBytes * 4 / 3) p.add(where, "data URI is larger than the size cap");
+        continue;
+      }
+      try {
+        const fs::path file = resolveInside(baseDir, percentDecode(uri), where);
+        std::error_code ec;
+        if (fs::is_directory(file, ec)) p.add(where, fmt::format("\"{}\" names a directory", uri));
+        else if (!fs::is_regular_file(file, ec)) p.add(where, fmt::format("\"{}\": no such file", uri));
+        else if (fs::file_size(file, ec) > kMaxGltfFileBytes) p.add(where, fmt::format("\"{}\" is larger than {} MiB", uri, kMaxGltfFileBytes >> 20));
+      } catch (const Error& e) {
+        p.add("", e.what());
+      }
+    }
+  }
+}
+
+// Children indices valid, no node with two parents, no cycles, depth at most kMaxGltfNodeDepth.
+void checkNodeGraph(const Json& root, Problems& p) {
+  const auto it = root.find("nodes");
+  if (it == root.end() || !it->is_array()) return;
+  const Json& nodes = *it;
+  const std::size_t n = nodes.size();
+  std::vector<int> parent(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!nodes[i].is_object() || !nodes[i].contains("children")) continue;
+    const Json& children = nodes[i]["children"];
+    if (!children.is_array()) continue;
+    for (std::size_t k = 0; k < children.size(); ++k) {
+      const std::string where = fmt::format("nodes[{}].children[{}]", i, k);
+      if (!children[k].is_number_integer() || children[k].get<std::int64_t>() < 0 ||
+          children[k].get<std::int64_t>() >= static_cast<std::int64_t>(n)) {
+        p.add(where, "is not a node index");
+        continue;
+      }
+      const auto c = static_cast<std::size_t>(children[k].get<std::int64_t>());
+      if (c == i) p.add(where, "is the node itself (a cycle)");
+      else if (parent[c] != -1 && parent[c] != static_cast<int>(i)) p.add(where, fmt::format("node {} already has parent {}", c, parent[c]));
+      else parent[c] = static_cast<int>(i);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    int depth = 0;
+    std::set<int> seen;
+    for (int at = static_cast<int>(i); parent[static_cast<std::size_t>(at)] != -1; at = parent[static_cast<std::size_t>(at)]) {
+      if (!seen.insert(at).second) {
+        p.add(fmt::format("nodes[{}]", i), "is part of a cycle of children");
+        break;
+      }
+      if (++depth > kMaxGltfNodeDepth) {
+        p.add(fmt::format("nodes[{}]", i), fmt::format("is nested more than {} deep", kMaxGltfNodeDepth));
+        break;
+      }
+    }
+  }
+}
+
+void checkLights(const Json& root, Problems& p) {
+  const Json* lights = nullptr;
+  if (root.contains("extensions") && root["extensions"].is_object() && root["extensions"].contains("KHR_lights_punctual")) {
+    const Json& ext = root["extensions"]["KHR_lights_punctual"];
+    if (ext.is_object() && ext.contains("lights")) lights = &ext["lights"];
+  }
+  if (!lights) return;
+  if (!lights->is_array()) {
+    p.add("extensions.KHR_lights_punctual.lights", "must be an array");
+    return;
+  }
+  for (std::size_t i = 0; i < lights->size(); ++i) {
+    const Json& l = (*lights)[i];
+    const std::string where = fmt::format("extensions.KHR_lights_punctual.lights[{}]", i);
+    if (!l.is_object()) {
+      p.add(where, "must be an object");
+      continue;
+    }
+    const std::string type = l.value("type", std::string());
+    if (type != "directional" && type != "point" && type != "spot") {
+      p.add(where + ".type", fmt::format("\"{}\" must be \"directional\", \"point\" or \"spot\"", type));
+    }
+    if (l.contains("intensity") && (!l["intensity"].is_number() || l["intensity"].get<double>() < 0)) {
+      p.add(where + ".intensity", "must be a number >= 0");
+    }
+    if (l.contains("range") && (!l["range"].is_number() || !(l["range"].get<double>() > 0))) {
+      p.add(where + ".range", "must be a number > 0");
+    }
+    if (l.contains("color")) {
+      const Json& c = l["color"];
+      bool ok = c.is_array() && c.size() == 3;
+      for (std::size_t k = 0; ok && k < 3; ++k) ok = c[k].is_number() && c[k].get<double>() >= 0;
+      if (!ok) p.add(where + ".color", "must be 3 numbers >= 0");
+    }
+    if (type == "spot") {
+      const Json spot = l.value("spot", Json::object());
+      const double inner = spot.value("innerConeAngle", 0.0), outer = spot.value("outerConeAngle", M_PI / 4);
+      if (!(inner >= 0)) p.add(where + ".spot.innerConeAngle", fmt::format("{} must be >= 0", inner));
+      if (!(outer > inner)) p.add(where + ".spot.innerConeAngle", fmt::format("{} must be less than outerConeAngle {}", inner, outer));
+      if (!(outer <= M_PI / 2 + 1e-7)) p.add(where + ".spot.outerConeAngle", fmt::format("{} must be at most pi/2", outer));
+    }
+  }
+}
+
+// Writes "spot": {} into spot lights that omit it; true when it changed anything.
+bool addSpotDefaults(Json& root) {
+  if (!root.contains("extensions") || !root["extensions"].is_object()) return false;
+  Json& ext = root["extensions"];
+  if (!ext.contains("KHR_lights_punctual") || !ext["KHR_lights_punctual"].is_object()) return false;
+  Json& lights = ext["KHR_lights_punctual"]["lights"];
+  bool changed = false;
+  for (Json& light : lights) {
+    if (light.is_object() && light.value("type", "") == "spot" && !light.contains("spot")) {
+      light["spot"] = Json::object();
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+// A GLB with its JSON chunk replaced by `json` (padded with spaces, glTF §4.4.3.1).
+std::vector<unsigned char> replaceGlbJson(const std::vector<unsigned char>& glb, std::string json) {
+  while (json.size() % 4) json += ' ';
+  const std::uint32_t oldChunk = le32(glb.data() + 12);
+  const std::size_t rest = 20 + oldChunk;
+  std::vector<unsigned char> out(12);
+  auto put = [&](std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) out.push_back(static_cast<unsigned char>(v >> (8 * i)));
+  };
+  put(static_cast<std::uint32_t>(json.size()));
+  put(0x4E4F534Au);
+  out.insert(out.end(), json.begin(), json.end());
+  out.insert(out.end(), glb.begin() + static_cast<std::ptrdiff_t>(std::min(rest, glb.size())), glb.end());
+  std::memcpy(out.data(), glb.data(), 8);  // magic, version
+  const auto length = static_cast<std::uint32_t>(out.size());
+  for (int i = 0; i < 4; ++i) out[static_cast<std::size_t>(8 + i)] = static_cast<unsigned char>(length >> (8 * i));
+  return out;
+}
+
+// --- tinygltf's file access, confined to the file's folder ---------------------------------
+
+struct Confinement {
+  fs::path base;  // canonical
+};
+
+bool inside(const Confinement& c, const std::string& path, std::uintmax_t* size) {
+  std::error_code ec;
+  const fs::path full = fs::weakly_canonical(path, ec);
+  if (ec) return false;
+  const auto [b, f] = std::mismatch(c.base.begin(), c.base.end(), full.begin(), full.end());
+  if (b != c.base.end() || !fs::is_regular_file(full, ec)) return false;
+  if (size) *size = fs::file_size(full, ec);
+  return true;
+}
+
+bool fileExists(const std::string& path, void* user) {
+  return inside(*static_cast<Confinement*>(user), path, nullptr);
+}
+std::string expandFilePath(const std::string& path, void*) { return path; }
+bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+  std::uintmax_t size = 0;
+  if (!inside(*static_cast<Confinement*>(user), path, &size) || size > kMaxGltfFileBytes) {
+    if (err) *err = "refused to read " + path;
+    return false;
+  }
+  std::ifstream in(path, std::ios::binary);
+  out->resize(static_cast<std::size_t>(size));
+  in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(out->size()));
+  return static_cast<bool>(in);
+}
+bool writeWholeFile(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+  if (err) *err = "lightpack does not write through tinygltf";
+  return false;
+}
+
+// Decodes glTF images with lightpack's checks (PNG and JPEG only, size caps).
+// The encoded bytes are kept (LoadedModel::encodedImages), so that converting the file writes its
+// images as they were.
+bool loadImage(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
+               const unsigned char* bytes, int size, void* encoded) {
+  try {
+    (*static_cast<std::map<int, std::vector<unsigned char>>*>(encoded))[index].assign(bytes, bytes + size);
+    const TextureData t = decodeTexture(bytes, static_cast<std::size_t>(size), fmt::format("images[{}]", index));
+    image->width = t.width;
+    image->height = t.height;
+    image->component = 4;
+    image->bits = 8;
+    image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+    image->image = t.rgba;  // row 0 at v = 0 already (bottom)
+    return true;
+  } catch (const Error& e) {
+    if (err) *err += e.what();
+    return false;
+  }
+}
+
+
+}  // namespace
+
+LoadedModel loadModel(const std::vector<unsigned char>& bytes, bool binary, const fs::path& baseDirIn, const std::string& name) {
+  Problems p(name);
+  const std::string text = jsonText(bytes, binary, p);
+  Json root;
+  try {
+    root = Json::parse(text);
+  } catch (const Json::exception& e) {  // parse errors, and number overflow (1e999)
+    p.add("", fmt::format("is not valid JSON ({})", e.what()));
+    p.throwIfAny();
+  }
+  if (!root.is_object()) p.add("", "is not a glTF JSON object");
+  p.throwIfAny();
+  const fs::path baseDir = baseDirIn.empty() ? fs::path(".") : baseDirIn;
+  checkFinite(root, "", p);
+  checkUris(root, baseDir, p);
+  checkNodeGraph(root, p);
+  checkLights(root, p);
+  p.throwIfAny();
+
+  // KHR_lights_punctual lets a spot light omit "spot" (defaults apply); tinygltf 2.7 refuses
+  // such a light ("Spot light description not found"), so the defaults are written in.
+  std::string patchedText = text;
+  std::vector<unsigned char> patchedBytes = bytes;
+  if (addSpotDefaults(root)) {
+    patchedText = root.dump();
+    if (binary) patchedBytes = replaceGlbJson(bytes, patchedText);
+  }
+
+  Confinement confinement{fs::weakly_canonical(baseDir)};
+  tinygltf::TinyGLTF loader;
+  loader.SetFsCallbacks({fileExists, expandFilePath, readWholeFile, writeWholeFile, &confinement});
+  LoadedModel loaded;
+  loader.SetImageLoader(loadImage, &loaded.encodedImages);
+  loaded.json = root;
+  std::string err, warn;
+  const bool ok = binary ? loader.LoadBinaryFromMemory(&loaded.model, &err, &warn, patchedBytes.data(),
+                                                       static_cast<unsigned int>(patchedBytes.size()), baseDir.string())
+                         : loader.LoadASCIIFromString(&loaded.model, &err, &warn, patchedText.c_str(),
+                                                      static_cast<unsigned int>(patchedText.size()), baseDir.string());
+  if (!ok || !err.empty()) {
+    std::string why = err.empty() ? "tinygltf could not load it" : err;
+    while (!why.empty() && why.back() == '\n') why.pop_back();
+    p.add("", why);
+    p.throwIfAny();
+  }
+  if (!warn.empty()) loaded.warnings.push_back(fmt::format("{}: {}", name, warn));
+  return loaded;
+}
+
+}  // namespace lightpack::gltf

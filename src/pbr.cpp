@@ -1,0 +1,90 @@
+#include "lightpack/pbr.hpp"
+
+#include "lightpack/shading.hpp"
+
+#include <glm/common.hpp>
+#include <glm/exponential.hpp>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace lightpack {
+
+namespace {
+float clamp01(float v) { return glm::clamp(v, 0.0f, 1.0f); }
+float pow5(float x) { return x * x * x * x * x; }
+}  // namespace
+
+PbrSurface untexturedSurface(const Material& m) {
+  return {m.baseColor, m.metallic, m.roughness, 1.0f, m.emissive};
+}
+
+float ggxDistribution(float NdotH, float alpha) {
+  const float a2 = alpha * alpha;
+  const float f = NdotH * NdotH * (a2 - 1.0f) + 1.0f;
+  return a2 / std::max(kPi * f * f, 1e-30f);
+}
+
+float smithVisibility(float NdotL, float NdotV, float alpha) {
+  const float a2 = alpha * alpha;
+  const float ggxV = NdotL * std::sqrt(NdotV * NdotV * (1.0f - a2) + a2);
+  const float ggxL = NdotV * std::sqrt(NdotL * NdotL * (1.0f - a2) + a2);
+  const float denominator = ggxV + ggxL;
+  return denominator > 0.0f ? 0.5f / denominator : 0.0f;
+}
+
+// Mirrors lp_pbrBrdf in shaders/lightpack/pbr.glsl.
+glm::vec3 pbrBrdf(glm::vec3 N, glm::vec3 V, glm::vec3 L, const PbrSurface& s) {
+  const glm::vec3 H = safeNormalize(L + V);
+  const float NdotL = clamp01(glm::dot(N, L));
+  const float NdotV = clamp01(glm::dot(N, V));
+  const float NdotH = clamp01(glm::dot(N, H));
+  const float VdotH = clamp01(glm::dot(V, H));
+  const float alpha = s.roughness * s.roughness;
+  const float schlick = pow5(1.0f - VdotH);
+  const float fDielectric = 0.04f + 0.96f * schlick;
+  const glm::vec3 fMetal = s.baseColor + (glm::vec3(1.0f) - s.baseColor) * schlick;
+  const float specular = smithVisibility(NdotL, NdotV, alpha) * ggxDistribution(NdotH, alpha);
+  const glm::vec3 dielectric = glm::mix(s.baseColor / kPi, glm::vec3(specular), fDielectric);
+  return glm::mix(dielectric, fMetal * specular, s.metallic);
+}
+
+glm::vec2 environmentBrdf(float roughness, float NdotV) {
+  const glm::vec4 c0{-1.0f, -0.0275f, -0.572f, 0.022f};
+  const glm::vec4 c1{1.0f, 0.0425f, 1.04f, -0.04f};
+  const glm::vec4 r = roughness * c0 + c1;
+  const float a004 = std::min(r.x * r.x, std::exp2(-9.28f * NdotV)) * r.x + r.y;
+  return glm::vec2(-1.04f, 1.04f) * a004 + glm::vec2(r.z, r.w);
+}
+
+glm::vec3 pbrAmbient(glm::vec3 ambient, const PbrSurface& s, float NdotV) {
+  const glm::vec3 f0 = glm::mix(glm::vec3(0.04f), s.baseColor, s.metallic);
+  const glm::vec2 ab = environmentBrdf(s.roughness, NdotV);
+  return ambient * s.occlusion * (s.baseColor * (1.0f - s.metallic) + f0 * ab.x + ab.y);
+}
+
+// Mirrors lp_accumulateLightsPbr (classic layout) and the clustered loop.
+glm::vec3 accumulatePbr(glm::vec3 position, glm::vec3 normal, glm::vec3 eye, const PbrSurface& surface,
+                        std::span<const PackedLight> lights, LightFalloff falloff) {
+  const glm::vec3 N = safeNormalize(normal);
+  const glm::vec3 V = safeNormalize(eye - position);
+  glm::vec3 sum(0);
+  for (const PackedLight& light : lights) {
+    glm::vec3 L;
+    const float k = lightFactor(light, position, falloff, L);
+    const float NdotL = clamp01(glm::dot(N, L));
+    sum += glm::vec3(light.color) * k * NdotL * pbrBrdf(N, V, L, surface);
+  }
+  return sum;
+}
+
+glm::vec3 shadePbr(glm::vec3 position, glm::vec3 normal, glm::vec3 eye, const PbrSurface& surface, glm::vec3 ambient,
+                   std::span<const PackedLight> lights, LightFalloff falloff) {
+  const glm::vec3 N = safeNormalize(normal);
+  const float NdotV = clamp01(glm::dot(N, safeNormalize(eye - position)));
+  return surface.emissive + pbrAmbient(ambient, surface, NdotV) +
+         accumulatePbr(position, normal, eye, surface, lights, falloff);
+}
+
+}  // namespace lightpack

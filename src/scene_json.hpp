@@ -1,0 +1,28 @@
+// Scene-format JSON fragments (docs/scene-format.md), for the code that reads or writes them
+// outside a whole scene file: glTF export keeps what glTF cannot say in a lightpack `extras`
+// object in the scene format, and glTF import reads it back with the same rules.
+#pragma once
+
+#include "json_fields.hpp"
+#include "lightpack/scene.hpp"
+
+namespace lightpack::scene_json {
+
+/// A number as the shortest decimal that reads back as the same float ("0.1", and "5", not "5.0").
+Json tidy(float value);
+/// [x, y, z] with tidy numbers.
+Json array(glm::vec3 v);
+
+/// Every field a light of its type has.
+Json light(const Light& light);
+/// Every field a material of its model has; textures only where set.
+Json material(const SceneMaterial& material);
+/// lightFalloff, exposure and toneMap where they are not the defaults.
+Json rendering(const Scene& scene);
+
+/// Reads a material object at `where` (its keys and rules as in a scene file) into `m`.
+void readMaterial(JsonFields& r, const Json& j, const std::string& where, SceneMaterial& m);
+/// Reads lightFalloff, exposure and toneMap from `object` (a scene, or an extras object).
+void readRendering(JsonFields& r, const Json& object, const std::string& where, Scene& scene);
+
+}  // namespace lightpack::scene_json

@@ -1,0 +1,378 @@
+// Reading scene files (docs/scene-format.md): strict, every problem at its JSON path, and
+// warnings for values that are valid but probably a mistake.
+#include "json_fields.hpp"
+#include "lightpack/scene_io.hpp"
+#include "scene_json.hpp"
+
+#include <fmt/format.h>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+namespace lightpack {
+
+namespace {
+
+std::string joinLines(const std::vector<std::string>& lines) {
+  std::string out;
+  for (const std::string& line : lines) out += (out.empty() ? "" : "\n") + line;
+  return out;
+}
+
+std::string vec(glm::vec3 v) { return fmt::format("({:g}, {:g}, {:g})", v.x, v.y, v.z); }
+
+// Valid, but probably not meant: angles that look like radians, colours that look like 0-255.
+void warnAboutLikelyMistakes(JsonFields& r, const std::string& where, const Light& light) {
+  if (light.color.x > 1 || light.color.y > 1 || light.color.z > 1) {
+    r.warning(where + ".color", fmt::format("{} has components above 1; colours are 0-1 (0-255? divide by 255 and "
+                                            "set intensity for brightness)", vec(light.color)));
+  }
+  if (light.type != LightType::Spot) return;
+  for (const auto& [name, angle] : {std::pair{"outerAngle", std::optional(light.outerAngle)},
+                                    std::pair{"innerAngle", light.innerAngle}}) {
+    if (angle && *angle > 0 && *angle < 2) {
+      r.warning(where + "." + name, fmt::format("{:g}° is a very narrow cone; angles are degrees (radians? {:g} rad = "
+                                                "{:.3g}°)", *angle, *angle, *angle * 180 / 3.14159265));
+    }
+  }
+}
+
+void readCamera(JsonFields& r, const Json& j, Camera& camera) {
+  const std::string where = "camera";
+  if (!r.isObject(j, where)) return;
+  std::string type = "perspective";
+  r.text(j, where, "type", type);
+  if (type == "perspective") {
+    camera.type = Camera::Type::Perspective;
+    r.onlyKeys(j, where, "a perspective camera", {"type", "position", "target", "up", "fovY", "near", "far"},
+               {{"height", "perspective cameras take fovY; orthographic ones take height"}});
+  } else if (type == "orthographic") {
+    camera.type = Camera::Type::Orthographic;
+    r.onlyKeys(j, where, "an orthographic camera", {"type", "position", "target", "up", "height", "near", "far"},
+               {{"fovY", "orthographic cameras take height; perspective ones take fovY"}});
+  } else {
+    r.problem("camera.type", fmt::format("\"{}\" must be \"perspective\" or \"orthographic\"", type));
+  }
+  r.vec3(j, where, "position", camera.position);
+  r.vec3(j, where, "target", camera.target);
+  r.vec3(j, where, "up", camera.up);
+  r.scalar(j, where, "fovY", camera.fovY);
+  r.scalar(j, where, "height", camera.height);
+  r.scalar(j, where, "near", camera.near);
+  r.scalar(j, where, "far", camera.far);
+  for (const Problem& p : validate(camera)) r.problem("camera." + p.field, p.detail);
+}
+
+constexpr const char* kNotAPointLight = "point lights have no direction or cone; use a spot light";
+constexpr const char* kNotADirectional = "directional lights have no position or cone; use a point or spot light";
+
+// The light's type, and the keys a light of that type takes; false (reported) when it has none.
+bool readLightType(JsonFields& r, const Json& j, const std::string& where, Light& light) {
+  const auto typeIt = j.find("type");
+  if (typeIt == j.end()) {
+    r.problem(where, "has no type (\"directional\", \"point\" or \"spot\")");
+    return false;
+  }
+  const auto type = r.readString(*typeIt, where + ".type");
+  if (!type) return false;
+  if (*type == "directional") {
+    light = Light::directional({0, -1, 0});
+    // attenuation and range are read so that validation can say why they do not apply.
+    r.onlyKeys(j, where, "a directional light", {"type", "direction", "color", "intensity", "attenuation", "range"},
+               {{"position", kNotADirectional}, {"outerAngle", kNotADirectional}, {"innerAngle", kNotADirectional}});
+  } else if (*type == "point") {
+    light = Light::point({0, 0, 0});
+    r.onlyKeys(j, where, "a point light", {"type", "position", "color", "intensity", "attenuation", "range"},
+               {{"direction", kNotAPointLight}, {"outerAngle", kNotAPointLight}, {"innerAngle", kNotAPointLight}});
+  } else if (*type == "spot") {
+    light = Light::spot({0, 0, 0}, {0, -1, 0});
+    r.onlyKeys(j, where, "a spot light", {"type", "position", "direction", "color", "intensity", "attenuation", "range",
+                                          "outerAngle", "innerAngle"});
+  } else {
+    r.problem(where + ".type", fmt::format("\"{}\" must be \"directional\", \"point\" or \"spot\"", *type));
+    return false;
+  }
+  const bool needsPosition = light.type != LightType::Directional;
+  const bool needsDirection = light.type != LightType::Point;
+  if (needsPosition && !j.contains("position")) r.problem(where, fmt::format("({} light) has no position", *type));
+  if (needsDirection && !j.contains("direction")) r.problem(where, fmt::format("({} light) has no direction", *type));
+  if (light.type == LightType::Spot && !j.contains("outerAngle")) r.problem(where, "(spot light) has no outerAngle");
+  return true;
+}
+
+void readLight(JsonFields& r, const Json& j, const std::string& where, LightFalloff falloff, std::vector<Light>& lights) {
+  if (!r.isObject(j, where)) return;
+  Light light;
+  if (!readLightType(r, j, where, light)) return;
+  const std::size_t before = r.problems().size();
+  r.vec3(j, where, "position", light.position);
+  r.vec3(j, where, "direction", light.direction);
+  r.vec3(j, where, "color", light.color);
+  r.scalar(j, where, "intensity", light.intensity);
+  glm::vec3 attenuation{1, 0, 0};
+  r.vec3(j, where, "attenuation", attenuation);
+  light.attenuation = {attenuation.x, attenuation.y, attenuation.z};
+  r.optional(j, where, "range", light.range, &JsonFields::readNumber);
+  r.scalar(j, where, "outerAngle", light.outerAngle);
+  r.optional(j, where, "innerAngle", light.innerAngle, &JsonFields::readNumber);
+  if (r.problems().size() == before) {
+    for (const Problem& p : validate(light, falloff)) r.problem(where + "." + p.field, p.detail);
+    warnAboutLikelyMistakes(r, where, light);
+  }
+  lights.push_back(light);
+}
+
+void readMatrix(JsonFields& r, const Json& j, const std::string& where, SceneObject& o) {
+  const auto it = j.find("matrix");
+  if (it == j.end()) return;
+  if (j.contains("position") || j.contains("rotation") || j.contains("scale")) {
+    r.problem(where + ".matrix", "replaces position, rotation and scale; give one or the other");
+  }
+  if (!it->is_array() || it->size() != 16) {
+    r.problem(where + ".matrix", "must be an array of 16 numbers (column-major)");
+    return;
+  }
+  glm::mat4 m(1);
+  bool ok = true;
+  for (int i = 0; i < 16; ++i) {
+    const auto v = r.readNumber((*it)[static_cast<std::size_t>(i)], fmt::format("{}.matrix[{}]", where, i));
+    if (v) m[i / 4][i % 4] = *v; else ok = false;
+  }
+  if (ok) o.matrix = m;
+}
+
+void readObject(JsonFields& r, const Json& j, const std::string& where, SceneObject& o) {
+  if (!r.isObject(j, where)) return;
+  r.onlyKeys(j, where, "an object", {"mesh", "material", "position", "rotation", "scale", "matrix"});
+  if (!j.contains("mesh")) r.problem(where, "has no mesh (\"plane\", \"cube\", \"sphere\" or a file)");
+  r.text(j, where, "mesh", o.mesh);
+  r.text(j, where, "material", o.material);
+  r.vec3(j, where, "position", o.position);
+  r.vec3(j, where, "rotation", o.rotation);
+  r.vec3(j, where, "scale", o.scale);
+  readMatrix(r, j, where, o);
+  // The normal matrix is the inverse transpose of the upper 3x3: it must exist.
+  const float det = glm::determinant(glm::mat3(o.worldMatrix()));
+  if (!std::isfinite(det) || std::abs(det) < 1e-12f) {
+    r.problem(where + (o.matrix ? ".matrix" : ".scale"), "makes the object flat (its 3x3 part is singular)");
+  }
+}
+
+// A built-in mesh name in the wrong case ("Sphere") is a file name nobody meant.
+void checkMeshName(JsonFields& r, const std::string& mesh, const std::string& where, const std::filesystem::path& baseDir) {
+  if (mesh.empty() || isBuiltinMesh(mesh)) return;
+  for (const std::string& builtin : builtinMeshNames()) {
+    std::string lower = mesh;
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (lower == builtin) {
+      r.problem(where, fmt::format("\"{}\" is not a built-in mesh or a file; did you mean \"{}\"?", mesh, builtin));
+      return;
+    }
+  }
+  try {
+    resolveInside(baseDir, mesh, where);
+  } catch (const Error& e) {
+    r.problem("", e.what());
+  }
+}
+
+void checkTexturePaths(JsonFields& r, const SceneMaterial& m, const std::string& where, const std::filesystem::path& baseDir) {
+  for (const auto& [key, path] : texturePaths(m)) {
+    if (path->empty()) continue;
+    try {
+      resolveInside(baseDir, *path, where + "." + key);
+    } catch (const Error& e) {
+      r.problem("", e.what());
+    }
+  }
+}
+
+std::pair<int, int> lineAndColumn(std::string_view text, std::size_t byte) {
+  int line = 1, column = 1;
+  for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') ++line, column = 1; else ++column;
+  }
+  return {line, column};
+}
+
+Json parseJson(std::string_view text, std::string_view fileName) {
+  try {
+    return Json::parse(text.begin(), text.end());
+  } catch (const Json::out_of_range& e) {  // number overflow while parsing (1e999)
+    std::string message = e.what();
+    message = message.substr(message.find(']') + 2);
+    throw SceneError({fmt::format("{}: {}", fileName, message)});
+  } catch (const Json::parse_error& e) {
+    const auto [line, column] = lineAndColumn(text, e.byte);
+    std::string message = e.what();
+    if (const auto colon = message.find(": ", message.find("parse error")); colon != std::string::npos) {
+      message = message.substr(colon + 2);
+    }
+    throw SceneError({fmt::format("{}:{}:{}: {}", fileName, line, column, message)});
+  }
+}
+
+void readMaterials(JsonFields& r, const Json& root, Scene& scene) {
+  const auto it = root.find("materials");
+  if (it == root.end() || !r.isObject(*it, "materials")) return;
+  for (const auto& [name, value] : it->items()) {
+    SceneMaterial material;
+    const std::string where = "materials." + name;
+    scene_json::readMaterial(r, value, where, material);
+    checkTexturePaths(r, material, where, scene.baseDir);
+    scene.materials[name] = material;
+  }
+}
+
+void readObjects(JsonFields& r, const Json& root, Scene& scene) {
+  const auto it = root.find("objects");
+  if (it == root.end()) return;
+  if (!it->is_array()) {
+    r.problem("objects", fmt::format("must be an array, not {}", jsonTypeName(*it)));
+    return;
+  }
+  for (std::size_t i = 0; i < it->size(); ++i) {
+    SceneObject object;
+    const std::string where = fmt::format("objects[{}]", i);
+    readObject(r, (*it)[i], where, object);
+    if (!object.material.empty() && !scene.materials.contains(object.material)) {
+      r.problem(where + ".material", fmt::format("\"{}\" is not in materials", object.material));
+    }
+    checkMeshName(r, object.mesh, where + ".mesh", scene.baseDir);
+    scene.objects.push_back(object);
+  }
+}
+
+}  // namespace
+
+namespace scene_json {
+
+namespace {
+constexpr const char* kPbrOnly = "it belongs to \"model\": \"pbr\" materials";
+constexpr const char* kBlinnPhongOnly = "specular and shininess are Blinn-Phong's; pbr materials take metallic and roughness";
+}  // namespace
+
+void readMaterial(JsonFields& r, const Json& j, const std::string& where, SceneMaterial& m) {
+  if (!r.isObject(j, where)) return;
+  std::string model = "blinn-phong";
+  r.text(j, where, "model", model);
+  Material& mat = m.material;
+  if (model == "pbr") {
+    mat.model = ShadingModel::Pbr;
+    r.onlyKeys(j, where, "a pbr material", {"model", "baseColor", "texture", "metallic", "roughness",
+               "metallicRoughnessTexture", "emissive", "emissiveTexture", "normalTexture", "normalScale",
+               "occlusionTexture", "occlusionStrength"}, {{"specular", kBlinnPhongOnly}, {"shininess", kBlinnPhongOnly}});
+  } else if (model == "blinn-phong") {
+    mat.model = ShadingModel::BlinnPhong;
+    r.onlyKeys(j, where, "a blinn-phong material", {"model", "baseColor", "texture", "specular", "shininess"},
+               {{"metallic", kPbrOnly}, {"roughness", kPbrOnly}, {"metallicRoughnessTexture", kPbrOnly},
+                {"emissive", kPbrOnly}, {"emissiveTexture", kPbrOnly}, {"normalTexture", kPbrOnly},
+                {"normalScale", kPbrOnly}, {"occlusionTexture", kPbrOnly}, {"occlusionStrength", kPbrOnly}});
+  } else {
+    r.problem(where + ".model", fmt::format("\"{}\" must be \"blinn-phong\" or \"pbr\"", model));
+  }
+  r.vec3(j, where, "baseColor", mat.baseColor);
+  r.vec3(j, where, "specular", mat.specularColor);
+  r.scalar(j, where, "shininess", mat.shininess);
+  r.scalar(j, where, "metallic", mat.metallic);
+  r.scalar(j, where, "roughness", mat.roughness);
+  r.vec3(j, where, "emissive", mat.emissive);
+  r.scalar(j, where, "normalScale", mat.normalScale);
+  r.scalar(j, where, "occlusionStrength", mat.occlusionStrength);
+  r.text(j, where, "texture", m.texture);
+  r.text(j, where, "metallicRoughnessTexture", m.metallicRoughnessTexture);
+  r.text(j, where, "emissiveTexture", m.emissiveTexture);
+  r.text(j, where, "normalTexture", m.normalTexture);
+  r.text(j, where, "occlusionTexture", m.occlusionTexture);
+  for (const Problem& p : validate(mat)) r.problem(where + "." + p.field, p.detail);
+}
+
+// lightFalloff, exposure, toneMap: how lights fall off and how 8-bit output is made.
+void readRendering(JsonFields& r, const Json& object, const std::string& where, Scene& scene) {
+  std::string falloff = toString(scene.lightFalloff), toneMap = toString(scene.toneMap);
+  r.text(object, where, "lightFalloff", falloff);
+  if (falloff == "gltf") scene.lightFalloff = LightFalloff::Gltf;
+  else if (falloff == "lecture") scene.lightFalloff = LightFalloff::Lecture;
+  else r.problem(JsonFields::join(where, "lightFalloff"), fmt::format("\"{}\" must be \"lecture\" or \"gltf\"", falloff));
+  r.scalar(object, where, "exposure", scene.exposure);
+  r.text(object, where, "toneMap", toneMap);
+  if (const auto mapper = toneMapperFor(toneMap)) scene.toneMap = *mapper;
+  else r.problem(JsonFields::join(where, "toneMap"), fmt::format("\"{}\" must be \"none\", \"pbr-neutral\" or \"aces\"", toneMap));
+}
+
+}  // namespace scene_json
+
+SceneError::SceneError(std::vector<std::string> problems)
+    : Error(joinLines(problems)), problems_(std::move(problems)) {}
+
+std::filesystem::path resolveInside(const std::filesystem::path& baseDir, const std::string& relative,
+                                    const std::string& where) {
+  namespace fs = std::filesystem;
+  static const std::regex scheme(R"(^[A-Za-z][A-Za-z0-9+.\-]*:)");
+  if (relative.empty()) throw Error(fmt::format("{} is empty", where));
+  if (std::regex_search(relative, scheme)) {
+    throw Error(fmt::format("{} \"{}\" is a URI; only paths relative to the scene's folder are allowed", where, relative));
+  }
+  const fs::path path(relative);
+  if (path.is_absolute() || relative.front() == '/' || relative.front() == '\\') {
+    throw Error(fmt::format("{} \"{}\" is absolute; paths must be relative to the scene's folder", where, relative));
+  }
+  const fs::path normal = path.lexically_normal();
+  if (!normal.empty() && *normal.begin() == "..") {
+    throw Error(fmt::format("{} \"{}\" leaves the scene's folder", where, relative));
+  }
+  // Symbolic links may still point outside: compare the canonical forms where they exist.
+  std::error_code ec;
+  const fs::path base = fs::weakly_canonical(baseDir.empty() ? fs::path(".") : baseDir, ec);
+  const fs::path full = fs::weakly_canonical(base / normal, ec);
+  const auto [b, f] = std::mismatch(base.begin(), base.end(), full.begin(), full.end());
+  if (b != base.end()) throw Error(fmt::format("{} \"{}\" leads outside the scene's folder", where, relative));
+  return baseDir / normal;  // as the user wrote it, for messages
+}
+
+Scene parseScene(std::string_view text, const std::filesystem::path& baseDir, std::string_view fileName,
+                 std::vector<std::string>* warnings) {
+  const Json root = parseJson(text, fileName);
+  if (!root.is_object()) throw SceneError({fmt::format("{}: the scene must be a JSON object", fileName)});
+  JsonFields r{std::string(fileName)};
+  Scene scene;
+  scene.baseDir = baseDir;
+  r.onlyKeys(root, "", "a scene", {"camera", "ambient", "lightFalloff", "exposure", "toneMap", "lights", "materials",
+                                   "objects"});
+  scene_json::readRendering(r, root, "", scene);
+  if (const auto it = root.find("camera"); it != root.end()) readCamera(r, *it, scene.camera);
+  r.vec3(root, "", "ambient", scene.ambient);
+  if (scene.ambient.x < 0 || scene.ambient.y < 0 || scene.ambient.z < 0) r.problem("ambient", "has a negative component");
+  if (const auto it = root.find("lights"); it != root.end()) {
+    if (!it->is_array()) r.problem("lights", fmt::format("must be an array, not {}", jsonTypeName(*it)));
+    else for (std::size_t i = 0; i < it->size(); ++i) readLight(r, (*it)[i], fmt::format("lights[{}]", i), scene.lightFalloff, scene.lights);
+  }
+  readMaterials(r, root, scene);
+  readObjects(r, root, scene);
+  r.problems().throwIfAny();
+  if (warnings) warnings->insert(warnings->end(), r.warnings().begin(), r.warnings().end());
+  return scene;
+}
+
+Scene loadScene(const std::filesystem::path& path, std::vector<std::string>* warnings) {
+  namespace fs = std::filesystem;
+  const std::string name = path.string();
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
+    throw SceneError({fmt::format("{}: {}", name, fs::exists(path, ec) ? "is not a file" : "no such file")});
+  }
+  if (fs::file_size(path, ec) > kMaxSceneFileBytes) {
+    throw SceneError({fmt::format("{}: larger than {} MiB; not a scene file", name, kMaxSceneFileBytes >> 20)});
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw SceneError({fmt::format("{}: cannot read", name)});
+  return parseScene(text.str(), path.parent_path(), name, warnings);
+}
+
+}  // namespace lightpack
