@@ -1,12 +1,15 @@
 #version 330 core
-// Shows a linear RGBA32F image: clamp to [0, 1], then the sRGB transfer function (IEC 61966-2-1)
-// for an 8-bit window, the same encoding `lightpack render` uses for PNG files.
+// Shows a linear RGBA32F image on an 8-bit window: exposure and tone mapping, clamp to [0, 1],
+// then the sRGB transfer function (IEC 61966-2-1): the same as `lightpack render` does for PNG.
 // LP_HEAT_MAP: the image holds light counts in R; show them on lp_heatMap's ramp.
 // LP_LINEAR_OUTPUT: write linear values (into a float target that an image file encodes later).
 #include "lightpack/heat_map.glsl"
+#include "lightpack/tone_mapping.glsl"
 
 uniform sampler2D image;
 uniform float heatMax;
+uniform float exposure;
+uniform int toneMapper;
 in vec2 v_uv;
 out vec4 color;
 
@@ -14,7 +17,7 @@ void main() {
 #ifdef LP_HEAT_MAP
   vec3 c = lp_heatMap(texture(image, v_uv).r, heatMax);
 #else
-  vec3 c = clamp(texture(image, v_uv).rgb, 0.0, 1.0);
+  vec3 c = clamp(lp_toneMap(texture(image, v_uv).rgb, exposure, toneMapper), 0.0, 1.0);
 #endif
 #ifdef LP_LINEAR_OUTPUT
   color = vec4(c, 1.0);

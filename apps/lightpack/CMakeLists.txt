@@ -7,10 +7,12 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(lightpack_ui STATIC
   ui/tool_window.cpp
   ui/plot.cpp
+  ui/show_options.cpp
   explore/attenuation_explorer.cpp
   explore/spotlight_explorer.cpp
   explore/explorer_frame.cpp
   view/viewer.cpp
+  view/viewer_panels.cpp
 )
 target_include_directories(lightpack_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lightpack_ui PUBLIC lightpack::gl CLI11::CLI11 PkgConfig::IMGUI glfw

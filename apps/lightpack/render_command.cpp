@@ -1,5 +1,6 @@
 // lightpack render SCENE -o OUT.png|OUT.exr|OUT.pfm [--size WxH] [--renderer ...] [--debug light-count]
 #include "cli.hpp"
+#include "ui/show_options.hpp"
 
 #include "lightpack/error.hpp"
 #include "lightpack/gl/context.hpp"
@@ -7,6 +8,7 @@
 #include "lightpack/image_io.hpp"
 #include "lightpack/scene_assets.hpp"
 #include "lightpack/scene_io.hpp"
+#include "lightpack/tone_mapping.hpp"
 
 #include <epoxy/gl.h>
 #include <fmt/format.h>
@@ -24,6 +26,7 @@ struct RenderArgs {
   std::string size = "1280x720";
   std::string renderer = "auto";
   std::string debug;
+  ui::ShowOptions show;
 };
 }  // namespace
 
@@ -39,6 +42,7 @@ std::function<int()> addRender(CLI::App& app) {
                       "light-count: a heat map of the lights each pixel evaluates (.pfm/.exr: R = evaluated, "
                       "G = lights that add something)")
       ->check(CLI::IsMember({"light-count"}));
+  ui::addShowOptions(*command, args->show);
 
   return [args]() {
     const glm::ivec2 size = parseSize(args->size);
@@ -48,13 +52,10 @@ std::function<int()> addRender(CLI::App& app) {
       throw UsageError(e.what());
     }
     const auto start = std::chrono::steady_clock::now();
-    const LoadedScene loaded = loadSceneFile(args->scene);
-    for (const std::string& warning : loaded.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+    LoadedScene loaded = ui::loadToShow(args->scene, args->show);
+    if (args->debug.empty()) ui::lightWithDefaultRig(loaded.scene, args->show, args->scene, "lightpack render");
     const Scene& scene = loaded.scene;
     const SceneAssets& assets = loaded.assets;
-    if (scene.lights.empty() && scene.ambient == glm::vec3(0) && args->debug.empty()) {
-      std::fprintf(stderr, "warning: %s has no lights and no ambient light: the image will be black\n", args->scene.c_str());
-    }
     const gl::RendererKind kind = gl::rendererKindFor(args->renderer, scene.lights.size());
 
     const auto context = gl::createHeadlessContext();
@@ -84,6 +85,8 @@ std::function<int()> addRender(CLI::App& app) {
       std::printf("light count: at most %g lights evaluated per pixel\n", static_cast<double>(most));
     } else {
       image = renderer->render(scene.camera, size);
+      // 8-bit output is exposed and tone-mapped; EXR and PFM keep the shader's linear values.
+      if (imageFormatFor(args->output) == ImageFormat::Png) image = toneMapped(image, scene.exposure, scene.toneMap);
     }
     writeImage(args->output, image);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

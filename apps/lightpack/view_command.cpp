@@ -1,6 +1,7 @@
 // lightpack view SCENE: orbit camera, edit every light live, save back.
 #include "cli.hpp"
 #include "explore/explorers.hpp"
+#include "ui/show_options.hpp"
 
 #include <memory>
 
@@ -12,7 +13,9 @@ struct ViewArgs {
   std::string renderer = "auto";
   std::string saveAs;
   bool save = false;
+  int select = -1;
   ui::ScriptOptions script;
+  ui::ShowOptions show;
 };
 }  // namespace
 
@@ -24,7 +27,12 @@ std::function<int()> addView(CLI::App& app) {
   command->add_flag("--save", args->save, "Save the lights back to SCENE when the window closes (for scripts)");
   command->add_option("--save-as", args->saveAs, "Save the edited scene to this file when the window closes");
   ui::addScriptOptions(*command, args->script, /*plots=*/false);
-  return [args]() { return explore::runViewer(args->scene, args->renderer, args->script, args->saveAs, args->save); };
+  command->add_option("--select", args->select, "Start with light N selected (its editor open)")->check(CLI::NonNegativeNumber);
+  ui::addShowOptions(*command, args->show);
+  return [args]() {
+    return explore::runViewer({args->scene, args->renderer, args->saveAs, args->save, args->select, args->show},
+                              args->script);
+  };
 }
 
 }  // namespace lightpack::cli

@@ -11,7 +11,12 @@ Program& compiled(std::optional<Program>& program, std::vector<std::pair<std::st
 }
 }  // namespace
 
-void ImagePresenter::drawImage(GLuint texture, glm::ivec4 rect) { draw(compiled(image_, {}), texture, rect); }
+void ImagePresenter::drawImage(GLuint texture, glm::ivec4 rect, float exposureEV, ToneMapper mapper) {
+  Program& program = compiled(image_, {});
+  program.setUniform("exposure", exposureEV);
+  program.setUniform("toneMapper", static_cast<int>(mapper));  // the order of lp_toneMap's mappers
+  draw(program, texture, rect);
+}
 
 void ImagePresenter::drawHeatMap(GLuint counts, glm::ivec4 rect, float maxCount, bool linear) {
   Program& program = linear ? compiled(linearHeatMap_, {{"LP_HEAT_MAP", "1"}, {"LP_LINEAR_OUTPUT", "1"}})

@@ -12,6 +12,7 @@ namespace lightpack::gl {
 class RendererBase : public Renderer {
  public:
   void setAmbient(glm::vec3 ambient) override { ambient_ = ambient; }
+  void setMaterials(const std::map<std::string, SceneMaterial>& materials) override { geometry_.setMaterials(materials); }
   void draw(const Camera& camera, glm::ivec2 viewport) override { drawFrame(camera, viewport, false); }
   void drawLightCounts(const Camera& camera, glm::ivec2 viewport) override { drawFrame(camera, viewport, true); }
   const FrameStats& stats() const override { return stats_; }

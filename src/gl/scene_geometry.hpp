@@ -37,6 +37,8 @@ class SceneGeometry {
   /// `target`, setting its per-object uniforms. Depth test on; back faces culled on closed
   /// meshes. Restores cull and depth state.
   void draw(GeometryProgram& target, int textureUnit = 0) const;
+  /// Replaces the materials' factors (textures are kept: they are uploaded once).
+  void setMaterials(const std::map<std::string, SceneMaterial>& materials) { materials_ = materials; }
 
  private:
   struct GpuMesh {

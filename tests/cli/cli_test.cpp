@@ -203,12 +203,25 @@ TEST(Cli, RendersAndValidatesGltfFiles) {
   EXPECT_EQ(lightpack({"convert", "examples/sun.json", (dir / "sun.obj").string()}).exitCode, 2);
 }
 
-TEST(Cli, WarnsWhenTheImageWillBeBlack) {
+float brightestChannel(const fs::path& png) {
+  const Image image = readPng8(png);
+  float brightest = 0;
+  for (std::size_t i = 0; i < image.rgba.size(); ++i) brightest = std::max(brightest, i % 4 == 3 ? 0 : image.rgba[i]);
+  return brightest;
+}
+
+TEST(Cli, UnlitScenesGetTheDefaultRigAndSaySo) {
   const fs::path dir = freshDir("black");
   std::ofstream(dir / "dark.json") << R"({ "objects": [ { "mesh": "cube" } ] })";
-  const RunResult run = lightpack({"render", (dir / "dark.json").string(), "-o", (dir / "dark.png").string(), "--size", "32x32"});
-  EXPECT_EQ(run.exitCode, 0) << run.output;
-  EXPECT_NE(run.output.find("no lights and no ambient light: the image will be black"), std::string::npos) << run.output;
+  const RunResult lit = lightpack({"render", (dir / "dark.json").string(), "-o", (dir / "lit.png").string(), "--size", "32x32"});
+  EXPECT_EQ(lit.exitCode, 0) << lit.output;
+  EXPECT_NE(lit.output.find("has no lights; lit by the default rig"), std::string::npos) << lit.output;
+  EXPECT_GT(brightestChannel(dir / "lit.png"), 0.3f);
+  const RunResult dark = lightpack({"render", (dir / "dark.json").string(), "-o", (dir / "dark.png").string(), "--size",
+                                    "32x32", "--no-default-lights"});
+  EXPECT_EQ(dark.exitCode, 0) << dark.output;
+  EXPECT_NE(dark.output.find("no lights and no ambient light: the image will be black"), std::string::npos) << dark.output;
+  EXPECT_EQ(brightestChannel(dir / "dark.png"), 0.0f);
 }
 
 TEST(Cli, InfoReportsTheContext) {

@@ -196,12 +196,19 @@ TEST(Tools, ViewerRefusesAnInvalidEditWithItsMessage) {
   const fs::path dir = copyFourLights("viewer-invalid");
   const std::string before = readBytes(dir / "scene.json");
   const RunResult run = tool({"view", "scene.json", "--frames", "1", "--set", "lights[0].intensity=-1", "--save"}, dir);
-  EXPECT_EQ(run.exitCode, 1) << run.output;
-  EXPECT_NE(run.output.find("lights[0].intensity -1 is negative"), std::string::npos) << run.output;
+  EXPECT_EQ(run.exitCode, 1) << run.output;  // a value that breaks a rule: bad input
+  EXPECT_NE(run.output.find("lightpack view: --set lights[0].intensity=-1: lights[0].intensity -1 is negative"),
+            std::string::npos) << run.output;
   EXPECT_EQ(readBytes(dir / "scene.json"), before);
+  // A name the scene does not have: a usage error, as the explorers' unknown controls are.
   const RunResult unknown = tool({"view", "scene.json", "--frames", "1", "--set", "lights[9].intensity=1"}, dir);
-  EXPECT_EQ(unknown.exitCode, 1) << unknown.output;
-  EXPECT_NE(unknown.output.find("lights has no element 9"), std::string::npos) << unknown.output;
+  EXPECT_EQ(unknown.exitCode, 2) << unknown.output;
+  EXPECT_NE(unknown.output.find("lightpack view: --set lights[9].intensity: lights has no element 9"), std::string::npos)
+      << unknown.output;
+  const RunResult bogus = tool({"view", "scene.json", "--frames", "1", "--set", "bogus=1"}, dir);
+  EXPECT_EQ(bogus.exitCode, 2) << bogus.output;
+  EXPECT_NE(bogus.output.find("lightpack view: --set bogus: bogus is an unknown key; a scene takes camera"),
+            std::string::npos) << bogus.output;
 }
 
 TEST(Tools, ViewerNeverLosesChangesSilently) {

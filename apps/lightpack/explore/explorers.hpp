@@ -1,6 +1,7 @@
 // The lecture's two interactive tools and the scene viewer.
 #pragma once
 
+#include "ui/show_options.hpp"
 #include "ui/tool_window.hpp"
 
 #include <memory>
@@ -34,7 +35,15 @@ void showIfValid(const Light& candidate, Light& shown);
 
 int runAttenuationExplorer(const ui::ScriptOptions& script);
 int runSpotlightExplorer(const ui::ScriptOptions& script);
-int runViewer(const std::string& scenePath, const std::string& renderer, const ui::ScriptOptions& script,
-              const std::string& saveAs, bool save);
+/// What `lightpack view` was asked to do.
+struct ViewerOptions {
+  std::string scene;             ///< the scene or glTF file
+  std::string renderer = "auto"; ///< a renderer name or "auto"
+  std::string saveAs;            ///< --save-as: save the edited scene here when the window closes
+  bool save = false;             ///< --save: save back to `scene` when the window closes
+  int select = -1;               ///< --select N: light N starts selected (its editor open)
+  ui::ShowOptions show;
+};
+int runViewer(const ViewerOptions& options, const ui::ScriptOptions& script);
 
 }  // namespace lightpack::explore

@@ -135,10 +135,10 @@ gl::Framebuffer& SceneView::target(glm::ivec4 rect) {
   return *target_;
 }
 
-void SceneView::draw(gl::Renderer& renderer, const Camera& camera, glm::ivec4 rect) {
+void SceneView::draw(gl::Renderer& renderer, const Camera& camera, glm::ivec4 rect, float exposureEV, ToneMapper mapper) {
   renderer.draw(camera, target(rect).size());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  presenter_.drawImage(target_->colorTexture(), rect);
+  presenter_.drawImage(target_->colorTexture(), rect, exposureEV, mapper);
 }
 
 void SceneView::drawLightCounts(gl::Renderer& renderer, const Camera& camera, glm::ivec4 rect, float maxCount) {

@@ -69,7 +69,9 @@ class ToolWindow {
 /// pixels, origin bottom-left), clamped and sRGB-encoded like a PNG from `lightpack render`.
 class SceneView {
  public:
-  void draw(gl::Renderer& renderer, const Camera& camera, glm::ivec4 rect);
+  /// The renderer's picture, exposed by 2^exposureEV and tone-mapped as a PNG would be.
+  void draw(gl::Renderer& renderer, const Camera& camera, glm::ivec4 rect, float exposureEV = 0,
+            ToneMapper mapper = ToneMapper::None);
   /// The light-count debug view as a heat map: black 0, red `maxCount` lights or more.
   void drawLightCounts(gl::Renderer& renderer, const Camera& camera, glm::ivec4 rect, float maxCount);
 

@@ -4,6 +4,7 @@
 
 #include "lightpack/gl/objects.hpp"
 #include "lightpack/gl/program.hpp"
+#include "lightpack/tone_mapping.hpp"
 
 #include <glm/vec4.hpp>
 
@@ -16,8 +17,9 @@ class ImagePresenter {
   ImagePresenter() = default;
 
   /// Draws the linear RGBA `texture` into `rect` (x, y, width, height, origin bottom-left) of
-  /// the bound framebuffer: clamped to [0, 1] and sRGB-encoded, as a PNG from lightpack render.
-  void drawImage(GLuint texture, glm::ivec4 rect);
+  /// the bound framebuffer: scaled by 2^exposureEV, tone-mapped, clamped to [0, 1] and
+  /// sRGB-encoded, as a PNG from lightpack render.
+  void drawImage(GLuint texture, glm::ivec4 rect, float exposureEV = 0, ToneMapper mapper = ToneMapper::None);
   /// The heat map of a light-count texture (R = lights evaluated) into `rect`, on the ramp of
   /// shaders/lightpack/heat_map.glsl: sRGB-encoded for a window, or `linear` for a float target.
   void drawHeatMap(GLuint counts, glm::ivec4 rect, float maxCount, bool linear = false);

@@ -15,6 +15,7 @@
 #include <glm/vec2.hpp>
 
 #include <array>
+#include <map>
 #include <memory>
 #include <span>
 #include <string>
@@ -48,6 +49,8 @@ class Renderer {
   /// Replaces the lights (validated; throws lightpack::Error naming the light or the limit).
   virtual void setLights(std::span<const Light> lights) = 0;
   virtual void setAmbient(glm::vec3 ambient) = 0;
+  /// Replaces the factors of the scene's materials (by name); their textures stay as loaded.
+  virtual void setMaterials(const std::map<std::string, SceneMaterial>& materials) = 0;
 
   /// Draws into the bound framebuffer's `viewport` (clears colour and depth first).
   virtual void draw(const Camera& camera, glm::ivec2 viewport) = 0;

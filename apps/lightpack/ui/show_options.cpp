@@ -1,0 +1,45 @@
+#include "ui/show_options.hpp"
+
+#include "lightpack/tone_mapping.hpp"
+
+#include <cstdio>
+
+namespace lightpack::ui {
+
+void addShowOptions(CLI::App& command, ShowOptions& options) {
+  command.add_option("--exposure", options.exposure, "EV: 8-bit output is scaled by 2^EV (default: the scene's, 0)");
+  command.add_option("--tone-map", options.toneMap, "none, pbr-neutral or aces, for 8-bit output (default: the scene's, none)")
+      ->check(CLI::IsMember({"none", "pbr-neutral", "aces"}));
+  command.add_option("--shading", options.shading,
+                     "glTF materials as pbr (exactly, the default) or blinn-phong (mapped onto the lecture's model)")
+      ->check(CLI::IsMember({"pbr", "blinn-phong"}))
+      ->capture_default_str();
+  command.add_flag("--no-default-lights", options.noDefaultLights,
+                   "Keep a scene with no lights dark instead of lighting it with the default rig");
+}
+
+LoadedScene loadToShow(const std::string& path, const ShowOptions& options) {
+  SceneLoadOptions load;
+  load.gltfShading = options.shading == "blinn-phong" ? ShadingModel::BlinnPhong : ShadingModel::Pbr;
+  LoadedScene loaded = loadSceneFile(path, load);
+  for (const std::string& warning : loaded.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
+  Scene& scene = loaded.scene;
+  if (options.exposure) scene.exposure = *options.exposure;
+  if (options.toneMap) scene.toneMap = *toneMapperFor(*options.toneMap);
+  return loaded;
+}
+
+bool lightWithDefaultRig(Scene& scene, const ShowOptions& options, const std::string& path, const std::string& who) {
+  if (!isUnlit(scene)) return false;
+  if (options.noDefaultLights) {
+    std::fprintf(stderr, "%s: %s has no lights and no ambient light: the image will be black\n", who.c_str(),
+                 path.c_str());
+    return false;
+  }
+  addDefaultLights(scene);
+  std::fprintf(stderr, "%s: %s has no lights; lit by the default rig, a key and a fill light "
+               "(--no-default-lights keeps it dark)\n", who.c_str(), path.c_str());
+  return true;
+}
+
+}  // namespace lightpack::ui

@@ -1,0 +1,33 @@
+// How `render` and `view` show a scene beyond what its file says: the glTF materials' model,
+// exposure and tone mapping for 8-bit output, and the default rig for a scene with no light.
+#pragma once
+
+#include "lightpack/scene_assets.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+
+namespace lightpack::ui {
+
+struct ShowOptions {
+  std::optional<float> exposure;        ///< --exposure EV; unset: the scene's
+  std::optional<std::string> toneMap;   ///< --tone-map NAME; unset: the scene's
+  std::string shading = "pbr";          ///< --shading: how glTF materials import
+  bool noDefaultLights = false;         ///< --no-default-lights
+};
+
+/// --exposure, --tone-map, --shading, --no-default-lights.
+void addShowOptions(CLI::App& command, ShowOptions& options);
+
+/// Loads `path` (a scene or glTF file) as `options` say (glTF shading, exposure, tone mapper),
+/// printing its warnings.
+LoadedScene loadToShow(const std::string& path, const ShowOptions& options);
+
+/// For an unlit scene: adds the default rig (docs/scene-format.md#default-lights) unless
+/// --no-default-lights, and says so in one line on standard error ("<who>: <file> has no
+/// lights; ..."). True when it added the rig.
+bool lightWithDefaultRig(Scene& scene, const ShowOptions& options, const std::string& path, const std::string& who);
+
+}  // namespace lightpack::ui

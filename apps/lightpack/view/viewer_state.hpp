@@ -1,0 +1,60 @@
+// The viewer's state (lightpack view): the scene as saved and as edited, the orbit camera, the
+// selection, and what saving writes. Shared by the viewer's loop and its panels.
+#pragma once
+
+#include "explore/explorers.hpp"
+
+#include "lightpack/gl/renderer.hpp"
+#include "lightpack/scene_assets.hpp"
+
+#include <memory>
+#include <string>
+
+namespace lightpack::explore {
+
+// Orbit camera: yaw and pitch around a target at a distance; the scene camera's lens.
+struct Orbit {
+  glm::vec3 target{0};
+  float distance = 10, yaw = 0, pitch = 0.4f;
+  static Orbit from(const Camera& c);
+  Camera apply(Camera c) const;
+};
+
+struct Viewer {
+  ViewerOptions options;
+  Scene saved;             // as last loaded or saved
+  std::string savedText;   // the file's text then: saving edits its bytes, nothing else
+  Scene scene;             // what is shown and edited
+  SceneAssets assets;
+  std::vector<Light> rigLights;  // the default rig, shown (never saved) while the scene has no light
+  glm::vec3 rigAmbient{0};
+  gl::RendererKind kind{};
+  Orbit orbit;
+  int selected = -1;
+  Light draft;             // the selected light being edited
+  std::string draftProblem;
+  std::string material;    // the material being edited ("": none)
+  bool solo = false;
+  bool heatMap = false;
+  bool materialsChanged = false;
+  std::string saveAsPath;
+  std::string status;
+
+  const std::string& path() const { return options.scene; }
+  bool dirty() const { return !(scene == saved); }
+  /// The renderer for the current light count (auto: forward up to 8 lights, clustered above).
+  void ensureRenderer(std::unique_ptr<gl::Renderer>& renderer);
+  /// Writes the edits into `target`'s text (only their bytes change); another folder gets its
+  /// relative paths rebased. Failures become the status line.
+  void save(const std::string& target);
+  void select(int index);
+};
+
+/// The side panel: the file, ambient, the light list and the selected light's editor, the
+/// material editor, save and save-as.
+void viewerPanel(Viewer& v);
+
+/// Positions, directions and cones of the lights over the 3D view.
+void drawGizmos(const Viewer& v, const Camera& camera, glm::ivec4 rect, glm::ivec2 window);
+
+}  // namespace lightpack::explore
