@@ -22,7 +22,9 @@ PbrSurface untexturedSurface(const Material& m) {
 
 float ggxDistribution(float NdotH, float alpha) {
   const float a2 = alpha * alpha;
-  const float f = NdotH * NdotH * (a2 - 1.0f) + 1.0f;
+  // (N·H)² (α² − 1) + 1, as (1 − N·H)(1 + N·H) + (N·H)² α²: the same polynomial, without
+  // cancelling 1 against (N·H)² where smooth surfaces peak (α² = 6e-6 at roughness 0.05).
+  const float f = (1.0f - NdotH) * (1.0f + NdotH) + NdotH * NdotH * a2;
   return a2 / std::max(kPi * f * f, 1e-30f);
 }
 

@@ -21,6 +21,7 @@ add_executable(lightpack_unit_tests
   unit/attenuation_test.cpp
   unit/spotlight_test.cpp
   unit/shading_test.cpp
+  unit/pbr_test.cpp
   unit/validation_test.cpp
   unit/packing_test.cpp
   unit/light_manager_test.cpp
@@ -62,6 +63,7 @@ add_executable(lightpack_gl_tests
   gl/gl_test.cpp
   gl/program_gl_test.cpp
   gl/parity_gl_test.cpp
+  gl/present_gl_test.cpp
   gl/objects_gl_test.cpp
   gl/clustered_gl_test.cpp
   gl/gltf_gl_test.cpp

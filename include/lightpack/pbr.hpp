@@ -28,8 +28,10 @@ struct PbrSurface {
 /// The surface of `material` with no textures (every texel white, occlusion 1).
 PbrSurface untexturedSurface(const Material& material);
 
-/// GGX: D = α² / (π ((N·H)² (α² − 1) + 1)²); the denominator is kept ≥ 1e-30, so α = 0
-/// (roughness 0, a perfect mirror that a point light never hits) gives 0 instead of 0 / 0.
+/// GGX: D = α² / (π ((N·H)² (α² − 1) + 1)²), the inner polynomial evaluated as
+/// (1 − N·H)(1 + N·H) + (N·H)² α² (no cancellation at the peak of smooth surfaces); the
+/// denominator is kept ≥ 1e-30, so α = 0 (roughness 0, a perfect mirror that a point light
+/// never hits) gives 0 instead of 0 / 0.
 float ggxDistribution(float NdotH, float alpha);
 
 /// The height-correlated Smith visibility term:

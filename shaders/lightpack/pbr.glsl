@@ -18,7 +18,9 @@ struct LpPbrSurface {
 // perfect mirror, which a point light never hits) gives 0 instead of 0 / 0.
 float lp_ggxDistribution(float NdotH, float alpha) {
   float a2 = alpha * alpha;
-  float f = NdotH * NdotH * (a2 - 1.0) + 1.0;
+  // (N.H)² (a² - 1) + 1 as (1 - N.H)(1 + N.H) + (N.H)² a²: the same polynomial, without cancelling
+  // 1 against (N.H)² where smooth surfaces peak.
+  float f = (1.0 - NdotH) * (1.0 + NdotH) + NdotH * NdotH * a2;
   return a2 / max(LP_PI * f * f, 1e-30);
 }
 

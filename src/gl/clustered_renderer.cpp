@@ -14,31 +14,6 @@
 namespace lightpack::gl {
 namespace {
 
-// A buffer object seen by shaders as a texture buffer (GL 3.1 core).
-class TextureBuffer {
- public:
-  explicit TextureBuffer(GLenum format) : format_(format) {}
-  void upload(std::span<const std::byte> bytes) {
-    // Never empty: a texture buffer over zero bytes is incomplete on some drivers.
-    static const std::byte zero[16] = {};
-    if (bytes.empty()) bytes = std::span<const std::byte>(zero, sizeof zero);
-    buffer_.upload(GL_TEXTURE_BUFFER, bytes, GL_STREAM_DRAW);
-    glBindTexture(GL_TEXTURE_BUFFER, texture_.id());
-    glTexBuffer(GL_TEXTURE_BUFFER, format_, buffer_.id());
-    glBindTexture(GL_TEXTURE_BUFFER, 0);
-    glBindBuffer(GL_TEXTURE_BUFFER, 0);
-  }
-  void bind(int unit) const {
-    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
-    glBindTexture(GL_TEXTURE_BUFFER, texture_.id());
-  }
-
- private:
-  GLenum format_;
-  Buffer buffer_;
-  detail::Name<detail::TextureTraits> texture_;
-};
-
 class ClusteredRenderer final : public RendererBase {
  public:
   ClusteredRenderer(const Scene& scene, const SceneAssets& assets, bool bruteForce, const ClusterConfig& config)

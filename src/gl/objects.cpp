@@ -25,6 +25,29 @@ void Buffer::upload(GLenum target, std::span<const std::byte> bytes, GLenum usag
   size_ = bytes.size();
 }
 
+void TextureBuffer::upload(std::span<const std::byte> bytes) {
+  static const std::byte zero[16] = {};
+  if (bytes.empty()) bytes = std::span<const std::byte>(zero, sizeof zero);
+  buffer_.upload(GL_TEXTURE_BUFFER, bytes, GL_STREAM_DRAW);
+  glBindTexture(GL_TEXTURE_BUFFER, texture_.id());
+  glTexBuffer(GL_TEXTURE_BUFFER, format_, buffer_.id());
+  glBindTexture(GL_TEXTURE_BUFFER, 0);
+  glBindBuffer(GL_TEXTURE_BUFFER, 0);
+}
+
+bool TextureBuffer::update(std::size_t offset, std::span<const std::byte> bytes) {
+  if (offset + bytes.size() > buffer_.size()) return false;
+  glBindBuffer(GL_TEXTURE_BUFFER, buffer_.id());
+  glBufferSubData(GL_TEXTURE_BUFFER, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes.size()), bytes.data());
+  glBindBuffer(GL_TEXTURE_BUFFER, 0);
+  return true;
+}
+
+void TextureBuffer::bind(int unit) const {
+  glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+  glBindTexture(GL_TEXTURE_BUFFER, texture_.id());
+}
+
 Texture2DArray::Texture2DArray(glm::ivec2 size, int layers, std::span<const unsigned char> rgba, bool srgb)
     : size_(size), layers_(layers) {
   const std::size_t expected = static_cast<std::size_t>(size.x) * size.y * layers * 4;

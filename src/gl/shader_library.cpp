@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -53,6 +54,13 @@ namespace {
 // included file) while keeping the line: the line alone still names the file.
 constexpr int kLineBase = 100000;
 
+// LP_INCLUDED_LIGHTPACK_LIGHTS_GLSL for "lightpack/lights.glsl".
+std::string includeGuard(const std::string& file) {
+  std::string guard = "LP_INCLUDED_";
+  for (const char c : file) guard += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::toupper(c)) : '_';
+  return guard;
+}
+
 struct Assembler {
   const ShaderLibrary& library;
   AssembledSource out;
@@ -87,9 +95,12 @@ struct Assembler {
         }
         const std::string* text = library.find(target);
         if (!text) throw Error(fmt::format("{}:{}: #include \"{}\": no such shader file", name, number, target));
-        if (std::find(out.files.begin(), out.files.end(), target) == out.files.end()) {
-          expand(target, *text, 1);
-        }
+        // Each file once per compiled path, by the preprocessor rather than here: an #include
+        // inside #ifdef is then expanded only where its branch is taken.
+        const std::string guard = includeGuard(target);
+        out.text += fmt::format("#ifndef {0}\n#define {0}\n", guard);
+        expand(target, *text, 1);
+        out.text += "#endif\n";
         out.text += fmt::format("#line {} {}\n", index * kLineBase + number + 1, index);
       } else if (std::regex_search(line, version)) {
         throw Error(fmt::format("{}:{}: #version belongs only on the first line of a stage file", name, number));

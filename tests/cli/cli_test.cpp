@@ -4,6 +4,7 @@
 
 #include "lightpack/image_io.hpp"
 #include "lightpack/packing.hpp"
+#include "lightpack/pbr.hpp"
 #include "lightpack/shading.hpp"
 
 #include <glm/geometric.hpp>
@@ -306,11 +307,51 @@ TEST(Golden, ExrAndPfmHoldTheSameLinearFloats) {
 // The check that trusts no golden: an orthographic camera straight down at a tilted plane; the
 // .pfm value at every pixel equals the CPU reference at that pixel's surface point.
 
+// The orthographic camera of the reference scenes: at (0, 10, 0) looking down -Y, up = -Z, so
+// image right = +X and image up = -Z; the plane through the origin with `normal`. Compares every
+// pixel of `image` with `reference(point)`; returns the largest relative error.
+template <class Reference>
+double compareOrthographicPlane(const Image& image, float viewHeight, glm::vec3 normal, Reference reference) {
+  double worst = 0;
+  const float fw = float(image.width), fh = float(image.height);
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const float wx = ((float(x) + 0.5f) / fw - 0.5f) * viewHeight * fw / fh;  // pixel centres
+      const float wz = ((float(y) + 0.5f) / fh - 0.5f) * viewHeight;           // image row 0 is the top (-Z)
+      // Ray (wx, ·, wz) going -Y hits the plane dot(n, p) = 0 at y = -(n.x wx + n.z wz) / n.y.
+      const glm::vec3 p{wx, -(normal.x * wx + normal.z * wz) / normal.y, wz};
+      const glm::vec3 expected = reference(p);
+      const float* actual = image.pixel(x, y);
+      for (int c = 0; c < 3; ++c) {
+        const double error = std::abs(double(actual[c]) - expected[c]) / std::max(1.0, std::abs(double(expected[c])));
+        worst = std::max(worst, error);
+        EXPECT_LE(error, 1e-4) << "pixel (" << x << ", " << y << ") channel " << c << ": rendered " << actual[c]
+                               << ", reference " << expected[c];
+        if (error > 1e-4) return worst;
+      }
+    }
+  }
+  return worst;
+}
+
+// World = Rz(-12°) Rx(20°): the tilted plane's normal.
+glm::vec3 tiltedPlaneNormal() {
+  const glm::mat4 world = glm::rotate(glm::rotate(glm::mat4(1), glm::radians(-12.0f), {0, 0, 1}),
+                                      glm::radians(20.0f), {1, 0, 0});
+  return glm::normalize(glm::vec3(world * glm::vec4(0, 1, 0, 0)));
+}
+
+Image renderPfm(const fs::path& dir, const std::string& json, int W, int H) {
+  std::ofstream(dir / "plane.json") << json;
+  const RunResult run = lightpack({"render", (dir / "plane.json").string(), "-o", (dir / "plane.pfm").string(), "--size",
+                                   std::to_string(W) + "x" + std::to_string(H)});
+  EXPECT_EQ(run.exitCode, 0) << run.output;
+  return readPfm(dir / "plane.pfm");
+}
+
 TEST(Reference, OrthographicTiltedPlaneEqualsCpuReferenceAtEveryPixel) {
   const fs::path dir = freshDir("reference");
-  const int W = 160, H = 120;
-  const float viewHeight = 6;
-  std::ofstream(dir / "plane.json") << R"({
+  const Image image = renderPfm(dir, R"({
     "camera": { "type": "orthographic", "position": [0, 10, 0], "target": [0, 0, 0], "up": [0, 0, -1],
                 "height": 6, "near": 1, "far": 20 },
     "ambient": [0.05, 0.04, 0.03],
@@ -323,12 +364,7 @@ TEST(Reference, OrthographicTiltedPlaneEqualsCpuReferenceAtEveryPixel) {
     ],
     "materials": { "m": { "baseColor": [0.8, 0.7, 0.6], "specular": [0.5, 0.5, 0.5], "shininess": 24 } },
     "objects": [ { "mesh": "plane", "material": "m", "rotation": [20, 0, -12], "scale": [12, 1, 12] } ]
-  })";
-  const RunResult run = lightpack({"render", (dir / "plane.json").string(), "-o", (dir / "plane.pfm").string(), "--size",
-                             std::to_string(W) + "x" + std::to_string(H)});
-  ASSERT_EQ(run.exitCode, 0) << run.output;
-  const Image image = readPfm(dir / "plane.pfm");
-
+  })", 160, 120);
   // The same scene, built here by hand (no scene loader involved).
   const std::vector<PackedLight> lights = pack(std::vector<Light>{
       Light::directional({-0.3f, -1, 0.2f}).withColor({0.5f, 0.45f, 0.4f}),
@@ -337,34 +373,44 @@ TEST(Reference, OrthographicTiltedPlaneEqualsCpuReferenceAtEveryPixel) {
       Light::spot({0, 3, 1}, {0.2f, -1, -0.3f}).withColor({0.3f, 0.4f, 1}).withIntensity(3)
           .withAttenuation(1, 0, 0.1f).withOuterAngle(35).withInnerAngle(15)});
   const Material material = blinnPhong({0.8f, 0.7f, 0.6f}, {0.5f, 0.5f, 0.5f}, 24);
-  const glm::vec3 ambient{0.05f, 0.04f, 0.03f}, eye{0, 10, 0};
-  // World = Rz(-12°) Rx(20°): the plane's normal and a point on it (the origin).
-  const glm::mat4 world = glm::rotate(glm::rotate(glm::mat4(1), glm::radians(-12.0f), {0, 0, 1}),
-                                      glm::radians(20.0f), {1, 0, 0});
-  const glm::vec3 normal = glm::normalize(glm::vec3(world * glm::vec4(0, 1, 0, 0)));
+  const glm::vec3 normal = tiltedPlaneNormal();
+  const double worst = compareOrthographicPlane(image, 6, normal, [&](glm::vec3 p) {
+    return shade({p, normal, {1, 1, 1}}, {0, 10, 0}, material, {0.05f, 0.04f, 0.03f}, lights);
+  });
+  std::printf("orthographic plane: %d pixels, max relative error %.3g\n", image.width * image.height, worst);
+}
 
-  double worst = 0;
-  int compared = 0;
-  for (int y = 0; y < H; ++y) {
-    for (int x = 0; x < W; ++x) {
-      // Camera looks down -Y with up = -Z: image right = +X, image up = -Z. Pixel centres.
-      const float fx = static_cast<float>(x), fy = static_cast<float>(y), fw = float(W), fh = float(H);
-      const float wx = ((fx + 0.5f) / fw - 0.5f) * viewHeight * fw / fh;
-      const float wz = ((fy + 0.5f) / fh - 0.5f) * viewHeight;  // image row 0 is the top (-Z)
-      // Ray (wx, ·, wz) going -Y hits the plane dot(n, p) = 0 at y = -(n.x wx + n.z wz) / n.y.
-      const glm::vec3 p{wx, -(normal.x * wx + normal.z * wz) / normal.y, wz};
-      const glm::vec3 expected = shade({p, normal, {1, 1, 1}}, eye, material, ambient, lights);
-      const float* actual = image.pixel(x, y);
-      for (int c = 0; c < 3; ++c) {
-        const double error = std::abs(double(actual[c]) - expected[c]) / std::max(1.0, std::abs(double(expected[c])));
-        worst = std::max(worst, error);
-        ASSERT_LE(error, 1e-4) << "pixel (" << x << ", " << y << ") channel " << c << ": rendered " << actual[c]
-                               << ", reference " << expected[c];
-      }
-      ++compared;
-    }
-  }
-  std::printf("orthographic plane: %d pixels, max relative error %.3g\n", compared, worst);
+TEST(Reference, OrthographicPbrPlaneWithTheGltfFalloffEqualsCpuReference) {
+  const fs::path dir = freshDir("reference-pbr");
+  const Image image = renderPfm(dir, R"({
+    "camera": { "type": "orthographic", "position": [0, 10, 0], "target": [0, 0, 0], "up": [0, 0, -1],
+                "height": 6, "near": 1, "far": 20 },
+    "ambient": [0.05, 0.04, 0.03],
+    "lightFalloff": "gltf",
+    "lights": [
+      { "type": "directional", "direction": [-0.3, -1, 0.2], "color": [0.5, 0.45, 0.4], "intensity": 2 },
+      { "type": "point", "position": [1.5, 1.2, 0.5], "color": [1, 0.2, 0.1], "intensity": 4 },
+      { "type": "point", "position": [-1, 0.8, -1], "color": [0.1, 0.9, 0.3], "intensity": 3, "range": 2.5 },
+      { "type": "spot", "position": [0, 3, 1], "direction": [0.2, -1, -0.3], "color": [0.3, 0.4, 1], "intensity": 20,
+        "outerAngle": 35, "innerAngle": 15 }
+    ],
+    "materials": { "m": { "model": "pbr", "baseColor": [0.8, 0.7, 0.6], "metallic": 0.4, "roughness": 0.45,
+                          "emissive": [0.01, 0.02, 0.03] } },
+    "objects": [ { "mesh": "plane", "material": "m", "rotation": [20, 0, -12], "scale": [12, 1, 12] } ]
+  })", 160, 120);
+  const LightFalloff gltf = LightFalloff::Gltf;
+  const std::vector<PackedLight> lights = pack(std::vector<Light>{
+      Light::directional({-0.3f, -1, 0.2f}).withColor({0.5f, 0.45f, 0.4f}).withIntensity(2),
+      Light::point({1.5f, 1.2f, 0.5f}).withColor({1, 0.2f, 0.1f}).withIntensity(4),
+      Light::point({-1, 0.8f, -1}).withColor({0.1f, 0.9f, 0.3f}).withIntensity(3).withRange(2.5f),
+      Light::spot({0, 3, 1}, {0.2f, -1, -0.3f}).withColor({0.3f, 0.4f, 1}).withIntensity(20).withOuterAngle(35)
+          .withInnerAngle(15)}, gltf);
+  const PbrSurface surface{{0.8f, 0.7f, 0.6f}, 0.4f, 0.45f, 1.0f, {0.01f, 0.02f, 0.03f}};
+  const glm::vec3 normal = tiltedPlaneNormal();
+  const double worst = compareOrthographicPlane(image, 6, normal, [&](glm::vec3 p) {
+    return shadePbr(p, normal, {0, 10, 0}, surface, {0.05f, 0.04f, 0.03f}, lights, gltf);
+  });
+  std::printf("orthographic PBR plane: %d pixels, max relative error %.3g\n", image.width * image.height, worst);
 }
 
 }  // namespace

@@ -1,13 +1,15 @@
-// GPU = CPU: the shipped GLSL (lights.glsl + lighting.glsl) against the CPU reference
-// (src/shading.cpp) on llvmpipe, over 200 random light sets of every type and option.
+// GPU = CPU: the shipped GLSL (lighting.glsl, pbr.glsl, and the two layouts' loops) against the
+// CPU reference (src/shading.cpp, src/pbr.cpp) on llvmpipe, over 200 random light sets of every
+// type and option, for each layout (classic arrays, buffer texture), falloff (the lecture's,
+// glTF's) and model (Blinn-Phong, PBR with random materials).
 #include "gl_test.hpp"
-
-#include "lightpack/gl/testing.hpp"
 
 #include "lightpack/gl/light_uniforms.hpp"
 #include "lightpack/gl/objects.hpp"
 #include "lightpack/gl/program.hpp"
+#include "lightpack/gl/testing.hpp"
 #include "lightpack/light_manager.hpp"
+#include "lightpack/pbr.hpp"
 #include "lightpack/shading.hpp"
 
 #include <glm/geometric.hpp>
@@ -35,7 +37,7 @@ struct Rng {
   }
 };
 
-Light randomLight(Rng& rng) {
+Light randomLight(Rng& rng, LightFalloff falloff) {
   Light light;
   switch (rng.integer(0, 2)) {
     case 0: light = Light::directional(rng.direction()); break;
@@ -46,37 +48,91 @@ Light randomLight(Rng& rng) {
   }
   light.color = rng.vec(0, 1);
   light.intensity = rng.uniform(0.5f, 4);
-  if (light.isPositional()) {
+  if (!light.isPositional()) return light;
+  if (falloff == LightFalloff::Lecture) {
     light.attenuation = {rng.uniform(0.2f, 1.5f), rng.uniform(0, 0.5f), rng.uniform(0, 0.3f)};
-    if (rng.integer(0, 1)) {
-      const float range = rng.uniform(2, 15);
-      if (attenuationAt(light.attenuation, range) < 0.99f) light.range = range;
-    }
+  }
+  if (rng.integer(0, 1)) {
+    const float range = rng.uniform(falloff == LightFalloff::Gltf ? 0.5f : 2, 15);
+    if (falloff == LightFalloff::Gltf || attenuationAt(light.attenuation, range) < 0.99f) light.range = range;
   }
   return light;
 }
 
-// True where the lighting model itself is discontinuous or nearly so, so that a 1-ulp difference in an
-// input flips the output: the specular gate at N.L = 0, and the 1e-4 cosine band of a hard
-// edge (slope 1e4). Such fragments are regenerated; the unit tests cover those cases exactly.
-bool illConditioned(const SurfacePoint& p, glm::vec3 eye, std::span<const PackedLight> lights) {
-  const glm::vec3 N = safeNormalize(p.normal);
+// True where the model itself is discontinuous or nearly so, so that a 1-ulp difference in an
+// input flips the output: the specular gate at N.L = 0, the 1e-4 cosine band of a hard edge
+// (slope 1e4), the inverse square law within the glTF falloff's 1e-2 floor on d, and the GGX peak
+// of a smooth PBR surface (where d ln D / d(N.H) = 4 N.H (1 − α²) / f exceeds 30). Such fragments are drawn again;
+// the unit tests cover those cases exactly.
+bool illConditioned(const SurfacePoint& p, glm::vec3 eye, std::span<const PackedLight> lights, float roughness) {
+  const glm::vec3 N = safeNormalize(p.normal), V = safeNormalize(eye - p.position);
+  const float a2 = roughness * roughness * roughness * roughness;
   for (const PackedLight& light : lights) {
-    const glm::vec3 L = safeNormalize(glm::vec3(light.position) - light.position.w * p.position);
+    const glm::vec3 toLight = glm::vec3(light.position) - light.position.w * p.position;
+    const glm::vec3 L = safeNormalize(toLight);
     if (std::abs(glm::dot(N, L)) < 1e-3f) return true;
     const float band = light.color.w - light.spotDirection.w;
     const float spotDot = glm::dot(-L, glm::vec3(light.spotDirection));
     if (band < 1e-2f && spotDot > light.spotDirection.w - 1e-3f && spotDot < light.color.w + 1e-3f) return true;
+    if (light.position.w > 0 && glm::length(toLight) < 0.02f) return true;
+    const float NdotH = std::clamp(glm::dot(N, safeNormalize(L + V)), 0.0f, 1.0f);
+    const float f = (1 - NdotH) * (1 + NdotH) + NdotH * NdotH * a2;
+    if (4 * NdotH * (1 - a2) / std::max(f, 1e-30f) > 30) return true;
   }
-  (void)eye;
   return false;
 }
 
-TEST_F(GLTest, ParityGpuEqualsCpuReference) {
+struct Variant {
+  bool buffer;           // the buffer-texture layout (else the classic arrays)
+  LightFalloff falloff;
+  ShadingModel model;
+};
+
+std::string nameOf(const Variant& v) {
+  return std::string(v.buffer ? "buffer" : "classic") + "_" + toString(v.falloff) + "_" +
+         (v.model == ShadingModel::Pbr ? "pbr" : "blinnphong");
+}
+
+class ParityGLTest : public GLTest, public ::testing::WithParamInterface<Variant> {};
+
+// A random material of the variant's model; the PBR surface is its factors (the texel is the
+// base colour's texture).
+Material randomMaterial(Rng& rng, ShadingModel model) {
+  if (model == ShadingModel::BlinnPhong) return blinnPhong(rng.vec(0.2f, 1), rng.vec(0, 1), rng.uniform(1, 128));
+  const float metallic = rng.integer(0, 2) == 0 ? static_cast<float>(rng.integer(0, 1)) : rng.uniform(0, 1);
+  Material m = pbr(rng.vec(0.05f, 1), metallic, rng.uniform(0.05f, 1));
+  m.emissive = rng.vec(0, 0.2f);
+  m.occlusionStrength = rng.uniform(0.2f, 1);  // used as the surface's occlusion here
+  return m;
+}
+
+glm::vec3 cpuShade(const Variant& v, const SurfacePoint& p, glm::vec3 eye, const Material& m, glm::vec3 ambient,
+                   std::span<const PackedLight> lights) {
+  if (v.model == ShadingModel::BlinnPhong) return shade(p, eye, m, ambient, lights, v.falloff);
+  const PbrSurface s{m.baseColor * p.texel, m.metallic, m.roughness, m.occlusionStrength, m.emissive};
+  return shadePbr(p.position, p.normal, eye, s, ambient, lights, v.falloff);
+}
+
+void setMaterial(gl::Program& program, const Material& m) {
+  program.setUniform("shadingModel", m.model == ShadingModel::Pbr ? 1 : 0);
+  program.setUniform("baseColor", m.baseColor);
+  program.setUniform("specularColor", m.specularColor);
+  program.setUniform("shininess", m.shininess);
+  program.setUniform("metallic", m.metallic);
+  program.setUniform("roughness", m.roughness);
+  program.setUniform("occlusion", m.occlusionStrength);
+  program.setUniform("emissive", m.emissive);
+}
+
+TEST_P(ParityGLTest, GpuEqualsCpuReference) {
+  const Variant variant = GetParam();
   Rng rng;
-  LightManager manager;  // capacity 8: MAX_LIGHTS
-  gl::Program program(gl::ProgramSources{"fullscreen.vert", "parity.frag", gl::lightDefines(manager), &testShaders()});
+  LightManager manager(kDefaultMaxLights, variant.falloff);  // capacity 8: MAX_LIGHTS
+  auto defines = gl::lightDefines(manager);
+  if (variant.buffer) defines.emplace_back("LP_BUFFER_LAYOUT", "1");
+  gl::Program program(gl::ProgramSources{"fullscreen.vert", "parity.frag", defines, &testShaders(), false});
   gl::Framebuffer target({kSize, kSize});
+  gl::TextureBuffer lightBuffer(GL_RGBA32F);
   gl::VertexArray empty;
   double maxRelativeError = 0;
   long compared = 0;
@@ -84,23 +140,25 @@ TEST_F(GLTest, ParityGpuEqualsCpuReference) {
   for (int set = 0; set < kLightSets; ++set) {
     // Cover 1..MAX_LIGHTS lights, in order first, then at random.
     const int count = set < manager.capacity() ? set + 1 : rng.integer(1, manager.capacity());
-    LightManager lights(manager.capacity());
+    LightManager lights(manager.capacity(), variant.falloff);
     std::vector<Light> scene;
-    for (int i = 0; i < count; ++i) scene.push_back(randomLight(rng));
+    for (int i = 0; i < count; ++i) scene.push_back(randomLight(rng, variant.falloff));
     for (const Light& l : scene) lights.add(l);
-    const std::vector<PackedLight> packed = pack(scene);
+    const std::vector<PackedLight> packed = pack(scene, variant.falloff);
     const glm::vec3 eye = rng.vec(-10, 10);
-    const Material material = blinnPhong(rng.vec(0.2f, 1), rng.vec(0, 1), rng.uniform(1, 128));
+    const Material material = randomMaterial(rng, variant.model);
+    const float roughness = variant.model == ShadingModel::Pbr ? material.roughness : 1.0f;
     const glm::vec3 ambient = rng.vec(0, 0.2f);
 
     std::vector<float> positions, normals, texels;
     std::vector<SurfacePoint> points;
     for (int i = 0; i < kSize * kSize; ++i) {
+      const bool atLight = i == 0 && scene[0].isPositional() && variant.falloff == LightFalloff::Lecture;
       SurfacePoint p;
       do {
         p = SurfacePoint{rng.vec(-8, 8), rng.direction() * rng.uniform(0.5f, 2), rng.vec(0, 1)};
-        if (i == 0 && scene[0].isPositional()) p.position = scene[0].position;  // exactly at a light
-      } while (illConditioned(p, eye, packed) && !(i == 0 && scene[0].isPositional()));
+        if (atLight) p.position = scene[0].position;  // exactly at a light
+      } while (illConditioned(p, eye, packed, roughness) && !atLight);
       points.push_back(p);
       positions.insert(positions.end(), {p.position.x, p.position.y, p.position.z, 1});
       normals.insert(normals.end(), {p.normal.x, p.normal.y, p.normal.z, 0});
@@ -118,10 +176,15 @@ TEST_F(GLTest, ParityGpuEqualsCpuReference) {
     program.setUniform("texels", 2);
     program.setUniform("eyePos", eye);
     program.setUniform("ambient", ambient);
-    program.setUniform("baseColor", material.baseColor);
-    program.setUniform("specularColor", material.specularColor);
-    program.setUniform("shininess", material.shininess);
-    gl::setLightUniforms(lights, program);
+    setMaterial(program, material);
+    if (variant.buffer) {
+      lightBuffer.upload(std::as_bytes(std::span(packed)));
+      lightBuffer.bind(3);
+      program.setUniform("lp_lightTexels", 3);
+      program.setUniform("lightTotal", static_cast<int>(packed.size()));
+    } else {
+      gl::setLightUniforms(lights, program);
+    }
     program.updateUniforms();
 
     target.bind();
@@ -131,7 +194,7 @@ TEST_F(GLTest, ParityGpuEqualsCpuReference) {
     const std::vector<float> gpu = target.readRgba();
 
     for (int i = 0; i < kSize * kSize; ++i) {
-      const glm::vec3 cpu = shade(points[static_cast<std::size_t>(i)], eye, material, ambient, packed);
+      const glm::vec3 cpu = cpuShade(variant, points[static_cast<std::size_t>(i)], eye, material, ambient, packed);
       for (int c = 0; c < 3; ++c) {
         const float g = gpu[static_cast<std::size_t>(i * 4 + c)];
         const double scale = std::max(1.0, std::abs(double(cpu[c])));
@@ -143,10 +206,22 @@ TEST_F(GLTest, ParityGpuEqualsCpuReference) {
       }
     }
   }
-  std::printf("parity: %ld channel values, %d light sets, max relative error %.3g\n", compared, kLightSets,
-              maxRelativeError);
+  std::printf("parity %s: %ld channel values, %d light sets, max relative error %.3g\n", nameOf(variant).c_str(),
+              compared, kLightSets, maxRelativeError);
   RecordProperty("max_relative_error", std::to_string(maxRelativeError));
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    LayoutsFalloffsModels, ParityGLTest,
+    ::testing::Values(Variant{false, LightFalloff::Lecture, ShadingModel::BlinnPhong},
+                      Variant{false, LightFalloff::Gltf, ShadingModel::BlinnPhong},
+                      Variant{false, LightFalloff::Lecture, ShadingModel::Pbr},
+                      Variant{false, LightFalloff::Gltf, ShadingModel::Pbr},
+                      Variant{true, LightFalloff::Lecture, ShadingModel::BlinnPhong},
+                      Variant{true, LightFalloff::Gltf, ShadingModel::BlinnPhong},
+                      Variant{true, LightFalloff::Lecture, ShadingModel::Pbr},
+                      Variant{true, LightFalloff::Gltf, ShadingModel::Pbr}),
+    [](const ::testing::TestParamInfo<Variant>& p) { return nameOf(p.param); });
 
 }  // namespace
 }  // namespace lightpack::testing

@@ -123,6 +123,27 @@ class Texture2DArray {
   int layers_ = 0;
 };
 
+/// A buffer object that shaders read as a buffer texture (samplerBuffer, texelFetch; GL 3.1 core),
+/// in one texel format (GL_RGBA32F for lights, GL_R32UI for indices, ...).
+class TextureBuffer {
+ public:
+  explicit TextureBuffer(GLenum format) : format_(format) {}
+  explicit TextureBuffer(NoCreateT) : buffer_(NoCreate), texture_(NoCreate) {}
+  /// Replaces the contents (never empty: an empty buffer texture is incomplete on some drivers).
+  void upload(std::span<const std::byte> bytes);
+  /// Rewrites bytes [offset, offset + bytes.size()) in place (glBufferSubData); the buffer keeps
+  /// its size. Returns false (and writes nothing) when the range is outside it.
+  bool update(std::size_t offset, std::span<const std::byte> bytes);
+  void bind(int unit) const;
+  std::size_t size() const { return buffer_.size(); }
+  GLuint textureId() const { return texture_.id(); }
+
+ private:
+  GLenum format_ = GL_RGBA32F;
+  Buffer buffer_;
+  detail::Name<detail::TextureTraits> texture_;
+};
+
 /// An offscreen target: an RGBA32F colour texture (linear values, no clamping; sample it to show
 /// it) and a 24-bit depth buffer.
 class Framebuffer {

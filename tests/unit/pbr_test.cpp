@@ -1,0 +1,213 @@
+// The PBR model's CPU reference (src/pbr.cpp) against values worked out by hand from
+// docs/lighting-model.md#the-pbr-model; the glTF falloff and its squared spot ramp; the tone
+// mappers against their published formulas.
+#include "lightpack/clustering.hpp"
+#include "lightpack/pbr.hpp"
+#include "lightpack/shading.hpp"
+#include "lightpack/tone_mapping.hpp"
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace lightpack {
+namespace {
+
+constexpr double kPiD = 3.14159265358979323846;
+
+void expectRelative(glm::vec3 got, glm::vec3 want, double tolerance, const std::string& what) {
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(got[i], want[i], tolerance * std::max(1.0, std::abs(double(want[i])))) << what << "[" << i << "]";
+  }
+}
+
+PbrSurface surface(glm::vec3 base, float metallic, float roughness) { return {base, metallic, roughness, 1.0f, {}}; }
+
+const glm::vec3 kN{0, 0, 1};
+// 80° from the normal in the xz plane; with V = N the half vector is at 40°.
+const glm::vec3 kGrazing{std::sin(glm::radians(80.0f)), 0, std::cos(glm::radians(80.0f))};
+
+// At normal incidence (L = V = N) every dot product is 1 and (1 − V·H)⁵ = 0, so
+// F_dielectric = 0.04, F_metal = base, D = 1 / (π α²), Vis = 0.5 / (1 + 1) = 0.25:
+//   f = mix(mix(base / π, 1 / (4 π α²), 0.04), base / (4 π α²), metallic).
+TEST(PbrBrdf, NormalIncidenceDielectricRoughness05) {
+  // α = 0.25: Vis·D = 0.25 · 16 / π = 4 / π; f = 0.96 · 0.5 / π + 0.04 · 4 / π = 0.64 / π.
+  expectRelative(pbrBrdf(kN, kN, kN, surface(glm::vec3(0.5f), 0, 0.5f)), glm::vec3(float(0.64 / kPiD)), 1e-6, "f");
+}
+
+TEST(PbrBrdf, NormalIncidenceMetalRoughness05IsTheBaseColourTimesTheLobe) {
+  // f = base · 4 / π, channel by channel.
+  const glm::vec3 base{1, 0.5f, 0.25f};
+  expectRelative(pbrBrdf(kN, kN, kN, surface(base, 1, 0.5f)), base * float(4 / kPiD), 1e-6, "f");
+}
+
+TEST(PbrBrdf, NormalIncidenceRoughness1) {
+  // α = 1: D = 1 / π, Vis = 0.25. Dielectric: 0.96 · 0.5 / π + 0.04 · 0.25 / π = 0.49 / π.
+  expectRelative(pbrBrdf(kN, kN, kN, surface(glm::vec3(0.5f), 0, 1)), glm::vec3(float(0.49 / kPiD)), 1e-6, "dielectric");
+  // Metal, white: 0.25 / π.
+  expectRelative(pbrBrdf(kN, kN, kN, surface(glm::vec3(1), 1, 1)), glm::vec3(float(0.25 / kPiD)), 1e-6, "metal");
+}
+
+TEST(PbrBrdf, NormalIncidenceRoughness005IsANarrowBrightLobe) {
+  // α = 0.0025, α² = 6.25e-6: Vis·D = 1 / (4 π 6.25e-6) = 12732.395.
+  expectRelative(pbrBrdf(kN, kN, kN, surface(glm::vec3(1), 1, 0.05f)), glm::vec3(12732.395f), 1e-4, "metal");
+  // Dielectric: 0.96 · 0.5 / π + 0.04 · 12732.395 = 509.44861.
+  expectRelative(pbrBrdf(kN, kN, kN, surface(glm::vec3(0.5f), 0, 0.05f)), glm::vec3(509.44861f), 1e-4, "dielectric");
+}
+
+// Grazing light, 80° from the normal, V = N: N·L = cos 80° = 0.173648, N·H = V·H = cos 40° =
+// 0.766044, (1 − V·H)⁵ = 0.233956⁵ = 7.0091e-4, F_dielectric = 0.040673.
+TEST(PbrBrdf, GrazingDielectricRoughness1) {
+  // D = 1 / π, Vis = 0.5 / (N·L + N·V) = 0.426023;
+  // f = (0.5 / π)(1 − 0.040673) + (0.426023 / π) 0.040673 = 0.158197.
+  expectRelative(pbrBrdf(kN, kN, kGrazing, surface(glm::vec3(0.5f), 0, 1)), glm::vec3(0.158197f), 1e-5, "f");
+}
+
+TEST(PbrBrdf, GrazingMetalRoughness05) {
+  // α² = 0.0625: D = 0.0625 / (π (0.586824 (−0.9375) + 1)²) = 0.098308;
+  // Vis = 0.5 / (0.173648 · 1 + 1 · √(0.030154 · 0.9375 + 0.0625)) = 1.052793; white metal: f = Vis·D = 0.103498.
+  expectRelative(pbrBrdf(kN, kN, kGrazing, surface(glm::vec3(1), 1, 0.5f)), glm::vec3(0.103498f), 1e-5, "f");
+}
+
+TEST(PbrBrdf, GrazingDielectricRoughness005IsAlmostOnlyDiffuse) {
+  // Far from the lobe D ≈ 6.7e-6 / π: f ≈ (0.5 / π)(1 − 0.040673) = 0.152682.
+  expectRelative(pbrBrdf(kN, kN, kGrazing, surface(glm::vec3(0.5f), 0, 0.05f)), glm::vec3(0.152682f), 1e-5, "f");
+}
+
+TEST(PbrBrdf, RoughnessZeroGivesNoHighlightInsteadOfNaN) {
+  // α = 0: D = 0 / max(0, 1e-30) = 0 at the mirror direction itself.
+  const glm::vec3 f = pbrBrdf(kN, kN, kN, surface(glm::vec3(1), 1, 0));
+  EXPECT_EQ(f, glm::vec3(0));
+  EXPECT_FLOAT_EQ(ggxDistribution(1, 0), 0);
+  EXPECT_FLOAT_EQ(smithVisibility(0, 0, 0), 0);  // the denominator is 0
+}
+
+TEST(PbrShading, ALightBehindTheSurfaceAddsNothing) {
+  const PackedLight behind = pack(Light::directional({0, 0, 1}));  // travels along +z: lights the back
+  const glm::vec3 lit = accumulatePbr({0, 0, 0}, kN, {0, 0, 5}, surface(glm::vec3(0.8f), 0, 0.5f), {&behind, 1});
+  EXPECT_EQ(lit, glm::vec3(0));
+}
+
+TEST(PbrShading, EachLightAddsRadianceTimesNdotLTimesTheBrdf) {
+  // A directional light of colour (1, 0.5, 0.25) × 2 straight down onto the surface, eye above:
+  // out = radiance · 1 · f(normal incidence) = (2, 1, 0.5) · 0.64 / π (roughness 0.5, dielectric 0.5).
+  const PackedLight sun = pack(Light::directional({0, 0, -1}).withColor({1, 0.5f, 0.25f}).withIntensity(2));
+  const glm::vec3 out = accumulatePbr({0, 0, 0}, kN, {0, 0, 5}, surface(glm::vec3(0.5f), 0, 0.5f), {&sun, 1});
+  expectRelative(out, glm::vec3(2, 1, 0.5f) * float(0.64 / kPiD), 1e-6, "out");
+}
+
+TEST(PbrShading, AmbientIsKarisEnvironmentBrdfOverAConstantEnvironment) {
+  // Roughness 0.5, N·V = 1: r = 0.5 c0 + c1 = (0.5, 0.02875, 0.754, −0.029);
+  // a004 = min(0.25, 2^−9.28) · 0.5 + 0.02875 = 0.0295534; (A, B) = (0.754 − 1.04 a004, 1.04 a004 − 0.029).
+  const glm::vec2 ab = environmentBrdf(0.5f, 1);
+  EXPECT_NEAR(ab.x, 0.72326354, 1e-6);
+  EXPECT_NEAR(ab.y, 0.00173646, 1e-6);
+  // ambient × occlusion × (base (1 − metallic) + f0 A + B), dielectric base 0.5, f0 = 0.04, occlusion 0.5:
+  PbrSurface s = surface(glm::vec3(0.5f), 0, 0.5f);
+  s.occlusion = 0.5f;
+  const float expected = 0.1f * 0.5f * (0.5f + 0.04f * 0.72326354f + 0.00173646f);
+  expectRelative(pbrAmbient(glm::vec3(0.1f), s, 1), glm::vec3(expected), 1e-5, "ambient");
+  // Emission adds as it is.
+  s.emissive = {0.3f, 0, 0};
+  const glm::vec3 shaded = shadePbr({0, 0, 0}, kN, {0, 0, 5}, s, glm::vec3(0.1f), {});
+  expectRelative(shaded, glm::vec3(expected + 0.3f, expected, expected), 1e-5, "emissive + ambient");
+}
+
+// --- The glTF falloff --------------------------------------------------------------------
+
+TEST(GltfFalloff, InverseSquareWithItsFloorAndNoClamp) {
+  EXPECT_FLOAT_EQ(inverseSquareAt(2), 0.25f);
+  EXPECT_FLOAT_EQ(inverseSquareAt(0.5f), 4.0f);      // no clamp at 1, unlike the lecture's
+  EXPECT_FLOAT_EQ(inverseSquareAt(0), 1e4f);         // 1 / max(0, 1e-4)
+  EXPECT_FLOAT_EQ(inverseSquareAt(0.005f), 1e4f);    // d² = 2.5e-5 is below the floor
+}
+
+TEST(GltfFalloff, RangeWindowIsTheExtensionsReferenceCode) {
+  // clamp(1 − (d / range)⁴, 0, 1) / d²: d = 2, range 4: (1 − 1/16) / 4 = 0.234375.
+  EXPECT_FLOAT_EQ(inverseSquareAt(2, 4.0f), 0.234375f);
+  EXPECT_FLOAT_EQ(inverseSquareAt(4, 4.0f), 0.0f);
+  EXPECT_FLOAT_EQ(inverseSquareAt(5, 4.0f), 0.0f);
+  // A range of 0.5, which the lecture's clamp refuses, is valid and ends the light: d = 0.25:
+  // (1 − 0.5⁴) / 0.0625 = 15.
+  EXPECT_FLOAT_EQ(inverseSquareAt(0.25f, 0.5f), 15.0f);
+  Light small = Light::point({0, 0, 0}).withRange(0.5f);
+  EXPECT_TRUE(validate(small, LightFalloff::Gltf).empty());
+  EXPECT_FALSE(validate(small.withAttenuation(0, 0, 1), LightFalloff::Lecture).empty());  // inside the clamp
+}
+
+TEST(GltfFalloff, PackedLightsGiveTheSameFactors) {
+  const Light ranged = Light::point({0, 0, 0}).withRange(4);
+  const PackedLight p = pack(ranged, 0, LightFalloff::Gltf);
+  EXPECT_EQ(p.attenuation, glm::vec4(1e-4f, 0, 0, 1.0f / 256));
+  EXPECT_FLOAT_EQ(distanceFactor(p, 2, LightFalloff::Gltf), 0.234375f);
+  // Directional lights pack x = 1: f = 1 / max(0, 1) = 1.
+  const PackedLight sun = pack(Light::directional({0, -1, 0}), 0, LightFalloff::Gltf);
+  EXPECT_FLOAT_EQ(distanceFactor(sun, 0, LightFalloff::Gltf), 1.0f);
+}
+
+TEST(GltfFalloff, AttenuationTermsDoNotApply) {
+  const auto problems = validate(Light::point({0, 0, 0}).withAttenuation(1, 0.1f, 0.2f), LightFalloff::Gltf);
+  ASSERT_EQ(problems.size(), 1u);
+  EXPECT_EQ(problems[0].field, "attenuation");
+}
+
+TEST(GltfFalloff, SpotRampIsSquared) {
+  // inner 20°, outer 30°, 25° from the axis: t = (cos 25° − cos 30°) / (cos 20° − cos 30°)
+  // = 0.0402830 / 0.0736672 = 0.546816; the lecture's spotF = t, glTF's t² = 0.299007.
+  const PackedLight p = pack(Light::spot({0, 0, 0}, {0, 0, -1}).withOuterAngle(30).withInnerAngle(20), 0, LightFalloff::Gltf);
+  const float a = glm::radians(25.0f);
+  const glm::vec3 L = -glm::vec3(std::sin(a), 0, -std::cos(a));  // from the surface back to the light
+  EXPECT_NEAR(spotFactor(p, L, LightFalloff::Lecture), 0.5468156f, 2e-5f);
+  EXPECT_NEAR(spotFactor(p, L, LightFalloff::Gltf), 0.2990073f, 2e-5f);
+}
+
+TEST(GltfFalloff, AutomaticCullingRangeSubtractsInsteadOfWindowing) {
+  // brightest 4: r = √(1024 · 4) = 64; fr = 1 / 64² subtracted: f(8) = 1/64 − 1/4096.
+  const Light bright = Light::point({0, 0, 0}).withIntensity(4);
+  EXPECT_FLOAT_EQ(automaticRange(bright, LightFalloff::Gltf), 64.0f);
+  const ClusteredLights packed = packForBuffer({&bright, 1}, LightFalloff::Gltf);
+  ASSERT_EQ(packed.lights.size(), 1u);
+  EXPECT_FLOAT_EQ(distanceFactor(packed.lights[0], 8, LightFalloff::Gltf), 1.0f / 64 - 1.0f / 4096);
+  EXPECT_FLOAT_EQ(distanceFactor(packed.lights[0], 64, LightFalloff::Gltf), 0.0f);
+}
+
+// --- Tone mapping ------------------------------------------------------------------------
+
+TEST(ToneMapping, NoneOnlyExposes) {
+  EXPECT_EQ(toneMap({0.25f, 1, 3}, 0, ToneMapper::None), glm::vec3(0.25f, 1, 3));
+  EXPECT_EQ(toneMap({0.25f, 1, 3}, 1, ToneMapper::None), glm::vec3(0.5f, 2, 6));   // 2^1
+  EXPECT_EQ(toneMap({0.25f, 1, 3}, -2, ToneMapper::None), glm::vec3(0.0625f, 0.25f, 0.75f));
+}
+
+TEST(ToneMapping, PbrNeutralAtItsPublishedPoints) {
+  // Below the compression start (0.76 after the 0.04 offset) colours only lose the offset.
+  EXPECT_EQ(toneMapPbrNeutral(glm::vec3(0)), glm::vec3(0));                          // offset x − 6.25x² = 0
+  expectRelative(toneMapPbrNeutral(glm::vec3(0.18f)), glm::vec3(0.14f), 1e-6, "0.18");  // 0.18 − 0.04
+  // 1: peak 0.96; newPeak = 1 − 0.24² / (0.96 + 0.24 − 0.76) = 0.869091 (grey: desaturation moves nothing).
+  expectRelative(toneMapPbrNeutral(glm::vec3(1)), glm::vec3(0.8690909f), 1e-6, "1");
+  // 10: 1 − 0.0576 / 9.44 = 0.993898.
+  expectRelative(toneMapPbrNeutral(glm::vec3(10)), glm::vec3(0.9938983f), 1e-6, "10");
+  // (2, 0.5, 0.1): offset 0.04 -> (1.96, 0.46, 0.06); newPeak 1 − 0.0576 / 1.44 = 0.96, scale 0.96 / 1.96;
+  // g = 1 − 1 / (0.15 (1.96 − 0.96) + 1) = 0.130435; mixed towards 0.96.
+  expectRelative(toneMapPbrNeutral({2, 0.5f, 0.1f}), {0.96f, 0.3211357f, 0.1507719f}, 1e-5, "unequal");
+}
+
+TEST(ToneMapping, AcesHillAtItsPublishedPoints) {
+  // Both matrices keep greys grey (their rows sum to 1), so a grey x maps to the fit
+  // (x (x + 0.0245786) − 0.000090537) / (x (0.983729 x + 0.432951) + 0.238081), clamped.
+  EXPECT_EQ(toneMapAcesHill(glm::vec3(0)), glm::vec3(0));  // the fit is −0.00038 there: clamped
+  expectRelative(toneMapAcesHill(glm::vec3(0.18f)), {0.1055912f, 0.1055912f, 0.1055902f}, 2e-5, "0.18");
+  expectRelative(toneMapAcesHill(glm::vec3(1)), {0.6191154f, 0.6191154f, 0.6191092f}, 2e-5, "1");
+  expectRelative(toneMapAcesHill(glm::vec3(10)), {0.9738218f, 0.9738218f, 0.9738121f}, 2e-5, "10");
+  expectRelative(toneMapAcesHill({2, 0.5f, 0.1f}), {0.9014993f, 0.4186894f, 0.1050008f}, 2e-5, "unequal");
+}
+
+TEST(ToneMapping, NamesRoundTrip) {
+  for (ToneMapper m : {ToneMapper::None, ToneMapper::PbrNeutral, ToneMapper::Aces}) EXPECT_EQ(toneMapperFor(toString(m)), m);
+  EXPECT_FALSE(toneMapperFor("filmic"));
+}
+
+}  // namespace
+}  // namespace lightpack
