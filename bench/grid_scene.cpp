@@ -5,7 +5,7 @@
 
 namespace lightpack {
 
-Scene makeGridScene(int lightCount, std::uint32_t seed) {
+Scene makeGridScene(int lightCount, const GridOptions& options, std::uint32_t seed) {
   Scene scene;
   scene.camera.position = {0, 14, 22};
   scene.camera.target = {0, 0, 0};
@@ -13,7 +13,10 @@ Scene makeGridScene(int lightCount, std::uint32_t seed) {
   scene.camera.fovY = 45;
   scene.camera.near = 0.1f;
   scene.camera.far = 200;
-  scene.materials["ground"] = SceneMaterial{.material = blinnPhong(glm::vec3(0.8f), glm::vec3(0.2f), 32)};
+  scene.materials["ground"] = SceneMaterial{.material = options.shading == ShadingModel::Pbr
+                                                           ? pbr(glm::vec3(0.8f), 0, 0.5f)
+                                                           : blinnPhong(glm::vec3(0.8f), glm::vec3(0.2f), 32)};
+  scene.lightFalloff = options.falloff;
   SceneObject ground;
   ground.mesh = "plane";
   ground.material = "ground";
@@ -29,8 +32,10 @@ Scene makeGridScene(int lightCount, std::uint32_t seed) {
     const float x = -30 + spacing * (static_cast<float>(k % side) + 0.5f);
     const float z = -30 + spacing * (static_cast<float>(k / side) + 0.5f);
     const float r = colour(rng), g = colour(rng), b = colour(rng);
-    scene.lights.push_back(Light::point({x, 0.5f, z}).withColor({r, g, b}).withAttenuation(1, 0, 25 / (range * range))
-                               .withRange(range));
+    Light light = Light::point({x, 0.5f, z}).withColor({r, g, b}).withRange(range);
+    if (options.falloff == LightFalloff::Lecture) light.withAttenuation(1, 0, 25 / (range * range));
+    else light.withIntensity(range * range / 25);
+    scene.lights.push_back(light);
   }
   return scene;
 }

@@ -12,7 +12,15 @@
 
 namespace lightpack {
 
-Scene makeGridScene(int lightCount, std::uint32_t seed = 20261212);
+/// The material model and light falloff the grid is drawn with (`lightpack bench --shading`,
+/// `--falloff`). PBR: the same base colour as a dielectric of roughness 0.5. The glTF falloff:
+/// no attenuation terms, intensity range² / 25 (the lecture's far field, 1 / (A2 d²)), the same range.
+struct GridOptions {
+  ShadingModel shading = ShadingModel::BlinnPhong;
+  LightFalloff falloff = LightFalloff::Lecture;
+};
+
+Scene makeGridScene(int lightCount, const GridOptions& options = {}, std::uint32_t seed = 20261212);
 
 /// The lights of makeGridScene moved a little for `frame` (so assignment runs every frame):
 /// each light circles its grid point with radius 0.05 spacing.

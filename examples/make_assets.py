@@ -27,6 +27,38 @@ def bricks(x, y):  # 128 x 64 px: running-bond bricks with mortar
 write_png(here / 'textures' / 'checker.png', 256, 256, checker)
 write_png(here / 'textures' / 'bricks.png', 128, 64, bricks)
 
+# Tangent-space normal maps (glTF's convention: +X right, +Y up the image, +Z out) from height
+# fields, by central differences; rows run down the image, so "up" is -y.
+def normal_map(height, width, rows, strength):
+    def pixel(x, y):
+        dx = (height((x + 1) % width, y) - height((x - 1) % width, y)) * 0.5 * strength
+        dy = (height(x, (y + 1) % rows) - height(x, (y - 1) % rows)) * 0.5 * strength
+        n = (-dx, dy, 1.0)  # dh/d(up) = -dh/dy
+        length = math.sqrt(sum(c * c for c in n))
+        return tuple(int(round((c / length * 0.5 + 0.5) * 255)) for c in n)
+    return pixel
+
+def brick_height(x, y):  # bricks raised above the mortar, with a 2 px bevel
+    row = y // 16
+    offset = 16 if row % 2 else 0
+    u, v = (x + offset) % 32, y % 16
+    edge = min(u - 2, 31 - u, v - 2, 15 - v) if u >= 2 and v >= 2 else -1
+    return 0.0 if edge < 0 else min(1.0, (edge + 1) / 2.0)
+
+def stud_height(x, y):  # a metal plate with 4 x 4 round studs of radius 10 px
+    cx, cy = x % 32 - 15.5, y % 32 - 15.5
+    d2 = cx * cx + cy * cy
+    return math.sqrt(max(0.0, 100.0 - d2)) / 10.0
+
+write_png(here / 'textures' / 'bricks_normal.png', 128, 64, normal_map(brick_height, 128, 64, 3.0))
+write_png(here / 'textures' / 'plate_normal.png', 128, 128, normal_map(stud_height, 128, 128, 4.0))
+# glTF's metallic-roughness channels: G = roughness, B = metallic. Bricks: rough mortar, less
+# rough bricks, no metal. The plate: polished studs, brushed plate, all metal.
+write_png(here / 'textures' / 'bricks_mr.png', 128, 64,
+          lambda x, y: (0, 245 if brick_height(x, y) == 0 else 170, 0))
+write_png(here / 'textures' / 'plate_mr.png', 128, 128,
+          lambda x, y: (0, 70 if stud_height(x, y) > 0 else 150, 255))
+
 # A torus (major radius 0.4, minor 0.15) with positions and UVs but no normals: lightpack
 # generates smooth normals for it, as it does for any OBJ without them.
 R, r, U, V = 0.4, 0.15, 32, 16

@@ -175,7 +175,8 @@ void writeMaterials(Document& d, const Scene& scene, const SceneAssets& assets) 
 }
 
 // One glTF mesh with one primitive: vertices in the mesh's own space.
-Json meshJson(Document& d, const std::string& name, const MeshData& mesh, const std::string& material) {
+// A mesh's vertex data as accessors: {"attributes": ..., "indices": ...}, the primitive's fields.
+Json meshAccessors(Document& d, const MeshData& mesh) {
   glm::vec3 lo(1e30f), hi(-1e30f);
   for (const glm::vec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
   std::vector<glm::vec2> uvs = mesh.uvs;
@@ -191,21 +192,30 @@ Json meshJson(Document& d, const std::string& name, const MeshData& mesh, const 
   const bool tangents = mesh.tangents.size() == n &&
                         std::all_of(mesh.tangents.begin(), mesh.tangents.end(), [](const glm::vec4& t) { return t.w != 0; });
   if (tangents) attributes["TANGENT"] = w.accessor(w.view(mesh.tangents.data(), n * 16, kArrayBuffer), kFloat, n, "VEC4");
-  Json primitive{{"attributes", attributes},
-                 {"indices", w.accessor(w.view(mesh.indices.data(), mesh.indices.size() * 4, kElementBuffer), kUInt,
-                                        mesh.indices.size(), "SCALAR")},
-                 {"mode", 4}};
+  return {{"attributes", attributes},
+          {"indices", w.accessor(w.view(mesh.indices.data(), mesh.indices.size() * 4, kElementBuffer), kUInt,
+                                 mesh.indices.size(), "SCALAR")}};
+}
+
+// One glTF mesh with one primitive; objects that share a mesh with other materials share its
+// accessors (glTF keeps the material on the primitive).
+Json meshJson(Document& d, const std::string& name, const Json& accessors, const std::string& material) {
+  Json primitive = accessors;
+  primitive["mode"] = 4;
   if (const auto it = d.materialIndex.find(material); it != d.materialIndex.end()) primitive["material"] = it->second;
   return {{"name", name}, {"primitives", Json::array({primitive})}};
 }
 
-// Meshes: one glTF mesh per (mesh, material) pair, and a node per object.
+// Meshes: one glTF mesh per (mesh, material) pair, its vertex data written once per mesh, and a
+// node per object.
 void writeObjects(Document& d, const Scene& scene, const SceneAssets& assets) {
   std::map<std::pair<std::string, std::string>, int> meshIndex;
+  std::map<std::string, Json> accessorsOf;
   for (const SceneObject& object : scene.objects) {
     const auto key = std::pair(object.mesh, object.material);
     if (!meshIndex.contains(key)) {
-      d.meshes.push_back(meshJson(d, object.mesh, assets.meshes.at(object.mesh), object.material));
+      if (!accessorsOf.contains(object.mesh)) accessorsOf[object.mesh] = meshAccessors(d, assets.meshes.at(object.mesh));
+      d.meshes.push_back(meshJson(d, object.mesh, accessorsOf[object.mesh], object.material));
       meshIndex[key] = static_cast<int>(d.meshes.size()) - 1;
     }
     const glm::mat4 m = object.worldMatrix();

@@ -31,6 +31,12 @@ struct BenchArgs {
   bool json = false;
   int tileSize = ClusterConfig{}.tileSize;
   int slices = ClusterConfig{}.slices;
+  std::string shading = "blinn-phong";
+  std::string falloff = "lecture";
+  GridOptions grid() const {
+    return {shading == "pbr" ? ShadingModel::Pbr : ShadingModel::BlinnPhong,
+            falloff == "gltf" ? LightFalloff::Gltf : LightFalloff::Lecture};
+  }
 };
 
 std::vector<std::string> split(const std::string& list) {
@@ -53,7 +59,7 @@ struct RunResult {
 };
 
 RunResult runOne(gl::RendererKind kind, int lights, glm::ivec2 size, const BenchArgs& args, const SceneAssets& assets) {
-  const Scene original = makeGridScene(lights);
+  const Scene original = makeGridScene(lights, args.grid());
   Scene scene = original;
   gl::RendererOptions options;
   options.clusters.tileSize = args.tileSize;
@@ -86,10 +92,11 @@ RunResult runOne(gl::RendererKind kind, int lights, glm::ivec2 size, const Bench
 
 void printRun(const char* renderer, int lights, glm::ivec2 size, const BenchArgs& args, const RunResult& r) {
   if (args.json) {
-    std::printf("{\"renderer\": \"%s\", \"lights\": %d, \"width\": %d, \"height\": %d, \"frames\": %d, "
-                "\"ms_median\": %.3f, \"ms_min\": %.3f, \"assign_ms_median\": %.3f, \"pairs_evaluated\": %.0f, "
-                "\"pairs_affecting\": %.0f}\n", renderer, lights, size.x, size.y, args.frames, r.msMedian, r.msMin,
-                r.assignMedian, r.evaluated, r.affecting);
+    std::printf("{\"renderer\": \"%s\", \"lights\": %d, \"shading\": \"%s\", \"falloff\": \"%s\", \"width\": %d, "
+                "\"height\": %d, \"frames\": %d, \"ms_median\": %.3f, \"ms_min\": %.3f, \"assign_ms_median\": %.3f, "
+                "\"pairs_evaluated\": %.0f, \"pairs_affecting\": %.0f}\n", renderer, lights, args.shading.c_str(),
+                args.falloff.c_str(), size.x, size.y, args.frames, r.msMedian, r.msMin, r.assignMedian, r.evaluated,
+                r.affecting);
   } else {
     std::printf("| %s | %d | %.1f | %.1f | %.2f | %.0f | %.0f | %.2f |\n", renderer, lights, r.msMedian, r.msMin,
                 r.assignMedian, r.evaluated, r.affecting, r.affecting > 0 ? r.evaluated / r.affecting : 0.0);
@@ -129,12 +136,13 @@ int runBench(const BenchArgs& args) {
   GLint budget = 0;
   glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_VECTORS, &budget);
   if (!args.json) {
-    std::printf("%s, %dx%d, median of %d frames after %d warm-up\n", context->info().renderer.c_str(), size.x, size.y,
-                args.frames, args.warmup);
+    std::printf("%s, %dx%d, %s shading, %s falloff, median of %d frames after %d warm-up\n",
+                context->info().renderer.c_str(), size.x, size.y, args.shading.c_str(), args.falloff.c_str(), args.frames,
+                args.warmup);
     std::printf("| renderer | lights | ms median | ms min | assign ms | pairs evaluated | pairs affecting | "
                 "evaluated / affecting |\n|---|---|---|---|---|---|---|---|\n");
   }
-  const SceneAssets assets = builtinAssets(makeGridScene(1));
+  const SceneAssets assets = builtinAssets(makeGridScene(1, args.grid()));
   for (const int n : counts) {
     for (const gl::RendererKind kind : kinds) {
       if (kind == gl::RendererKind::Forward && !gl::fitsUniformBudget(n, budget)) {
@@ -163,6 +171,10 @@ std::function<int()> addBench(CLI::App& app) {
   command->add_option("--tile-size", args->tileSize, "Clustered: pixels on a side of a tile")
       ->check(CLI::Range(4, 512))->capture_default_str();
   command->add_option("--slices", args->slices, "Clustered: depth slices")->check(CLI::Range(1, 1024))->capture_default_str();
+  command->add_option("--shading", args->shading, "The grid's material: blinn-phong (the lecture's) or pbr")
+      ->check(CLI::IsMember({"blinn-phong", "pbr"}))->capture_default_str();
+  command->add_option("--falloff", args->falloff, "The lights' falloff: lecture or gltf")
+      ->check(CLI::IsMember({"lecture", "gltf"}))->capture_default_str();
   return [args]() { return runBench(*args); };
 }
 

@@ -204,11 +204,33 @@ TEST(Cli, RendersAndValidatesGltfFiles) {
   EXPECT_EQ(lightpack({"convert", "examples/sun.json", (dir / "sun.obj").string()}).exitCode, 2);
 }
 
+
 float brightestChannel(const fs::path& png) {
   const Image image = readPng8(png);
   float brightest = 0;
   for (std::size_t i = 0; i < image.rgba.size(); ++i) brightest = std::max(brightest, i % 4 == 3 ? 0 : image.rgba[i]);
   return brightest;
+}
+
+TEST(Cli, GltfLightsOfAnyRangeRenderAndLightlessFilesAreLit) {
+  const fs::path dir = freshDir("gltf-lights");
+  // A KHR_lights_punctual point light with range 0.5 (inside what the lecture's clamp allows).
+  std::ofstream(dir / "small.json") << R"({ "lightFalloff": "gltf", "camera": { "position": [0, 2, 0.01] },
+    "lights": [ { "type": "point", "position": [0, 0.3, 0], "intensity": 0.2, "range": 0.5 } ],
+    "materials": { "m": { "model": "pbr", "baseColor": [1, 1, 1] } },
+    "objects": [ { "mesh": "plane", "material": "m", "scale": [2, 1, 2] } ] })";
+  ASSERT_EQ(lightpack({"convert", (dir / "small.json").string(), (dir / "small.glb").string()}).exitCode, 0);
+  const RunResult small = lightpack({"render", (dir / "small.glb").string(), "-o", (dir / "small.png").string(), "--size", "64x64"});
+  EXPECT_EQ(small.exitCode, 0) << small.output;
+  EXPECT_GT(brightestChannel(dir / "small.png"), 0.2f);
+  // A glTF file with no light at all, as most are: lit by the default rig, and said so.
+  std::ofstream(dir / "none.json") << R"({ "materials": { "m": { "model": "pbr", "baseColor": [0.8, 0.5, 0.3] } },
+    "objects": [ { "mesh": "sphere", "material": "m" } ] })";
+  ASSERT_EQ(lightpack({"convert", (dir / "none.json").string(), (dir / "none.glb").string()}).exitCode, 0);
+  const RunResult none = lightpack({"render", (dir / "none.glb").string(), "-o", (dir / "none.png").string(), "--size", "64x64"});
+  EXPECT_EQ(none.exitCode, 0) << none.output;
+  EXPECT_NE(none.output.find("none.glb has no lights; lit by the default rig"), std::string::npos) << none.output;
+  EXPECT_GT(brightestChannel(dir / "none.png"), 0.2f);
 }
 
 TEST(Cli, UnlitScenesGetTheDefaultRigAndSaySo) {
@@ -235,16 +257,30 @@ TEST(Cli, InfoReportsTheContext) {
 // ---------------------------------------------------------------------------------------------
 // Golden images (Filament's render-diff rule) and determinism.
 
-constexpr const char* kExamples[] = {"four-lights", "sun", "spotlights", "stage"};
+constexpr const char* kExamples[] = {"four-lights", "sun", "spotlights", "stage", "materials", "showcase"};
+
+struct GoldenCase {
+  std::string scene;   // under examples/
+  std::string golden;  // under tests/golden/
+};
+
+std::vector<GoldenCase> goldenCases() {
+  std::vector<GoldenCase> cases;
+  for (const char* name : kExamples) cases.push_back({std::string(name) + ".json", std::string(name) + ".png"});
+  // The glTF written from showcase.json (tests/golden/update.sh) renders as the scene it came from.
+  cases.push_back({"showcase.glb", "showcase.png"});
+  return cases;
+}
 
 TEST(Golden, ExamplesMatchTheirGoldenImages) {
   const fs::path dir = freshDir("golden");
-  for (const char* name : kExamples) {
-    const fs::path out = dir / (std::string(name) + ".png");
-    const RunResult run = lightpack({"render", std::string("examples/") + name + ".json", "-o", out.string(), "--size", "640x360"});
+  for (const GoldenCase& example : goldenCases()) {
+    const std::string name = example.scene;
+    const fs::path out = dir / (name + ".png");
+    const RunResult run = lightpack({"render", "examples/" + example.scene, "-o", out.string(), "--size", "640x360"});
     ASSERT_EQ(run.exitCode, 0) << run.output;
     const Image actual = readPng8(out);
-    const Image golden = readPng8(kSource / "tests/golden" / (std::string(name) + ".png"));
+    const Image golden = readPng8(kSource / "tests/golden" / example.golden);
     ASSERT_EQ(actual.width, golden.width);
     ASSERT_EQ(actual.height, golden.height);
     // Filament's rule: a pixel fails when a channel differs by more than 5/255; at most 0.1 %
@@ -259,7 +295,7 @@ TEST(Golden, ExamplesMatchTheirGoldenImages) {
       for (int c = 0; c < 3; ++c) diff.rgba[p + c] = fails ? (c == 0 ? 1.0f : 0.0f) : golden.rgba[p + c] * 0.1f;
     }
     const long allowed = static_cast<long>(actual.width) * actual.height / 1000;
-    if (failing > allowed) writeImage(dir / (std::string(name) + "-diff.png"), diff);
+    if (failing > allowed) writeImage(dir / (name + "-diff.png"), diff);
     EXPECT_LE(failing, allowed) << name << ": " << failing << " pixels differ; diff image in " << dir;
   }
 }

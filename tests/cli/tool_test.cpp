@@ -134,7 +134,7 @@ TEST(Tools, AttenuationPlotEqualsTheCpuReferenceAtEverySample) {
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const auto rows = readCsv(csv);
   ASSERT_EQ(rows.size(), 258u);  // header + 257 samples
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"distance", "f", "unclamped", "rebased"}));
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"distance", "f", "unclamped", "rebased", "gltf"}));
   const Light light = Light::point({0, 1, 0}).withAttenuation(0.5f, 0.2f, 0.05f).withRange(20);
   const PackedLight packed = pack(light);
   for (std::size_t i = 1; i < rows.size(); ++i) {
@@ -148,7 +148,19 @@ TEST(Tools, AttenuationPlotEqualsTheCpuReferenceAtEverySample) {
     EXPECT_NEAR(std::stod(rows[i][2]), unclamped, 1e-6 * unclamped) << "d = " << d;
     EXPECT_NEAR(std::stod(rows[i][3]), std::max(0.0, (f - fr) / (1 - fr)), 1e-6) << "d = " << d;
     EXPECT_EQ(std::stof(rows[i][3]), distanceFactor(packed, d)) << "the shader's own function, exactly";
+    // glTF's falloff of the same range, by hand: max(d², 1e-4)⁻¹ · clamp(1 − (d / 20)⁴, 0, 1).
+    const double gltf = std::clamp(1 - std::pow(d / 20.0, 4), 0.0, 1.0) / std::max(double(d) * d, 1e-4);
+    EXPECT_NEAR(std::stod(rows[i][4]), gltf, 1e-5 * gltf + 1e-7) << "d = " << d;
   }
+}
+
+TEST(Tools, AttenuationPresetsRescaleThePlotToTheirRange) {
+  const fs::path csv = freshDir("tools-csv-preset") / "preset.csv";
+  const RunResult run = tool({"explore", "attenuation", "--frames", "1", "--plot-csv", csv.string(), "--set", "preset=7"});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const auto rows = readCsv(csv);
+  EXPECT_FLOAT_EQ(std::stof(rows.back()[0]), 7.0f) << "the plot ends at the preset's range";
+  EXPECT_NEAR(std::stod(rows.back()[1]), 1.0 / (1.8 * 49 + 0.7 * 7 + 1), 1e-6);  // (1, 0.7, 1.8) at d = 7
 }
 
 TEST(Tools, SpotlightPlotEqualsTheCpuReferenceAtEverySample) {
@@ -158,13 +170,14 @@ TEST(Tools, SpotlightPlotEqualsTheCpuReferenceAtEverySample) {
   ASSERT_EQ(run.exitCode, 0) << run.output;
   const auto rows = readCsv(csv);
   ASSERT_EQ(rows.size(), 362u);
-  EXPECT_EQ(rows[0], (std::vector<std::string>{"angle", "spotF"}));
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"angle", "spotF", "gltf"}));
   for (std::size_t i = 1; i < rows.size(); ++i) {
     const double angle = std::stod(rows[i][0]);
     EXPECT_NEAR(angle, 0.25 * double(i - 1), 1e-5);
     const double c = std::cos(angle * M_PI / 180), cosOuter = std::cos(40 * M_PI / 180), cosInner = std::cos(10 * M_PI / 180);
     const double expected = std::clamp((c - cosOuter) / (cosInner - cosOuter), 0.0, 1.0);
     EXPECT_NEAR(std::stod(rows[i][1]), expected, 2e-5) << angle << "°";
+    EXPECT_NEAR(std::stod(rows[i][2]), expected * expected, 4e-5) << angle << "° (glTF's squared ramp)";
   }
 }
 

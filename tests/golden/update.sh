@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Re-renders the golden images from the examples. Run it only after checking by eye that a
 # change to the pictures is intended; the goldens are what the README shows.
+# examples/showcase.glb is written from examples/showcase.json first (lightpack convert): the
+# test suite holds its render to the same golden as the JSON scene's.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 lightpack=${1:-build/release/apps/lightpack/lightpack}
-for name in four-lights sun spotlights stage; do
+"$lightpack" convert examples/showcase.json examples/showcase.glb
+for name in four-lights sun spotlights stage materials showcase; do
   "$lightpack" render "examples/$name.json" -o "tests/golden/$name.png" --size 640x360
 done

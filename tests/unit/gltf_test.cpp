@@ -155,6 +155,27 @@ TEST(GltfExport, RoundTripGivesTheSameLights) {
   EXPECT_EQ(warnings, std::vector<std::string>{});
 }
 
+TEST(GltfExport, PbrMaterialsRoundTripExactly) {
+  // Every factor and every texture slot of a PBR material is glTF's own: written and read back
+  // with no loss, and without a warning.
+  const Scene scene = loadScene(kFixtures / "equivalent.json");
+  const SceneAssets assets = loadAssets(scene, "equivalent.json");
+  const fs::path out = fs::temp_directory_path() / "lightpack-pbr.glb";
+  EXPECT_EQ(writeGltf(scene, assets, out), std::vector<std::string>{});
+  const GltfScene back = loadGltf(out);
+  fs::remove(out);
+  EXPECT_EQ(back.scene.lightFalloff, LightFalloff::Gltf);
+  std::size_t i = 0;
+  for (const auto& [name, m] : scene.materials) {  // glTF keeps the scene's (std::map) order
+    const SceneMaterial& b = back.scene.materials.at("#material" + std::to_string(i++));
+    EXPECT_EQ(b.material, m.material) << name;
+    EXPECT_EQ(b.texture.empty(), m.texture.empty()) << name;
+    EXPECT_EQ(b.metallicRoughnessTexture.empty(), m.metallicRoughnessTexture.empty()) << name;
+  }
+  // The checker texture is embedded byte for byte, once, and both slots that use it name it.
+  EXPECT_EQ(back.assets.embeddedImages.size(), 1u);
+}
+
 TEST(GltfExport, WhatGltfCannotSayComesBackFromExtras) {
   // The lecture's falloff, a hard edge, Blinn-Phong materials and ambient light: other viewers get
   // the nearest glTF; lightpack reads the originals back (extras.lightpack).

@@ -52,6 +52,20 @@ Light lightOf(const State& s) {
   return light;
 }
 
+// The preset whose terms the state has, or nullptr.
+const Preset* currentPreset(const State& s) {
+  for (const Preset& p : kPresets) {
+    if (p.a0 == s.a0 && p.a1 == s.a1 && p.a2 == s.a2) return &p;
+  }
+  return nullptr;
+}
+
+// A preset's terms, and a plot that reaches its range (so the curve never hugs the axis).
+void usePreset(State& s, const Preset& p) {
+  s.a0 = p.a0, s.a1 = p.a1, s.a2 = p.a2;
+  s.maxDistance = std::stof(p.range);
+}
+
 void apply(State& s, const std::string& name, const std::string& value) {
   if (name == "A0") s.a0 = ui::parseFloat(name, value);
   else if (name == "A1") s.a1 = ui::parseFloat(name, value);
@@ -64,7 +78,7 @@ void apply(State& s, const std::string& name, const std::string& value) {
   else if (name == "preset") {
     for (const Preset& p : kPresets) {
       if (value == p.range) {
-        s.a0 = p.a0, s.a1 = p.a1, s.a2 = p.a2;
+        usePreset(s, p);
         return;
       }
     }
@@ -76,20 +90,29 @@ void apply(State& s, const std::string& name, const std::string& value) {
   if (!(s.maxDistance > 0)) throw ui::UsageError("--set maxDistance must be greater than 0");
 }
 
-// The curves of the plot, from the CPU reference: the plain factor f(d) first (no colour).
+// The curves of the plot, from the CPU reference: the plain factor f(d) first (no colour), and
+// beside the lecture's the glTF falloff of the same range (KHR_lights_punctual: 1 / d² with its
+// range window, no clamp), as the shader computes each.
 std::vector<ui::Curve> curvesFor(const Light& light, const std::vector<float>& distances) {
   ui::Curve f{"f", IM_COL32(255, 200, 80, 255), {}};
   ui::Curve unclamped{"unclamped", IM_COL32(150, 150, 150, 255), {}, true};
   ui::Curve rebased{"rebased", IM_COL32(90, 200, 255, 255), {}};
+  ui::Curve gltf{"gltf", IM_COL32(230, 110, 230, 255), {}, true};
   const PackedLight packed = pack(light);
+  const Light inverseSquare = Light::point(light.position).withIntensity(light.intensity);
+  Light windowed = inverseSquare;
+  windowed.range = light.range;
+  const PackedLight packedGltf = pack(windowed, 0, LightFalloff::Gltf);
   const Attenuation& a = light.attenuation;
   for (float d : distances) {
     f.values.push_back(attenuationAt(a, d));
     unclamped.values.push_back(1.0f / std::max(d * (d * a.quadratic + a.linear) + a.constant, 1e-30f));
     rebased.values.push_back(distanceFactor(packed, d));
+    gltf.values.push_back(distanceFactor(packedGltf, d, LightFalloff::Gltf));
   }
   std::vector<ui::Curve> curves{f, unclamped};
   if (light.range) curves.push_back(rebased);
+  curves.push_back(gltf);
   return curves;
 }
 
@@ -142,11 +165,14 @@ int runAttenuationExplorer(const ui::ScriptOptions& script) {
   while (window.beginFrame()) {
     const glm::ivec2 size = window.framebufferSize();
     ui::beginSidePanel("Attenuation", kPanel, size);
-    ImGui::TextWrapped("f = min(1, 1 / (d (d A2 + A1) + A0)): Horner's rule, clamped to at most 1.");
-    if (ImGui::BeginCombo("preset", "by range")) {
+    ImGui::TextWrapped("f = min(1, 1 / (d (d A2 + A1) + A0)): Horner's rule, clamped to at most 1. "
+                       "gltf: KHR_lights_punctual's 1 / d² with its range window, for comparison.");
+    const Preset* preset = currentPreset(state);
+    const std::string label = preset ? fmt::format("range {}", preset->range) : "custom";
+    if (ImGui::BeginCombo("preset", label.c_str())) {
       for (const Preset& p : kPresets) {
-        if (ImGui::Selectable(fmt::format("range {} : ({:g}, {:g}, {:g})", p.range, p.a0, p.a1, p.a2).c_str())) {
-          state.a0 = p.a0, state.a1 = p.a1, state.a2 = p.a2;
+        if (ImGui::Selectable(fmt::format("range {} : ({:g}, {:g}, {:g})", p.range, p.a0, p.a1, p.a2).c_str(), &p == preset)) {
+          usePreset(state, p);
         }
       }
       ImGui::EndCombo();

@@ -55,18 +55,21 @@ void apply(State& s, const std::string& name, const std::string& value) {
   }
 }
 
-// spotF at each angle (degrees from the axis), from the CPU reference.
+// spotF at each angle (degrees from the axis), from the CPU reference: the lecture's linear ramp
+// first, then KHR_lights_punctual's square of it.
 std::vector<ui::Curve> curvesFor(const Light& light, const std::vector<float>& angles) {
   const PackedLight packed = pack(light);
   const glm::vec3 axis = glm::normalize(light.direction);
   const glm::vec3 side = glm::normalize(glm::cross(axis, std::abs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
   ui::Curve spotF{"spotF", IM_COL32(255, 200, 80, 255), {}};
+  ui::Curve gltf{"gltf", IM_COL32(230, 110, 230, 255), {}, true};
   for (float degrees : angles) {
     const float a = glm::radians(degrees);
     const glm::vec3 fromLight = std::cos(a) * axis + std::sin(a) * side;  // -L
     spotF.values.push_back(spotFactor(packed, -fromLight));
+    gltf.values.push_back(spotFactor(packed, -fromLight, LightFalloff::Gltf));
   }
-  return {spotF};
+  return {spotF, gltf};
 }
 
 Scene stageScene(const Light& light) {
@@ -108,10 +111,15 @@ int runSpotlightExplorer(const ui::ScriptOptions& script) {
   while (window.beginFrame()) {
     const glm::ivec2 size = window.framebufferSize();
     ui::beginSidePanel("Spotlight", kPanel, size);
-    ImGui::TextWrapped("spotF = clamp((spotDot - cosOuter) / (cosInner - cosOuter), 0, 1), spotDot = dot(-L, axis)");
+    ImGui::TextWrapped("spotF = clamp((spotDot - cosOuter) / (cosInner - cosOuter), 0, 1), spotDot = dot(-L, axis); "
+                       "gltf: KHR_lights_punctual squares it.");
     ImGui::SliderFloat("outerAngle", &state.outerAngle, 0.5f, 90.0f, "%.3g deg");
+    // A hard edge is innerAngle = outerAngle: the disabled slider shows the angle the plot uses.
+    float shownInner = state.hardEdge ? state.outerAngle : state.innerAngle;
     ImGui::BeginDisabled(state.hardEdge);
-    ImGui::SliderFloat("innerAngle", &state.innerAngle, 0.0f, state.outerAngle, "%.3g deg");
+    if (ImGui::SliderFloat("innerAngle", &shownInner, 0.0f, state.outerAngle, "%.3g deg") && !state.hardEdge) {
+      state.innerAngle = shownInner;
+    }
     ImGui::EndDisabled();
     ImGui::Checkbox("hard edge (innerAngle = outerAngle)", &state.hardEdge);
     ImGui::SliderFloat3("position", &state.position.x, -6, 6, "%.2f");

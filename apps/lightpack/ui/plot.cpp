@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace lightpack::ui {
 
@@ -12,6 +13,14 @@ std::vector<float> samples(float x0, float x1, int count) {
   std::vector<float> xs(static_cast<std::size_t>(count));
   for (int i = 0; i < count; ++i) xs[static_cast<std::size_t>(i)] = x0 + (x1 - x0) * static_cast<float>(i) / static_cast<float>(count - 1);
   return xs;
+}
+
+float niceStep(float rough) {
+  const float magnitude = std::pow(10.0f, std::floor(std::log10(rough)));
+  for (const float m : {1.0f, 2.0f, 2.5f, 5.0f}) {
+    if (m * magnitude >= rough) return m * magnitude;
+  }
+  return 10 * magnitude;
 }
 
 void plot(const char* id, const std::vector<float>& xs, const std::vector<Curve>& curves, float yMax,
@@ -24,12 +33,12 @@ void plot(const char* id, const std::vector<float>& xs, const std::vector<Curve>
   draw->AddRectFilled(origin, {origin.x + size.x, origin.y + size.y}, IM_COL32(25, 25, 30, 255));
   const float x0 = xs.front(), x1 = xs.back();
   auto at = [&](float x, float y) {
-    return ImVec2{lo.x + (x - x0) / (x1 - x0) * (hi.x - lo.x), lo.y + std::clamp(y / yMax, -0.05f, 1.05f) * (hi.y - lo.y)};
+    return ImVec2{lo.x + (x - x0) / (x1 - x0) * (hi.x - lo.x), lo.y + std::clamp(y / yMax, 0.0f, 1.0f) * (hi.y - lo.y)};
   };
-  for (int i = 0; i <= 4; ++i) {  // horizontal grid at 0, 1/4 .. 1 of yMax
-    const float y = yMax * static_cast<float>(i) / 4;
+  const float step = niceStep(yMax / 4);
+  for (float y = 0; y <= yMax * 1.0001f; y += step) {  // horizontal grid at round numbers
     draw->AddLine(at(x0, y), at(x1, y), IM_COL32(60, 60, 70, 255));
-    draw->AddText({origin.x + 2, at(x0, y).y - 7}, IM_COL32(160, 160, 160, 255), fmt::format("{:.2g}", y).c_str());
+    draw->AddText({origin.x + 2, at(x0, y).y - 7}, IM_COL32(160, 160, 160, 255), fmt::format("{:g}", y).c_str());
   }
   for (std::size_t i = 0; i < markers.size(); ++i) {  // labels stacked so that they never overlap
     const Marker& m = markers[i];

@@ -20,6 +20,10 @@ struct Marker {
   std::string label;
 };
 
+/// The smallest of 1, 2, 2.5 and 5 times a power of ten that is at least `rough`: grid steps a
+/// reader can add up (0.25, 0.5, 1; never 0.375).
+float niceStep(float rough);
+
 /// Samples x uniformly over [x0, x1] (count points, both ends included).
 std::vector<float> samples(float x0, float x1, int count);
 
