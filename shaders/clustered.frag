@@ -1,6 +1,7 @@
 #version 330 core
 // Clustered forward shading (docs/clustered.md): the lights of this fragment's cluster, plus the
-// global ones, through lightpack/clustered_lights.glsl (the include user shaders get too).
+// global ones, through lightpack/clustered_lights.glsl (the include user shaders get too); the
+// lecture's Blinn-Phong, or (LP_SHADING_PBR, a program of its own) glTF's PBR.
 // LP_BRUTE_FORCE loops over every light in the buffer instead (for tests and benchmarks);
 // LP_COUNT_LIGHTS writes (lights evaluated, lights that add something) instead of a colour.
 #include "lightpack/clustered_lights.glsl"
@@ -13,21 +14,19 @@ out vec4 color;
 
 void main() {
   vec3 P = v_worldPos;
-#ifdef LP_COUNT_LIGHTS
-  color = vec4(lp_countClusteredLights(P, lp_safeNormalize(lp_sceneNormal())), 0.0, 1.0);
+#if defined(LP_COUNT_LIGHTS)
+  color = vec4(lp_countClusteredLights(P, lp_safeNormalize(v_normal)), 0.0, 1.0);
+#elif defined(LP_SHADING_PBR)
+  vec3 V = lp_safeNormalize(eyePos - P);
+  LpPbrSurface s = lp_sceneSurface();
+  vec3 N = lp_safeNormalize(lp_sceneNormal());
+  vec3 lit = lp_accumulateClusteredLightsPbr(P, N, V, s);
+  color = vec4(s.emissive + lp_pbrAmbient(ambient, s, clamp(dot(N, V), 0.0, 1.0)) + lit, 1.0);
 #else
   vec3 V = lp_safeNormalize(eyePos - P);
-  if (shadingModel == 1) {
-    LpPbrSurface s = lp_sceneSurface();
-    vec3 N = lp_safeNormalize(lp_sceneNormal());
-    vec3 lit = lp_accumulateClusteredLightsPbr(P, N, V, s);
-    color = vec4(s.emissive + lp_pbrAmbient(ambient, s, clamp(dot(N, V), 0.0, 1.0)) + lit, 1.0);
-  } else {
-    vec3 N = lp_safeNormalize(v_normal);
-    vec3 diffuse, specular;
-    lp_accumulateClusteredLights(P, N, V, shininess, diffuse, specular);
-    vec3 base = lp_sceneBaseColor();
-    color = vec4(lp_combine(ambient, base, diffuse, specular, specularColor), 1.0);
-  }
+  vec3 N = lp_safeNormalize(v_normal);
+  vec3 diffuse, specular;
+  lp_accumulateClusteredLights(P, N, V, shininess, diffuse, specular);
+  color = vec4(lp_combine(ambient, lp_sceneBaseColor(), diffuse, specular, specularColor), 1.0);
 #endif
 }

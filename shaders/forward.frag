@@ -1,7 +1,8 @@
 #version 330 core
 // The lecture's forward shader: every light in the classic uniform arrays, one formula for all
-// of them (docs/lighting-model.md); per object the lecture's Blinn-Phong with a layer of a 2D
-// array texture, or glTF's metallic-roughness PBR.
+// of them (docs/lighting-model.md): the lecture's Blinn-Phong with a layer of a 2D array texture,
+// or (LP_SHADING_PBR, a program of its own) glTF's metallic-roughness PBR.
+// LP_COUNT_LIGHTS writes (lights evaluated, lights that add something) instead of a colour.
 #include "lightpack/lights.glsl"
 #include "scene_surface.glsl"
 
@@ -11,20 +12,17 @@ uniform vec3 ambient;
 out vec4 color;
 
 void main() {
-#ifdef LP_COUNT_LIGHTS
-  // The light-count debug view: (lights evaluated, lights that add something).
-  vec3 N = lp_safeNormalize(lp_sceneNormal());
+#if defined(LP_COUNT_LIGHTS)
+  vec3 N = lp_safeNormalize(v_normal);
   float affecting = 0.0;
   for (int i = 0; i < lightCount; ++i) {
     affecting += lp_lightAffects(v_worldPos, N, lightPositions[i], lightColors[i], spotlightDirections[i],
                                  lightAttenuations[i]);
   }
   color = vec4(float(lightCount), affecting, 0.0, 1.0);
+#elif defined(LP_SHADING_PBR)
+  color = vec4(lp_shadePbr(v_worldPos, lp_sceneNormal(), eyePos, lp_sceneSurface(), ambient), 1.0);
 #else
-  if (shadingModel == 1) {
-    color = vec4(lp_shadePbr(v_worldPos, lp_sceneNormal(), eyePos, lp_sceneSurface(), ambient), 1.0);
-  } else {
-    color = vec4(lp_shade(v_worldPos, v_normal, eyePos, lp_sceneBaseColor(), specularColor, shininess, ambient), 1.0);
-  }
+  color = vec4(lp_shade(v_worldPos, v_normal, eyePos, lp_sceneBaseColor(), specularColor, shininess, ambient), 1.0);
 #endif
 }

@@ -1,30 +1,33 @@
 // The built-in renderers' materials (docs/scene-format.md#materials): the uniforms SceneGeometry
-// sets per object, the scene's two texture arrays, and normal mapping. Needs lighting.glsl and
-// pbr.glsl before it.
-uniform int shadingModel;           // 0 Blinn-Phong (the lecture's), 1 PBR (glTF metallic-roughness)
+// sets per object, the scene's two texture arrays, and (LP_SHADING_PBR) normal mapping and the
+// PBR factors. Needs lighting.glsl and pbr.glsl before it.
 uniform vec3 baseColor;
+uniform sampler2DArray tex;         // colour textures: sRGB layers, sampled as linear; layer 0 white
+uniform float texLayer;             // base colour, in tex
+
+in vec3 v_worldPos;
+in vec3 v_normal;
+in vec2 v_texCoord;
+
+// The base colour: factor × texel.
+vec3 lp_sceneBaseColor() { return baseColor * texture(tex, vec3(v_texCoord, texLayer)).rgb; }
+
+#ifndef LP_SHADING_PBR
 uniform vec3 specularColor;         // Blinn-Phong
-uniform float shininess;            // Blinn-Phong
+uniform float shininess;
+#else
 uniform float metallic;             // PBR factors
 uniform float roughness;
 uniform vec3 emissive;
 uniform float normalScale;
 uniform float occlusionStrength;
-uniform sampler2DArray tex;         // colour textures: sRGB layers, sampled as linear; layer 0 white
 uniform sampler2DArray dataTex;     // data textures (normals, metallic-roughness, occlusion): linear; layer 0 white
-uniform float texLayer;             // base colour, in tex
 uniform float emissiveLayer;        // in tex
 uniform float metallicRoughnessLayer;  // in dataTex
 uniform float occlusionLayer;       // in dataTex
 uniform float normalLayer;          // in dataTex; < 0: no normal map
 
-in vec3 v_worldPos;
-in vec3 v_normal;
-in vec2 v_texCoord;
 in vec4 v_tangent;                  // xyz world tangent, w handedness; 0: derive from derivatives
-
-// The base colour: factor × texel.
-vec3 lp_sceneBaseColor() { return baseColor * texture(tex, vec3(v_texCoord, texLayer)).rgb; }
 
 // The tangent frame from screen-space derivatives where the mesh has no tangents (Christian
 // Schüler, "Normal Mapping Without Precomputed Tangents", 2013): T and B follow increasing u and v.
@@ -62,3 +65,4 @@ LpPbrSurface lp_sceneSurface() {
   vec3 e = emissive * texture(tex, vec3(v_texCoord, emissiveLayer)).rgb;
   return LpPbrSurface(lp_sceneBaseColor(), metallic * mr.b, roughness * mr.g, 1.0 + occlusionStrength * (ao - 1.0), e);
 }
+#endif

@@ -1,6 +1,7 @@
 // lightpack convert SCENE.json OUT.gltf|OUT.glb [--embed]: a scene as glTF 2.0 with
 // KHR_lights_punctual, for other tools; warns about what glTF cannot express.
 #include "cli.hpp"
+#include "ui/wording.hpp"
 
 #include "lightpack/error.hpp"
 #include "lightpack/gltf.hpp"
@@ -30,8 +31,8 @@ std::function<int()> addConvert(CLI::App& app) {
     for (const std::string& warning : writeGltf(loaded.scene, loaded.assets, args->output, args->embed)) {
       std::fprintf(stderr, "warning: %s\n", warning.c_str());
     }
-    std::printf("wrote %s (%zu lights, %zu objects)\n", args->output.c_str(), loaded.scene.lights.size(),
-                loaded.scene.objects.size());
+    std::printf("wrote %s (%s, %s)\n", args->output.c_str(), ui::count(loaded.scene.lights.size(), "light").c_str(),
+                ui::count(loaded.scene.objects.size(), "object").c_str());
     return kSuccess;
   };
 }

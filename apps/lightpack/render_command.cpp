@@ -1,6 +1,7 @@
 // lightpack render SCENE -o OUT.png|OUT.exr|OUT.pfm [--size WxH] [--renderer ...] [--debug light-count]
 #include "cli.hpp"
 #include "ui/show_options.hpp"
+#include "ui/wording.hpp"
 
 #include "lightpack/error.hpp"
 #include "lightpack/gl/context.hpp"
@@ -90,8 +91,9 @@ std::function<int()> addRender(CLI::App& app) {
     }
     writeImage(args->output, image);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    std::printf("wrote %s (%dx%d, %zu lights, %zu objects, %s renderer, %.0f ms)\n", args->output.c_str(), size.x,
-                size.y, scene.lights.size(), scene.objects.size(), gl::toString(renderer->kind()), ms);
+    std::printf("wrote %s (%dx%d, %s, %s, %s renderer, %.0f ms)\n", args->output.c_str(), size.x, size.y,
+                ui::count(scene.lights.size(), "light").c_str(), ui::count(scene.objects.size(), "object").c_str(),
+                gl::toString(renderer->kind()), ms);
     return kSuccess;
   };
 }

@@ -40,27 +40,27 @@ int lp_clusterLight(int first, int j) {
 // Blinn-Phong diffuse and specular from every light that reaches P: the lecture's loop, over the
 // global lights and this fragment's cluster.
 void lp_accumulateClusteredLights(vec3 P, vec3 N, vec3 V, float shininess, out vec3 diffuse, out vec3 specular) {
+  ivec2 range = lp_clusterRange(P);  // looked up before the loops, as the renderer always did
   diffuse = vec3(0.0);
   specular = vec3(0.0);
   for (int g = 0; g < lp_globalLightCount; ++g) lp_addBufferLight(diffuse, specular, P, N, V, shininess, g);
-  ivec2 range = lp_clusterRange(P);
   for (int j = 0; j < range.y; ++j) lp_addBufferLight(diffuse, specular, P, N, V, shininess, lp_clusterLight(range.x, j));
 }
 
 // The PBR form: sum of radiance (N.L) f over the same lights.
 vec3 lp_accumulateClusteredLightsPbr(vec3 P, vec3 N, vec3 V, LpPbrSurface s) {
+  ivec2 range = lp_clusterRange(P);
   vec3 color = vec3(0.0);
   for (int g = 0; g < lp_globalLightCount; ++g) lp_addBufferLightPbr(color, P, N, V, s, g);
-  ivec2 range = lp_clusterRange(P);
   for (int j = 0; j < range.y; ++j) lp_addBufferLightPbr(color, P, N, V, s, lp_clusterLight(range.x, j));
   return color;
 }
 
 // The light-count view: x = lights evaluated at P, y = lights that add something there.
 vec2 lp_countClusteredLights(vec3 P, vec3 N) {
+  ivec2 range = lp_clusterRange(P);
   vec2 counts = vec2(0.0);
   for (int g = 0; g < lp_globalLightCount; ++g) counts += vec2(1.0, lp_bufferLightAffects(P, N, g));
-  ivec2 range = lp_clusterRange(P);
   for (int j = 0; j < range.y; ++j) counts += vec2(1.0, lp_bufferLightAffects(P, N, lp_clusterLight(range.x, j)));
   return counts;
 }

@@ -17,12 +17,7 @@ namespace {
 class ClusteredRenderer final : public RendererBase {
  public:
   ClusteredRenderer(const Scene& scene, const SceneAssets& assets, bool bruteForce, const ClusterConfig& config)
-      : RendererBase(scene, assets),
-        bruteForce_(bruteForce),
-        falloff_(scene.lightFalloff),
-        config_(config),
-        program_(sources(bruteForce, false, falloff_)),
-        countProgram_(sources(bruteForce, true, falloff_)) {
+      : RendererBase(scene, assets), bruteForce_(bruteForce), config_(config) {
     GLint texels = 0;
     glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
     maxTexels_ = static_cast<std::size_t>(texels);
@@ -41,47 +36,50 @@ class ClusteredRenderer final : public RendererBase {
   }
 
  private:
-  static ProgramSources sources(bool bruteForce, bool counts, LightFalloff falloff) {
-    std::vector<std::pair<std::string, std::string>> defines = falloffDefines(falloff);
-    if (bruteForce) defines.emplace_back("LP_BRUTE_FORCE", "1");
-    if (counts) defines.emplace_back("LP_COUNT_LIGHTS", "1");
-    return {"forward.vert", "clustered.frag", defines, nullptr, !counts};
+  ProgramSources sources(Pass pass) const override {
+    auto defines = passDefines(pass);
+    if (bruteForce_ || programSet() == kFallbackSet) defines.emplace_back("LP_BRUTE_FORCE", "1");
+    return {"forward.vert", "clustered.frag", defines, nullptr, pass != Pass::Counts};
   }
 
   void drawFrame(const Camera& camera, glm::ivec2 viewport, bool counts) override {
     const auto start = std::chrono::steady_clock::now();
-    const ClusteredLights assigned = assign(camera, viewport);
-    const bool fallBack = !bruteForce_ && assigned.overflowed;
-    upload(assigned, fallBack);
+    assigned_ = assign(camera, viewport);
+    const bool fallBack = !bruteForce_ && assigned_.overflowed;
+    upload(assigned_, fallBack);
     stats_.assignMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    stats_.indexCount = assigned.indices.size();
+    stats_.indexCount = assigned_.indices.size();
     stats_.fellBack = fallBack;
-
-    GeometryProgram& target = fallBack ? fallbackProgram(counts) : counts ? countProgram_ : program_;
-    beginFrame(target, camera, viewport);
-    Program& program = target.program;
-    // Units 0 and 1 hold the scene's texture arrays; the light tables follow.
-    program.setUniform("lp_lightTexels", 2);
-    program.setUniform("lp_globalLightCount", assigned.globalCount);
-    lightTexels_.bind(2);
-    if (bruteForce_ || fallBack) {
-      program.setUniform("lp_lightTotal", static_cast<int>(assigned.lights.size()));
-    } else {
-      program.setUniform("lp_clusterRanges", 3);
-      program.setUniform("lp_clusterLights", 4);
-      program.setUniform("lp_viewMatrix", camera.view());
-      program.setUniform("lp_gridSize", glm::ivec3(assigned.grid.tiles, assigned.grid.slices));
-      program.setUniform("lp_tileSize", assigned.grid.tileSize);
-      program.setUniform("lp_sliceScaleBias", glm::vec2(assigned.grid.sliceScale, assigned.grid.sliceBias));
-      clusterRanges_.bind(3);
-      clusterLights_.bind(4);
-    }
-    geometry_.draw(target, 0);
+    view_ = camera.view();
+    // A frame whose index list overflowed is drawn by the brute-force programs (compiled the first
+    // time it happens): every fragment over every light, no light dropped.
+    useProgramSet(fallBack ? kFallbackSet : 0);
+    drawScene(camera, viewport, counts);
     for (int unit : {4, 3, 2}) {
       glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
       glBindTexture(GL_TEXTURE_BUFFER, 0);
     }
     glActiveTexture(GL_TEXTURE0);
+  }
+
+  // The light tables' uniforms and texture units (0 and 1 hold the scene's texture arrays).
+  void prepare(GeometryProgram& target, Pass) override {
+    Program& program = target.program;
+    program.setUniform("lp_lightTexels", 2);
+    program.setUniform("lp_globalLightCount", assigned_.globalCount);
+    lightTexels_.bind(2);
+    if (bruteForce_ || programSet() == kFallbackSet) {
+      program.setUniform("lp_lightTotal", static_cast<int>(assigned_.lights.size()));
+      return;
+    }
+    program.setUniform("lp_clusterRanges", 3);
+    program.setUniform("lp_clusterLights", 4);
+    program.setUniform("lp_viewMatrix", view_);
+    program.setUniform("lp_gridSize", glm::ivec3(assigned_.grid.tiles, assigned_.grid.slices));
+    program.setUniform("lp_tileSize", assigned_.grid.tileSize);
+    program.setUniform("lp_sliceScaleBias", glm::vec2(assigned_.grid.sliceScale, assigned_.grid.sliceBias));
+    clusterRanges_.bind(3);
+    clusterLights_.bind(4);
   }
 
   // This frame's packed lights and, unless brute force, their cluster tables.
@@ -108,21 +106,14 @@ class ClusteredRenderer final : public RendererBase {
     }
   }
 
-  // The brute-force programs, made the first time a frame overflows.
-  GeometryProgram& fallbackProgram(bool counts) {
-    std::optional<GeometryProgram>& p = counts ? fallbackCounts_ : fallback_;
-    if (!p) p.emplace(sources(true, counts, falloff_));
-    return *p;
-  }
+  static constexpr int kFallbackSet = 1;
 
   bool bruteForce_;
-  LightFalloff falloff_;
   ClusterConfig config_;
   std::size_t maxTexels_ = 0;
   std::vector<Light> lights_;
-  GeometryProgram program_;
-  GeometryProgram countProgram_;
-  std::optional<GeometryProgram> fallback_, fallbackCounts_;
+  ClusteredLights assigned_;
+  glm::mat4 view_{1};
   TextureBuffer lightTexels_{GL_RGBA32F};
   TextureBuffer clusterRanges_{GL_RG32UI};
   TextureBuffer clusterLights_{GL_R32UI};

@@ -15,47 +15,43 @@ class ForwardRenderer final : public RendererBase {
  public:
   ForwardRenderer(const Scene& scene, const SceneAssets& assets, int maxLights)
       : RendererBase(scene, assets),
-        lights_(maxLights, scene.lightFalloff),
-        program_(sources(lights_, false)),
-        countProgram_(sources(lights_, true)) {
+        capacity_(maxLights),
+        managers_{LightManager(maxLights), LightManager(maxLights), LightManager(maxLights)} {
+    checkUniformBudget(capacity_);
     setLights(scene.lights);
   }
 
   RendererKind kind() const override { return RendererKind::Forward; }
 
   void setLights(std::span<const Light> lights) override {
-    if (static_cast<int>(lights.size()) > lights_.capacity()) {
+    if (static_cast<int>(lights.size()) > capacity_) {
       throw Error(fmt::format("{} lights, but the forward renderer holds at most {} (MAX_LIGHTS, the lecture's "
                               "uniform arrays); the clustered renderer takes thousands",
-                              lights.size(), lights_.capacity()));
+                              lights.size(), capacity_));
     }
-    LightManager next(lights_.capacity(), lights_.falloff());
+    LightManager next(capacity_, falloff_);
     for (const Light& light : lights) next.add(light);  // validates, naming the light's index
-    // A fresh manager marks every slot changed; each Program's cache still uploads only the
-    // values that differ from what GL holds.
-    lights_ = std::move(next);
-    countLights_ = lights_;
+    // Each pass's program has its own manager, so that each gets every change; a fresh manager
+    // marks every slot changed, and each Program's cache still uploads only the values that
+    // differ from what GL holds.
+    for (LightManager& manager : managers_) manager = next;
   }
 
  private:
-  static ProgramSources sources(const LightManager& lights, bool counts) {
-    checkUniformBudget(lights.capacity());
-    auto defines = lightDefines(lights);
-    if (counts) defines.emplace_back("LP_COUNT_LIGHTS", "1");
-    return {"forward.vert", "forward.frag", defines, nullptr, !counts};
+  ProgramSources sources(Pass pass) const override {
+    auto defines = passDefines(pass);
+    defines.emplace_back("MAX_LIGHTS", std::to_string(capacity_));
+    return {"forward.vert", "forward.frag", defines, nullptr, pass != Pass::Counts};
   }
 
-  void drawFrame(const Camera& camera, glm::ivec2 viewport, bool counts) override {
-    GeometryProgram& program = counts ? countProgram_ : program_;
-    beginFrame(program, camera, viewport);
-    setLightUniforms(counts ? countLights_ : lights_, program.program);
-    geometry_.draw(program);
+  void prepare(GeometryProgram& program, Pass pass) override {
+    setLightUniforms(managers_[static_cast<std::size_t>(pass)], program.program);
   }
 
-  LightManager lights_;
-  LightManager countLights_;  // its own change tracking for the second program
-  GeometryProgram program_;
-  GeometryProgram countProgram_;
+  void drawFrame(const Camera& camera, glm::ivec2 viewport, bool counts) override { drawScene(camera, viewport, counts); }
+
+  int capacity_;
+  std::array<LightManager, kPassCount> managers_;
 };
 
 }  // namespace

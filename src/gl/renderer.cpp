@@ -1,5 +1,6 @@
 #include "lightpack/error.hpp"
 #include "lightpack/gl/objects.hpp"
+#include "lightpack/gl/light_uniforms.hpp"
 #include "lightpack/gl/presenter.hpp"
 #include "renderer_base.hpp"
 
@@ -29,11 +30,34 @@ std::unique_ptr<Renderer> makeRenderer(RendererKind kind, const Scene& scene, co
   return makeClusteredRenderer(scene, assets, kind == RendererKind::BruteForce, options.clusters);
 }
 
-void RendererBase::beginFrame(GeometryProgram& program, const Camera& camera, glm::ivec2 viewport) const {
+GeometryProgram& RendererBase::program(Pass pass) {
+  std::optional<GeometryProgram>& p = programs_[static_cast<std::size_t>(programSet_)][static_cast<std::size_t>(pass)];
+  if (!p) p.emplace(sources(pass), pass == Pass::Pbr ? ShadingModel::Pbr : ShadingModel::BlinnPhong, pass == Pass::Counts);
+  return *p;
+}
+
+std::vector<std::pair<std::string, std::string>> RendererBase::passDefines(Pass pass) const {
+  auto defines = falloffDefines(falloff_);
+  if (pass == Pass::Pbr) defines.emplace_back("LP_SHADING_PBR", "1");
+  if (pass == Pass::Counts) defines.emplace_back("LP_COUNT_LIGHTS", "1");
+  return defines;
+}
+
+void RendererBase::drawScene(const Camera& camera, glm::ivec2 viewport, bool counts) {
   glViewport(0, 0, viewport.x, viewport.y);
   glClearColor(0, 0, 0, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  program.setFrame(camera, viewport, ambient_);
+  std::array<bool, kPassCount> prepared{};
+  geometry_.draw([&](ShadingModel model) -> GeometryProgram& {
+    const Pass pass = counts ? Pass::Counts : model == ShadingModel::Pbr ? Pass::Pbr : Pass::BlinnPhong;
+    GeometryProgram& p = program(pass);
+    if (!prepared[static_cast<std::size_t>(pass)]) {
+      prepared[static_cast<std::size_t>(pass)] = true;
+      p.setFrame(camera, viewport, ambient_);
+      prepare(p, pass);
+    }
+    return p;
+  });
 }
 
 namespace {

@@ -1,13 +1,23 @@
 // What the built-in renderers share, private to lightpack::gl: the scene's geometry, the
-// ambient light, frame statistics, and the two factories makeRenderer() chooses between.
+// ambient light, frame statistics, the program variants a frame draws with, and the two
+// factories makeRenderer() chooses between.
 #pragma once
 
 #include "lightpack/gl/renderer.hpp"
 #include "scene_geometry.hpp"
 
+#include <array>
 #include <memory>
+#include <optional>
 
 namespace lightpack::gl {
+
+/// Which program draws: the colour pass of each shading model, or the light-count view (one
+/// variant for every model). Each is compiled separately (LP_SHADING_PBR, LP_COUNT_LIGHTS), so
+/// that the lecture's path carries no instruction of the PBR one: on llvmpipe a uniform branch
+/// around the PBR code cost 40 % of a frame of the grid scene.
+enum class Pass { BlinnPhong, Pbr, Counts };
+inline constexpr int kPassCount = 3;
 
 class RendererBase : public Renderer {
  public:
@@ -18,14 +28,34 @@ class RendererBase : public Renderer {
   const FrameStats& stats() const override { return stats_; }
 
  protected:
-  RendererBase(const Scene& scene, const SceneAssets& assets) : geometry_(scene, assets), ambient_(scene.ambient) {}
+  RendererBase(const Scene& scene, const SceneAssets& assets)
+      : geometry_(scene, assets), ambient_(scene.ambient), falloff_(scene.lightFalloff) {}
   virtual void drawFrame(const Camera& camera, glm::ivec2 viewport, bool counts) = 0;
-  /// Viewport, a black clear, and `program`'s per-frame uniforms.
-  void beginFrame(GeometryProgram& program, const Camera& camera, glm::ivec2 viewport) const;
+  /// The sources of `pass`'s program: the renderer's fragment stage and defines.
+  virtual ProgramSources sources(Pass pass) const = 0;
+  /// Sets the renderer's own uniforms (lights, cluster tables) on `program` for this frame.
+  virtual void prepare(GeometryProgram& program, Pass pass) = 0;
+
+  /// Viewport, a black clear, then every object with the program of its material's model (or
+  /// the counts program), each program prepared once, before its first object.
+  void drawScene(const Camera& camera, glm::ivec2 viewport, bool counts);
+  /// The program of `pass` in the current program set, compiled the first time a frame needs it.
+  GeometryProgram& program(Pass pass);
+  /// Renderers with two kinds of frame (the clustered renderer's brute-force fallback) keep a
+  /// second set of programs; sources() is asked for the set that is current.
+  void useProgramSet(int set) { programSet_ = set; }
+  int programSet() const { return programSet_; }
+  /// The defines every variant of `pass` gets: the model's, and the scene's falloff.
+  std::vector<std::pair<std::string, std::string>> passDefines(Pass pass) const;
 
   SceneGeometry geometry_;
   glm::vec3 ambient_;
+  LightFalloff falloff_;
   FrameStats stats_;
+
+ private:
+  std::array<std::array<std::optional<GeometryProgram>, kPassCount>, 2> programs_;
+  int programSet_ = 0;
 };
 
 /// The lecture's forward path; `maxLights` 0: max(kDefaultMaxLights, the scene's lights).

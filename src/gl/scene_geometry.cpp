@@ -4,27 +4,31 @@
 
 namespace lightpack::gl {
 
-GeometryProgram::GeometryProgram(const ProgramSources& sources) : program(sources) {
+GeometryProgram::GeometryProgram(const ProgramSources& sources, ShadingModel shading, bool countsOnly)
+    : program(sources), model(shading), counts(countsOnly) {
   viewProj = program.slot("viewProjMatrix");
   eye = program.slot("eyePos");
   ambient = program.slot("ambient");
   world = program.slot("worldMatrix");
   normal = program.slot("normalMatrix");
-  model = program.slot("shadingModel");
+  if (counts) return;  // the light-count view shades nothing
   baseColor = program.slot("baseColor");
-  specularColor = program.slot("specularColor");
-  shininess = program.slot("shininess");
+  baseLayer = program.slot("texLayer");
+  colorTextures = program.slot("tex");
+  if (model == ShadingModel::BlinnPhong) {
+    specularColor = program.slot("specularColor");
+    shininess = program.slot("shininess");
+    return;
+  }
   metallic = program.slot("metallic");
   roughness = program.slot("roughness");
   emissive = program.slot("emissive");
   normalScale = program.slot("normalScale");
   occlusionStrength = program.slot("occlusionStrength");
-  baseLayer = program.slot("texLayer");
   emissiveLayer = program.slot("emissiveLayer");
   metallicRoughnessLayer = program.slot("metallicRoughnessLayer");
   occlusionLayer = program.slot("occlusionLayer");
   normalLayer = program.slot("normalLayer");
-  colorTextures = program.slot("tex");
   dataTextures = program.slot("dataTex");
 }
 
@@ -54,18 +58,22 @@ std::vector<float> interleave(const MeshData& mesh) {
   return out;
 }
 
+// The material's uniforms for its model's program (none for the counts program).
 void setMaterial(GeometryProgram& target, const Material& m, const MaterialLayers& layers) {
+  if (target.counts) return;
   Program& program = target.program;
-  program.setUniform(target.model, m.model == ShadingModel::Pbr ? 1 : 0);
   program.setUniform(target.baseColor, m.baseColor);
-  program.setUniform(target.specularColor, m.specularColor);
-  program.setUniform(target.shininess, m.shininess);
+  program.setUniform(target.baseLayer, static_cast<float>(layers.baseColor));
+  if (target.model == ShadingModel::BlinnPhong) {
+    program.setUniform(target.specularColor, m.specularColor);
+    program.setUniform(target.shininess, m.shininess);
+    return;
+  }
   program.setUniform(target.metallic, m.metallic);
   program.setUniform(target.roughness, m.roughness);
   program.setUniform(target.emissive, m.emissive);
   program.setUniform(target.normalScale, m.normalScale);
   program.setUniform(target.occlusionStrength, m.occlusionStrength);
-  program.setUniform(target.baseLayer, static_cast<float>(layers.baseColor));
   program.setUniform(target.emissiveLayer, static_cast<float>(layers.emissive));
   program.setUniform(target.metallicRoughnessLayer, static_cast<float>(layers.metallicRoughness));
   program.setUniform(target.occlusionLayer, static_cast<float>(layers.occlusion));
@@ -101,32 +109,36 @@ SceneGeometry::SceneGeometry(const Scene& scene, const SceneAssets& assets)
   }
 }
 
-void SceneGeometry::draw(GeometryProgram& target, int textureUnit) const {
-  Program& program = target.program;
+void SceneGeometry::draw(const std::function<GeometryProgram&(ShadingModel)>& programFor) const {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);
-  colorTextures_.bind(textureUnit);
-  dataTextures_.bind(textureUnit + 1);
-  program.setUniform(target.colorTextures, textureUnit);
-  program.setUniform(target.dataTextures, textureUnit + 1);
+  colorTextures_.bind(0);
+  dataTextures_.bind(1);
   const SceneMaterial defaultMaterial{};
   const MaterialLayers defaultLayers{};
-  for (const SceneObject& object : objects_) {
-    const auto mesh = meshes_.find(object.mesh);
-    if (mesh == meshes_.end()) continue;  // loadAssets reported it; never reached for a loaded scene
-    const auto material = materials_.find(object.material);
-    const auto layers = materialLayers_.find(object.material);
-    setMaterial(target, material == materials_.end() ? defaultMaterial.material : material->second.material,
-                layers == materialLayers_.end() ? defaultLayers : layers->second);
-    const glm::mat4 world = object.worldMatrix();
-    program.setUniform(target.world, world);
-    program.setUniform(target.normal, glm::inverseTranspose(glm::mat3(world)));
-    program.updateUniforms();
-    if (mesh->second.closed) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
-    mesh->second.vao.bind();
-    glDrawElements(GL_TRIANGLES, mesh->second.indexCount, GL_UNSIGNED_INT, nullptr);
+  for (const ShadingModel model : {ShadingModel::BlinnPhong, ShadingModel::Pbr}) {  // one program after the other
+    for (const SceneObject& object : objects_) {
+      const auto mesh = meshes_.find(object.mesh);
+      if (mesh == meshes_.end()) continue;  // loadAssets reported it; never reached for a loaded scene
+      const auto material = materials_.find(object.material);
+      const Material& m = material == materials_.end() ? defaultMaterial.material : material->second.material;
+      if (m.model != model) continue;
+      GeometryProgram& target = programFor(model);
+      Program& program = target.program;
+      program.setUniform(target.colorTextures, 0);
+      program.setUniform(target.dataTextures, 1);
+      const auto layers = materialLayers_.find(object.material);
+      setMaterial(target, m, layers == materialLayers_.end() ? defaultLayers : layers->second);
+      const glm::mat4 world = object.worldMatrix();
+      program.setUniform(target.world, world);
+      program.setUniform(target.normal, glm::inverseTranspose(glm::mat3(world)));
+      program.updateUniforms();
+      if (mesh->second.closed) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
+      mesh->second.vao.bind();
+      glDrawElements(GL_TRIANGLES, mesh->second.indexCount, GL_UNSIGNED_INT, nullptr);
+    }
   }
   glBindVertexArray(0);
   glDisable(GL_CULL_FACE);

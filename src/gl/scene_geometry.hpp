@@ -7,23 +7,27 @@
 #include "lightpack/scene.hpp"
 #include "lightpack/scene_assets.hpp"
 
+#include <functional>
 #include <map>
 #include <string>
 
 namespace lightpack::gl {
 
-/// A program that draws scene geometry (forward.vert with a lighting fragment stage), with the
-/// uniforms set per frame and per object resolved once.
+/// A program that draws scene geometry (forward.vert with a lighting fragment stage) for one
+/// shading model, with the uniforms set per frame and per object resolved once (a counts
+/// program sets no material).
 struct GeometryProgram {
-  explicit GeometryProgram(const ProgramSources& sources);
+  GeometryProgram(const ProgramSources& sources, ShadingModel model, bool counts);
 
   /// viewProjMatrix, eyePos and ambient for one frame.
   void setFrame(const Camera& camera, glm::ivec2 viewport, glm::vec3 ambient);
 
   Program program;
+  ShadingModel model;
+  bool counts;
   UniformSlot viewProj, eye, ambient;  // per frame
   UniformSlot world, normal;           // per object
-  UniformSlot model, baseColor, specularColor, shininess, metallic, roughness, emissive, normalScale,
+  UniformSlot baseColor, specularColor, shininess, metallic, roughness, emissive, normalScale,
       occlusionStrength;               // per material
   UniformSlot baseLayer, emissiveLayer, metallicRoughnessLayer, occlusionLayer, normalLayer;
   UniformSlot colorTextures, dataTextures;
@@ -33,10 +37,10 @@ class SceneGeometry {
  public:
   SceneGeometry(const Scene& scene, const SceneAssets& assets);
 
-  /// Binds the two texture arrays to `textureUnit` and the next unit and draws every object with
-  /// `target`, setting its per-object uniforms. Depth test on; back faces culled on closed
-  /// meshes. Restores cull and depth state.
-  void draw(GeometryProgram& target, int textureUnit = 0) const;
+  /// Draws every object with the program `programFor(its material's model)` returns, the objects
+  /// of one model together, setting their per-object uniforms; binds the two texture arrays to
+  /// units 0 and 1. Depth test on; back faces culled on closed meshes. Restores cull and depth state.
+  void draw(const std::function<GeometryProgram&(ShadingModel)>& programFor) const;
   /// Replaces the materials' factors (textures are kept: they are uploaded once).
   void setMaterials(const std::map<std::string, SceneMaterial>& materials) { materials_ = materials; }
 

@@ -233,6 +233,24 @@ TEST(Cli, GltfLightsOfAnyRangeRenderAndLightlessFilesAreLit) {
   EXPECT_GT(brightestChannel(dir / "none.png"), 0.2f);
 }
 
+TEST(Cli, LikelyMistakesAreWarningsAndStrictMakesThemErrors) {
+  const fs::path dir = freshDir("likely-mistakes");
+  std::ofstream(dir / "odd.json") << R"({ "lights": [
+      { "type": "spot", "position": [0, 3, 0], "direction": [0, -1, 0], "outerAngle": 0.4 },
+      { "type": "point", "position": [1, 1, 0], "color": [255, 25, 25] } ],
+    "objects": [ { "mesh": "plane" } ] })";
+  const RunResult lax = lightpack({"validate", (dir / "odd.json").string()});
+  EXPECT_EQ(lax.exitCode, 0) << lax.output;
+  EXPECT_NE(lax.output.find("lights[0].outerAngle 0.4° is a very narrow cone; angles are degrees (radians? 0.4 rad = 22.9°)"),
+            std::string::npos) << lax.output;
+  EXPECT_NE(lax.output.find("lights[1].color (255, 25, 25) has components above 1; colours are 0-1 (0-255?"),
+            std::string::npos) << lax.output;
+  EXPECT_NE(lax.output.find("OK (2 lights, 0 materials, 1 object)"), std::string::npos) << lax.output;
+  const RunResult strict = lightpack({"validate", (dir / "odd.json").string(), "--strict"});
+  EXPECT_EQ(strict.exitCode, 1) << strict.output;
+  EXPECT_NE(strict.output.find("2 warnings, and --strict makes them errors"), std::string::npos) << strict.output;
+}
+
 TEST(Cli, UnlitScenesGetTheDefaultRigAndSaySo) {
   const fs::path dir = freshDir("black");
   std::ofstream(dir / "dark.json") << R"({ "objects": [ { "mesh": "cube" } ] })";

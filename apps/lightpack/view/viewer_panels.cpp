@@ -3,6 +3,8 @@
 // instead); sliders clamp, never crash.
 #include "view/viewer_state.hpp"
 
+#include "ui/wording.hpp"
+
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
@@ -99,7 +101,7 @@ void materialPanel(Viewer& v) {
 
 void lightPanel(Viewer& v) {
   ImGui::Text("%s%s", v.path().c_str(), v.dirty() ? " (unsaved changes)" : "");
-  ImGui::Text("%zu lights, %s renderer", v.scene.lights.size(), gl::toString(v.kind));
+  ImGui::Text("%s, %s renderer", ui::count(v.scene.lights.size(), "light").c_str(), gl::toString(v.kind));
   ImGui::DragFloat3("ambient", &v.scene.ambient.x, 0.001f, 0.0f, 10.0f);
   v.scene.ambient = glm::max(v.scene.ambient, glm::vec3(0));  // clamp, never invalid
   ImGui::Checkbox("solo selected", &v.solo);
