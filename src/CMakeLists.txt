@@ -18,6 +18,7 @@ add_library(lightpack_core STATIC
   log.cpp
   image_io.cpp
   scene.cpp
+  frame_view.cpp
   scene_reader.cpp
   scene_writer.cpp
   json_fields.cpp

@@ -152,10 +152,10 @@ struct detail::ClusterGeometry {
 
   // The grid geometry depends only on the projection and the viewport (the config is fixed):
   // it is rebuilt when one of them changes, not every frame.
-  void update(const ClusterGrid& grid, const Camera& camera, const glm::mat4& proj, glm::ivec2 size) {
+  void update(const ClusterGrid& grid, float near, float far, const glm::mat4& proj, glm::ivec2 size) {
     if (projection == proj && viewport == size) return;
     buildTiles(grid, glm::inverse(proj), size);
-    buildBoxes(grid, camera);
+    buildBoxes(grid, near, far);
     projection = proj;
     viewport = size;
   }
@@ -191,11 +191,11 @@ struct detail::ClusterGeometry {
 
   // The view-space box of each cluster: its tile's rays cut at the slice's depths, padded a
   // little so that a fragment on a boundary still finds its lights.
-  void buildBoxes(const ClusterGrid& grid, const Camera& camera) {
+  void buildBoxes(const ClusterGrid& grid, float near, float far) {
     std::vector<float> sliceDepths(static_cast<std::size_t>(grid.slices + 1));
     for (int k = 0; k <= grid.slices; ++k) {
       sliceDepths[static_cast<std::size_t>(k)] =
-          camera.near * std::pow(camera.far / camera.near, static_cast<float>(k) / static_cast<float>(grid.slices));
+          near * std::pow(far / near, static_cast<float>(k) / static_cast<float>(grid.slices));
     }
     boxes.resize(static_cast<std::size_t>(grid.clusterCount()));
     for (int ty = 0; ty < grid.tiles.y; ++ty) {
@@ -230,20 +230,20 @@ ClusterAssigner& ClusterAssigner::operator=(ClusterAssigner&&) noexcept = defaul
 
 ClusteredLights assignLights(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport,
                              const ClusterConfig& config, LightFalloff falloff) {
-  return ClusterAssigner(config).assign(lights, camera, viewport, falloff);
+  return ClusterAssigner(config).assign(lights, FrameView::of(camera, viewport), viewport, falloff);
 }
 
 namespace {
 
-// The grid's shape for a camera and viewport: tiles of config.tileSize, exponential slices.
-ClusterGrid makeGrid(const ClusterConfig& config, const Camera& camera, glm::ivec2 viewport) {
+// The grid's shape for a view and viewport: tiles of config.tileSize, exponential slices.
+ClusterGrid makeGrid(const ClusterConfig& config, float near, float far, glm::ivec2 viewport) {
   ClusterGrid grid;
   grid.tileSize = config.tileSize;
   grid.tiles = (viewport + config.tileSize - 1) / config.tileSize;
   grid.slices = config.slices;
-  const float logRatio = std::log(camera.far / camera.near);
+  const float logRatio = std::log(far / near);
   grid.sliceScale = static_cast<float>(grid.slices) / logRatio;
-  grid.sliceBias = -static_cast<float>(grid.slices) * std::log(camera.near) / logRatio;
+  grid.sliceBias = -static_cast<float>(grid.slices) * std::log(near) / logRatio;
   return grid;
 }
 
@@ -258,7 +258,7 @@ struct Candidate {
 };
 
 struct Frame {
-  const Camera& camera;
+  float near, far;
   glm::mat4 view, projection;
   glm::ivec2 viewport;
   const ClusterGrid& grid;
@@ -305,7 +305,7 @@ std::vector<Candidate> findCandidates(std::span<const Light> lights, const Frame
     if (!(range > 0)) continue;  // black: adds nothing anywhere
     const Sphere world = boundingSphere(light, range);
     const glm::vec3 center = glm::vec3(f.view * glm::vec4(world.center, 1));
-    const float depth = -center.z, near = f.camera.near, far = f.camera.far;
+    const float depth = -center.z, near = f.near, far = f.far;
     if (depth + world.radius < near || depth - world.radius > far) continue;
     const float zLo = std::max(near, depth - world.radius), zHi = std::min(far, depth + world.radius);
     Candidate c{static_cast<std::uint32_t>(i), 0, 0, 0, 0, 0, 0};
@@ -398,11 +398,16 @@ void buildTables(const Pairs& pairs, ClusteredLights& out) {
 
 ClusteredLights ClusterAssigner::assign(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport,
                                         LightFalloff falloff) {
+  return assign(lights, FrameView::of(camera, viewport), viewport, falloff);
+}
+
+ClusteredLights ClusterAssigner::assign(std::span<const Light> lights, const FrameView& view, glm::ivec2 viewport,
+                                        LightFalloff falloff) {
   for (std::size_t i = 0; i < lights.size(); ++i) requireValid(lights[i], static_cast<int>(i), falloff);
-  const ClusterGrid grid = makeGrid(config_, camera, viewport);
-  const float aspect = static_cast<float>(viewport.x) / static_cast<float>(viewport.y);
-  const Frame frame{camera, camera.view(), camera.projection(aspect), viewport, grid, falloff};
-  geometry_->update(grid, camera, frame.projection, viewport);
+  const float near = view.nearPlane(), far = view.farPlane();
+  const ClusterGrid grid = makeGrid(config_, near, far, viewport);
+  const Frame frame{near, far, view.view, view.projection, viewport, grid, falloff};
+  geometry_->update(grid, near, far, frame.projection, viewport);
 
   std::vector<bool> global;
   const std::vector<Candidate> candidates = findCandidates(lights, frame, global);

@@ -24,11 +24,15 @@ std::string folderProblem(const std::filesystem::path& path) {
 
 }  // namespace
 
-void writeAtomically(const std::filesystem::path& path,
-                     const std::function<bool(const std::filesystem::path& temporary)>& write) {
+void checkFolderExists(const std::filesystem::path& path) {
   if (const std::string problem = folderProblem(path); !problem.empty()) {
     throw Error(fmt::format("{}: could not write: {}", path.string(), problem));
   }
+}
+
+void writeAtomically(const std::filesystem::path& path,
+                     const std::function<bool(const std::filesystem::path& temporary)>& write) {
+  checkFolderExists(path);
   std::filesystem::path temporary = path;
   temporary.replace_filename(fmt::format(".{}.partial-{}{}", path.stem().string(), ::getpid(),
                                          path.extension().string()));

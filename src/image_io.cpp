@@ -31,6 +31,15 @@ std::uint8_t linearToSrgb8(float linear) {
   return static_cast<std::uint8_t>(std::lround(encoded * 255.0f));
 }
 
+std::string imageSizeProblem(ImageFormat format, int width, int height) {
+  const double pngBytes = (4.0 * width + 1) * height;
+  if (format == ImageFormat::Png && pngBytes > kMaxPngBytes) {
+    return fmt::format("a {}x{} PNG would hold {:.2f} GiB of pixels; lightpack writes PNGs up to {:.1f} GiB "
+                       "(use .exr or .pfm)", width, height, pngBytes / (1u << 30), kMaxPngBytes / (1u << 30));
+  }
+  return "";
+}
+
 namespace {
 
 void writePng(const std::filesystem::path& path, const Image& image) {
@@ -73,6 +82,9 @@ void writeImage(const std::filesystem::path& path, const Image& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgba.size() != static_cast<std::size_t>(image.width) * image.height * 4) {
     throw Error(fmt::format("{}: image has no pixels or a wrong size", path.string()));
+  }
+  if (const std::string problem = imageSizeProblem(format, image.width, image.height); !problem.empty()) {
+    throw Error(fmt::format("{}: {}", path.string(), problem));
   }
   writeAtomically(path, [&](const std::filesystem::path& temporary) {
     switch (format) {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace lightpack {
 
@@ -60,8 +61,8 @@ glm::vec3 toneMap(glm::vec3 color, float exposureEV, ToneMapper mapper) {
   return color;
 }
 
-Image toneMapped(const Image& linear, float exposureEV, ToneMapper mapper) {
-  Image out = linear;
+Image toneMapped(Image linear, float exposureEV, ToneMapper mapper) {
+  Image out = std::move(linear);
   if (exposureEV == 0 && mapper == ToneMapper::None) return out;
   for (std::size_t p = 0; p + 3 < out.rgba.size(); p += 4) {
     const glm::vec3 c = toneMap({out.rgba[p], out.rgba[p + 1], out.rgba[p + 2]}, exposureEV, mapper);

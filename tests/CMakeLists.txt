@@ -28,6 +28,7 @@ add_executable(lightpack_unit_tests
   unit/scene_io_test.cpp
   unit/assets_test.cpp
   unit/clustering_test.cpp
+  unit/frame_view_test.cpp
   unit/gltf_test.cpp
   unit/fuzz_regression_test.cpp
   ${PROJECT_SOURCE_DIR}/fuzz/targets.cpp
@@ -66,6 +67,7 @@ add_executable(lightpack_gl_tests
   gl/present_gl_test.cpp
   gl/objects_gl_test.cpp
   gl/clustered_gl_test.cpp
+  gl/tiles_gl_test.cpp
   gl/gltf_gl_test.cpp
   gl/soak_gl_test.cpp
 )
@@ -104,6 +106,13 @@ find_package(tinyexr REQUIRED)
 target_link_libraries(lightpack_cli_tests PRIVATE run_lightpack lightpack::core tinyexr::tinyexr GTest::gtest_main
                       lightpack_warnings)
 gtest_discover_tests(lightpack_cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS cli)
+
+# A 16384² render in tiles: release builds only (label "large"; 7 GB, most of a minute).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+add_executable(lightpack_large_tests cli/large_image_test.cpp)
+target_link_libraries(lightpack_large_tests PRIVATE run_lightpack PkgConfig::STB GTest::gtest_main lightpack_warnings)
+gtest_discover_tests(lightpack_large_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS large TIMEOUT 600)
 
 # The windowed tools under Xvfb (one X server at a time: xvfb-run -a can race for a display).
 lightpack_find_test_tool(XVFB_RUN xvfb-run "the windowed tools' tests (they run under Xvfb)")

@@ -130,6 +130,11 @@ std::vector<gl::RendererKind> parseRenderers(const std::string& list) {
 
 int runBench(const BenchArgs& args) {
   const glm::ivec2 size = parseSize(args.size);
+  if (size.x > gl::kMaxTileSide || size.y > gl::kMaxTileSide) {
+    // A benchmark frame is one framebuffer, not tiles: a tiled frame would time the stitching.
+    throw UsageError(fmt::format("--size {}x{}: bench draws one framebuffer, at most {} on a side", size.x, size.y,
+                                 gl::kMaxTileSide));
+  }
   const std::vector<int> counts = parseCounts(args.lights);
   const std::vector<gl::RendererKind> kinds = parseRenderers(args.renderers);
   const auto context = gl::createHeadlessContext();
@@ -163,7 +168,7 @@ std::function<int()> addBench(CLI::App& app) {
   command->add_option("--renderers,--renderer", args->renderers, "Comma-separated: forward, bruteforce, clustered")
       ->capture_default_str();
   command->add_option("--lights", args->lights, "Comma-separated light counts")->capture_default_str();
-  command->add_option("--size", args->size, "Image size WxH")->capture_default_str();
+  command->add_option("--size", args->size, "Image size WxH, at most 4096 on a side")->capture_default_str();
   command->add_option("--frames", args->frames, "Timed frames per run (median and minimum)")
       ->check(CLI::Range(1, 100000))->capture_default_str();
   command->add_option("--warmup", args->warmup, "Untimed frames first")->check(CLI::Range(0, 1000))->capture_default_str();

@@ -17,8 +17,8 @@ glm::ivec2 parseSize(const std::string& text) {
     throw UsageError("--size \"" + text + "\" must look like 1280x720");
   }
   const int w = std::stoi(m[1]), h = std::stoi(m[2]);
-  if (w < 1 || h < 1 || w > 16384 || h > 16384) {
-    throw UsageError("--size " + text + " must be 1 to 16384 on a side");
+  if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide) {
+    throw UsageError("--size " + text + " must be 1 to " + std::to_string(kMaxImageSide) + " on a side");
   }
   return {w, h};
 }

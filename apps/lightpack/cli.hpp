@@ -17,7 +17,10 @@ using ui::ExitCode;
 using ui::UsageError;
 using ui::kSuccess, ui::kBadInput, ui::kUsage, ui::kNoOpenGL;
 
-/// "1280x720" -> (1280, 720); 1..16384 on a side, else UsageError.
+/// The largest side --size takes (render draws beyond the GL's limit in tiles).
+inline constexpr int kMaxImageSide = 32768;
+
+/// "1280x720" -> (1280, 720); 1..kMaxImageSide on a side, else UsageError.
 glm::ivec2 parseSize(const std::string& text);
 
 /// --renderer NAME: the library's renderer names and "auto" (the default).

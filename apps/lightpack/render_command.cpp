@@ -4,6 +4,7 @@
 #include "ui/wording.hpp"
 
 #include "lightpack/error.hpp"
+#include "lightpack/file_io.hpp"
 #include "lightpack/gl/context.hpp"
 #include "lightpack/gl/renderer.hpp"
 #include "lightpack/image_io.hpp"
@@ -11,16 +12,64 @@
 #include "lightpack/scene_io.hpp"
 #include "lightpack/tone_mapping.hpp"
 
-#include <epoxy/gl.h>
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
+#include <fstream>
+#include <limits>
 #include <memory>
+#include <utility>
 
 namespace lightpack::cli {
 
 namespace {
+
+// The most a render may need, stated in --help: beyond it (or beyond the memory this machine has
+// free) the render is refused before it starts rather than failing half way.
+constexpr double kMemoryCapBytes = 16.0 * (1u << 30);
+
+// Bytes a render of `size` into `format` needs at its peak: the linear RGBA32F image (16 B per
+// pixel) plus what the encoder holds beside it (PNG: 8-bit pixels, stb's filtered rows and zlib
+// output; EXR: tinyexr's planar copy and compressed blocks), plus one tile's framebuffer and
+// read-back (kMaxTileSide², RGBA32F colour + depth, and the read copy).
+double bytesNeeded(glm::ivec2 size, ImageFormat format) {
+  const double pixels = static_cast<double>(size.x) * size.y;
+  const double encoder = format == ImageFormat::Png ? 12 : format == ImageFormat::Exr ? 32 : 0;
+  const double tile = static_cast<double>(std::min(size.x, gl::kMaxTileSide)) * std::min(size.y, gl::kMaxTileSide);
+  return pixels * (16 + encoder) + tile * (16 + 4 + 16);
+}
+
+// MemAvailable from /proc/meminfo, in bytes; 0 where it cannot be read.
+double memoryAvailable() {
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  double kib = 0;
+  while (meminfo >> key >> kib) {
+    if (key == "MemAvailable:") return kib * 1024;
+    meminfo.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  }
+  return 0;
+}
+
+// Refuses, before anything starts, sizes the output format cannot hold or that need more memory
+// than the cap or than this machine has free.
+void checkSize(glm::ivec2 size, ImageFormat format) {
+  if (const std::string problem = imageSizeProblem(format, size.x, size.y); !problem.empty()) {
+    throw UsageError("--size: " + problem);
+  }
+  const double needed = bytesNeeded(size, format), available = memoryAvailable();
+  const auto gib = [](double bytes) { return bytes / (1u << 30); };
+  if (needed > kMemoryCapBytes) {
+    throw UsageError(fmt::format("--size {}x{} needs {:.1f} GiB, more than lightpack render's cap of {:.0f} GiB",
+                                 size.x, size.y, gib(needed), gib(kMemoryCapBytes)));
+  }
+  if (available > 0 && needed > available) {
+    throw Error(fmt::format("--size {}x{} needs {:.1f} GiB; this machine has {:.1f} GiB free", size.x, size.y,
+                            gib(needed), gib(available)));
+  }
+}
+
 struct RenderArgs {
   std::string scene;
   std::string output;
@@ -37,7 +86,8 @@ std::function<int()> addRender(CLI::App& app) {
   command->add_option("scene", args->scene, "Scene file (.json, .gltf or .glb)")->required();
   command->add_option("-o,--output", args->output, "Output image: .png (8-bit sRGB), .exr or .pfm (linear float)")
       ->required();
-  command->add_option("--size", args->size, "Image size WxH, 1 to 16384 on a side")->capture_default_str();
+  command->add_option("--size", args->size, "Image size WxH, 1 to 32768 on a side; beyond the GL's framebuffer limit it is drawn in "
+                  "tiles; refused if it needs over 16 GiB (16 B a pixel, PNG 28, EXR 48) or the memory free")->capture_default_str();
   addRendererOption(*command, args->renderer);
   command->add_option("--debug", args->debug,
                       "light-count: a heat map of the lights each pixel evaluates (.pfm/.exr: R = evaluated, "
@@ -59,14 +109,9 @@ std::function<int()> addRender(CLI::App& app) {
     const SceneAssets& assets = loaded.assets;
     const gl::RendererKind kind = gl::rendererKindFor(args->renderer, scene.lights.size());
 
+    checkSize(size, imageFormatFor(args->output));
+    checkFolderExists(args->output);
     const auto context = gl::createHeadlessContext();
-    GLint maxSize = 0, viewport[2] = {0, 0};
-    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &maxSize);
-    glGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
-    const int limit = std::min({maxSize, viewport[0], viewport[1]});
-    if (size.x > limit || size.y > limit) {
-      throw UsageError(fmt::format("--size {}x{} is larger than this GL allows ({} on a side)", size.x, size.y, limit));
-    }
     std::unique_ptr<gl::Renderer> renderer;
     try {
       renderer = gl::makeRenderer(kind, scene, assets);
@@ -87,7 +132,9 @@ std::function<int()> addRender(CLI::App& app) {
     } else {
       image = renderer->render(scene.camera, size);
       // 8-bit output is exposed and tone-mapped; EXR and PFM keep the shader's linear values.
-      if (imageFormatFor(args->output) == ImageFormat::Png) image = toneMapped(image, scene.exposure, scene.toneMap);
+      if (imageFormatFor(args->output) == ImageFormat::Png) {
+        image = toneMapped(std::move(image), scene.exposure, scene.toneMap);
+      }
     }
     writeImage(args->output, image);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

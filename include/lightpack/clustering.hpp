@@ -11,6 +11,7 @@
 // 1/1024 per light compared with the forward path.
 #pragma once
 
+#include "lightpack/frame_view.hpp"
 #include "lightpack/light.hpp"
 #include "lightpack/packing.hpp"
 #include "lightpack/scene.hpp"
@@ -96,6 +97,10 @@ class ClusterAssigner {
   /// Packs and assigns `lights` to the clusters of `camera` at `viewport` pixels.
   /// Throws lightpack::Error (naming the light) for an invalid light.
   ClusteredLights assign(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport,
+                         LightFalloff falloff = LightFalloff::Lecture);
+  /// The same for any view and projection (a tile of a larger image, a program's own camera);
+  /// the depth slices span the projection's near and far planes.
+  ClusteredLights assign(std::span<const Light> lights, const FrameView& view, glm::ivec2 viewport,
                          LightFalloff falloff = LightFalloff::Lecture);
   const ClusterConfig& config() const { return config_; }
 

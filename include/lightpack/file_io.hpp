@@ -16,6 +16,10 @@ namespace lightpack {
 void writeAtomically(const std::filesystem::path& path,
                      const std::function<bool(const std::filesystem::path& temporary)>& write);
 
+/// Throws lightpack::Error ("PATH: could not write: the folder X does not exist") when `path`'s
+/// folder is missing or not a folder: a command checks this before long work, not after it.
+void checkFolderExists(const std::filesystem::path& path);
+
 /// Writes `bytes` to `path` atomically.
 void writeText(const std::filesystem::path& path, const std::string& bytes);
 

@@ -27,6 +27,13 @@ ImageFormat imageFormatFor(const std::filesystem::path& path);
 /// The sRGB transfer function (IEC 61966-2-1) of a linear value, clamped to [0, 1], as 0..255.
 std::uint8_t linearToSrgb8(float linear);
 
+/// The largest PNG lightpack writes, in bytes of filtered rows ((4 w + 1) h): stb_image_write
+/// counts them in an int, so 1.5 GiB leaves room for zlib's worst case (about 16384 × 24000).
+inline constexpr double kMaxPngBytes = 1.5 * (1u << 30);
+
+/// Why an image of `width` × `height` cannot be written as `format` ("" when it can).
+std::string imageSizeProblem(ImageFormat format, int width, int height);
+
 /// Writes `image` in the format its extension names. Throws lightpack::Error on failure and
 /// leaves no file (and no temporary) behind.
 void writeImage(const std::filesystem::path& path, const Image& image);

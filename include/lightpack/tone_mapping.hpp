@@ -35,7 +35,8 @@ glm::vec3 toneMapAcesHill(glm::vec3 color);
 /// color × 2^exposureEV, then `mapper` (None: unchanged; the encoder clamps).
 glm::vec3 toneMap(glm::vec3 color, float exposureEV, ToneMapper mapper);
 
-/// toneMap() on every pixel's RGB (alpha is kept).
-Image toneMapped(const Image& linear, float exposureEV, ToneMapper mapper);
+/// toneMap() on every pixel's RGB (alpha is kept). Takes the image by value: pass std::move(image)
+/// to map a large image in place.
+Image toneMapped(Image linear, float exposureEV, ToneMapper mapper);
 
 }  // namespace lightpack

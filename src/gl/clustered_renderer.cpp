@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <optional>
 #include <vector>
 
 namespace lightpack::gl {
@@ -42,19 +43,19 @@ class ClusteredRenderer final : public RendererBase {
     return {"forward.vert", "clustered.frag", defines, nullptr, pass != Pass::Counts};
   }
 
-  void drawFrame(const Camera& camera, glm::ivec2 viewport, bool counts) override {
+  void drawFrame(const FrameView& view, glm::ivec2 viewport, bool counts) override {
     const auto start = std::chrono::steady_clock::now();
-    assigned_ = assign(camera, viewport);
+    assigned_ = assign(view, viewport);
     const bool fallBack = !bruteForce_ && assigned_.overflowed;
     upload(assigned_, fallBack);
     stats_.assignMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     stats_.indexCount = assigned_.indices.size();
     stats_.fellBack = fallBack;
-    view_ = camera.view();
+    view_ = view.view;
     // A frame whose index list overflowed is drawn by the brute-force programs (compiled the first
     // time it happens): every fragment over every light, no light dropped.
     useProgramSet(fallBack ? kFallbackSet : 0);
-    drawScene(camera, viewport, counts);
+    drawScene(view, viewport, counts);
     for (int unit : {4, 3, 2}) {
       glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
       glBindTexture(GL_TEXTURE_BUFFER, 0);
@@ -83,12 +84,12 @@ class ClusteredRenderer final : public RendererBase {
   }
 
   // This frame's packed lights and, unless brute force, their cluster tables.
-  ClusteredLights assign(const Camera& camera, glm::ivec2 viewport) {
+  ClusteredLights assign(const FrameView& view, glm::ivec2 viewport) {
     ClusterConfig config = config_;
     // The index list may not outgrow what a buffer texture holds on this GL.
     if (config.maxIndices == 0 || config.maxIndices > maxTexels_) config.maxIndices = maxTexels_;
     ClusteredLights assigned =
-        bruteForce_ ? packForBuffer(lights_, falloff_) : assignLights(lights_, camera, viewport, config, falloff_);
+        bruteForce_ ? packForBuffer(lights_, falloff_) : assigner(config).assign(lights_, view, viewport, falloff_);
     if (!bruteForce_ && assigned.overflowed && !warnedOverflow_) {
       warnedOverflow_ = true;
       logWarning(fmt::format("clustered renderer: the light index list needs more than {} entries; "
@@ -106,12 +107,19 @@ class ClusteredRenderer final : public RendererBase {
     }
   }
 
+  // The assigner keeps the grid's tile planes and cluster boxes while projection and viewport stay.
+  ClusterAssigner& assigner(const ClusterConfig& config) {
+    if (!assigner_ || assigner_->config().maxIndices != config.maxIndices) assigner_.emplace(config);
+    return *assigner_;
+  }
+
   static constexpr int kFallbackSet = 1;
 
   bool bruteForce_;
   ClusterConfig config_;
   std::size_t maxTexels_ = 0;
   std::vector<Light> lights_;
+  std::optional<ClusterAssigner> assigner_;
   ClusteredLights assigned_;
   glm::mat4 view_{1};
   TextureBuffer lightTexels_{GL_RGBA32F};

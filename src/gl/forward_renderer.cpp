@@ -48,7 +48,7 @@ class ForwardRenderer final : public RendererBase {
     setLightUniforms(managers_[static_cast<std::size_t>(pass)], program.program);
   }
 
-  void drawFrame(const Camera& camera, glm::ivec2 viewport, bool counts) override { drawScene(camera, viewport, counts); }
+  void drawFrame(const FrameView& view, glm::ivec2 viewport, bool counts) override { drawScene(view, viewport, counts); }
 
   int capacity_;
   std::array<LightManager, kPassCount> managers_;

@@ -129,12 +129,17 @@ Image Framebuffer::readImage() const {
 }
 
 std::vector<float> Framebuffer::readRgba() const {
-  std::vector<float> pixels(static_cast<std::size_t>(size_.x) * size_.y * 4);
+  std::vector<float> pixels;
+  readRgba(pixels);
+  return pixels;
+}
+
+void Framebuffer::readRgba(std::vector<float>& pixels) const {
+  pixels.resize(static_cast<std::size_t>(size_.x) * size_.y * 4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadPixels(0, 0, size_.x, size_.y, GL_RGBA, GL_FLOAT, pixels.data());
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  return pixels;
 }
 
 }  // namespace lightpack::gl

@@ -2,12 +2,15 @@
 #include "lightpack/gl/objects.hpp"
 #include "lightpack/gl/light_uniforms.hpp"
 #include "lightpack/gl/presenter.hpp"
+#include "lightpack/gl/testing.hpp"
 #include "renderer_base.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstring>
 #include <functional>
+#include <optional>
 
 namespace lightpack::gl {
 
@@ -43,7 +46,7 @@ std::vector<std::pair<std::string, std::string>> RendererBase::passDefines(Pass 
   return defines;
 }
 
-void RendererBase::drawScene(const Camera& camera, glm::ivec2 viewport, bool counts) {
+void RendererBase::drawScene(const FrameView& view, glm::ivec2 viewport, bool counts) {
   glViewport(0, 0, viewport.x, viewport.y);
   glClearColor(0, 0, 0, 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -53,7 +56,7 @@ void RendererBase::drawScene(const Camera& camera, glm::ivec2 viewport, bool cou
     GeometryProgram& p = program(pass);
     if (!prepared[static_cast<std::size_t>(pass)]) {
       prepared[static_cast<std::size_t>(pass)] = true;
-      p.setFrame(camera, viewport, ambient_);
+      p.setFrame(view, ambient_);
       prepare(p, pass);
     }
     return p;
@@ -62,12 +65,49 @@ void RendererBase::drawScene(const Camera& camera, glm::ivec2 viewport, bool cou
 
 namespace {
 
-// Draws into a fresh RGBA32F target of `size` and reads it back.
-Image offscreen(glm::ivec2 size, const std::function<void(const Framebuffer&)>& draw) {
-  Framebuffer target(size);
-  target.bind();
-  draw(target);
-  Image image = target.readImage();
+int testTileSide = 0;  // testing::setMaxTileSide
+
+// The side of the tiles an image of `size` is drawn in: kMaxTileSide, or less where this GL's
+// renderbuffers, textures or viewports are smaller.
+int tileSide() {
+  if (testTileSide > 0) return testTileSide;
+  GLint renderbuffer = 0, texture = 0, viewport[2] = {0, 0};
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &renderbuffer);
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &texture);
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
+  return std::min({kMaxTileSide, renderbuffer, texture, viewport[0], viewport[1]});
+}
+
+// A framebuffer of the size asked for, made anew only when the size changes: the tiles of one
+// image share it (allocating a 4096² float target per tile cost more than drawing it).
+const Framebuffer& sized(std::optional<Framebuffer>& cached, glm::ivec2 size) {
+  if (!cached || cached->size() != size) cached.emplace(size);
+  return *cached;
+}
+
+// Calls draw(tile view, tile size, target) for every tile of a `size` image and stitches what the
+// targets hold into one image (rows top first).
+Image tiled(const FrameView& full, glm::ivec2 size,
+            const std::function<void(const FrameView&, glm::ivec2, const Framebuffer&)>& draw) {
+  const int side = tileSide();
+  Image image{size.x, size.y, std::vector<float>(static_cast<std::size_t>(size.x) * size.y * 4)};
+  std::optional<Framebuffer> target;
+  std::vector<float> part;  // one tile, bottom row first
+  for (int y0 = 0; y0 < size.y; y0 += side) {
+    for (int x0 = 0; x0 < size.x; x0 += side) {
+      const glm::ivec2 origin{x0, y0}, extent{std::min(side, size.x - x0), std::min(side, size.y - y0)};
+      const Framebuffer& fb = sized(target, extent);
+      fb.bind();
+      draw(full.tile(size, origin, extent), extent, fb);
+      fb.readRgba(part);
+      // GL's origin is the bottom row: tile row r (from the bottom) is image row size.y − 1 − y0 − r.
+      const std::size_t rowFloats = static_cast<std::size_t>(extent.x) * 4;
+      for (int row = 0; row < extent.y; ++row) {
+        std::memcpy(image.pixel(x0, size.y - 1 - y0 - row), &part[static_cast<std::size_t>(row) * rowFloats],
+                    rowFloats * sizeof(float));
+      }
+    }
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return image;
 }
@@ -80,26 +120,34 @@ float largestRed(const Image& image) {
 
 }  // namespace
 
+void testing::setMaxTileSide(int side) { testTileSide = side; }
+
 Image Renderer::render(const Camera& camera, glm::ivec2 size) {
-  return offscreen(size, [&](const Framebuffer&) { draw(camera, size); });
+  return tiled(FrameView::of(camera, size), size, [&](const FrameView& view, glm::ivec2 extent, const Framebuffer&) {
+    draw(view, extent);
+  });
 }
 
 Image Renderer::renderLightCounts(const Camera& camera, glm::ivec2 size) {
-  return offscreen(size, [&](const Framebuffer&) { drawLightCounts(camera, size); });
+  return tiled(FrameView::of(camera, size), size, [&](const FrameView& view, glm::ivec2 extent, const Framebuffer&) {
+    drawLightCounts(view, extent);
+  });
 }
 
 Image Renderer::renderHeatMap(const Camera& camera, glm::ivec2 size, float maxCount, float* largest) {
-  Framebuffer counts(size);
-  counts.bind();
-  drawLightCounts(camera, size);
   if (maxCount <= 0 || largest) {
-    const float most = largestRed(counts.readImage());
+    const float most = largestRed(renderLightCounts(camera, size));
     if (largest) *largest = most;
     if (maxCount <= 0) maxCount = most;
   }
   ImagePresenter presenter;
-  return offscreen(size, [&](const Framebuffer&) {
-    presenter.drawHeatMap(counts.colorTexture(), {0, 0, size.x, size.y}, maxCount, /*linear=*/true);
+  std::optional<Framebuffer> countsTarget;
+  return tiled(FrameView::of(camera, size), size, [&](const FrameView& view, glm::ivec2 extent, const Framebuffer& out) {
+    const Framebuffer& counts = sized(countsTarget, extent);
+    counts.bind();
+    drawLightCounts(view, extent);
+    out.bind();
+    presenter.drawHeatMap(counts.colorTexture(), {0, 0, extent.x, extent.y}, maxCount, /*linear=*/true);
   });
 }
 

@@ -23,14 +23,14 @@ class RendererBase : public Renderer {
  public:
   void setAmbient(glm::vec3 ambient) override { ambient_ = ambient; }
   void setMaterials(const std::map<std::string, SceneMaterial>& materials) override { geometry_.setMaterials(materials); }
-  void draw(const Camera& camera, glm::ivec2 viewport) override { drawFrame(camera, viewport, false); }
-  void drawLightCounts(const Camera& camera, glm::ivec2 viewport) override { drawFrame(camera, viewport, true); }
+  void draw(const FrameView& view, glm::ivec2 viewport) override { drawFrame(view, viewport, false); }
+  void drawLightCounts(const FrameView& view, glm::ivec2 viewport) override { drawFrame(view, viewport, true); }
   const FrameStats& stats() const override { return stats_; }
 
  protected:
   RendererBase(const Scene& scene, const SceneAssets& assets)
       : geometry_(scene, assets), ambient_(scene.ambient), falloff_(scene.lightFalloff) {}
-  virtual void drawFrame(const Camera& camera, glm::ivec2 viewport, bool counts) = 0;
+  virtual void drawFrame(const FrameView& view, glm::ivec2 viewport, bool counts) = 0;
   /// The sources of `pass`'s program: the renderer's fragment stage and defines.
   virtual ProgramSources sources(Pass pass) const = 0;
   /// Sets the renderer's own uniforms (lights, cluster tables) on `program` for this frame.
@@ -38,7 +38,7 @@ class RendererBase : public Renderer {
 
   /// Viewport, a black clear, then every object with the program of its material's model (or
   /// the counts program), each program prepared once, before its first object.
-  void drawScene(const Camera& camera, glm::ivec2 viewport, bool counts);
+  void drawScene(const FrameView& view, glm::ivec2 viewport, bool counts);
   /// The program of `pass` in the current program set, compiled the first time a frame needs it.
   GeometryProgram& program(Pass pass);
   /// Renderers with two kinds of frame (the clustered renderer's brute-force fallback) keep a

@@ -32,10 +32,9 @@ GeometryProgram::GeometryProgram(const ProgramSources& sources, ShadingModel sha
   dataTextures = program.slot("dataTex");
 }
 
-void GeometryProgram::setFrame(const Camera& camera, glm::ivec2 viewport, glm::vec3 ambientLight) {
-  const float aspect = static_cast<float>(viewport.x) / static_cast<float>(viewport.y);
-  program.setUniform(viewProj, camera.projection(aspect) * camera.view());
-  program.setUniform(eye, camera.position);
+void GeometryProgram::setFrame(const FrameView& frame, glm::vec3 ambientLight) {
+  program.setUniform(viewProj, frame.projection * frame.view);
+  program.setUniform(eye, frame.eye);
   program.setUniform(ambient, ambientLight);
 }
 

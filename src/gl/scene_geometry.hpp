@@ -3,6 +3,7 @@
 #pragma once
 
 #include "lightpack/gl/objects.hpp"
+#include "lightpack/frame_view.hpp"
 #include "lightpack/gl/program.hpp"
 #include "lightpack/scene.hpp"
 #include "lightpack/scene_assets.hpp"
@@ -20,7 +21,7 @@ struct GeometryProgram {
   GeometryProgram(const ProgramSources& sources, ShadingModel model, bool counts);
 
   /// viewProjMatrix, eyePos and ambient for one frame.
-  void setFrame(const Camera& camera, glm::ivec2 viewport, glm::vec3 ambient);
+  void setFrame(const FrameView& view, glm::vec3 ambient);
 
   Program program;
   ShadingModel model;

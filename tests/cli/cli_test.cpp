@@ -147,9 +147,10 @@ TEST(Cli, UsageErrorsExitTwo) {
   const fs::path dir = freshDir("usage");
   const std::string out = (dir / "out.png").string();
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
-      {{"render", "examples/sun.json", "-o", out, "--size", "0x10"}, "must be 1 to 16384 on a side"},
-      {{"render", "examples/sun.json", "-o", out, "--size", "16385x10"}, "must be 1 to 16384 on a side"},
+      {{"render", "examples/sun.json", "-o", out, "--size", "0x10"}, "must be 1 to 32768 on a side"},
+      {{"render", "examples/sun.json", "-o", out, "--size", "32769x10"}, "must be 1 to 32768 on a side"},
       {{"render", "examples/sun.json", "-o", out, "--size", "big"}, "must look like 1280x720"},
+      {{"bench", "--size", "5000x100"}, "bench draws one framebuffer, at most 4096 on a side"},
       {{"render", "examples/sun.json", "-o", out, "--size", "-5x10"}, "must look like 1280x720"},
       {{"render", "examples/sun.json", "-o", (dir / "out.bmp").string()}, "unknown image format \".bmp\""},
       {{"render", "examples/sun.json"}, "--output is required"},
@@ -170,8 +171,30 @@ TEST(Cli, UnwritableOutputIsBadInputAndLeavesNothing) {
   const RunResult run = lightpack({"render", "examples/sun.json", "-o", (dir / "missing-dir/out.png").string(),
                              "--size", "32x32"});
   EXPECT_EQ(run.exitCode, 1) << run.output;
-  EXPECT_NE(run.output.find("could not write"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("missing-dir/out.png: could not write: the folder"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("does not exist"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("partial"), std::string::npos) << "names the temporary: " << run.output;
+  EXPECT_EQ(run.output.find("wrote"), std::string::npos) << "rendered before checking: " << run.output;
   EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(Cli, SizesBeyondTheMemoryCapOrWhatPngHoldsAreRefusedBeforeRendering) {
+  struct Case {
+    const char* output;
+    const char* size;
+    const char* message;
+  };
+  for (const Case& c : {Case{"big.pfm", "32768x32768", "needs 16.6 GiB, more than lightpack render's cap of 16 GiB"},
+                        Case{"big.exr", "23000x23000", "needs 24.2 GiB, more than lightpack render's cap of 16 GiB"},
+                        Case{"big.png", "24000x24000", "PNG would hold 2.15 GiB of pixels; lightpack writes PNGs up to 1.5 GiB (use .exr or .pfm)"},
+                        Case{"big.png", "40000x10", "must be 1 to 32768 on a side"}}) {
+    const fs::path dir = freshDir("too-big");
+    const RunResult run = lightpack({"render", "examples/sun.json", "-o", (dir / c.output).string(), "--size", c.size});
+    EXPECT_EQ(run.exitCode, 2) << run.output;
+    EXPECT_NE(run.output.find(c.message), std::string::npos) << run.output;
+    EXPECT_LT(run.seconds, 5.0) << c.size;
+    EXPECT_TRUE(fs::is_empty(dir));
+  }
 }
 
 TEST(Cli, NoUsableOpenGLExitsThree) {

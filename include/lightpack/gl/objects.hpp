@@ -157,6 +157,8 @@ class Framebuffer {
   Image readImage() const;
   /// width × height × 4 floats, row 0 at the bottom (GL order).
   std::vector<float> readRgba() const;
+  /// The same into `pixels` (resized), so that a loop reading many frames reuses one buffer.
+  void readRgba(std::vector<float>& pixels) const;
   GLuint id() const { return fbo_.id(); }
   GLuint colorTexture() const { return color_.id(); }
 

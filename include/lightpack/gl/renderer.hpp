@@ -8,6 +8,7 @@
 #pragma once
 
 #include "lightpack/clustering.hpp"
+#include "lightpack/frame_view.hpp"
 #include "lightpack/image_io.hpp"
 #include "lightpack/scene.hpp"
 #include "lightpack/scene_assets.hpp"
@@ -53,12 +54,16 @@ class Renderer {
   virtual void setMaterials(const std::map<std::string, SceneMaterial>& materials) = 0;
 
   /// Draws into the bound framebuffer's `viewport` (clears colour and depth first).
-  virtual void draw(const Camera& camera, glm::ivec2 viewport) = 0;
+  void draw(const Camera& camera, glm::ivec2 viewport) { draw(FrameView::of(camera, viewport), viewport); }
+  virtual void draw(const FrameView& view, glm::ivec2 viewport) = 0;
   /// The light-count debug view into the bound framebuffer: R = lights evaluated per pixel,
   /// G = lights whose contribution there is not zero.
-  virtual void drawLightCounts(const Camera& camera, glm::ivec2 viewport) = 0;
+  void drawLightCounts(const Camera& camera, glm::ivec2 viewport) { drawLightCounts(FrameView::of(camera, viewport), viewport); }
+  virtual void drawLightCounts(const FrameView& view, glm::ivec2 viewport) = 0;
 
-  /// Renders offscreen into an RGBA32F target: the linear values the shader computed.
+  /// Renders offscreen into RGBA32F targets: the linear values the shader computed. Images larger
+  /// than a tile (kMaxTileSide, or this GL's framebuffer limit) are drawn tile by tile, each
+  /// through its part of the camera's frustum, and stitched: the same picture.
   Image render(const Camera& camera, glm::ivec2 size);
   Image renderLightCounts(const Camera& camera, glm::ivec2 size);
   /// The light-count view as a heat map (linear RGB; shaders/lightpack/heat_map.glsl's ramp):
@@ -71,6 +76,10 @@ class Renderer {
  protected:
   Renderer() = default;
 };
+
+/// The largest side of one offscreen tile (GL allows more on some drivers; llvmpipe's RGBA32F
+/// framebuffers above about 11,000² are incomplete, so lightpack never asks for one).
+inline constexpr int kMaxTileSide = 4096;
 
 struct RendererOptions {
   int maxLights = 0;        ///< forward: MAX_LIGHTS; 0 = max(kDefaultMaxLights, the scene's lights)

@@ -17,6 +17,10 @@ int liveObjectCount();
 /// glUniform* calls `program.updateUniforms()` made over its life (deferred-upload checks).
 long uploadCalls(const Program& program);
 
+/// Caps the side of the tiles Renderer::render draws large images in (0 = the default,
+/// kMaxTileSide or the GL's limit), so that tiling is tested at small sizes.
+void setMaxTileSide(int side);
+
 /// A 2D RGBA32F texture of float data, nearest filtering: feeds positions and normals to a
 /// shader under test. `rgba` is width × height × 4 floats, row 0 at the bottom (GL order).
 class FloatTexture2D {
