@@ -1,6 +1,7 @@
 #include "lightpack/texture.hpp"
 
 #include "lightpack/error.hpp"
+#include "printable.hpp"
 
 #include <fmt/format.h>
 #include <stb_image.h>
@@ -26,7 +27,8 @@ void checkPngChunks(std::span<const unsigned char> bytes, const std::string& nam
                                  (std::uint64_t(bytes[at + 2]) << 8) | std::uint64_t(bytes[at + 3]);
     const std::string type(reinterpret_cast<const char*>(bytes.data() + at + 4), 4);
     if (at + 12 + length > bytes.size()) {
-      throw Error(fmt::format("{}: corrupt PNG (chunk \"{}\" of {} bytes runs past the end of the file)", name, type, length));
+      throw Error(fmt::format("{}: corrupt PNG (chunk \"{}\" of {} bytes runs past the end of the file)", name,
+                              printable(type), length));
     }
     if (type == "IEND") return;
     at += 12 + static_cast<std::size_t>(length);

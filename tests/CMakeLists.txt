@@ -76,6 +76,11 @@ target_compile_definitions(lightpack_gl_tests PRIVATE LIGHTPACK_TEST_SHADER_DIR=
 target_link_libraries(lightpack_gl_tests PRIVATE lightpack::gl lightpack_bench_scene GTest::gtest_main lightpack_warnings)
 gtest_discover_tests(lightpack_gl_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl)
 
+# Contexts made and destroyed around GL objects: no shared context, one process per case.
+add_executable(lightpack_gl_lifetime_tests gl/lifetime_gl_test.cpp)
+target_link_libraries(lightpack_gl_lifetime_tests PRIVATE lightpack::gl GTest::gtest_main lightpack_warnings)
+gtest_discover_tests(lightpack_gl_lifetime_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl)
+
 # Every shipped shader, assembled as Program assembles it, passes the reference compiler.
 lightpack_find_test_tool(GLSLANG_VALIDATOR glslangValidator "checking the shipped shaders with the reference compiler")
 if(GLSLANG_VALIDATOR)

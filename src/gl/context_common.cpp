@@ -1,9 +1,52 @@
 #include "lightpack/gl/context.hpp"
+#include "lightpack/gl/objects.hpp"
+
+#include "lightpack/error.hpp"
+#include "lightpack/log.hpp"
 
 #include <epoxy/gl.h>
 #include <fmt/format.h>
 
+#include <atomic>
+#include <mutex>
+#include <set>
+#include <string>
+
 namespace lightpack::gl {
+
+namespace {
+std::atomic<std::uint64_t> nextSerial{1};
+thread_local std::uint64_t currentSerial = 0;  // 0: no lightpack context is current here
+}  // namespace
+
+Context::Context() : serial_(nextSerial++) {}
+
+Context::~Context() {
+  if (currentSerial == serial_) currentSerial = 0;
+}
+
+void Context::noteCurrent() { currentSerial = serial_; }
+
+std::uint64_t detail::requireContext(const char* what) {
+  if (currentSerial == 0) {
+    throw Error(fmt::format("making {} needs a current OpenGL context: create a lightpack::gl::Context "
+                            "(createHeadlessContext() or WindowContext) first", what));
+  }
+  return currentSerial;
+}
+
+bool detail::stillCurrent(std::uint64_t context, const char* what) {
+  if (context == currentSerial) return true;
+  static std::mutex mutex;
+  static std::set<std::string> reported;
+  const std::lock_guard lock(mutex);
+  if (reported.insert(what).second) {
+    logWarning(fmt::format("lightpack: {} outlived its OpenGL context (or was destroyed while another was "
+                           "current) and could not be deleted; destroy GL objects before their context",
+                           what));
+  }
+  return false;
+}
 
 namespace {
 std::string glString(GLenum name) {
@@ -13,6 +56,7 @@ std::string glString(GLenum name) {
 }  // namespace
 
 void Context::readInfo(std::string platform) {
+  noteCurrent();
   info_.platform = std::move(platform);
   info_.vendor = glString(GL_VENDOR);
   info_.renderer = glString(GL_RENDERER);

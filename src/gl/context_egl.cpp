@@ -54,6 +54,7 @@ class EglContext final : public Context {
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
       throw ContextError(fmt::format("eglMakeCurrent failed (0x{:x})", eglGetError()));
     }
+    noteCurrent();
   }
 
  private:

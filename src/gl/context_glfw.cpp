@@ -40,6 +40,9 @@ WindowContext::~WindowContext() {
   glfwTerminate();
 }
 
-void WindowContext::makeCurrent() { glfwMakeContextCurrent(window_); }
+void WindowContext::makeCurrent() {
+  glfwMakeContextCurrent(window_);
+  noteCurrent();
+}
 
 }  // namespace lightpack::gl

@@ -100,7 +100,8 @@ const char* glslTypeName(GLenum type) {
   return f ? f->name : "an unsupported type";
 }
 
-Program::Program(const ProgramSources& sources) : warnUnused_(sources.warnUnused) {
+Program::Program(const ProgramSources& sources)
+    : context_(detail::requireContext("a Program")), warnUnused_(sources.warnUnused) {
   const ShaderLibrary& library = sources.library ? *sources.library : ShaderLibrary::builtin();
   const AssembledSource vertex = assemble(library, sources.vertex, sources.defines);
   const AssembledSource fragment = assemble(library, sources.fragment, sources.defines);
@@ -158,6 +159,7 @@ Program& Program::operator=(Program&& other) noexcept {
   if (this != &other) {
     release();
     id_ = std::exchange(other.id_, 0);
+    context_ = other.context_;
     uniforms_ = std::move(other.uniforms_);
     cache_ = std::move(other.cache_);
     indexOf_ = std::move(other.indexOf_);
@@ -173,7 +175,7 @@ Program& Program::operator=(Program&& other) noexcept {
 
 void Program::release() {
   if (id_) {
-    glDeleteProgram(id_);
+    if (detail::stillCurrent(context_, "a Program")) glDeleteProgram(id_);
     detail::noteDeleted();
     id_ = 0;
   }

@@ -29,7 +29,13 @@ void ShaderLibrary::add(std::string name, std::string source) { files_[std::move
 
 void ShaderLibrary::addFile(const std::filesystem::path& path, std::string name) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(fmt::format("{}: cannot read shader file", path.string()));
+  if (!in) {
+    std::error_code ec;
+    const std::filesystem::path resolved = std::filesystem::absolute(path, ec);
+    const bool exists = std::filesystem::exists(path, ec);
+    throw Error(fmt::format("{}: cannot read shader file ({} {})", path.string(), exists ? "not readable:" : "no such file:",
+                            resolved.lexically_normal().string()));
+  }
   std::ostringstream text;
   text << in.rdbuf();
   add(name.empty() ? path.filename().string() : std::move(name), text.str());

@@ -34,6 +34,19 @@ class ProgramGLTest : public GLTest {
   }
 };
 
+TEST(ShaderLibrary, AMissingFileIsNamedWithItsResolvedPath) {
+  gl::ShaderLibrary library;
+  try {
+    library.addFile("no-such-dir/quad.vert");
+    FAIL() << "a missing file was added";
+  } catch (const Error& e) {
+    const std::string expected =
+        (std::filesystem::current_path() / "no-such-dir/quad.vert").lexically_normal().string();
+    EXPECT_NE(std::string(e.what()).find("no-such-dir/quad.vert: cannot read shader file (no such file: " + expected + ")"),
+              std::string::npos) << e.what();
+  }
+}
+
 TEST_F(ProgramGLTest, ArraysAnswerToBothNames) {
   Program program = reflectionProgram();
   for (const char* name : {"lightPositions", "lightColors", "spotlightDirections", "lightAttenuations"}) {

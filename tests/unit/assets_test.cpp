@@ -87,6 +87,23 @@ TEST(Textures, DecodesPngWithRowZeroAtTheBottom) {
   EXPECT_EQ(t.rgba[0], 90);
 }
 
+TEST(Textures, ACorruptChunkTypeIsEscapedNotEchoed) {
+  // The PNG signature, then a chunk whose type holds control bytes and whose length runs past
+  // the end: the message shows the type as \x03\x01AB, so nothing reaches the terminal raw.
+  const fs::path path = scratch("control-chunk.png");
+  const unsigned char bytes[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0x10, 0, 0x03, 0x01, 'A', 'B',
+                                 0, 0, 0, 0};
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes), sizeof bytes);
+  try {
+    loadTexture(path);
+    FAIL() << "a corrupt PNG loaded";
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("chunk \"\\x03\\x01AB\" of 4096 bytes runs past the end"), std::string::npos) << message;
+    for (const char c : message) EXPECT_TRUE(c >= 0x20 || c == '\n') << "a control byte in: " << message;
+  }
+}
+
 TEST(Textures, ArrayHasAWhiteLayerZeroAndCommonSize) {
   const TextureData a{4, 2, std::vector<std::uint8_t>(4 * 2 * 4, 10)};
   const TextureData b{2, 8, std::vector<std::uint8_t>(2 * 8 * 4, 200)};

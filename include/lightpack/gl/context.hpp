@@ -2,6 +2,7 @@
 // Floor: OpenGL 3.3 core (docs/architecture.md#opengl-baseline). Functions load through libepoxy.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -26,9 +27,12 @@ struct ContextOptions {
   bool debug = false;  ///< request a debug context (KHR_debug messages)
 };
 
+/// Owns an OpenGL context. lightpack tracks which one is current on each thread (the one made or
+/// made current last), so that GL objects can refuse to be made without one and know whether
+/// theirs is still there when they go. Make it current through makeCurrent(), not the platform.
 class Context {
  public:
-  virtual ~Context() = default;
+  virtual ~Context();
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
 
@@ -36,10 +40,15 @@ class Context {
   const ContextInfo& info() const { return info_; }
 
  protected:
-  Context() = default;
+  Context();
   /// Fills info_ from the current context; throws ContextError below GL 3.3 core.
   void readInfo(std::string platform);
+  /// Records that this context is now current on this thread (makeCurrent and construction).
+  void noteCurrent();
   ContextInfo info_;
+
+ private:
+  std::uint64_t serial_;
 };
 
 /// A context with no window. Prefers the EGL device platform of a hardware driver, falls back

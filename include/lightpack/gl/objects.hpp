@@ -1,6 +1,8 @@
 // Move-only RAII owners of OpenGL object names (the Magnum habit): each frees its name exactly
 // once, copies are impossible, a moved-from object owns nothing. Construct them with a current
-// context; `NoCreate` makes an empty one before a context exists.
+// context (without one, construction throws lightpack::Error rather than letting libepoxy
+// abort); `NoCreate` makes an empty one before a context exists. An object destroyed after its
+// context (or while another is current) cannot free its name: it logs that once and goes.
 #pragma once
 
 #include "lightpack/image_io.hpp"
@@ -10,6 +12,7 @@
 #include <glm/vec2.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <span>
 #include <utility>
 #include <vector>
@@ -23,18 +26,26 @@ namespace detail {
 void noteCreated();
 void noteDeleted();
 
+/// The serial of the lightpack Context current on this thread; throws lightpack::Error naming
+/// `what` ("a buffer", "a Program") when there is none.
+std::uint64_t requireContext(const char* what);
+/// Whether `context` (a serial from requireContext) is still current, so a name made in it can
+/// be deleted; if not, logs once (per kind) that `what` outlived its context.
+bool stillCurrent(std::uint64_t context, const char* what);
+
 template <class Traits>
 class Name {
  public:
-  Name() : id_(Traits::create()) { if (id_) noteCreated(); }
+  Name() : context_(requireContext(Traits::kWhat)), id_(Traits::create()) { if (id_) noteCreated(); }
   explicit Name(NoCreateT) {}
   ~Name() { reset(); }
   Name(const Name&) = delete;
   Name& operator=(const Name&) = delete;
-  Name(Name&& other) noexcept : id_(std::exchange(other.id_, 0)) {}
+  Name(Name&& other) noexcept : context_(other.context_), id_(std::exchange(other.id_, 0)) {}
   Name& operator=(Name&& other) noexcept {
     if (this != &other) {
       reset();
+      context_ = other.context_;
       id_ = std::exchange(other.id_, 0);
     }
     return *this;
@@ -45,31 +56,37 @@ class Name {
  private:
   void reset() {
     if (id_) {
-      Traits::destroy(id_);
+      if (stillCurrent(context_, Traits::kWhat)) Traits::destroy(id_);
       noteDeleted();
       id_ = 0;
     }
   }
+  std::uint64_t context_ = 0;
   GLuint id_ = 0;
 };
 
 struct BufferTraits {
+  static constexpr const char* kWhat = "a buffer";
   static GLuint create() { GLuint id = 0; glGenBuffers(1, &id); return id; }
   static void destroy(GLuint id) { glDeleteBuffers(1, &id); }
 };
 struct VertexArrayTraits {
+  static constexpr const char* kWhat = "a vertex array";
   static GLuint create() { GLuint id = 0; glGenVertexArrays(1, &id); return id; }
   static void destroy(GLuint id) { glDeleteVertexArrays(1, &id); }
 };
 struct TextureTraits {
+  static constexpr const char* kWhat = "a texture";
   static GLuint create() { GLuint id = 0; glGenTextures(1, &id); return id; }
   static void destroy(GLuint id) { glDeleteTextures(1, &id); }
 };
 struct FramebufferTraits {
+  static constexpr const char* kWhat = "a framebuffer";
   static GLuint create() { GLuint id = 0; glGenFramebuffers(1, &id); return id; }
   static void destroy(GLuint id) { glDeleteFramebuffers(1, &id); }
 };
 struct RenderbufferTraits {
+  static constexpr const char* kWhat = "a renderbuffer";
   static GLuint create() { GLuint id = 0; glGenRenderbuffers(1, &id); return id; }
   static void destroy(GLuint id) { glDeleteRenderbuffers(1, &id); }
 };

@@ -157,6 +157,7 @@ class Program {
   void reflectBlocks(GLint maxNameLength);
   void release();
 
+  std::uint64_t context_ = 0;  // the context it was made in (objects.hpp: requireContext)
   GLuint id_ = 0;
   std::vector<UniformInfo> uniforms_;
   std::vector<Cached> cache_;

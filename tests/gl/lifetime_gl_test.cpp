@@ -1,0 +1,85 @@
+// Lifetime mistakes with GL objects report, never abort: making one with no current context
+// throws lightpack::Error with a message that says what to do; destroying one after its context
+// logs once per kind and leaves the process running. Each test runs in its own process (ctest
+// runs gtest cases one by one), so creating and destroying contexts here touches no other test.
+#include "lightpack/error.hpp"
+#include "lightpack/gl/context.hpp"
+#include "lightpack/gl/objects.hpp"
+#include "lightpack/gl/program.hpp"
+#include "lightpack/gl/testing.hpp"
+#include "lightpack/log.hpp"
+
+#include <gtest/gtest.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lightpack {
+namespace {
+
+gl::ProgramSources presentSources() {
+  gl::ProgramSources sources;
+  sources.vertex = "present.vert";
+  sources.fragment = "present.frag";
+  return sources;
+}
+
+template <class Make>
+std::string errorFrom(Make make) {
+  try {
+    make();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(GlLifetime, ObjectsAndProgramsMadeBeforeAnyContextThrowSayingWhatToDo) {
+  const std::string buffer = errorFrom([] { gl::Buffer b; });
+  EXPECT_NE(buffer.find("making a buffer needs a current OpenGL context"), std::string::npos) << buffer;
+  EXPECT_NE(buffer.find("createHeadlessContext()"), std::string::npos) << buffer;
+  const std::string framebuffer = errorFrom([] { gl::Framebuffer f({8, 8}); });
+  EXPECT_NE(framebuffer.find("making a framebuffer needs a current OpenGL context"), std::string::npos) << framebuffer;
+  const std::string program = errorFrom([] { gl::Program p(presentSources()); });
+  EXPECT_NE(program.find("making a Program needs a current OpenGL context"), std::string::npos) << program;
+  EXPECT_EQ(gl::testing::liveObjectCount(), 0);
+}
+
+TEST(GlLifetime, ObjectsDestroyedAfterTheirContextLogOncePerKindAndDoNotAbort) {
+  std::vector<std::string> warnings;
+  const LogSink previous = setLogSink([&](LogLevel, const std::string& m) { warnings.push_back(m); });
+  {
+    std::vector<gl::Buffer> buffers;
+    std::optional<gl::Program> program;
+    {
+      const auto context = gl::createHeadlessContext();
+      buffers.resize(3);
+      program.emplace(presentSources());
+      EXPECT_EQ(gl::testing::liveObjectCount(), 4);
+    }  // the context goes first
+    buffers.clear();
+    program.reset();
+  }
+  setLogSink(previous);
+  ASSERT_EQ(warnings.size(), 2u) << "one line for the buffers, one for the program";
+  EXPECT_NE(warnings[0].find("a buffer outlived its OpenGL context"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[1].find("a Program outlived its OpenGL context"), std::string::npos) << warnings[1];
+  EXPECT_EQ(gl::testing::liveObjectCount(), 0);
+}
+
+TEST(GlLifetime, ObjectsDestroyedWhileTheirContextIsCurrentAreDeletedSilently) {
+  std::vector<std::string> warnings;
+  const LogSink previous = setLogSink([&](LogLevel, const std::string& m) { warnings.push_back(m); });
+  {
+    const auto context = gl::createHeadlessContext();
+    gl::Buffer buffer;
+    gl::Program program(presentSources());
+  }
+  setLogSink(previous);
+  EXPECT_TRUE(warnings.empty()) << warnings.front();
+  EXPECT_EQ(gl::testing::liveObjectCount(), 0);
+}
+
+}  // namespace
+}  // namespace lightpack
