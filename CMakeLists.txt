@@ -52,15 +52,18 @@ endif()
 
 # Installation: headers, libraries, the GLSL include files and a CMake package.
 include(CMakePackageConfigHelpers)
-set(lightpack_targets lightpack_core)
-if(LIGHTPACK_BUILD_GL)
-  list(APPEND lightpack_targets lightpack_gl)
-endif()
-install(TARGETS ${lightpack_targets} EXPORT lightpackTargets
+# One export set per component, so that find_package(lightpack COMPONENTS core) loads (and needs
+# the libraries of) lightpack::core alone.
+install(TARGETS lightpack_core EXPORT lightpackCoreTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT lightpackCoreTargets NAMESPACE lightpack:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lightpack)
+if(LIGHTPACK_BUILD_GL)
+  install(TARGETS lightpack_gl EXPORT lightpackGlTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT lightpackGlTargets NAMESPACE lightpack:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lightpack)
+endif()
 install(DIRECTORY include/lightpack DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY shaders/ DESTINATION ${CMAKE_INSTALL_DATADIR}/lightpack/shaders)
-install(EXPORT lightpackTargets NAMESPACE lightpack:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lightpack)
 configure_package_config_file(cmake/lightpackConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/lightpackConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/lightpack
                               PATH_VARS CMAKE_INSTALL_DATADIR)

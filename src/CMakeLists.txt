@@ -39,7 +39,7 @@ set_target_properties(lightpack_core PROPERTIES EXPORT_NAME core OUTPUT_NAME lig
 target_include_directories(lightpack_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
 target_link_libraries(lightpack_core PUBLIC glm::glm
-                      PRIVATE fmt::fmt PkgConfig::STB tinyexr::tinyexr nlohmann_json::nlohmann_json
+                      PRIVATE fmt::fmt PkgConfig::STB tinyexr::tinyexr $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
                               tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF $<BUILD_INTERFACE:lightpack_warnings>)
 
 if(NOT LIGHTPACK_BUILD_GL)

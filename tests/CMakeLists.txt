@@ -97,6 +97,16 @@ add_test(NAME InstalledPackageExampleBuildsAndRenders
                  ${CMAKE_CURRENT_BINARY_DIR}/embed_example)
 # Label "package": an instrumented (sanitizer) install cannot be linked by a plain consumer.
 set_tests_properties(InstalledPackageExampleBuildsAndRenders PROPERTIES LABELS "gl;package" TIMEOUT 300)
+# The README's program, extracted from README.md, built against the installed package and run.
+add_test(NAME ReadmeExampleBuildsAndRenders
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/readme_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/readme_example)
+set_tests_properties(ReadmeExampleBuildsAndRenders PROPERTIES LABELS "gl;package" TIMEOUT 300)
+# find_package(lightpack COMPONENTS core) with libepoxy and GLFW hidden: core works, gl says why not.
+add_test(NAME CorePackageNeedsNoOpenGLLibraries
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/package_components.sh ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/package_components)
+set_tests_properties(CorePackageNeedsNoOpenGLLibraries PROPERTIES LABELS package TIMEOUT 300)
 
 # The command line as users run it: bad input, usage errors, goldens, the float reference check.
 add_library(run_lightpack STATIC cli/run_lightpack.cpp)
