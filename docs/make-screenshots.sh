@@ -7,6 +7,6 @@ run() { xvfb-run -a -s "-screen 0 1280x720x24" "$lightpack" "$@"; }
 run explore attenuation --frames 3 --set preset=13 --set A0=0.4 --set range=10 --set height=0.6 --set maxDistance=12 \
     --screenshot docs/images/attenuation-explorer.png
 run explore spotlight --frames 3 --set outerAngle=30 --set innerAngle=18 --screenshot docs/images/spotlight-explorer.png
-run view examples/stage.json --frames 3 --screenshot docs/images/viewer.png
+run view examples/stage.json --frames 3 --select 1 --screenshot docs/images/viewer.png
 "$lightpack" render examples/stage.json -o docs/images/stage-light-count.png --size 640x360 --renderer clustered \
-    --debug light-count
+    --debug light-count --legend

@@ -2,6 +2,7 @@
 // Shows a linear RGBA32F image on an 8-bit window: exposure and tone mapping, clamp to [0, 1],
 // then the sRGB transfer function (IEC 61966-2-1): the same as `lightpack render` does for PNG.
 // LP_HEAT_MAP: the image holds light counts in R; show them on lp_heatMap's ramp.
+// LP_HEAT_RAMP: no image; the ramp itself, 0 at the left edge to heatMax at the right (legends).
 // LP_LINEAR_OUTPUT: write linear values (into a float target that an image file encodes later).
 #include "lightpack/heat_map.glsl"
 #include "lightpack/tone_mapping.glsl"
@@ -14,7 +15,9 @@ in vec2 v_uv;
 out vec4 color;
 
 void main() {
-#ifdef LP_HEAT_MAP
+#if defined(LP_HEAT_RAMP)
+  vec3 c = lp_heatMap(v_uv.x * heatMax, heatMax);
+#elif defined(LP_HEAT_MAP)
   vec3 c = lp_heatMap(texture(image, v_uv).r, heatMax);
 #else
   vec3 c = clamp(lp_toneMap(texture(image, v_uv).rgb, exposure, toneMapper), 0.0, 1.0);

@@ -137,6 +137,10 @@ if(XVFB_RUN)
   target_link_libraries(lightpack_tool_tests PRIVATE run_lightpack lightpack::core nlohmann_json::nlohmann_json
                         GTest::gtest_main lightpack_warnings)
   gtest_discover_tests(lightpack_tool_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS tools RESOURCE_LOCK xvfb)
+  # Idle windows sleep: each tool left alone uses under 5 % of a core.
+  add_test(NAME IdleWindowsUseUnderFivePercentOfACore
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/idle_cpu.sh $<TARGET_FILE:lightpack> ${XVFB_RUN} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(IdleWindowsUseUnderFivePercentOfACore PROPERTIES LABELS tools RESOURCE_LOCK xvfb TIMEOUT 120)
 endif()
 
 # The Khronos glTF validator (from the npm registry, pinned in tests/gltf/validator) on the

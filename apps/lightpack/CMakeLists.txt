@@ -7,6 +7,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(lightpack_ui STATIC
   ui/tool_window.cpp
   ui/plot.cpp
+  ui/legend.cpp
   ui/show_options.cpp
   explore/attenuation_explorer.cpp
   explore/spotlight_explorer.cpp

@@ -1,5 +1,6 @@
 // lightpack render SCENE -o OUT.png|OUT.exr|OUT.pfm [--size WxH] [--renderer ...] [--debug light-count]
 #include "cli.hpp"
+#include "ui/legend.hpp"
 #include "ui/show_options.hpp"
 #include "ui/wording.hpp"
 
@@ -76,6 +77,7 @@ struct RenderArgs {
   std::string size = "1280x720";
   std::string renderer = "auto";
   std::string debug;
+  bool legend = false;
   ui::ShowOptions show;
 };
 }  // namespace
@@ -93,10 +95,16 @@ std::function<int()> addRender(CLI::App& app) {
                       "light-count: a heat map of the lights each pixel evaluates (.pfm/.exr: R = evaluated, "
                       "G = lights that add something)")
       ->check(CLI::IsMember({"light-count"}));
+  command->add_flag("--legend", args->legend,
+                    "With --debug light-count and a .png: a colour bar, 0 to the largest count, in the picture");
   ui::addShowOptions(*command, args->show);
 
   return [args]() {
     const glm::ivec2 size = parseSize(args->size);
+    if (args->legend && (args->debug.empty() || lowercaseExtension(args->output) != ".png")) {
+      throw UsageError("--legend goes with --debug light-count and a .png output");
+    }
+    if (args->legend) ui::checkLegendFits(size.x, size.y);
     try {
       imageFormatFor(args->output);
     } catch (const Error& e) {
@@ -124,6 +132,7 @@ std::function<int()> addRender(CLI::App& app) {
       float most = 0;
       if (imageFormatFor(args->output) == ImageFormat::Png) {
         image = renderer->renderHeatMap(scene.camera, size, 0, &most);
+        if (args->legend) ui::addHeatMapLegend(image, most);
       } else {
         image = renderer->renderLightCounts(scene.camera, size);
         for (std::size_t p = 0; p < image.rgba.size(); p += 4) most = std::max(most, image.rgba[p]);

@@ -6,7 +6,9 @@ namespace lightpack::gl {
 
 namespace {
 Program& compiled(std::optional<Program>& program, std::vector<std::pair<std::string, std::string>> defines) {
-  if (!program) program.emplace(ProgramSources{"present.vert", "present.frag", std::move(defines), nullptr});
+  // The ramp variant samples no image: its `image` uniform is optimized out, on purpose.
+  const bool warnUnused = defines.empty() || defines.front().first != "LP_HEAT_RAMP";
+  if (!program) program.emplace(ProgramSources{"present.vert", "present.frag", std::move(defines), nullptr, warnUnused});
   return *program;
 }
 }  // namespace
@@ -23,6 +25,13 @@ void ImagePresenter::drawHeatMap(GLuint counts, glm::ivec4 rect, float maxCount,
                             : compiled(heatMap_, {{"LP_HEAT_MAP", "1"}});
   program.setUniform("heatMax", maxCount);
   draw(program, counts, rect);
+}
+
+void ImagePresenter::drawHeatMapRamp(glm::ivec4 rect, float maxCount, bool linear) {
+  Program& program = linear ? compiled(linearRamp_, {{"LP_HEAT_RAMP", "1"}, {"LP_LINEAR_OUTPUT", "1"}})
+                            : compiled(ramp_, {{"LP_HEAT_RAMP", "1"}});
+  program.setUniform("heatMax", maxCount);
+  draw(program, 0, rect);
 }
 
 void ImagePresenter::draw(Program& program, GLuint texture, glm::ivec4 rect) {

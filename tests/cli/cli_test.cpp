@@ -151,6 +151,11 @@ TEST(Cli, UsageErrorsExitTwo) {
       {{"render", "examples/sun.json", "-o", out, "--size", "32769x10"}, "must be 1 to 32768 on a side"},
       {{"render", "examples/sun.json", "-o", out, "--size", "big"}, "must look like 1280x720"},
       {{"bench", "--size", "5000x100"}, "bench draws one framebuffer, at most 4096 on a side"},
+      {{"render", "examples/sun.json", "-o", out, "--legend"}, "--legend goes with --debug light-count and a .png"},
+      {{"render", "examples/sun.json", "-o", (dir / "out.pfm").string(), "--debug", "light-count", "--legend"},
+       "--legend goes with --debug light-count and a .png"},
+      {{"render", "examples/sun.json", "-o", out, "--debug", "light-count", "--legend", "--size", "200x60"},
+       "--legend needs an image of at least 284x80 (this one is 200x60)"},
       {{"render", "examples/sun.json", "-o", out, "--size", "-5x10"}, "must look like 1280x720"},
       {{"render", "examples/sun.json", "-o", (dir / "out.bmp").string()}, "unknown image format \".bmp\""},
       {{"render", "examples/sun.json"}, "--output is required"},
@@ -176,6 +181,53 @@ TEST(Cli, UnwritableOutputIsBadInputAndLeavesNothing) {
   EXPECT_EQ(run.output.find("partial"), std::string::npos) << "names the temporary: " << run.output;
   EXPECT_EQ(run.output.find("wrote"), std::string::npos) << "rendered before checking: " << run.output;
   EXPECT_TRUE(fs::is_empty(dir));
+}
+
+// The legend's layout (docs/command-line.md#light-count-legend): box 8 px in from the bottom-left,
+// 6 px padding, an 18 px title line, 4 px, the 256 x 12 bar, 4 px, an 18 px label line.
+TEST(Cli, LightCountLegendShowsTheHeatMapsRampAndItsCounts) {
+  const fs::path dir = freshDir("legend");
+  const glm::ivec2 size{400, 240};
+  const int boxTop = size.y - 8 - (2 * 6 + 18 + 4 + 12 + 4 + 18), barTop = boxTop + 6 + 18 + 4, barLeft = 8 + 6;
+  for (bool legend : {true, false}) {
+    std::vector<std::string> args = {"render", "examples/stage.json", "-o", (dir / "a.png").string(), "--size",
+                                     "400x240", "--debug", "light-count"};
+    if (legend) args.emplace_back("--legend");
+    const RunResult run = lightpack(args);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const Image png = readPng8(dir / "a.png");
+    const auto rgb = [&](int x, int y) {
+      const float* p = png.pixel(x, y);
+      return glm::ivec3(std::lround(p[0] * 255), std::lround(p[1] * 255), std::lround(p[2] * 255));
+    };
+    const glm::ivec3 start = rgb(barLeft, barTop + 6), middle = rgb(barLeft + 128, barTop + 6),
+                     end = rgb(barLeft + 255, barTop + 6);
+    if (!legend) {
+      EXPECT_FALSE(middle.g > 200 && middle.r < 40) << "the plain heat map has the bar's green there";
+      continue;
+    }
+    // The ramp's stops (shaders/lightpack/heat_map.glsl), sRGB-encoded: 0 lights black; half
+    // way (0, 0.8, 0.1) = (0, 231, 89); the largest count (1, 0, 0) = (255, 0, 0).
+    EXPECT_EQ(start.r, 0);
+    EXPECT_LT(start.b, 40);
+    EXPECT_NEAR(middle.g, 231, 3);
+    EXPECT_LT(middle.r, 40);
+    EXPECT_NEAR(middle.b, 89, 6);
+    EXPECT_EQ(end.r, 255);
+    EXPECT_LT(end.g, 30);
+    EXPECT_EQ(end.b, 0);
+    // White text: the title above the bar, "0" under its left end, the largest count (5) under its right.
+    const auto anyWhite = [&](int x0, int x1, int y0, int y1) {
+      for (int y = y0; y < y1; ++y) {
+        for (int x = x0; x < x1; ++x) if (rgb(x, y) == glm::ivec3(255)) return true;
+      }
+      return false;
+    };
+    EXPECT_TRUE(anyWhite(barLeft, barLeft + 200, boxTop + 6, boxTop + 24)) << "no title";
+    EXPECT_TRUE(anyWhite(barLeft, barLeft + 14, barTop + 16, barTop + 34)) << "no 0";
+    EXPECT_TRUE(anyWhite(barLeft + 240, barLeft + 256, barTop + 16, barTop + 34)) << "no largest count";
+    EXPECT_NE(run.output.find("at most 5 lights"), std::string::npos) << run.output;
+  }
 }
 
 TEST(Cli, SizesBeyondTheMemoryCapOrWhatPngHoldsAreRefusedBeforeRendering) {

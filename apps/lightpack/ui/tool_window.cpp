@@ -67,11 +67,29 @@ const ScriptOptions& checked(const ScriptOptions& script) {
   }
   return script;
 }
+
+// Every kind of input marks the window as having seen some (ImGui's backend, installed after
+// these, calls them before handling the event itself).
+void noteInput(GLFWwindow* window) { static_cast<ToolWindow*>(glfwGetWindowUserPointer(window))->noteInput(); }
+void watchInput(GLFWwindow* window) {
+  glfwSetCursorPosCallback(window, [](GLFWwindow* w, double, double) { noteInput(w); });
+  glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int, int, int) { noteInput(w); });
+  glfwSetScrollCallback(window, [](GLFWwindow* w, double, double) { noteInput(w); });
+  glfwSetKeyCallback(window, [](GLFWwindow* w, int, int, int, int) { noteInput(w); });
+  glfwSetCharCallback(window, [](GLFWwindow* w, unsigned) { noteInput(w); });
+  glfwSetCursorEnterCallback(window, [](GLFWwindow* w, int) { noteInput(w); });
+  glfwSetWindowFocusCallback(window, [](GLFWwindow* w, int) { noteInput(w); });
+  glfwSetFramebufferSizeCallback(window, [](GLFWwindow* w, int, int) { noteInput(w); });
+  glfwSetWindowRefreshCallback(window, [](GLFWwindow* w) { noteInput(w); });
+  glfwSetWindowCloseCallback(window, [](GLFWwindow* w) { noteInput(w); });
+}
 }  // namespace
 
 ToolWindow::ToolWindow(const std::string& title, glm::ivec2 size, const ScriptOptions& script)
     : script_(checked(script)), context_(size.x, size.y, title) {
   glfwSwapInterval(script.frames > 0 ? 0 : 1);  // scripted runs go as fast as they can
+  glfwSetWindowUserPointer(context_.window(), this);
+  watchInput(context_.window());
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the working folder
@@ -90,11 +108,24 @@ bool ToolWindow::beginFrame() {
   ++frame_;
   if (script_.frames > 0 && frame_ >= script_.frames) return false;
   if (script_.frames == 0 && glfwWindowShouldClose(context_.window())) return false;
-  glfwPollEvents();
+  waitForEvents();
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
   ImGui::NewFrame();
   return true;
+}
+
+void ToolWindow::waitForEvents() {
+  if (script_.frames > 0 || settling_ > 0) {
+    glfwPollEvents();  // scripted runs never wait; after input, draw until the UI settles
+  } else if (ImGui::GetIO().WantTextInput) {
+    glfwWaitEventsTimeout(0.5);
+  } else {
+    glfwWaitEvents();
+  }
+  if (inputSeen_) settling_ = kSettleFrames;
+  else if (settling_ > 0) --settling_;
+  inputSeen_ = false;
 }
 
 bool ToolWindow::closeRequested() const { return glfwWindowShouldClose(context_.window()); }

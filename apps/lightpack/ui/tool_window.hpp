@@ -46,8 +46,11 @@ class ToolWindow {
   ToolWindow(const ToolWindow&) = delete;
   ToolWindow& operator=(const ToolWindow&) = delete;
 
-  /// Polls events and starts an ImGui frame; false when the tool should stop (window closed,
-  /// or --frames reached).
+  /// Waits for events (or polls them while input is settling) and starts an ImGui frame; false
+  /// when the tool should stop (window closed, or --frames reached). An idle window sleeps
+  /// until the next input instead of redrawing: kSettleFrames after the last input (ImGui needs
+  /// a frame or two to lay out what the input changed), then it blocks in glfwWaitEvents;
+  /// while a text field has focus it wakes twice a second, for the blinking cursor.
   bool beginFrame();
   /// Draws ImGui, takes the screenshot after the last scripted frame, swaps.
   void endFrame();
@@ -58,11 +61,18 @@ class ToolWindow {
   /// Asks to close; `onClose` may veto it (the viewer asks about unsaved changes).
   bool closeRequested() const;
   void cancelClose();
+  /// Called on any input (the GLFW callbacks); the window keeps drawing until the UI settles.
+  void noteInput() { inputSeen_ = true; }
 
  private:
+  static constexpr int kSettleFrames = 3;
+  void waitForEvents();
+
   ScriptOptions script_;  // first: checked before the window opens
   gl::WindowContext context_;
   int frame_ = -1;
+  int settling_ = kSettleFrames;  // frames still to draw before the window may sleep
+  bool inputSeen_ = false;        // set by the GLFW callbacks since the last frame
 };
 
 /// Shows a renderer's image in a rectangle of the window (x, y, width, height in framebuffer

@@ -23,10 +23,13 @@ class ImagePresenter {
   /// The heat map of a light-count texture (R = lights evaluated) into `rect`, on the ramp of
   /// shaders/lightpack/heat_map.glsl: sRGB-encoded for a window, or `linear` for a float target.
   void drawHeatMap(GLuint counts, glm::ivec4 rect, float maxCount, bool linear = false);
+  /// The heat map's ramp itself into `rect`, 0 lights at its left edge to `maxCount` at its
+  /// right: the colour bar of a legend.
+  void drawHeatMapRamp(glm::ivec4 rect, float maxCount, bool linear = false);
 
  private:
   void draw(Program& program, GLuint texture, glm::ivec4 rect);
-  std::optional<Program> image_, heatMap_, linearHeatMap_;  // compiled when first used
+  std::optional<Program> image_, heatMap_, linearHeatMap_, ramp_, linearRamp_;  // compiled when first used
   VertexArray empty_;
 };
 

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# idle_cpu.sh LIGHTPACK XVFB_RUN SOURCE_DIR: each windowed tool, left alone (no --frames), uses
+# under 5 % of a core: it sleeps in glfwWaitEvents instead of redrawing. CPU time is read from
+# /proc/PID/stat (utime + stime) over 4 s after a 2 s start; before the fix an idle explorer
+# used 99 %.
+set -euo pipefail
+exe=$1 xvfb=$2 source_dir=$3
+limit_percent=5
+ticks=$(getconf CLK_TCK)
+
+cpu_ticks() { awk '{ print $14 + $15 }' "/proc/$1/stat"; }
+
+measure() {  # measure NAME ARGS...: prints the tool's idle CPU share, fails above the limit
+  local name=$1; shift
+  "$xvfb" -a -s '-screen 0 1280x720x24' "$exe" "$@" > /dev/null 2>&1 &
+  local runner=$! pid=""
+  for _ in $(seq 100); do
+    pid=$(pgrep -f -n "^$exe $1" || true)
+    [ -n "$pid" ] && break
+    sleep 0.1
+  done
+  [ -n "$pid" ] || { echo "$name did not start" >&2; kill "$runner" 2>/dev/null; return 1; }
+  sleep 2  # start-up and the first frames
+  local before after
+  before=$(cpu_ticks "$pid")
+  sleep 4
+  after=$(cpu_ticks "$pid")
+  kill "$pid" 2>/dev/null || true
+  wait "$runner" 2>/dev/null || true
+  local percent
+  percent=$(awk -v d=$((after - before)) -v t="$ticks" 'BEGIN { printf "%.1f", d * 100 / (t * 4) }')
+  echo "$name: $percent % of a core while idle (limit $limit_percent %)"
+  awk -v p="$percent" -v l="$limit_percent" 'BEGIN { exit !(p < l) }'
+}
+
+cd "$source_dir"
+measure "explore attenuation" explore attenuation
+measure "explore spotlight" explore spotlight
+measure "view examples/stage.json" view examples/stage.json
