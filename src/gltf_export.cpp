@@ -290,8 +290,13 @@ Json sceneExtras(Document& d, const Scene& scene) {
     d.warnings.push_back("exposure and toneMap are viewer settings, not part of glTF: other viewers use their own "
                          "(lightpack reads them back from extras)");
   }
-  // The falloff is implied: lights with extras are the lecture's; the rest are glTF's.
-  lightpack.erase("lightFalloff");
+  // With positional lights the falloff is implied (lights with extras are the lecture's); it is
+  // kept for a scene without them, whose falloff would otherwise read back as glTF's.
+  if (std::any_of(scene.lights.begin(), scene.lights.end(), [](const Light& l) { return l.isPositional(); })) {
+    lightpack.erase("lightFalloff");
+  } else {
+    lightpack["lightFalloff"] = toString(scene.lightFalloff);  // even the default: glTF's is the importer's
+  }
   return lightpack;
 }
 

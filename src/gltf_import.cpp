@@ -437,7 +437,10 @@ void importSceneExtras(const gltf::LoadedModel& loaded, Scene& scene, Problems& 
   fields.vec3(*extras, at, "ambient", scene.ambient);
   const LightFalloff falloff = scene.lightFalloff;
   scene_json::readRendering(fields, *extras, at, scene);
-  scene.lightFalloff = falloff;  // the lights decide it
+  // Positional lights decide the falloff (addLights); a scene without them keeps the extras' one.
+  if (std::any_of(scene.lights.begin(), scene.lights.end(), [](const Light& l) { return l.isPositional(); })) {
+    scene.lightFalloff = falloff;
+  }
   if (glm::any(glm::lessThan(scene.ambient, glm::vec3(0)))) fields.problem(at + ".ambient", "has a negative component");
   p.addAll(fields.problems());
 }

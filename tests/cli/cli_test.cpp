@@ -95,6 +95,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"range_inside_clamp.json", "lights[0].range 1 ends the light where its attenuation is still 1"},
         BadScene{"number_too_large.json", "lights[0].intensity 1e+39 is not a finite 32-bit float"},
         BadScene{"point_with_cone.json", "lights[0].outerAngle is an unknown key (point lights have no direction"},
+        // A hint only where it fits: a misspelling gets its suggestion, anything else the valid keys.
+        BadScene{"point_misspelled_key.json", "lights[0].colour is an unknown key; did you mean color?"},
+        BadScene{"point_unknown_key.json",
+                 "lights[0].radius is an unknown key; a point light takes type, position, color, intensity, attenuation, range"},
+        BadScene{"mesh_wrong_case.json", "objects[0].mesh \"Sphere\" is not a built-in mesh or a file; did you mean \"sphere\"?"},
         BadScene{"material_negative_base.json", "materials.m.baseColor (-0.5, 0.5, 0.5) has a negative component"},
         BadScene{"material_zero_shininess.json", "materials.m.shininess 0 must be greater than 0"},
         BadScene{"unknown_material.json", "objects[0].material \"gold\" is not in materials"},

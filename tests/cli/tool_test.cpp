@@ -205,6 +205,64 @@ TEST(Tools, ViewerSavesExactlyTheEditAndNothingElse) {
   EXPECT_EQ(check.exitCode, 0) << check.output;
 }
 
+std::vector<std::string> linesOf(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// The README's promise, "only what changed": stage.json's one-line-per-light layout survives an
+// edit; every line but the edited one is byte-identical, and so is the camera's once --set moves it.
+TEST(Tools, ViewerSaveChangesOnlyTheEditedLines) {
+  const fs::path dir = freshDir("viewer-bytes");
+  fs::copy(kSource / "examples/stage.json", dir / "scene.json");
+  fs::copy(kSource / "examples/textures", dir / "textures");
+  fs::copy(kSource / "examples/models", dir / "models");
+  const std::vector<std::string> before = linesOf(readBytes(dir / "scene.json"));
+  const RunResult run = tool({"view", "scene.json", "--frames", "2", "--set", "lights[1].intensity=6", "--set",
+                              "camera.position=0,9,18", "--save"}, dir);
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const std::vector<std::string> after = linesOf(readBytes(dir / "scene.json"));
+  ASSERT_EQ(after.size(), before.size()) << readBytes(dir / "scene.json");
+  std::vector<std::size_t> changed;
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    if (after[i] != before[i]) changed.push_back(i);
+  }
+  // Line 2 holds the camera's position; line 8 the second light's intensity.
+  ASSERT_EQ(changed, (std::vector<std::size_t>{1, 8})) << readBytes(dir / "scene.json");
+  EXPECT_NE(after[1].find("\"position\": [0, 9, 18]"), std::string::npos) << after[1];
+  EXPECT_NE(after[8].find("\"intensity\": 6,"), std::string::npos) << after[8];
+  const Json saved = readJson(dir / "scene.json");
+  EXPECT_EQ(saved["camera"]["position"], Json::array({0, 9, 18}));
+  EXPECT_EQ(saved["lights"][1]["intensity"], 6);
+}
+
+// --save-as into another folder rewrites the relative asset paths so they still find the files
+// (the saved scene validates from where it is); a folder the paths would have to climb out of
+// (scene paths stay inside their folder) is refused with a message, and nothing is written.
+TEST(Tools, ViewerSaveAsRebasesRelativePathsOrRefuses) {
+  const fs::path dir = copyFourLights("viewer-rebase/project");
+  fs::remove(dir / "../copy.json");  // from an earlier run
+  const RunResult up = tool({"view", "scene.json", "--frames", "1", "--set", "lights[0].intensity=2", "--save-as",
+                             "../copy.json"}, dir);
+  ASSERT_EQ(up.exitCode, 0) << up.output;
+  const std::string saved = readBytes(dir / "../copy.json");
+  EXPECT_NE(saved.find("\"project/textures/bricks.png\""), std::string::npos) << saved;
+  EXPECT_NE(saved.find("\"project/models/torus.obj\""), std::string::npos) << saved;
+  const RunResult check = clitest::lightpack({"validate", "copy.json"}, dir / "..");
+  EXPECT_EQ(check.exitCode, 0) << check.output;
+  EXPECT_EQ(readJson(dir / "../copy.json")["lights"][0]["intensity"], 2);
+
+  fs::create_directories(dir / "deeper");
+  const RunResult down = tool({"view", "scene.json", "--frames", "1", "--set", "lights[0].intensity=2", "--save-as",
+                               "deeper/copy.json"}, dir);
+  EXPECT_EQ(down.exitCode, 1) << down.output;
+  EXPECT_NE(down.output.find("lightpack view: not saved: materials.brick.texture \"textures/bricks.png\" would have "
+                             "to leave the folder deeper"), std::string::npos) << down.output;
+  EXPECT_TRUE(fs::is_empty(dir / "deeper"));
+}
+
 TEST(Tools, ViewerRefusesAnInvalidEditWithItsMessage) {
   const fs::path dir = copyFourLights("viewer-invalid");
   const std::string before = readBytes(dir / "scene.json");
@@ -248,6 +306,13 @@ TEST(Tools, ExplorersRejectBadSettings) {
   EXPECT_NE(unknown.output.find("--set A3: unknown control"), std::string::npos) << unknown.output;
   const RunResult malformed = tool({"explore", "attenuation", "--frames", "1", "--set", "A0"});
   EXPECT_EQ(malformed.exitCode, 2) << malformed.output;
+  // Screenshots are PNG data: a name promising another format is refused before the window opens.
+  const fs::path dir = clitest::freshDir("screenshot-jpg");
+  const RunResult jpg = tool({"explore", "spotlight", "--frames", "1", "--screenshot", (dir / "x.jpg").string()});
+  EXPECT_EQ(jpg.exitCode, 2) << jpg.output;
+  EXPECT_NE(jpg.output.find("lightpack explore: --screenshot " + (dir / "x.jpg").string() +
+                            ": screenshots are PNG files; name it .png"), std::string::npos) << jpg.output;
+  EXPECT_TRUE(fs::is_empty(dir));
 }
 
 }  // namespace

@@ -1,8 +1,11 @@
-// A glTF scene and the equivalent JSON scene render to the same floats.
+// A glTF scene and the equivalent JSON scene render to the same floats; every example survives
+// the trip to glTF and back.
 #include "gl_test.hpp"
 
 #include "lightpack/gl/renderer.hpp"
 #include "lightpack/gltf.hpp"
+#include "lightpack/image_io.hpp"
+#include "lightpack/scene_assets.hpp"
 #include "lightpack/scene_io.hpp"
 
 #include <cmath>
@@ -38,6 +41,34 @@ TEST_F(GLTest, GltfAndEquivalentJsonSceneRenderTheSame) {
   EXPECT_LE(worst, 1e-4);
   EXPECT_GT(brightest, 0.2f) << "the scene is dark: the comparison proves little";
   std::printf("glTF vs JSON scene: max relative difference %.3g\n", worst);
+}
+
+// Every example, lightpack → glTF → lightpack: what glTF cannot say (ambient, the lecture's
+// A0/A1/A2, Blinn-Phong specular colours, hard-edged spots, exposure) travels in lightpack's
+// extras, so the picture comes back within one 8-bit step (PNG output) at every pixel.
+TEST_F(GLTest, EveryExampleRoundTripsThroughGltfWithinOneStep) {
+  for (const char* name : {"four-lights", "sun", "spotlights", "stage", "materials", "showcase"}) {
+    const fs::path json = fs::path(LIGHTPACK_SOURCE_DIR) / "examples" / (std::string(name) + ".json");
+    const LoadedScene original = loadSceneFile(json);
+    const fs::path glb = fs::temp_directory_path() / (std::string("lightpack-roundtrip-") + name + ".glb");
+    writeGltf(original.scene, original.assets, glb);
+    const LoadedScene back = loadSceneFile(glb);
+    fs::remove(glb);
+    EXPECT_EQ(back.scene.ambient, original.scene.ambient) << name;
+    EXPECT_EQ(back.scene.exposure, original.scene.exposure) << name;
+    EXPECT_EQ(back.scene.toneMap, original.scene.toneMap) << name;
+    EXPECT_EQ(back.scene.lightFalloff, original.scene.lightFalloff) << name;
+    ASSERT_EQ(back.scene.lights.size(), original.scene.lights.size()) << name;
+    const glm::ivec2 size{240, 135};
+    const Image a = gl::makeRenderer(gl::RendererKind::Forward, original.scene, original.assets)->render(original.scene.camera, size);
+    const Image b = gl::makeRenderer(gl::RendererKind::Forward, back.scene, back.assets)->render(original.scene.camera, size);
+    int worst = 0;
+    for (std::size_t i = 0; i < a.rgba.size(); ++i) {
+      if (i % 4 == 3) continue;
+      worst = std::max(worst, std::abs(int(linearToSrgb8(a.rgba[i])) - int(linearToSrgb8(b.rgba[i]))));
+    }
+    EXPECT_LE(worst, 1) << name << ": 8-bit steps apart";
+  }
 }
 
 }  // namespace
