@@ -21,7 +21,7 @@ std::string problemsOf(const std::string& json) {
   return "(no problem)";
 }
 
-TEST(SceneIo, DefaultsFollowDesignSection4) {
+TEST(SceneIo, DefaultsAreTheDocumentedOnes) {
   const Scene s = parse(R"({
     "lights": [ { "type": "point", "position": [1, 2, 3] },
                 { "type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0], "outerAngle": 30 } ],

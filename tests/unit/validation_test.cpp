@@ -42,7 +42,7 @@ TEST_P(LightRule, IsRejectedWithItsMessage) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    DesignSection1, LightRule,
+    LightRules, LightRule,
     testing::Values(
         Case{"NaNPosition", Light::point({kNaN, 0, 0}), "light 2: position (nan, 0, 0) is not finite"},
         Case{"InfiniteDirection", Light::directional({0, -kInf, 0}),
