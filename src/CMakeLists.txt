@@ -72,6 +72,7 @@ add_library(lightpack_gl STATIC
   gl/renderer.cpp
   gl/presenter.cpp
   gl/forward_renderer.cpp
+  gl/clustered_lights.cpp
   gl/clustered_renderer.cpp
   ${embedded}
 )

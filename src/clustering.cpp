@@ -45,11 +45,12 @@ bool isGlobal(const Light& light, LightFalloff falloff) {
   return light.type == LightType::Directional || std::isinf(cullingRange(light, falloff));
 }
 
-// The light as the culling path packs it: an unranged positional light is cut where it falls
-// below 1/1024 (docs/lighting-model.md#ranges). The lecture's falloff rebases f as an explicit
-// range does; the glTF falloff, which has no clamp to keep, subtracts fr = f(r) instead, so that
-// no light changes by more than 1/1024 (its range window would dim the whole light).
-PackedLight packForCulling(const Light& light, int index, LightFalloff falloff) {
+}  // namespace
+
+// The lecture's falloff rebases f as an explicit range does; the glTF falloff, which has no clamp
+// to keep, subtracts fr = f(r) instead, so that no light changes by more than 1/1024 (its range
+// window would dim the whole light).
+PackedLight packForClusters(const Light& light, int index, LightFalloff falloff) {
   if (!light.isPositional() || light.range) return pack(light, index, falloff);
   const float r = automaticRange(light, falloff);
   // A black or everywhere-dim light keeps no range (it contributes at most 1/1024, and is
@@ -64,6 +65,15 @@ PackedLight packForCulling(const Light& light, int index, LightFalloff falloff) 
   if (attenuationAt(light.attenuation, r) < 1.0f) ranged.range = r;
   return pack(ranged, index, falloff);
 }
+
+std::vector<PackedLight> packForClusters(std::span<const Light> lights, LightFalloff falloff) {
+  std::vector<PackedLight> packed;
+  packed.reserve(lights.size());
+  for (std::size_t i = 0; i < lights.size(); ++i) packed.push_back(packForClusters(lights[i], static_cast<int>(i), falloff));
+  return packed;
+}
+
+namespace {
 
 struct Sphere {
   glm::vec3 center;
@@ -104,19 +114,6 @@ bool sphereTouchesCone(glm::vec3 center, float radius, glm::vec3 apex, glm::vec3
 
 }  // namespace
 
-ClusteredLights packForBuffer(std::span<const Light> lights, LightFalloff falloff) {
-  ClusteredLights out;
-  for (int pass = 0; pass < 2; ++pass) {  // globals first
-    for (std::size_t i = 0; i < lights.size(); ++i) {
-      if (isGlobal(lights[i], falloff) != (pass == 0)) continue;
-      out.lights.push_back(packForCulling(lights[i], static_cast<int>(i), falloff));
-      out.sourceIndex.push_back(static_cast<std::uint32_t>(i));
-      if (pass == 0) ++out.globalCount;
-    }
-  }
-  return out;
-}
-
 namespace {
 
 struct Plane {
@@ -137,6 +134,10 @@ Plane planeThrough(glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 inside) {
 
 // Tiles (corner rays and side planes) and cluster boxes for one projection and viewport.
 struct detail::ClusterGeometry {
+  // Scratch kept from frame to frame, so that assigning allocates nothing once warm.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // (cluster, light index)
+  std::vector<std::uint32_t> cursor;                           // per cluster, while sorting
+
   struct Tile {
     glm::vec3 nearCorner[4], farCorner[4];  // corners 0..3: (x0,y0) (x1,y0) (x0,y1) (x1,y1)
     Plane sides[4];
@@ -228,7 +229,7 @@ ClusterAssigner::~ClusterAssigner() = default;
 ClusterAssigner::ClusterAssigner(ClusterAssigner&&) noexcept = default;
 ClusterAssigner& ClusterAssigner::operator=(ClusterAssigner&&) noexcept = default;
 
-ClusteredLights assignLights(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport,
+ClusterFrame assignLights(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport,
                              const ClusterConfig& config, LightFalloff falloff) {
   return ClusterAssigner(config).assign(lights, FrameView::of(camera, viewport), viewport, falloff);
 }
@@ -326,29 +327,20 @@ std::vector<Candidate> findCandidates(std::span<const Light> lights, const Frame
   return candidates;
 }
 
-// Packs global lights first, then the culled ones, in input order within each group; returns
-// each input light's packed index.
-std::vector<std::uint32_t> packGlobalsFirst(std::span<const Light> lights, const std::vector<bool>& global,
-                                            LightFalloff falloff, ClusteredLights& out) {
-  std::vector<std::uint32_t> packedIndex(lights.size());
-  for (int pass = 0; pass < 2; ++pass) {
-    for (std::size_t i = 0; i < lights.size(); ++i) {
-      if (global[i] != (pass == 0)) continue;
-      packedIndex[i] = static_cast<std::uint32_t>(out.lights.size());
-      out.lights.push_back(packForCulling(lights[i], static_cast<int>(i), falloff));
-      out.sourceIndex.push_back(static_cast<std::uint32_t>(i));
-      if (pass == 0) ++out.globalCount;
-    }
+// The global lights' indices, in input order: the start of the index list.
+void listGlobals(const std::vector<bool>& global, ClusterFrame& out) {
+  for (std::size_t i = 0; i < global.size(); ++i) {
+    if (global[i]) out.indices.push_back(static_cast<std::uint32_t>(i));
   }
-  return packedIndex;
+  out.globalCount = static_cast<int>(out.indices.size());
 }
 
-using Pairs = std::vector<std::pair<std::uint32_t, std::uint32_t>>;  // (cluster, packed light)
+using Pairs = std::vector<std::pair<std::uint32_t, std::uint32_t>>;  // (cluster, light index)
 
 // Each candidate cluster must pass (1) the light's range sphere against the tile's four side
 // planes, (2) the range sphere against the cluster's box, and (3) for a spot, its cone against
 // the box's bounding sphere.
-void collectPairs(const Light& light, std::uint32_t packed, const Candidate& c, const Frame& f,
+void collectPairs(const Light& light, std::uint32_t lightIndex, const Candidate& c, const Frame& f,
                   const detail::ClusterGeometry& geometry, Pairs& pairs) {
   const float range = cullingRange(light, f.falloff);
   const bool spot = light.type == LightType::Spot;
@@ -371,38 +363,45 @@ void collectPairs(const Light& light, std::uint32_t packed, const Candidate& c, 
           const glm::vec3 boxCenter = (box.lo + box.hi) * 0.5f;
           if (!sphereTouchesCone(boxCenter, glm::length(box.hi - boxCenter), lightCenter, axis, theta, range)) continue;
         }
-        pairs.emplace_back(static_cast<std::uint32_t>(cluster), packed);
+        pairs.emplace_back(static_cast<std::uint32_t>(cluster), lightIndex);
       }
     }
   }
 }
 
-// Counting sort of (cluster, packed light) pairs into the two tables; within a cluster, lights
-// stay in packed order.
-void buildTables(const Pairs& pairs, ClusteredLights& out) {
+// Counting sort of (cluster, light) pairs into the two tables, after the global lights' indices;
+// within a cluster, lights stay in input order.
+void buildTables(const Pairs& pairs, std::vector<std::uint32_t>& cursor, ClusterFrame& out) {
   const auto clusterCount = static_cast<std::size_t>(out.grid.clusterCount());
   out.clusters.assign(clusterCount * 2, 0);
   for (const auto& [cluster, light] : pairs) ++out.clusters[2 * cluster + 1];
-  std::uint32_t offset = 0;
+  auto offset = static_cast<std::uint32_t>(out.globalCount);
   for (std::size_t c = 0; c < clusterCount; ++c) {
     out.clusters[2 * c] = offset;
     offset += out.clusters[2 * c + 1];
   }
-  out.indices.resize(pairs.size());
-  std::vector<std::uint32_t> cursor(clusterCount);
+  out.indices.resize(out.indices.size() + pairs.size());
+  cursor.resize(clusterCount);
   for (std::size_t c = 0; c < clusterCount; ++c) cursor[c] = out.clusters[2 * c];
   for (const auto& [cluster, light] : pairs) out.indices[cursor[cluster]++] = light;
 }
 
 }  // namespace
 
-ClusteredLights ClusterAssigner::assign(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport,
+ClusterFrame ClusterAssigner::assign(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport,
                                         LightFalloff falloff) {
   return assign(lights, FrameView::of(camera, viewport), viewport, falloff);
 }
 
-ClusteredLights ClusterAssigner::assign(std::span<const Light> lights, const FrameView& view, glm::ivec2 viewport,
-                                        LightFalloff falloff) {
+ClusterFrame ClusterAssigner::assign(std::span<const Light> lights, const FrameView& view, glm::ivec2 viewport,
+                                     LightFalloff falloff) {
+  ClusterFrame out;
+  assign(lights, view, viewport, falloff, out);
+  return out;
+}
+
+void ClusterAssigner::assign(std::span<const Light> lights, const FrameView& view, glm::ivec2 viewport,
+                             LightFalloff falloff, ClusterFrame& out) {
   for (std::size_t i = 0; i < lights.size(); ++i) requireValid(lights[i], static_cast<int>(i), falloff);
   const float near = view.nearPlane(), far = view.farPlane();
   const ClusterGrid grid = makeGrid(config_, near, far, viewport);
@@ -411,18 +410,21 @@ ClusteredLights ClusterAssigner::assign(std::span<const Light> lights, const Fra
 
   std::vector<bool> global;
   const std::vector<Candidate> candidates = findCandidates(lights, frame, global);
-  ClusteredLights out;
   out.grid = grid;
-  const std::vector<std::uint32_t> packedIndex = packGlobalsFirst(lights, global, falloff, out);
+  out.overflowed = false;
+  out.indices.clear();
+  out.clusters.clear();
+  listGlobals(global, out);
 
-  Pairs pairs;
-  for (const Candidate& c : candidates) collectPairs(lights[c.light], packedIndex[c.light], c, frame, *geometry_, pairs);
-  if (config_.maxIndices != 0 && pairs.size() > config_.maxIndices) {
+  Pairs& pairs = geometry_->pairs;
+  pairs.clear();
+  for (const Candidate& c : candidates) collectPairs(lights[c.light], c.light, c, frame, *geometry_, pairs);
+  if (config_.maxIndices != 0 && pairs.size() + out.indices.size() > config_.maxIndices) {
     out.overflowed = true;
-    return out;
+    out.indices.clear();
+    return;
   }
-  buildTables(pairs, out);
-  return out;
+  buildTables(pairs, geometry_->cursor, out);
 }
 
 }  // namespace lightpack

@@ -67,6 +67,7 @@ add_executable(lightpack_gl_tests
   gl/present_gl_test.cpp
   gl/objects_gl_test.cpp
   gl/clustered_gl_test.cpp
+  gl/clustered_lights_gl_test.cpp
   gl/tiles_gl_test.cpp
   gl/gltf_gl_test.cpp
   gl/soak_gl_test.cpp
@@ -102,6 +103,11 @@ add_test(NAME ReadmeExampleBuildsAndRenders
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/readme_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/readme_example)
 set_tests_properties(ReadmeExampleBuildsAndRenders PROPERTIES LABELS "gl;package" TIMEOUT 300)
+# examples/embed-many-lights against the installed package: its picture = lightpack render's.
+add_test(NAME ManyLightsExampleMatchesTheClusteredRenderer
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/many_lights_example.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/many_lights_example $<TARGET_FILE:lightpack>)
+set_tests_properties(ManyLightsExampleMatchesTheClusteredRenderer PROPERTIES LABELS "gl;package" TIMEOUT 300)
 # find_package(lightpack COMPONENTS core) with libepoxy and GLFW hidden: core works, gl says why not.
 add_test(NAME CorePackageNeedsNoOpenGLLibraries
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/package_components.sh ${PROJECT_BINARY_DIR}

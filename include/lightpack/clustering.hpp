@@ -60,26 +60,28 @@ struct ClusterGrid {
   int clusterIndex(int tx, int ty, int slice) const { return (slice * tiles.y + ty) * tiles.x + tx; }
 };
 
-/// The CPU side of the scalable layout for one frame.
-struct ClusteredLights {
-  /// Packed lights (same encoding as the classic layout, automatic ranges applied):
-  /// the global lights first, [0, globalCount), then the culled ones.
-  std::vector<PackedLight> lights;
-  /// For each packed light, its index in the input span.
-  std::vector<std::uint32_t> sourceIndex;
+/// One frame's cluster tables: which lights each cluster lists. Lights are named by their index
+/// in the span given to the assigner; the light buffer itself (packForClusters of each light, in
+/// that order) does not depend on the view, so it changes only where lights change.
+struct ClusterFrame {
+  /// indices[0, globalCount) are the global lights (every fragment visits them).
   int globalCount = 0;
   ClusterGrid grid;
-  /// Two per cluster: offset into `indices`, count.
+  /// Two per cluster: offset into `indices` (after the global lights), count.
   std::vector<std::uint32_t> clusters;
-  /// Light indices (into `lights`), cluster by cluster.
+  /// Light indices: the global lights, then each cluster's list, in input order within each.
   std::vector<std::uint32_t> indices;
   /// True when the index list would exceed ClusterConfig::maxIndices: `clusters` and `indices`
   /// are then empty and every fragment must loop over every light.
   bool overflowed = false;
 };
 
-/// Packs `lights` for the scalable layout without assigning them (the brute-force mode).
-ClusteredLights packForBuffer(std::span<const Light> lights, LightFalloff falloff = LightFalloff::Lecture);
+/// `light` as the clustered path packs it (the classic layout's encoding): an unranged
+/// positional light is cut where it falls below 1/1024 (docs/lighting-model.md#ranges).
+PackedLight packForClusters(const Light& light, int lightIndex = 0, LightFalloff falloff = LightFalloff::Lecture);
+
+/// packForClusters() of every light, in order.
+std::vector<PackedLight> packForClusters(std::span<const Light> lights, LightFalloff falloff = LightFalloff::Lecture);
 
 namespace detail {
 struct ClusterGeometry;  // tile planes and cluster boxes (src/clustering.cpp)
@@ -96,12 +98,16 @@ class ClusterAssigner {
 
   /// Packs and assigns `lights` to the clusters of `camera` at `viewport` pixels.
   /// Throws lightpack::Error (naming the light) for an invalid light.
-  ClusteredLights assign(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport,
+  ClusterFrame assign(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport,
                          LightFalloff falloff = LightFalloff::Lecture);
   /// The same for any view and projection (a tile of a larger image, a program's own camera);
   /// the depth slices span the projection's near and far planes.
-  ClusteredLights assign(std::span<const Light> lights, const FrameView& view, glm::ivec2 viewport,
+  ClusterFrame assign(std::span<const Light> lights, const FrameView& view, glm::ivec2 viewport,
                          LightFalloff falloff = LightFalloff::Lecture);
+  /// The same into `out`, reusing its memory (and the assigner's scratch): once warm, a frame
+  /// allocates nothing.
+  void assign(std::span<const Light> lights, const FrameView& view, glm::ivec2 viewport, LightFalloff falloff,
+              ClusterFrame& out);
   const ClusterConfig& config() const { return config_; }
 
  private:
@@ -110,7 +116,7 @@ class ClusterAssigner {
 };
 
 /// One-off assignment (no cached geometry).
-ClusteredLights assignLights(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport,
+ClusterFrame assignLights(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport,
                              const ClusterConfig& config = {}, LightFalloff falloff = LightFalloff::Lecture);
 
 }  // namespace lightpack

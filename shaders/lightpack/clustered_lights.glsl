@@ -7,18 +7,29 @@
 #include "lightpack/light_buffer.glsl"
 
 uniform usamplerBuffer lp_clusterRanges;  // RG32UI per cluster: offset into lp_clusterLights, count
-uniform usamplerBuffer lp_clusterLights;  // R32UI light indices
+uniform usamplerBuffer lp_clusterLights;  // R32UI light indices, cluster by cluster
+uniform samplerBuffer lp_globalLightTexels;  // this frame's global lights, copied out of lp_lightTexels
+uniform int lp_globalLightCount;          // lights every fragment visits: those in lp_globalLightTexels
 uniform int lp_lightTotal;                // lights in the buffer (brute force)
 uniform mat4 lp_viewMatrix;               // world to view space: the depth slices
 uniform ivec3 lp_gridSize;                // tiles x, tiles y, slices
 uniform int lp_tileSize;                  // pixels on a side of a tile
 uniform vec2 lp_sliceScaleBias;           // slice = floor(log(depth) * x + y)
 
+// Brute force has no global lights: its loop is the one over the whole buffer. (The global lights
+// are copied, not listed by index: a fragment visits every one of them, and an index fetch each
+// cost 5 % of a frame of 64 lights on llvmpipe.)
+#ifdef LP_BRUTE_FORCE
+#define LP_GLOBAL_LIGHTS 0
+#else
+#define LP_GLOBAL_LIGHTS lp_globalLightCount
+#endif
+
 // The culled lights this fragment visits: indices [x, x + y) of lp_clusterLights (brute force:
-// of the buffer itself, after the global lights).
+// of the buffer itself, every light; there are no global lights then).
 ivec2 lp_clusterRange(vec3 P) {
 #ifdef LP_BRUTE_FORCE
-  return ivec2(lp_globalLightCount, lp_lightTotal - lp_globalLightCount);
+  return ivec2(0, lp_lightTotal);
 #else
   float depth = -(lp_viewMatrix * vec4(P, 1.0)).z;
   int slice = clamp(int(floor(log(max(depth, 1e-30)) * lp_sliceScaleBias.x + lp_sliceScaleBias.y)), 0, lp_gridSize.z - 1);
@@ -28,7 +39,7 @@ ivec2 lp_clusterRange(vec3 P) {
 #endif
 }
 
-// The buffer index of the j-th culled light from `first`.
+// The buffer index of the j-th listed light from `first`.
 int lp_clusterLight(int first, int j) {
 #ifdef LP_BRUTE_FORCE
   return first + j;
@@ -43,7 +54,7 @@ void lp_accumulateClusteredLights(vec3 P, vec3 N, vec3 V, float shininess, out v
   ivec2 range = lp_clusterRange(P);  // looked up before the loops, as the renderer always did
   diffuse = vec3(0.0);
   specular = vec3(0.0);
-  for (int g = 0; g < lp_globalLightCount; ++g) lp_addBufferLight(diffuse, specular, P, N, V, shininess, g);
+  for (int g = 0; g < LP_GLOBAL_LIGHTS; ++g) lp_addTexelLight(diffuse, specular, P, N, V, shininess, lp_globalLightTexels, g);
   for (int j = 0; j < range.y; ++j) lp_addBufferLight(diffuse, specular, P, N, V, shininess, lp_clusterLight(range.x, j));
 }
 
@@ -51,7 +62,7 @@ void lp_accumulateClusteredLights(vec3 P, vec3 N, vec3 V, float shininess, out v
 vec3 lp_accumulateClusteredLightsPbr(vec3 P, vec3 N, vec3 V, LpPbrSurface s) {
   ivec2 range = lp_clusterRange(P);
   vec3 color = vec3(0.0);
-  for (int g = 0; g < lp_globalLightCount; ++g) lp_addBufferLightPbr(color, P, N, V, s, g);
+  for (int g = 0; g < LP_GLOBAL_LIGHTS; ++g) lp_addTexelLightPbr(color, P, N, V, s, lp_globalLightTexels, g);
   for (int j = 0; j < range.y; ++j) lp_addBufferLightPbr(color, P, N, V, s, lp_clusterLight(range.x, j));
   return color;
 }
@@ -60,7 +71,7 @@ vec3 lp_accumulateClusteredLightsPbr(vec3 P, vec3 N, vec3 V, LpPbrSurface s) {
 vec2 lp_countClusteredLights(vec3 P, vec3 N) {
   ivec2 range = lp_clusterRange(P);
   vec2 counts = vec2(0.0);
-  for (int g = 0; g < lp_globalLightCount; ++g) counts += vec2(1.0, lp_bufferLightAffects(P, N, g));
-  for (int j = 0; j < range.y; ++j) counts += vec2(1.0, lp_bufferLightAffects(P, N, lp_clusterLight(range.x, j)));
+  for (int g = 0; g < LP_GLOBAL_LIGHTS; ++g) counts += vec2(1.0, lp_texelLightAffects(P, N, lp_globalLightTexels, g));
+  for (int j = 0; j < range.y; ++j) counts += vec2(1.0, lp_texelLightAffects(P, N, lp_lightTexels, lp_clusterLight(range.x, j)));
   return counts;
 }

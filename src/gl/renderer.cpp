@@ -34,7 +34,7 @@ std::unique_ptr<Renderer> makeRenderer(RendererKind kind, const Scene& scene, co
 }
 
 GeometryProgram& RendererBase::program(Pass pass) {
-  std::optional<GeometryProgram>& p = programs_[static_cast<std::size_t>(programSet_)][static_cast<std::size_t>(pass)];
+  std::optional<GeometryProgram>& p = programs_[static_cast<std::size_t>(pass)];
   if (!p) p.emplace(sources(pass), pass == Pass::Pbr ? ShadingModel::Pbr : ShadingModel::BlinnPhong, pass == Pass::Counts);
   return *p;
 }

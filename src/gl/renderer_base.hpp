@@ -1,5 +1,5 @@
 // What the built-in renderers share, private to lightpack::gl: the scene's geometry, the
-// ambient light, frame statistics, the program variants a frame draws with, and the two
+// ambient light, frame statistics, the program of each pass, and the two
 // factories makeRenderer() chooses between.
 #pragma once
 
@@ -39,12 +39,8 @@ class RendererBase : public Renderer {
   /// Viewport, a black clear, then every object with the program of its material's model (or
   /// the counts program), each program prepared once, before its first object.
   void drawScene(const FrameView& view, glm::ivec2 viewport, bool counts);
-  /// The program of `pass` in the current program set, compiled the first time a frame needs it.
+  /// The program of `pass`, compiled the first time a frame needs it.
   GeometryProgram& program(Pass pass);
-  /// Renderers with two kinds of frame (the clustered renderer's brute-force fallback) keep a
-  /// second set of programs; sources() is asked for the set that is current.
-  void useProgramSet(int set) { programSet_ = set; }
-  int programSet() const { return programSet_; }
   /// The defines every variant of `pass` gets: the model's, and the scene's falloff.
   std::vector<std::pair<std::string, std::string>> passDefines(Pass pass) const;
 
@@ -54,8 +50,7 @@ class RendererBase : public Renderer {
   FrameStats stats_;
 
  private:
-  std::array<std::array<std::optional<GeometryProgram>, kPassCount>, 2> programs_;
-  int programSet_ = 0;
+  std::array<std::optional<GeometryProgram>, kPassCount> programs_;
 };
 
 /// The lecture's forward path; `maxLights` 0: max(kDefaultMaxLights, the scene's lights).

@@ -134,7 +134,7 @@ TEST_F(GLTest, LightCountViewEqualsACpuRecountOfTheClusterLists) {
   const glm::ivec2 size{160, 96};
   const auto renderer = gl::makeRenderer(gl::RendererKind::Clustered, scene, planeAndSphere());
   const Image counts = renderer->renderLightCounts(scene.camera, size);
-  const ClusteredLights cpu = assignLights(scene.lights, scene.camera, size);
+  const ClusterFrame cpu = assignLights(scene.lights, scene.camera, size);
   const int slice = static_cast<int>(std::floor(std::log(10.0f) * cpu.grid.sliceScale + cpu.grid.sliceBias));
   int mismatches = 0;
   std::size_t listed = 0;

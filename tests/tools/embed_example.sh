@@ -10,4 +10,4 @@ cmake -S "$source_dir/examples/embed" -B "$work/build" -G Ninja -DCMAKE_BUILD_TY
 cmake --build "$work/build"
 "$work/build/embed" "$work/quad.png"
 test -f "$work/prefix/share/lightpack/shaders/lightpack/lighting.glsl"
-python3 "$(dirname "$0")/png_lit_check.py" "$work/quad.png"
+python3 "$(dirname "$0")/png_tools.py" lit "$work/quad.png"

@@ -24,4 +24,4 @@ CMAKE
 cmake -S "$work/project" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
 cmake --build "$work/build"
 mkdir -p "$work/run" && (cd "$work/run" && "$work/build/quad")
-python3 "$(dirname "$0")/png_lit_check.py" "$work/run/quad.png"
+python3 "$(dirname "$0")/png_tools.py" lit "$work/run/quad.png"

@@ -35,21 +35,23 @@ TEST(AutomaticRange, WhereTheLightFallsTo1Over1024) {
 TEST(ClusterAssignment, GlobalsFirstAndEveryClusterListSorted) {
   Scene scene = makeGridScene(64);
   scene.lights.push_back(Light::directional({0, -1, 0}));
-  const ClusteredLights a = assignLights(scene.lights, scene.camera, {1280, 720});
+  const ClusterFrame a = assignLights(scene.lights, scene.camera, {1280, 720});
   // Global: the directional light, plus any light that would be listed in most clusters (at
-  // 64 lights of range 11.25, the few right below the camera).
+  // 64 lights of range 11.25, the few right below the camera). They head the index list.
   ASSERT_GE(a.globalCount, 1);
   EXPECT_LT(a.globalCount, 8);
-  const auto firstGlobals = std::span(a.sourceIndex).first(static_cast<std::size_t>(a.globalCount));
-  EXPECT_NE(std::find(firstGlobals.begin(), firstGlobals.end(), 64u), firstGlobals.end()) << "directional not global";
-  EXPECT_EQ(a.lights.size(), 65u);
+  const auto globals = std::span(a.indices).first(static_cast<std::size_t>(a.globalCount));
+  EXPECT_NE(std::find(globals.begin(), globals.end(), 64u), globals.end()) << "directional not global";
+  EXPECT_TRUE(std::is_sorted(globals.begin(), globals.end()));
   ASSERT_EQ(a.clusters.size(), static_cast<std::size_t>(a.grid.clusterCount()) * 2);
-  std::size_t total = 0;
+  std::size_t total = static_cast<std::size_t>(a.globalCount);
   for (int c = 0; c < a.grid.clusterCount(); ++c) {
     const std::uint32_t offset = a.clusters[2 * c], count = a.clusters[2 * c + 1];
     EXPECT_EQ(offset, total);
     for (std::uint32_t j = 0; j < count; ++j) {
-      EXPECT_GE(a.indices[offset + j], static_cast<std::uint32_t>(a.globalCount)) << "a global light in a list";
+      const std::uint32_t light = a.indices[offset + j];
+      EXPECT_LT(light, 65u);
+      EXPECT_EQ(std::find(globals.begin(), globals.end(), light), globals.end()) << "a global light in a list";
       if (j > 0) {
         EXPECT_LT(a.indices[offset + j - 1], a.indices[offset + j]);
       }
@@ -57,14 +59,14 @@ TEST(ClusterAssignment, GlobalsFirstAndEveryClusterListSorted) {
     total += count;
   }
   EXPECT_EQ(total, a.indices.size());
-  EXPECT_GT(total, 0u);
+  EXPECT_GT(total, static_cast<std::size_t>(a.globalCount));
 }
 
 TEST(ClusterAssignment, LightsOutsideTheViewAreInNoCluster) {
   Scene scene = makeGridScene(4);
   scene.lights = {Light::point({0, 0.5f, 100}).withAttenuation(1, 0, 1).withRange(2),   // behind the camera
                   Light::point({500, 0.5f, 0}).withAttenuation(1, 0, 1).withRange(2)};  // far to the side
-  const ClusteredLights a = assignLights(scene.lights, scene.camera, {1280, 720});
+  const ClusterFrame a = assignLights(scene.lights, scene.camera, {1280, 720});
   EXPECT_TRUE(a.indices.empty());
   EXPECT_EQ(a.globalCount, 0);
 }
@@ -73,10 +75,10 @@ TEST(ClusterAssignment, OverflowIsReportedNotTruncated) {
   const Scene scene = makeGridScene(256);
   ClusterConfig config;
   config.maxIndices = 10;
-  const ClusteredLights a = assignLights(scene.lights, scene.camera, {1280, 720}, config);
+  const ClusterFrame a = assignLights(scene.lights, scene.camera, {1280, 720}, config);
   EXPECT_TRUE(a.overflowed);
   EXPECT_TRUE(a.indices.empty());
-  EXPECT_EQ(a.lights.size(), 256u);  // every light still packed
+  EXPECT_TRUE(a.clusters.empty());
 }
 
 }  // namespace

@@ -167,10 +167,9 @@ TEST(GltfFalloff, AutomaticCullingRangeSubtractsInsteadOfWindowing) {
   // brightest 4: r = √(1024 · 4) = 64; fr = 1 / 64² subtracted: f(8) = 1/64 − 1/4096.
   const Light bright = Light::point({0, 0, 0}).withIntensity(4);
   EXPECT_FLOAT_EQ(automaticRange(bright, LightFalloff::Gltf), 64.0f);
-  const ClusteredLights packed = packForBuffer({&bright, 1}, LightFalloff::Gltf);
-  ASSERT_EQ(packed.lights.size(), 1u);
-  EXPECT_FLOAT_EQ(distanceFactor(packed.lights[0], 8, LightFalloff::Gltf), 1.0f / 64 - 1.0f / 4096);
-  EXPECT_FLOAT_EQ(distanceFactor(packed.lights[0], 64, LightFalloff::Gltf), 0.0f);
+  const PackedLight packed = packForClusters(bright, 0, LightFalloff::Gltf);
+  EXPECT_FLOAT_EQ(distanceFactor(packed, 8, LightFalloff::Gltf), 1.0f / 64 - 1.0f / 4096);
+  EXPECT_FLOAT_EQ(distanceFactor(packed, 64, LightFalloff::Gltf), 0.0f);
 }
 
 // --- Tone mapping ------------------------------------------------------------------------
