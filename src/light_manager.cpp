@@ -149,8 +149,8 @@ LightHandle LightManager::add(const Light& light) {
   if (free == slots_.end()) {
     throw Error(fmt::format(
         "LightManager is full: its capacity is {} lights (the shader's MAX_LIGHTS). Make a "
-        "LightManager with a larger capacity, within the uniform budget, or use the clustered "
-        "renderer, which takes thousands of lights",
+        "LightManager with a larger capacity, within the uniform budget, or keep the lights in a "
+        "gl::ClusteredLights (#include \"lightpack/clustered_lights.glsl\"), which takes thousands",
         capacity()));
   }
   const int index = static_cast<int>(free - slots_.begin());

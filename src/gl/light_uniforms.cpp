@@ -37,7 +37,8 @@ void checkUniformBudget(int capacity, int reserved) {
     throw Error(fmt::format(
         "{} lights need {} vec4 of fragment uniforms (4 per light + {} for the rest), but this GL "
         "allows {} (GL_MAX_FRAGMENT_UNIFORM_VECTORS); use at most {} lights on the forward path, or "
-        "the clustered renderer, which keeps lights in a buffer texture",
+        "the clustered path (gl::ClusteredLights in your program, the clustered renderer in lightpack's), "
+        "which keeps lights in a buffer texture",
         capacity, needed, reserved + classicLayoutVectors(0), budget, forwardCapacity(budget, reserved)));
   }
 }

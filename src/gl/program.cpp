@@ -146,7 +146,8 @@ Program::Program(const ProgramSources& sources)
     release();
     throw Error(fmt::format("program {} + {}: fragment uniforms need {} vec4 but this GL allows {} "
                             "(GL_MAX_FRAGMENT_UNIFORM_VECTORS); lower MAX_LIGHTS or use the clustered "
-                            "renderer, which keeps lights in a buffer texture",
+                            "path (gl::ClusteredLights, or lightpack's clustered renderer), which keeps "
+                            "lights in a buffer texture",
                             sources.vertex, sources.fragment, needed, budget));
   }
 }

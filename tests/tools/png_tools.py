@@ -2,6 +2,8 @@
 """The example programs' pictures, checked without trusting the code that made them.
   png_tools.py lit PNG            256 x 256 and lit by both lights of the quad examples: a
                                   red-dominant pixel, a blue-dominant one and a dark one
+  png_tools.py spots PNG           256 x 256, a quarter or more of it lit, dark gaps between the
+                                  lights, and lights of several colours (the README's grid)
   png_tools.py compare A B [N]    same size, at most N (default 1) 8-bit steps apart in every
                                   channel, and A is not mostly black"""
 import struct
@@ -47,6 +49,18 @@ def lit(path):
     print(path + ': lit by both lights')
 
 
+def spots(path):
+    w, h, rows = read_png(path)
+    assert (w, h) == (256, 256), (w, h)
+    px = [(r[i], r[i + 1], r[i + 2]) for r in rows for i in range(0, w * 4, 4)]
+    lit_pixels = sum(1 for p in px if max(p) > 24)
+    assert lit_pixels > len(px) // 4, f'only {lit_pixels} of {len(px)} pixels lit'
+    assert any(max(p) < 8 for p in px), 'no dark gap between the lights'
+    dominant = {max(range(3), key=lambda c: p[c]) for p in px if max(p) > 100 and max(p) > 1.5 * min(p) + 10}
+    assert len(dominant) >= 2, 'the lights are not of several colours'
+    print(f'{path}: {lit_pixels} of {len(px)} pixels lit, lights of {len(dominant)} dominant colours')
+
+
 def compare(path_a, path_b, limit=1):
     wa, ha, a = read_png(path_a)
     wb, hb, b = read_png(path_b)
@@ -66,5 +80,7 @@ def compare(path_a, path_b, limit=1):
 if __name__ == '__main__':
     if sys.argv[1] == 'lit':
         lit(sys.argv[2])
+    elif sys.argv[1] == 'spots':
+        spots(sys.argv[2])
     else:
         compare(sys.argv[2], sys.argv[3], int(sys.argv[4]) if len(sys.argv) > 4 else 1)

@@ -1,27 +1,33 @@
 #!/usr/bin/env bash
-# readme_example.sh BUILD_DIR SOURCE_DIR WORK: the README's "Using the library" program, taken
-# from the README itself (the ```cpp block after "<!-- readme-example: quad -->"), built against
-# the installed package as a user's project would, run, and its picture checked.
+# readme_example.sh BUILD_DIR SOURCE_DIR WORK: the README's programs, taken from the README itself
+# (each ```cpp block after "<!-- readme-example: NAME -->": quad, many), built against the
+# installed package as a user's project would, run, and their pictures checked.
 set -euo pipefail
 build_dir=$1 source_dir=$2 work=$3
-rm -rf "$work" && mkdir -p "$work/project"
+tools=$(cd "$(dirname "$0")" && pwd)
+rm -rf "$work" && mkdir -p "$work"
 cmake --install "$build_dir" --prefix "$work/prefix" >/dev/null
-python3 - "$source_dir/README.md" "$work/project/main.cpp" <<'PY'
+for name in quad many; do
+  mkdir -p "$work/$name/project" "$work/$name/run"
+  python3 - "$source_dir/README.md" "$name" "$work/$name/project/main.cpp" <<'PY'
 import re, sys
 text = open(sys.argv[1]).read()
-m = re.search(r'<!-- readme-example: quad -->\n```cpp\n(.*?)\n```', text, re.S)
-assert m, 'README.md has no "<!-- readme-example: quad -->" ```cpp block'
-open(sys.argv[2], 'w').write(m.group(1) + '\n')
+m = re.search(r'<!-- readme-example: %s -->\n```cpp\n(.*?)\n```' % sys.argv[2], text, re.S)
+assert m, 'README.md has no "<!-- readme-example: %s -->" ```cpp block' % sys.argv[2]
+open(sys.argv[3], 'w').write(m.group(1) + '\n')
 PY
-cat > "$work/project/CMakeLists.txt" <<'CMAKE'
+  cat > "$work/$name/project/CMakeLists.txt" <<CMAKE
 cmake_minimum_required(VERSION 3.25)
-project(readme_example LANGUAGES C CXX)
+project(readme_$name LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 20)
 find_package(lightpack REQUIRED COMPONENTS gl)
-add_executable(quad main.cpp)
-target_link_libraries(quad PRIVATE lightpack::gl)
+add_executable($name main.cpp)
+target_link_libraries($name PRIVATE lightpack::gl)
 CMAKE
-cmake -S "$work/project" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
-cmake --build "$work/build"
-mkdir -p "$work/run" && (cd "$work/run" && "$work/build/quad")
-python3 "$(dirname "$0")/png_tools.py" lit "$work/run/quad.png"
+  cmake -S "$work/$name/project" -B "$work/$name/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+        -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
+  cmake --build "$work/$name/build"
+  (cd "$work/$name/run" && "$work/$name/build/$name")
+done
+python3 "$tools/png_tools.py" lit "$work/quad/run/quad.png"
+python3 "$tools/png_tools.py" spots "$work/many/run/many.png"
