@@ -17,16 +17,18 @@ void main() {
 #if defined(LP_COUNT_LIGHTS)
   color = vec4(lp_countClusteredLights(P, lp_safeNormalize(v_normal)), 0.0, 1.0);
 #elif defined(LP_SHADING_PBR)
+  float alpha = lp_sceneAlpha();
   vec3 V = lp_safeNormalize(eyePos - P);
   LpPbrSurface s = lp_sceneSurface();
   vec3 N = lp_safeNormalize(lp_sceneNormal());
   vec3 lit = lp_accumulateClusteredLightsPbr(P, N, V, s);
-  color = vec4(s.emissive + lp_pbrAmbient(ambient, s, clamp(dot(N, V), 0.0, 1.0)) + lit, 1.0);
+  color = vec4(s.emissive + lp_pbrAmbient(ambient, s, clamp(dot(N, V), 0.0, 1.0)) + lit, alpha);
 #else
+  float alpha = lp_sceneAlpha();
   vec3 V = lp_safeNormalize(eyePos - P);
-  vec3 N = lp_safeNormalize(v_normal);
+  vec3 N = lp_safeNormalize(lp_sideNormal(v_normal));
   vec3 diffuse, specular;
   lp_accumulateClusteredLights(P, N, V, shininess, diffuse, specular);
-  color = vec4(lp_combine(ambient, lp_sceneBaseColor(), diffuse, specular, specularColor), 1.0);
+  color = vec4(lp_combine(ambient, lp_sceneBaseColor(), diffuse, specular, specularColor), alpha);
 #endif
 }

@@ -21,8 +21,10 @@ void main() {
   }
   color = vec4(float(lightCount), affecting, 0.0, 1.0);
 #elif defined(LP_SHADING_PBR)
-  color = vec4(lp_shadePbr(v_worldPos, lp_sceneNormal(), eyePos, lp_sceneSurface(), ambient), 1.0);
+  float alpha = lp_sceneAlpha();
+  color = vec4(lp_shadePbr(v_worldPos, lp_sceneNormal(), eyePos, lp_sceneSurface(), ambient), alpha);
 #else
-  color = vec4(lp_shade(v_worldPos, v_normal, eyePos, lp_sceneBaseColor(), specularColor, shininess, ambient), 1.0);
+  float alpha = lp_sceneAlpha();
+  color = vec4(lp_shade(v_worldPos, lp_sideNormal(v_normal), eyePos, lp_sceneBaseColor(), specularColor, shininess, ambient), alpha);
 #endif
 }

@@ -1,16 +1,39 @@
 // The built-in renderers' materials (docs/scene-format.md#materials): the uniforms SceneGeometry
-// sets per object, the scene's two texture arrays, and (LP_SHADING_PBR) normal mapping and the
-// PBR factors. Needs lighting.glsl and pbr.glsl before it.
+// sets per object, the scene's two texture arrays, each slot's UV map, coverage (alpha, sides),
+// and (LP_SHADING_PBR) normal mapping and the PBR factors. Needs lighting.glsl and pbr.glsl.
 uniform vec3 baseColor;
+uniform vec4 coverage;              // alpha factor, alphaCutoff, alphaMode (0 opaque, 1 mask, 2 blend), two-sided
 uniform sampler2DArray tex;         // colour textures: sRGB layers, sampled as linear; layer 0 white
 uniform float texLayer;             // base colour, in tex
+// Each slot's UV map: uv' = (dot(X.xyz, (uv, 1)), dot(Y.xyz, (uv, 1))) of UV set X.w (0 or 1):
+// KHR_texture_transform's matrix, in lightpack's UV convention (v from the image's bottom).
+uniform vec4 baseUvX, baseUvY;
 
 in vec3 v_worldPos;
 in vec3 v_normal;
 in vec2 v_texCoord;
+in vec2 v_texCoord1;
+in vec4 v_color;
 
-// The base colour: factor × texel.
-vec3 lp_sceneBaseColor() { return baseColor * texture(tex, vec3(v_texCoord, texLayer)).rgb; }
+vec2 lp_slotUv(vec4 X, vec4 Y) {
+  vec3 uv = vec3(X.w < 0.5 ? v_texCoord : v_texCoord1, 1.0);
+  return vec2(dot(X.xyz, uv), dot(Y.xyz, uv));
+}
+
+// The base colour and its alpha: factor × texel × vertex colour (glTF §3.9.2).
+vec4 lp_sceneBase() { return vec4(baseColor, coverage.x) * texture(tex, vec3(lp_slotUv(baseUvX, baseUvY), texLayer)) * v_color; }
+vec3 lp_sceneBaseColor() { return lp_sceneBase().rgb; }
+
+// The fragment's output alpha (glTF §3.9.5): 1 when opaque; masked fragments below the cutoff are
+// not drawn; blended ones keep their alpha.
+float lp_sceneAlpha() {
+  float alpha = lp_sceneBase().a;
+  if (coverage.z > 0.5 && coverage.z < 1.5 && alpha < coverage.y) discard;
+  return coverage.z > 1.5 ? alpha : 1.0;
+}
+
+// A double-sided material's back faces are lit with the normal flipped (glTF §3.9.6).
+vec3 lp_sideNormal(vec3 n) { return coverage.w > 0.5 && !gl_FrontFacing ? -n : n; }
 
 #ifndef LP_SHADING_PBR
 uniform vec3 specularColor;         // Blinn-Phong
@@ -26,6 +49,8 @@ uniform float emissiveLayer;        // in tex
 uniform float metallicRoughnessLayer;  // in dataTex
 uniform float occlusionLayer;       // in dataTex
 uniform float normalLayer;          // in dataTex; < 0: no normal map
+uniform vec4 metallicRoughnessUvX, metallicRoughnessUvY, normalUvX, normalUvY, emissiveUvX, emissiveUvY,
+    occlusionUvX, occlusionUvY;
 
 in vec4 v_tangent;                  // xyz world tangent, w handedness; 0: derive from derivatives
 
@@ -43,7 +68,7 @@ mat3 lp_cotangentFrame(vec3 N, vec3 p, vec2 uv) {
 
 // The shading normal: the interpolated one, or the normal map's in its tangent frame
 // (glTF: n = normalize((texel * 2 - 1) * (scale, scale, 1))).
-vec3 lp_sceneNormal() {
+vec3 lp_frontNormal() {
   if (normalLayer < 0.0) return v_normal;
   vec3 N = lp_safeNormalize(v_normal);
   mat3 frame;
@@ -51,18 +76,21 @@ vec3 lp_sceneNormal() {
     vec3 T = lp_safeNormalize(v_tangent.xyz - N * dot(N, v_tangent.xyz));
     frame = mat3(T, cross(N, T) * v_tangent.w, N);
   } else {
-    frame = lp_cotangentFrame(N, v_worldPos, v_texCoord);
+    frame = lp_cotangentFrame(N, v_worldPos, lp_slotUv(normalUvX, normalUvY));
   }
-  vec3 n = texture(dataTex, vec3(v_texCoord, normalLayer)).xyz * 2.0 - 1.0;
+  vec3 n = texture(dataTex, vec3(lp_slotUv(normalUvX, normalUvY), normalLayer)).xyz * 2.0 - 1.0;
   return lp_safeNormalize(frame * (n * vec3(normalScale, normalScale, 1.0)));
 }
+
+// The shading normal of this side of the surface.
+vec3 lp_sceneNormal() { return lp_sideNormal(lp_frontNormal()); }
 
 // The PBR material at this fragment: each factor times its texel (glTF: metallic in B,
 // roughness in G; occlusion in R, mixed in by its strength).
 LpPbrSurface lp_sceneSurface() {
-  vec4 mr = texture(dataTex, vec3(v_texCoord, metallicRoughnessLayer));
-  float ao = texture(dataTex, vec3(v_texCoord, occlusionLayer)).r;
-  vec3 e = emissive * texture(tex, vec3(v_texCoord, emissiveLayer)).rgb;
+  vec4 mr = texture(dataTex, vec3(lp_slotUv(metallicRoughnessUvX, metallicRoughnessUvY), metallicRoughnessLayer));
+  float ao = texture(dataTex, vec3(lp_slotUv(occlusionUvX, occlusionUvY), occlusionLayer)).r;
+  vec3 e = emissive * texture(tex, vec3(lp_slotUv(emissiveUvX, emissiveUvY), emissiveLayer)).rgb;
   return LpPbrSurface(lp_sceneBaseColor(), metallic * mr.b, roughness * mr.g, 1.0 + occlusionStrength * (ao - 1.0), e);
 }
 #endif

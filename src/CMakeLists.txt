@@ -21,6 +21,7 @@ add_library(lightpack_core STATIC
   frame_view.cpp
   scene_reader.cpp
   scene_writer.cpp
+  scene_material_json.cpp
   json_fields.cpp
   json_patch.cpp
   mesh.cpp

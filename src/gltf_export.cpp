@@ -17,6 +17,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace lightpack {
@@ -84,8 +85,11 @@ constexpr int kFloat = 5126, kUInt = 5125, kArrayBuffer = 34962, kElementBuffer 
 struct Document {
   Writer w;
   Json nodes = Json::array(), meshes = Json::array(), materials = Json::array(), images = Json::array(),
-       textures = Json::array(), lights = Json::array(), camera, sceneExtras = Json::object();
+       textures = Json::array(), samplers = Json::array(), lights = Json::array(), camera, sceneExtras = Json::object();
   std::map<std::string, int> materialIndex;
+  std::map<std::string, int> imageOfFile;
+  std::map<std::pair<int, int>, int> textureOf;  // (image, sampler or -1) → texture
+  std::set<std::string> extensionsUsed;
   std::vector<std::string> warnings;
 };
 
@@ -106,26 +110,84 @@ std::string textureBytes(const Scene& scene, const SceneAssets& assets, const st
   return bytes.str();
 }
 
-// A texture info object ({"index": i}) for `file`, its image written once per file.
+constexpr int glWrap(TextureWrap wrap) {
+  return wrap == TextureWrap::ClampToEdge ? 33071 : wrap == TextureWrap::MirroredRepeat ? 33648 : 10497;
+}
+
+constexpr int glFilter(TextureFilter filter) {
+  constexpr int kEnums[] = {9728, 9729, 9984, 9985, 9986, 9987};  // nearest … linear-mipmap-linear
+  return kEnums[static_cast<int>(filter)];
+}
+
+// The sampler of `mapping` (written once per distinct one); -1 for glTF's defaults.
+int samplerFor(Document& d, const TextureMapping& mapping) {
+  const TextureMapping defaults;
+  if (mapping.wrapS == defaults.wrapS && mapping.wrapT == defaults.wrapT && mapping.magFilter == defaults.magFilter &&
+      mapping.minFilter == defaults.minFilter) {
+    return -1;
+  }
+  const Json sampler{{"magFilter", glFilter(mapping.magFilter)}, {"minFilter", glFilter(mapping.minFilter)},
+                     {"wrapS", glWrap(mapping.wrapS)}, {"wrapT", glWrap(mapping.wrapT)}};
+  for (std::size_t i = 0; i < d.samplers.size(); ++i) {
+    if (d.samplers[i] == sampler) return static_cast<int>(i);
+  }
+  d.samplers.push_back(sampler);
+  return static_cast<int>(d.samplers.size()) - 1;
+}
+
+// A texture info object for `file` sampled as `mapping`: {"index": i}, with texCoord and
+// KHR_texture_transform where they are not the defaults. Each image is written once per file.
 Json textureInfo(Document& d, const Scene& scene, const SceneAssets& assets, const std::string& file,
-                 const std::string& where, std::map<std::string, int>& textureOfFile) {
-  if (const auto it = textureOfFile.find(file); it == textureOfFile.end()) {
+                 const std::string& where, const TextureMapping& mapping) {
+  if (!d.imageOfFile.contains(file)) {
     const std::string data = textureBytes(scene, assets, file, where);
     const bool png = data.size() >= 4 && data.compare(1, 3, "PNG") == 0;
     d.images.push_back({{"bufferView", d.w.view(data.data(), data.size(), 0)}, {"mimeType", png ? "image/png" : "image/jpeg"}});
-    d.textures.push_back({{"source", d.images.size() - 1}});
-    textureOfFile[file] = static_cast<int>(d.textures.size()) - 1;
+    d.imageOfFile[file] = static_cast<int>(d.images.size()) - 1;
   }
-  return {{"index", textureOfFile[file]}};
+  const auto key = std::pair(d.imageOfFile[file], samplerFor(d, mapping));
+  if (!d.textureOf.contains(key)) {
+    Json texture{{"source", key.first}};
+    if (key.second >= 0) texture["sampler"] = key.second;
+    d.textures.push_back(texture);
+    d.textureOf[key] = static_cast<int>(d.textures.size()) - 1;
+  }
+  Json info{{"index", d.textureOf[key]}};
+  if (mapping.texCoord != 0) info["texCoord"] = mapping.texCoord;
+  if (!mapping.isIdentityTransform()) {
+    info["extensions"]["KHR_texture_transform"] = {{"offset", Json::array({mapping.offset.x, mapping.offset.y})},
+                                                   {"rotation", glm::radians(mapping.rotation)},
+                                                   {"scale", Json::array({mapping.scale.x, mapping.scale.y})}};
+    d.extensionsUsed.insert("KHR_texture_transform");
+  }
+  return info;
+}
+
+// Alpha, sides and emission strength: glTF's baseColorFactor[3], alphaMode, alphaCutoff,
+// doubleSided (unset is written as glTF's default, false) and KHR_materials_emissive_strength.
+void writeCoverage(Document& d, const Material& mat, Json& out) {
+  out["pbrMetallicRoughness"]["baseColorFactor"][3] = mat.alpha;
+  if (mat.alphaMode == AlphaMode::Mask) out["alphaMode"] = "MASK", out["alphaCutoff"] = mat.alphaCutoff;
+  if (mat.alphaMode == AlphaMode::Blend) out["alphaMode"] = "BLEND";
+  if (mat.doubleSided.value_or(false)) out["doubleSided"] = true;
+  const float strongest = std::max({mat.emissive.x, mat.emissive.y, mat.emissive.z});
+  if (strongest > 1) {  // glTF's emissiveFactor stops at 1: the rest is the strength
+    out["emissiveFactor"] = jsonArray(mat.emissive / strongest);
+    out["extensions"]["KHR_materials_emissive_strength"] = {{"emissiveStrength", strongest}};
+    d.extensionsUsed.insert("KHR_materials_emissive_strength");
+  }
 }
 
 // A PBR material: glTF's own model, written exactly.
 Json pbrMaterial(Document& d, const Scene& scene, const SceneAssets& assets, const std::string& name,
-                 const SceneMaterial& m, std::map<std::string, int>& textureOfFile) {
+                 const SceneMaterial& m) {
   const Material& mat = m.material;
   const std::string where = "materials." + name + ".";
   auto texture = [&](const std::string& file, const char* key) {
-    return textureInfo(d, scene, assets, file, where + key, textureOfFile);
+    const auto slots = texturePaths(m);
+    std::size_t slot = 0;
+    while (slot + 1 < slots.size() && std::string(slots[slot].first) != key) ++slot;
+    return textureInfo(d, scene, assets, file, where + key, m.mappings[slot]);
   };
   Json pbr{{"baseColorFactor", Json::array({mat.baseColor.x, mat.baseColor.y, mat.baseColor.z, 1.0})},
            {"metallicFactor", mat.metallic}, {"roughnessFactor", mat.roughness}};
@@ -142,6 +204,7 @@ Json pbrMaterial(Document& d, const Scene& scene, const SceneAssets& assets, con
     out["occlusionTexture"] = texture(m.occlusionTexture, "occlusionTexture");
     out["occlusionTexture"]["strength"] = mat.occlusionStrength;
   }
+  writeCoverage(d, mat, out);
   return out;
 }
 
@@ -149,27 +212,46 @@ Json pbrMaterial(Document& d, const Scene& scene, const SceneAssets& assets, con
 // roughness = (2 / (shininess + 2))^(1/4), the inverse of the import mapping), and the material
 // itself in extras.lightpack for lightpack.
 Json blinnPhongMaterial(Document& d, const Scene& scene, const SceneAssets& assets, const std::string& name,
-                        const SceneMaterial& m, std::map<std::string, int>& textureOfFile) {
+                        const SceneMaterial& m) {
   const Material& mat = m.material;
   const float roughness = std::pow(2.0f / (mat.shininess + 2.0f), 0.25f);
   Json pbr{{"baseColorFactor", Json::array({mat.baseColor.x, mat.baseColor.y, mat.baseColor.z, 1.0})},
            {"metallicFactor", 0.0}, {"roughnessFactor", roughness}};
   if (!m.texture.empty()) {
-    pbr["baseColorTexture"] = textureInfo(d, scene, assets, m.texture, "materials." + name + ".texture", textureOfFile);
+    pbr["baseColorTexture"] = textureInfo(d, scene, assets, m.texture, "materials." + name + ".texture",
+                                          m.mapping(TextureSlot::BaseColor));
   }
   Json lightpack = scene_json::material(m);
   lightpack.erase("texture");  // the glTF texture is the same
   d.warnings.push_back(fmt::format("materials.{}: Blinn-Phong (specular {}, shininess {:g}) is not part of glTF: other "
                                    "viewers show a dielectric of roughness {:.3g} (lightpack reads the original back "
                                    "from extras)", name, vec(mat.specularColor), mat.shininess, roughness));
-  return {{"name", name}, {"pbrMetallicRoughness", pbr}, {"extras", {{"lightpack", lightpack}}}};
+  Json out{{"name", name}, {"pbrMetallicRoughness", pbr}, {"extras", {{"lightpack", lightpack}}}};
+  writeCoverage(d, mat, out);
+  return out;
+}
+
+// A PBR material with unset sides on an open mesh: glTF has no "unset", and its default (false)
+// culls the back faces that lightpack draws. (Blinn-Phong materials keep it in their extras.)
+void warnAboutSides(Document& d, const Scene& scene, const SceneAssets& assets, const std::string& name,
+                    const Material& m) {
+  if (m.model != ShadingModel::Pbr || m.doubleSided) return;
+  for (const SceneObject& object : scene.objects) {
+    const auto mesh = assets.meshes.find(object.mesh);
+    if (object.material == name && mesh != assets.meshes.end() && !mesh->second.closed) {
+      d.warnings.push_back(fmt::format("materials.{}: doubleSided is unset, which glTF cannot say: written as false "
+                                       "(glTF's default), so every viewer, lightpack too, culls the back faces of "
+                                       "{} (set \"doubleSided\" to keep them)", name, object.mesh));
+      return;
+    }
+  }
 }
 
 void writeMaterials(Document& d, const Scene& scene, const SceneAssets& assets) {
-  std::map<std::string, int> textureOfFile;
   for (const auto& [name, m] : scene.materials) {
-    d.materials.push_back(m.material.model == ShadingModel::Pbr ? pbrMaterial(d, scene, assets, name, m, textureOfFile)
-                                                                : blinnPhongMaterial(d, scene, assets, name, m, textureOfFile));
+    warnAboutSides(d, scene, assets, name, m.material);
+    d.materials.push_back(m.material.model == ShadingModel::Pbr ? pbrMaterial(d, scene, assets, name, m)
+                                                                : blinnPhongMaterial(d, scene, assets, name, m));
     d.materialIndex[name] = static_cast<int>(d.materials.size()) - 1;
   }
 }
@@ -192,6 +274,12 @@ Json meshAccessors(Document& d, const MeshData& mesh) {
   const bool tangents = mesh.tangents.size() == n &&
                         std::all_of(mesh.tangents.begin(), mesh.tangents.end(), [](const glm::vec4& t) { return t.w != 0; });
   if (tangents) attributes["TANGENT"] = w.accessor(w.view(mesh.tangents.data(), n * 16, kArrayBuffer), kFloat, n, "VEC4");
+  if (mesh.uvs1.size() == n) {
+    std::vector<glm::vec2> uvs1 = mesh.uvs1;
+    for (glm::vec2& uv : uvs1) uv.y = 1 - uv.y;
+    attributes["TEXCOORD_1"] = w.accessor(w.view(uvs1.data(), n * 8, kArrayBuffer), kFloat, n, "VEC2");
+  }
+  if (mesh.colors.size() == n) attributes["COLOR_0"] = w.accessor(w.view(mesh.colors.data(), n * 16, kArrayBuffer), kFloat, n, "VEC4");
   return {{"attributes", attributes},
           {"indices", w.accessor(w.view(mesh.indices.data(), mesh.indices.size() * 4, kElementBuffer), kUInt,
                                  mesh.indices.size(), "SCALAR")}};
@@ -327,11 +415,14 @@ Json rootJson(const Document& d, const std::string& bufferUri) {
   if (!d.meshes.empty()) root["meshes"] = d.meshes;
   if (!d.materials.empty()) root["materials"] = d.materials;
   if (!d.images.empty()) root["images"] = d.images, root["textures"] = d.textures;
+  if (!d.samplers.empty()) root["samplers"] = d.samplers;
   root["cameras"] = Json::array({d.camera});
+  std::set<std::string> used = d.extensionsUsed;
   if (!d.lights.empty()) {
-    root["extensionsUsed"] = Json::array({"KHR_lights_punctual"});
+    used.insert("KHR_lights_punctual");
     root["extensions"] = {{"KHR_lights_punctual", {{"lights", d.lights}}}};
   }
+  if (!used.empty()) root["extensionsUsed"] = Json(used);
   if (!d.w.buffer().empty()) {
     root["bufferViews"] = d.w.views();
     root["accessors"] = d.w.accessors();

@@ -86,6 +86,43 @@ bool quantized(const tinygltf::Model& m) {
   return std::find(m.extensionsUsed.begin(), m.extensionsUsed.end(), "KHR_mesh_quantization") != m.extensionsUsed.end();
 }
 
+// TANGENT, TEXCOORD_1 and COLOR_0, where the primitive has them; each must have one element a vertex.
+void readExtraAttributes(const tinygltf::Model& m, const tinygltf::Primitive& prim, const std::string& where,
+                         bool ownNormals, Problems& p, MeshData& mesh) {
+  constexpr int kF = TINYGLTF_COMPONENT_TYPE_FLOAT, kB = TINYGLTF_COMPONENT_TYPE_BYTE,
+                kUB = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, kS = TINYGLTF_COMPONENT_TYPE_SHORT,
+                kUS = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+  const bool q = quantized(m);
+  const std::size_t n = mesh.positions.size();
+  // Reads attribute `name` with `components` per vertex; empty when absent or wrong.
+  auto read = [&](const char* name, int components, const std::vector<int>& types) {
+    const auto it = prim.attributes.find(name);
+    if (it == prim.attributes.end()) return std::vector<float>{};
+    std::vector<float> v = gltf::readFloats(m, it->second, components, where + " " + name, p, types);
+    if (!v.empty() && v.size() != n * static_cast<std::size_t>(components)) {
+      p.add(where, fmt::format("{} and POSITION counts differ", name));
+      v.clear();
+    }
+    return v;
+  };
+  // TANGENT (xyz, w = handedness) only beside the file's own normals, which it was made for.
+  if (ownNormals) {
+    const std::vector<float> t = read("TANGENT", 4, q ? std::vector<int>{kF, kB, kS} : std::vector<int>{kF});
+    for (std::size_t i = 0; i + 3 < t.size(); i += 4) mesh.tangents.push_back({t[i], t[i + 1], t[i + 2], t[i + 3]});
+  }
+  const std::vector<float> uv1 = read("TEXCOORD_1", 2, q ? std::vector<int>{kF, kB, kUB, kS, kUS} : std::vector<int>{kF, kUB, kUS});
+  for (std::size_t i = 0; i + 1 < uv1.size(); i += 2) mesh.uvs1.push_back({uv1[i], 1.0f - uv1[i + 1]});  // v flipped, as TEXCOORD_0
+  // COLOR_0: VEC3 or VEC4 (alpha 1 when absent), float or normalized unsigned bytes or shorts.
+  if (const auto it = prim.attributes.find("COLOR_0"); it != prim.attributes.end()) {
+    const auto accessor = static_cast<std::size_t>(it->second);  // readFloats reports a bad index
+    const int components = accessor < m.accessors.size() && m.accessors[accessor].type == TINYGLTF_TYPE_VEC3 ? 3 : 4;
+    const std::vector<float> c = read("COLOR_0", components, {kF, kUB, kUS});
+    for (std::size_t i = 0; i + components - 1 < c.size(); i += components) {
+      mesh.colors.push_back({c[i], c[i + 1], c[i + 2], components == 4 ? c[i + 3] : 1.0f});
+    }
+  }
+}
+
 MeshData primitiveMesh(const tinygltf::Model& m, const tinygltf::Primitive& prim, const std::string& where, Problems& p) {
   MeshData mesh;
   constexpr int kF = TINYGLTF_COMPONENT_TYPE_FLOAT, kB = TINYGLTF_COMPONENT_TYPE_BYTE,
@@ -130,24 +167,27 @@ MeshData primitiveMesh(const tinygltf::Model& m, const tinygltf::Primitive& prim
     if (len > 0) v /= len; else normalsUsable = false;
   }
   if (!normalsUsable) generateSmoothNormals(mesh);
-  // TANGENT (xyz, w = handedness) only beside the file's own normals, which it was made for.
-  if (const auto it = prim.attributes.find("TANGENT"); it != prim.attributes.end() && normalsUsable) {
-    const std::vector<int> tangentTypes = q ? std::vector<int>{kF, kB, kS} : std::vector<int>{kF};
-    const std::vector<float> t = gltf::readFloats(m, it->second, 4, where + " TANGENT", p, tangentTypes);
-    if (t.size() == 4 * n) {
-      for (std::size_t i = 0; i < n; ++i) mesh.tangents.push_back({t[4 * i], t[4 * i + 1], t[4 * i + 2], t[4 * i + 3]});
-    } else if (!t.empty()) {
-      p.add(where, "TANGENT and POSITION counts differ");
-    }
-  }
+  readExtraAttributes(m, prim, where, normalsUsable, p, mesh);
   mesh.closed = isClosed(mesh);
   return mesh;
 }
 
 // Appends `part`, transformed by `world`, to `into`. Tangents are kept where any part has them
 // (zero where a part has none: the shader then derives them per pixel).
+// Appends a part's optional per-vertex values (`from`, empty or one per vertex) to `to`, padding
+// with `fallback` so that `to` stays empty or one per vertex of the merged mesh.
+template <class T>
+void appendOptional(std::vector<T>& to, const std::vector<T>& from, std::size_t before, std::size_t added, T fallback) {
+  if (from.empty() && to.empty()) return;
+  to.resize(before, fallback);
+  if (from.empty()) to.resize(before + added, fallback);
+  else to.insert(to.end(), from.begin(), from.end());
+}
+
 void appendTransformed(MeshData& into, const MeshData& part, const glm::mat4& world) {
   const auto base = static_cast<std::uint32_t>(into.positions.size());
+  appendOptional(into.uvs1, part.uvs1, base, part.positions.size(), glm::vec2(0));
+  appendOptional(into.colors, part.colors, base, part.positions.size(), glm::vec4(1));
   const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(world)));
   const bool flip = glm::determinant(glm::mat3(world)) < 0;  // mirrored: keep triangles facing out
   if (!part.tangents.empty() && into.tangents.size() < into.positions.size()) into.tangents.resize(into.positions.size());
@@ -207,7 +247,7 @@ struct ImportedTextures {
 // The layer that holds texture `info`'s image in the colour or data array, adding it the first
 // time; `fallback` when the material has no such texture or it names no image. `name` receives
 // the image's name ("#image3").
-int layerFor(const tinygltf::Model& m, int textureIndex, int texCoord, bool color, int fallback, const std::string& where,
+int layerFor(const tinygltf::Model& m, int textureIndex, bool color, int fallback, const std::string& where,
              ImportedTextures& t, GltfScene& out, Problems& p, std::string& name) {
   if (textureIndex < 0) return fallback;
   const int source =
@@ -215,9 +255,6 @@ int layerFor(const tinygltf::Model& m, int textureIndex, int texCoord, bool colo
   if (source < 0 || source >= static_cast<int>(m.images.size())) {
     p.add(where, "names no image");
     return fallback;
-  }
-  if (texCoord != 0) {
-    out.warnings.push_back(fmt::format("{}: {} uses TEXCOORD_{}; lightpack reads TEXCOORD_0", p.file(), where, texCoord));
   }
   name = fmt::format("#image{}", source);
   if (const auto it = t.encoded->find(source); it != t.encoded->end()) out.assets.embeddedImages[name] = it->second;
@@ -262,6 +299,79 @@ Material materialFactors(const tinygltf::Material& g, ShadingModel shading) {
   return material;
 }
 
+TextureWrap wrapFromGl(int wrap) {
+  if (wrap == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE) return TextureWrap::ClampToEdge;
+  if (wrap == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT) return TextureWrap::MirroredRepeat;
+  return TextureWrap::Repeat;
+}
+
+TextureFilter filterFromGl(int filter, TextureFilter fallback) {
+  switch (filter) {
+    case TINYGLTF_TEXTURE_FILTER_NEAREST: return TextureFilter::Nearest;
+    case TINYGLTF_TEXTURE_FILTER_LINEAR: return TextureFilter::Linear;
+    case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST: return TextureFilter::NearestMipmapNearest;
+    case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST: return TextureFilter::LinearMipmapNearest;
+    case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR: return TextureFilter::NearestMipmapLinear;
+    case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_LINEAR: return TextureFilter::LinearMipmapLinear;
+    default: return fallback;  // undefined: the viewer chooses (glTF §3.8.4); lightpack's defaults
+  }
+}
+
+// How a textureInfo is sampled: its texture's sampler, its texCoord and KHR_texture_transform
+// (whose texCoord wins). `info` is the textureInfo's JSON ({"index": …, "texCoord": …, …}).
+TextureMapping mappingFor(const tinygltf::Model& m, const gltf::Json& info, const std::string& where, GltfScene& out,
+                          Problems& p) {
+  TextureMapping mapping;
+  const int texture = info.value("index", -1);
+  if (texture >= 0 && texture < static_cast<int>(m.textures.size())) {
+    const int sampler = m.textures[static_cast<std::size_t>(texture)].sampler;
+    if (sampler >= 0 && sampler < static_cast<int>(m.samplers.size())) {
+      const tinygltf::Sampler& s = m.samplers[static_cast<std::size_t>(sampler)];
+      mapping.wrapS = wrapFromGl(s.wrapS);
+      mapping.wrapT = wrapFromGl(s.wrapT);
+      mapping.magFilter = filterFromGl(s.magFilter, mapping.magFilter);
+      mapping.minFilter = filterFromGl(s.minFilter, mapping.minFilter);
+    }
+  }
+  int texCoord = info.value("texCoord", 0);
+  const gltf::Json none;
+  const gltf::Json& ext = info.contains("extensions") ? info["extensions"] : none;
+  if (ext.is_object() && ext.contains("KHR_texture_transform") && ext["KHR_texture_transform"].is_object()) {
+    const gltf::Json& t = ext["KHR_texture_transform"];
+    auto vec2 = [&](const char* key, glm::vec2 fallback) {
+      const gltf::Json& v = t.contains(key) ? t[key] : none;
+      return v.is_array() && v.size() == 2 && v[0].is_number() && v[1].is_number() ? glm::vec2(v[0].get<float>(), v[1].get<float>())
+                                                                                   : fallback;
+    };
+    mapping.offset = vec2("offset", mapping.offset);
+    mapping.scale = vec2("scale", mapping.scale);
+    mapping.rotation = glm::degrees(t.value("rotation", 0.0f));
+    texCoord = t.value("texCoord", texCoord);
+  }
+  if (texCoord == 0 || texCoord == 1) {
+    mapping.texCoord = texCoord;
+  } else {
+    out.warnings.push_back(fmt::format("{}: {} uses TEXCOORD_{}; lightpack reads TEXCOORD_0 and TEXCOORD_1 only, "
+                                       "and samples TEXCOORD_0 instead", p.file(), where, texCoord));
+  }
+  return mapping;
+}
+
+// Alpha (baseColorFactor's fourth component, alphaMode, alphaCutoff), doubleSided and
+// KHR_materials_emissive_strength.
+void coverageFromGltf(const tinygltf::Material& g, const gltf::Json& json, Material& material) {
+  const std::vector<double>& base = g.pbrMetallicRoughness.baseColorFactor;
+  material.alpha = base.size() >= 4 ? std::clamp(static_cast<float>(base[3]), 0.0f, 1.0f) : 1.0f;
+  material.alphaMode = g.alphaMode == "MASK" ? AlphaMode::Mask : g.alphaMode == "BLEND" ? AlphaMode::Blend : AlphaMode::Opaque;
+  material.alphaCutoff = std::max(0.0f, static_cast<float>(g.alphaCutoff));
+  material.doubleSided = g.doubleSided;
+  const gltf::Json none;
+  const gltf::Json& ext = json.contains("extensions") ? json["extensions"] : none;
+  if (ext.is_object() && ext.contains("KHR_materials_emissive_strength")) {
+    material.emissive *= std::max(0.0f, ext["KHR_materials_emissive_strength"].value("emissiveStrength", 1.0f));
+  }
+}
+
 // One material, exactly: every factor, and every texture as a layer of its array. A material
 // lightpack wrote as Blinn-Phong comes back from its extras.
 void importMaterial(const gltf::LoadedModel& loaded, std::size_t i, ShadingModel shading, ImportedTextures& t,
@@ -271,23 +381,39 @@ void importMaterial(const gltf::LoadedModel& loaded, std::size_t i, ShadingModel
   const tinygltf::PbrMetallicRoughness& pbr = g.pbrMetallicRoughness;
   const std::string where = fmt::format("materials[{}]", i);
   SceneMaterial material{.material = materialFactors(g, shading)};
+  const gltf::Json& json = element(loaded.json, "materials", i);
+  coverageFromGltf(g, json, material.material);
   MaterialLayers layers;
-  // glTF's three texture info types share index and texCoord.
-  auto slot = [&](const auto& info, bool color, int fallback, const std::string& key, std::string& name) {
-    return layerFor(m, info.index, info.texCoord, color, fallback, where + key, t, out, p, name);
+  // The slot's layer and, where it has a texture, how it is sampled. `path` is the textureInfo's
+  // place in the material's JSON ("pbrMetallicRoughness", "baseColorTexture").
+  auto slot = [&](const auto& info, bool color, int fallback, TextureSlot which, std::string& name) {
+    const std::string key = texturePaths(material)[static_cast<std::size_t>(which)].first;
+    const bool inPbr = which == TextureSlot::BaseColor || which == TextureSlot::MetallicRoughness;
+    const std::string gltfKey = which == TextureSlot::BaseColor ? "baseColorTexture"
+                                : which == TextureSlot::MetallicRoughness ? "metallicRoughnessTexture" : key;
+    const std::string at = where + (inPbr ? ".pbrMetallicRoughness." : ".") + gltfKey;
+    const int layer = layerFor(m, info.index, color, fallback, at, t, out, p, name);
+    const gltf::Json none;
+    const gltf::Json& parent = inPbr ? (json.contains("pbrMetallicRoughness") ? json["pbrMetallicRoughness"] : none) : json;
+    if (info.index >= 0 && parent.is_object() && parent.contains(gltfKey)) {
+      material.mapping(which) = mappingFor(m, parent[gltfKey], at, out, p);
+    }
+    return layer;
   };
-  layers.baseColor = slot(pbr.baseColorTexture, true, 0, ".pbrMetallicRoughness.baseColorTexture", material.texture);
-  if (const gltf::Json* extras = lightpackExtras(element(loaded.json, "materials", i))) {
+  layers.baseColor = slot(pbr.baseColorTexture, true, 0, TextureSlot::BaseColor, material.texture);
+  if (const gltf::Json* extras = lightpackExtras(json)) {
     JsonFields fields(p.file());
+    const auto mapping = material.mapping(TextureSlot::BaseColor);
     material = SceneMaterial{.texture = material.texture};  // the extras hold the whole material
+    material.mapping(TextureSlot::BaseColor) = mapping;
     scene_json::readMaterial(fields, *extras, where + ".extras.lightpack", material);
     p.addAll(fields.problems());
   } else if (shading == ShadingModel::Pbr) {
-    layers.metallicRoughness = slot(pbr.metallicRoughnessTexture, false, 0, ".pbrMetallicRoughness.metallicRoughnessTexture",
+    layers.metallicRoughness = slot(pbr.metallicRoughnessTexture, false, 0, TextureSlot::MetallicRoughness,
                                     material.metallicRoughnessTexture);
-    layers.normal = slot(g.normalTexture, false, -1, ".normalTexture", material.normalTexture);
-    layers.occlusion = slot(g.occlusionTexture, false, 0, ".occlusionTexture", material.occlusionTexture);
-    layers.emissive = slot(g.emissiveTexture, true, 0, ".emissiveTexture", material.emissiveTexture);
+    layers.normal = slot(g.normalTexture, false, -1, TextureSlot::Normal, material.normalTexture);
+    layers.occlusion = slot(g.occlusionTexture, false, 0, TextureSlot::Occlusion, material.occlusionTexture);
+    layers.emissive = slot(g.emissiveTexture, true, 0, TextureSlot::Emissive, material.emissiveTexture);
   }
   const std::string name = fmt::format("#material{}", i);
   out.scene.materials[name] = material;

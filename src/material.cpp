@@ -8,6 +8,15 @@ namespace lightpack {
 
 const char* toString(ShadingModel model) { return model == ShadingModel::Pbr ? "pbr" : "blinn-phong"; }
 
+const char* toString(AlphaMode mode) {
+  switch (mode) {
+    case AlphaMode::Opaque: return "opaque";
+    case AlphaMode::Mask: return "mask";
+    case AlphaMode::Blend: return "blend";
+  }
+  return "opaque";
+}
+
 namespace {
 
 bool finite(glm::vec3 c) { return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z); }
@@ -30,6 +39,10 @@ void checkUnit(std::vector<Problem>& problems, const char* field, float v) {
 std::vector<Problem> validate(const Material& m) {
   std::vector<Problem> problems;
   checkColor(problems, "baseColor", m.baseColor);
+  checkUnit(problems, "alpha", m.alpha);
+  if (!std::isfinite(m.alphaCutoff) || m.alphaCutoff < 0) {
+    problems.push_back({"alphaCutoff", fmt::format("{:g} must be a number ≥ 0", m.alphaCutoff)});
+  }
   if (m.model == ShadingModel::BlinnPhong) {
     checkColor(problems, "specular", m.specularColor);
     if (!std::isfinite(m.shininess)) {

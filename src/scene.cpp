@@ -51,6 +51,37 @@ std::vector<Problem> validate(const Camera& c) {
   return problems;
 }
 
+// KHR_texture_transform: matrix = translation · rotation · scale, with (GLSL, column-major)
+// rotation = mat3(cos r, sin r, 0, −sin r, cos r, 0, 0, 0, 1).
+glm::mat3 TextureMapping::matrix() const {
+  const float r = glm::radians(rotation), c = std::cos(r), s = std::sin(r);
+  const glm::mat3 translation(1, 0, 0, 0, 1, 0, offset.x, offset.y, 1);
+  const glm::mat3 rotate(c, s, 0, -s, c, 0, 0, 0, 1);
+  const glm::mat3 scaling(scale.x, 0, 0, 0, scale.y, 0, 0, 0, 1);
+  return translation * rotate * scaling;
+}
+
+const char* toString(TextureWrap wrap) {
+  switch (wrap) {
+    case TextureWrap::Repeat: return "repeat";
+    case TextureWrap::ClampToEdge: return "clamp-to-edge";
+    case TextureWrap::MirroredRepeat: return "mirrored-repeat";
+  }
+  return "repeat";
+}
+
+const char* toString(TextureFilter filter) {
+  switch (filter) {
+    case TextureFilter::Nearest: return "nearest";
+    case TextureFilter::Linear: return "linear";
+    case TextureFilter::NearestMipmapNearest: return "nearest-mipmap-nearest";
+    case TextureFilter::LinearMipmapNearest: return "linear-mipmap-nearest";
+    case TextureFilter::NearestMipmapLinear: return "nearest-mipmap-linear";
+    case TextureFilter::LinearMipmapLinear: return "linear-mipmap-linear";
+  }
+  return "linear";
+}
+
 std::array<std::pair<const char*, std::string*>, 5> texturePaths(SceneMaterial& m) {
   return {{{"texture", &m.texture},
            {"metallicRoughnessTexture", &m.metallicRoughnessTexture},

@@ -251,46 +251,6 @@ void readObjects(JsonFields& r, const Json& root, Scene& scene) {
 
 namespace scene_json {
 
-namespace {
-constexpr const char* kPbrOnly = "it belongs to \"model\": \"pbr\" materials";
-constexpr const char* kBlinnPhongOnly = "specular and shininess are Blinn-Phong's; pbr materials take metallic and roughness";
-}  // namespace
-
-void readMaterial(JsonFields& r, const Json& j, const std::string& where, SceneMaterial& m) {
-  if (!r.isObject(j, where)) return;
-  std::string model = "blinn-phong";
-  r.text(j, where, "model", model);
-  Material& mat = m.material;
-  if (model == "pbr") {
-    mat.model = ShadingModel::Pbr;
-    r.onlyKeys(j, where, "a pbr material", {"model", "baseColor", "texture", "metallic", "roughness",
-               "metallicRoughnessTexture", "emissive", "emissiveTexture", "normalTexture", "normalScale",
-               "occlusionTexture", "occlusionStrength"}, {{"specular", kBlinnPhongOnly}, {"shininess", kBlinnPhongOnly}});
-  } else if (model == "blinn-phong") {
-    mat.model = ShadingModel::BlinnPhong;
-    r.onlyKeys(j, where, "a blinn-phong material", {"model", "baseColor", "texture", "specular", "shininess"},
-               {{"metallic", kPbrOnly}, {"roughness", kPbrOnly}, {"metallicRoughnessTexture", kPbrOnly},
-                {"emissive", kPbrOnly}, {"emissiveTexture", kPbrOnly}, {"normalTexture", kPbrOnly},
-                {"normalScale", kPbrOnly}, {"occlusionTexture", kPbrOnly}, {"occlusionStrength", kPbrOnly}});
-  } else {
-    r.problem(where + ".model", fmt::format("\"{}\" must be \"blinn-phong\" or \"pbr\"", model));
-  }
-  r.vec3(j, where, "baseColor", mat.baseColor);
-  r.vec3(j, where, "specular", mat.specularColor);
-  r.scalar(j, where, "shininess", mat.shininess);
-  r.scalar(j, where, "metallic", mat.metallic);
-  r.scalar(j, where, "roughness", mat.roughness);
-  r.vec3(j, where, "emissive", mat.emissive);
-  r.scalar(j, where, "normalScale", mat.normalScale);
-  r.scalar(j, where, "occlusionStrength", mat.occlusionStrength);
-  r.text(j, where, "texture", m.texture);
-  r.text(j, where, "metallicRoughnessTexture", m.metallicRoughnessTexture);
-  r.text(j, where, "emissiveTexture", m.emissiveTexture);
-  r.text(j, where, "normalTexture", m.normalTexture);
-  r.text(j, where, "occlusionTexture", m.occlusionTexture);
-  for (const Problem& p : validate(mat)) r.problem(where + "." + p.field, p.detail);
-}
-
 // lightFalloff, exposure, toneMap: how lights fall off and how 8-bit output is made.
 void readRendering(JsonFields& r, const Json& object, const std::string& where, Scene& scene) {
   std::string falloff = toString(scene.lightFalloff), toneMap = toString(scene.toneMap);

@@ -59,30 +59,6 @@ Json scene_json::rendering(const Scene& scene) {
   return j;
 }
 
-Json scene_json::material(const SceneMaterial& m) {
-  const Material& mat = m.material;
-  Json j;
-  if (mat.model == ShadingModel::Pbr) j["model"] = "pbr";
-  j["baseColor"] = array(mat.baseColor);
-  if (!m.texture.empty()) j["texture"] = m.texture;
-  if (mat.model == ShadingModel::BlinnPhong) {
-    j["specular"] = array(mat.specularColor);
-    j["shininess"] = tidy(mat.shininess);
-    return j;
-  }
-  j["metallic"] = tidy(mat.metallic);
-  j["roughness"] = tidy(mat.roughness);
-  if (!m.metallicRoughnessTexture.empty()) j["metallicRoughnessTexture"] = m.metallicRoughnessTexture;
-  j["emissive"] = array(mat.emissive);
-  if (!m.emissiveTexture.empty()) j["emissiveTexture"] = m.emissiveTexture;
-  if (!m.normalTexture.empty()) j["normalTexture"] = m.normalTexture, j["normalScale"] = tidy(mat.normalScale);
-  if (!m.occlusionTexture.empty()) {
-    j["occlusionTexture"] = m.occlusionTexture;
-    j["occlusionStrength"] = tidy(mat.occlusionStrength);
-  }
-  return j;
-}
-
 namespace {
 
 Json cameraJson(const Camera& c) {

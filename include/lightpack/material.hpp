@@ -7,6 +7,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <optional>
 #include <vector>
 
 namespace lightpack {
@@ -18,6 +19,16 @@ enum class ShadingModel {
 
 /// "blinn-phong" or "pbr", as scene files write it.
 const char* toString(ShadingModel model);
+
+/// How the base colour's alpha (factor × texture × vertex colour) is used: glTF's alphaMode.
+enum class AlphaMode {
+  Opaque,  ///< ignored: the surface is opaque
+  Mask,    ///< drawn where alpha ≥ alphaCutoff, not drawn elsewhere
+  Blend,   ///< blended over what is behind ("over"), after the opaque objects, back to front
+};
+
+/// "opaque", "mask" or "blend", as scene files write it.
+const char* toString(AlphaMode mode);
 
 struct Material {
   ShadingModel model = ShadingModel::BlinnPhong;
@@ -31,6 +42,14 @@ struct Material {
   glm::vec3 emissive{0, 0, 0};      ///< linear, added as it is; ≥ 0
   float normalScale = 1;            ///< scales the normal texture's X and Y
   float occlusionStrength = 1;      ///< in [0, 1]: 1 + strength × (occlusion − 1), ambient only
+  // Both models: coverage and sides
+  float alpha = 1;                  ///< base colour alpha factor, in [0, 1]
+  AlphaMode alphaMode = AlphaMode::Opaque;
+  float alphaCutoff = 0.5f;         ///< Mask: drawn where alpha ≥ this; ≥ 0
+  /// true: back faces drawn, lit with the normal flipped; false: back faces culled (glTF's
+  /// default); unset (scene files' default): culled on closed meshes only, drawn as they are
+  /// on open ones.
+  std::optional<bool> doubleSided;
   friend bool operator==(const Material&, const Material&) = default;
 };
 
@@ -54,7 +73,7 @@ inline Material pbr(glm::vec3 baseColor, float metallic, float roughness) {
 }
 
 /// Every rule a material breaks (negative colours, shininess ≤ 0, factors outside [0, 1],
-/// non-finite numbers).
+/// a negative alphaCutoff, non-finite numbers).
 std::vector<Problem> validate(const Material& material);
 
 }  // namespace lightpack

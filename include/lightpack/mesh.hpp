@@ -22,6 +22,10 @@ struct MeshData {
   /// bitangent's handedness (B = cross(N, T) × w), as glTF's TANGENT. (0, 0, 0, 0) where unknown:
   /// normal maps then derive the frame per pixel from screen-space derivatives.
   std::vector<glm::vec4> tangents;
+  /// Empty, or one per position: a second UV set (glTF's TEXCOORD_1), for slots that ask for it.
+  std::vector<glm::vec2> uvs1;
+  /// Empty, or one per position: linear RGBA multiplying the base colour and its alpha (COLOR_0).
+  std::vector<glm::vec4> colors;
   std::vector<std::uint32_t> indices;  ///< triangles, counter-clockwise seen from outside
   bool closed = false;  ///< every edge shared by exactly two triangles: back faces may be culled
 };

@@ -7,7 +7,9 @@
 #include "lightpack/material.hpp"
 #include "lightpack/tone_mapping.hpp"
 
+#include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <array>
@@ -39,6 +41,33 @@ struct Camera {
 /// Every rule a camera breaks (docs/scene-format.md): fovY, height, near/far, position == target, up.
 std::vector<Problem> validate(const Camera& camera);
 
+enum class TextureWrap { Repeat, ClampToEdge, MirroredRepeat };
+enum class TextureFilter { Nearest, Linear, NearestMipmapNearest, LinearMipmapNearest, NearestMipmapLinear, LinearMipmapLinear };
+
+/// How one texture slot is sampled: glTF's sampler and KHR_texture_transform. The defaults are
+/// glTF's (repeat, linear, trilinear; identity transform; TEXCOORD_0).
+struct TextureMapping {
+  glm::vec2 offset{0, 0};
+  glm::vec2 scale{1, 1};
+  float rotation = 0;  ///< degrees; uv' = T(offset) · R(rotation) · S(scale) · uv, R as KHR_texture_transform's
+  int texCoord = 0;    ///< 0: TEXCOORD_0, 1: TEXCOORD_1
+  TextureWrap wrapS = TextureWrap::Repeat, wrapT = TextureWrap::Repeat;
+  TextureFilter magFilter = TextureFilter::Linear;
+  TextureFilter minFilter = TextureFilter::LinearMipmapLinear;
+  /// The 2 × 3 affine map of uv (columns: x axis, y axis, offset) the shader applies.
+  glm::mat3 matrix() const;
+  bool isIdentityTransform() const { return offset == glm::vec2(0) && scale == glm::vec2(1) && rotation == 0; }
+  friend bool operator==(const TextureMapping&, const TextureMapping&) = default;
+};
+
+/// The texture slots of a material, in the order of SceneMaterial::mappings and texturePaths().
+enum class TextureSlot { BaseColor, MetallicRoughness, Normal, Emissive, Occlusion };
+inline constexpr int kTextureSlots = 5;
+
+/// "repeat", "clamp-to-edge", "mirrored-repeat"; "nearest", "linear", "nearest-mipmap-nearest", …
+const char* toString(TextureWrap wrap);
+const char* toString(TextureFilter filter);
+
 /// A named material and its textures (paths relative to the scene; empty: none). The base colour
 /// and emissive textures are sRGB colour; the others are linear data.
 struct SceneMaterial {
@@ -48,6 +77,10 @@ struct SceneMaterial {
   std::string normalTexture{};             ///< pbr: tangent-space normals, +Y up (glTF's convention)
   std::string emissiveTexture{};           ///< pbr: multiplies `emissive`
   std::string occlusionTexture{};          ///< pbr: R = ambient occlusion
+  /// How each slot is sampled, by TextureSlot.
+  std::array<TextureMapping, kTextureSlots> mappings{};
+  TextureMapping& mapping(TextureSlot slot) { return mappings[static_cast<std::size_t>(slot)]; }
+  const TextureMapping& mapping(TextureSlot slot) const { return mappings[static_cast<std::size_t>(slot)]; }
   friend bool operator==(const SceneMaterial&, const SceneMaterial&) = default;
 };
 

@@ -16,14 +16,10 @@ uniform ivec3 lp_gridSize;                // tiles x, tiles y, slices
 uniform int lp_tileSize;                  // pixels on a side of a tile
 uniform vec2 lp_sliceScaleBias;           // slice = floor(log(depth) * x + y)
 
-// Brute force has no global lights: its loop is the one over the whole buffer. (The global lights
-// are copied, not listed by index: a fragment visits every one of them, and an index fetch each
-// cost 5 % of a frame of 64 lights on llvmpipe.)
-#ifdef LP_BRUTE_FORCE
-#define LP_GLOBAL_LIGHTS 0
-#else
-#define LP_GLOBAL_LIGHTS lp_globalLightCount
-#endif
+// Brute force has no global lights: its loop is the one over the whole buffer, and the global
+// lights' loops are compiled out (so that lp_globalLightTexels is never an active sampler left on
+// unit 0). The global lights are copied, not listed by index: a fragment visits every one of
+// them, and an index fetch each cost 5 % of a frame of 64 lights on llvmpipe.
 
 // The culled lights this fragment visits: indices [x, x + y) of lp_clusterLights (brute force:
 // of the buffer itself, every light; there are no global lights then).
@@ -54,7 +50,9 @@ void lp_accumulateClusteredLights(vec3 P, vec3 N, vec3 V, float shininess, out v
   ivec2 range = lp_clusterRange(P);  // looked up before the loops, as the renderer always did
   diffuse = vec3(0.0);
   specular = vec3(0.0);
-  for (int g = 0; g < LP_GLOBAL_LIGHTS; ++g) lp_addTexelLight(diffuse, specular, P, N, V, shininess, lp_globalLightTexels, g);
+#ifndef LP_BRUTE_FORCE
+  for (int g = 0; g < lp_globalLightCount; ++g) lp_addTexelLight(diffuse, specular, P, N, V, shininess, lp_globalLightTexels, g);
+#endif
   for (int j = 0; j < range.y; ++j) lp_addBufferLight(diffuse, specular, P, N, V, shininess, lp_clusterLight(range.x, j));
 }
 
@@ -62,7 +60,9 @@ void lp_accumulateClusteredLights(vec3 P, vec3 N, vec3 V, float shininess, out v
 vec3 lp_accumulateClusteredLightsPbr(vec3 P, vec3 N, vec3 V, LpPbrSurface s) {
   ivec2 range = lp_clusterRange(P);
   vec3 color = vec3(0.0);
-  for (int g = 0; g < LP_GLOBAL_LIGHTS; ++g) lp_addTexelLightPbr(color, P, N, V, s, lp_globalLightTexels, g);
+#ifndef LP_BRUTE_FORCE
+  for (int g = 0; g < lp_globalLightCount; ++g) lp_addTexelLightPbr(color, P, N, V, s, lp_globalLightTexels, g);
+#endif
   for (int j = 0; j < range.y; ++j) lp_addBufferLightPbr(color, P, N, V, s, lp_clusterLight(range.x, j));
   return color;
 }
@@ -71,7 +71,9 @@ vec3 lp_accumulateClusteredLightsPbr(vec3 P, vec3 N, vec3 V, LpPbrSurface s) {
 vec2 lp_countClusteredLights(vec3 P, vec3 N) {
   ivec2 range = lp_clusterRange(P);
   vec2 counts = vec2(0.0);
-  for (int g = 0; g < LP_GLOBAL_LIGHTS; ++g) counts += vec2(1.0, lp_texelLightAffects(P, N, lp_globalLightTexels, g));
+#ifndef LP_BRUTE_FORCE
+  for (int g = 0; g < lp_globalLightCount; ++g) counts += vec2(1.0, lp_texelLightAffects(P, N, lp_globalLightTexels, g));
+#endif
   for (int j = 0; j < range.y; ++j) counts += vec2(1.0, lp_texelLightAffects(P, N, lp_lightTexels, lp_clusterLight(range.x, j)));
   return counts;
 }

@@ -43,6 +43,13 @@ bool TextureBuffer::update(std::size_t offset, std::span<const std::byte> bytes)
   return true;
 }
 
+Sampler::Sampler(GLenum wrapS, GLenum wrapT, GLenum magFilter, GLenum minFilter) {
+  glSamplerParameteri(id(), GL_TEXTURE_WRAP_S, static_cast<GLint>(wrapS));
+  glSamplerParameteri(id(), GL_TEXTURE_WRAP_T, static_cast<GLint>(wrapT));
+  glSamplerParameteri(id(), GL_TEXTURE_MAG_FILTER, static_cast<GLint>(magFilter));
+  glSamplerParameteri(id(), GL_TEXTURE_MIN_FILTER, static_cast<GLint>(minFilter));
+}
+
 void TextureBuffer::bind(int unit) const {
   glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
   glBindTexture(GL_TEXTURE_BUFFER, texture_.id());

@@ -60,7 +60,7 @@ void RendererBase::drawScene(const FrameView& view, glm::ivec2 viewport, bool co
       prepare(p, pass);
     }
     return p;
-  });
+  }, view.eye);
 }
 
 namespace {

@@ -2,6 +2,10 @@
 
 #include <glm/gtc/matrix_inverse.hpp>
 
+#include <algorithm>
+#include <limits>
+#include <optional>
+
 namespace lightpack::gl {
 
 GeometryProgram::GeometryProgram(const ProgramSources& sources, ShadingModel shading, bool countsOnly)
@@ -15,6 +19,13 @@ GeometryProgram::GeometryProgram(const ProgramSources& sources, ShadingModel sha
   baseColor = program.slot("baseColor");
   baseLayer = program.slot("texLayer");
   colorTextures = program.slot("tex");
+  coverage = program.slot("coverage");
+  // The uniforms of each slot's UV map: "<prefix>UvX", "<prefix>UvY" (scene_surface.glsl).
+  constexpr const char* kPrefixes[kTextureSlots] = {"base", "metallicRoughness", "normal", "emissive", "occlusion"};
+  for (int slot = 0; slot < (model == ShadingModel::Pbr ? kTextureSlots : 1); ++slot) {
+    uvX[static_cast<std::size_t>(slot)] = program.slot(std::string(kPrefixes[slot]) + "UvX");
+    uvY[static_cast<std::size_t>(slot)] = program.slot(std::string(kPrefixes[slot]) + "UvY");
+  }
   if (model == ShadingModel::BlinnPhong) {
     specularColor = program.slot("specularColor");
     shininess = program.slot("shininess");
@@ -44,22 +55,57 @@ Texture2DArray upload(const TextureArrayData& data, bool srgb) {
   return Texture2DArray({data.width, data.height}, data.layers, data.rgba, srgb);
 }
 
-// The vertex stream: position, normal, uv and tangent, 12 floats a vertex.
+// The vertex stream, kAttributeSizes floats of each attribute a vertex: position, normal, uv,
+// tangent, colour, second uv (forward.vert's locations 0 to 5).
+constexpr std::array<GLint, 6> kAttributeSizes = {3, 3, 2, 4, 4, 2};
+constexpr GLsizei kVertexFloats = 18;
+
 std::vector<float> interleave(const MeshData& mesh) {
   std::vector<float> out;
-  out.reserve(mesh.positions.size() * 12);
+  out.reserve(mesh.positions.size() * kVertexFloats);
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
     const glm::vec3 p = mesh.positions[i], n = mesh.normals[i];
-    const glm::vec2 t = mesh.uvs[i];
+    const glm::vec2 t = mesh.uvs[i], t1 = i < mesh.uvs1.size() ? mesh.uvs1[i] : glm::vec2(0);
     const glm::vec4 tangent = i < mesh.tangents.size() ? mesh.tangents[i] : glm::vec4(0);
-    out.insert(out.end(), {p.x, p.y, p.z, n.x, n.y, n.z, t.x, t.y, tangent.x, tangent.y, tangent.z, tangent.w});
+    const glm::vec4 c = i < mesh.colors.size() ? mesh.colors[i] : glm::vec4(1);
+    out.insert(out.end(), {p.x, p.y, p.z, n.x, n.y, n.z, t.x, t.y, tangent.x, tangent.y, tangent.z, tangent.w, c.r, c.g,
+                           c.b, c.a, t1.x, t1.y});
   }
   return out;
 }
 
+// glTF's mapping in lightpack's UV convention: flip v (v' = 1 − v) around KHR_texture_transform's
+// matrix, whose offsets and rotation are in glTF's (v from the image's top).
+glm::mat3 uvMatrix(const TextureMapping& mapping) {
+  const glm::mat3 flip(1, 0, 0, 0, -1, 0, 0, 1, 1);
+  return flip * mapping.matrix() * flip;
+}
+
+// Alpha, sides and each slot's UV map.
+void setCoverage(GeometryProgram& target, const SceneMaterial& sm) {
+  const Material& m = sm.material;
+  Program& program = target.program;
+  program.setUniform(target.coverage, glm::vec4(m.alpha, m.alphaCutoff, static_cast<float>(m.alphaMode),
+                                                m.doubleSided.value_or(false) ? 1.0f : 0.0f));
+  for (int slot = 0; slot < (target.model == ShadingModel::Pbr ? kTextureSlots : 1); ++slot) {
+    const TextureMapping& mapping = sm.mappings[static_cast<std::size_t>(slot)];
+    const glm::mat3 uv = uvMatrix(mapping);  // rows (x, y) of the affine part: uv' = M (u, v, 1)
+    program.setUniform(target.uvX[static_cast<std::size_t>(slot)], glm::vec4(uv[0][0], uv[1][0], uv[2][0], static_cast<float>(mapping.texCoord)));
+    program.setUniform(target.uvY[static_cast<std::size_t>(slot)], glm::vec4(uv[0][1], uv[1][1], uv[2][1], 0.0f));
+  }
+}
+
+glm::vec3 boundsCentre(const MeshData& mesh) {
+  glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+  for (const glm::vec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  return mesh.positions.empty() ? glm::vec3(0) : (lo + hi) * 0.5f;
+}
+
 // The material's uniforms for its model's program (none for the counts program).
-void setMaterial(GeometryProgram& target, const Material& m, const MaterialLayers& layers) {
+void setMaterial(GeometryProgram& target, const SceneMaterial& sm, const MaterialLayers& layers) {
   if (target.counts) return;
+  setCoverage(target, sm);
+  const Material& m = sm.material;
   Program& program = target.program;
   program.setUniform(target.baseColor, m.baseColor);
   program.setUniform(target.baseLayer, static_cast<float>(layers.baseColor));
@@ -92,53 +138,99 @@ SceneGeometry::SceneGeometry(const Scene& scene, const SceneAssets& assets)
     gpu.vao.bind();
     gpu.vertices.upload<float>(GL_ARRAY_BUFFER, interleave(mesh));
     gpu.indices.upload<std::uint32_t>(GL_ELEMENT_ARRAY_BUFFER, mesh.indices);
-    const GLsizei stride = 12 * sizeof(float);
-    const GLint sizes[4] = {3, 3, 2, 4};
     std::size_t offset = 0;
-    for (GLuint attribute = 0; attribute < 4; ++attribute) {
+    for (GLuint attribute = 0; attribute < kAttributeSizes.size(); ++attribute) {
       glEnableVertexAttribArray(attribute);
-      glVertexAttribPointer(attribute, sizes[attribute], GL_FLOAT, GL_FALSE, stride,
+      glVertexAttribPointer(attribute, kAttributeSizes[attribute], GL_FLOAT, GL_FALSE, kVertexFloats * sizeof(float),
                             reinterpret_cast<const void*>(offset * sizeof(float)));
-      offset += static_cast<std::size_t>(sizes[attribute]);
+      offset += static_cast<std::size_t>(kAttributeSizes[attribute]);
     }
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     gpu.indexCount = static_cast<GLsizei>(mesh.indices.size());
     gpu.closed = mesh.closed;
+    gpu.centre = boundsCentre(mesh);
   }
 }
 
-void SceneGeometry::draw(const std::function<GeometryProgram&(ShadingModel)>& programFor) const {
+// Every object that has its mesh, with its material (or the default one) and layers.
+std::vector<SceneGeometry::Draw> SceneGeometry::draws() const {
+  static const SceneMaterial defaultMaterial{};
+  static const MaterialLayers defaultLayers{};
+  std::vector<Draw> out;
+  for (const SceneObject& object : objects_) {
+    const auto mesh = meshes_.find(object.mesh);
+    if (mesh == meshes_.end()) continue;  // loadAssets reported it; never reached for a loaded scene
+    const auto material = materials_.find(object.material);
+    const auto layers = materialLayers_.find(object.material);
+    out.push_back({&object, &mesh->second, material == materials_.end() ? &defaultMaterial : &material->second,
+                   layers == materialLayers_.end() ? &defaultLayers : &layers->second});
+  }
+  return out;
+}
+
+const Sampler& SceneGeometry::samplerFor(const TextureMapping& m) {
+  constexpr GLenum kWraps[] = {GL_REPEAT, GL_CLAMP_TO_EDGE, GL_MIRRORED_REPEAT};
+  constexpr GLenum kFilters[] = {GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST,
+                                 GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR};
+  const std::array<int, 4> key = {static_cast<int>(m.wrapS), static_cast<int>(m.wrapT), static_cast<int>(m.magFilter),
+                                  static_cast<int>(m.minFilter)};
+  auto it = samplers_.find(key);
+  if (it == samplers_.end()) {
+    it = samplers_.emplace(key, Sampler(kWraps[key[0]], kWraps[key[1]], kFilters[key[2]], kFilters[key[3]])).first;
+  }
+  return it->second;
+}
+
+// One object: its uniforms, its samplers (one per texture array: the base colour slot's for the
+// colour array, the first data slot with a texture's for the data array), its sides.
+void SceneGeometry::drawOne(const Draw& d, GeometryProgram& target) {
+  Program& program = target.program;
+  program.setUniform(target.colorTextures, 0);
+  program.setUniform(target.dataTextures, 1);
+  setMaterial(target, *d.material, *d.layers);
+  const glm::mat4 world = d.object->worldMatrix();
+  program.setUniform(target.world, world);
+  program.setUniform(target.normal, glm::inverseTranspose(glm::mat3(world)));
+  program.updateUniforms();
+  const SceneMaterial& sm = *d.material;
+  samplerFor(sm.mapping(TextureSlot::BaseColor)).bind(0);
+  const TextureSlot data = !sm.metallicRoughnessTexture.empty() ? TextureSlot::MetallicRoughness
+                           : !sm.normalTexture.empty()           ? TextureSlot::Normal
+                                                                 : TextureSlot::Occlusion;
+  samplerFor(sm.mapping(data)).bind(1);
+  const std::optional<bool> twoSided = sm.material.doubleSided;
+  if (twoSided ? !*twoSided : d.mesh->closed) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
+  d.mesh->vao.bind();
+  glDrawElements(GL_TRIANGLES, d.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+}
+
+void SceneGeometry::draw(const std::function<GeometryProgram&(ShadingModel)>& programFor, glm::vec3 eye) {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);
   colorTextures_.bind(0);
   dataTextures_.bind(1);
-  const SceneMaterial defaultMaterial{};
-  const MaterialLayers defaultLayers{};
+  std::vector<Draw> blended;
   for (const ShadingModel model : {ShadingModel::BlinnPhong, ShadingModel::Pbr}) {  // one program after the other
-    for (const SceneObject& object : objects_) {
-      const auto mesh = meshes_.find(object.mesh);
-      if (mesh == meshes_.end()) continue;  // loadAssets reported it; never reached for a loaded scene
-      const auto material = materials_.find(object.material);
-      const Material& m = material == materials_.end() ? defaultMaterial.material : material->second.material;
-      if (m.model != model) continue;
+    for (const Draw& d : draws()) {
+      if (d.material->material.model != model) continue;
       GeometryProgram& target = programFor(model);
-      Program& program = target.program;
-      program.setUniform(target.colorTextures, 0);
-      program.setUniform(target.dataTextures, 1);
-      const auto layers = materialLayers_.find(object.material);
-      setMaterial(target, m, layers == materialLayers_.end() ? defaultLayers : layers->second);
-      const glm::mat4 world = object.worldMatrix();
-      program.setUniform(target.world, world);
-      program.setUniform(target.normal, glm::inverseTranspose(glm::mat3(world)));
-      program.updateUniforms();
-      if (mesh->second.closed) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
-      mesh->second.vao.bind();
-      glDrawElements(GL_TRIANGLES, mesh->second.indexCount, GL_UNSIGNED_INT, nullptr);
+      if (d.material->material.alphaMode == AlphaMode::Blend && !target.counts) blended.push_back(d);
+      else drawOne(d, target);
     }
   }
+  // Back to front by the distance of each object's centre from the eye (glTF §3.9.5's "over").
+  auto distance = [&](const Draw& d) { return glm::length(glm::vec3(d.object->worldMatrix() * glm::vec4(d.mesh->centre, 1)) - eye); };
+  std::stable_sort(blended.begin(), blended.end(), [&](const Draw& a, const Draw& b) { return distance(a) > distance(b); });
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  glDepthMask(GL_FALSE);
+  for (const Draw& d : blended) drawOne(d, programFor(d.material->material.model));
+  glDepthMask(GL_TRUE);
+  glDisable(GL_BLEND);
+  for (GLuint unit : {0u, 1u}) glBindSampler(unit, 0);
   glBindVertexArray(0);
   glDisable(GL_CULL_FACE);
   glDisable(GL_DEPTH_TEST);

@@ -8,6 +8,7 @@
 #include "lightpack/scene.hpp"
 #include "lightpack/scene_assets.hpp"
 
+#include <array>
 #include <functional>
 #include <map>
 #include <string>
@@ -32,16 +33,20 @@ struct GeometryProgram {
       occlusionStrength;               // per material
   UniformSlot baseLayer, emissiveLayer, metallicRoughnessLayer, occlusionLayer, normalLayer;
   UniformSlot colorTextures, dataTextures;
+  UniformSlot coverage;                                // alpha, cutoff, mode, two-sided
+  std::array<UniformSlot, kTextureSlots> uvX, uvY;     // each slot's UV map, by TextureSlot
 };
 
 class SceneGeometry {
  public:
   SceneGeometry(const Scene& scene, const SceneAssets& assets);
 
-  /// Draws every object with the program `programFor(its material's model)` returns, the objects
-  /// of one model together, setting their per-object uniforms; binds the two texture arrays to
-  /// units 0 and 1. Depth test on; back faces culled on closed meshes. Restores cull and depth state.
-  void draw(const std::function<GeometryProgram&(ShadingModel)>& programFor) const;
+  /// Draws every object with the program `programFor(its material's model)` returns: the opaque
+  /// and masked objects first, those of one model together; then the blended ones, back to
+  /// front from `eye` by their bounds' centres, depth test on and depth writes off (the counts
+  /// view draws them as opaque). Binds the two texture arrays to units 0 and 1 with each
+  /// material's samplers. Back faces: per Material::doubleSided. Restores GL state.
+  void draw(const std::function<GeometryProgram&(ShadingModel)>& programFor, glm::vec3 eye);
   /// Replaces the materials' factors (textures are kept: they are uploaded once).
   void setMaterials(const std::map<std::string, SceneMaterial>& materials) { materials_ = materials; }
 
@@ -52,12 +57,24 @@ class SceneGeometry {
     Buffer indices;
     GLsizei indexCount = 0;
     bool closed = false;
+    glm::vec3 centre{0};  // of the mesh's bounds, for sorting blended objects
   };
+  struct Draw {
+    const SceneObject* object;
+    const GpuMesh* mesh;
+    const SceneMaterial* material;
+    const MaterialLayers* layers;
+  };
+  std::vector<Draw> draws() const;
+  void drawOne(const Draw& d, GeometryProgram& target);
+  const Sampler& samplerFor(const TextureMapping& mapping);
+
   std::vector<SceneObject> objects_;
   std::map<std::string, SceneMaterial> materials_;
   std::map<std::string, MaterialLayers> materialLayers_;
   std::map<std::string, GpuMesh> meshes_;
   Texture2DArray colorTextures_, dataTextures_;
+  std::map<std::array<int, 4>, Sampler> samplers_;  // by (wrapS, wrapT, mag, min)
 };
 
 }  // namespace lightpack::gl

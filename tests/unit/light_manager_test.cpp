@@ -31,7 +31,7 @@ TEST(LightManager, FullIsAnErrorNamingCapacityAndTheClusteredPath) {
   for (int i = 0; i < 3; ++i) lights.add(Light::point({float(i), 0, 0}));
   const std::string message = errorOf([&] { lights.add(Light::point({0, 0, 0})); });
   EXPECT_NE(message.find("capacity is 3 lights"), std::string::npos) << message;
-  EXPECT_NE(message.find("clustered renderer"), std::string::npos) << message;
+  EXPECT_NE(message.find("gl::ClusteredLights"), std::string::npos) << message;
   EXPECT_EQ(lights.occupiedCount(), 3);
 }
 

@@ -21,8 +21,9 @@ std::vector<std::pair<std::string, std::string>> falloffDefines(LightFalloff fal
 /// Vec4 slots the classic layout takes for `capacity` lights (four arrays plus lightCount).
 int classicLayoutVectors(int capacity);
 
-/// Vec4 slots the forward shader keeps for its other uniforms (material, eye, ambient, …).
-inline constexpr int kReservedUniformVectors = 16;
+/// Vec4 slots the forward shader keeps for its other uniforms (material, its texture slots' UV
+/// maps, coverage, eye, ambient, …: 28 in the PBR program).
+inline constexpr int kReservedUniformVectors = 32;
 
 /// True when `capacity` lights and `reserved` other vec4 fit `budget` vec4 of fragment uniforms.
 bool fitsUniformBudget(int capacity, int budget, int reserved = kReservedUniformVectors);

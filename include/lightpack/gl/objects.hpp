@@ -85,6 +85,11 @@ struct FramebufferTraits {
   static GLuint create() { GLuint id = 0; glGenFramebuffers(1, &id); return id; }
   static void destroy(GLuint id) { glDeleteFramebuffers(1, &id); }
 };
+struct SamplerTraits {
+  static constexpr const char* kWhat = "a sampler";
+  static GLuint create() { GLuint id = 0; glGenSamplers(1, &id); return id; }
+  static void destroy(GLuint id) { glDeleteSamplers(1, &id); }
+};
 struct RenderbufferTraits {
   static constexpr const char* kWhat = "a renderbuffer";
   static GLuint create() { GLuint id = 0; glGenRenderbuffers(1, &id); return id; }
@@ -138,6 +143,19 @@ class Texture2DArray {
   detail::Name<detail::TextureTraits> name_;
   glm::ivec2 size_{0, 0};
   int layers_ = 0;
+};
+
+/// A sampler object (GL 3.3 core): wrap modes and filters that override a texture's own while
+/// bound to a unit, so that one texture array serves materials sampled differently.
+class Sampler {
+ public:
+  Sampler(GLenum wrapS, GLenum wrapT, GLenum magFilter, GLenum minFilter);
+  explicit Sampler(NoCreateT) : name_(NoCreate) {}
+  GLuint id() const { return name_.id(); }
+  void bind(int unit) const { glBindSampler(static_cast<GLuint>(unit), name_.id()); }
+
+ private:
+  detail::Name<detail::SamplerTraits> name_;
 };
 
 /// A buffer object that shaders read as a buffer texture (samplerBuffer, texelFetch; GL 3.1 core),
