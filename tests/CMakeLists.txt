@@ -70,6 +70,7 @@ add_executable(lightpack_gl_tests
   gl/clustered_lights_gl_test.cpp
   gl/tiles_gl_test.cpp
   gl/gltf_gl_test.cpp
+  gl/gltf_corpus_gl_test.cpp
   gl/soak_gl_test.cpp
 )
 target_compile_definitions(lightpack_gl_tests PRIVATE LIGHTPACK_TEST_SHADER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders"

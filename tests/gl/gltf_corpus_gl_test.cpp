@@ -1,0 +1,162 @@
+// tests/gltf/corpus/ (made by tests/gltf/make_corpus.py): one glTF per material feature, each
+// drawn so that a renderer ignoring the feature gives a different picture. Every file is sampled
+// at known points, in both renderers, against what the glTF specification says: colours by
+// which of the stripes shows, shading against the CPU reference (pbr.hpp).
+#include "gl_test.hpp"
+
+#include "lightpack/gl/renderer.hpp"
+#include "lightpack/gltf.hpp"
+#include "lightpack/image_io.hpp"
+#include "lightpack/pbr.hpp"
+#include "lightpack/scene_assets.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <filesystem>
+#include <string>
+
+namespace lightpack::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The corpus's camera sees x in [-2, 2] and y in [-1, 1]: 50 pixels a unit.
+constexpr glm::ivec2 kSize{200, 100};
+
+struct Rendered {
+  Image image;
+  std::string renderer;
+  glm::vec3 at(float x, float y) const {  // world x, y on the quads' plane
+    const int px = static_cast<int>((x + 2) / 4 * kSize.x), py = static_cast<int>((1 - y) / 2 * kSize.y);
+    const float* p = image.pixel(px, py);
+    return {p[0], p[1], p[2]};
+  }
+};
+
+// The corpus file `name` drawn by each renderer.
+std::vector<Rendered> render(const std::string& name) {
+  const LoadedScene loaded = loadSceneFile(fs::path(LIGHTPACK_SOURCE_DIR) / "tests/gltf/corpus" / (name + ".gltf"));
+  std::vector<Rendered> out;
+  for (gl::RendererKind kind : {gl::RendererKind::Forward, gl::RendererKind::Clustered}) {
+    const auto renderer = gl::makeRenderer(kind, loaded.scene, loaded.assets);
+    out.push_back({renderer->render(loaded.scene.camera, kSize), gl::toString(kind)});
+  }
+  return out;
+}
+
+// Which stripe of the corpus's 4 x 1 texture a lit pixel shows: 'r', 'g', 'b' or 'w' (white).
+char stripe(glm::vec3 c) {
+  const float most = std::max({c.r, c.g, c.b});
+  if (most <= 0) return '0';
+  const glm::vec3 n = c / most;
+  if (n.r > 0.9f && n.g > 0.9f && n.b > 0.9f) return 'w';
+  if (n.r > 0.9f && n.g < 0.1f && n.b < 0.1f) return 'r';
+  if (n.g > 0.9f && n.r < 0.1f && n.b < 0.1f) return 'g';
+  if (n.b > 0.9f && n.r < 0.1f && n.g < 0.1f) return 'b';
+  return '?';
+}
+
+// A dielectric or metal of `base` at (x, y, 0) lit head-on (N = L = +Z) by the corpus's light
+// (2 lux), seen from the camera at (0, 0, 5) (lightpack's V = normalize(eye − P), orthographic too).
+glm::vec3 headOn(glm::vec3 base, float metallic, float roughness, float x = 0, float y = 0) {
+  PbrSurface surface;
+  surface.baseColor = base;
+  surface.metallic = metallic;
+  surface.roughness = roughness;
+  const glm::vec3 z(0, 0, 1);
+  return 2.0f * pbrBrdf(z, glm::normalize(glm::vec3(-x, -y, 5)), z, surface);
+}
+
+void expectNear(glm::vec3 actual, glm::vec3 expected, float relative, const std::string& what) {
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(actual[c], expected[c], relative * std::max(expected[c], 1e-3f)) << what << " channel " << c;
+  }
+}
+
+TEST_F(GLTest, CorpusMetalnessComesFromTheMetallicRoughnessTexture) {
+  const glm::vec3 brown(0.6f, 0.35f, 0.15f);
+  const float roughness = 128.0f / 255;  // the texture's green channel × roughnessFactor 1
+  for (const Rendered& r : render("metal-from-texture")) {
+    expectNear(r.at(-1, 0), headOn(brown, 0, roughness, -1), 0.01f, r.renderer + " left: blue 0, a dielectric");
+    expectNear(r.at(1, 0), headOn(brown, 1, roughness, 1), 0.01f, r.renderer + " right: blue 255, a metal");
+  }
+}
+
+TEST_F(GLTest, CorpusAlphaMaskCutsOutWhatIsBelowTheCutoff) {
+  for (const Rendered& r : render("alpha-mask")) {
+    EXPECT_EQ(stripe(r.at(-1, 0)), 'r') << r.renderer << ": alpha 0.2 < 0.5, the red quad behind shows";
+    EXPECT_EQ(stripe(r.at(1, 0)), 'w') << r.renderer << ": alpha 0.8 ≥ 0.5, the white quad in front";
+  }
+}
+
+TEST_F(GLTest, CorpusAlphaBlendIsOverTheQuadBehind) {
+  const glm::vec3 expected = 0.25f * headOn({0, 1, 0}, 0, 1) + 0.75f * headOn({1, 0, 0}, 0, 1);
+  for (const Rendered& r : render("alpha-blend")) expectNear(r.at(0, 0), expected, 0.01f, r.renderer);
+}
+
+TEST_F(GLTest, CorpusDoubleSidedBackFacesAreLitAndOthersCulled) {
+  for (const Rendered& r : render("double-sided")) {
+    expectNear(r.at(-1, 0), headOn({1, 1, 1}, 0, 1, -1), 0.01f, r.renderer + " double-sided back face, normal flipped");
+    EXPECT_EQ(r.at(1, 0), glm::vec3(0)) << r.renderer << ": single-sided back face culled";
+  }
+}
+
+TEST_F(GLTest, CorpusWrapModesRepeatClampAndMirror) {
+  // u = 1.3625 at x = 0.725: the fractional part 0.36 (green); clamped to the last stripe (white);
+  // mirrored to 2 − u = 0.64 (blue).
+  for (const Rendered& r : render("wrap-modes")) {
+    EXPECT_EQ(stripe(r.at(0.725f, 2.0f / 3)), 'g') << r.renderer << " repeat";
+    EXPECT_EQ(stripe(r.at(0.725f, 0)), 'w') << r.renderer << " clamp-to-edge";
+    EXPECT_EQ(stripe(r.at(0.725f, -2.0f / 3)), 'b') << r.renderer << " mirrored-repeat";
+  }
+}
+
+TEST_F(GLTest, CorpusTextureTransformScalesAndOffsetsUvs) {
+  for (const Rendered& r : render("texture-transform")) {  // u' = 0.5 u + 0.25
+    EXPECT_EQ(stripe(r.at(-1, 0)), 'g') << r.renderer << ": u 0.25 → 0.375";
+    EXPECT_EQ(stripe(r.at(1, 0)), 'b') << r.renderer << ": u 0.75 → 0.625";
+    EXPECT_EQ(stripe(r.at(-1.95f, 0)), 'g') << r.renderer << ": u 0.0125 → 0.256, never red";
+  }
+}
+
+TEST_F(GLTest, CorpusSecondUvSetIsUsedWhereATextureAsksForIt) {
+  for (const Rendered& r : render("texcoord-1")) {
+    const std::string seen = {stripe(r.at(-1.5f, 0)), stripe(r.at(-0.5f, 0)), stripe(r.at(0.5f, 0)), stripe(r.at(1.5f, 0))};
+    EXPECT_EQ(seen, "rgbw") << r.renderer << " (TEXCOORD_0 alone would give rrrr)";
+  }
+}
+
+TEST_F(GLTest, CorpusVertexColoursMultiplyTheBaseColour) {
+  for (const Rendered& r : render("vertex-colors")) {
+    // Linear interpolation from red (x = -2) to blue (x = 2): at x = -1, 3/4 red and 1/4 blue
+    // (green only from the dielectric's white specular; a white base would have green diffuse).
+    expectNear(r.at(-1, 0), headOn({0.75f, 0, 0.25f}, 0, 1, -1), 0.01f, r.renderer + " x = -1");
+    expectNear(r.at(1, 0), headOn({0.25f, 0, 0.75f}, 0, 1, 1), 0.01f, r.renderer + " x = 1");
+  }
+}
+
+TEST_F(GLTest, CorpusEmissiveStrengthScalesTheEmissiveFactor) {
+  for (const Rendered& r : render("emissive-strength")) expectNear(r.at(0, 0), {4, 2, 1}, 1e-4f, r.renderer);
+}
+
+// Each corpus file written back out by lightpack (samplers, KHR_texture_transform, TEXCOORD_1,
+// COLOR_0, alpha, sides, emissive strength) and read again draws the same picture.
+TEST_F(GLTest, CorpusFilesRoundTripThroughLightpacksExport) {
+  for (const auto& entry : fs::directory_iterator(fs::path(LIGHTPACK_SOURCE_DIR) / "tests/gltf/corpus")) {
+    const LoadedScene original = loadSceneFile(entry.path());
+    const fs::path copy = fs::temp_directory_path() / ("lightpack-corpus-" + entry.path().stem().string() + ".glb");
+    writeGltf(original.scene, original.assets, copy);
+    const LoadedScene back = loadSceneFile(copy);
+    fs::remove(copy);
+    const Image a = gl::makeRenderer(gl::RendererKind::Forward, original.scene, original.assets)->render(original.scene.camera, kSize);
+    const Image b = gl::makeRenderer(gl::RendererKind::Forward, back.scene, back.assets)->render(original.scene.camera, kSize);
+    int worst = 0;
+    for (std::size_t i = 0; i < a.rgba.size(); ++i) {
+      worst = std::max(worst, std::abs(int(linearToSrgb8(a.rgba[i])) - int(linearToSrgb8(b.rgba[i]))));
+    }
+    EXPECT_LE(worst, 1) << entry.path().filename() << ": 8-bit steps apart";
+  }
+}
+
+}  // namespace
+}  // namespace lightpack::testing
