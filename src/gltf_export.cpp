@@ -254,6 +254,12 @@ void writeMaterials(Document& d, const Scene& scene, const SceneAssets& assets) 
                                                                 : blinnPhongMaterial(d, scene, assets, name, m));
     d.materialIndex[name] = static_cast<int>(d.materials.size()) - 1;
   }
+  // The own materials of glTF files used as meshes ("barrel.glb#material0"), for their pieces.
+  for (const auto& [name, m] : assets.meshMaterials) {
+    d.materials.push_back(m.material.model == ShadingModel::Pbr ? pbrMaterial(d, scene, assets, name, m)
+                                                                : blinnPhongMaterial(d, scene, assets, name, m));
+    d.materialIndex[name] = static_cast<int>(d.materials.size()) - 1;
+  }
 }
 
 // One glTF mesh with one primitive: vertices in the mesh's own space.
@@ -299,17 +305,25 @@ Json meshJson(Document& d, const std::string& name, const Json& accessors, const
 void writeObjects(Document& d, const Scene& scene, const SceneAssets& assets) {
   std::map<std::pair<std::string, std::string>, int> meshIndex;
   std::map<std::string, Json> accessorsOf;
-  for (const SceneObject& object : scene.objects) {
-    const auto key = std::pair(object.mesh, object.material);
+  // A node for mesh `mesh` with `material` at `world`, the glTF mesh written once per pair.
+  auto node = [&](const std::string& mesh, const std::string& material, const glm::mat4& world, const std::string& name) {
+    const auto key = std::pair(mesh, material);
     if (!meshIndex.contains(key)) {
-      if (!accessorsOf.contains(object.mesh)) accessorsOf[object.mesh] = meshAccessors(d, assets.meshes.at(object.mesh));
-      d.meshes.push_back(meshJson(d, object.mesh, accessorsOf[object.mesh], object.material));
+      if (!accessorsOf.contains(mesh)) accessorsOf[mesh] = meshAccessors(d, assets.meshes.at(mesh));
+      d.meshes.push_back(meshJson(d, name, accessorsOf[mesh], material));
       meshIndex[key] = static_cast<int>(d.meshes.size()) - 1;
     }
-    const glm::mat4 m = object.worldMatrix();
     Json matrix = Json::array();
-    for (int i = 0; i < 16; ++i) matrix.push_back(m[i / 4][i % 4]);
-    d.nodes.push_back({{"name", object.mesh}, {"mesh", meshIndex[key]}, {"matrix", matrix}});
+    for (int i = 0; i < 16; ++i) matrix.push_back(world[i / 4][i % 4]);
+    d.nodes.push_back({{"name", name}, {"mesh", meshIndex[key]}, {"matrix", matrix}});
+  };
+  for (const SceneObject& object : scene.objects) {
+    const auto parts = assets.meshParts.find(object.mesh);
+    if (parts != assets.meshParts.end() && object.material.empty()) {  // a glTF file's pieces, own materials
+      for (const MeshPart& part : parts->second) node(part.mesh, part.material, object.worldMatrix() * part.matrix, object.mesh);
+    } else {
+      node(object.mesh, object.material, object.worldMatrix(), object.mesh);
+    }
   }
 }
 

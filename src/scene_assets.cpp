@@ -48,19 +48,73 @@ SceneAssets builtinAssets(const Scene& scene) {
   return assets;
 }
 
-SceneAssets loadAssets(const Scene& scene, const std::string& sceneName) {
-  SceneAssets assets;
-  std::vector<std::string> problems;
+namespace {
+
+// The layers of a built texture array (after layer 0, white) as textures of their own, so that a
+// glTF file's textures can join the scene's arrays.
+std::vector<TextureData> layersOf(const TextureArrayData& array) {
+  std::vector<TextureData> out;
+  const std::size_t layerBytes = static_cast<std::size_t>(array.width) * array.height * 4;
+  for (int layer = 1; layer < array.layers; ++layer) {
+    const auto first = array.rgba.begin() + static_cast<std::ptrdiff_t>(layerBytes * static_cast<std::size_t>(layer));
+    out.push_back({array.width, array.height, std::vector<std::uint8_t>(first, first + static_cast<std::ptrdiff_t>(layerBytes))});
+  }
+  return out;
+}
+
+// A glTF mesh file used by an object with no material: each of its pieces, with its own
+// material and textures (added to the scene's arrays), under keys that start with the file name.
+void importMeshFile(const Scene& scene, const std::string& mesh, std::size_t objectIndex, SceneAssets& assets,
+                    LayerList& color, LayerList& data) {
+  const auto file = resolveInside(scene.baseDir, mesh, fmt::format("objects[{}].mesh", objectIndex));
+  GltfScene gltf = loadGltf(file);
+  const int colorBase = static_cast<int>(color.textures.size()), dataBase = static_cast<int>(data.textures.size());
+  for (TextureData& t : layersOf(gltf.assets.colorTextures)) color.textures.push_back(std::move(t));
+  for (TextureData& t : layersOf(gltf.assets.dataTextures)) data.textures.push_back(std::move(t));
+  for (const auto& [name, material] : gltf.scene.materials) {
+    MaterialLayers layers = gltf.assets.materialLayers[name];
+    for (int* layer : {&layers.baseColor, &layers.emissive}) *layer += *layer > 0 ? colorBase : 0;
+    for (int* layer : {&layers.metallicRoughness, &layers.occlusion, &layers.normal}) *layer += *layer > 0 ? dataBase : 0;
+    SceneMaterial own = material;
+    for (const auto& slot : texturePaths(own)) {  // "#image3" → "barrel.glb#image3", as export finds it
+      if (!slot.second->empty()) *slot.second = mesh + *slot.second;
+    }
+    assets.meshMaterials[mesh + name] = own;
+    assets.materialLayers[mesh + name] = layers;
+  }
+  for (auto& [name, bytes] : gltf.assets.embeddedImages) assets.embeddedImages[mesh + name] = std::move(bytes);
+  std::vector<MeshPart>& parts = assets.meshParts[mesh];
+  for (const SceneObject& piece : gltf.scene.objects) {
+    assets.meshes.try_emplace(mesh + piece.mesh, gltf.assets.meshes.at(piece.mesh));
+    parts.push_back({mesh + piece.mesh, piece.material.empty() ? "" : mesh + piece.material, piece.worldMatrix()});
+  }
+}
+
+// Every mesh the objects name: merged (built-in, OBJ, or a glTF file's pieces as one), and a glTF
+// file's pieces with their own materials where an object names no material of the scene's.
+void loadMeshes(const Scene& scene, const std::string& sceneName, SceneAssets& assets, LayerList& color, LayerList& data,
+                std::vector<std::string>& problems) {
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    const std::string& mesh = scene.objects[i].mesh;
-    if (assets.meshes.contains(mesh)) continue;
+    const SceneObject& object = scene.objects[i];
     try {
-      assets.meshes[mesh] = loadMesh(scene, mesh, i);
+      if (!assets.meshes.contains(object.mesh)) assets.meshes[object.mesh] = loadMesh(scene, object.mesh, i);
+      if (object.material.empty() && isGltfPath(object.mesh) && !isBuiltinMesh(object.mesh) &&
+          !assets.meshParts.contains(object.mesh)) {
+        importMeshFile(scene, object.mesh, i, assets, color, data);
+      }
     } catch (const Error& e) {
       problems.push_back(fmt::format("{}: objects[{}].mesh: {}", sceneName, i, e.what()));
     }
   }
+}
+
+}  // namespace
+
+SceneAssets loadAssets(const Scene& scene, const std::string& sceneName) {
+  SceneAssets assets;
+  std::vector<std::string> problems;
   LayerList color, data;
+  loadMeshes(scene, sceneName, assets, color, data, problems);
   for (const auto& [name, m] : scene.materials) {
     const std::string where = "materials." + name + ".";
     MaterialLayers& layers = assets.materialLayers[name];

@@ -3,6 +3,8 @@
 #include "cli.hpp"
 #include "ui/wording.hpp"
 
+#include "lightpack/gltf.hpp"
+#include "lightpack/mesh.hpp"
 #include "lightpack/scene_assets.hpp"
 #include "lightpack/scene_io.hpp"
 
@@ -16,6 +18,24 @@ struct ValidateArgs {
   std::string scene;
   bool strict = false;
 };
+
+// Which material each object with a glTF mesh is drawn with: the file's own, piece by piece, or
+// the scene's for every piece (docs/scene-format.md#objects).
+void printGltfMeshMaterials(const LoadedScene& loaded) {
+  for (std::size_t i = 0; i < loaded.scene.objects.size(); ++i) {
+    const SceneObject& object = loaded.scene.objects[i];
+    if (!isGltfPath(object.mesh) || isBuiltinMesh(object.mesh)) continue;
+    const auto parts = loaded.assets.meshParts.find(object.mesh);
+    if (object.material.empty() && parts != loaded.assets.meshParts.end()) {
+      std::printf("objects[%zu]: %s with its own materials (%s)\n", i, object.mesh.c_str(),
+                  ui::count(parts->second.size(), "piece").c_str());
+    } else {
+      std::printf("objects[%zu]: %s with the scene's material \"%s\" for every piece\n", i, object.mesh.c_str(),
+                  object.material.c_str());
+    }
+  }
+}
+
 }  // namespace
 
 std::function<int()> addValidate(CLI::App& app) {
@@ -36,6 +56,7 @@ std::function<int()> addValidate(CLI::App& app) {
     std::printf("%s: OK (%s, %s, %s)\n", args->scene.c_str(), ui::count(loaded.scene.lights.size(), "light").c_str(),
                 ui::count(loaded.scene.materials.size(), "material").c_str(),
                 ui::count(loaded.scene.objects.size(), "object").c_str());
+    printGltfMeshMaterials(loaded);
     return kSuccess;
   };
 }

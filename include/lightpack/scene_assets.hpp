@@ -24,14 +24,27 @@ struct MaterialLayers {
   friend bool operator==(const MaterialLayers&, const MaterialLayers&) = default;
 };
 
+/// One piece of a glTF file used as a mesh in a scene file by an object that names no material:
+/// the piece keeps the glTF's own material (docs/scene-format.md#objects).
+struct MeshPart {
+  std::string mesh;      ///< a key of SceneAssets::meshes ("barrel.glb#mesh0.1")
+  std::string material;  ///< a key of SceneAssets::meshMaterials ("barrel.glb#material0")
+  glm::mat4 matrix{1};   ///< the piece's place in the file (its nodes' transforms)
+};
+
 struct SceneAssets {
-  std::map<std::string, MeshData> meshes;               ///< by SceneObject::mesh
+  std::map<std::string, MeshData> meshes;               ///< by SceneObject::mesh (glTF files: all pieces merged)
   TextureArrayData colorTextures;                       ///< sRGB: layer 0 white, then base colour and emissive textures
   TextureArrayData dataTextures;                        ///< linear: layer 0 white, then normal, metallic-roughness, occlusion
   std::map<std::string, MaterialLayers> materialLayers; ///< by material name; absent: every default
   /// glTF scenes: each image file as the glTF stored it (PNG or JPEG bytes), by the name its
   /// materials' texture fields use ("#image3"), so that converting keeps it byte for byte.
   std::map<std::string, std::vector<unsigned char>> embeddedImages;
+  /// glTF mesh files that objects use without a material: their pieces, by SceneObject::mesh.
+  std::map<std::string, std::vector<MeshPart>> meshParts;
+  /// Those files' own materials, by "FILE#materialN" (their layers are in materialLayers too);
+  /// not part of the scene, so a saved scene file stays as it was.
+  std::map<std::string, SceneMaterial> meshMaterials;
 };
 
 /// Assets with the built-in meshes the scene uses and empty texture arrays (a white layer each):

@@ -131,6 +131,8 @@ SceneGeometry::SceneGeometry(const Scene& scene, const SceneAssets& assets)
     : objects_(scene.objects),
       materials_(scene.materials),
       materialLayers_(assets.materialLayers),
+      meshParts_(assets.meshParts),
+      meshMaterials_(assets.meshMaterials),
       colorTextures_(upload(assets.colorTextures, /*srgb=*/true)),
       dataTextures_(upload(assets.dataTextures, /*srgb=*/false)) {
   for (const auto& [name, mesh] : assets.meshes) {
@@ -153,18 +155,32 @@ SceneGeometry::SceneGeometry(const Scene& scene, const SceneAssets& assets)
   }
 }
 
-// Every object that has its mesh, with its material (or the default one) and layers.
+// Every object that has its mesh, with its material (or the default one) and layers; an object
+// with a glTF mesh and no material is drawn piece by piece, each with the file's own material.
 std::vector<SceneGeometry::Draw> SceneGeometry::draws() const {
   static const SceneMaterial defaultMaterial{};
   static const MaterialLayers defaultLayers{};
+  auto materialOf = [&](const std::map<std::string, SceneMaterial>& materials, const std::string& name) {
+    const auto it = materials.find(name);
+    return it == materials.end() ? &defaultMaterial : &it->second;
+  };
+  auto layersOf = [&](const std::string& name) {
+    const auto it = materialLayers_.find(name);
+    return it == materialLayers_.end() ? &defaultLayers : &it->second;
+  };
   std::vector<Draw> out;
   for (const SceneObject& object : objects_) {
+    const glm::mat4 world = object.worldMatrix();
+    if (const auto parts = meshParts_.find(object.mesh); parts != meshParts_.end() && object.material.empty()) {
+      for (const MeshPart& part : parts->second) {
+        const auto mesh = meshes_.find(part.mesh);
+        if (mesh != meshes_.end()) out.push_back({world * part.matrix, &mesh->second, materialOf(meshMaterials_, part.material), layersOf(part.material)});
+      }
+      continue;
+    }
     const auto mesh = meshes_.find(object.mesh);
     if (mesh == meshes_.end()) continue;  // loadAssets reported it; never reached for a loaded scene
-    const auto material = materials_.find(object.material);
-    const auto layers = materialLayers_.find(object.material);
-    out.push_back({&object, &mesh->second, material == materials_.end() ? &defaultMaterial : &material->second,
-                   layers == materialLayers_.end() ? &defaultLayers : &layers->second});
+    out.push_back({world, &mesh->second, materialOf(materials_, object.material), layersOf(object.material)});
   }
   return out;
 }
@@ -189,9 +205,8 @@ void SceneGeometry::drawOne(const Draw& d, GeometryProgram& target) {
   program.setUniform(target.colorTextures, 0);
   program.setUniform(target.dataTextures, 1);
   setMaterial(target, *d.material, *d.layers);
-  const glm::mat4 world = d.object->worldMatrix();
-  program.setUniform(target.world, world);
-  program.setUniform(target.normal, glm::inverseTranspose(glm::mat3(world)));
+  program.setUniform(target.world, d.world);
+  program.setUniform(target.normal, glm::inverseTranspose(glm::mat3(d.world)));
   program.updateUniforms();
   const SceneMaterial& sm = *d.material;
   samplerFor(sm.mapping(TextureSlot::BaseColor)).bind(0);
@@ -199,6 +214,8 @@ void SceneGeometry::drawOne(const Draw& d, GeometryProgram& target) {
                            : !sm.normalTexture.empty()           ? TextureSlot::Normal
                                                                  : TextureSlot::Occlusion;
   samplerFor(sm.mapping(data)).bind(1);
+  // A mirroring world matrix turns counter-clockwise triangles clockwise on screen.
+  glFrontFace(glm::determinant(glm::mat3(d.world)) < 0 ? GL_CW : GL_CCW);
   const std::optional<bool> twoSided = sm.material.doubleSided;
   if (twoSided ? !*twoSided : d.mesh->closed) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
   d.mesh->vao.bind();
@@ -222,7 +239,7 @@ void SceneGeometry::draw(const std::function<GeometryProgram&(ShadingModel)>& pr
     }
   }
   // Back to front by the distance of each object's centre from the eye (glTF §3.9.5's "over").
-  auto distance = [&](const Draw& d) { return glm::length(glm::vec3(d.object->worldMatrix() * glm::vec4(d.mesh->centre, 1)) - eye); };
+  auto distance = [&](const Draw& d) { return glm::length(glm::vec3(d.world * glm::vec4(d.mesh->centre, 1)) - eye); };
   std::stable_sort(blended.begin(), blended.end(), [&](const Draw& a, const Draw& b) { return distance(a) > distance(b); });
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);

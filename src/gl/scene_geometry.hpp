@@ -60,7 +60,7 @@ class SceneGeometry {
     glm::vec3 centre{0};  // of the mesh's bounds, for sorting blended objects
   };
   struct Draw {
-    const SceneObject* object;
+    glm::mat4 world;
     const GpuMesh* mesh;
     const SceneMaterial* material;
     const MaterialLayers* layers;
@@ -72,6 +72,8 @@ class SceneGeometry {
   std::vector<SceneObject> objects_;
   std::map<std::string, SceneMaterial> materials_;
   std::map<std::string, MaterialLayers> materialLayers_;
+  std::map<std::string, std::vector<MeshPart>> meshParts_;
+  std::map<std::string, SceneMaterial> meshMaterials_;
   std::map<std::string, GpuMesh> meshes_;
   Texture2DArray colorTextures_, dataTextures_;
   std::map<std::array<int, 4>, Sampler> samplers_;  // by (wrapS, wrapT, mag, min)

@@ -13,6 +13,7 @@
 #include <glm/geometric.hpp>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace lightpack::testing {
@@ -137,6 +138,29 @@ TEST_F(GLTest, CorpusVertexColoursMultiplyTheBaseColour) {
 
 TEST_F(GLTest, CorpusEmissiveStrengthScalesTheEmissiveFactor) {
   for (const Rendered& r : render("emissive-strength")) expectNear(r.at(0, 0), {4, 2, 1}, 1e-4f, r.renderer);
+}
+
+// A scene file that uses a glTF file as a mesh: with no material named, each piece keeps the
+// file's own (here its transformed stripes); with one named, the scene's wins for every piece.
+TEST_F(GLTest, GltfMeshesInSceneFilesKeepTheirMaterialsUnlessTheSceneNamesOne) {
+  const fs::path dir = fs::temp_directory_path() / "lightpack-gltf-mesh";
+  fs::create_directories(dir);
+  fs::copy_file(fs::path(LIGHTPACK_SOURCE_DIR) / "tests/gltf/corpus/texture-transform.gltf", dir / "piece.gltf",
+                fs::copy_options::overwrite_existing);
+  for (const bool named : {false, true}) {
+    std::ofstream(dir / "scene.json") << R"({
+      "camera": { "type": "orthographic", "position": [0, 0, 5], "target": [0, 0, 0], "height": 2 },
+      "lights": [ { "type": "directional", "direction": [0, 0, -1], "intensity": 2 } ],
+      "materials": { "white": { "baseColor": [1, 1, 1] } },
+      "objects": [ { "mesh": "piece.gltf")" << (named ? R"(, "material": "white")" : "") << R"( } ] })";
+    const LoadedScene loaded = loadSceneFile(dir / "scene.json");
+    for (gl::RendererKind kind : {gl::RendererKind::Forward, gl::RendererKind::Clustered}) {
+      const Rendered r{gl::makeRenderer(kind, loaded.scene, loaded.assets)->render(loaded.scene.camera, kSize), gl::toString(kind)};
+      const std::string seen = {stripe(r.at(-1, 0)), stripe(r.at(1, 0))};
+      EXPECT_EQ(seen, named ? "ww" : "gb") << r.renderer << (named ? ": the scene's white material" : ": the file's own stripes");
+    }
+  }
+  fs::remove_all(dir);
 }
 
 // Each corpus file written back out by lightpack (samplers, KHR_texture_transform, TEXCOORD_1,
