@@ -584,6 +584,45 @@ void frameBounds(Scene& scene, const Bounds& bounds) {
 
 }  // namespace
 
+namespace {
+
+// The extensions lightpack reads; any other is drawn as if absent (docs/scene-format.md#gltf).
+constexpr const char* kReadExtensions[] = {"KHR_lights_punctual", "KHR_mesh_quantization", "KHR_texture_transform",
+                                           "KHR_materials_emissive_strength"};
+
+bool reads(const std::string& extension) {
+  return std::any_of(std::begin(kReadExtensions), std::end(kReadExtensions), [&](const char* e) { return extension == e; });
+}
+
+// What the file has that lightpack does not draw, each said once: extensions it does not read
+// (an error where the file requires one), animations, skins, morph targets, sparse accessors.
+void noteUnsupported(const tinygltf::Model& m, GltfScene& out, Problems& p) {
+  const std::string& file = p.file();
+  for (const std::string& e : m.extensionsRequired) {
+    if (!reads(e)) p.add("extensionsRequired", fmt::format("\"{}\" is required, and lightpack cannot read it", e));
+  }
+  for (const std::string& e : m.extensionsUsed) {
+    const bool required = std::find(m.extensionsRequired.begin(), m.extensionsRequired.end(), e) != m.extensionsRequired.end();
+    if (!reads(e) && !required) {
+      out.warnings.push_back(fmt::format("{}: extension {} is not supported: lightpack draws the file as if it were absent", file, e));
+    }
+  }
+  if (!m.animations.empty()) {
+    out.warnings.push_back(fmt::format("{}: {} not played: lightpack draws the scene as it stands, without them", file,
+                                       m.animations.size() == 1 ? "1 animation is" : std::to_string(m.animations.size()) + " animations are"));
+  }
+  if (!m.skins.empty()) out.warnings.push_back(fmt::format("{}: skins are not applied: skinned meshes are drawn in their bind pose", file));
+  const bool morphs = std::any_of(m.meshes.begin(), m.meshes.end(), [](const tinygltf::Mesh& mesh) {
+    return std::any_of(mesh.primitives.begin(), mesh.primitives.end(), [](const tinygltf::Primitive& pr) { return !pr.targets.empty(); });
+  });
+  if (morphs) out.warnings.push_back(fmt::format("{}: morph targets are not applied: meshes are drawn in their base shape", file));
+  for (std::size_t i = 0; i < m.accessors.size(); ++i) {
+    if (m.accessors[i].sparse.isSparse) p.add(fmt::format("accessors[{}]", i), "is sparse, which lightpack does not read");
+  }
+}
+
+}  // namespace
+
 GltfScene loadGltfFromMemory(const std::vector<unsigned char>& bytes, bool binary, const fs::path& baseDir,
                              const std::string& name, ShadingModel shading) {
   gltf::LoadedModel loaded = gltf::loadModel(bytes, binary, baseDir, name);
@@ -592,6 +631,7 @@ GltfScene loadGltfFromMemory(const std::vector<unsigned char>& bytes, bool binar
   GltfScene out;
   out.warnings = loaded.warnings;
   out.scene.baseDir = baseDir;
+  noteUnsupported(m, out, p);
   ImportedTextures textures;
   textures.encoded = &loaded.encodedImages;
   for (std::size_t i = 0; i < m.materials.size(); ++i) importMaterial(loaded, i, shading, textures, out, p);

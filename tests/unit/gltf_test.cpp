@@ -4,10 +4,13 @@
 
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 
 namespace lightpack {
 namespace {
@@ -274,6 +277,39 @@ INSTANTIATE_TEST_SUITE_P(
       for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
       return n;
     });
+
+// A corpus file with one change made to its JSON, loaded from memory.
+GltfScene corpusWith(const std::function<void(nlohmann::json&)>& change) {
+  std::ifstream in(kFixtures / "corpus/vertex-colors.gltf");
+  nlohmann::json doc = nlohmann::json::parse(in);
+  change(doc);
+  const std::string text = doc.dump();
+  return loadGltfFromMemory(std::vector<unsigned char>(text.begin(), text.end()), false, kFixtures / "corpus", "changed.gltf");
+}
+
+bool hasWarning(const GltfScene& scene, const std::string& text) {
+  return std::any_of(scene.warnings.begin(), scene.warnings.end(), [&](const std::string& w) { return w.find(text) != std::string::npos; });
+}
+
+TEST(GltfImport, WhatIsNotDrawnIsSaidOnceAndARequiredExtensionItCannotReadIsAnError) {
+  EXPECT_TRUE(corpusWith([](nlohmann::json&) {}).warnings.empty());
+  const GltfScene used = corpusWith([](nlohmann::json& d) { d["extensionsUsed"].push_back("KHR_materials_sheen"); });
+  EXPECT_TRUE(hasWarning(used, "changed.gltf: extension KHR_materials_sheen is not supported: lightpack draws the file as if it were absent"));
+  const GltfScene animated = corpusWith([](nlohmann::json& d) {
+    d["animations"] = nlohmann::json::array({{{"channels", nlohmann::json::array()}, {"samplers", nlohmann::json::array()}}});
+  });
+  EXPECT_TRUE(hasWarning(animated, "1 animation is not played: lightpack draws the scene as it stands"));
+  try {
+    corpusWith([](nlohmann::json& d) {
+      d["extensionsUsed"].push_back("KHR_draco_mesh_compression");
+      d["extensionsRequired"] = nlohmann::json::array({"KHR_draco_mesh_compression"});
+    });
+    FAIL() << "a file requiring an unread extension loaded";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("extensionsRequired \"KHR_draco_mesh_compression\" is required, and lightpack cannot read it"),
+              std::string::npos) << e.what();
+  }
+}
 
 TEST(GltfMesh, SceneObjectsCanUseGltfFilesAsMeshes) {
   // All triangle primitives of the default scene, in world space: 2 + 2 + 2 + 1 triangles.
