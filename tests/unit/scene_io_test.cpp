@@ -93,6 +93,55 @@ TEST(SceneIo, RoundTripGivesTheSameScene) {
   EXPECT_EQ(toJson(second), written);  // a fixed point
 }
 
+TEST(SceneIo, AlphaSidesAndMappingsReadAsDocumentedAndRoundTrip) {
+  const Scene scene = parse(R"({
+    "materials": {
+      "leaf": { "model": "pbr", "texture": "leaf.png", "alpha": 0.9, "alphaMode": "mask", "alphaCutoff": 0.3,
+                "doubleSided": true, "normalTexture": "n.png",
+                "mappings": { "texture": { "offset": [0.5, 0], "scale": [2, 2], "rotation": 90, "texCoord": 1,
+                                           "wrapS": "mirrored-repeat", "wrapT": "clamp-to-edge",
+                                           "magFilter": "nearest", "minFilter": "nearest-mipmap-linear" },
+                              "normalTexture": { "scale": [4, 4] } } },
+      "glass": { "alpha": 0.25, "alphaMode": "blend" } } })");
+  const SceneMaterial& leaf = scene.materials.at("leaf");
+  EXPECT_EQ(leaf.material.alphaMode, AlphaMode::Mask);
+  EXPECT_FLOAT_EQ(leaf.material.alpha, 0.9f);
+  EXPECT_FLOAT_EQ(leaf.material.alphaCutoff, 0.3f);
+  EXPECT_EQ(leaf.material.doubleSided, std::optional<bool>(true));
+  const TextureMapping& base = leaf.mapping(TextureSlot::BaseColor);
+  EXPECT_EQ(base.offset, glm::vec2(0.5f, 0));
+  EXPECT_EQ(base.texCoord, 1);
+  EXPECT_EQ(base.wrapS, TextureWrap::MirroredRepeat);
+  EXPECT_EQ(base.wrapT, TextureWrap::ClampToEdge);
+  EXPECT_EQ(base.magFilter, TextureFilter::Nearest);
+  EXPECT_EQ(base.minFilter, TextureFilter::NearestMipmapLinear);
+  EXPECT_EQ(leaf.mapping(TextureSlot::Normal).scale, glm::vec2(4, 4));
+  EXPECT_EQ(scene.materials.at("glass").material.alphaMode, AlphaMode::Blend);
+  EXPECT_EQ(scene.materials.at("glass").material.doubleSided, std::nullopt) << "unset unless given";
+  // KHR_texture_transform's matrix, by hand: T(0.5, 0) · R(90°) · S(2, 2) takes (1, 0) to
+  // (0.5, 0) + R(2, 0) = (0.5, 2) with R's columns (cos, sin), (−sin, cos).
+  const glm::vec3 moved = base.matrix() * glm::vec3(1, 0, 1);
+  EXPECT_NEAR(moved.x, 0.5f, 1e-6f);
+  EXPECT_NEAR(moved.y, 2.0f, 1e-6f);
+  const std::string written = toJson(scene);
+  EXPECT_EQ(parse(written), scene) << written;
+}
+
+TEST(SceneIo, BadAlphaAndMappingValuesAreNamed) {
+  const std::string problems = problemsOf(R"({ "materials": {
+    "a": { "alphaMode": "half", "alpha": 2, "doubleSided": "yes" },
+    "b": { "mappings": { "normalTexture": {} } },
+    "c": { "model": "pbr", "mappings": { "texture": { "texCoord": 2, "wrapS": "tile", "spin": 1 } } } } })");
+  for (const char* expected : {"materials.a.alpha 2 is outside [0, 1]", "materials.a.alphaMode \"half\" must be \"opaque\", \"mask\" or \"blend\"",
+                               "materials.a.doubleSided must be true or false, not a string",
+                               "materials.b.mappings.normalTexture is not a texture slot of a blinn-phong material",
+                               "materials.c.mappings.texture.texCoord 2 must be 0 or 1",
+                               "materials.c.mappings.texture.wrapS \"tile\" must be one of \"repeat\", \"clamp-to-edge\", \"mirrored-repeat\"",
+                               "materials.c.mappings.texture.spin is an unknown key"}) {
+    EXPECT_NE(problems.find(expected), std::string::npos) << expected << "\n" << problems;
+  }
+}
+
 TEST(SceneIo, WriteSceneIsAtomicAndReadable) {
   const auto dir = std::filesystem::temp_directory_path() / "lightpack-scene-io-test";
   std::filesystem::create_directories(dir);
