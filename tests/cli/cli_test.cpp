@@ -358,24 +358,30 @@ TEST(Cli, InfoReportsTheContext) {
 constexpr const char* kExamples[] = {"four-lights", "sun", "spotlights", "stage", "materials", "showcase"};
 
 struct GoldenCase {
-  std::string scene;   // under examples/
+  std::string scene;   // from the source root
   std::string golden;  // under tests/golden/
+  std::string size = "640x360";
 };
 
 std::vector<GoldenCase> goldenCases() {
   std::vector<GoldenCase> cases;
-  for (const char* name : kExamples) cases.push_back({std::string(name) + ".json", std::string(name) + ".png"});
+  for (const char* name : kExamples) cases.push_back({"examples/" + std::string(name) + ".json", std::string(name) + ".png"});
   // The glTF written from showcase.json (tests/golden/update.sh) renders as the scene it came from.
-  cases.push_back({"showcase.glb", "showcase.png"});
+  cases.push_back({"examples/showcase.glb", "showcase.png"});
+  // The glTF material corpus (tests/gltf/make_corpus.py), at its camera's 2:1.
+  for (const auto& entry : fs::directory_iterator(kSource / "tests/gltf/corpus")) {
+    const std::string stem = entry.path().stem().string();
+    cases.push_back({"tests/gltf/corpus/" + stem + ".gltf", "corpus/" + stem + ".png", "200x100"});
+  }
   return cases;
 }
 
 TEST(Golden, ExamplesMatchTheirGoldenImages) {
   const fs::path dir = freshDir("golden");
   for (const GoldenCase& example : goldenCases()) {
-    const std::string name = example.scene;
+    const std::string name = fs::path(example.scene).filename().string();
     const fs::path out = dir / (name + ".png");
-    const RunResult run = lightpack({"render", "examples/" + example.scene, "-o", out.string(), "--size", "640x360"});
+    const RunResult run = lightpack({"render", example.scene, "-o", out.string(), "--size", example.size});
     ASSERT_EQ(run.exitCode, 0) << run.output;
     const Image actual = readPng8(out);
     const Image golden = readPng8(kSource / "tests/golden" / example.golden);
