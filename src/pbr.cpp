@@ -33,7 +33,7 @@ float smithVisibility(float NdotL, float NdotV, float alpha) {
   const float ggxV = NdotL * std::sqrt(NdotV * NdotV * (1.0f - a2) + a2);
   const float ggxL = NdotV * std::sqrt(NdotL * NdotL * (1.0f - a2) + a2);
   const float denominator = ggxV + ggxL;
-  return denominator > 0.0f ? 0.5f / denominator : 0.0f;
+  return denominator > 1e-30f ? 0.5f / denominator : 0.0f;  // 0.5 / a denormal is infinite
 }
 
 // Mirrors lp_pbrBrdf in shaders/lightpack/pbr.glsl.
@@ -43,7 +43,7 @@ glm::vec3 pbrBrdf(glm::vec3 N, glm::vec3 V, glm::vec3 L, const PbrSurface& s) {
   const float NdotV = clamp01(glm::dot(N, V));
   const float NdotH = clamp01(glm::dot(N, H));
   const float VdotH = clamp01(glm::dot(V, H));
-  const float alpha = s.roughness * s.roughness;
+  const float alpha = std::max(s.roughness * s.roughness, kMinAlpha);  // pbr.glsl's LP_MIN_ALPHA
   const float schlick = pow5(1.0f - VdotH);
   const float fDielectric = 0.04f + 0.96f * schlick;
   const glm::vec3 fMetal = s.baseColor + (glm::vec3(1.0f) - s.baseColor) * schlick;

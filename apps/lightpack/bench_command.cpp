@@ -33,6 +33,7 @@ struct BenchArgs {
   int slices = ClusterConfig{}.slices;
   std::string shading = "blinn-phong";
   std::string falloff = "lecture";
+  std::string loop = "early-out";
   GridOptions grid() const {
     return {shading == "pbr" ? ShadingModel::Pbr : ShadingModel::BlinnPhong,
             falloff == "gltf" ? LightFalloff::Gltf : LightFalloff::Lecture};
@@ -58,12 +59,14 @@ struct RunResult {
   double msMedian = 0, msMin = 0, assignMedian = 0, evaluated = 0, affecting = 0;
 };
 
-RunResult runOne(gl::RendererKind kind, int lights, glm::ivec2 size, const BenchArgs& args, const SceneAssets& assets) {
+RunResult runOne(gl::RendererKind kind, gl::LightLoop loop, int lights, glm::ivec2 size, const BenchArgs& args,
+                 const SceneAssets& assets) {
   const Scene original = makeGridScene(lights, args.grid());
   Scene scene = original;
   gl::RendererOptions options;
   options.clusters.tileSize = args.tileSize;
   options.clusters.slices = args.slices;
+  options.loop = loop;
   const auto renderer = gl::makeRenderer(kind, scene, assets, options);
   gl::Framebuffer target(size);
   target.bind();
@@ -90,16 +93,21 @@ RunResult runOne(gl::RendererKind kind, int lights, glm::ivec2 size, const Bench
   return r;
 }
 
-void printRun(const char* renderer, int lights, glm::ivec2 size, const BenchArgs& args, const RunResult& r) {
+const char* loopName(gl::LightLoop loop) { return loop == gl::LightLoop::EarlyOut ? "early-out" : "branchless"; }
+
+void printRun(const char* renderer, gl::LightLoop loop, int lights, glm::ivec2 size, const BenchArgs& args,
+              const RunResult& r) {
   if (args.json) {
     std::printf("{\"renderer\": \"%s\", \"lights\": %d, \"shading\": \"%s\", \"falloff\": \"%s\", \"width\": %d, "
                 "\"height\": %d, \"frames\": %d, \"ms_median\": %.3f, \"ms_min\": %.3f, \"assign_ms_median\": %.3f, "
-                "\"pairs_evaluated\": %.0f, \"pairs_affecting\": %.0f}\n", renderer, lights, args.shading.c_str(),
-                args.falloff.c_str(), size.x, size.y, args.frames, r.msMedian, r.msMin, r.assignMedian, r.evaluated,
-                r.affecting);
+                "\"pairs_evaluated\": %.0f, \"pairs_affecting\": %.0f, \"ns_per_pair\": %.3f, \"loop\": \"%s\"}\n", renderer,
+                lights, args.shading.c_str(), args.falloff.c_str(), size.x, size.y, args.frames, r.msMedian, r.msMin,
+                r.assignMedian, r.evaluated, r.affecting, r.evaluated > 0 ? r.msMedian * 1e6 / r.evaluated : 0.0,
+                loopName(loop));
   } else {
-    std::printf("| %s | %d | %.1f | %.1f | %.2f | %.0f | %.0f | %.2f |\n", renderer, lights, r.msMedian, r.msMin,
-                r.assignMedian, r.evaluated, r.affecting, r.affecting > 0 ? r.evaluated / r.affecting : 0.0);
+    std::printf("| %s | %s | %d | %.1f | %.1f | %.2f | %.0f | %.0f | %.2f | %.2f |\n", renderer, loopName(loop), lights,
+                r.msMedian, r.msMin, r.assignMedian, r.evaluated, r.affecting,
+                r.affecting > 0 ? r.evaluated / r.affecting : 0.0, r.evaluated > 0 ? r.msMedian * 1e6 / r.evaluated : 0.0);
   }
   std::fflush(stdout);
 }
@@ -128,6 +136,16 @@ std::vector<gl::RendererKind> parseRenderers(const std::string& list) {
   return kinds;
 }
 
+std::vector<gl::LightLoop> parseLoops(const std::string& list) {
+  std::vector<gl::LightLoop> loops;
+  for (const std::string& l : split(list)) {
+    if (l != "branchless" && l != "early-out") throw UsageError("--loop \"" + l + "\" must be branchless or early-out");
+    loops.push_back(l == "early-out" ? gl::LightLoop::EarlyOut : gl::LightLoop::Branchless);
+  }
+  if (loops.empty()) throw UsageError("--loop needs branchless, early-out or both");
+  return loops;
+}
+
 int runBench(const BenchArgs& args) {
   const glm::ivec2 size = parseSize(args.size);
   if (size.x > gl::kMaxTileSide || size.y > gl::kMaxTileSide) {
@@ -137,6 +155,7 @@ int runBench(const BenchArgs& args) {
   }
   const std::vector<int> counts = parseCounts(args.lights);
   const std::vector<gl::RendererKind> kinds = parseRenderers(args.renderers);
+  const std::vector<gl::LightLoop> loops = parseLoops(args.loop);
   const auto context = gl::createHeadlessContext();
   GLint budget = 0;
   glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_VECTORS, &budget);
@@ -144,17 +163,18 @@ int runBench(const BenchArgs& args) {
     std::printf("%s, %dx%d, %s shading, %s falloff, median of %d frames after %d warm-up\n",
                 context->info().renderer.c_str(), size.x, size.y, args.shading.c_str(), args.falloff.c_str(), args.frames,
                 args.warmup);
-    std::printf("| renderer | lights | ms median | ms min | assign ms | pairs evaluated | pairs affecting | "
-                "evaluated / affecting |\n|---|---|---|---|---|---|---|---|\n");
+    std::printf("| renderer | loop | lights | ms median | ms min | assign ms | pairs evaluated | pairs affecting | "
+                "evaluated / affecting | ns / pair |\n|---|---|---|---|---|---|---|---|---|---|\n");
   }
   const SceneAssets assets = builtinAssets(makeGridScene(1, args.grid()));
   for (const int n : counts) {
     for (const gl::RendererKind kind : kinds) {
       if (kind == gl::RendererKind::Forward && !gl::fitsUniformBudget(n, budget)) {
-        if (!args.json) std::printf("| forward | %d | — | — | — | — | — | does not fit %d uniform vec4 |\n", n, budget);
+        if (!args.json) std::printf("| forward | — | %d | — | — | — | — | — | does not fit %d uniform vec4 | — |\n", n, budget);
         continue;
       }
-      printRun(gl::toString(kind), n, size, args, runOne(kind, n, size, args, assets));
+      // Loops alternate within a renderer and count, so their ratio comes from neighbouring frames.
+      for (const gl::LightLoop loop : loops) printRun(gl::toString(kind), loop, n, size, args, runOne(kind, loop, n, size, args, assets));
     }
   }
   return kSuccess;
@@ -180,6 +200,8 @@ std::function<int()> addBench(CLI::App& app) {
       ->check(CLI::IsMember({"blinn-phong", "pbr"}))->capture_default_str();
   command->add_option("--falloff", args->falloff, "The lights' falloff: lecture or gltf")
       ->check(CLI::IsMember({"lecture", "gltf"}))->capture_default_str();
+  command->add_option("--loop", args->loop, "The per-light loop: branchless (the lecture's), early-out, or both (comma-separated)")
+      ->capture_default_str();
   return [args]() { return runBench(*args); };
 }
 

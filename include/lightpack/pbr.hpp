@@ -34,6 +34,10 @@ PbrSurface untexturedSurface(const Material& material);
 /// never hits) gives 0 instead of 0 / 0.
 float ggxDistribution(float NdotH, float alpha);
 
+/// The smallest α = roughness² the BRDF uses: below it Vis · D overflows a float (a roughness
+/// of 9e-41 gave inf · 0 = NaN, found by fuzz/run.sh). Roughness under 0.01 looks the same.
+inline constexpr float kMinAlpha = 1e-4f;
+
 /// The height-correlated Smith visibility term:
 /// Vis = 0.5 / (N·L √((N·V)² (1 − α²) + α²) + N·V √((N·L)² (1 − α²) + α²)), 0 where that
 /// denominator is 0.

@@ -57,12 +57,17 @@ float lp_lightFactor(vec3 P, vec4 position, vec4 color, vec4 spotDirection, vec4
 }
 
 // Adds one light's Blinn-Phong diffuse and specular at world point P with unit normal N and
-// unit view vector V (from P to the eye).
+// unit view vector V (from P to the eye). Branchless, as the lecture writes it; with LP_EARLY_OUT
+// defined (lightpack's renderers do by default: docs/lighting-model.md#the-per-light-loop) it
+// skips the rest where k = 0 or the surface faces away, which adds exactly 0 either way.
 void lp_addLight(inout vec3 diffuse, inout vec3 specular, vec3 P, vec3 N, vec3 V, float shininess,
                  vec4 position, vec4 color, vec4 spotDirection, vec4 attenuation) {
   vec3 L;
   float k = lp_lightFactor(P, position, color, spotDirection, attenuation, L);
   float NdotL = dot(N, L);
+#ifdef LP_EARLY_OUT
+  if (k <= 0.0 || NdotL <= 0.0) return;
+#endif
   diffuse += k * max(0.0, NdotL) * color.rgb;
   vec3 H = lp_safeNormalize(L + V);
   float facing = float(NdotL > 0.0);        // no highlight on a surface facing away

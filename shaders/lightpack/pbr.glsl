@@ -14,6 +14,10 @@ struct LpPbrSurface {
   vec3 emissive;    // added as it is
 };
 
+// The smallest alpha (= roughness²) the BRDF uses: below it Vis · D overflows a float (found by
+// fuzz/run.sh: a roughness of 9e-41 gave inf · 0). Roughness under 0.01 looks the same either way.
+#define LP_MIN_ALPHA 1e-4
+
 // GGX: D = a² / (pi ((N.H)² (a² - 1) + 1)²); the denominator is kept >= 1e-30, so roughness 0 (a
 // perfect mirror, which a point light never hits) gives 0 instead of 0 / 0.
 float lp_ggxDistribution(float NdotH, float alpha) {
@@ -25,13 +29,13 @@ float lp_ggxDistribution(float NdotH, float alpha) {
 }
 
 // Height-correlated Smith: 0.5 / (N.L sqrt((N.V)² (1 - a²) + a²) + N.V sqrt((N.L)² (1 - a²) + a²)),
-// 0 where that denominator is 0.
+// 0 where that denominator is below 1e-30 (grazing both ways: 0.5 / a denormal is infinite).
 float lp_smithVisibility(float NdotL, float NdotV, float alpha) {
   float a2 = alpha * alpha;
   float ggxV = NdotL * sqrt(NdotV * NdotV * (1.0 - a2) + a2);
   float ggxL = NdotV * sqrt(NdotL * NdotL * (1.0 - a2) + a2);
   float denominator = ggxV + ggxL;
-  return denominator > 0.0 ? 0.5 / denominator : 0.0;
+  return denominator > 1e-30 ? 0.5 / denominator : 0.0;
 }
 
 // f(L, V): every dot product clamped to [0, 1], H = normalize(L + V);
@@ -43,7 +47,7 @@ vec3 lp_pbrBrdf(vec3 N, vec3 V, vec3 L, LpPbrSurface s) {
   float NdotV = clamp(dot(N, V), 0.0, 1.0);
   float NdotH = clamp(dot(N, H), 0.0, 1.0);
   float VdotH = clamp(dot(V, H), 0.0, 1.0);
-  float alpha = s.roughness * s.roughness;
+  float alpha = max(s.roughness * s.roughness, LP_MIN_ALPHA);
   float x = 1.0 - VdotH;
   float schlick = x * x * x * x * x;
   float fDielectric = 0.04 + 0.96 * schlick;
@@ -77,5 +81,8 @@ void lp_addLightPbr(inout vec3 color, vec3 P, vec3 N, vec3 V, LpPbrSurface s, ve
   vec3 L;
   float k = lp_lightFactor(P, position, lightColor, spotDirection, attenuation, L);
   float NdotL = clamp(dot(N, L), 0.0, 1.0);
+#ifdef LP_EARLY_OUT
+  if (k * NdotL <= 0.0) return;  // adds exactly 0 (lighting.glsl's lp_addLight says when)
+#endif
   color += lightColor.rgb * k * NdotL * lp_pbrBrdf(N, V, L, s);
 }

@@ -16,8 +16,9 @@ constexpr int kFirstLightUnit = 2;
 
 class ClusteredRenderer final : public RendererBase {
  public:
-  ClusteredRenderer(const Scene& scene, const SceneAssets& assets, bool bruteForce, const ClusterConfig& config)
-      : RendererBase(scene, assets), bruteForce_(bruteForce), lights_({scene.lightFalloff, config, bruteForce}) {
+  ClusteredRenderer(const Scene& scene, const SceneAssets& assets, bool bruteForce, const RendererOptions& options)
+      : RendererBase(scene, assets, options.loop), bruteForce_(bruteForce),
+        lights_({scene.lightFalloff, options.clusters, bruteForce}) {
     setLights(scene.lights);
   }
 
@@ -55,8 +56,8 @@ class ClusteredRenderer final : public RendererBase {
 }  // namespace
 
 std::unique_ptr<Renderer> makeClusteredRenderer(const Scene& scene, const SceneAssets& assets, bool bruteForce,
-                                                const ClusterConfig& config) {
-  return std::make_unique<ClusteredRenderer>(scene, assets, bruteForce, config);
+                                                const RendererOptions& options) {
+  return std::make_unique<ClusteredRenderer>(scene, assets, bruteForce, options);
 }
 
 }  // namespace lightpack::gl

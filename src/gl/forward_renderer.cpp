@@ -13,8 +13,8 @@ namespace {
 
 class ForwardRenderer final : public RendererBase {
  public:
-  ForwardRenderer(const Scene& scene, const SceneAssets& assets, int maxLights)
-      : RendererBase(scene, assets),
+  ForwardRenderer(const Scene& scene, const SceneAssets& assets, int maxLights, LightLoop loop)
+      : RendererBase(scene, assets, loop),
         capacity_(maxLights),
         managers_{LightManager(maxLights), LightManager(maxLights), LightManager(maxLights)} {
     checkUniformBudget(capacity_);
@@ -56,9 +56,9 @@ class ForwardRenderer final : public RendererBase {
 
 }  // namespace
 
-std::unique_ptr<Renderer> makeForwardRenderer(const Scene& scene, const SceneAssets& assets, int maxLights) {
-  if (maxLights <= 0) maxLights = std::max(kDefaultMaxLights, static_cast<int>(scene.lights.size()));
-  return std::make_unique<ForwardRenderer>(scene, assets, maxLights);
+std::unique_ptr<Renderer> makeForwardRenderer(const Scene& scene, const SceneAssets& assets, const RendererOptions& options) {
+  const int maxLights = options.maxLights > 0 ? options.maxLights : std::max(kDefaultMaxLights, static_cast<int>(scene.lights.size()));
+  return std::make_unique<ForwardRenderer>(scene, assets, maxLights, options.loop);
 }
 
 }  // namespace lightpack::gl

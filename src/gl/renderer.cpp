@@ -29,8 +29,8 @@ const char* toString(RendererKind kind) { return kRendererNames.at(static_cast<s
 
 std::unique_ptr<Renderer> makeRenderer(RendererKind kind, const Scene& scene, const SceneAssets& assets,
                                        const RendererOptions& options) {
-  if (kind == RendererKind::Forward) return makeForwardRenderer(scene, assets, options.maxLights);
-  return makeClusteredRenderer(scene, assets, kind == RendererKind::BruteForce, options.clusters);
+  if (kind == RendererKind::Forward) return makeForwardRenderer(scene, assets, options);
+  return makeClusteredRenderer(scene, assets, kind == RendererKind::BruteForce, options);
 }
 
 GeometryProgram& RendererBase::program(Pass pass) {
@@ -43,6 +43,7 @@ std::vector<std::pair<std::string, std::string>> RendererBase::passDefines(Pass 
   auto defines = falloffDefines(falloff_);
   if (pass == Pass::Pbr) defines.emplace_back("LP_SHADING_PBR", "1");
   if (pass == Pass::Counts) defines.emplace_back("LP_COUNT_LIGHTS", "1");
+  if (loop_ == LightLoop::EarlyOut) defines.emplace_back("LP_EARLY_OUT", "1");
   return defines;
 }
 

@@ -28,8 +28,8 @@ class RendererBase : public Renderer {
   const FrameStats& stats() const override { return stats_; }
 
  protected:
-  RendererBase(const Scene& scene, const SceneAssets& assets)
-      : geometry_(scene, assets), ambient_(scene.ambient), falloff_(scene.lightFalloff) {}
+  RendererBase(const Scene& scene, const SceneAssets& assets, LightLoop loop)
+      : geometry_(scene, assets), ambient_(scene.ambient), falloff_(scene.lightFalloff), loop_(loop) {}
   virtual void drawFrame(const FrameView& view, glm::ivec2 viewport, bool counts) = 0;
   /// The sources of `pass`'s program: the renderer's fragment stage and defines.
   virtual ProgramSources sources(Pass pass) const = 0;
@@ -41,12 +41,13 @@ class RendererBase : public Renderer {
   void drawScene(const FrameView& view, glm::ivec2 viewport, bool counts);
   /// The program of `pass`, compiled the first time a frame needs it.
   GeometryProgram& program(Pass pass);
-  /// The defines every variant of `pass` gets: the model's, and the scene's falloff.
+  /// The defines every variant of `pass` gets: the model's, the scene's falloff, the loop's.
   std::vector<std::pair<std::string, std::string>> passDefines(Pass pass) const;
 
   SceneGeometry geometry_;
   glm::vec3 ambient_;
   LightFalloff falloff_;
+  LightLoop loop_;
   FrameStats stats_;
 
  private:
@@ -54,9 +55,9 @@ class RendererBase : public Renderer {
 };
 
 /// The lecture's forward path; `maxLights` 0: max(kDefaultMaxLights, the scene's lights).
-std::unique_ptr<Renderer> makeForwardRenderer(const Scene& scene, const SceneAssets& assets, int maxLights);
+std::unique_ptr<Renderer> makeForwardRenderer(const Scene& scene, const SceneAssets& assets, const RendererOptions& options);
 /// The buffer-texture layout: clustered, or every light for every fragment (`bruteForce`).
 std::unique_ptr<Renderer> makeClusteredRenderer(const Scene& scene, const SceneAssets& assets, bool bruteForce,
-                                                const ClusterConfig& config);
+                                                const RendererOptions& options);
 
 }  // namespace lightpack::gl

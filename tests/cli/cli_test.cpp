@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <tinyexr.h>
 
 #include <cmath>
@@ -156,6 +157,7 @@ TEST(Cli, UsageErrorsExitTwo) {
       {{"render", "examples/sun.json", "-o", out, "--size", "32769x10"}, "must be 1 to 32768 on a side"},
       {{"render", "examples/sun.json", "-o", out, "--size", "big"}, "must look like 1280x720"},
       {{"bench", "--size", "5000x100"}, "bench draws one framebuffer, at most 4096 on a side"},
+      {{"bench", "--loop", "sideways"}, "--loop \"sideways\" must be branchless or early-out"},
       {{"render", "examples/sun.json", "-o", out, "--legend"}, "--legend goes with --debug light-count and a .png"},
       {{"render", "examples/sun.json", "-o", (dir / "out.pfm").string(), "--debug", "light-count", "--legend"},
        "--legend goes with --debug light-count and a .png"},
@@ -174,6 +176,26 @@ TEST(Cli, UsageErrorsExitTwo) {
     EXPECT_NE(run.output.find(message), std::string::npos) << testing::PrintToString(args) << "\n" << run.output;
   }
   EXPECT_TRUE(fs::is_empty(dir));
+}
+
+// Both loops in one run, one JSON line each, in the order asked, over the same pairs (the
+// loop changes the cost of a pair, never which pairs are evaluated).
+TEST(Cli, BenchTimesBothLoopsInOneRun) {
+  const RunResult run = lightpack({"bench", "--size", "64x36", "--lights", "8", "--renderers", "clustered", "--frames",
+                                   "1", "--loop", "branchless,early-out", "--json"});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  std::vector<nlohmann::json> lines;
+  std::istringstream in(run.output);
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] == '{') lines.push_back(nlohmann::json::parse(line));
+  }
+  ASSERT_EQ(lines.size(), 2u) << run.output;
+  EXPECT_EQ(lines[0]["loop"], "branchless");
+  EXPECT_EQ(lines[1]["loop"], "early-out");
+  EXPECT_GT(lines[0]["pairs_evaluated"].get<double>(), 0);
+  EXPECT_EQ(lines[0]["pairs_evaluated"], lines[1]["pairs_evaluated"]);
+  const double ns = lines[0]["ms_median"].get<double>() * 1e6 / lines[0]["pairs_evaluated"].get<double>();
+  EXPECT_NEAR(lines[0]["ns_per_pair"].get<double>(), ns, 1e-3 + 1e-3 * ns);
 }
 
 TEST(Cli, UnwritableOutputIsBadInputAndLeavesNothing) {

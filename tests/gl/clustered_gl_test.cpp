@@ -186,5 +186,26 @@ TEST_F(GLTest, ClusteredMatchesForwardWithinTheAutomaticRangeBound) {
   EXPECT_GT(worst, 0.0f) << "automatic ranges should change something";
 }
 
+// The early-out loop (docs/lighting-model.md#the-per-light-loop) skips only lights that add 0,
+// so every renderer draws the same picture with it, in both shading models (materials.json and
+// showcase.json are PBR).
+TEST_F(GLTest, EarlyOutLoopDrawsTheBranchlessPicture) {
+  gl::RendererOptions branchless, earlyOut;
+  branchless.loop = gl::LightLoop::Branchless;
+  earlyOut.loop = gl::LightLoop::EarlyOut;
+  for (const char* name : {"four-lights", "stage", "materials", "showcase"}) {
+    const std::string path = std::string(LIGHTPACK_SOURCE_DIR) + "/examples/" + name + ".json";
+    const Scene scene = loadScene(path);
+    const SceneAssets assets = loadAssets(scene, path);
+    for (auto kind : {gl::RendererKind::Forward, gl::RendererKind::Clustered, gl::RendererKind::BruteForce}) {
+      const Image a = gl::makeRenderer(kind, scene, assets, branchless)->render(scene.camera, kSize);
+      const Image b = gl::makeRenderer(kind, scene, assets, earlyOut)->render(scene.camera, kSize);
+      float worst = 0;
+      for (std::size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, std::abs(a.rgba[i] - b.rgba[i]));
+      EXPECT_EQ(worst, 0.0f) << name << " " << gl::toString(kind);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace lightpack::testing

@@ -32,6 +32,22 @@ const glm::vec3 kGrazing{std::sin(glm::radians(80.0f)), 0, std::cos(glm::radians
 // At normal incidence (L = V = N) every dot product is 1 and (1 − V·H)⁵ = 0, so
 // F_dielectric = 0.04, F_metal = base, D = 1 / (π α²), Vis = 0.5 / (1 + 1) = 0.25:
 //   f = mix(mix(base / π, 1 / (4 π α²), 0.04), base / (4 π α²), metallic).
+TEST(PbrBrdf, AVanishingRoughnessAtAGrazingViewStaysFinite) {
+  // fuzz/regressions/lights/denormal-roughness-grazing-view: roughness 9e-41 underflowed α to 0 and
+  // a denormal N·V made Vis = 0.5 / 3e-44 = inf, so Vis · D = inf · 0 = NaN.
+  PbrSurface s;
+  s.roughness = 9.11166e-41f;
+  const glm::vec3 N = glm::normalize(glm::vec3(8.96831e-44f, 1, 1.00031f)), V(1, 0, 0), L(-0.282216f, 0.940721f, -0.188144f);
+  ASSERT_GT(glm::dot(N, V), 0.0f) << "a denormal N·V, as the fuzzer found";
+  const glm::vec3 f = pbrBrdf(N, V, L, s);
+  EXPECT_TRUE(std::isfinite(f.x) && std::isfinite(f.y) && std::isfinite(f.z)) << f.x;
+  // Below the floor every roughness is the floor's: α = max(roughness², 1e-4), roughness 0.01.
+  PbrSurface floor = s;
+  floor.roughness = 0.01f;
+  const glm::vec3 head = glm::normalize(glm::vec3(0.1f, 1, 0));
+  EXPECT_EQ(pbrBrdf({0, 1, 0}, head, {0, 1, 0}, s), pbrBrdf({0, 1, 0}, head, {0, 1, 0}, floor));
+}
+
 TEST(PbrBrdf, NormalIncidenceDielectricRoughness05) {
   // α = 0.25: Vis·D = 0.25 · 16 / π = 4 / π; f = 0.96 · 0.5 / π + 0.04 · 4 / π = 0.64 / π.
   expectRelative(pbrBrdf(kN, kN, kN, surface(glm::vec3(0.5f), 0, 0.5f)), glm::vec3(float(0.64 / kPiD)), 1e-6, "f");
@@ -76,11 +92,12 @@ TEST(PbrBrdf, GrazingDielectricRoughness005IsAlmostOnlyDiffuse) {
   expectRelative(pbrBrdf(kN, kN, kGrazing, surface(glm::vec3(0.5f), 0, 0.05f)), glm::vec3(0.152682f), 1e-5, "f");
 }
 
-TEST(PbrBrdf, RoughnessZeroGivesNoHighlightInsteadOfNaN) {
-  // α = 0: D = 0 / max(0, 1e-30) = 0 at the mirror direction itself.
+TEST(PbrBrdf, RoughnessZeroIsTheFloorsNarrowLobeNotNaN) {
+  // α = max(0, 1e-4): at the mirror direction D = 1 / (π α²) = 3.18e7 and Vis = 1/4, so a metal
+  // of base 1 (F = 1) reflects D / 4 = 7.96e6: a finite, very bright highlight.
   const glm::vec3 f = pbrBrdf(kN, kN, kN, surface(glm::vec3(1), 1, 0));
-  EXPECT_EQ(f, glm::vec3(0));
-  EXPECT_FLOAT_EQ(ggxDistribution(1, 0), 0);
+  EXPECT_NEAR(f.x, 1.0 / (4 * 3.14159265 * 1e-8), 1e3);
+  EXPECT_FLOAT_EQ(ggxDistribution(1, 0), 0);  // α itself 0: D = 0 / max(0, 1e-30)
   EXPECT_FLOAT_EQ(smithVisibility(0, 0, 0), 0);  // the denominator is 0
 }
 

@@ -81,9 +81,16 @@ class Renderer {
 /// framebuffers above about 11,000² are incomplete, so lightpack never asks for one).
 inline constexpr int kMaxTileSide = 4096;
 
+/// How the shader's per-light loop body is compiled: the lecture's branchless form, or one that
+/// skips the shading of a light that adds nothing (k = 0, or N·L ≤ 0). Same picture, bit for bit
+/// (tests/gl/clustered_gl_test.cpp); early-out is the default because it is faster or even
+/// everywhere it was measured (docs/lighting-model.md#the-per-light-loop).
+enum class LightLoop { Branchless, EarlyOut };
+
 struct RendererOptions {
   int maxLights = 0;        ///< forward: MAX_LIGHTS; 0 = max(kDefaultMaxLights, the scene's lights)
   ClusterConfig clusters;   ///< clustered
+  LightLoop loop = LightLoop::EarlyOut;
 };
 
 /// Makes a renderer for `scene` (needs a current context for its whole life).
