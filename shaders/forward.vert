@@ -12,6 +12,9 @@ uniform mat4 worldMatrix;
 uniform mat3 normalMatrix;   // inverse transpose of worldMatrix's upper 3x3
 uniform mat4 viewProjMatrix;
 
+// The depth pre-pass (depth.frag) must put every pixel exactly where the colour pass does.
+invariant gl_Position;
+
 out vec3 v_worldPos;
 out vec3 v_normal;
 out vec2 v_texCoord;

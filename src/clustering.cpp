@@ -1,5 +1,9 @@
 #include "lightpack/clustering.hpp"
 
+#include "lightpack/error.hpp"
+
+#include <fmt/format.h>
+
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
@@ -137,6 +141,7 @@ struct detail::ClusterGeometry {
   // Scratch kept from frame to frame, so that assigning allocates nothing once warm.
   std::vector<std::pair<std::uint32_t, std::uint32_t>> pairs;  // (cluster, light index)
   std::vector<std::uint32_t> cursor;                           // per cluster, while sorting
+  std::vector<glm::vec2> bounds;                               // per tile, padded, when given
 
   struct Tile {
     glm::vec3 nearCorner[4], farCorner[4];  // corners 0..3: (x0,y0) (x1,y0) (x0,y1) (x1,y1)
@@ -146,6 +151,7 @@ struct detail::ClusterGeometry {
   glm::ivec2 viewport{0, 0};
   std::vector<Tile> tiles;
   std::vector<Box> boxes;  // by cluster index
+  bool gridBoxes = false;  // boxes hold the grid's own slices (not a frame's depth bounds)
 
   const Tile& tile(const ClusterGrid& grid, int tx, int ty) const {
     return tiles[static_cast<std::size_t>(ty * grid.tiles.x + tx)];
@@ -153,12 +159,37 @@ struct detail::ClusterGeometry {
 
   // The grid geometry depends only on the projection and the viewport (the config is fixed):
   // it is rebuilt when one of them changes, not every frame.
+  // Boxes between each tile's depth bounds are rebuilt every frame that has them.
   void update(const ClusterGrid& grid, float near, float far, const glm::mat4& proj, glm::ivec2 size) {
-    if (projection == proj && viewport == size) return;
-    buildTiles(grid, glm::inverse(proj), size);
-    buildBoxes(grid, near, far);
-    projection = proj;
-    viewport = size;
+    if (projection != proj || viewport != size) {
+      buildTiles(grid, glm::inverse(proj), size);
+      projection = proj;
+      viewport = size;
+      gridBoxes = false;
+    }
+    if (gridBoxes) return;
+    boxes.resize(static_cast<std::size_t>(grid.clusterCount()));
+    for (int ty = 0; ty < grid.tiles.y; ++ty) {
+      for (int tx = 0; tx < grid.tiles.x; ++tx) buildTileBoxes(grid, tx, ty, near, far);
+    }
+    gridBoxes = true;
+  }
+
+  // Each tile's boxes between its own bounds (empty tiles keep stale boxes: nothing reads them).
+  void updateBounded(const ClusterGrid& grid, const glm::mat4& proj, glm::ivec2 size, std::span<const glm::vec2> tileBounds) {
+    if (projection != proj || viewport != size) {
+      buildTiles(grid, glm::inverse(proj), size);
+      projection = proj;
+      viewport = size;
+    }
+    gridBoxes = false;
+    boxes.resize(static_cast<std::size_t>(grid.clusterCount()));
+    for (int ty = 0; ty < grid.tiles.y; ++ty) {
+      for (int tx = 0; tx < grid.tiles.x; ++tx) {
+        const glm::vec2 b = tileBounds[static_cast<std::size_t>(ty * grid.tiles.x + tx)];
+        if (b.x <= b.y) buildTileBoxes(grid, tx, ty, b.x, b.y);
+      }
+    }
   }
 
   // Each tile's corner rays in view space (unprojected at the near and far planes: this works
@@ -190,22 +221,15 @@ struct detail::ClusterGeometry {
     }
   }
 
-  // The view-space box of each cluster: its tile's rays cut at the slice's depths, padded a
-  // little so that a fragment on a boundary still finds its lights.
-  void buildBoxes(const ClusterGrid& grid, float near, float far) {
-    std::vector<float> sliceDepths(static_cast<std::size_t>(grid.slices + 1));
-    for (int k = 0; k <= grid.slices; ++k) {
-      sliceDepths[static_cast<std::size_t>(k)] =
-          near * std::pow(far / near, static_cast<float>(k) / static_cast<float>(grid.slices));
-    }
-    boxes.resize(static_cast<std::size_t>(grid.clusterCount()));
-    for (int ty = 0; ty < grid.tiles.y; ++ty) {
-      for (int tx = 0; tx < grid.tiles.x; ++tx) {
-        for (int k = 0; k < grid.slices; ++k) {
-          const float depths[2] = {sliceDepths[static_cast<std::size_t>(k)], sliceDepths[static_cast<std::size_t>(k + 1)]};
-          boxes[static_cast<std::size_t>(grid.clusterIndex(tx, ty, k))] = clusterBox(tile(grid, tx, ty), depths);
-        }
-      }
+  // The view-space box of each cluster of one tile: the tile's rays cut at the depths of its
+  // exponential slices from `near` to `far`, padded a little so that a fragment on a boundary
+  // still finds its lights.
+  void buildTileBoxes(const ClusterGrid& grid, int tx, int ty, float near, float far) {
+    float depths[2] = {near, 0};
+    for (int k = 0; k < grid.slices; ++k) {
+      depths[1] = near * std::pow(far / near, static_cast<float>(k + 1) / static_cast<float>(grid.slices));
+      boxes[static_cast<std::size_t>(grid.clusterIndex(tx, ty, k))] = clusterBox(tile(grid, tx, ty), depths);
+      depths[0] = depths[1];
     }
   }
 
@@ -236,22 +260,40 @@ ClusterFrame assignLights(std::span<const Light> lights, const Camera& camera, g
 
 namespace {
 
-// The grid's shape for a view and viewport: tiles of config.tileSize, exponential slices.
-ClusterGrid makeGrid(const ClusterConfig& config, float near, float far, glm::ivec2 viewport) {
+// (scale, bias) of slice = floor(log(depth) * scale + bias): `slices` exponential slices from
+// `near` to `far`.
+glm::vec2 sliceScaleBias(float near, float far, int slices) {
+  const float logRatio = std::log(far / near);
+  return {static_cast<float>(slices) / logRatio, -static_cast<float>(slices) * std::log(near) / logRatio};
+}
+
+// The grid's shape for a view and viewport: tiles of config.tileSize, exponential slices
+// (config.slices over the view, or config.boundedSlices in each tile's bounds).
+ClusterGrid makeGrid(const ClusterConfig& config, float near, float far, glm::ivec2 viewport, bool bounded) {
   ClusterGrid grid;
   grid.tileSize = config.tileSize;
-  grid.tiles = (viewport + config.tileSize - 1) / config.tileSize;
-  grid.slices = config.slices;
-  const float logRatio = std::log(far / near);
-  grid.sliceScale = static_cast<float>(grid.slices) / logRatio;
-  grid.sliceBias = -static_cast<float>(grid.slices) * std::log(near) / logRatio;
+  grid.tiles = tileCountFor(viewport, config.tileSize);
+  grid.slices = bounded ? config.boundedSlices : config.slices;
+  const glm::vec2 scaleBias = sliceScaleBias(near, far, grid.slices);
+  grid.sliceScale = scaleBias.x;
+  grid.sliceBias = scaleBias.y;
   return grid;
+}
+
+// A tile's measured bounds, padded by 0.1 % (a 24-bit depth buffer is off by about 1e-4 of the
+// depth at the far plane) and kept inside [near, far]; (1, 0) for a tile with no geometry.
+glm::vec2 paddedBounds(glm::vec2 bounds, float near, float far) {
+  if (!(bounds.x <= bounds.y)) return {1, 0};
+  const float lo = std::max(near, bounds.x * 0.999f);
+  const float hi = std::max(lo * 1.001f, std::min(far, bounds.y * 1.001f));
+  return {lo, hi};
 }
 
 // A light's candidate clusters: the slices and tiles its bounding sphere may touch.
 struct Candidate {
   std::uint32_t light;  // input index
-  int k0, k1, x0, x1, y0, y1;
+  int k0, k1, x0, x1, y0, y1;  // slices of the grid's own slicing, for deciding what is global
+  float zLo, zHi;              // the view depths the light's sphere spans
   std::size_t clusterCount() const {
     return static_cast<std::size_t>(k1 - k0 + 1) * static_cast<std::size_t>(x1 - x0 + 1) *
            static_cast<std::size_t>(y1 - y0 + 1);
@@ -309,7 +351,7 @@ std::vector<Candidate> findCandidates(std::span<const Light> lights, const Frame
     const float depth = -center.z, near = f.near, far = f.far;
     if (depth + world.radius < near || depth - world.radius > far) continue;
     const float zLo = std::max(near, depth - world.radius), zHi = std::min(far, depth + world.radius);
-    Candidate c{static_cast<std::uint32_t>(i), 0, 0, 0, 0, 0, 0};
+    Candidate c{static_cast<std::uint32_t>(i), 0, 0, 0, 0, 0, 0, zLo, zHi};
     auto sliceOf = [&](float z) {
       return std::clamp(int(std::floor(std::log(z) * f.grid.sliceScale + f.grid.sliceBias)), 0, f.grid.slices - 1);
     };
@@ -341,7 +383,7 @@ using Pairs = std::vector<std::pair<std::uint32_t, std::uint32_t>>;  // (cluster
 // planes, (2) the range sphere against the cluster's box, and (3) for a spot, its cone against
 // the box's bounding sphere.
 void collectPairs(const Light& light, std::uint32_t lightIndex, const Candidate& c, const Frame& f,
-                  const detail::ClusterGeometry& geometry, Pairs& pairs) {
+                  const detail::ClusterGeometry& geometry, std::span<const glm::vec2> tileSlices, Pairs& pairs) {
   const float range = cullingRange(light, f.falloff);
   const bool spot = light.type == LightType::Spot;
   const glm::vec3 lightCenter = glm::vec3(f.view * glm::vec4(light.position, 1));
@@ -355,7 +397,14 @@ void collectPairs(const Light& light, std::uint32_t lightIndex, const Candidate&
         outside |= side.signedDistance(lightCenter) < -(range + slack);
       }
       if (outside) continue;
-      for (int k = c.k0; k <= c.k1; ++k) {
+      // The tile's own slices the sphere spans; none for a tile with no geometry.
+      const glm::vec2 slicing = tileSlices[static_cast<std::size_t>(ty * f.grid.tiles.x + tx)];
+      if (slicing.x == 0) continue;
+      const float lo = std::floor(std::log(c.zLo) * slicing.x + slicing.y);
+      const float hi = std::floor(std::log(c.zHi) * slicing.x + slicing.y);
+      if (hi < 0 || lo > static_cast<float>(f.grid.slices - 1)) continue;  // in front of or behind what it shows
+      const int k0 = std::max(0, static_cast<int>(lo)), k1 = std::min(f.grid.slices - 1, static_cast<int>(hi));
+      for (int k = k0; k <= k1; ++k) {
         const int cluster = f.grid.clusterIndex(tx, ty, k);
         const Box& box = geometry.boxes[static_cast<std::size_t>(cluster)];
         if (distanceSquared(box, lightCenter) > range * range) continue;
@@ -402,11 +451,33 @@ ClusterFrame ClusterAssigner::assign(std::span<const Light> lights, const FrameV
 
 void ClusterAssigner::assign(std::span<const Light> lights, const FrameView& view, glm::ivec2 viewport,
                              LightFalloff falloff, ClusterFrame& out) {
+  assign(lights, view, viewport, falloff, {}, out);
+}
+
+void ClusterAssigner::assign(std::span<const Light> lights, const FrameView& view, glm::ivec2 viewport,
+                             LightFalloff falloff, std::span<const glm::vec2> tileDepthBounds, ClusterFrame& out) {
   for (std::size_t i = 0; i < lights.size(); ++i) requireValid(lights[i], static_cast<int>(i), falloff);
   const float near = view.nearPlane(), far = view.farPlane();
-  const ClusterGrid grid = makeGrid(config_, near, far, viewport);
+  const bool bounded = !tileDepthBounds.empty();
+  const ClusterGrid grid = makeGrid(config_, near, far, viewport, bounded);
+  const auto tileCount = static_cast<std::size_t>(grid.tiles.x * grid.tiles.y);
+  if (bounded && tileDepthBounds.size() != tileCount) {
+    throw Error(fmt::format("cluster assignment: {} tile depth bounds for a grid of {} x {} = {} tiles",
+                            tileDepthBounds.size(), grid.tiles.x, grid.tiles.y, tileCount));
+  }
   const Frame frame{near, far, view.view, view.projection, viewport, grid, falloff};
-  geometry_->update(grid, near, far, frame.projection, viewport);
+  out.tileSlices.assign(tileCount, glm::vec2(grid.sliceScale, grid.sliceBias));
+  if (bounded) {
+    std::vector<glm::vec2>& padded = geometry_->bounds;
+    padded.resize(tileCount);
+    for (std::size_t t = 0; t < tileCount; ++t) {
+      padded[t] = paddedBounds(tileDepthBounds[t], near, far);
+      out.tileSlices[t] = padded[t].x <= padded[t].y ? sliceScaleBias(padded[t].x, padded[t].y, grid.slices) : glm::vec2(0);
+    }
+    geometry_->updateBounded(grid, frame.projection, viewport, padded);
+  } else {
+    geometry_->update(grid, near, far, frame.projection, viewport);
+  }
 
   std::vector<bool> global;
   const std::vector<Candidate> candidates = findCandidates(lights, frame, global);
@@ -418,7 +489,7 @@ void ClusterAssigner::assign(std::span<const Light> lights, const FrameView& vie
 
   Pairs& pairs = geometry_->pairs;
   pairs.clear();
-  for (const Candidate& c : candidates) collectPairs(lights[c.light], c.light, c, frame, *geometry_, pairs);
+  for (const Candidate& c : candidates) collectPairs(lights[c.light], c.light, c, frame, *geometry_, out.tileSlices, pairs);
   if (config_.maxIndices != 0 && pairs.size() + out.indices.size() > config_.maxIndices) {
     out.overflowed = true;
     out.indices.clear();

@@ -104,6 +104,13 @@ void checkColor(const Light& light, Fail fail) {
   else if (light.intensity < 0) fail("intensity", fmt::format("{:g} is negative", light.intensity));
   else if (finite(light.color) && !finite(light.color * light.intensity)) {
     fail("intensity", fmt::format("{:g} times color {} overflows a float", light.intensity, vec(light.color)));
+  } else if (finite(light.color)) {
+    const glm::vec3 radiance = light.color * light.intensity;
+    const float brightest = std::max({radiance.x, radiance.y, radiance.z});
+    if (brightest > kMaxRadiance) {
+      fail("intensity", fmt::format("{:g} times color {} is {:g}, above the limit of {:g} (shading would overflow "
+                                    "a float)", light.intensity, vec(light.color), brightest, kMaxRadiance));
+    }
   }
 }
 

@@ -31,6 +31,8 @@ struct BenchArgs {
   bool json = false;
   int tileSize = ClusterConfig{}.tileSize;
   int slices = ClusterConfig{}.slices;
+  int boundedSlices = ClusterConfig{}.boundedSlices;
+  bool noDepthBounds = false;
   std::string shading = "blinn-phong";
   std::string falloff = "lecture";
   std::string loop = "early-out";
@@ -56,7 +58,7 @@ double median(std::vector<double> v) {
 
 // One renderer at one light count: the timed frames and the light-count pairs after them.
 struct RunResult {
-  double msMedian = 0, msMin = 0, assignMedian = 0, evaluated = 0, affecting = 0;
+  double msMedian = 0, msMin = 0, assignMedian = 0, depthPassMedian = 0, evaluated = 0, affecting = 0;
 };
 
 RunResult runOne(gl::RendererKind kind, gl::LightLoop loop, int lights, glm::ivec2 size, const BenchArgs& args,
@@ -66,11 +68,13 @@ RunResult runOne(gl::RendererKind kind, gl::LightLoop loop, int lights, glm::ive
   gl::RendererOptions options;
   options.clusters.tileSize = args.tileSize;
   options.clusters.slices = args.slices;
+  options.clusters.boundedSlices = args.boundedSlices;
+  options.clusters.depthBounds = !args.noDepthBounds;
   options.loop = loop;
   const auto renderer = gl::makeRenderer(kind, scene, assets, options);
   gl::Framebuffer target(size);
   target.bind();
-  std::vector<double> frameMs, assignMs;
+  std::vector<double> frameMs, assignMs, depthPassMs;
   for (int frame = 0; frame < args.warmup + args.frames; ++frame) {
     animateGridLights(scene, original, frame);
     const auto start = std::chrono::steady_clock::now();
@@ -81,6 +85,7 @@ RunResult runOne(gl::RendererKind kind, gl::LightLoop loop, int lights, glm::ive
     if (frame >= args.warmup) {
       frameMs.push_back(ms);
       assignMs.push_back(renderer->stats().assignMs);
+      depthPassMs.push_back(renderer->stats().depthPassMs);
     }
   }
   RunResult r;
@@ -89,6 +94,7 @@ RunResult runOne(gl::RendererKind kind, gl::LightLoop loop, int lights, glm::ive
   r.msMedian = median(frameMs);
   r.msMin = *std::min_element(frameMs.begin(), frameMs.end());
   r.assignMedian = median(assignMs);
+  r.depthPassMedian = median(depthPassMs);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return r;
 }
@@ -100,9 +106,10 @@ void printRun(const char* renderer, gl::LightLoop loop, int lights, glm::ivec2 s
   if (args.json) {
     std::printf("{\"renderer\": \"%s\", \"lights\": %d, \"shading\": \"%s\", \"falloff\": \"%s\", \"width\": %d, "
                 "\"height\": %d, \"frames\": %d, \"ms_median\": %.3f, \"ms_min\": %.3f, \"assign_ms_median\": %.3f, "
-                "\"pairs_evaluated\": %.0f, \"pairs_affecting\": %.0f, \"ns_per_pair\": %.3f, \"loop\": \"%s\"}\n", renderer,
+                "\"depth_pass_ms_median\": %.3f, \"pairs_evaluated\": %.0f, \"pairs_affecting\": %.0f, \"ns_per_pair\": %.3f, "
+                "\"loop\": \"%s\"}\n", renderer,
                 lights, args.shading.c_str(), args.falloff.c_str(), size.x, size.y, args.frames, r.msMedian, r.msMin,
-                r.assignMedian, r.evaluated, r.affecting, r.evaluated > 0 ? r.msMedian * 1e6 / r.evaluated : 0.0,
+                r.assignMedian, r.depthPassMedian, r.evaluated, r.affecting, r.evaluated > 0 ? r.msMedian * 1e6 / r.evaluated : 0.0,
                 loopName(loop));
   } else {
     std::printf("| %s | %s | %d | %.1f | %.1f | %.2f | %.0f | %.0f | %.2f | %.2f |\n", renderer, loopName(loop), lights,
@@ -195,7 +202,11 @@ std::function<int()> addBench(CLI::App& app) {
   command->add_flag("--json", args->json, "One JSON object per run instead of a table");
   command->add_option("--tile-size", args->tileSize, "Clustered: pixels on a side of a tile")
       ->check(CLI::Range(4, 512))->capture_default_str();
-  command->add_option("--slices", args->slices, "Clustered: depth slices")->check(CLI::Range(1, 1024))->capture_default_str();
+  command->add_option("--slices", args->slices, "Clustered: depth slices over the view (without depth bounds)")
+      ->check(CLI::Range(1, 1024))->capture_default_str();
+  command->add_option("--bounded-slices", args->boundedSlices, "Clustered: depth slices per tile, between its depth bounds")
+      ->check(CLI::Range(1, 1024))->capture_default_str();
+  command->add_flag("--no-depth-bounds", args->noDepthBounds, "Clustered: no depth pre-pass; the view's slices for every tile");
   command->add_option("--shading", args->shading, "The grid's material: blinn-phong (the lecture's) or pbr")
       ->check(CLI::IsMember({"blinn-phong", "pbr"}))->capture_default_str();
   command->add_option("--falloff", args->falloff, "The lights' falloff: lecture or gltf")

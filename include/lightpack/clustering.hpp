@@ -42,17 +42,27 @@ float cullingRange(const Light& light, LightFalloff falloff = LightFalloff::Lect
 struct ClusterConfig {
   int tileSize = 32;  ///< pixels on a side of a screen tile
   int slices = 128;   ///< exponential depth slices between near and far (see docs/clustered.md)
+  /// Exponential depth slices per tile between that tile's own depth bounds, when the assigner
+  /// is given them (docs/clustered.md#depth-bounds).
+  int boundedSlices = 16;
+  /// Whether the built-in clustered renderer measures each tile's depth bounds (a depth-only
+  /// pre-pass read back to the CPU) and clusters between them.
+  bool depthBounds = true;
   /// Largest light index list; 0 = no limit beyond memory. When a frame needs more, the renderer
   /// falls back to looping over every light (and says so once).
   std::size_t maxIndices = 0;
 };
+
+/// Tiles of `tileSize` pixels across and up `viewport` (the last ones may be partial).
+inline glm::ivec2 tileCountFor(glm::ivec2 viewport, int tileSize) { return (viewport + tileSize - 1) / tileSize; }
 
 /// The grid's shape, as the shader needs it.
 struct ClusterGrid {
   glm::ivec2 tiles{1, 1};
   int slices = 1;
   int tileSize = 32;
-  /// slice = floor(log(viewDepth) * sliceScale + sliceBias), clamped to [0, slices).
+  /// slice = floor(log(viewDepth) * sliceScale + sliceBias), clamped to [0, slices), for tiles
+  /// without depth bounds (ClusterFrame::tileSlices holds each tile's own pair).
   float sliceScale = 1;
   float sliceBias = 0;
   int clusterCount() const { return tiles.x * tiles.y * slices; }
@@ -71,6 +81,10 @@ struct ClusterFrame {
   std::vector<std::uint32_t> clusters;
   /// Light indices: the global lights, then each cluster's list, in input order within each.
   std::vector<std::uint32_t> indices;
+  /// Per tile (x fastest, from the bottom row): the (scale, bias) of slice = floor(log(viewDepth)
+  /// * scale + bias). Every tile has the grid's pair unless the assigner had depth bounds; a tile
+  /// with no geometry has (0, 0) and lists no light.
+  std::vector<glm::vec2> tileSlices;
   /// True when the index list would exceed ClusterConfig::maxIndices: `clusters` and `indices`
   /// are then empty and every fragment must loop over every light.
   bool overflowed = false;
@@ -108,6 +122,13 @@ class ClusterAssigner {
   /// allocates nothing.
   void assign(std::span<const Light> lights, const FrameView& view, glm::ivec2 viewport, LightFalloff falloff,
               ClusterFrame& out);
+  /// The same with each tile's depth bounds: (nearest, farthest) view-space depth of what the
+  /// tile's pixels may shade, one per tile of the grid (x fastest, from the bottom row); a tile
+  /// whose nearest is beyond its farthest shades nothing. Each tile is then cut into
+  /// ClusterConfig::boundedSlices exponential slices between its own bounds (padded by 0.1 %).
+  /// Throws lightpack::Error when the count is not the grid's tile count.
+  void assign(std::span<const Light> lights, const FrameView& view, glm::ivec2 viewport, LightFalloff falloff,
+              std::span<const glm::vec2> tileDepthBounds, ClusterFrame& out);
   const ClusterConfig& config() const { return config_; }
 
  private:

@@ -109,6 +109,12 @@ struct Problem {
   friend bool operator==(const Problem&, const Problem&) = default;
 };
 
+/// The brightest colour × intensity component a light may have. Above it the PBR model's
+/// highlight at a vanishing roughness (GGX peak 1 / (π α²) with α ≥ 1e-4, times the glTF
+/// falloff's 1 / 1e-4 close to the light) overflows a float (found by fuzz/run.sh with 1.3e25).
+/// A sun is about 1e5 lux, a stadium floodlight about 1e6 cd.
+inline constexpr float kMaxRadiance = 1e10f;
+
 /// Every rule of docs/lighting-model.md#validation that `light` breaks under `falloff`; empty
 /// when it is valid.
 std::vector<Problem> validate(const Light& light, LightFalloff falloff = LightFalloff::Lecture);

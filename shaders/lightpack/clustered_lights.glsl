@@ -6,7 +6,8 @@
 // LP_BRUTE_FORCE loops over every light in the buffer instead (for tests and benchmarks).
 #include "lightpack/light_buffer.glsl"
 
-uniform usamplerBuffer lp_clusterRanges;  // RG32UI per cluster: offset into lp_clusterLights, count
+uniform usamplerBuffer lp_clusterRanges;  // RG32UI per cluster: offset into lp_clusterLights, count;
+                                          // then per tile: the float bits of its slices' scale, bias
 uniform usamplerBuffer lp_clusterLights;  // R32UI light indices, cluster by cluster
 uniform samplerBuffer lp_globalLightTexels;  // this frame's global lights, copied out of lp_lightTexels
 uniform int lp_globalLightCount;          // lights every fragment visits: those in lp_globalLightTexels
@@ -14,7 +15,6 @@ uniform int lp_lightTotal;                // lights in the buffer (brute force)
 uniform mat4 lp_viewMatrix;               // world to view space: the depth slices
 uniform ivec3 lp_gridSize;                // tiles x, tiles y, slices
 uniform int lp_tileSize;                  // pixels on a side of a tile
-uniform vec2 lp_sliceScaleBias;           // slice = floor(log(depth) * x + y)
 
 // Brute force has no global lights: its loop is the one over the whole buffer, and the global
 // lights' loops are compiled out (so that lp_globalLightTexels is never an active sampler left on
@@ -27,10 +27,14 @@ ivec2 lp_clusterRange(vec3 P) {
 #ifdef LP_BRUTE_FORCE
   return ivec2(0, lp_lightTotal);
 #else
-  float depth = -(lp_viewMatrix * vec4(P, 1.0)).z;
-  int slice = clamp(int(floor(log(max(depth, 1e-30)) * lp_sliceScaleBias.x + lp_sliceScaleBias.y)), 0, lp_gridSize.z - 1);
   ivec2 tile = min(ivec2(gl_FragCoord.xy) / lp_tileSize, lp_gridSize.xy - 1);
-  uvec2 range = texelFetch(lp_clusterRanges, (slice * lp_gridSize.y + tile.y) * lp_gridSize.x + tile.x).xy;
+  int tileIndex = tile.y * lp_gridSize.x + tile.x;
+  int tileCount = lp_gridSize.x * lp_gridSize.y;
+  // The tile's slicing: the grid's, or its own between its depth bounds (docs/clustered.md).
+  vec2 scaleBias = uintBitsToFloat(texelFetch(lp_clusterRanges, tileCount * lp_gridSize.z + tileIndex).xy);
+  float depth = -(lp_viewMatrix * vec4(P, 1.0)).z;
+  int slice = clamp(int(floor(log(max(depth, 1e-30)) * scaleBias.x + scaleBias.y)), 0, lp_gridSize.z - 1);
+  uvec2 range = texelFetch(lp_clusterRanges, slice * tileCount + tileIndex).xy;
   return ivec2(range);
 #endif
 }

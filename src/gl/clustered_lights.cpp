@@ -9,6 +9,7 @@
 #include <glm/matrix.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
 #include <numeric>
 
@@ -163,6 +164,7 @@ void ClusteredLights::fallBackToOneCluster(int lightCount) {
   frame_.grid = ClusterGrid{};
   frame_.grid.tileSize = 1 << 30;
   frame_.clusters = {0, static_cast<std::uint32_t>(lightCount)};
+  frame_.tileSlices = {glm::vec2(1, 0)};  // one slice: every depth is in it
   frame_.indices.resize(static_cast<std::size_t>(lightCount));
   std::iota(frame_.indices.begin(), frame_.indices.end(), 0u);
   if (!warnedOverflow_) {
@@ -173,7 +175,9 @@ void ClusteredLights::fallBackToOneCluster(int lightCount) {
   }
 }
 
-void ClusteredLights::prepareFrame(const FrameView& view, glm::ivec2 viewport) {
+void ClusteredLights::prepareFrame(const FrameView& view, glm::ivec2 viewport) { prepareFrame(view, viewport, {}); }
+
+void ClusteredLights::prepareFrame(const FrameView& view, glm::ivec2 viewport, std::span<const glm::vec2> tileDepthBounds) {
   uploadLights();
   const int count = lightCount();
   viewMatrix_ = view.view;
@@ -182,15 +186,22 @@ void ClusteredLights::prepareFrame(const FrameView& view, glm::ivec2 viewport) {
   // The index list may not outgrow what a buffer texture holds on this GL.
   if (config.maxIndices == 0 || config.maxIndices > maxTexels_) config.maxIndices = maxTexels_;
   if (!assigner_ || assigner_->config().maxIndices != config.maxIndices) assigner_.emplace(config);
-  assigner_->assign(std::span(lights_).first(static_cast<std::size_t>(count)), view, viewport, options_.falloff, frame_);
+  assigner_->assign(std::span(lights_).first(static_cast<std::size_t>(count)), view, viewport, options_.falloff,
+                    tileDepthBounds, frame_);
   fellBack_ = frame_.overflowed;
   if (fellBack_) fallBackToOneCluster(count);
   uploadTables();
 }
 
-// The cluster tables, and a copy of the global lights' texels (a handful, typically).
+// The cluster tables (the ranges, then each tile's slicing as float bits), and a copy of the
+// global lights' texels (a handful, typically).
 void ClusteredLights::uploadTables() {
-  clusterRanges_.upload(std::as_bytes(std::span(frame_.clusters)));
+  rangesAndSlices_.assign(frame_.clusters.begin(), frame_.clusters.end());
+  for (const glm::vec2 slicing : frame_.tileSlices) {
+    rangesAndSlices_.push_back(std::bit_cast<std::uint32_t>(slicing.x));
+    rangesAndSlices_.push_back(std::bit_cast<std::uint32_t>(slicing.y));
+  }
+  clusterRanges_.upload(std::as_bytes(std::span(rangesAndSlices_)));
   clusterLights_.upload(std::as_bytes(std::span(frame_.indices)));
   std::vector<PackedLight> globals;
   globals.reserve(static_cast<std::size_t>(frame_.globalCount));
@@ -215,13 +226,64 @@ void ClusteredLights::bind(Program& program, int firstTextureUnit) const {
     program.setUniform("lp_viewMatrix", viewMatrix_);
     program.setUniform("lp_gridSize", glm::ivec3(grid.tiles, grid.slices));
     program.setUniform("lp_tileSize", grid.tileSize);
-    program.setUniform("lp_sliceScaleBias", glm::vec2(grid.sliceScale, grid.sliceBias));
     program.setUniform("lp_globalLightTexels", firstTextureUnit + 3);
     clusterRanges_.bind(firstTextureUnit + 1);
     clusterLights_.bind(firstTextureUnit + 2);
     globalTexels_.bind(firstTextureUnit + 3);
   }
   glActiveTexture(GL_TEXTURE0);
+}
+
+namespace {
+
+// The view-space depth (positive) of window depth `w`, from the projection's z and w rows
+// (perspective, off-centre or orthographic: neither row depends on x or y).
+float viewDepthOf(float w, const glm::mat4& p) {
+  const float ndc = 2 * w - 1;
+  return -(p[3][2] - ndc * p[3][3]) / (ndc * p[2][3] - p[2][2]);
+}
+
+}  // namespace
+
+std::vector<glm::vec2> readTileDepthBounds(const FrameView& view, glm::ivec2 viewport, int tileSize,
+                                           bool onlyOpaqueDrawn) {
+  // As unsigned integers (depth × (2³² − 1)): llvmpipe copies its 24-bit depth out that way at
+  // about twice the speed of converting it to floats.
+  std::vector<std::uint32_t> depth(static_cast<std::size_t>(viewport.x) * static_cast<std::size_t>(viewport.y));
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, viewport.x, viewport.y, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth.data());
+  // Window depth grows with view depth, so each tile's extremes are found in window depth first.
+  constexpr std::uint32_t kCleared = 0xffffffffu;
+  const glm::ivec2 tiles = tileCountFor(viewport, tileSize);
+  std::vector<glm::uvec2> window(static_cast<std::size_t>(tiles.x * tiles.y), glm::uvec2(kCleared, 0));
+  std::vector<bool> uncovered(window.size(), false);
+  for (int y = 0; y < viewport.y; ++y) {
+    const std::uint32_t* row = depth.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(viewport.x);
+    const std::size_t tileRow = static_cast<std::size_t>((y / tileSize) * tiles.x);
+    for (int x0 = 0; x0 < viewport.x; x0 += tileSize) {
+      glm::uvec2& w = window[tileRow + static_cast<std::size_t>(x0 / tileSize)];
+      const int x1 = std::min(viewport.x, x0 + tileSize);
+      std::uint32_t lo = w.x, hi = w.y;
+      bool empty = false;
+      for (int x = x0; x < x1; ++x) {
+        empty |= row[x] == kCleared;
+        lo = std::min(lo, row[x]);
+        hi = std::max(hi, row[x] == kCleared ? 0u : row[x]);
+      }
+      w = {lo, hi};
+      if (empty) uncovered[tileRow + static_cast<std::size_t>(x0 / tileSize)] = true;
+    }
+  }
+  const float near = view.nearPlane(), far = view.farPlane();
+  auto viewDepth = [&](std::uint32_t w) { return viewDepthOf(static_cast<float>(static_cast<double>(w) / kCleared), view.projection); };
+  std::vector<glm::vec2> bounds(window.size());
+  for (std::size_t t = 0; t < window.size(); ++t) {
+    const bool covered = window[t].x <= window[t].y && window[t].x != kCleared;
+    glm::vec2 b = covered ? glm::vec2(viewDepth(window[t].x), viewDepth(window[t].y)) : glm::vec2(1, 0);  // (1, 0): nothing here
+    if (onlyOpaqueDrawn) b = {near, covered && !uncovered[t] ? b.y : far};
+    bounds[t] = b;
+  }
+  return bounds;
 }
 
 std::vector<std::pair<std::string, std::string>> ClusteredLights::defines() const {

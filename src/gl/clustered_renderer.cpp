@@ -7,6 +7,8 @@
 #include <epoxy/gl.h>
 
 #include <chrono>
+#include <optional>
+#include <vector>
 
 namespace lightpack::gl {
 namespace {
@@ -18,6 +20,7 @@ class ClusteredRenderer final : public RendererBase {
  public:
   ClusteredRenderer(const Scene& scene, const SceneAssets& assets, bool bruteForce, const RendererOptions& options)
       : RendererBase(scene, assets, options.loop), bruteForce_(bruteForce),
+        depthBounds_(!bruteForce && options.clusters.depthBounds), tileSize_(options.clusters.tileSize),
         lights_({scene.lightFalloff, options.clusters, bruteForce}) {
     setLights(scene.lights);
   }
@@ -34,9 +37,18 @@ class ClusteredRenderer final : public RendererBase {
   }
 
   void drawFrame(const FrameView& view, glm::ivec2 viewport, bool counts) override {
-    const auto start = std::chrono::steady_clock::now();
-    lights_.prepareFrame(view, viewport);
-    stats_.assignMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    // Bounds only shorten the clusters' lists: while the last frame listed no light in any
+    // cluster (every light global, as a few large lights are), the pre-pass would buy nothing.
+    const bool bounded = depthBounds_ && listedLastFrame_;
+    const std::vector<glm::vec2> bounds = bounded ? measureDepthBounds(view, viewport) : std::vector<glm::vec2>{};
+    const auto measured = Clock::now();
+    lights_.prepareFrame(view, viewport, bounds);
+    const ClusterFrame& frame = lights_.frame();
+    listedLastFrame_ = !lights_.fellBack() && frame.indices.size() > static_cast<std::size_t>(frame.globalCount);
+    stats_.depthPassMs = std::chrono::duration<double, std::milli>(measured - start).count();
+    stats_.assignMs = std::chrono::duration<double, std::milli>(Clock::now() - measured).count();
     stats_.indexCount = lights_.frame().indices.size();
     stats_.fellBack = lights_.fellBack();
     drawScene(view, viewport, counts);
@@ -49,8 +61,30 @@ class ClusteredRenderer final : public RendererBase {
 
   void prepare(GeometryProgram& target, Pass) override { lights_.bind(target.program, kFirstLightUnit); }
 
+  // A depth-only pass of the opaque objects into the bound framebuffer, read back as each
+  // tile's depth bounds (docs/clustered.md#depth-bounds); the colour pass clears it again.
+  std::vector<glm::vec2> measureDepthBounds(const FrameView& view, glm::ivec2 viewport) {
+    if (!depthProgram_) {
+      depthProgram_.emplace(ProgramSources{"forward.vert", "depth.frag", {}, nullptr, false});
+      depthWorld_ = depthProgram_->slot("worldMatrix");
+      depthViewProj_ = depthProgram_->slot("viewProjMatrix");
+    }
+    glViewport(0, 0, viewport.x, viewport.y);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    depthProgram_->setUniform(depthViewProj_, view.projection * view.view);
+    const bool leftOut = geometry_.drawOpaqueDepth(*depthProgram_, depthWorld_);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    return readTileDepthBounds(view, viewport, tileSize_, leftOut);
+  }
+
   bool bruteForce_;
+  bool depthBounds_;
+  int tileSize_;
+  bool listedLastFrame_ = true;
   ClusteredLights lights_;
+  std::optional<Program> depthProgram_;
+  UniformSlot depthWorld_, depthViewProj_;
 };
 
 }  // namespace

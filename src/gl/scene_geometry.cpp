@@ -214,12 +214,37 @@ void SceneGeometry::drawOne(const Draw& d, GeometryProgram& target) {
                            : !sm.normalTexture.empty()           ? TextureSlot::Normal
                                                                  : TextureSlot::Occlusion;
   samplerFor(sm.mapping(data)).bind(1);
+  drawMesh(d);
+}
+
+void SceneGeometry::drawMesh(const Draw& d) {
   // A mirroring world matrix turns counter-clockwise triangles clockwise on screen.
   glFrontFace(glm::determinant(glm::mat3(d.world)) < 0 ? GL_CW : GL_CCW);
-  const std::optional<bool> twoSided = sm.material.doubleSided;
+  const std::optional<bool> twoSided = d.material->material.doubleSided;
   if (twoSided ? !*twoSided : d.mesh->closed) glEnable(GL_CULL_FACE); else glDisable(GL_CULL_FACE);
   d.mesh->vao.bind();
   glDrawElements(GL_TRIANGLES, d.mesh->indexCount, GL_UNSIGNED_INT, nullptr);
+}
+
+bool SceneGeometry::drawOpaqueDepth(Program& program, UniformSlot world) {
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glCullFace(GL_BACK);
+  bool leftOut = false;
+  for (const Draw& d : draws()) {
+    if (d.material->material.alphaMode != AlphaMode::Opaque) {
+      leftOut = true;
+      continue;
+    }
+    program.setUniform(world, d.world);
+    program.updateUniforms();
+    drawMesh(d);
+  }
+  glBindVertexArray(0);
+  glFrontFace(GL_CCW);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_DEPTH_TEST);
+  return leftOut;
 }
 
 void SceneGeometry::draw(const std::function<GeometryProgram&(ShadingModel)>& programFor, glm::vec3 eye) {

@@ -47,6 +47,10 @@ class SceneGeometry {
   /// view draws them as opaque). Binds the two texture arrays to units 0 and 1 with each
   /// material's samplers. Back faces: per Material::doubleSided. Restores GL state.
   void draw(const std::function<GeometryProgram&(ShadingModel)>& programFor, glm::vec3 eye);
+  /// The depth of every opaque object (alphaMode OPAQUE) with `program`, whose `world` uniform
+  /// takes each object's matrix, culled as draw() culls them: a depth-only pre-pass. Returns true
+  /// when objects were left out (masked or blended: what they show depends on their alpha).
+  bool drawOpaqueDepth(Program& program, UniformSlot world);
   /// Replaces the materials' factors (textures are kept: they are uploaded once).
   void setMaterials(const std::map<std::string, SceneMaterial>& materials) { materials_ = materials; }
 
@@ -67,6 +71,7 @@ class SceneGeometry {
   };
   std::vector<Draw> draws() const;
   void drawOne(const Draw& d, GeometryProgram& target);
+  static void drawMesh(const Draw& d);  // culling and winding for `d`, then its triangles
   const Sampler& samplerFor(const TextureMapping& mapping);
 
   std::vector<SceneObject> objects_;

@@ -75,6 +75,12 @@ TEST_F(GLTest, ClusteredEqualsBruteForceOnRandomScenes) {
     }
     scene.ambient = glm::vec3(0.02f);
     scene.materials["m"] = SceneMaterial{.material = blinnPhong(glm::vec3(0.8f), glm::vec3(0.3f), 24)};
+    // Half-transparent balls in every third scene: the depth pre-pass leaves them out, so the
+    // tiles' bounds must reach in front of the opaque depth and out to the sky behind them.
+    SceneMaterial glass{.material = blinnPhong(glm::vec3(0.3f, 0.6f, 0.9f), glm::vec3(0.5f), 40)};
+    glass.material.alphaMode = AlphaMode::Blend;
+    glass.material.alpha = 0.5f;
+    scene.materials["glass"] = glass;
     SceneObject plane;
     plane.mesh = "plane";
     plane.material = "m";
@@ -83,7 +89,7 @@ TEST_F(GLTest, ClusteredEqualsBruteForceOnRandomScenes) {
     for (int o = 0; o < 4; ++o) {
       SceneObject ball;
       ball.mesh = "sphere";
-      ball.material = "m";
+      ball.material = s % 3 == 1 && o % 2 ? "glass" : "m";
       ball.position = vec(-4, 4) * glm::vec3(1, 0.3f, 1) + glm::vec3(0, 0.5f, 0);
       scene.objects.push_back(ball);
     }
@@ -132,24 +138,36 @@ TEST_F(GLTest, LightCountViewEqualsACpuRecountOfTheClusterLists) {
     scene.lights.push_back(Light::point({x, 0.5f, z}).withAttenuation(1, 0, 1).withRange(1.5f));
   }
   const glm::ivec2 size{160, 96};
-  const auto renderer = gl::makeRenderer(gl::RendererKind::Clustered, scene, planeAndSphere());
-  const Image counts = renderer->renderLightCounts(scene.camera, size);
-  const ClusterFrame cpu = assignLights(scene.lights, scene.camera, size);
-  const int slice = static_cast<int>(std::floor(std::log(10.0f) * cpu.grid.sliceScale + cpu.grid.sliceBias));
-  int mismatches = 0;
-  std::size_t listed = 0;
-  for (int y = 0; y < size.y; ++y) {
-    for (int x = 0; x < size.x; ++x) {
-      const int glY = size.y - 1 - y;  // the image's row 0 is the top; tiles count from the bottom
-      const int cluster = cpu.grid.clusterIndex(x / cpu.grid.tileSize, glY / cpu.grid.tileSize, slice);
-      const std::uint32_t expected = static_cast<std::uint32_t>(cpu.globalCount) + cpu.clusters[2 * cluster + 1];
-      listed += cpu.clusters[2 * cluster + 1];
-      mismatches += counts.pixel(x, y)[0] != static_cast<float>(expected);
+  // Without depth bounds, and with them: the depth pre-pass sees depth 10 in every tile, and
+  // the CPU is told the same.
+  for (const bool bounded : {false, true}) {
+    gl::RendererOptions options;
+    options.clusters.depthBounds = bounded;
+    const auto renderer = gl::makeRenderer(gl::RendererKind::Clustered, scene, planeAndSphere(), options);
+    const Image counts = renderer->renderLightCounts(scene.camera, size);
+    ClusterAssigner assigner(options.clusters);
+    const glm::ivec2 tiles = tileCountFor(size, options.clusters.tileSize);
+    const std::vector<glm::vec2> bounds(bounded ? static_cast<std::size_t>(tiles.x * tiles.y) : 0, glm::vec2(10, 10));
+    ClusterFrame cpu;
+    assigner.assign(scene.lights, FrameView::of(scene.camera, size), size, LightFalloff::Lecture, bounds, cpu);
+    int mismatches = 0;
+    std::size_t listed = 0;
+    for (int y = 0; y < size.y; ++y) {
+      for (int x = 0; x < size.x; ++x) {
+        const int glY = size.y - 1 - y;  // the image's row 0 is the top; tiles count from the bottom
+        const int tx = x / cpu.grid.tileSize, ty = glY / cpu.grid.tileSize;
+        const glm::vec2 slicing = cpu.tileSlices[static_cast<std::size_t>(ty * cpu.grid.tiles.x + tx)];
+        const int slice = static_cast<int>(std::floor(std::log(10.0f) * slicing.x + slicing.y));
+        const int cluster = cpu.grid.clusterIndex(tx, ty, slice);
+        const std::uint32_t expected = static_cast<std::uint32_t>(cpu.globalCount) + cpu.clusters[2 * cluster + 1];
+        listed += cpu.clusters[2 * cluster + 1];
+        mismatches += counts.pixel(x, y)[0] != static_cast<float>(expected);
+      }
     }
+    EXPECT_EQ(mismatches, 0) << (bounded ? "with" : "without") << " depth bounds";
+    EXPECT_EQ(cpu.globalCount, 1);  // the directional light
+    EXPECT_GT(listed, 0u);
   }
-  EXPECT_EQ(mismatches, 0);
-  EXPECT_EQ(cpu.globalCount, 1);  // the directional light
-  EXPECT_GT(listed, 0u);
 }
 
 TEST_F(GLTest, IndexListOverflowStillRendersEveryLight) {
@@ -184,6 +202,56 @@ TEST_F(GLTest, ClusteredMatchesForwardWithinTheAutomaticRangeBound) {
   for (std::size_t i = 0; i < f.rgba.size(); ++i) worst = std::max(worst, std::abs(f.rgba[i] - c.rgba[i]));
   EXPECT_LE(worst, 4.0f / 1024 * 1.0001f);
   EXPECT_GT(worst, 0.0f) << "automatic ranges should change something";
+}
+
+// Depth bounds list fewer lights (the grid scene's ground fills a tile's depth range of about a
+// unit, where the grid's slices are 1.6 deep) and never one that adds something.
+TEST_F(GLTest, DepthBoundsEvaluateFewerPairsAndDropNoneThatAffect) {
+  const Scene scene = makeGridScene(1024);
+  double evaluated[2] = {0, 0};
+  Image counts[2];
+  for (const bool bounded : {false, true}) {
+    gl::RendererOptions options;
+    options.clusters.depthBounds = bounded;
+    counts[bounded] = gl::makeRenderer(gl::RendererKind::Clustered, scene, planeAndSphere(), options)
+                          ->renderLightCounts(scene.camera, {640, 360});
+    for (std::size_t p = 0; p < counts[bounded].rgba.size(); p += 4) evaluated[bounded] += counts[bounded].rgba[p];
+  }
+  int differing = 0;
+  for (std::size_t p = 0; p < counts[0].rgba.size(); p += 4) differing += counts[0].rgba[p + 1] != counts[1].rgba[p + 1];
+  EXPECT_EQ(differing, 0) << "pixels whose affecting lights changed";
+  EXPECT_LT(evaluated[1], 0.8 * evaluated[0]) << evaluated[1] << " pairs with depth bounds, " << evaluated[0] << " without";
+}
+
+// A glass ball, which the depth pre-pass leaves out, in front of the ground and against the sky,
+// lit by small lights around it: its fragments lie nearer than the ground's depth bounds, and
+// where it covers the sky, in tiles the opaque pass saw nothing of.
+TEST_F(GLTest, DepthBoundsKeepTheLightsOfBlendedObjects) {
+  Scene scene;
+  scene.camera.position = {0, 1.6f, 6};
+  scene.camera.target = {0, 1.2f, 0};
+  scene.camera.far = 30;
+  scene.materials["ground"] = SceneMaterial{.material = blinnPhong(glm::vec3(0.8f), glm::vec3(0.3f), 24)};
+  SceneMaterial glass{.material = blinnPhong(glm::vec3(0.6f, 0.8f, 1.0f), glm::vec3(0.5f), 40)};
+  glass.material.alphaMode = AlphaMode::Blend;
+  glass.material.alpha = 0.6f;
+  scene.materials["glass"] = glass;
+  SceneObject ground, ball;
+  ground.mesh = "plane";
+  ground.material = "ground";
+  ground.scale = {8, 1, 8};
+  ball.mesh = "sphere";
+  ball.material = "glass";
+  ball.position = {0, 1.4f, 0};
+  ball.scale = glm::vec3(1.2f);
+  scene.objects = {ground, ball};
+  std::mt19937 rng(11);
+  auto uniform = [&](float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); };
+  for (int i = 0; i < 300; ++i) {
+    const glm::vec3 p{uniform(-1.8f, 1.8f), uniform(0.2f, 2.6f), uniform(-1.8f, 1.8f)};
+    scene.lights.push_back(Light::point(p).withColor({uniform(0.3f, 1), uniform(0.3f, 1), 1}).withAttenuation(1, 0, 4).withRange(0.7f));
+  }
+  EXPECT_LE(clusteredVersusBruteForce(scene, planeAndSphere(), {320, 180}), 1.0f / 255);
 }
 
 // The early-out loop (docs/lighting-model.md#the-per-light-loop) skips only lights that add 0,

@@ -57,6 +57,9 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"InfiniteIntensity", Light::point({0, 0, 0}).withIntensity(kInf), "light 2: intensity inf is not finite"},
         Case{"OverflowingRadiance", Light::point({0, 0, 0}).withColor({1e30f, 0, 0}).withIntensity(1e30f),
              "light 2: intensity 1e+30 times color (1e+30, 0, 0) overflows a float"},
+        Case{"RadianceAboveTheLimit", Light::point({0, 0, 0}).withColor({0, 2, 1}).withIntensity(1e10f),
+             "light 2: intensity 1e+10 times color (0, 2, 1) is 2e+10, above the limit of 1e+10 (shading would "
+             "overflow a float)"},
         Case{"NegativeAttenuation", Light::point({0, 0, 0}).withAttenuation(1, -0.1f, 0),
              "light 2: attenuation (1, -0.1, 0) has a negative term"},
         Case{"ZeroAttenuation", Light::point({0, 0, 0}).withAttenuation(0, 0, 0),

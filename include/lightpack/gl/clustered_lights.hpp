@@ -71,6 +71,12 @@ class ClusteredLights {
   /// depth slices between the projection's near and far planes) and uploads what changed: the
   /// changed lights' texels, and the tables. Call it before drawing, after the last light edit.
   void prepareFrame(const FrameView& view, glm::ivec2 viewport);
+  /// The same with each tile's depth bounds (readTileDepthBounds() after a depth pre-pass):
+  /// each tile is sliced between its own bounds, and lights reach only the clusters near what
+  /// the tile shows (docs/clustered.md#depth-bounds). Empty: the grid's slices.
+  void prepareFrame(const FrameView& view, glm::ivec2 viewport, std::span<const glm::vec2> tileDepthBounds);
+  /// The tiles' count for `viewport` (what tileDepthBounds must hold: x × y).
+  glm::ivec2 tilesFor(glm::ivec2 viewport) const { return tileCountFor(viewport, options_.clusters.tileSize); }
   void prepareFrame(const glm::mat4& view, const glm::mat4& projection, glm::ivec2 viewport);
 
   /// Binds the four buffer textures to units firstTextureUnit … +3 and sets the lp_ uniforms
@@ -117,6 +123,7 @@ class ClusteredLights {
   int occupied_ = 0;
   std::optional<ClusterAssigner> assigner_;
   ClusterFrame frame_;
+  std::vector<std::uint32_t> rangesAndSlices_;  // what lp_clusterRanges holds (reused each frame)
   glm::mat4 viewMatrix_{1};
   bool fellBack_ = false;
   bool warnedOverflow_ = false;
@@ -125,5 +132,14 @@ class ClusteredLights {
   TextureBuffer clusterLights_{GL_R32UI};
   TextureBuffer globalTexels_{GL_RGBA32F};
 };
+
+/// Each tile's (nearest, farthest) view-space depth in the bound framebuffer's depth buffer, as
+/// ClusteredLights::prepareFrame takes them, after a depth-only pass of what the frame draws.
+/// Pixels still at the cleared depth 1 show nothing. `onlyOpaqueDrawn`: the pass left out
+/// objects that do not write depth where they are seen (alpha-masked or blended); every tile then
+/// reaches from the near plane to its farthest opaque depth (the far plane where a pixel shows
+/// no opaque object), which still holds every fragment those objects shade.
+std::vector<glm::vec2> readTileDepthBounds(const FrameView& view, glm::ivec2 viewport, int tileSize,
+                                           bool onlyOpaqueDrawn);
 
 }  // namespace lightpack::gl

@@ -36,6 +36,7 @@ const char* toString(RendererKind kind);
 /// What the last frame did, for benchmarks and the log.
 struct FrameStats {
   double assignMs = 0;          ///< CPU light assignment and upload (clustered)
+  double depthPassMs = 0;       ///< the depth pre-pass and its readback (clustered with depth bounds)
   std::size_t indexCount = 0;   ///< light index list entries (clustered)
   bool fellBack = false;        ///< the index list overflowed: every fragment looped over every light
 };
