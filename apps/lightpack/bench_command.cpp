@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <memory>
 #include <sstream>
 
@@ -112,8 +113,8 @@ void printRun(const char* renderer, gl::LightLoop loop, int lights, glm::ivec2 s
                 r.assignMedian, r.depthPassMedian, r.evaluated, r.affecting, r.evaluated > 0 ? r.msMedian * 1e6 / r.evaluated : 0.0,
                 loopName(loop));
   } else {
-    std::printf("| %s | %s | %d | %.1f | %.1f | %.2f | %.0f | %.0f | %.2f | %.2f |\n", renderer, loopName(loop), lights,
-                r.msMedian, r.msMin, r.assignMedian, r.evaluated, r.affecting,
+    std::printf("| %s | %s | %d | %.1f | %.1f | %.2f | %.2f | %.0f | %.0f | %.2f | %.2f |\n", renderer, loopName(loop),
+                lights, r.msMedian, r.msMin, r.assignMedian, r.depthPassMedian, r.evaluated, r.affecting,
                 r.affecting > 0 ? r.evaluated / r.affecting : 0.0, r.evaluated > 0 ? r.msMedian * 1e6 / r.evaluated : 0.0);
   }
   std::fflush(stdout);
@@ -153,6 +154,20 @@ std::vector<gl::LightLoop> parseLoops(const std::string& list) {
   return loops;
 }
 
+// Frame times of this run by (renderer, lights), first loop only: the goals' ratios.
+using Timings = std::map<std::pair<std::string, int>, double>;
+
+// The clustered path's goals (docs/clustered.md#goals), as ratios of this run's frames.
+void printGoals(const Timings& ms) {
+  auto ratio = [&](const char* a, int n, const char* b, int m, double goal) {
+    const auto x = ms.find({a, n}), y = ms.find({b, m});
+    if (x == ms.end() || y == ms.end()) return;
+    std::printf("%s(%d) / %s(%d) = %.2f (goal ≤ %.2f)\n", a, n, b, m, x->second / y->second, goal);
+  };
+  ratio("clustered", 4096, "forward", 8, 1.5);
+  ratio("clustered", 8, "forward", 8, 1.1);
+}
+
 int runBench(const BenchArgs& args) {
   const glm::ivec2 size = parseSize(args.size);
   if (size.x > gl::kMaxTileSide || size.y > gl::kMaxTileSide) {
@@ -170,20 +185,26 @@ int runBench(const BenchArgs& args) {
     std::printf("%s, %dx%d, %s shading, %s falloff, median of %d frames after %d warm-up\n",
                 context->info().renderer.c_str(), size.x, size.y, args.shading.c_str(), args.falloff.c_str(), args.frames,
                 args.warmup);
-    std::printf("| renderer | loop | lights | ms median | ms min | assign ms | pairs evaluated | pairs affecting | "
-                "evaluated / affecting | ns / pair |\n|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| renderer | loop | lights | ms median | ms min | assign ms | pre-pass ms | pairs evaluated | "
+                "pairs affecting | evaluated / affecting | ns / pair |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
   }
   const SceneAssets assets = builtinAssets(makeGridScene(1, args.grid()));
+  Timings timings;
   for (const int n : counts) {
     for (const gl::RendererKind kind : kinds) {
       if (kind == gl::RendererKind::Forward && !gl::fitsUniformBudget(n, budget)) {
-        if (!args.json) std::printf("| forward | — | %d | — | — | — | — | — | does not fit %d uniform vec4 | — |\n", n, budget);
+        if (!args.json) std::printf("| forward | — | %d | — | — | — | — | — | — | does not fit %d uniform vec4 | — |\n", n, budget);
         continue;
       }
       // Loops alternate within a renderer and count, so their ratio comes from neighbouring frames.
-      for (const gl::LightLoop loop : loops) printRun(gl::toString(kind), loop, n, size, args, runOne(kind, loop, n, size, args, assets));
+      for (const gl::LightLoop loop : loops) {
+        const RunResult r = runOne(kind, loop, n, size, args, assets);
+        printRun(gl::toString(kind), loop, n, size, args, r);
+        timings.try_emplace({gl::toString(kind), n}, r.msMedian);
+      }
     }
   }
+  if (!args.json) printGoals(timings);
   return kSuccess;
 }
 

@@ -15,6 +15,8 @@ namespace {
 
 // Texture units 0 and 1 hold the scene's texture arrays; the lights take the next three.
 constexpr int kFirstLightUnit = 2;
+// Fewer lights than this listed per cluster: no depth pre-pass.
+constexpr int kMinListedLights = 16;
 
 class ClusteredRenderer final : public RendererBase {
  public:
@@ -39,14 +41,15 @@ class ClusteredRenderer final : public RendererBase {
   void drawFrame(const FrameView& view, glm::ivec2 viewport, bool counts) override {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
-    // Bounds only shorten the clusters' lists: while the last frame listed no light in any
-    // cluster (every light global, as a few large lights are), the pre-pass would buy nothing.
-    const bool bounded = depthBounds_ && listedLastFrame_;
+    // Bounds only shorten the clusters' lists; the pre-pass costs about what 300,000 pairs do
+    // (2.3 ms at 1280x720 on llvmpipe), which fewer than 16 listed lights never paid back in the
+    // grid sweep (docs/clustered.md#depth-bounds).
+    const bool bounded = depthBounds_ && listedLastFrame_ >= kMinListedLights;
     const std::vector<glm::vec2> bounds = bounded ? measureDepthBounds(view, viewport) : std::vector<glm::vec2>{};
     const auto measured = Clock::now();
     lights_.prepareFrame(view, viewport, bounds);
     const ClusterFrame& frame = lights_.frame();
-    listedLastFrame_ = !lights_.fellBack() && frame.indices.size() > static_cast<std::size_t>(frame.globalCount);
+    listedLastFrame_ = lights_.fellBack() ? 0 : lights_.size() - frame.globalCount;
     stats_.depthPassMs = std::chrono::duration<double, std::milli>(measured - start).count();
     stats_.assignMs = std::chrono::duration<double, std::milli>(Clock::now() - measured).count();
     stats_.indexCount = lights_.frame().indices.size();
@@ -81,7 +84,7 @@ class ClusteredRenderer final : public RendererBase {
   bool bruteForce_;
   bool depthBounds_;
   int tileSize_;
-  bool listedLastFrame_ = true;
+  int listedLastFrame_ = kMinListedLights;  // lights not global in the last frame
   ClusteredLights lights_;
   std::optional<Program> depthProgram_;
   UniformSlot depthWorld_, depthViewProj_;
