@@ -34,6 +34,8 @@ struct BenchArgs {
   int slices = ClusterConfig{}.slices;
   int boundedSlices = ClusterConfig{}.boundedSlices;
   bool noDepthBounds = false;
+  bool compare = false;
+  std::string filament;
   std::string shading = "blinn-phong";
   std::string falloff = "lecture";
   std::string loop = "early-out";
@@ -154,18 +156,49 @@ std::vector<gl::LightLoop> parseLoops(const std::string& list) {
   return loops;
 }
 
-// Frame times of this run by (renderer, lights), first loop only: the goals' ratios.
-using Timings = std::map<std::pair<std::string, int>, double>;
+// This run's results by (renderer, lights), first loop only: what the goals compare.
+using Results = std::map<std::pair<std::string, int>, RunResult>;
 
-// The clustered path's goals (docs/clustered.md#goals), as ratios of this run's frames.
-void printGoals(const Timings& ms) {
+// "1.23 (goal ≤ 1.50): holds" — one goal's line.
+void printGoal(const std::string& what, double value, double goal) {
+  std::printf("%s = %.2f (goal ≤ %.2f): %s\n", what.c_str(), value, goal, value <= goal ? "holds" : "misses");
+}
+
+// The clustered path's goals (docs/clustered.md#goals), as ratios of this run's frames; a goal
+// whose runs are missing from the sweep is left out. `filament`: the peer's ms by light count.
+void printGoals(const Results& results, const std::map<int, double>& filament) {
+  auto ms = [&](const char* renderer, int n) {
+    const auto it = results.find({renderer, n});
+    return it == results.end() ? -1.0 : it->second.msMedian;
+  };
   auto ratio = [&](const char* a, int n, const char* b, int m, double goal) {
-    const auto x = ms.find({a, n}), y = ms.find({b, m});
-    if (x == ms.end() || y == ms.end()) return;
-    std::printf("%s(%d) / %s(%d) = %.2f (goal ≤ %.2f)\n", a, n, b, m, x->second / y->second, goal);
+    if (ms(a, n) > 0 && ms(b, m) > 0) printGoal(fmt::format("{}({}) / {}({})", a, n, b, m), ms(a, n) / ms(b, m), goal);
   };
   ratio("clustered", 4096, "forward", 8, 1.5);
   ratio("clustered", 8, "forward", 8, 1.1);
+  for (const auto& [key, r] : results) {
+    if (key.first != "clustered" || r.affecting <= 0) continue;
+    printGoal(fmt::format("evaluated / affecting, clustered({})", key.second), r.evaluated / r.affecting, 1.5);
+    if (key.second == 4096) printGoal("assignment / frame, clustered(4096)", r.assignMedian / r.msMedian, 0.1);
+  }
+  for (const auto& [n, peerMs] : filament) {
+    if (ms("clustered", n) > 0) printGoal(fmt::format("clustered({}) / Filament({})", n, n), ms("clustered", n) / peerMs, 0.3);
+  }
+}
+
+// --filament "8=67.5,256=99.9": the peer's frame times by light count.
+std::map<int, double> parseFilament(const std::string& list) {
+  std::map<int, double> out;
+  for (const std::string& item : split(list)) {
+    int n = 0;
+    double ms = 0;
+    char tail = 0;
+    if (std::sscanf(item.c_str(), "%d=%lf%c", &n, &ms, &tail) != 2 || n < 1 || !(ms > 0)) {
+      throw UsageError("--filament \"" + item + "\" must look like 256=99.9 (lights=ms)");
+    }
+    out[n] = ms;
+  }
+  return out;
 }
 
 int runBench(const BenchArgs& args) {
@@ -178,6 +211,7 @@ int runBench(const BenchArgs& args) {
   const std::vector<int> counts = parseCounts(args.lights);
   const std::vector<gl::RendererKind> kinds = parseRenderers(args.renderers);
   const std::vector<gl::LightLoop> loops = parseLoops(args.loop);
+  const std::map<int, double> filament = parseFilament(args.filament);
   const auto context = gl::createHeadlessContext();
   GLint budget = 0;
   glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_VECTORS, &budget);
@@ -189,7 +223,7 @@ int runBench(const BenchArgs& args) {
                 "pairs affecting | evaluated / affecting | ns / pair |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
   }
   const SceneAssets assets = builtinAssets(makeGridScene(1, args.grid()));
-  Timings timings;
+  Results results;
   for (const int n : counts) {
     for (const gl::RendererKind kind : kinds) {
       if (kind == gl::RendererKind::Forward && !gl::fitsUniformBudget(n, budget)) {
@@ -200,11 +234,11 @@ int runBench(const BenchArgs& args) {
       for (const gl::LightLoop loop : loops) {
         const RunResult r = runOne(kind, loop, n, size, args, assets);
         printRun(gl::toString(kind), loop, n, size, args, r);
-        timings.try_emplace({gl::toString(kind), n}, r.msMedian);
+        results.try_emplace({gl::toString(kind), n}, r);
       }
     }
   }
-  if (!args.json) printGoals(timings);
+  if (args.compare) printGoals(results, filament);
   return kSuccess;
 }
 
@@ -227,6 +261,8 @@ std::function<int()> addBench(CLI::App& app) {
       ->check(CLI::Range(1, 1024))->capture_default_str();
   command->add_option("--bounded-slices", args->boundedSlices, "Clustered: depth slices per tile, between its depth bounds")
       ->check(CLI::Range(1, 1024))->capture_default_str();
+  command->add_flag("--compare", args->compare, "After the runs: the clustered goals' ratios from this run, and which hold");
+  command->add_option("--filament", args->filament, "With --compare: Filament's ms by light count, e.g. 8=67.5,256=99.9");
   command->add_flag("--no-depth-bounds", args->noDepthBounds, "Clustered: no depth pre-pass; the view's slices for every tile");
   command->add_option("--shading", args->shading, "The grid's material: blinn-phong (the lecture's) or pbr")
       ->check(CLI::IsMember({"blinn-phong", "pbr"}))->capture_default_str();

@@ -158,6 +158,7 @@ TEST(Cli, UsageErrorsExitTwo) {
       {{"render", "examples/sun.json", "-o", out, "--size", "big"}, "must look like 1280x720"},
       {{"bench", "--size", "5000x100"}, "bench draws one framebuffer, at most 4096 on a side"},
       {{"bench", "--loop", "sideways"}, "--loop \"sideways\" must be branchless or early-out"},
+      {{"bench", "--compare", "--filament", "256"}, "--filament \"256\" must look like 256=99.9 (lights=ms)"},
       {{"render", "examples/sun.json", "-o", out, "--legend"}, "--legend goes with --debug light-count and a .png"},
       {{"render", "examples/sun.json", "-o", (dir / "out.pfm").string(), "--debug", "light-count", "--legend"},
        "--legend goes with --debug light-count and a .png"},
@@ -194,8 +195,40 @@ TEST(Cli, BenchTimesBothLoopsInOneRun) {
   EXPECT_EQ(lines[1]["loop"], "early-out");
   EXPECT_GT(lines[0]["pairs_evaluated"].get<double>(), 0);
   EXPECT_EQ(lines[0]["pairs_evaluated"], lines[1]["pairs_evaluated"]);
-  const double ns = lines[0]["ms_median"].get<double>() * 1e6 / lines[0]["pairs_evaluated"].get<double>();
-  EXPECT_NEAR(lines[0]["ns_per_pair"].get<double>(), ns, 1e-3 + 1e-3 * ns);
+  const double pairs = lines[0]["pairs_evaluated"].get<double>();
+  const double ns = lines[0]["ms_median"].get<double>() * 1e6 / pairs;
+  // ms_median is printed to 0.001 ms, ns_per_pair to 0.001 ns.
+  EXPECT_NEAR(lines[0]["ns_per_pair"].get<double>(), ns, 0.0005 * 1e6 / pairs + 1e-3);
+}
+
+// --compare: each goal's ratio from the run's own frames, and whether it holds.
+TEST(Cli, BenchCompareStatesEachGoalFromTheRun) {
+  const RunResult run = lightpack({"bench", "--size", "64x36", "--lights", "8", "--renderers", "forward,clustered",
+                                   "--frames", "1", "--json", "--compare", "--filament", "8=100000"});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  std::map<std::string, double> ms;
+  std::istringstream in(run.output);
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] == '{') {
+      const auto j = nlohmann::json::parse(line);
+      ms[j["renderer"].get<std::string>()] = j["ms_median"].get<double>();
+    }
+  }
+  ASSERT_EQ(ms.size(), 2u) << run.output;
+  const std::string prefix = "clustered(8) / forward(8) = ";
+  const std::size_t at = run.output.find(prefix);
+  ASSERT_NE(at, std::string::npos) << run.output;
+  double printed = 0;
+  char verdict[16] = {};
+  ASSERT_EQ(std::sscanf(run.output.c_str() + at + prefix.size(), "%lf (goal ≤ 1.10): %15s", &printed, verdict), 2);
+  // The JSON's ms are rounded to 0.001 ms: the run's own ratio is within that of ours.
+  const double ratio = ms["clustered"] / ms["forward"];
+  EXPECT_NEAR(printed, ratio, 0.006 + ratio * 0.0005 * (1 / ms["clustered"] + 1 / ms["forward"]));
+  if (std::abs(printed - 1.1) > 0.006) {
+    EXPECT_STREQ(verdict, printed <= 1.1 ? "holds" : "misses");
+  }
+  EXPECT_NE(run.output.find("clustered(8) / Filament(8) = 0.00 (goal ≤ 0.30): holds"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("evaluated / affecting, clustered(8) = "), std::string::npos) << run.output;
 }
 
 TEST(Cli, UnwritableOutputIsBadInputAndLeavesNothing) {
