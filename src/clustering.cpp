@@ -358,9 +358,11 @@ std::vector<Candidate> findCandidates(std::span<const Light> lights, const Frame
     c.k0 = sliceOf(zLo);
     c.k1 = sliceOf(zHi);
     if (!tileRectangle(f, center, world.radius, zLo, zHi, c)) continue;
-    // A light that would be listed in most clusters is cheaper to evaluate everywhere than to
-    // list everywhere: it joins the global lights (as in a scene of a few large lights).
-    if (2 * c.clusterCount() > clusterTotal) {
+    // A light whose candidates are nearly every cluster is cheaper to evaluate everywhere than
+    // to list everywhere: it joins the global lights. Nine tenths, not half: listed, a large
+    // light still skips the pixels it misses (at 16 and 64 grid lights, half cost 11-14 % of
+    // the frame; docs/clustered.md#assignment-cpu-every-frame).
+    if (10 * c.clusterCount() > 9 * clusterTotal) {
       global[i] = true;
       continue;
     }
