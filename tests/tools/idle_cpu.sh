@@ -12,7 +12,9 @@ cpu_ticks() { awk '{ print $14 + $15 }' "/proc/$1/stat"; }
 
 measure() {  # measure NAME ARGS...: prints the tool's idle CPU share, fails above the limit
   local name=$1; shift
-  "$xvfb" -a -s '-screen 0 1280x720x24' "$exe" "$@" > /dev/null 2>&1 &
+  # A display search of its own per run (tests/cli/tool_test.cpp's xvfbPrefix says why).
+  runs=$((${runs:-0} + 1))
+  "$xvfb" -a -n $((100 + ($$ % 200) * 20 + runs)) -s '-screen 0 1280x720x24' "$exe" "$@" > /dev/null 2>&1 &
   local runner=$! pid=""
   for _ in $(seq 100); do
     pid=$(pgrep -f -n "^$exe $1" || true)
