@@ -161,12 +161,7 @@ struct detail::ClusterGeometry {
   // it is rebuilt when one of them changes, not every frame.
   // Boxes between each tile's depth bounds are rebuilt every frame that has them.
   void update(const ClusterGrid& grid, float near, float far, const glm::mat4& proj, glm::ivec2 size) {
-    if (projection != proj || viewport != size) {
-      buildTiles(grid, glm::inverse(proj), size);
-      projection = proj;
-      viewport = size;
-      gridBoxes = false;
-    }
+    if (refreshTiles(grid, proj, size)) gridBoxes = false;
     if (gridBoxes) return;
     boxes.resize(static_cast<std::size_t>(grid.clusterCount()));
     for (int ty = 0; ty < grid.tiles.y; ++ty) {
@@ -177,11 +172,7 @@ struct detail::ClusterGeometry {
 
   // Each tile's boxes between its own bounds (empty tiles keep stale boxes: nothing reads them).
   void updateBounded(const ClusterGrid& grid, const glm::mat4& proj, glm::ivec2 size, std::span<const glm::vec2> tileBounds) {
-    if (projection != proj || viewport != size) {
-      buildTiles(grid, glm::inverse(proj), size);
-      projection = proj;
-      viewport = size;
-    }
+    refreshTiles(grid, proj, size);
     gridBoxes = false;
     boxes.resize(static_cast<std::size_t>(grid.clusterCount()));
     for (int ty = 0; ty < grid.tiles.y; ++ty) {
@@ -190,6 +181,15 @@ struct detail::ClusterGeometry {
         if (b.x <= b.y) buildTileBoxes(grid, tx, ty, b.x, b.y);
       }
     }
+  }
+
+  // The tiles for this projection and viewport; true when they had to be rebuilt.
+  bool refreshTiles(const ClusterGrid& grid, const glm::mat4& proj, glm::ivec2 size) {
+    if (projection == proj && viewport == size) return false;
+    buildTiles(grid, glm::inverse(proj), size);
+    projection = proj;
+    viewport = size;
+    return true;
   }
 
   // Each tile's corner rays in view space (unprojected at the near and far planes: this works
