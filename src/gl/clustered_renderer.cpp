@@ -13,9 +13,9 @@
 namespace lightpack::gl {
 namespace {
 
-// Texture units 0 and 1 hold the scene's texture arrays; the lights take the next three.
+// Texture units 0 and 1 hold the scene's texture arrays; the lights take the next four.
 constexpr int kFirstLightUnit = 2;
-// Fewer lights than this listed per cluster: no depth pre-pass.
+// Fewer lights than this left to cull (not global) in the last frame: no depth pre-pass.
 constexpr int kMinListedLights = 16;
 
 class ClusteredRenderer final : public RendererBase {
