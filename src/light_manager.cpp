@@ -164,11 +164,14 @@ LightHandle LightManager::add(const Light& light) {
   return LightHandle{static_cast<std::uint32_t>(index), free->generation};
 }
 
+void throwStaleHandle(const char* owner, const char* call, LightHandle handle, const char* source) {
+  throw Error(fmt::format("{}::{}: stale handle (slot {}, generation {}): its light was removed or it never came "
+                          "from {}", owner, call, handle.slot, handle.generation, source));
+}
+
 int LightManager::requireHandle(LightHandle handle, const char* call) const {
   if (!contains(handle)) {
-    throw Error(fmt::format("LightManager::{}: stale handle (slot {}, generation {}): its light was "
-                            "removed or it never came from this LightManager",
-                            call, handle.slot, handle.generation));
+    throwStaleHandle("LightManager", call, handle, "this LightManager");
   }
   return static_cast<int>(handle.slot);
 }

@@ -35,6 +35,10 @@ struct LightHandle {
   friend bool operator==(const LightHandle&, const LightHandle&) = default;
 };
 
+/// Throws the stale-handle Error: "<owner>::<call>: stale handle (slot 3, generation 2): its
+/// light was removed or it never came from <source>" (LightManager and gl::ClusteredLights).
+[[noreturn]] void throwStaleHandle(const char* owner, const char* call, LightHandle handle, const char* source);
+
 /// The four uniform arrays of the classic layout, plus lightCount.
 enum class LightArray { Positions, Colors, SpotDirections, Attenuations };
 inline constexpr int kLightArrayCount = 4;

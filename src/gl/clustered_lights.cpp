@@ -76,9 +76,7 @@ LightHandle ClusteredLights::add(const Light& light) {
 
 int ClusteredLights::requireHandle(LightHandle handle, const char* call) const {
   if (!contains(handle)) {
-    throw Error(fmt::format("ClusteredLights::{}: stale handle (slot {}, generation {}): its light was "
-                            "removed or it never came from these ClusteredLights",
-                            call, handle.slot, handle.generation));
+    throwStaleHandle("ClusteredLights", call, handle, "these ClusteredLights");
   }
   return static_cast<int>(handle.slot);
 }

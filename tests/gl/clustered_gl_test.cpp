@@ -30,15 +30,19 @@ SceneAssets planeAndSphere() {
   return assets;
 }
 
+// Largest per-channel difference between two renders of the same size.
+float largestDifference(const Image& a, const Image& b) {
+  float worst = 0;
+  for (std::size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, std::abs(a.rgba[i] - b.rgba[i]));
+  return worst;
+}
+
 // Largest per-channel difference between the clustered and brute-force renders.
 float clusteredVersusBruteForce(const Scene& scene, const SceneAssets& assets, glm::ivec2 size = kSize) {
   const auto clustered = gl::makeRenderer(gl::RendererKind::Clustered, scene, assets);
   const auto brute = gl::makeRenderer(gl::RendererKind::BruteForce, scene, assets);
   const Image a = clustered->render(scene.camera, size);
-  const Image b = brute->render(scene.camera, size);
-  float worst = 0;
-  for (std::size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, std::abs(a.rgba[i] - b.rgba[i]));
-  return worst;
+  return largestDifference(a, brute->render(scene.camera, size));
 }
 
 TEST_F(GLTest, ClusteredEqualsBruteForceOnTheGridScene) {
@@ -185,9 +189,7 @@ TEST_F(GLTest, IndexListOverflowStillRendersEveryLight) {
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("no light is dropped"), std::string::npos) << warnings[0];
   const Image b = gl::makeRenderer(gl::RendererKind::BruteForce, scene, assets)->render(scene.camera, kSize);
-  float worst = 0;
-  for (std::size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, std::abs(a.rgba[i] - b.rgba[i]));
-  EXPECT_LE(worst, 1.0f / 255);
+  EXPECT_LE(largestDifference(a, b), 1.0f / 255);
 }
 
 TEST_F(GLTest, ClusteredMatchesForwardWithinTheAutomaticRangeBound) {
@@ -198,8 +200,7 @@ TEST_F(GLTest, ClusteredMatchesForwardWithinTheAutomaticRangeBound) {
   const SceneAssets assets = loadAssets(scene, path);
   const Image f = gl::makeRenderer(gl::RendererKind::Forward, scene, assets)->render(scene.camera, kSize);
   const Image c = gl::makeRenderer(gl::RendererKind::Clustered, scene, assets)->render(scene.camera, kSize);
-  float worst = 0;
-  for (std::size_t i = 0; i < f.rgba.size(); ++i) worst = std::max(worst, std::abs(f.rgba[i] - c.rgba[i]));
+  const float worst = largestDifference(f, c);
   EXPECT_LE(worst, 4.0f / 1024 * 1.0001f);
   EXPECT_GT(worst, 0.0f) << "automatic ranges should change something";
 }
@@ -268,9 +269,7 @@ TEST_F(GLTest, EarlyOutLoopDrawsTheBranchlessPicture) {
     for (auto kind : {gl::RendererKind::Forward, gl::RendererKind::Clustered, gl::RendererKind::BruteForce}) {
       const Image a = gl::makeRenderer(kind, scene, assets, branchless)->render(scene.camera, kSize);
       const Image b = gl::makeRenderer(kind, scene, assets, earlyOut)->render(scene.camera, kSize);
-      float worst = 0;
-      for (std::size_t i = 0; i < a.rgba.size(); ++i) worst = std::max(worst, std::abs(a.rgba[i] - b.rgba[i]));
-      EXPECT_EQ(worst, 0.0f) << name << " " << gl::toString(kind);
+      EXPECT_EQ(largestDifference(a, b), 0.0f) << name << " " << gl::toString(kind);
     }
   }
 }
