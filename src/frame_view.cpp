@@ -24,14 +24,10 @@ FrameView FrameView::tile(glm::ivec2 full, glm::ivec2 origin, glm::ivec2 size) c
 // glm's projections: perspective has P[2][3] = −1, P[2][2] = −(f + n) / (f − n),
 // P[3][2] = −2 f n / (f − n); orthographic has P[2][3] = 0, P[2][2] = −2 / (f − n),
 // P[3][2] = −(f + n) / (f − n).
-float FrameView::nearPlane() const {
-  const float a = projection[2][2], b = projection[3][2];
-  return projection[2][3] != 0 ? b / (a - 1) : (b + 1) / a;
-}
-
-float FrameView::farPlane() const {
-  const float a = projection[2][2], b = projection[3][2];
-  return projection[2][3] != 0 ? b / (a + 1) : (b - 1) / a;
+float FrameView::depthAt(float ndcZ) const {
+  // ndcZ = (P22 z + P32) / (P23 z + P33), solved for the view-space z (negative in front).
+  const glm::mat4& p = projection;
+  return -(p[3][2] - ndcZ * p[3][3]) / (ndcZ * p[2][3] - p[2][2]);
 }
 
 }  // namespace lightpack

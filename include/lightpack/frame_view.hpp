@@ -26,8 +26,11 @@ struct FrameView {
 
   /// The near and far planes' view-space distances, read back from the projection (perspective
   /// or orthographic).
-  float nearPlane() const;
-  float farPlane() const;
+  float nearPlane() const { return depthAt(-1); }
+  float farPlane() const { return depthAt(1); }
+  /// The view-space distance (positive) of NDC depth `ndcZ` (window depth w: 2 w − 1), from the
+  /// projection's z and w rows (perspective, off-centre or orthographic: neither depends on x, y).
+  float depthAt(float ndcZ) const;
 };
 
 }  // namespace lightpack

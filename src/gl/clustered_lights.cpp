@@ -232,17 +232,6 @@ void ClusteredLights::bind(Program& program, int firstTextureUnit) const {
   glActiveTexture(GL_TEXTURE0);
 }
 
-namespace {
-
-// The view-space depth (positive) of window depth `w`, from the projection's z and w rows
-// (perspective, off-centre or orthographic: neither row depends on x or y).
-float viewDepthOf(float w, const glm::mat4& p) {
-  const float ndc = 2 * w - 1;
-  return -(p[3][2] - ndc * p[3][3]) / (ndc * p[2][3] - p[2][2]);
-}
-
-}  // namespace
-
 std::vector<glm::vec2> readTileDepthBounds(const FrameView& view, glm::ivec2 viewport, int tileSize,
                                            bool onlyOpaqueDrawn) {
   // As unsigned integers (depth × (2³² − 1)): llvmpipe copies its 24-bit depth out that way at
@@ -273,7 +262,7 @@ std::vector<glm::vec2> readTileDepthBounds(const FrameView& view, glm::ivec2 vie
     }
   }
   const float near = view.nearPlane(), far = view.farPlane();
-  auto viewDepth = [&](std::uint32_t w) { return viewDepthOf(static_cast<float>(static_cast<double>(w) / kCleared), view.projection); };
+  auto viewDepth = [&](std::uint32_t w) { return view.depthAt(static_cast<float>(2.0 * w / kCleared - 1)); };
   std::vector<glm::vec2> bounds(window.size());
   for (std::size_t t = 0; t < window.size(); ++t) {
     const bool covered = window[t].x <= window[t].y && window[t].x != kCleared;
