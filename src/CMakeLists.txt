@@ -18,6 +18,7 @@ add_library(lightpack_core STATIC
   log.cpp
   image_io.cpp
   scene.cpp
+  shadows.cpp
   frame_view.cpp
   scene_reader.cpp
   scene_writer.cpp
@@ -70,6 +71,7 @@ add_library(lightpack_gl STATIC
   gl/program.cpp
   gl/light_uniforms.cpp
   gl/scene_geometry.cpp
+  gl/shadow_maps.cpp
   gl/renderer.cpp
   gl/presenter.cpp
   gl/forward_renderer.cpp

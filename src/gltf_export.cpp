@@ -364,6 +364,7 @@ Json lightJson(Document& d, const Light& l, std::size_t i, LightFalloff falloff)
     }
     light["spot"] = {{"innerConeAngle", inner * M_PI / 180}, {"outerConeAngle", l.outerAngle * M_PI / 180}};
   }
+  if (l.shadow) lightpack["shadow"] = scene_json::shadow(*l.shadow);
   if (!lightpack.empty()) light["extras"] = {{"lightpack", lightpack}};
   return light;
 }

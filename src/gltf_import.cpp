@@ -497,6 +497,17 @@ struct ImportedLight {
 
 // The node's KHR_lights_punctual light (docs/scene-format.md#gltf); a light lightpack exported
 // from a scene with the lecture's falloff gets its attenuation, intensity and hard edge back.
+// A shadow asked for on the light's node: extras.lightpack.shadow, or extras.shadow (what a
+// custom property "shadow" on a Blender light becomes), in the scene format's forms.
+void importNodeShadow(const gltf::LoadedModel& loaded, int nodeIndex, Light& light, Problems& p) {
+  const gltf::Json& node = element(loaded.json, "nodes", static_cast<std::size_t>(nodeIndex));
+  const std::string at = fmt::format("nodes[{}].extras", nodeIndex);
+  JsonFields fields(p.file());
+  if (const gltf::Json* own = lightpackExtras(node)) scene_json::readShadow(fields, *own, at + ".lightpack", light.shadow);
+  else if (node.contains("extras") && node["extras"].is_object()) scene_json::readShadow(fields, node["extras"], at, light.shadow);
+  p.addAll(fields.problems());
+}
+
 void importLight(const gltf::LoadedModel& loaded, const Visit& v, const tinygltf::Value& value,
                  std::vector<ImportedLight>& lights, Problems& p) {
   const tinygltf::Model& m = loaded.model;
@@ -534,9 +545,11 @@ void importLight(const gltf::LoadedModel& loaded, const Visit& v, const tinygltf
     light.attenuation = {terms.x, terms.y, terms.z};
     fields.scalar(*extras, at, "intensity", light.intensity);
     fields.optional(*extras, at, "innerAngle", light.innerAngle, &JsonFields::readNumber);
+    scene_json::readShadow(fields, *extras, at, light.shadow);
     out.lecture = extras->contains("attenuation");
     p.addAll(fields.problems());
   }
+  importNodeShadow(loaded, v.node, light, p);
   lights.push_back(out);
 }
 

@@ -68,6 +68,10 @@ std::ostream& operator<<(std::ostream& out, const Light& light) {
   if (light.type == LightType::Spot) {
     out << " outerAngle " << light.outerAngle << " innerAngle " << light.effectiveInnerAngle();
   }
+  if (light.shadow) {
+    const ShadowSettings& s = *light.shadow;
+    out << fmt::format(" shadow {{ resolution {} normalOffset {:g} bias {:g} }}", s.resolution, s.normalOffset, s.bias);
+  }
   return out << " }";
 }
 
@@ -156,6 +160,20 @@ void checkCone(const Light& light, Fail fail) {
   else if (inner > outer) fail("innerAngle", fmt::format("{:g}° is larger than outerAngle {:g}°", inner, outer));
 }
 
+void checkShadow(const Light& light, Fail fail) {
+  if (!light.shadow) return;
+  const ShadowSettings& s = *light.shadow;
+  if (s.resolution < kMinShadowResolution || s.resolution > kMaxShadowResolution) {
+    fail("shadow.resolution", fmt::format("{} is outside [{}, {}] texels", s.resolution, kMinShadowResolution,
+                                          kMaxShadowResolution));
+  }
+  for (const auto& [field, texels] : {std::pair{"shadow.normalOffset", s.normalOffset}, std::pair{"shadow.bias", s.bias}}) {
+    if (!(texels >= 0 && texels <= kMaxShadowBias)) {
+      fail(field, fmt::format("{:g} is outside [0, {:g}] texels", texels, kMaxShadowBias));
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<Problem> validate(const Light& light, LightFalloff falloff) {
@@ -165,6 +183,7 @@ std::vector<Problem> validate(const Light& light, LightFalloff falloff) {
   checkColor(light, fail);
   checkFalloff(light, falloff, fail);
   checkCone(light, fail);
+  checkShadow(light, fail);
   return problems;
 }
 

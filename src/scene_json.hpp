@@ -15,6 +15,8 @@ Json array(glm::vec3 v);
 
 /// Every field a light of its type has.
 Json light(const Light& light);
+/// A light's `shadow`: true with the default settings, else an object of those that differ.
+Json shadow(const ShadowSettings& settings);
 /// Every field a material of its model has; textures only where set.
 Json material(const SceneMaterial& material);
 /// lightFalloff, exposure and toneMap where they are not the defaults.
@@ -22,6 +24,9 @@ Json rendering(const Scene& scene);
 
 /// Reads a material object at `where` (its keys and rules as in a scene file) into `m`.
 void readMaterial(JsonFields& r, const Json& j, const std::string& where, SceneMaterial& m);
+/// Reads object["shadow"] (true, false, or an object of resolution, normalOffset and bias) into
+/// `shadow`, when the key is present.
+void readShadow(JsonFields& r, const Json& object, const std::string& where, std::optional<ShadowSettings>& shadow);
 /// Reads lightFalloff, exposure and toneMap from `object` (a scene, or an extras object).
 void readRendering(JsonFields& r, const Json& object, const std::string& where, Scene& scene);
 

@@ -82,16 +82,16 @@ bool readLightType(JsonFields& r, const Json& j, const std::string& where, Light
   if (*type == "directional") {
     light = Light::directional({0, -1, 0});
     // attenuation and range are read so that validation can say why they do not apply.
-    r.onlyKeys(j, where, "a directional light", {"type", "direction", "color", "intensity", "attenuation", "range"},
+    r.onlyKeys(j, where, "a directional light", {"type", "direction", "color", "intensity", "attenuation", "range", "shadow"},
                {{"position", kNotADirectional}, {"outerAngle", kNotADirectional}, {"innerAngle", kNotADirectional}});
   } else if (*type == "point") {
     light = Light::point({0, 0, 0});
-    r.onlyKeys(j, where, "a point light", {"type", "position", "color", "intensity", "attenuation", "range"},
+    r.onlyKeys(j, where, "a point light", {"type", "position", "color", "intensity", "attenuation", "range", "shadow"},
                {{"direction", kNotAPointLight}, {"outerAngle", kNotAPointLight}, {"innerAngle", kNotAPointLight}});
   } else if (*type == "spot") {
     light = Light::spot({0, 0, 0}, {0, -1, 0});
     r.onlyKeys(j, where, "a spot light", {"type", "position", "direction", "color", "intensity", "attenuation", "range",
-                                          "outerAngle", "innerAngle"});
+                                          "outerAngle", "innerAngle", "shadow"});
   } else {
     r.problem(where + ".type", fmt::format("\"{}\" must be \"directional\", \"point\" or \"spot\"", *type));
     return false;
@@ -119,12 +119,42 @@ void readLight(JsonFields& r, const Json& j, const std::string& where, LightFall
   r.optional(j, where, "range", light.range, &JsonFields::readNumber);
   r.scalar(j, where, "outerAngle", light.outerAngle);
   r.optional(j, where, "innerAngle", light.innerAngle, &JsonFields::readNumber);
+  scene_json::readShadow(r, j, where, light.shadow);
   if (r.problems().size() == before) {
     for (const Problem& p : validate(light, falloff)) r.problem(where + "." + p.field, p.detail);
     warnAboutLikelyMistakes(r, where, light);
   }
   lights.push_back(light);
 }
+
+}  // namespace
+
+void scene_json::readShadow(JsonFields& r, const Json& object, const std::string& where,
+                            std::optional<ShadowSettings>& shadow) {
+  const auto it = object.find("shadow");
+  if (it == object.end()) return;
+  const std::string at = JsonFields::join(where, "shadow");
+  if (it->is_boolean()) {
+    shadow = it->get<bool>() ? std::optional(ShadowSettings{}) : std::nullopt;
+    return;
+  }
+  if (!it->is_object()) {
+    r.problem(at, fmt::format("must be true, false or an object of resolution, normalOffset and bias (not {})",
+                              jsonTypeName(*it)));
+    return;
+  }
+  r.onlyKeys(*it, at, "a shadow", {"resolution", "normalOffset", "bias"});
+  ShadowSettings settings;
+  float resolution = static_cast<float>(settings.resolution);
+  r.scalar(*it, at, "resolution", resolution);
+  if (resolution != std::floor(resolution)) r.problem(at + ".resolution", fmt::format("{:g} is not a whole number", resolution));
+  settings.resolution = static_cast<int>(std::clamp(resolution, -1.0f, 1e6f));
+  r.scalar(*it, at, "normalOffset", settings.normalOffset);
+  r.scalar(*it, at, "bias", settings.bias);
+  shadow = settings;
+}
+
+namespace {
 
 void readMatrix(JsonFields& r, const Json& j, const std::string& where, SceneObject& o) {
   const auto it = j.find("matrix");

@@ -48,6 +48,17 @@ Json scene_json::light(const Light& l) {
     j["outerAngle"] = tidy(l.outerAngle);
     if (l.innerAngle) j["innerAngle"] = tidy(*l.innerAngle);
   }
+  if (l.shadow) j["shadow"] = shadow(*l.shadow);
+  return j;
+}
+
+Json scene_json::shadow(const ShadowSettings& s) {
+  const ShadowSettings defaults;
+  if (s == defaults) return true;
+  Json j = Json::object();
+  if (s.resolution != defaults.resolution) j["resolution"] = s.resolution;
+  if (s.normalOffset != defaults.normalOffset) j["normalOffset"] = tidy(s.normalOffset);
+  if (s.bias != defaults.bias) j["bias"] = tidy(s.bias);
   return j;
 }
 

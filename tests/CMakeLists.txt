@@ -31,6 +31,7 @@ add_executable(lightpack_unit_tests
   unit/frame_view_test.cpp
   unit/gltf_test.cpp
   unit/fuzz_regression_test.cpp
+  unit/shadows_test.cpp
   ${PROJECT_SOURCE_DIR}/fuzz/targets.cpp
 )
 target_compile_definitions(lightpack_unit_tests PRIVATE LIGHTPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -72,6 +73,7 @@ add_executable(lightpack_gl_tests
   gl/gltf_gl_test.cpp
   gl/gltf_corpus_gl_test.cpp
   gl/soak_gl_test.cpp
+  gl/shadows_gl_test.cpp
 )
 target_compile_definitions(lightpack_gl_tests PRIVATE LIGHTPACK_TEST_SHADER_DIR="${CMAKE_CURRENT_SOURCE_DIR}/gl/shaders"
                            LIGHTPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

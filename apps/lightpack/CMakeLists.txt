@@ -8,6 +8,7 @@ add_library(lightpack_ui STATIC
   ui/tool_window.cpp
   ui/plot.cpp
   ui/legend.cpp
+  ui/shadow_sheet.cpp
   ui/show_options.cpp
   explore/attenuation_explorer.cpp
   explore/spotlight_explorer.cpp

@@ -1,6 +1,7 @@
-// lightpack render SCENE -o OUT.png|OUT.exr|OUT.pfm [--size WxH] [--renderer ...] [--debug light-count]
+// lightpack render SCENE -o OUT.png|OUT.exr|OUT.pfm [--size WxH] [--renderer ...] [--debug light-count|shadow-maps]
 #include "cli.hpp"
 #include "ui/legend.hpp"
+#include "ui/shadow_sheet.hpp"
 #include "ui/show_options.hpp"
 #include "ui/wording.hpp"
 
@@ -71,6 +72,17 @@ void checkSize(glm::ivec2 size, ImageFormat format) {
   }
 }
 
+// The shadow maps of a frame of `size` (render --debug shadow-maps); an error when no light of
+// `sceneName` casts a shadow.
+Image shadowMaps(gl::Renderer& renderer, const Scene& scene, glm::ivec2 size, const std::string& sceneName) {
+  renderer.render(scene.camera, size);
+  Image sheet = ui::shadowMapSheet(renderer);
+  if (sheet.width == 0) throw Error(fmt::format("{}: no light casts a shadow (set \"shadow\": true on one)", sceneName));
+  std::printf("shadow maps: %zu, %d layers of %d²\n", renderer.shadowPlan()->maps.size(), renderer.shadowPlan()->layers,
+              renderer.shadowPlan()->layerSize);
+  return sheet;
+}
+
 struct RenderArgs {
   std::string scene;
   std::string output;
@@ -93,14 +105,15 @@ std::function<int()> addRender(CLI::App& app) {
   addRendererOption(*command, args->renderer);
   command->add_option("--debug", args->debug,
                       "light-count: a heat map of the lights each pixel evaluates (.pfm/.exr: R = evaluated, "
-                      "G = lights that add something)")
-      ->check(CLI::IsMember({"light-count"}));
+                      "G = lights that add something); shadow-maps: the frame's shadow maps, a row per shadowed "
+                      "light (its layer, six cube faces or four cascades), grey from each layer's nearest to farthest depth")
+      ->check(CLI::IsMember({"light-count", "shadow-maps"}));
   command->add_flag("--legend", args->legend,
                     "With --debug light-count and a .png: a colour bar, 0 to the largest count, in the picture");
   ui::addShowOptions(*command, args->show);
 
   return [args]() {
-    const glm::ivec2 size = parseSize(args->size);
+    glm::ivec2 size = parseSize(args->size);
     if (args->legend && (args->debug.empty() || lowercaseExtension(args->output) != ".png")) {
       throw UsageError("--legend goes with --debug light-count and a .png output");
     }
@@ -138,6 +151,8 @@ std::function<int()> addRender(CLI::App& app) {
         for (std::size_t p = 0; p < image.rgba.size(); p += 4) most = std::max(most, image.rgba[p]);
       }
       std::printf("light count: at most %g lights evaluated per pixel\n", static_cast<double>(most));
+    } else if (args->debug == "shadow-maps") {
+      image = shadowMaps(*renderer, scene, size, args->scene);
     } else {
       image = renderer->render(scene.camera, size);
       // 8-bit output is exposed and tone-mapped; EXR and PFM keep the shader's linear values.
@@ -146,6 +161,7 @@ std::function<int()> addRender(CLI::App& app) {
       }
     }
     writeImage(args->output, image);
+    if (args->debug == "shadow-maps") size = {image.width, image.height};
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::printf("wrote %s (%dx%d, %s, %s, %s renderer, %.0f ms)\n", args->output.c_str(), size.x, size.y,
                 ui::count(scene.lights.size(), "light").c_str(), ui::count(scene.objects.size(), "object").c_str(),

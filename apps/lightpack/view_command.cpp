@@ -13,6 +13,7 @@ struct ViewArgs {
   std::string renderer = "auto";
   std::string saveAs;
   bool save = false;
+  bool shadowMaps = false;
   int select = -1;
   ui::ScriptOptions script;
   ui::ShowOptions show;
@@ -28,9 +29,12 @@ std::function<int()> addView(CLI::App& app) {
   command->add_option("--save-as", args->saveAs, "Save the edited scene to this file when the window closes");
   ui::addScriptOptions(*command, args->script, /*plots=*/false);
   command->add_option("--select", args->select, "Start with light N selected (its editor open)")->check(CLI::NonNegativeNumber);
+  command->add_flag("--shadow-maps", args->shadowMaps,
+                    "Start with the shadow maps' debug view: every layer of the frame's maps over the 3D view");
   ui::addShowOptions(*command, args->show);
   return [args]() {
-    return explore::runViewer({args->scene, args->renderer, args->saveAs, args->save, args->select, args->show},
+    return explore::runViewer({args->scene, args->renderer, args->saveAs, args->save, args->select, args->show,
+                               args->shadowMaps},
                               args->script);
   };
 }

@@ -55,6 +55,25 @@ struct Attenuation {
   friend bool operator==(const Attenuation&, const Attenuation&) = default;
 };
 
+/// How one light's shadow map is made and read (docs/shadows.md). The defaults suit most scenes;
+/// the two biases are in texels of the map, so they follow its resolution and the light's reach.
+struct ShadowSettings {
+  /// Texels on a side of the map (of each of a point light's six faces, of each cascade), in
+  /// [kMinShadowResolution, kMaxShadowResolution].
+  int resolution = 1024;
+  /// The lookup moves this many texels off the surface, along its normal (normal offset).
+  float normalOffset = 1.5f;
+  /// ... and this many texels × tan(angle between the normal and the light) towards the light
+  /// (slope-scaled bias).
+  float bias = 2.5f;
+  friend bool operator==(const ShadowSettings&, const ShadowSettings&) = default;
+};
+
+inline constexpr int kMinShadowResolution = 16;
+inline constexpr int kMaxShadowResolution = 8192;
+/// The largest either bias may be, in texels: beyond it a shadow detaches from what casts it.
+inline constexpr float kMaxShadowBias = 64;
+
 /// One light. A plain value: copy it, compare it, print it. Build one with the named
 /// constructors and the chainable `with*` setters:
 ///
@@ -80,6 +99,8 @@ struct Light {
   /// Spot lights only: half-angle in degrees where the fade begins, in [0, outerAngle].
   /// Unset: equal to `outerAngle` (a hard edge).
   std::optional<float> innerAngle{};
+  /// Set: the light casts shadows (docs/shadows.md), made with these settings. Unset: none.
+  std::optional<ShadowSettings> shadow{};
 
   static Light directional(glm::vec3 direction);
   static Light point(glm::vec3 position);
@@ -91,6 +112,7 @@ struct Light {
   Light& withRange(float r) { range = r; return *this; }
   Light& withOuterAngle(float degrees) { outerAngle = degrees; return *this; }
   Light& withInnerAngle(float degrees) { innerAngle = degrees; return *this; }
+  Light& withShadow(ShadowSettings settings = {}) { shadow = settings; return *this; }
 
   /// innerAngle, or outerAngle when it is unset.
   float effectiveInnerAngle() const { return innerAngle.value_or(outerAngle); }

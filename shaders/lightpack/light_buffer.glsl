@@ -6,18 +6,31 @@
 #include "lightpack/pbr.glsl"
 
 uniform samplerBuffer lp_lightTexels;
+#ifdef LP_SHADOWS
+uniform samplerBuffer lp_shadowSlots;  // R32F, one texel a light of lp_lightTexels: its shadow slot, -1: none
+#endif
 
-// Light i of `texels` (any buffer of this layout: the lights, or clustered_lights.glsl's copy of
-// the global ones) added to the sums.
-void lp_addTexelLight(inout vec3 diffuse, inout vec3 specular, vec3 P, vec3 N, vec3 V, float shininess,
-                      samplerBuffer texels, int i) {
-  lp_addLight(diffuse, specular, P, N, V, shininess, texelFetch(texels, 4 * i), texelFetch(texels, 4 * i + 1),
-              texelFetch(texels, 4 * i + 2), texelFetch(texels, 4 * i + 3));
+// The shadow slot (shadows.glsl) of light i of lp_lightTexels: -1 (none) without LP_SHADOWS.
+int lp_bufferShadowSlot(int i) {
+#ifdef LP_SHADOWS
+  return int(texelFetch(lp_shadowSlots, i).r);
+#else
+  return -1;
+#endif
 }
 
-void lp_addTexelLightPbr(inout vec3 color, vec3 P, vec3 N, vec3 V, LpPbrSurface s, samplerBuffer texels, int i) {
-  lp_addLightPbr(color, P, N, V, s, texelFetch(texels, 4 * i), texelFetch(texels, 4 * i + 1),
-                 texelFetch(texels, 4 * i + 2), texelFetch(texels, 4 * i + 3));
+// Light i of `texels` (any buffer of this layout: the lights, or clustered_lights.glsl's copy of
+// the global ones) added to the sums, shadowed from slot `shadowSlot` (-1: not).
+void lp_addTexelLight(inout vec3 diffuse, inout vec3 specular, vec3 P, vec3 N, vec3 V, float shininess,
+                      samplerBuffer texels, int i, int shadowSlot) {
+  lp_addShadowedLight(diffuse, specular, P, N, V, shininess, texelFetch(texels, 4 * i), texelFetch(texels, 4 * i + 1),
+                      texelFetch(texels, 4 * i + 2), texelFetch(texels, 4 * i + 3), shadowSlot);
+}
+
+void lp_addTexelLightPbr(inout vec3 color, vec3 P, vec3 N, vec3 V, LpPbrSurface s, samplerBuffer texels, int i,
+                         int shadowSlot) {
+  lp_addShadowedLightPbr(color, P, N, V, s, texelFetch(texels, 4 * i), texelFetch(texels, 4 * i + 1),
+                         texelFetch(texels, 4 * i + 2), texelFetch(texels, 4 * i + 3), shadowSlot);
 }
 
 // For the light-count debug view: 1 when light i of `texels` adds anything at P.
@@ -26,11 +39,11 @@ float lp_texelLightAffects(vec3 P, vec3 N, samplerBuffer texels, int i) {
                          texelFetch(texels, 4 * i + 2), texelFetch(texels, 4 * i + 3));
 }
 
-// The same for light i of lp_lightTexels.
+// The same for light i of lp_lightTexels, with its shadow.
 void lp_addBufferLight(inout vec3 diffuse, inout vec3 specular, vec3 P, vec3 N, vec3 V, float shininess, int i) {
-  lp_addTexelLight(diffuse, specular, P, N, V, shininess, lp_lightTexels, i);
+  lp_addTexelLight(diffuse, specular, P, N, V, shininess, lp_lightTexels, i, lp_bufferShadowSlot(i));
 }
 
 void lp_addBufferLightPbr(inout vec3 color, vec3 P, vec3 N, vec3 V, LpPbrSurface s, int i) {
-  lp_addTexelLightPbr(color, P, N, V, s, lp_lightTexels, i);
+  lp_addTexelLightPbr(color, P, N, V, s, lp_lightTexels, i, lp_bufferShadowSlot(i));
 }

@@ -8,6 +8,8 @@
 //   spotDirection xyz = unit spot axis,      w = cos(outerAngle)   (-2: not a spot)
 //   attenuation   xyz = A0, A1, A2,          w = fr = f(range)     (0: no range)
 
+#include "lightpack/shadows.glsl"
+
 // normalize(v), but 0 instead of NaN for a zero vector (a fragment at a light's position, a
 // degenerate normal): v * step(1e-20, |v|) / max(|v|, 1e-20).
 vec3 lp_safeNormalize(vec3 v) {
@@ -60,18 +62,28 @@ float lp_lightFactor(vec3 P, vec4 position, vec4 color, vec4 spotDirection, vec4
 // unit view vector V (from P to the eye). Branchless, as the lecture writes it; with LP_EARLY_OUT
 // defined (lightpack's renderers do by default: docs/lighting-model.md#the-per-light-loop) it
 // skips the rest where k = 0 or the surface faces away, which adds exactly 0 either way.
-void lp_addLight(inout vec3 diffuse, inout vec3 specular, vec3 P, vec3 N, vec3 V, float shininess,
-                 vec4 position, vec4 color, vec4 spotDirection, vec4 attenuation) {
+// `shadowSlot` ≥ 0 (programs with LP_SHADOWS): k is multiplied by the light's visibility there.
+void lp_addShadowedLight(inout vec3 diffuse, inout vec3 specular, vec3 P, vec3 N, vec3 V, float shininess,
+                         vec4 position, vec4 color, vec4 spotDirection, vec4 attenuation, int shadowSlot) {
   vec3 L;
   float k = lp_lightFactor(P, position, color, spotDirection, attenuation, L);
   float NdotL = dot(N, L);
 #ifdef LP_EARLY_OUT
   if (k <= 0.0 || NdotL <= 0.0) return;
 #endif
+#ifdef LP_SHADOWS
+  if (shadowSlot >= 0) k *= lp_shadowVisibility(shadowSlot, P, L, position.xyz);
+#endif
   diffuse += k * max(0.0, NdotL) * color.rgb;
   vec3 H = lp_safeNormalize(L + V);
   float facing = float(NdotL > 0.0);        // no highlight on a surface facing away
   specular += k * facing * pow(max(0.0, dot(N, H)), shininess) * color.rgb;
+}
+
+// The same for a light without a shadow: the lecture's light.
+void lp_addLight(inout vec3 diffuse, inout vec3 specular, vec3 P, vec3 N, vec3 V, float shininess,
+                 vec4 position, vec4 color, vec4 spotDirection, vec4 attenuation) {
+  lp_addShadowedLight(diffuse, specular, P, N, V, shininess, position, color, spotDirection, attenuation, -1);
 }
 
 // 1 when the light adds anything at P (k > 0, N.L > 0 and a colour that is not black), else 0:

@@ -75,14 +75,23 @@ vec3 lp_pbrAmbient(vec3 ambient, LpPbrSurface s, float NdotV) {
   return ambient * s.occlusion * (s.baseColor * (1.0 - s.metallic) + f0 * ab.x + ab.y);
 }
 
-// Adds one light: radiance (N.L) f, radiance = colour × intensity × falloff × spot factor.
-void lp_addLightPbr(inout vec3 color, vec3 P, vec3 N, vec3 V, LpPbrSurface s, vec4 position, vec4 lightColor,
-                    vec4 spotDirection, vec4 attenuation) {
+// Adds one light: radiance (N.L) f, radiance = colour × intensity × falloff × spot factor
+// (× visibility where `shadowSlot` ≥ 0, in programs with LP_SHADOWS).
+void lp_addShadowedLightPbr(inout vec3 color, vec3 P, vec3 N, vec3 V, LpPbrSurface s, vec4 position, vec4 lightColor,
+                            vec4 spotDirection, vec4 attenuation, int shadowSlot) {
   vec3 L;
   float k = lp_lightFactor(P, position, lightColor, spotDirection, attenuation, L);
   float NdotL = clamp(dot(N, L), 0.0, 1.0);
 #ifdef LP_EARLY_OUT
   if (k * NdotL <= 0.0) return;  // adds exactly 0 (lighting.glsl's lp_addLight says when)
 #endif
+#ifdef LP_SHADOWS
+  if (shadowSlot >= 0) k *= lp_shadowVisibility(shadowSlot, P, L, position.xyz);
+#endif
   color += lightColor.rgb * k * NdotL * lp_pbrBrdf(N, V, L, s);
+}
+
+void lp_addLightPbr(inout vec3 color, vec3 P, vec3 N, vec3 V, LpPbrSurface s, vec4 position, vec4 lightColor,
+                    vec4 spotDirection, vec4 attenuation) {
+  lp_addShadowedLightPbr(color, P, N, V, s, position, lightColor, spotDirection, attenuation, -1);
 }

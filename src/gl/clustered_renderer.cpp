@@ -13,7 +13,7 @@
 namespace lightpack::gl {
 namespace {
 
-// Texture units 0 and 1 hold the scene's texture arrays; the lights take the next four.
+// Texture units 0 and 1 hold the scene's texture arrays; the lights take the next five.
 constexpr int kFirstLightUnit = 2;
 // Fewer lights than this left to cull (not global) in the last frame: no depth pre-pass.
 constexpr int kMinListedLights = 16;
@@ -29,7 +29,10 @@ class ClusteredRenderer final : public RendererBase {
 
   RendererKind kind() const override { return bruteForce_ ? RendererKind::BruteForce : RendererKind::Clustered; }
 
-  void setLights(std::span<const Light> lights) override { lights_.setLights(lights); }
+  void setLights(std::span<const Light> lights) override {
+    lights_.setLights(lights);
+    setShadowLights(lights);
+  }
 
  private:
   ProgramSources sources(Pass pass) const override {
@@ -40,6 +43,8 @@ class ClusteredRenderer final : public RendererBase {
 
   void drawFrame(const FrameView& view, glm::ivec2 viewport, bool counts) override {
     using Clock = std::chrono::steady_clock;
+    if (!counts) drawShadows(view);
+    if (shadows()) lights_.setShadowSlots(shadows()->slotsByLight());
     const auto start = Clock::now();
     // Bounds only shorten the clusters' lists; the pre-pass costs about what 300,000 pairs do
     // (2.3 ms at 1280x720 on llvmpipe), which fewer than 16 listed lights never paid back in the

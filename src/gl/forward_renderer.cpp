@@ -31,6 +31,11 @@ class ForwardRenderer final : public RendererBase {
     }
     LightManager next(capacity_, falloff_);
     for (const Light& light : lights) next.add(light);  // validates, naming the light's index
+    if (std::any_of(lights.begin(), lights.end(), [](const Light& l) { return l.shadow.has_value(); })) {
+      // The shadows' uniforms and each light's slot share the fragment budget with the lights.
+      checkUniformBudget(capacity_, kReservedUniformVectors + shadowUniformVectors() + capacity_);
+    }
+    setShadowLights(lights);
     // Each pass's program has its own manager, so that each gets every change; a fresh manager
     // marks every slot changed, and each Program's cache still uploads only the values that
     // differ from what GL holds.
@@ -46,9 +51,16 @@ class ForwardRenderer final : public RendererBase {
 
   void prepare(GeometryProgram& program, Pass pass) override {
     setLightUniforms(managers_[static_cast<std::size_t>(pass)], program.program);
+    if (shadows() && pass != Pass::Counts) {
+      const std::vector<float>& slots = shadows()->slotsByLight();
+      if (!slots.empty()) program.program.setUniform("lightShadowSlots", std::span<const float>(slots));
+    }
   }
 
-  void drawFrame(const FrameView& view, glm::ivec2 viewport, bool counts) override { drawScene(view, viewport, counts); }
+  void drawFrame(const FrameView& view, glm::ivec2 viewport, bool counts) override {
+    if (!counts) drawShadows(view);
+    drawScene(view, viewport, counts);
+  }
 
   int capacity_;
   std::array<LightManager, kPassCount> managers_;

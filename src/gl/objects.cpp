@@ -79,7 +79,7 @@ void Texture2DArray::bind(int unit) const {
   glBindTexture(GL_TEXTURE_2D_ARRAY, id());
 }
 
-testing::FloatTexture2D::FloatTexture2D(glm::ivec2 size, std::span<const float> rgba) {
+FloatTexture2D::FloatTexture2D(glm::ivec2 size, std::span<const float> rgba) {
   if (rgba.size() != static_cast<std::size_t>(size.x) * size.y * 4) {
     throw Error("FloatTexture2D: data size does not match width x height x 4");
   }
@@ -90,9 +90,60 @@ testing::FloatTexture2D::FloatTexture2D(glm::ivec2 size, std::span<const float> 
   glBindTexture(GL_TEXTURE_2D, 0);
 }
 
-void testing::FloatTexture2D::bind(int unit) const {
+void FloatTexture2D::bind(int unit) const {
   glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
   glBindTexture(GL_TEXTURE_2D, id());
+}
+
+DepthArray::DepthArray(int side, int layers) : side_(side), layers_(layers) {
+  GLint maxSide = 0, maxLayers = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSide);
+  glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &maxLayers);
+  if (side < 1 || side > maxSide || layers < 1 || layers > maxLayers) {
+    throw Error(fmt::format("a depth array of {} layers of {}² texels is more than this GL holds ({} layers of {}²)",
+                            layers, side, maxLayers, maxSide));
+  }
+  glBindTexture(GL_TEXTURE_2D_ARRAY, texture_.id());
+  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_DEPTH_COMPONENT32F, side, side, layers, 0, GL_DEPTH_COMPONENT, GL_FLOAT,
+               nullptr);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
+  glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, texture_.id(), 0, 0);
+  glDrawBuffer(GL_NONE);
+  glReadBuffer(GL_NONE);
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (status != GL_FRAMEBUFFER_COMPLETE) throw Error(fmt::format("a depth array's framebuffer is incomplete (0x{:x})", status));
+}
+
+void DepthArray::drawInto(int layer) const {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
+  glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, texture_.id(), 0, layer);
+  glClearDepth(1.0);
+  glClear(GL_DEPTH_BUFFER_BIT);
+}
+
+void DepthArray::bind(int unit) const {
+  glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
+  glBindTexture(GL_TEXTURE_2D_ARRAY, texture_.id());
+}
+
+std::vector<float> DepthArray::readLayer(int layer) const {
+  GLint previous = 0;
+  glGetIntegerv(GL_READ_FRAMEBUFFER_BINDING, &previous);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
+  glFramebufferTextureLayer(GL_READ_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, texture_.id(), 0, layer);
+  std::vector<float> depth(static_cast<std::size_t>(side_) * static_cast<std::size_t>(side_));
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, side_, side_, GL_DEPTH_COMPONENT, GL_FLOAT, depth.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(previous));
+  return depth;
 }
 
 Framebuffer::Framebuffer(glm::ivec2 size) : size_(size) {

@@ -34,6 +34,7 @@ constexpr TypeFacts kTypes[] = {
     {GL_INT_SAMPLER_2D, "isampler2D", 4, 0}, {GL_UNSIGNED_INT_SAMPLER_2D, "usampler2D", 4, 0},
     {GL_SAMPLER_3D, "sampler3D", 4, 0},  {GL_INT_SAMPLER_3D, "isampler3D", 4, 0},
     {GL_UNSIGNED_INT_SAMPLER_3D, "usampler3D", 4, 0},
+    {GL_SAMPLER_2D_ARRAY_SHADOW, "sampler2DArrayShadow", 4, 0},
 };
 
 const TypeFacts* facts(GLenum type) {
@@ -322,6 +323,9 @@ void Program::setUniform(UniformSlot s, std::span<const glm::vec4> v, int first)
 }
 void Program::setUniform(UniformSlot s, std::span<const float> v, int first) {
   setRaw(s, GL_FLOAT, v.data(), static_cast<int>(v.size()), first);
+}
+void Program::setUniform(UniformSlot s, std::span<const glm::mat4> v, int first) {
+  setRaw(s, GL_FLOAT_MAT4, v.data(), static_cast<int>(v.size()), first);
 }
 
 void Program::upload(const UniformInfo& u, Cached& cached) {

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <functional>
 #include <optional>
@@ -44,7 +45,51 @@ std::vector<std::pair<std::string, std::string>> RendererBase::passDefines(Pass 
   if (pass == Pass::Pbr) defines.emplace_back("LP_SHADING_PBR", "1");
   if (pass == Pass::Counts) defines.emplace_back("LP_COUNT_LIGHTS", "1");
   if (loop_ == LightLoop::EarlyOut) defines.emplace_back("LP_EARLY_OUT", "1");
+  if (shadows_ && pass != Pass::Counts) {
+    for (auto& define : shadowDefines()) defines.push_back(std::move(define));
+  }
   return defines;
+}
+
+void RendererBase::setShadowLights(std::span<const Light> lights) {
+  const bool casting = std::any_of(lights.begin(), lights.end(), [](const Light& l) { return l.shadow.has_value(); });
+  if (casting != shadows_.has_value()) {
+    for (auto& p : programs_) p.reset();
+    if (casting) shadows_.emplace(); else shadows_.reset();
+  }
+  if (shadows_) shadows_->resetLog();
+  shadowLights_.assign(lights.begin(), lights.end());
+  if (!casting) shadowLights_.clear();
+}
+
+void RendererBase::drawShadows(const FrameView& view) {
+  if (!shadows_) {
+    stats_.shadowPassMs = 0;
+    return;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  shadows_->render(shadowLights_, falloff_, view, geometry_);
+  stats_.shadowPassMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::vector<Image> RendererBase::shadowMapLayers() const {
+  std::vector<Image> layers;
+  if (!shadows_) return layers;
+  const int side = shadows_->layerSide();
+  for (int layer = 0; layer < shadows_->plan().layers; ++layer) {
+    const std::vector<float> depth = shadows_->readLayer(layer);
+    Image image{side, side, std::vector<float>(depth.size() * 4)};
+    for (int y = 0; y < side; ++y) {
+      for (int x = 0; x < side; ++x) {
+        const float d = depth[static_cast<std::size_t>(side - 1 - y) * static_cast<std::size_t>(side) + static_cast<std::size_t>(x)];
+        float* pixel = image.pixel(x, y);
+        pixel[0] = pixel[1] = pixel[2] = d;
+        pixel[3] = 1;
+      }
+    }
+    layers.push_back(std::move(image));
+  }
+  return layers;
 }
 
 void RendererBase::drawScene(const FrameView& view, glm::ivec2 viewport, bool counts) {
@@ -59,6 +104,7 @@ void RendererBase::drawScene(const FrameView& view, glm::ivec2 viewport, bool co
       prepared[static_cast<std::size_t>(pass)] = true;
       p.setFrame(view, ambient_);
       prepare(p, pass);
+      if (shadows_ && pass != Pass::Counts) shadows_->bind(p.program, kShadowMapUnit);
     }
     return p;
   }, view.eye);

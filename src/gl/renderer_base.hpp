@@ -5,6 +5,7 @@
 
 #include "lightpack/gl/renderer.hpp"
 #include "scene_geometry.hpp"
+#include "shadow_maps.hpp"
 
 #include <array>
 #include <memory>
@@ -19,6 +20,10 @@ namespace lightpack::gl {
 enum class Pass { BlinnPhong, Pbr, Counts };
 inline constexpr int kPassCount = 3;
 
+/// Texture units: 0 and 1 the scene's texture arrays, 2 … 6 the clustered lights'
+/// (ClusteredLights::kTextureUnits), 7 the shadow maps (GL 3.3 guarantees 16).
+inline constexpr int kShadowMapUnit = 7;
+
 class RendererBase : public Renderer {
  public:
   void setAmbient(glm::vec3 ambient) override { ambient_ = ambient; }
@@ -26,6 +31,8 @@ class RendererBase : public Renderer {
   void draw(const FrameView& view, glm::ivec2 viewport) override { drawFrame(view, viewport, false); }
   void drawLightCounts(const FrameView& view, glm::ivec2 viewport) override { drawFrame(view, viewport, true); }
   const FrameStats& stats() const override { return stats_; }
+  const ShadowPlan* shadowPlan() const override { return shadows_ ? &shadows_->plan() : nullptr; }
+  std::vector<Image> shadowMapLayers() const override;
 
  protected:
   RendererBase(const Scene& scene, const SceneAssets& assets, LightLoop loop)
@@ -41,8 +48,16 @@ class RendererBase : public Renderer {
   void drawScene(const FrameView& view, glm::ivec2 viewport, bool counts);
   /// The program of `pass`, compiled the first time a frame needs it.
   GeometryProgram& program(Pass pass);
-  /// The defines every variant of `pass` gets: the model's, the scene's falloff, the loop's.
+  /// The defines every variant of `pass` gets: the model's, the scene's falloff, the loop's, and
+  /// the shadows' while a light casts one (never the counts view's).
   std::vector<std::pair<std::string, std::string>> passDefines(Pass pass) const;
+  /// Keeps the lights for the shadow maps; when whether any light casts a shadow changes, the
+  /// programs are compiled anew (without LP_SHADOWS a program is the lecture's exactly).
+  void setShadowLights(std::span<const Light> lights);
+  /// Draws this frame's shadow maps (when a light casts a shadow), before anything else.
+  void drawShadows(const FrameView& view);
+  /// The shadow maps while a light casts a shadow, else nullptr.
+  const ShadowMaps* shadows() const { return shadows_ ? &*shadows_ : nullptr; }
 
   SceneGeometry geometry_;
   glm::vec3 ambient_;
@@ -52,6 +67,8 @@ class RendererBase : public Renderer {
 
  private:
   std::array<std::optional<GeometryProgram>, kPassCount> programs_;
+  std::vector<Light> shadowLights_;  // the lights, while one of them casts a shadow
+  std::optional<ShadowMaps> shadows_;
 };
 
 /// The lecture's forward path; `maxLights` 0: max(kDefaultMaxLights, the scene's lights).

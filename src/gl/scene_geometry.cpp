@@ -95,11 +95,13 @@ void setCoverage(GeometryProgram& target, const SceneMaterial& sm) {
   }
 }
 
-glm::vec3 boundsCentre(const MeshData& mesh) {
-  glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-  for (const glm::vec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
-  return mesh.positions.empty() ? glm::vec3(0) : (lo + hi) * 0.5f;
+Bounds boundsOf(const MeshData& mesh) {
+  Bounds bounds;
+  for (const glm::vec3& p : mesh.positions) bounds.add(p);
+  return bounds;
 }
+
+glm::vec3 centreOf(const Bounds& bounds) { return bounds.empty() ? glm::vec3(0) : (bounds.min + bounds.max) * 0.5f; }
 
 // The material's uniforms for its model's program (none for the counts program).
 void setMaterial(GeometryProgram& target, const SceneMaterial& sm, const MaterialLayers& layers) {
@@ -151,7 +153,11 @@ SceneGeometry::SceneGeometry(const Scene& scene, const SceneAssets& assets)
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     gpu.indexCount = static_cast<GLsizei>(mesh.indices.size());
     gpu.closed = mesh.closed;
-    gpu.centre = boundsCentre(mesh);
+    gpu.bounds = boundsOf(mesh);
+  }
+  for (const Draw& d : draws()) {
+    if (d.mesh->bounds.empty()) continue;
+    for (const glm::vec3& corner : d.mesh->bounds.corners()) bounds_.add(glm::vec3(d.world * glm::vec4(corner, 1)));
   }
 }
 
@@ -264,7 +270,7 @@ void SceneGeometry::draw(const std::function<GeometryProgram&(ShadingModel)>& pr
     }
   }
   // Back to front by the distance of each object's centre from the eye (glTF §3.9.5's "over").
-  auto distance = [&](const Draw& d) { return glm::length(glm::vec3(d.world * glm::vec4(d.mesh->centre, 1)) - eye); };
+  auto distance = [&](const Draw& d) { return glm::length(glm::vec3(d.world * glm::vec4(centreOf(d.mesh->bounds), 1)) - eye); };
   std::stable_sort(blended.begin(), blended.end(), [&](const Draw& a, const Draw& b) { return distance(a) > distance(b); });
   glEnable(GL_BLEND);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);

@@ -7,6 +7,7 @@
 #include "lightpack/gl/program.hpp"
 #include "lightpack/scene.hpp"
 #include "lightpack/scene_assets.hpp"
+#include "lightpack/shadows.hpp"
 
 #include <array>
 #include <functional>
@@ -51,6 +52,8 @@ class SceneGeometry {
   /// takes each object's matrix, culled as draw() culls them: a depth-only pre-pass. Returns true
   /// when objects were left out (masked or blended: what they show depends on their alpha).
   bool drawOpaqueDepth(Program& program, UniformSlot world);
+  /// The world-space box around every object (what casts and receives shadows).
+  const Bounds& bounds() const { return bounds_; }
   /// Replaces the materials' factors (textures are kept: they are uploaded once).
   void setMaterials(const std::map<std::string, SceneMaterial>& materials) { materials_ = materials; }
 
@@ -61,7 +64,7 @@ class SceneGeometry {
     Buffer indices;
     GLsizei indexCount = 0;
     bool closed = false;
-    glm::vec3 centre{0};  // of the mesh's bounds, for sorting blended objects
+    Bounds bounds;        // the mesh's own, for the scene's and for sorting blended objects by centre
   };
   struct Draw {
     glm::mat4 world;
@@ -82,6 +85,7 @@ class SceneGeometry {
   std::map<std::string, GpuMesh> meshes_;
   Texture2DArray colorTextures_, dataTextures_;
   std::map<std::array<int, 4>, Sampler> samplers_;  // by (wrapS, wrapT, mag, min)
+  Bounds bounds_;
 };
 
 }  // namespace lightpack::gl

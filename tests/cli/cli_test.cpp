@@ -243,6 +243,26 @@ TEST(Cli, UnwritableOutputIsBadInputAndLeavesNothing) {
   EXPECT_TRUE(fs::is_empty(dir));
 }
 
+// --debug shadow-maps: a row per shadowed light, a cell per layer at its resolution; a scene
+// without a shadowed light is bad input, with nothing written.
+TEST(Cli, RenderWritesTheShadowMapsOrSaysWhyNot) {
+  const fs::path dir = freshDir("shadow-maps");
+  const std::string out = (dir / "maps.png").string();
+  const RunResult run = lightpack({"render", "examples/shadows.json", "--debug", "shadow-maps", "-o", out, "--size", "320x180"});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("shadow maps: 3, 11 layers of 1024²"), std::string::npos) << run.output;
+  const Image maps = readPng8(out);
+  EXPECT_EQ(maps.width, 6 * 1024);   // the point light's six faces
+  EXPECT_EQ(maps.height, 3 * 1024);  // three lights
+  // The spot's row (the most important light at the camera) has one layer: the rest is black.
+  EXPECT_EQ(maps.pixel(2 * 1024, 512)[0], 0.0f);
+  EXPECT_GT(maps.pixel(512, 512)[0], 0.0f);
+  const RunResult none = lightpack({"render", "examples/sun.json", "--debug", "shadow-maps", "-o", (dir / "no.png").string()});
+  EXPECT_EQ(none.exitCode, 1) << none.output;
+  EXPECT_NE(none.output.find("examples/sun.json: no light casts a shadow"), std::string::npos) << none.output;
+  EXPECT_FALSE(fs::exists(dir / "no.png"));
+}
+
 // The legend's layout (docs/command-line.md#light-count-legend): box 8 px in from the bottom-left,
 // 6 px padding, an 18 px title line, 4 px, the 256 x 12 bar, 4 px, an 18 px label line.
 TEST(Cli, LightCountLegendShowsTheHeatMapsRampAndItsCounts) {
@@ -410,7 +430,7 @@ TEST(Cli, InfoReportsTheContext) {
 // ---------------------------------------------------------------------------------------------
 // Golden images (Filament's render-diff rule) and determinism.
 
-constexpr const char* kExamples[] = {"four-lights", "sun", "spotlights", "stage", "materials", "showcase"};
+constexpr const char* kExamples[] = {"four-lights", "sun", "spotlights", "stage", "materials", "showcase", "shadows"};
 
 struct GoldenCase {
   std::string scene;   // from the source root

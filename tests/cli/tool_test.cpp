@@ -12,6 +12,7 @@
 
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -212,6 +213,40 @@ TEST(Tools, ViewerSavesExactlyTheEditAndNothingElse) {
   EXPECT_EQ(readJson(dir / "scene.json"), expected);
   const RunResult check = clitest::lightpack({"validate", "scene.json"}, dir);
   EXPECT_EQ(check.exitCode, 0) << check.output;
+}
+
+// The viewer's shadow toggle is the light's `shadow` (saved as the scene format writes it), and
+// its debug view shows the maps: grey layers where the scene was.
+TEST(Tools, ViewerTogglesShadowsAndShowsTheirMaps) {
+  const fs::path dir = copyFourLights("viewer-shadows");
+  const RunResult toggled = tool({"view", "scene.json", "--frames", "2", "--set", "lights[1].shadow=true", "--save"}, dir);
+  ASSERT_EQ(toggled.exitCode, 0) << toggled.output;
+  EXPECT_EQ(readJson(dir / "scene.json")["lights"][1]["shadow"], true);
+  std::array<Image, 2> shots;
+  for (int maps = 0; maps < 2; ++maps) {
+    const fs::path shot = dir / (maps ? "maps.png" : "scene.png");
+    std::vector<std::string> args = {"view", "scene.json", "--frames", "2", "--screenshot", shot.string()};
+    if (maps) args.push_back("--shadow-maps");
+    const RunResult run = tool(args, dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    shots[static_cast<std::size_t>(maps)] = readPng8(shot);
+  }
+  // The spot's one layer fills the 3D view's top-left 256 pixels: greys (r = g = b) of many
+  // values, where the scene view shows colour.
+  const Json view = viewOf(tool({"view", "scene.json", "--frames", "1", "--print-view"}, dir).output);
+  const int left = view["view"][0].get<int>();
+  std::set<int> greys;
+  int coloured = 0;
+  for (int y = 8; y < 248; y += 4) {
+    for (int x = left + 8; x < left + 248; x += 4) {
+      const float* m = shots[1].pixel(x, y);
+      if (m[0] == m[1] && m[1] == m[2]) greys.insert(static_cast<int>(m[0] * 255));
+      const float* s = shots[0].pixel(x, y);
+      coloured += !(s[0] == s[1] && s[1] == s[2]);
+    }
+  }
+  EXPECT_GT(greys.size(), 20u) << "the shadow-map view shows no depth layer";
+  EXPECT_GT(coloured, 100) << "the scene view there should be the coloured scene";
 }
 
 std::vector<std::string> linesOf(const std::string& text) {

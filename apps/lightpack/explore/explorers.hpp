@@ -43,6 +43,7 @@ struct ViewerOptions {
   bool save = false;             ///< --save: save back to `scene` when the window closes
   int select = -1;               ///< --select N: light N starts selected (its editor open)
   ui::ShowOptions show;
+  bool shadowMaps = false;       ///< --shadow-maps: start with the shadow maps' debug view
 };
 int runViewer(const ViewerOptions& options, const ui::ScriptOptions& script);
 

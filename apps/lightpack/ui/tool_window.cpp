@@ -11,6 +11,7 @@
 #include <imgui.h>
 #include <stb_image_write.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -176,6 +177,21 @@ void SceneView::drawLightCounts(gl::Renderer& renderer, const Camera& camera, gl
   renderer.drawLightCounts(camera, target(rect).size());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   presenter_.drawHeatMap(target_->colorTexture(), rect, maxCount);
+}
+
+void SceneView::drawPicture(const Image& picture, glm::ivec4 rect) {
+  if (picture.width == 0 || picture.height == 0) return;
+  // GL rows go bottom first; the picture's top row first.
+  std::vector<float> rows(picture.rgba.size());
+  const std::size_t rowFloats = static_cast<std::size_t>(picture.width) * 4;
+  for (int y = 0; y < picture.height; ++y) {
+    std::copy_n(picture.pixel(0, picture.height - 1 - y), rowFloats, rows.begin() + static_cast<std::ptrdiff_t>(y * rowFloats));
+  }
+  const gl::FloatTexture2D texture({picture.width, picture.height}, rows);
+  const float scale = std::min(static_cast<float>(rect.z) / static_cast<float>(picture.width),
+                               static_cast<float>(rect.w) / static_cast<float>(picture.height));
+  const glm::ivec2 fitted{static_cast<int>(static_cast<float>(picture.width) * scale), static_cast<int>(static_cast<float>(picture.height) * scale)};
+  presenter_.drawImage(texture.id(), {rect.x, rect.y + rect.w - fitted.y, fitted.x, fitted.y});
 }
 
 void beginSidePanel(const char* title, float width, glm::ivec2 window) {

@@ -84,6 +84,8 @@ class SceneView {
             ToneMapper mapper = ToneMapper::None);
   /// The light-count debug view as a heat map: black 0, red `maxCount` lights or more.
   void drawLightCounts(gl::Renderer& renderer, const Camera& camera, glm::ivec4 rect, float maxCount);
+  /// A picture made on the CPU (linear RGB), fitted into `rect` with its aspect kept.
+  void drawPicture(const Image& picture, glm::ivec4 rect);
 
  private:
   gl::Framebuffer& target(glm::ivec4 rect);

@@ -5,6 +5,7 @@
 #include "view/viewer_state.hpp"
 
 #include "ui/exit_codes.hpp"
+#include "ui/shadow_sheet.hpp"
 
 #include "lightpack/error.hpp"
 #include "lightpack/file_io.hpp"
@@ -123,6 +124,17 @@ bool unsavedChangesDialog(Viewer& v, ui::ToolWindow& window, bool scripted, bool
   return quit;
 }
 
+// The last frame's shadow maps over the 3D view (ui::shadowMapSheet), 256 pixels a layer.
+void drawShadowMaps(Viewer& v, const gl::Renderer& renderer, ui::SceneView& view, glm::ivec4 rect) {
+  const ShadowPlan* plan = renderer.shadowPlan();
+  if (!plan || plan->maps.empty()) {
+    v.shadowSummary = "(no light casts a shadow)";
+    return;
+  }
+  v.shadowSummary = fmt::format("{} maps, {} layers of {}²", plan->maps.size(), plan->layers, plan->layerSize);
+  view.drawPicture(ui::shadowMapSheet(renderer, 256), rect);
+}
+
 // The 3D view right of the panel: the scene (or its heat map) with the shown lights, and gizmos.
 void drawView(Viewer& v, std::unique_ptr<gl::Renderer>& renderer, ui::SceneView& view, glm::ivec4 rect,
               glm::ivec2 window) {
@@ -138,6 +150,7 @@ void drawView(Viewer& v, std::unique_ptr<gl::Renderer>& renderer, ui::SceneView&
   glClear(GL_COLOR_BUFFER_BIT);
   if (v.heatMap) view.drawLightCounts(*renderer, camera, rect, 16);
   else view.draw(*renderer, camera, rect, v.scene.exposure, v.scene.toneMap);
+  if (v.shadowMaps) drawShadowMaps(v, *renderer, view, rect);
   drawGizmos(v, camera, rect, window);
 }
 
@@ -161,6 +174,7 @@ void applySets(Viewer& v, const ui::ScriptOptions& script) {
 Viewer loadViewer(const ViewerOptions& options, const ui::ScriptOptions& script) {
   Viewer v;
   v.options = options;
+  v.shadowMaps = options.shadowMaps;
   LoadedScene loaded = ui::loadToShow(options.scene, options.show);
   v.saved = std::move(loaded.scene);
   v.savedText = readText(options.scene);

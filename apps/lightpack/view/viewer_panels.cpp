@@ -20,6 +20,23 @@ namespace {
 
 const char* kTypes[] = {"directional", "point", "spot"};
 
+// The light's shadow: on or off, and its settings while on (docs/shadows.md#settings).
+bool editShadow(Light& light) {
+  bool changed = false;
+  bool shadowed = light.shadow.has_value();
+  if (ImGui::Checkbox("shadow", &shadowed)) {
+    light.shadow = shadowed ? std::optional(ShadowSettings{}) : std::nullopt;
+    changed = true;
+  }
+  if (!light.shadow) return changed;
+  ShadowSettings& s = *light.shadow;
+  changed |= ImGui::SliderInt("map texels", &s.resolution, kMinShadowResolution, 4096, "%d",
+                              ImGuiSliderFlags_Logarithmic | ImGuiSliderFlags_AlwaysClamp);
+  changed |= ImGui::SliderFloat("normal offset", &s.normalOffset, 0.0f, 8.0f, "%.2f texels", ImGuiSliderFlags_AlwaysClamp);
+  changed |= ImGui::SliderFloat("bias", &s.bias, 0.0f, 8.0f, "%.2f texels", ImGuiSliderFlags_AlwaysClamp);
+  return changed;
+}
+
 // Edits `light` with widgets; returns true when a widget changed it.
 bool editLight(Light& light, LightFalloff falloff) {
   bool changed = false;
@@ -47,6 +64,7 @@ bool editLight(Light& light, LightFalloff falloff) {
       changed |= ImGui::DragFloat("##range", &*light.range, 0.05f, 0.01f, 10000.0f);
     }
   }
+  changed |= editShadow(light);
   if (light.type == LightType::Spot) {
     changed |= ImGui::DragFloat("outerAngle", &light.outerAngle, 0.1f, 0.1f, 90.0f, "%.3g deg");
     bool fade = light.innerAngle.has_value();
@@ -107,6 +125,11 @@ void lightPanel(Viewer& v) {
   ImGui::Checkbox("solo selected", &v.solo);
   ImGui::SameLine();
   ImGui::Checkbox("light-count heat map", &v.heatMap);
+  ImGui::Checkbox("shadow maps", &v.shadowMaps);
+  if (v.shadowMaps && !v.shadowSummary.empty()) {
+    ImGui::SameLine();
+    ImGui::TextUnformatted(v.shadowSummary.c_str());
+  }
   ImGui::Separator();
   for (std::size_t i = 0; i < v.scene.lights.size(); ++i) {
     const Light& l = v.scene.lights[i];

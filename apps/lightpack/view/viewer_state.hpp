@@ -36,6 +36,8 @@ struct Viewer {
   std::string material;    // the material being edited ("": none)
   bool solo = false;
   bool heatMap = false;
+  bool shadowMaps = false;    // the debug view of the shadow maps instead of the scene
+  std::string shadowSummary;  // what that view shows ("3 maps, 11 layers")
   bool materialsChanged = false;
   std::string saveAsPath;
   std::string status;

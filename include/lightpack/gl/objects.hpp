@@ -145,6 +145,19 @@ class Texture2DArray {
   int layers_ = 0;
 };
 
+/// A 2D RGBA32F texture of float data, nearest filtering: pictures made on the CPU (debug
+/// views), and positions and normals for shaders under test. `rgba` is width × height × 4
+/// floats, row 0 at the bottom (GL order).
+class FloatTexture2D {
+ public:
+  FloatTexture2D(glm::ivec2 size, std::span<const float> rgba);
+  GLuint id() const { return name_.id(); }
+  void bind(int unit) const;
+
+ private:
+  detail::Name<detail::TextureTraits> name_;
+};
+
 /// A sampler object (GL 3.3 core): wrap modes and filters that override a texture's own while
 /// bound to a unit, so that one texture array serves materials sampled differently.
 class Sampler {
@@ -177,6 +190,29 @@ class TextureBuffer {
   GLenum format_ = GL_RGBA32F;
   Buffer buffer_;
   detail::Name<detail::TextureTraits> texture_;
+};
+
+/// A 2D array of 32-bit float depth layers that shaders read as a sampler2DArrayShadow (hardware
+/// comparison, bilinear: each lookup is a 2×2 percentage-closer filter), with a framebuffer that
+/// draws into one layer at a time: shadow maps (docs/shadows.md).
+class DepthArray {
+ public:
+  explicit DepthArray(NoCreateT) : texture_(NoCreate), fbo_(NoCreate) {}
+  /// Throws lightpack::Error when this GL cannot hold `layers` layers of `side`² texels.
+  DepthArray(int side, int layers);
+  /// Binds layer `layer`'s framebuffer (depth only) and clears it to 1.
+  void drawInto(int layer) const;
+  void bind(int unit) const;
+  /// One layer's depths, row 0 at the bottom (GL order): side² floats in [0, 1].
+  std::vector<float> readLayer(int layer) const;
+  int side() const { return side_; }
+  int layers() const { return layers_; }
+
+ private:
+  detail::Name<detail::TextureTraits> texture_;
+  detail::Name<detail::FramebufferTraits> fbo_;
+  int side_ = 0;
+  int layers_ = 0;
 };
 
 /// An offscreen target: an RGBA32F colour texture (linear values, no clamping; sample it to show

@@ -131,6 +131,7 @@ class Program {
   /// Elements [first, first + values.size()) of an array uniform.
   void setUniform(UniformSlot slot, std::span<const glm::vec4> values, int first = 0);
   void setUniform(UniformSlot slot, std::span<const float> values, int first = 0);
+  void setUniform(UniformSlot slot, std::span<const glm::mat4> values, int first = 0);
 
   /// The by-name convenience: setUniform(slot(name), ...).
   template <class... Args>

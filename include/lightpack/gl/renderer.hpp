@@ -12,6 +12,7 @@
 #include "lightpack/image_io.hpp"
 #include "lightpack/scene.hpp"
 #include "lightpack/scene_assets.hpp"
+#include "lightpack/shadows.hpp"
 
 #include <glm/vec2.hpp>
 
@@ -37,6 +38,7 @@ const char* toString(RendererKind kind);
 struct FrameStats {
   double assignMs = 0;          ///< CPU light assignment and upload (clustered)
   double depthPassMs = 0;       ///< the depth pre-pass and its readback (clustered with depth bounds)
+  double shadowPassMs = 0;      ///< planning and drawing the shadow maps (CPU time of their draw calls)
   std::size_t indexCount = 0;   ///< light index list entries (clustered)
   bool fellBack = false;        ///< the index list overflowed: every fragment looped over every light
 };
@@ -73,6 +75,11 @@ class Renderer {
   Image renderHeatMap(const Camera& camera, glm::ivec2 size, float maxCount = 0, float* largest = nullptr);
 
   virtual const FrameStats& stats() const = 0;
+  /// The last frame's shadow maps (docs/shadows.md); nullptr while no light casts a shadow.
+  virtual const ShadowPlan* shadowPlan() const = 0;
+  /// The last frame's shadow map layers as images (side² pixels, grey = depth, 1 white = far),
+  /// in the plan's layer order; empty while no light casts a shadow. Waits for the GPU.
+  virtual std::vector<Image> shadowMapLayers() const = 0;
 
  protected:
   Renderer() = default;

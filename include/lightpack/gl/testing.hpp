@@ -21,16 +21,7 @@ long uploadCalls(const Program& program);
 /// kMaxTileSide or the GL's limit), so that tiling is tested at small sizes.
 void setMaxTileSide(int side);
 
-/// A 2D RGBA32F texture of float data, nearest filtering: feeds positions and normals to a
-/// shader under test. `rgba` is width × height × 4 floats, row 0 at the bottom (GL order).
-class FloatTexture2D {
- public:
-  FloatTexture2D(glm::ivec2 size, std::span<const float> rgba);
-  GLuint id() const { return name_.id(); }
-  void bind(int unit) const;
-
- private:
-  detail::Name<detail::TextureTraits> name_;
-};
+/// Tests feed positions and normals to shaders under test through gl::FloatTexture2D.
+using FloatTexture2D = gl::FloatTexture2D;
 
 }  // namespace lightpack::gl::testing

@@ -1,0 +1,100 @@
+// Shadow maps on the GPU (docs/shadows.md): one depth array for the frame, a depth pass per layer.
+#include "shadow_maps.hpp"
+
+#include "lightpack/log.hpp"
+
+#include <epoxy/gl.h>
+#include <fmt/format.h>
+
+#include <array>
+
+namespace lightpack::gl {
+
+std::vector<std::pair<std::string, std::string>> shadowDefines() {
+  return {{"LP_SHADOWS", "1"},
+          {"LP_SHADOW_SLOTS", std::to_string(kShadowSlots)},
+          {"LP_CASCADE_SLOT", std::to_string(kCascadeSlot)},
+          {"LP_SHADOW_CASCADES", std::to_string(kShadowCascades)},
+          {"LP_CUBE_BORDER", std::to_string(kCubeBorderTexels)}};
+}
+
+int shadowUniformVectors() {
+  const int matrices = 4 * (kCascadeSlot + kShadowCascades);
+  return matrices + 2 * kShadowSlots + 3;  // + mapping and offsets per slot, the cascades' two, the view row
+}
+
+ShadowMaps::ShadowMaps()
+    : depthProgram_(ProgramSources{"forward.vert", "depth.frag", {}, nullptr, false}),
+      depthWorld_(depthProgram_.slot("worldMatrix")),
+      depthViewProj_(depthProgram_.slot("viewProjMatrix")) {}
+
+void ShadowMaps::logRefused(std::span<const Light> lights) {
+  for (int index : plan_.refused) {
+    if (!logged_.insert(index).second) continue;
+    logWarning(fmt::format("shadows: light {} ({}) gets no shadow map: a frame has at most {} shadowed spot and "
+                           "point lights and 1 directional light, the most important at the camera "
+                           "(docs/shadows.md#the-budget)",
+                           index, toString(lights[static_cast<std::size_t>(index)].type), kMaxShadowedLights));
+  }
+}
+
+void ShadowMaps::render(std::span<const Light> lights, LightFalloff falloff, const FrameView& view,
+                        SceneGeometry& geometry) {
+  plan_ = planShadows(lights, falloff, view, geometry.bounds());
+  logRefused(lights);
+  slotsByLight_.assign(lights.size(), -1.0f);
+  for (const ShadowMap& map : plan_.maps) slotsByLight_[static_cast<std::size_t>(map.light)] = static_cast<float>(map.slot);
+  viewDepthRow_ = -glm::vec4(view.view[0][2], view.view[1][2], view.view[2][2], view.view[3][2]);
+  if (plan_.maps.empty()) return;
+  GLint framebuffer = 0;  // before the array is made: making one binds its framebuffer
+  std::array<GLint, 4> viewport{};
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);
+  glGetIntegerv(GL_VIEWPORT, viewport.data());
+  if (!maps_ || maps_->side() < plan_.layerSize || maps_->layers() < plan_.layers) {
+    // Grows only: a frame that needs fewer layers, or smaller ones, reuses the array.
+    const int side = maps_ ? std::max(maps_->side(), plan_.layerSize) : plan_.layerSize;
+    const int layers = maps_ ? std::max(maps_->layers(), plan_.layers) : plan_.layers;
+    maps_.emplace(side, layers);
+  }
+  for (const ShadowMap& map : plan_.maps) {
+    glViewport(0, 0, map.resolution, map.resolution);
+    for (std::size_t layer = 0; layer < map.viewProjections.size(); ++layer) {
+      maps_->drawInto(map.firstLayer + static_cast<int>(layer));
+      depthProgram_.setUniform(depthViewProj_, map.viewProjections[layer]);
+      geometry.drawOpaqueDepth(depthProgram_, depthWorld_);
+    }
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(framebuffer));
+  glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+}
+
+void ShadowMaps::bind(Program& program, int unit) const {
+  std::array<glm::mat4, kCascadeSlot + kShadowCascades> matrices{};
+  std::array<glm::vec4, kShadowSlots> mapping{}, offsets{};
+  glm::vec4 cascadeEnds{0}, cascadeTexels{0};
+  const float side = static_cast<float>(maps_ ? maps_->side() : 1);
+  for (const ShadowMap& map : plan_.maps) {
+    const auto slot = static_cast<std::size_t>(map.slot);
+    mapping[slot] = {static_cast<float>(map.kind), static_cast<float>(map.firstLayer),
+                     static_cast<float>(map.resolution) / side, map.texelPerDepth};
+    offsets[slot] = {map.settings.normalOffset, map.settings.bias, map.near, map.far};
+    if (map.kind == ShadowKind::Cascades) {
+      std::copy(map.viewProjections.begin(), map.viewProjections.end(), matrices.begin() + kCascadeSlot);
+      cascadeEnds = map.cascadeEnds;
+      cascadeTexels = map.cascadeTexels;
+    } else if (map.kind == ShadowKind::Perspective) {
+      matrices[slot] = map.viewProjections.front();
+    }
+  }
+  program.setUniform("lp_shadowMatrices", std::span<const glm::mat4>(matrices));
+  program.setUniform("lp_shadowMapping", std::span<const glm::vec4>(mapping));
+  program.setUniform("lp_shadowOffsets", std::span<const glm::vec4>(offsets));
+  program.setUniform("lp_cascadeEnds", cascadeEnds);
+  program.setUniform("lp_cascadeTexels", cascadeTexels);
+  program.setUniform("lp_viewDepthRow", viewDepthRow_);
+  program.setUniform("lp_shadowMaps", unit);
+  if (maps_) maps_->bind(unit);
+  glActiveTexture(GL_TEXTURE0);
+}
+
+}  // namespace lightpack::gl

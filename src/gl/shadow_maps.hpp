@@ -1,0 +1,58 @@
+// The shadow maps of a frame on the GPU (docs/shadows.md), private to lightpack::gl: plans them
+// (lightpack::planShadows), draws their depth passes from a scene's opaque objects, and hands
+// shaders/lightpack/shadows.glsl its uniforms.
+#pragma once
+
+#include "lightpack/gl/objects.hpp"
+#include "lightpack/gl/program.hpp"
+#include "lightpack/shadows.hpp"
+#include "scene_geometry.hpp"
+
+#include <optional>
+#include <set>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace lightpack::gl {
+
+/// The `#define`s of a program that reads shadows: LP_SHADOWS and the slot counts.
+std::vector<std::pair<std::string, std::string>> shadowDefines();
+
+/// Vec4 uniforms shadows.glsl takes in a fragment stage (the forward budget counts them).
+int shadowUniformVectors();
+
+class ShadowMaps {
+ public:
+  ShadowMaps();
+
+  /// Plans this frame's maps for `lights` seen through `view`, and draws each layer's depth pass
+  /// of `geometry`'s opaque objects. Keeps the bound framebuffer and the viewport as they were.
+  /// Logs, once for each light, a light that asked for a shadow over the budget.
+  void render(std::span<const Light> lights, LightFalloff falloff, const FrameView& view, SceneGeometry& geometry);
+  /// Binds the maps to texture unit `unit` and sets shadows.glsl's uniforms on `program`
+  /// (deferred), with the camera of the last render().
+  void bind(Program& program, int unit) const;
+  /// The last render()'s slot of each light (by index; -1: no map), as shaders read it.
+  const std::vector<float>& slotsByLight() const { return slotsByLight_; }
+  const ShadowPlan& plan() const { return plan_; }
+  /// Every layer's depths (side² floats, bottom row first), for debug views.
+  std::vector<float> readLayer(int layer) const { return maps_->readLayer(layer); }
+  int layerSide() const { return maps_ ? maps_->side() : 0; }
+  /// Forgets which lights were logged (the lights were replaced).
+  void resetLog() { logged_.clear(); }
+
+ private:
+  void logRefused(std::span<const Light> lights);
+
+  ShadowPlan plan_;
+  std::vector<float> slotsByLight_;
+  glm::vec4 viewDepthRow_{0};
+  std::optional<DepthArray> maps_;
+  Program depthProgram_;
+  UniformSlot depthWorld_, depthViewProj_;
+  std::set<int> logged_;
+};
+
+}  // namespace lightpack::gl
