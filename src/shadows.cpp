@@ -167,13 +167,13 @@ ShadowPlan planShadows(std::span<const Light> lights, LightFalloff falloff, cons
     map.light = index;
     map.settings = *light.shadow;
     map.resolution = light.shadow->resolution;
+    map.slot = static_cast<int>(plan.maps.size());
     if (directional) {
       cascaded = true;
       map.kind = ShadowKind::Cascades;
-      map.slot = kCascadeSlot;
       planCascades(light, view, scene, map);
     } else {
-      map.slot = positional++;
+      ++positional;
       const bool wide = light.type == LightType::Point || light.outerAngle > kMaxPerspectiveSpotAngle;
       map.kind = wide ? ShadowKind::Cube : ShadowKind::Perspective;
       if (wide) planCube(light, falloff, scene, map); else planSpot(light, falloff, scene, map);

@@ -39,6 +39,7 @@ struct BenchArgs {
   std::string shading = "blinn-phong";
   std::string falloff = "lecture";
   std::string loop = "early-out";
+  std::string shadows = "0";
   GridOptions grid() const {
     return {shading == "pbr" ? ShadingModel::Pbr : ShadingModel::BlinnPhong,
             falloff == "gltf" ? LightFalloff::Gltf : LightFalloff::Lecture};
@@ -61,12 +62,29 @@ double median(std::vector<double> v) {
 
 // One renderer at one light count: the timed frames and the light-count pairs after them.
 struct RunResult {
-  double msMedian = 0, msMin = 0, assignMedian = 0, depthPassMedian = 0, evaluated = 0, affecting = 0;
+  double msMedian = 0, msMin = 0, assignMedian = 0, depthPassMedian = 0, shadowPassMedian = 0, evaluated = 0, affecting = 0;
 };
 
-RunResult runOne(gl::RendererKind kind, gl::LightLoop loop, int lights, glm::ivec2 size, const BenchArgs& args,
-                 const SceneAssets& assets) {
-  const Scene original = makeGridScene(lights, args.grid());
+// The grid scene with its first `shadowed` lights turned into shadowed spot lights: 3 units above
+// their place, pointing down, a 45° cone reaching the ground as far as the light did (docs/shadows.md).
+Scene gridWithShadows(int lights, int shadowed, const BenchArgs& args) {
+  Scene scene = makeGridScene(lights, args.grid());
+  for (int i = 0; i < std::min(shadowed, lights); ++i) {
+    Light& l = scene.lights[static_cast<std::size_t>(i)];
+    Light spot = Light::spot(l.position + glm::vec3(0, 3, 0), {0, -1, 0}).withOuterAngle(45).withInnerAngle(35);
+    spot.color = l.color;
+    spot.intensity = l.intensity;
+    spot.attenuation = l.attenuation;
+    spot.range = l.range ? std::optional(*l.range + 3) : std::nullopt;
+    spot.shadow = ShadowSettings{};
+    l = spot;
+  }
+  return scene;
+}
+
+RunResult runOne(gl::RendererKind kind, gl::LightLoop loop, int lights, int shadowed, glm::ivec2 size,
+                 const BenchArgs& args, const SceneAssets& assets) {
+  const Scene original = gridWithShadows(lights, shadowed, args);
   Scene scene = original;
   gl::RendererOptions options;
   options.clusters.tileSize = args.tileSize;
@@ -74,10 +92,11 @@ RunResult runOne(gl::RendererKind kind, gl::LightLoop loop, int lights, glm::ive
   options.clusters.boundedSlices = args.boundedSlices;
   options.clusters.depthBounds = !args.noDepthBounds;
   options.loop = loop;
+  options.finishShadowPasses = shadowed > 0;  // shadow ms: until the GPU has drawn the maps
   const auto renderer = gl::makeRenderer(kind, scene, assets, options);
   gl::Framebuffer target(size);
   target.bind();
-  std::vector<double> frameMs, assignMs, depthPassMs;
+  std::vector<double> frameMs, assignMs, depthPassMs, shadowPassMs;
   for (int frame = 0; frame < args.warmup + args.frames; ++frame) {
     animateGridLights(scene, original, frame);
     const auto start = std::chrono::steady_clock::now();
@@ -89,6 +108,7 @@ RunResult runOne(gl::RendererKind kind, gl::LightLoop loop, int lights, glm::ive
       frameMs.push_back(ms);
       assignMs.push_back(renderer->stats().assignMs);
       depthPassMs.push_back(renderer->stats().depthPassMs);
+      shadowPassMs.push_back(renderer->stats().shadowPassMs);
     }
   }
   RunResult r;
@@ -98,26 +118,28 @@ RunResult runOne(gl::RendererKind kind, gl::LightLoop loop, int lights, glm::ive
   r.msMin = *std::min_element(frameMs.begin(), frameMs.end());
   r.assignMedian = median(assignMs);
   r.depthPassMedian = median(depthPassMs);
+  r.shadowPassMedian = median(shadowPassMs);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   return r;
 }
 
 const char* loopName(gl::LightLoop loop) { return loop == gl::LightLoop::EarlyOut ? "early-out" : "branchless"; }
 
-void printRun(const char* renderer, gl::LightLoop loop, int lights, glm::ivec2 size, const BenchArgs& args,
+void printRun(const char* renderer, gl::LightLoop loop, int lights, int shadowed, glm::ivec2 size, const BenchArgs& args,
               const RunResult& r) {
   if (args.json) {
     std::printf("{\"renderer\": \"%s\", \"lights\": %d, \"shading\": \"%s\", \"falloff\": \"%s\", \"width\": %d, "
                 "\"height\": %d, \"frames\": %d, \"ms_median\": %.3f, \"ms_min\": %.3f, \"assign_ms_median\": %.3f, "
                 "\"depth_pass_ms_median\": %.3f, \"pairs_evaluated\": %.0f, \"pairs_affecting\": %.0f, \"ns_per_pair\": %.3f, "
-                "\"loop\": \"%s\"}\n", renderer,
+                "\"loop\": \"%s\", \"shadows\": %d, \"shadow_pass_ms_median\": %.3f}\n", renderer,
                 lights, args.shading.c_str(), args.falloff.c_str(), size.x, size.y, args.frames, r.msMedian, r.msMin,
                 r.assignMedian, r.depthPassMedian, r.evaluated, r.affecting, r.evaluated > 0 ? r.msMedian * 1e6 / r.evaluated : 0.0,
-                loopName(loop));
+                loopName(loop), shadowed, r.shadowPassMedian);
   } else {
-    std::printf("| %s | %s | %d | %.1f | %.1f | %.2f | %.2f | %.0f | %.0f | %.2f | %.2f |\n", renderer, loopName(loop),
-                lights, r.msMedian, r.msMin, r.assignMedian, r.depthPassMedian, r.evaluated, r.affecting,
-                r.affecting > 0 ? r.evaluated / r.affecting : 0.0, r.evaluated > 0 ? r.msMedian * 1e6 / r.evaluated : 0.0);
+    std::printf("| %s | %s | %d | %.1f | %.1f | %.2f | %.2f | %.0f | %.0f | %.2f | %.2f | %d | %.2f |\n", renderer,
+                loopName(loop), lights, r.msMedian, r.msMin, r.assignMedian, r.depthPassMedian, r.evaluated, r.affecting,
+                r.affecting > 0 ? r.evaluated / r.affecting : 0.0, r.evaluated > 0 ? r.msMedian * 1e6 / r.evaluated : 0.0,
+                shadowed, r.shadowPassMedian);
   }
   std::fflush(stdout);
 }
@@ -156,7 +178,23 @@ std::vector<gl::LightLoop> parseLoops(const std::string& list) {
   return loops;
 }
 
-// This run's results by (renderer, lights), first loop only: what the goals compare.
+// --shadows "0,1,4,16": shadowed spot lights per run, each within the frame's budget.
+std::vector<int> parseShadowCounts(const std::string& list) {
+  std::vector<int> counts;
+  for (const std::string& item : split(list)) {
+    char* end = nullptr;
+    const long n = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || n < 0 || n > kMaxShadowedLights) {
+      throw UsageError(fmt::format("--shadows \"{}\" must be a count from 0 to {} (a frame's budget of shadowed spot lights)",
+                                   item, kMaxShadowedLights));
+    }
+    counts.push_back(static_cast<int>(n));
+  }
+  if (counts.empty()) throw UsageError("--shadows needs at least one count");
+  return counts;
+}
+
+// This run's results by (renderer, lights), first loop and shadow count only: what the goals compare.
 using Results = std::map<std::pair<std::string, int>, RunResult>;
 
 // "1.23 (goal ≤ 1.50): holds" — one goal's line.
@@ -211,6 +249,7 @@ int runBench(const BenchArgs& args) {
   const std::vector<int> counts = parseCounts(args.lights);
   const std::vector<gl::RendererKind> kinds = parseRenderers(args.renderers);
   const std::vector<gl::LightLoop> loops = parseLoops(args.loop);
+  const std::vector<int> shadowCounts = parseShadowCounts(args.shadows);
   const std::map<int, double> filament = parseFilament(args.filament);
   const auto context = gl::createHeadlessContext();
   GLint budget = 0;
@@ -220,7 +259,8 @@ int runBench(const BenchArgs& args) {
                 context->info().renderer.c_str(), size.x, size.y, args.shading.c_str(), args.falloff.c_str(), args.frames,
                 args.warmup);
     std::printf("| renderer | loop | lights | ms median | ms min | assign ms | pre-pass ms | pairs evaluated | "
-                "pairs affecting | evaluated / affecting | ns / pair |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+                "pairs affecting | evaluated / affecting | ns / pair | shadows | shadow ms |\n"
+                "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   }
   const SceneAssets assets = builtinAssets(makeGridScene(1, args.grid()));
   Results results;
@@ -230,11 +270,14 @@ int runBench(const BenchArgs& args) {
         if (!args.json) std::printf("| forward | — | %d | — | — | — | — | — | — | does not fit %d uniform vec4 | — |\n", n, budget);
         continue;
       }
-      // Loops alternate within a renderer and count, so their ratio comes from neighbouring frames.
-      for (const gl::LightLoop loop : loops) {
-        const RunResult r = runOne(kind, loop, n, size, args, assets);
-        printRun(gl::toString(kind), loop, n, size, args, r);
-        results.try_emplace({gl::toString(kind), n}, r);
+      // Loops (and shadow counts) alternate within a renderer and light count, so that their
+      // ratios come from neighbouring frames.
+      for (const int shadowed : shadowCounts) {
+        for (const gl::LightLoop loop : loops) {
+          const RunResult r = runOne(kind, loop, n, shadowed, size, args, assets);
+          printRun(gl::toString(kind), loop, n, shadowed, size, args, r);
+          results.try_emplace({gl::toString(kind), n}, r);
+        }
       }
     }
   }
@@ -268,6 +311,9 @@ std::function<int()> addBench(CLI::App& app) {
       ->check(CLI::IsMember({"blinn-phong", "pbr"}))->capture_default_str();
   command->add_option("--falloff", args->falloff, "The lights' falloff: lecture or gltf")
       ->check(CLI::IsMember({"lecture", "gltf"}))->capture_default_str();
+  command->add_option("--shadows", args->shadows,
+                      "Comma-separated counts of shadowed lights: the grid's first N lights become shadowed spot "
+                      "lights (at most 16)")->capture_default_str();
   command->add_option("--loop", args->loop, "The per-light loop: branchless (the lecture's), early-out, or both (comma-separated)")
       ->capture_default_str();
   return [args]() { return runBench(*args); };

@@ -31,9 +31,8 @@ inline constexpr int kMaxShadowedLights = 16;
 /// … plus one directional light's cascades.
 inline constexpr int kShadowCascades = 4;
 inline constexpr int kCubeFaces = 6;
-/// Shader slots: spot and point lights take 0 … kMaxShadowedLights − 1, the cascades the last.
+/// Shader slots: a frame's maps take slots 0, 1, … in the plan's order (most important first).
 inline constexpr int kShadowSlots = kMaxShadowedLights + 1;
-inline constexpr int kCascadeSlot = kMaxShadowedLights;
 /// Spots wider than this (half-angle, degrees) are mapped as point lights: six faces.
 inline constexpr float kMaxPerspectiveSpotAngle = 60;
 /// Texels each cube face draws beyond its 90° on every side, so that the filter's taps at a
@@ -64,7 +63,7 @@ enum class ShadowKind {
 struct ShadowMap {
   int light = -1;           ///< index of the light in the list planned for
   ShadowKind kind = ShadowKind::Perspective;
-  int slot = 0;             ///< the shader's slot
+  int slot = 0;             ///< the shader's slot: its place in the plan
   int firstLayer = 0;       ///< in the frame's depth array
   int resolution = 1024;    ///< texels on a side of each layer's square (from the layer's corner)
   ShadowSettings settings;
@@ -80,7 +79,8 @@ struct ShadowMap {
   glm::vec4 cascadeTexels{0};
 };
 
-/// What one frame draws: the maps, the depth array's size, and who asked and got nothing.
+/// What one frame draws: the maps (most important first), the depth array's size, and who asked
+/// and got nothing.
 struct ShadowPlan {
   std::vector<ShadowMap> maps;
   int layers = 0;           ///< layers the depth array needs

@@ -48,38 +48,28 @@ int lp_clusterLight(int first, int j) {
 #endif
 }
 
-// The shadow slot of global light g (its buffer index is entry g of the list): -1 without LP_SHADOWS.
-int lp_globalShadowSlot(int g) {
-#if defined(LP_SHADOWS) && !defined(LP_BRUTE_FORCE)
-  return lp_bufferShadowSlot(int(texelFetch(lp_clusterLights, g).r));
-#else
-  return -1;
-#endif
-}
-
 // Blinn-Phong diffuse and specular from every light that reaches P: the lecture's loop, over the
 // global lights and this fragment's cluster.
 void lp_accumulateClusteredLights(vec3 P, vec3 N, vec3 V, float shininess, out vec3 diffuse, out vec3 specular) {
   ivec2 range = lp_clusterRange(P);  // looked up before the loops, as the renderer always did
   diffuse = vec3(0.0);
   specular = vec3(0.0);
-  lp_beginShadows(P, N);
 #ifndef LP_BRUTE_FORCE
-  for (int g = 0; g < lp_globalLightCount; ++g) lp_addTexelLight(diffuse, specular, P, N, V, shininess, lp_globalLightTexels, g, lp_globalShadowSlot(g));
+  for (int g = 0; g < lp_globalLightCount; ++g) lp_addTexelLight(diffuse, specular, P, N, V, shininess, lp_globalLightTexels, g);
 #endif
   for (int j = 0; j < range.y; ++j) lp_addBufferLight(diffuse, specular, P, N, V, shininess, lp_clusterLight(range.x, j));
+  lp_addShadowedLights(diffuse, specular, P, N, V, shininess);  // nothing without LP_SHADOWS
 }
 
 // The PBR form: sum of radiance (N.L) f over the same lights.
 vec3 lp_accumulateClusteredLightsPbr(vec3 P, vec3 N, vec3 V, LpPbrSurface s) {
   ivec2 range = lp_clusterRange(P);
   vec3 color = vec3(0.0);
-  lp_beginShadows(P, N);
 #ifndef LP_BRUTE_FORCE
-  for (int g = 0; g < lp_globalLightCount; ++g) lp_addTexelLightPbr(color, P, N, V, s, lp_globalLightTexels, g, lp_globalShadowSlot(g));
+  for (int g = 0; g < lp_globalLightCount; ++g) lp_addTexelLightPbr(color, P, N, V, s, lp_globalLightTexels, g);
 #endif
   for (int j = 0; j < range.y; ++j) lp_addBufferLightPbr(color, P, N, V, s, lp_clusterLight(range.x, j));
-  return color;
+  return color + lp_shadowedLightsPbr(P, N, V, s);
 }
 
 // The light-count view: x = lights evaluated at P, y = lights that add something there.

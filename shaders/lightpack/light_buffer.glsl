@@ -4,33 +4,21 @@
 // Light i is the i-th light the program gave (gl::ClusteredLights' slot i), whatever the view.
 #include "lightpack/lighting.glsl"
 #include "lightpack/pbr.glsl"
+#include "lightpack/shadowed_lights.glsl"
 
 uniform samplerBuffer lp_lightTexels;
-#ifdef LP_SHADOWS
-uniform samplerBuffer lp_shadowSlots;  // R32F, one texel a light of lp_lightTexels: its shadow slot, -1: none
-#endif
-
-// The shadow slot (shadows.glsl) of light i of lp_lightTexels: -1 (none) without LP_SHADOWS.
-int lp_bufferShadowSlot(int i) {
-#ifdef LP_SHADOWS
-  return int(texelFetch(lp_shadowSlots, i).r);
-#else
-  return -1;
-#endif
-}
 
 // Light i of `texels` (any buffer of this layout: the lights, or clustered_lights.glsl's copy of
-// the global ones) added to the sums, shadowed from slot `shadowSlot` (-1: not).
+// the global ones) added to the sums.
 void lp_addTexelLight(inout vec3 diffuse, inout vec3 specular, vec3 P, vec3 N, vec3 V, float shininess,
-                      samplerBuffer texels, int i, int shadowSlot) {
-  lp_addShadowedLight(diffuse, specular, P, N, V, shininess, texelFetch(texels, 4 * i), texelFetch(texels, 4 * i + 1),
-                      texelFetch(texels, 4 * i + 2), texelFetch(texels, 4 * i + 3), shadowSlot);
+                      samplerBuffer texels, int i) {
+  lp_addLight(diffuse, specular, P, N, V, shininess, texelFetch(texels, 4 * i), texelFetch(texels, 4 * i + 1),
+              texelFetch(texels, 4 * i + 2), texelFetch(texels, 4 * i + 3));
 }
 
-void lp_addTexelLightPbr(inout vec3 color, vec3 P, vec3 N, vec3 V, LpPbrSurface s, samplerBuffer texels, int i,
-                         int shadowSlot) {
-  lp_addShadowedLightPbr(color, P, N, V, s, texelFetch(texels, 4 * i), texelFetch(texels, 4 * i + 1),
-                         texelFetch(texels, 4 * i + 2), texelFetch(texels, 4 * i + 3), shadowSlot);
+void lp_addTexelLightPbr(inout vec3 color, vec3 P, vec3 N, vec3 V, LpPbrSurface s, samplerBuffer texels, int i) {
+  lp_addLightPbr(color, P, N, V, s, texelFetch(texels, 4 * i), texelFetch(texels, 4 * i + 1),
+                 texelFetch(texels, 4 * i + 2), texelFetch(texels, 4 * i + 3));
 }
 
 // For the light-count debug view: 1 when light i of `texels` adds anything at P.
@@ -39,11 +27,11 @@ float lp_texelLightAffects(vec3 P, vec3 N, samplerBuffer texels, int i) {
                          texelFetch(texels, 4 * i + 2), texelFetch(texels, 4 * i + 3));
 }
 
-// The same for light i of lp_lightTexels, with its shadow.
+// The same for light i of lp_lightTexels.
 void lp_addBufferLight(inout vec3 diffuse, inout vec3 specular, vec3 P, vec3 N, vec3 V, float shininess, int i) {
-  lp_addTexelLight(diffuse, specular, P, N, V, shininess, lp_lightTexels, i, lp_bufferShadowSlot(i));
+  lp_addTexelLight(diffuse, specular, P, N, V, shininess, lp_lightTexels, i);
 }
 
 void lp_addBufferLightPbr(inout vec3 color, vec3 P, vec3 N, vec3 V, LpPbrSurface s, int i) {
-  lp_addTexelLightPbr(color, P, N, V, s, lp_lightTexels, i, lp_bufferShadowSlot(i));
+  lp_addTexelLightPbr(color, P, N, V, s, lp_lightTexels, i);
 }

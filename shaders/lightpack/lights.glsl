@@ -9,31 +9,20 @@ uniform vec4 lightColors[MAX_LIGHTS];         // rgb = colour * intensity, w = c
 uniform vec4 spotlightDirections[MAX_LIGHTS]; // xyz = unit spot axis, w = cos(outerAngle)
 uniform vec4 lightAttenuations[MAX_LIGHTS];   // xyz = A0, A1, A2, w = fr (0 = no range)
 uniform int lightCount;                       // lights in use, <= MAX_LIGHTS
-#ifdef LP_SHADOWS
-uniform float lightShadowSlots[MAX_LIGHTS];   // each light's shadow slot (shadows.glsl), -1: none
-#endif
 
 #include "lightpack/lighting.glsl"
 #include "lightpack/pbr.glsl"
-
-// Light i's shadow slot: -1 (none) in a program without LP_SHADOWS.
-int lp_lightShadowSlot(int i) {
-#ifdef LP_SHADOWS
-  return int(lightShadowSlots[i]);
-#else
-  return -1;
-#endif
-}
+#include "lightpack/shadowed_lights.glsl"
 
 // The lecture's loop over every light, one formula for all types.
 void lp_accumulateLights(vec3 P, vec3 N, vec3 V, float shininess, out vec3 diffuse, out vec3 specular) {
   diffuse = vec3(0.0);
   specular = vec3(0.0);
-  lp_beginShadows(P, N);
   for (int i = 0; i < lightCount; ++i) {
-    lp_addShadowedLight(diffuse, specular, P, N, V, shininess, lightPositions[i], lightColors[i],
-                        spotlightDirections[i], lightAttenuations[i], lp_lightShadowSlot(i));
+    lp_addLight(diffuse, specular, P, N, V, shininess,
+                lightPositions[i], lightColors[i], spotlightDirections[i], lightAttenuations[i]);
   }
+  lp_addShadowedLights(diffuse, specular, P, N, V, shininess);  // nothing without LP_SHADOWS
 }
 
 // The output for one fragment (docs/lighting-model.md): base = baseColor * texel, then lp_combine.
@@ -48,12 +37,10 @@ vec3 lp_shade(vec3 P, vec3 normal, vec3 eye, vec3 base, vec3 specularColor, floa
 // The same loop for the PBR model: sum of radiance (N.L) f over every light.
 vec3 lp_accumulateLightsPbr(vec3 P, vec3 N, vec3 V, LpPbrSurface s) {
   vec3 color = vec3(0.0);
-  lp_beginShadows(P, N);
   for (int i = 0; i < lightCount; ++i) {
-    lp_addShadowedLightPbr(color, P, N, V, s, lightPositions[i], lightColors[i], spotlightDirections[i],
-                           lightAttenuations[i], lp_lightShadowSlot(i));
+    lp_addLightPbr(color, P, N, V, s, lightPositions[i], lightColors[i], spotlightDirections[i], lightAttenuations[i]);
   }
-  return color;
+  return color + lp_shadowedLightsPbr(P, N, V, s);
 }
 
 // One PBR fragment: emissive + the constant environment + every light.

@@ -1,13 +1,13 @@
 // Shadow maps (docs/shadows.md): a light's radiance × visibility, visibility in [0, 1], for
-// programs built with LP_SHADOWS (the counts come from C++: LP_SHADOW_SLOTS, LP_CASCADE_SLOT,
-// LP_SHADOW_CASCADES, LP_CUBE_BORDER). Without LP_SHADOWS this file declares nothing, and
+// programs built with LP_SHADOWS (the counts come from C++: LP_SHADOW_SLOTS, LP_SHADOW_CASCADES,
+// LP_CUBE_BORDER). shadowed_lights.glsl loops over the shadowed lights with these. Without LP_SHADOWS this file declares nothing, and
 // lighting.glsl's loops are the lecture's exactly. The maps are read as lightpack::ShadowPlan
 // (include/lightpack/shadows.hpp) describes them; gl's ShadowMaps sets these uniforms.
 #ifdef LP_SHADOWS
 
 uniform sampler2DArrayShadow lp_shadowMaps;  // every map of the frame, one layer per face or cascade
-// World → clip: slot s's map at [s] (spot lights), the cascades' from [LP_CASCADE_SLOT].
-uniform mat4 lp_shadowMatrices[LP_CASCADE_SLOT + LP_SHADOW_CASCADES];
+// World → clip: slot s's map at [s] (spot lights), the cascades' from [LP_SHADOW_SLOTS].
+uniform mat4 lp_shadowMatrices[LP_SHADOW_SLOTS + LP_SHADOW_CASCADES];
 // x = kind (ShadowKind: 0 perspective, 1 cube, 2 cascades), y = first layer,
 // z = the map's side / the layer's side (its square starts at the layer's corner),
 // w = world size of a texel per unit of depth along the map's axis (perspective and cube).
@@ -83,7 +83,7 @@ float lp_cascadeVisibility(vec4 mapping, vec4 offsets, vec3 P, vec3 N, vec3 L) {
   int c = int(dot(step(lp_cascadeEnds, vec4(depth)), vec4(1.0)));  // cascades that end before P
   if (c >= LP_SHADOW_CASCADES) return 1.0;                          // beyond the last: unshadowed
   vec3 Q = P + lp_shadowOffset(N, L, lp_cascadeTexels[c], offsets);
-  vec3 w = (lp_shadowMatrices[LP_CASCADE_SLOT + c] * vec4(Q, 1.0)).xyz * 0.5 + 0.5;
+  vec3 w = (lp_shadowMatrices[LP_SHADOW_SLOTS + c] * vec4(Q, 1.0)).xyz * 0.5 + 0.5;
   return lp_shadowPcf(mapping.y + float(c), w.xy * mapping.z, w.z, mapping.z);
 }
 

@@ -211,17 +211,6 @@ void ClusteredLights::prepareFrame(const glm::mat4& view, const glm::mat4& proje
   prepareFrame(FrameView{view, projection, glm::vec3(glm::inverse(view)[3])}, viewport);
 }
 
-void ClusteredLights::setShadowSlots(std::span<const float> slotByLight) {
-  if (!shadowSlots_.empty() && std::equal(slotByLight.begin(), slotByLight.end(), shadowSlots_.begin(), shadowSlots_.end())) {
-    return;
-  }
-  shadowSlots_.assign(slotByLight.begin(), slotByLight.end());
-  // Every light slot gets a texel (past its end texelFetch would read 0: slot 0).
-  std::vector<float> texels(std::max({shadowSlots_.size(), slots_.size(), std::size_t{1}}), -1.0f);
-  std::copy(shadowSlots_.begin(), shadowSlots_.end(), texels.begin());
-  shadowSlotTexels_.upload(std::as_bytes(std::span(texels)));
-}
-
 void ClusteredLights::bind(Program& program, int firstTextureUnit) const {
   program.setUniform("lp_lightTexels", firstTextureUnit);
   lightTexels_.bind(firstTextureUnit);
@@ -239,10 +228,6 @@ void ClusteredLights::bind(Program& program, int firstTextureUnit) const {
     clusterRanges_.bind(firstTextureUnit + 1);
     clusterLights_.bind(firstTextureUnit + 2);
     globalTexels_.bind(firstTextureUnit + 3);
-  }
-  if (program.uniform("lp_shadowSlots")) {
-    program.setUniform("lp_shadowSlots", firstTextureUnit + 4);
-    shadowSlotTexels_.bind(firstTextureUnit + 4);
   }
   glActiveTexture(GL_TEXTURE0);
 }

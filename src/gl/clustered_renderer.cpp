@@ -13,7 +13,7 @@
 namespace lightpack::gl {
 namespace {
 
-// Texture units 0 and 1 hold the scene's texture arrays; the lights take the next five.
+// Texture units 0 and 1 hold the scene's texture arrays; the lights take the next four.
 constexpr int kFirstLightUnit = 2;
 // Fewer lights than this left to cull (not global) in the last frame: no depth pre-pass.
 constexpr int kMinListedLights = 16;
@@ -21,18 +21,15 @@ constexpr int kMinListedLights = 16;
 class ClusteredRenderer final : public RendererBase {
  public:
   ClusteredRenderer(const Scene& scene, const SceneAssets& assets, bool bruteForce, const RendererOptions& options)
-      : RendererBase(scene, assets, options.loop), bruteForce_(bruteForce),
+      : RendererBase(scene, assets, options), bruteForce_(bruteForce),
         depthBounds_(!bruteForce && options.clusters.depthBounds), tileSize_(options.clusters.tileSize),
         lights_({scene.lightFalloff, options.clusters, bruteForce}) {
-    setLights(scene.lights);
+    ClusteredRenderer::setLights(scene.lights);
   }
 
   RendererKind kind() const override { return bruteForce_ ? RendererKind::BruteForce : RendererKind::Clustered; }
 
-  void setLights(std::span<const Light> lights) override {
-    lights_.setLights(lights);
-    setShadowLights(lights);
-  }
+  void setShadedLights(std::span<const Light> lights) override { lights_.setLights(lights); }
 
  private:
   ProgramSources sources(Pass pass) const override {
@@ -44,7 +41,6 @@ class ClusteredRenderer final : public RendererBase {
   void drawFrame(const FrameView& view, glm::ivec2 viewport, bool counts) override {
     using Clock = std::chrono::steady_clock;
     if (!counts) drawShadows(view);
-    if (shadows()) lights_.setShadowSlots(shadows()->slotsByLight());
     const auto start = Clock::now();
     // Bounds only shorten the clusters' lists; the pre-pass costs about what 300,000 pairs do
     // (2.3 ms at 1280x720 on llvmpipe), which fewer than 16 listed lights never paid back in the

@@ -13,17 +13,17 @@ namespace {
 
 class ForwardRenderer final : public RendererBase {
  public:
-  ForwardRenderer(const Scene& scene, const SceneAssets& assets, int maxLights, LightLoop loop)
-      : RendererBase(scene, assets, loop),
+  ForwardRenderer(const Scene& scene, const SceneAssets& assets, int maxLights, const RendererOptions& options)
+      : RendererBase(scene, assets, options),
         capacity_(maxLights),
         managers_{LightManager(maxLights), LightManager(maxLights), LightManager(maxLights)} {
     checkUniformBudget(capacity_);
-    setLights(scene.lights);
+    ForwardRenderer::setLights(scene.lights);
   }
 
   RendererKind kind() const override { return RendererKind::Forward; }
 
-  void setLights(std::span<const Light> lights) override {
+  void setShadedLights(std::span<const Light> lights) override {
     if (static_cast<int>(lights.size()) > capacity_) {
       throw Error(fmt::format("{} lights, but the forward renderer holds at most {} (MAX_LIGHTS, the lecture's "
                               "uniform arrays); the clustered renderer takes thousands",
@@ -32,10 +32,9 @@ class ForwardRenderer final : public RendererBase {
     LightManager next(capacity_, falloff_);
     for (const Light& light : lights) next.add(light);  // validates, naming the light's index
     if (std::any_of(lights.begin(), lights.end(), [](const Light& l) { return l.shadow.has_value(); })) {
-      // The shadows' uniforms and each light's slot share the fragment budget with the lights.
-      checkUniformBudget(capacity_, kReservedUniformVectors + shadowUniformVectors() + capacity_);
+      // The shadowed lights' uniforms share the fragment budget with the lecture's arrays.
+      checkUniformBudget(capacity_, kReservedUniformVectors + shadowUniformVectors());
     }
-    setShadowLights(lights);
     // Each pass's program has its own manager, so that each gets every change; a fresh manager
     // marks every slot changed, and each Program's cache still uploads only the values that
     // differ from what GL holds.
@@ -51,10 +50,6 @@ class ForwardRenderer final : public RendererBase {
 
   void prepare(GeometryProgram& program, Pass pass) override {
     setLightUniforms(managers_[static_cast<std::size_t>(pass)], program.program);
-    if (shadows() && pass != Pass::Counts) {
-      const std::vector<float>& slots = shadows()->slotsByLight();
-      if (!slots.empty()) program.program.setUniform("lightShadowSlots", std::span<const float>(slots));
-    }
   }
 
   void drawFrame(const FrameView& view, glm::ivec2 viewport, bool counts) override {
@@ -70,7 +65,7 @@ class ForwardRenderer final : public RendererBase {
 
 std::unique_ptr<Renderer> makeForwardRenderer(const Scene& scene, const SceneAssets& assets, const RendererOptions& options) {
   const int maxLights = options.maxLights > 0 ? options.maxLights : std::max(kDefaultMaxLights, static_cast<int>(scene.lights.size()));
-  return std::make_unique<ForwardRenderer>(scene, assets, maxLights, options.loop);
+  return std::make_unique<ForwardRenderer>(scene, assets, maxLights, options);
 }
 
 }  // namespace lightpack::gl

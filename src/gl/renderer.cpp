@@ -51,6 +51,12 @@ std::vector<std::pair<std::string, std::string>> RendererBase::passDefines(Pass 
   return defines;
 }
 
+void RendererBase::setLights(std::span<const Light> lights) {
+  setShadedLights(lights);
+  blackedOut_.clear();
+  setShadowLights(lights);
+}
+
 void RendererBase::setShadowLights(std::span<const Light> lights) {
   const bool casting = std::any_of(lights.begin(), lights.end(), [](const Light& l) { return l.shadow.has_value(); });
   if (casting != shadows_.has_value()) {
@@ -63,12 +69,24 @@ void RendererBase::setShadowLights(std::span<const Light> lights) {
 }
 
 void RendererBase::drawShadows(const FrameView& view) {
-  if (!shadows_) {
-    stats_.shadowPassMs = 0;
-    return;
-  }
+  stats_.shadowPassMs = 0;
+  if (!shadows_) return;
   const auto start = std::chrono::steady_clock::now();
   shadows_->render(shadowLights_, falloff_, view, geometry_);
+  std::vector<int> mapped;
+  for (const ShadowMap& map : shadows_->plan().maps) mapped.push_back(map.light);
+  std::sort(mapped.begin(), mapped.end());
+  if (mapped != blackedOut_) {
+    std::vector<Light> shaded = shadowLights_;
+    for (int index : mapped) {
+      Light& light = shaded[static_cast<std::size_t>(index)];
+      light.color = glm::vec3(0);  // shadowed_lights.glsl draws it
+      light.shadow.reset();
+    }
+    setShadedLights(shaded);
+    blackedOut_ = std::move(mapped);
+  }
+  if (finishShadowPasses_) glFinish();
   stats_.shadowPassMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
@@ -92,6 +110,15 @@ std::vector<Image> RendererBase::shadowMapLayers() const {
   return layers;
 }
 
+void RendererBase::drawLightCounts(const FrameView& view, glm::ivec2 viewport) {
+  if (!blackedOut_.empty()) {
+    // The light-count view has no shadow loop: it counts every light on the layout's path.
+    setShadedLights(shadowLights_);
+    blackedOut_.clear();
+  }
+  drawFrame(view, viewport, true);
+}
+
 void RendererBase::drawScene(const FrameView& view, glm::ivec2 viewport, bool counts) {
   glViewport(0, 0, viewport.x, viewport.y);
   glClearColor(0, 0, 0, 1);
@@ -104,7 +131,7 @@ void RendererBase::drawScene(const FrameView& view, glm::ivec2 viewport, bool co
       prepared[static_cast<std::size_t>(pass)] = true;
       p.setFrame(view, ambient_);
       prepare(p, pass);
-      if (shadows_ && pass != Pass::Counts) shadows_->bind(p.program, kShadowMapUnit);
+      if (shadows_ && pass != Pass::Counts) shadows_->bind(p.program, kShadowMapUnit, shadowLights_, falloff_);
     }
     return p;
   }, view.eye);

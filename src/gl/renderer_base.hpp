@@ -20,24 +20,31 @@ namespace lightpack::gl {
 enum class Pass { BlinnPhong, Pbr, Counts };
 inline constexpr int kPassCount = 3;
 
-/// Texture units: 0 and 1 the scene's texture arrays, 2 … 6 the clustered lights'
+/// Texture units: 0 and 1 the scene's texture arrays, 2 … 5 the clustered lights'
 /// (ClusteredLights::kTextureUnits), 7 the shadow maps (GL 3.3 guarantees 16).
 inline constexpr int kShadowMapUnit = 7;
 
 class RendererBase : public Renderer {
  public:
+  /// The renderer's own setShadedLights(), then the shadows' copy (see setShadowLights).
+  void setLights(std::span<const Light> lights) final;
   void setAmbient(glm::vec3 ambient) override { ambient_ = ambient; }
   void setMaterials(const std::map<std::string, SceneMaterial>& materials) override { geometry_.setMaterials(materials); }
   void draw(const FrameView& view, glm::ivec2 viewport) override { drawFrame(view, viewport, false); }
-  void drawLightCounts(const FrameView& view, glm::ivec2 viewport) override { drawFrame(view, viewport, true); }
+  void drawLightCounts(const FrameView& view, glm::ivec2 viewport) override;
   const FrameStats& stats() const override { return stats_; }
   const ShadowPlan* shadowPlan() const override { return shadows_ ? &shadows_->plan() : nullptr; }
   std::vector<Image> shadowMapLayers() const override;
 
  protected:
-  RendererBase(const Scene& scene, const SceneAssets& assets, LightLoop loop)
-      : geometry_(scene, assets), ambient_(scene.ambient), falloff_(scene.lightFalloff), loop_(loop) {}
+  RendererBase(const Scene& scene, const SceneAssets& assets, const RendererOptions& options)
+      : geometry_(scene, assets), ambient_(scene.ambient), falloff_(scene.lightFalloff), loop_(options.loop),
+        finishShadowPasses_(options.finishShadowPasses) {}
   virtual void drawFrame(const FrameView& view, glm::ivec2 viewport, bool counts) = 0;
+  /// Replaces the lights the renderer's own layout shades (validated; throws lightpack::Error
+  /// naming the light or the limit). While a light has a shadow map it is black here: the
+  /// shadowed lights have a loop of their own (shaders/lightpack/shadowed_lights.glsl).
+  virtual void setShadedLights(std::span<const Light> lights) = 0;
   /// The sources of `pass`'s program: the renderer's fragment stage and defines.
   virtual ProgramSources sources(Pass pass) const = 0;
   /// Sets the renderer's own uniforms (lights, cluster tables) on `program` for this frame.
@@ -51,10 +58,8 @@ class RendererBase : public Renderer {
   /// The defines every variant of `pass` gets: the model's, the scene's falloff, the loop's, and
   /// the shadows' while a light casts one (never the counts view's).
   std::vector<std::pair<std::string, std::string>> passDefines(Pass pass) const;
-  /// Keeps the lights for the shadow maps; when whether any light casts a shadow changes, the
-  /// programs are compiled anew (without LP_SHADOWS a program is the lecture's exactly).
-  void setShadowLights(std::span<const Light> lights);
-  /// Draws this frame's shadow maps (when a light casts a shadow), before anything else.
+  /// Draws this frame's shadow maps (when a light casts a shadow), before anything else; the
+  /// lights that got one go black in the layout's lights (setShadedLights) while they have one.
   void drawShadows(const FrameView& view);
   /// The shadow maps while a light casts a shadow, else nullptr.
   const ShadowMaps* shadows() const { return shadows_ ? &*shadows_ : nullptr; }
@@ -63,11 +68,17 @@ class RendererBase : public Renderer {
   glm::vec3 ambient_;
   LightFalloff falloff_;
   LightLoop loop_;
+  bool finishShadowPasses_;
   FrameStats stats_;
 
  private:
   std::array<std::optional<GeometryProgram>, kPassCount> programs_;
+  // Keeps the lights for the shadow maps; when whether any light casts a shadow changes, the
+  // programs are compiled anew (without LP_SHADOWS a program is the lecture's exactly).
+  void setShadowLights(std::span<const Light> lights);
+
   std::vector<Light> shadowLights_;  // the lights, while one of them casts a shadow
+  std::vector<int> blackedOut_;      // the lights black in the layout's copy: last frame's mapped ones
   std::optional<ShadowMaps> shadows_;
 };
 

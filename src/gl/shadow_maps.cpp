@@ -2,6 +2,7 @@
 #include "shadow_maps.hpp"
 
 #include "lightpack/log.hpp"
+#include "lightpack/packing.hpp"
 
 #include <epoxy/gl.h>
 #include <fmt/format.h>
@@ -13,14 +14,14 @@ namespace lightpack::gl {
 std::vector<std::pair<std::string, std::string>> shadowDefines() {
   return {{"LP_SHADOWS", "1"},
           {"LP_SHADOW_SLOTS", std::to_string(kShadowSlots)},
-          {"LP_CASCADE_SLOT", std::to_string(kCascadeSlot)},
           {"LP_SHADOW_CASCADES", std::to_string(kShadowCascades)},
           {"LP_CUBE_BORDER", std::to_string(kCubeBorderTexels)}};
 }
 
 int shadowUniformVectors() {
-  const int matrices = 4 * (kCascadeSlot + kShadowCascades);
-  return matrices + 2 * kShadowSlots + 3;  // + mapping and offsets per slot, the cascades' two, the view row
+  const int matrices = 4 * (kShadowSlots + kShadowCascades);
+  // + per slot its light (4), mapping and offsets; the cascades' two, the view row, the count.
+  return matrices + 6 * kShadowSlots + 4;
 }
 
 ShadowMaps::ShadowMaps()
@@ -42,8 +43,6 @@ void ShadowMaps::render(std::span<const Light> lights, LightFalloff falloff, con
                         SceneGeometry& geometry) {
   plan_ = planShadows(lights, falloff, view, geometry.bounds());
   logRefused(lights);
-  slotsByLight_.assign(lights.size(), -1.0f);
-  for (const ShadowMap& map : plan_.maps) slotsByLight_[static_cast<std::size_t>(map.light)] = static_cast<float>(map.slot);
   viewDepthRow_ = -glm::vec4(view.view[0][2], view.view[1][2], view.view[2][2], view.view[3][2]);
   if (plan_.maps.empty()) return;
   GLint framebuffer = 0;  // before the array is made: making one binds its framebuffer
@@ -68,24 +67,30 @@ void ShadowMaps::render(std::span<const Light> lights, LightFalloff falloff, con
   glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
 }
 
-void ShadowMaps::bind(Program& program, int unit) const {
-  std::array<glm::mat4, kCascadeSlot + kShadowCascades> matrices{};
+void ShadowMaps::bind(Program& program, int unit, std::span<const Light> lights, LightFalloff falloff) const {
+  std::array<glm::mat4, kShadowSlots + kShadowCascades> matrices{};
   std::array<glm::vec4, kShadowSlots> mapping{}, offsets{};
+  std::array<glm::vec4, 4 * kShadowSlots> packedLights{};
   glm::vec4 cascadeEnds{0}, cascadeTexels{0};
   const float side = static_cast<float>(maps_ ? maps_->side() : 1);
   for (const ShadowMap& map : plan_.maps) {
     const auto slot = static_cast<std::size_t>(map.slot);
+    const PackedLight light = pack(lights[static_cast<std::size_t>(map.light)], map.slot, falloff);
+    packedLights[4 * slot] = light.position, packedLights[4 * slot + 1] = light.color;
+    packedLights[4 * slot + 2] = light.spotDirection, packedLights[4 * slot + 3] = light.attenuation;
     mapping[slot] = {static_cast<float>(map.kind), static_cast<float>(map.firstLayer),
                      static_cast<float>(map.resolution) / side, map.texelPerDepth};
     offsets[slot] = {map.settings.normalOffset, map.settings.bias, map.near, map.far};
     if (map.kind == ShadowKind::Cascades) {
-      std::copy(map.viewProjections.begin(), map.viewProjections.end(), matrices.begin() + kCascadeSlot);
+      std::copy(map.viewProjections.begin(), map.viewProjections.end(), matrices.begin() + kShadowSlots);
       cascadeEnds = map.cascadeEnds;
       cascadeTexels = map.cascadeTexels;
     } else if (map.kind == ShadowKind::Perspective) {
       matrices[slot] = map.viewProjections.front();
     }
   }
+  program.setUniform("lp_shadowCount", static_cast<int>(plan_.maps.size()));
+  program.setUniform("lp_shadowLights", std::span<const glm::vec4>(packedLights));
   program.setUniform("lp_shadowMatrices", std::span<const glm::mat4>(matrices));
   program.setUniform("lp_shadowMapping", std::span<const glm::vec4>(mapping));
   program.setUniform("lp_shadowOffsets", std::span<const glm::vec4>(offsets));

@@ -20,7 +20,8 @@ namespace lightpack::gl {
 /// The `#define`s of a program that reads shadows: LP_SHADOWS and the slot counts.
 std::vector<std::pair<std::string, std::string>> shadowDefines();
 
-/// Vec4 uniforms shadows.glsl takes in a fragment stage (the forward budget counts them).
+/// Vec4 uniforms shadows.glsl and shadowed_lights.glsl take in a fragment stage (the forward
+/// budget counts them).
 int shadowUniformVectors();
 
 class ShadowMaps {
@@ -31,11 +32,10 @@ class ShadowMaps {
   /// of `geometry`'s opaque objects. Keeps the bound framebuffer and the viewport as they were.
   /// Logs, once for each light, a light that asked for a shadow over the budget.
   void render(std::span<const Light> lights, LightFalloff falloff, const FrameView& view, SceneGeometry& geometry);
-  /// Binds the maps to texture unit `unit` and sets shadows.glsl's uniforms on `program`
-  /// (deferred), with the camera of the last render().
-  void bind(Program& program, int unit) const;
-  /// The last render()'s slot of each light (by index; -1: no map), as shaders read it.
-  const std::vector<float>& slotsByLight() const { return slotsByLight_; }
+  /// Binds the maps to texture unit `unit` and sets the uniforms of shadows.glsl and
+  /// shadowed_lights.glsl on `program` (deferred): the last render()'s maps, with their lights
+  /// (the same `lights`, packed under `falloff`).
+  void bind(Program& program, int unit, std::span<const Light> lights, LightFalloff falloff) const;
   const ShadowPlan& plan() const { return plan_; }
   /// Every layer's depths (side² floats, bottom row first), for debug views.
   std::vector<float> readLayer(int layer) const { return maps_->readLayer(layer); }
@@ -47,7 +47,6 @@ class ShadowMaps {
   void logRefused(std::span<const Light> lights);
 
   ShadowPlan plan_;
-  std::vector<float> slotsByLight_;
   glm::vec4 viewDepthRow_{0};
   std::optional<DepthArray> maps_;
   Program depthProgram_;

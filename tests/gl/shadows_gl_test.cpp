@@ -360,7 +360,7 @@ TEST_F(ShadowsGL, ACubesShadowTouchesItsBaseWithinOneTexel) {
   }
 }
 
-TEST_F(ShadowsGL, UnshadowedPixelsKeepTheShadowlessImageExactly) {
+TEST_F(ShadowsGL, UnshadowedPixelsKeepTheShadowlessImage) {
   const SceneAssets assets = builtinMeshes();
   Scene scene = loadScene(std::string(LIGHTPACK_SOURCE_DIR) + "/examples/shadows.json");
   Scene without = scene;
@@ -384,14 +384,16 @@ TEST_F(ShadowsGL, UnshadowedPixelsKeepTheShadowlessImageExactly) {
         ++compared;
         for (int ch = 0; ch < 3; ++ch) {
           const float x0 = a.rgba[pixel * 4 + ch], x1 = b.rgba[pixel * 4 + ch];
-          differing += x0 != x1;
-          worst = std::max(worst, std::abs(x0 - x1) / std::max(std::abs(x1), 1e-30f));
+          const float relative = std::abs(x0 - x1) / std::max(std::abs(x1), 1e-30f);
+          differing += relative > 1e-5f;  // the shadowed lights are summed last: rounding differs
+          worst = std::max(worst, relative);
         }
       }
     }
     EXPECT_GT(compared, kSize.x * kSize.y / 8) << gl::toString(kind);
-    // Bit for bit but for a trace of acne where a cube face's texels are stretched the most (one
-    // pixel here, 0.4 % darker): at most 1 in 1000 values may differ, by at most 1 %.
+    // Equal (to the rounding of a sum in another order) but for a trace of acne where a cube
+    // face's texels are stretched the most (one pixel here, 0.4 % darker): at most 3 in 1000
+    // values may differ, by at most 1 %.
     EXPECT_LE(differing, compared * 3 / 1000) << gl::toString(kind) << ": of " << compared << " unshadowed pixels";
     EXPECT_LE(worst, 0.01f) << gl::toString(kind);
   }

@@ -85,7 +85,7 @@ TEST(ShadowPlan, TheBudgetTakesTheMostImportantLights) {
   const ShadowMap& sun = plan.maps.back();
   EXPECT_EQ(sun.light, 21);
   EXPECT_EQ(sun.kind, ShadowKind::Cascades);
-  EXPECT_EQ(sun.slot, kCascadeSlot);
+  EXPECT_EQ(sun.slot, kMaxShadowedLights);  // the 17th map: slots follow the plan
   EXPECT_EQ(sun.firstLayer, kMaxShadowedLights);
   EXPECT_EQ(plan.refused, (std::vector<int>{0, 1, 2, 3, 20}));
   EXPECT_EQ(plan.layers, kShadowCascades + kMaxShadowedLights);

@@ -45,9 +45,8 @@ struct ClusteredLightsOptions {
 class ClusteredLights {
  public:
   /// Texture units bind() uses, from its first: the light texels, cluster ranges, light lists,
-  /// this frame's global lights (a copy, so that no fragment fetches an index for them), and
-  /// (programs built with LP_SHADOWS) each light's shadow slot.
-  static constexpr int kTextureUnits = 5;
+  /// and this frame's global lights (a copy, so that no fragment fetches an index for them).
+  static constexpr int kTextureUnits = 4;
 
   /// Needs a current context (it reads GL_MAX_TEXTURE_BUFFER_SIZE, which bounds the light count).
   explicit ClusteredLights(const ClusteredLightsOptions& options = {});
@@ -80,11 +79,7 @@ class ClusteredLights {
   glm::ivec2 tilesFor(glm::ivec2 viewport) const { return tileCountFor(viewport, options_.clusters.tileSize); }
   void prepareFrame(const glm::mat4& view, const glm::mat4& projection, glm::ivec2 viewport);
 
-  /// Each light slot's shadow slot (shaders/lightpack/shadows.glsl; -1: none), for programs
-  /// built with LP_SHADOWS; slots past the end have none. Uploaded when it changes.
-  void setShadowSlots(std::span<const float> slotByLight);
-
-  /// Binds the buffer textures to units firstTextureUnit … +3 and sets the lp_ uniforms
+  /// Binds the four buffer textures to units firstTextureUnit … +3 and sets the lp_ uniforms
   /// of clustered_lights.glsl on `program` (deferred: program.updateUniforms() uploads them).
   void bind(Program& program, int firstTextureUnit) const;
 
@@ -136,8 +131,6 @@ class ClusteredLights {
   TextureBuffer clusterRanges_{GL_RG32UI};
   TextureBuffer clusterLights_{GL_R32UI};
   TextureBuffer globalTexels_{GL_RGBA32F};
-  std::vector<float> shadowSlots_;
-  TextureBuffer shadowSlotTexels_{GL_R32F};
 };
 
 /// Each tile's (nearest, farthest) view-space depth in the bound framebuffer's depth buffer, as

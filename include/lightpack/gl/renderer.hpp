@@ -38,7 +38,8 @@ const char* toString(RendererKind kind);
 struct FrameStats {
   double assignMs = 0;          ///< CPU light assignment and upload (clustered)
   double depthPassMs = 0;       ///< the depth pre-pass and its readback (clustered with depth bounds)
-  double shadowPassMs = 0;      ///< planning and drawing the shadow maps (CPU time of their draw calls)
+  double shadowPassMs = 0;      ///< planning and issuing the shadow maps' passes; with
+                                ///< RendererOptions::finishShadowPasses, until the GPU has drawn them
   std::size_t indexCount = 0;   ///< light index list entries (clustered)
   bool fellBack = false;        ///< the index list overflowed: every fragment looped over every light
 };
@@ -99,6 +100,9 @@ struct RendererOptions {
   int maxLights = 0;        ///< forward: MAX_LIGHTS; 0 = max(kDefaultMaxLights, the scene's lights)
   ClusterConfig clusters;   ///< clustered
   LightLoop loop = LightLoop::EarlyOut;
+  /// Waits (glFinish) after the shadow maps' passes, so that FrameStats::shadowPassMs is the time
+  /// they take to draw (benchmarks; it costs the overlap of those passes with the rest).
+  bool finishShadowPasses = false;
 };
 
 /// Makes a renderer for `scene` (needs a current context for its whole life).
