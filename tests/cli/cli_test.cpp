@@ -158,6 +158,7 @@ TEST(Cli, UsageErrorsExitTwo) {
       {{"render", "examples/sun.json", "-o", out, "--size", "big"}, "must look like 1280x720"},
       {{"bench", "--size", "5000x100"}, "bench draws one framebuffer, at most 4096 on a side"},
       {{"bench", "--loop", "sideways"}, "--loop \"sideways\" must be branchless or early-out"},
+      {{"bench", "--shadows", "17"}, "--shadows \"17\" must be a count from 0 to 16"},
       {{"bench", "--compare", "--filament", "256"}, "--filament \"256\" must look like 256=99.9 (lights=ms)"},
       {{"render", "examples/sun.json", "-o", out, "--legend"}, "--legend goes with --debug light-count and a .png"},
       {{"render", "examples/sun.json", "-o", (dir / "out.pfm").string(), "--debug", "light-count", "--legend"},
@@ -199,6 +200,23 @@ TEST(Cli, BenchTimesBothLoopsInOneRun) {
   const double ns = lines[0]["ms_median"].get<double>() * 1e6 / pairs;
   // ms_median is printed to 0.001 ms, ns_per_pair to 0.001 ns.
   EXPECT_NEAR(lines[0]["ns_per_pair"].get<double>(), ns, 0.0005 * 1e6 / pairs + 1e-3);
+}
+
+// --shadows: one run per count, the passes timed only where there are maps.
+TEST(Cli, BenchTimesEachShadowCount) {
+  const RunResult run = lightpack({"bench", "--size", "64x36", "--lights", "8", "--renderers", "clustered", "--frames",
+                                   "1", "--shadows", "0,2", "--json"});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  std::vector<nlohmann::json> lines;
+  std::istringstream in(run.output);
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] == '{') lines.push_back(nlohmann::json::parse(line));
+  }
+  ASSERT_EQ(lines.size(), 2u) << run.output;
+  EXPECT_EQ(lines[0]["shadows"], 0);
+  EXPECT_EQ(lines[1]["shadows"], 2);
+  EXPECT_EQ(lines[0]["shadow_pass_ms_median"].get<double>(), 0.0);
+  EXPECT_GT(lines[1]["shadow_pass_ms_median"].get<double>(), 0.0);
 }
 
 // --compare: each goal's ratio from the run's own frames, and whether it holds.

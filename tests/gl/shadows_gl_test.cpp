@@ -8,6 +8,7 @@
 #include "gl_test.hpp"
 
 #include "lightpack/gl/renderer.hpp"
+#include "lightpack/log.hpp"
 #include "lightpack/mesh.hpp"
 #include "lightpack/packing.hpp"
 #include "lightpack/scene_io.hpp"
@@ -396,6 +397,37 @@ TEST_F(ShadowsGL, UnshadowedPixelsKeepTheShadowlessImage) {
     // values may differ, by at most 1 %.
     EXPECT_LE(differing, compared * 3 / 1000) << gl::toString(kind) << ": of " << compared << " unshadowed pixels";
     EXPECT_LE(worst, 0.01f) << gl::toString(kind);
+  }
+}
+
+// Over the budget: the most important lights get maps, the log names each of the others once,
+// and they are still lit (unshadowed).
+TEST_F(ShadowsGL, LightsOverTheBudgetAreNamedOnceAndStillLit) {
+  const SceneAssets assets = builtinMeshes();
+  Scene scene;
+  scene.objects.push_back(object("plane", {0, 0, 0}, {30, 1, 30}));
+  scene.camera = topDown({0, 0, 0}, 24);
+  for (int i = 0; i < kMaxShadowedLights + 2; ++i) {  // the last two are the dimmest
+    const float x = -9 + static_cast<float>(i);
+    scene.lights.push_back(Light::spot({x, 3, 0}, {0, -1, 0}).withOuterAngle(20).withIntensity(2 - 0.05f * static_cast<float>(i)).withShadow());
+  }
+  std::vector<std::string> warnings;
+  const LogSink previous = setLogSink([&](LogLevel, const std::string& m) { warnings.push_back(m); });
+  const auto renderer = gl::makeRenderer(gl::RendererKind::Clustered, scene, assets);
+  const Image first = renderer->render(scene.camera, kSize);
+  renderer->render(scene.camera, kSize);
+  setLogSink(previous);
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_NE(warnings[0].find("light 16 (spot) gets no shadow map"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[1].find("light 17 (spot) gets no shadow map"), std::string::npos) << warnings[1];
+  EXPECT_EQ(renderer->shadowPlan()->refused, (std::vector<int>{16, 17}));
+  // The refused lights' spots (at x = 7 and 8) are lit.
+  const FrameView view = FrameView::of(scene.camera, kSize);
+  for (const float x : {7.0f, 8.0f}) {
+    const glm::vec4 clip = view.projection * view.view * glm::vec4(x, 0, 0, 1);
+    const int px = static_cast<int>((clip.x / clip.w * 0.5f + 0.5f) * kSize.x);
+    const int py = static_cast<int>((0.5f - clip.y / clip.w * 0.5f) * kSize.y);
+    EXPECT_GT(first.pixel(px, py)[0], 0.1f) << "x = " << x;
   }
 }
 

@@ -1,6 +1,8 @@
 // The shadow plan (include/lightpack/shadows.hpp, docs/shadows.md): the budget and its order,
 // the cube faces' matrices against cubeFaceOf (which shaders/lightpack/shadows.glsl mirrors),
 // cascades that cover the view and keep their texel grid, and the scene file's `shadow`.
+#include "lightpack/gltf.hpp"
+#include "lightpack/scene_assets.hpp"
 #include "lightpack/scene_io.hpp"
 #include "lightpack/shadows.hpp"
 
@@ -8,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <string>
 #include <random>
 
 namespace lightpack {
@@ -208,6 +212,33 @@ TEST(ShadowSettingsIo, ReadsWritesAndNamesBadValues) {
   ASSERT_EQ(found.size(), 2u);
   EXPECT_EQ(describe(0, found[0]), "light 0: shadow.resolution 8 is outside [16, 8192] texels");
   EXPECT_EQ(describe(0, found[1]), "light 0: shadow.bias -1 is outside [0, 64] texels");
+}
+
+// glTF keeps `shadow` in the light's extras.lightpack (what convert writes, read back the same),
+// and reads a node's extras.shadow (a custom property on a Blender light) too.
+TEST(ShadowSettingsIo, GltfKeepsShadowsAndReadsThemFromNodes) {
+  Scene scene = parseScene(R"({ "lights": [
+      { "type": "spot", "position": [0, 4, 0], "direction": [0, -1, 0], "outerAngle": 30, "shadow": { "bias": 4 } },
+      { "type": "point", "position": [1, 2, 0] } ],
+      "objects": [ { "mesh": "cube" } ] })", ".", "shadows.json");
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / "lightpack-shadows.glb";
+  writeGltf(scene, builtinAssets(scene), out);
+  const GltfScene back = loadGltf(out);
+  ASSERT_EQ(back.scene.lights.size(), 2u);
+  EXPECT_EQ(back.scene.lights[0].shadow, scene.lights[0].shadow);
+  EXPECT_FALSE(back.scene.lights[1].shadow);
+  std::filesystem::remove(out);
+
+  const std::string gltf = R"({ "asset": { "version": "2.0" }, "extensionsUsed": ["KHR_lights_punctual"],
+      "extensions": { "KHR_lights_punctual": { "lights": [ { "type": "point" }, { "type": "point" } ] } },
+      "scenes": [ { "nodes": [0, 1] } ], "scene": 0,
+      "nodes": [ { "extensions": { "KHR_lights_punctual": { "light": 0 } }, "extras": { "shadow": true } },
+                 { "extensions": { "KHR_lights_punctual": { "light": 1 } },
+                   "extras": { "lightpack": { "shadow": { "resolution": 512 } } } } ] })";
+  const GltfScene nodes = loadGltfFromMemory(std::vector<unsigned char>(gltf.begin(), gltf.end()), false, ".", "nodes.gltf");
+  ASSERT_EQ(nodes.scene.lights.size(), 2u);
+  EXPECT_EQ(nodes.scene.lights[0].shadow, ShadowSettings{});
+  EXPECT_EQ(nodes.scene.lights[1].shadow, ShadowSettings{.resolution = 512});
 }
 
 }  // namespace
