@@ -180,17 +180,23 @@ TEST(Cli, UsageErrorsExitTwo) {
   EXPECT_TRUE(fs::is_empty(dir));
 }
 
+// The lines of `output` that are JSON objects (bench --json).
+std::vector<nlohmann::json> jsonLines(const std::string& output) {
+  std::vector<nlohmann::json> lines;
+  std::istringstream in(output);
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] == '{') lines.push_back(nlohmann::json::parse(line));
+  }
+  return lines;
+}
+
 // Both loops in one run, one JSON line each, in the order asked, over the same pairs (the
 // loop changes the cost of a pair, never which pairs are evaluated).
 TEST(Cli, BenchTimesBothLoopsInOneRun) {
   const RunResult run = lightpack({"bench", "--size", "64x36", "--lights", "8", "--renderers", "clustered", "--frames",
                                    "1", "--loop", "branchless,early-out", "--json"});
   ASSERT_EQ(run.exitCode, 0) << run.output;
-  std::vector<nlohmann::json> lines;
-  std::istringstream in(run.output);
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line[0] == '{') lines.push_back(nlohmann::json::parse(line));
-  }
+  const std::vector<nlohmann::json> lines = jsonLines(run.output);
   ASSERT_EQ(lines.size(), 2u) << run.output;
   EXPECT_EQ(lines[0]["loop"], "branchless");
   EXPECT_EQ(lines[1]["loop"], "early-out");
@@ -207,11 +213,7 @@ TEST(Cli, BenchTimesEachShadowCount) {
   const RunResult run = lightpack({"bench", "--size", "64x36", "--lights", "8", "--renderers", "clustered", "--frames",
                                    "1", "--shadows", "0,2", "--json"});
   ASSERT_EQ(run.exitCode, 0) << run.output;
-  std::vector<nlohmann::json> lines;
-  std::istringstream in(run.output);
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line[0] == '{') lines.push_back(nlohmann::json::parse(line));
-  }
+  const std::vector<nlohmann::json> lines = jsonLines(run.output);
   ASSERT_EQ(lines.size(), 2u) << run.output;
   EXPECT_EQ(lines[0]["shadows"], 0);
   EXPECT_EQ(lines[1]["shadows"], 2);

@@ -20,15 +20,7 @@ namespace {
 
 constexpr glm::ivec2 kSize{192, 108};
 
-SceneAssets planeAndSphere() {
-  SceneAssets assets;
-  assets.meshes["plane"] = makePlane();
-  assets.meshes["sphere"] = makeSphere(24, 12);
-  assets.meshes["cube"] = makeCube();
-  assets.colorTextures = buildTextureArray({});
-  assets.dataTextures = buildTextureArray({}, false);
-  return assets;
-}
+SceneAssets planeAndSphere() { return builtinMeshAssets(24); }
 
 // Largest per-channel difference between two renders of the same size.
 float largestDifference(const Image& a, const Image& b) {

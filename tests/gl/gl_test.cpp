@@ -1,5 +1,8 @@
 #include "gl_test.hpp"
 
+#include "lightpack/mesh.hpp"
+#include "lightpack/texture.hpp"
+
 #include <filesystem>
 
 namespace lightpack::testing {
@@ -16,6 +19,16 @@ void GLAPIENTRY onDebugMessage(GLenum source, GLenum type, GLuint, GLenum severi
   if (type == GL_DEBUG_TYPE_ERROR || severity == GL_DEBUG_SEVERITY_HIGH) debugErrors.emplace_back(message);
 }
 }  // namespace
+
+SceneAssets builtinMeshAssets(int sphereSegments) {
+  SceneAssets assets;
+  assets.meshes["plane"] = makePlane();
+  assets.meshes["sphere"] = makeSphere(sphereSegments, sphereSegments / 2);
+  assets.meshes["cube"] = makeCube();
+  assets.colorTextures = buildTextureArray({});
+  assets.dataTextures = buildTextureArray({}, false);
+  return assets;
+}
 
 void GLTest::SetUpTestSuite() {
   if (context_) return;

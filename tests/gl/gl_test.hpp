@@ -3,6 +3,7 @@
 
 #include "lightpack/gl/context.hpp"
 #include "lightpack/gl/shader_library.hpp"
+#include "lightpack/scene_assets.hpp"
 
 #include <epoxy/gl.h>
 #include <gtest/gtest.h>
@@ -12,6 +13,10 @@
 #include <vector>
 
 namespace lightpack::testing {
+
+/// The built-in plane, cube and a sphere of `segments` × `segments / 2` quads, with empty
+/// texture arrays: what scenes of built-in meshes need, without files.
+SceneAssets builtinMeshAssets(int sphereSegments = 24);
 
 class GLTest : public ::testing::Test {
  public:

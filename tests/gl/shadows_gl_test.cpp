@@ -13,7 +13,6 @@
 #include "lightpack/packing.hpp"
 #include "lightpack/scene_io.hpp"
 #include "lightpack/shading.hpp"
-#include "lightpack/texture.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
@@ -30,15 +29,6 @@ namespace {
 
 constexpr glm::ivec2 kSize{320, 180};
 
-SceneAssets builtinMeshes() {
-  SceneAssets assets;
-  assets.meshes["plane"] = makePlane();
-  assets.meshes["sphere"] = makeSphere(32, 16);
-  assets.meshes["cube"] = makeCube();
-  assets.colorTextures = buildTextureArray({});
-  assets.dataTextures = buildTextureArray({}, false);
-  return assets;
-}
 
 SceneObject object(const std::string& mesh, glm::vec3 position, glm::vec3 scale, float yaw = 0) {
   SceneObject o;
@@ -246,7 +236,7 @@ std::vector<Case> agreementCases() {
 class ShadowsGL : public GLTest {};
 
 TEST_F(ShadowsGL, AgreeWithRayCastVisibilityForEveryLightTypeAndRenderer) {
-  const SceneAssets assets = builtinMeshes();
+  const SceneAssets assets = builtinMeshAssets(32);
   for (const Case& c : agreementCases()) {
     for (const Light& light : c.lights) {
       for (const gl::RendererKind kind : {gl::RendererKind::Forward, gl::RendererKind::Clustered}) {
@@ -281,7 +271,7 @@ Camera topDown(glm::vec3 target, float height) {
 }
 
 TEST_F(ShadowsGL, APlaneFacingTheLightIsNeverShadowedDownToEightyDegrees) {
-  const SceneAssets assets = builtinMeshes();
+  const SceneAssets assets = builtinMeshAssets(32);
   Scene scene;
   scene.objects.push_back(object("plane", {0, 0, 0}, {40, 1, 40}));
   scene.camera = topDown({0, 0, 0}, 6);
@@ -320,7 +310,7 @@ float texelAt(const ShadowMap& map, const FrameView& view, glm::vec3 P, const Li
 }
 
 TEST_F(ShadowsGL, ACubesShadowTouchesItsBaseWithinOneTexel) {
-  const SceneAssets assets = builtinMeshes();
+  const SceneAssets assets = builtinMeshAssets(32);
   Scene scene;
   scene.objects.push_back(object("plane", {0, 0, 0}, {20, 1, 20}));
   scene.objects.push_back(object("cube", {0, 0.5f, 0}, {1, 1, 1}));
@@ -362,7 +352,7 @@ TEST_F(ShadowsGL, ACubesShadowTouchesItsBaseWithinOneTexel) {
 }
 
 TEST_F(ShadowsGL, UnshadowedPixelsKeepTheShadowlessImage) {
-  const SceneAssets assets = builtinMeshes();
+  const SceneAssets assets = builtinMeshAssets(32);
   Scene scene = loadScene(std::string(LIGHTPACK_SOURCE_DIR) + "/examples/shadows.json");
   Scene without = scene;
   for (Light& l : without.lights) l.shadow.reset();
@@ -403,7 +393,7 @@ TEST_F(ShadowsGL, UnshadowedPixelsKeepTheShadowlessImage) {
 // Over the budget: the most important lights get maps, the log names each of the others once,
 // and they are still lit (unshadowed).
 TEST_F(ShadowsGL, LightsOverTheBudgetAreNamedOnceAndStillLit) {
-  const SceneAssets assets = builtinMeshes();
+  const SceneAssets assets = builtinMeshAssets(32);
   Scene scene;
   scene.objects.push_back(object("plane", {0, 0, 0}, {30, 1, 30}));
   scene.camera = topDown({0, 0, 0}, 24);
