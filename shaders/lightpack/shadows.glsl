@@ -1,8 +1,9 @@
 // Shadow maps (docs/shadows.md): a light's radiance × visibility, visibility in [0, 1], for
 // programs built with LP_SHADOWS (the counts come from C++: LP_SHADOW_SLOTS, LP_SHADOW_CASCADES,
-// LP_CUBE_BORDER). shadowed_lights.glsl loops over the shadowed lights with these. Without LP_SHADOWS this file declares nothing, and
-// lighting.glsl's loops are the lecture's exactly. The maps are read as lightpack::ShadowPlan
-// (include/lightpack/shadows.hpp) describes them; gl's ShadowMaps sets these uniforms.
+// LP_CUBE_BORDER); shadowed_lights.glsl loops over the shadowed lights with these. Without
+// LP_SHADOWS this file declares nothing but an empty lp_beginShadows. The maps are read as
+// lightpack::ShadowPlan (include/lightpack/shadows.hpp) describes them; gl's ShadowMaps sets
+// these uniforms.
 #ifdef LP_SHADOWS
 
 uniform sampler2DArrayShadow lp_shadowMaps;  // every map of the frame, one layer per face or cascade

@@ -63,7 +63,6 @@ void RendererBase::setShadowLights(std::span<const Light> lights) {
     for (auto& p : programs_) p.reset();
     if (casting) shadows_.emplace(); else shadows_.reset();
   }
-  if (shadows_) shadows_->resetLog();
   shadowLights_.assign(lights.begin(), lights.end());
   if (!casting) shadowLights_.clear();
 }

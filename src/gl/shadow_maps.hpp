@@ -30,7 +30,8 @@ class ShadowMaps {
 
   /// Plans this frame's maps for `lights` seen through `view`, and draws each layer's depth pass
   /// of `geometry`'s opaque objects. Keeps the bound framebuffer and the viewport as they were.
-  /// Logs, once for each light, a light that asked for a shadow over the budget.
+  /// Logs a light that asked for a shadow over the budget, once for each light index in this
+  /// object's life (a viewer or benchmark replaces its lights every frame).
   void render(std::span<const Light> lights, LightFalloff falloff, const FrameView& view, SceneGeometry& geometry);
   /// Binds the maps to texture unit `unit` and sets the uniforms of shadows.glsl and
   /// shadowed_lights.glsl on `program` (deferred): the last render()'s maps, with their lights
@@ -40,8 +41,6 @@ class ShadowMaps {
   /// Every layer's depths (side² floats, bottom row first), for debug views.
   std::vector<float> readLayer(int layer) const { return maps_->readLayer(layer); }
   int layerSide() const { return maps_ ? maps_->side() : 0; }
-  /// Forgets which lights were logged (the lights were replaced).
-  void resetLog() { logged_.clear(); }
 
  private:
   void logRefused(std::span<const Light> lights);
