@@ -16,6 +16,7 @@
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
+#include <glm/gtc/matrix_inverse.hpp>
 #include <glm/matrix.hpp>
 
 #include <algorithm>
@@ -44,6 +45,7 @@ SceneObject object(const std::string& mesh, glm::vec3 position, glm::vec3 scale,
 struct Triangle {
   glm::vec3 a, b, c;
   int object;
+  glm::vec3 na, nb, nc;  // the vertices' world normals
 };
 
 struct Caster {
@@ -59,12 +61,15 @@ struct Caster {
       const MeshData& mesh = assets.meshes.at(scene.objects[o].mesh);
       const glm::mat4 world = scene.objects[o].worldMatrix();
       Object object{glm::vec3(0), 0, {}};
-      std::vector<glm::vec3> p;
+      std::vector<glm::vec3> p, n;
       for (const glm::vec3& v : mesh.positions) p.push_back(glm::vec3(world * glm::vec4(v, 1)));
+      const glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(world));
+      for (const glm::vec3& v : mesh.normals) n.push_back(normalMatrix * v);
       for (const glm::vec3& v : p) object.centre += v / static_cast<float>(p.size());
       for (const glm::vec3& v : p) object.radius = std::max(object.radius, glm::length(v - object.centre));
       for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
-        object.triangles.push_back({p[mesh.indices[i]], p[mesh.indices[i + 1]], p[mesh.indices[i + 2]], static_cast<int>(o)});
+        const std::uint32_t a = mesh.indices[i], b = mesh.indices[i + 1], c = mesh.indices[i + 2];
+        object.triangles.push_back({p[a], p[b], p[c], static_cast<int>(o), n[a], n[b], n[c]});
       }
       objects.push_back(std::move(object));
     }
@@ -73,7 +78,8 @@ struct Caster {
   struct Hit {
     float t;
     int object;
-    glm::vec3 normal;  // geometric, unit
+    glm::vec3 normal;        // geometric, unit
+    glm::vec3 smoothNormal;  // the vertex normals interpolated, as the rasterizer does
   };
 
   // The nearest hit in (0, tMax) (Möller–Trumbore), both sides of every triangle.
@@ -94,7 +100,9 @@ struct Caster {
         const float v = glm::dot(dir, q) / det;
         if (v < 0 || u + v > 1) continue;
         const float t = glm::dot(e2, q) / det;
-        if (t > 1e-5f && t < tMax && (!best || t < best->t)) best = Hit{t, tri.object, glm::normalize(glm::cross(e1, e2))};
+        if (t > 1e-5f && t < tMax && (!best || t < best->t)) {
+          best = Hit{t, tri.object, glm::normalize(glm::cross(e1, e2)), (1 - u - v) * tri.na + u * tri.nb + v * tri.nc};
+        }
       }
     }
     return best;
@@ -131,6 +139,30 @@ Classes castClasses(const Scene& scene, const SceneAssets& assets, const Light& 
       if (k < 1e-3f || glm::dot(N, L) < 0.05f) continue;
       const float distance = light.isPositional() ? glm::length(light.position - P) : 1e30f;
       out.lit[pixel] = caster.cast(P + N * 1e-4f, L, distance) ? 0 : 1;
+    }
+  }
+  return out;
+}
+
+// The CPU reference's picture of `scene` with every light unshadowed (src/shading.cpp, the
+// function the parity tests hold the GLSL to), at each pixel's primary hit.
+std::vector<glm::vec3> referenceImage(const Scene& scene, const SceneAssets& assets) {
+  const Caster caster(scene, assets);
+  const FrameView view = FrameView::of(scene.camera, kSize);
+  const glm::mat4 toWorld = glm::inverse(view.projection * view.view);
+  std::vector<PackedLight> lights;
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) lights.push_back(pack(scene.lights[i], static_cast<int>(i), scene.lightFalloff));
+  std::vector<glm::vec3> out(static_cast<std::size_t>(kSize.x * kSize.y), glm::vec3(0));
+  for (int y = 0; y < kSize.y; ++y) {
+    for (int x = 0; x < kSize.x; ++x) {
+      const glm::vec2 ndc{(static_cast<float>(x) + 0.5f) / kSize.x * 2 - 1, 1 - (static_cast<float>(y) + 0.5f) / kSize.y * 2};
+      const glm::vec4 a = toWorld * glm::vec4(ndc, -1, 1), b = toWorld * glm::vec4(ndc, 1, 1);
+      const glm::vec3 origin = glm::vec3(a) / a.w, dir = glm::normalize(glm::vec3(b) / b.w - origin);
+      const auto hit = caster.cast(origin, dir, 1e30f);
+      if (!hit) continue;
+      const Material& material = scene.materials.at(scene.objects[static_cast<std::size_t>(hit->object)].material).material;
+      out[static_cast<std::size_t>(y) * kSize.x + x] =
+          shade({origin + dir * hit->t, hit->smoothNormal, {1, 1, 1}}, view.eye, material, scene.ambient, lights, scene.lightFalloff);
     }
   }
   return out;
@@ -351,19 +383,17 @@ TEST_F(ShadowsGL, ACubesShadowTouchesItsBaseWithinOneTexel) {
   }
 }
 
-TEST_F(ShadowsGL, UnshadowedPixelsKeepTheShadowlessImage) {
+TEST_F(ShadowsGL, UnshadowedPixelsMatchTheCpuReference) {
   const SceneAssets assets = builtinMeshAssets(32);
-  Scene scene = loadScene(std::string(LIGHTPACK_SOURCE_DIR) + "/examples/shadows.json");
-  Scene without = scene;
-  for (Light& l : without.lights) l.shadow.reset();
+  const Scene scene = loadScene(std::string(LIGHTPACK_SOURCE_DIR) + "/examples/shadows.json");
+  const std::vector<glm::vec3> reference = referenceImage(scene, assets);
+  // Pixels that every light lights unblocked or does not reach, by the ray caster, 4 px from a
+  // shadow or object edge (the soft edge of a far cascade is that wide here); a surface turned
+  // from a light is left out (its smooth normal may still face it).
+  std::vector<Classes> classes;
+  for (const Light& light : scene.lights) classes.push_back(castClasses(scene, assets, light));
   for (const gl::RendererKind kind : {gl::RendererKind::Forward, gl::RendererKind::Clustered}) {
-    const Image a = gl::makeRenderer(kind, scene, assets)->render(scene.camera, kSize);
-    const Image b = gl::makeRenderer(kind, without, assets)->render(scene.camera, kSize);
-    // Pixels that every light lights unblocked or does not reach, by the ray caster, 4 px from a
-    // shadow edge (the soft edge of a far cascade is that wide here); a surface turned from a light
-    // is left out (its smooth normal may still face it).
-    std::vector<Classes> classes;
-    for (const Light& light : scene.lights) classes.push_back(castClasses(scene, assets, light));
+    const Image rendered = gl::makeRenderer(kind, scene, assets)->render(scene.camera, kSize);
     int compared = 0, differing = 0;
     float worst = 0;
     for (int y = 0; y < kSize.y; ++y) {
@@ -374,17 +404,18 @@ TEST_F(ShadowsGL, UnshadowedPixelsKeepTheShadowlessImage) {
         if (!open) continue;
         ++compared;
         for (int ch = 0; ch < 3; ++ch) {
-          const float x0 = a.rgba[pixel * 4 + ch], x1 = b.rgba[pixel * 4 + ch];
-          const float relative = std::abs(x0 - x1) / std::max(std::abs(x1), 1e-30f);
-          differing += relative > 1e-5f;  // the shadowed lights are summed last: rounding differs
+          const float gpu = rendered.rgba[pixel * 4 + ch], cpu = reference[pixel][ch];
+          const float relative = std::abs(gpu - cpu) / std::max(std::abs(cpu), 1e-3f);
+          differing += relative > 1e-4f;  // the parity tests' bound
           worst = std::max(worst, relative);
         }
       }
     }
+    std::printf("%s: %d unshadowed pixels, %d values off by more than 1e-4, the worst by %.3g\n", gl::toString(kind),
+                compared, differing, static_cast<double>(worst));
     EXPECT_GT(compared, kSize.x * kSize.y / 8) << gl::toString(kind);
-    // Equal (to the rounding of a sum in another order) but for a trace of acne where a cube
-    // face's texels are stretched the most (one pixel here, 0.4 % darker): at most 3 in 1000
-    // values may differ, by at most 1 %.
+    // Within the parity bound but for a trace of acne where a cube face's texels are stretched
+    // the most (one pixel here, 0.4 % darker): at most 3 in 1000 values, by at most 1 %.
     EXPECT_LE(differing, compared * 3 / 1000) << gl::toString(kind) << ": of " << compared << " unshadowed pixels";
     EXPECT_LE(worst, 0.01f) << gl::toString(kind);
   }
