@@ -116,31 +116,37 @@ struct Classes {
   std::vector<int> lit, object;
 };
 
-Classes castClasses(const Scene& scene, const SceneAssets& assets, const Light& light) {
-  const Caster caster(scene, assets);
+// Calls visit(pixel, origin, dir, hit) for every pixel whose ray through its centre (row 0 at
+// the top, as images are) hits the scene.
+template <class Visit>
+void forEachPrimaryHit(const Scene& scene, const Caster& caster, Visit visit) {
   const FrameView view = FrameView::of(scene.camera, kSize);
   const glm::mat4 toWorld = glm::inverse(view.projection * view.view);
-  const PackedLight packed = pack(light, 0, scene.lightFalloff);
-  Classes out{std::vector<int>(kSize.x * kSize.y, -1), std::vector<int>(kSize.x * kSize.y, -1)};
   for (int y = 0; y < kSize.y; ++y) {
     for (int x = 0; x < kSize.x; ++x) {
       const glm::vec2 ndc{(static_cast<float>(x) + 0.5f) / kSize.x * 2 - 1, 1 - (static_cast<float>(y) + 0.5f) / kSize.y * 2};
       const glm::vec4 a = toWorld * glm::vec4(ndc, -1, 1), b = toWorld * glm::vec4(ndc, 1, 1);
       const glm::vec3 origin = glm::vec3(a) / a.w, dir = glm::normalize(glm::vec3(b) / b.w - origin);
-      const auto hit = caster.cast(origin, dir, 1e30f);
-      if (!hit) continue;
-      const std::size_t pixel = static_cast<std::size_t>(y) * kSize.x + x;
-      out.object[pixel] = hit->object;
-      const glm::vec3 P = origin + dir * hit->t;
-      const glm::vec3 N = glm::dot(hit->normal, dir) > 0 ? -hit->normal : hit->normal;
-      glm::vec3 L;
-      const float k = lightFactor(packed, P, scene.lightFalloff, L);
-      if (k < 1e-3f) out.lit[pixel] = -2;
-      if (k < 1e-3f || glm::dot(N, L) < 0.05f) continue;
-      const float distance = light.isPositional() ? glm::length(light.position - P) : 1e30f;
-      out.lit[pixel] = caster.cast(P + N * 1e-4f, L, distance) ? 0 : 1;
+      if (const auto hit = caster.cast(origin, dir, 1e30f)) visit(static_cast<std::size_t>(y) * kSize.x + x, origin, dir, *hit);
     }
   }
+}
+
+Classes castClasses(const Scene& scene, const SceneAssets& assets, const Light& light) {
+  const Caster caster(scene, assets);
+  const PackedLight packed = pack(light, 0, scene.lightFalloff);
+  Classes out{std::vector<int>(kSize.x * kSize.y, -1), std::vector<int>(kSize.x * kSize.y, -1)};
+  forEachPrimaryHit(scene, caster, [&](std::size_t pixel, glm::vec3 origin, glm::vec3 dir, const Caster::Hit& hit) {
+    out.object[pixel] = hit.object;
+    const glm::vec3 P = origin + dir * hit.t;
+    const glm::vec3 N = glm::dot(hit.normal, dir) > 0 ? -hit.normal : hit.normal;
+    glm::vec3 L;
+    const float k = lightFactor(packed, P, scene.lightFalloff, L);
+    if (k < 1e-3f) out.lit[pixel] = -2;
+    if (k < 1e-3f || glm::dot(N, L) < 0.05f) return;
+    const float distance = light.isPositional() ? glm::length(light.position - P) : 1e30f;
+    out.lit[pixel] = caster.cast(P + N * 1e-4f, L, distance) ? 0 : 1;
+  });
   return out;
 }
 
@@ -148,23 +154,14 @@ Classes castClasses(const Scene& scene, const SceneAssets& assets, const Light& 
 // function the parity tests hold the GLSL to), at each pixel's primary hit.
 std::vector<glm::vec3> referenceImage(const Scene& scene, const SceneAssets& assets) {
   const Caster caster(scene, assets);
-  const FrameView view = FrameView::of(scene.camera, kSize);
-  const glm::mat4 toWorld = glm::inverse(view.projection * view.view);
+  const glm::vec3 eye = FrameView::of(scene.camera, kSize).eye;
   std::vector<PackedLight> lights;
   for (std::size_t i = 0; i < scene.lights.size(); ++i) lights.push_back(pack(scene.lights[i], static_cast<int>(i), scene.lightFalloff));
   std::vector<glm::vec3> out(static_cast<std::size_t>(kSize.x * kSize.y), glm::vec3(0));
-  for (int y = 0; y < kSize.y; ++y) {
-    for (int x = 0; x < kSize.x; ++x) {
-      const glm::vec2 ndc{(static_cast<float>(x) + 0.5f) / kSize.x * 2 - 1, 1 - (static_cast<float>(y) + 0.5f) / kSize.y * 2};
-      const glm::vec4 a = toWorld * glm::vec4(ndc, -1, 1), b = toWorld * glm::vec4(ndc, 1, 1);
-      const glm::vec3 origin = glm::vec3(a) / a.w, dir = glm::normalize(glm::vec3(b) / b.w - origin);
-      const auto hit = caster.cast(origin, dir, 1e30f);
-      if (!hit) continue;
-      const Material& material = scene.materials.at(scene.objects[static_cast<std::size_t>(hit->object)].material).material;
-      out[static_cast<std::size_t>(y) * kSize.x + x] =
-          shade({origin + dir * hit->t, hit->smoothNormal, {1, 1, 1}}, view.eye, material, scene.ambient, lights, scene.lightFalloff);
-    }
-  }
+  forEachPrimaryHit(scene, caster, [&](std::size_t pixel, glm::vec3 origin, glm::vec3 dir, const Caster::Hit& hit) {
+    const Material& material = scene.materials.at(scene.objects[static_cast<std::size_t>(hit.object)].material).material;
+    out[pixel] = shade({origin + dir * hit.t, hit.smoothNormal, {1, 1, 1}}, eye, material, scene.ambient, lights, scene.lightFalloff);
+  });
   return out;
 }
 
