@@ -51,10 +51,34 @@ std::vector<std::pair<std::string, std::string>> RendererBase::passDefines(Pass 
   return defines;
 }
 
+namespace {
+
+// `lights` with the ones at `indices` black (shadowed_lights.glsl draws those), each validated
+// first as it is (the black copy would pass any rule).
+std::vector<Light> withBlackedOut(std::span<const Light> lights, std::span<const int> indices, LightFalloff falloff) {
+  std::vector<Light> shaded(lights.begin(), lights.end());
+  for (int index : indices) {
+    Light& light = shaded[static_cast<std::size_t>(index)];
+    requireValid(light, index, falloff);
+    light.color = glm::vec3(0);
+    light.shadow.reset();
+  }
+  return shaded;
+}
+
+}  // namespace
+
 void RendererBase::setLights(std::span<const Light> lights) {
-  setShadedLights(lights);
-  blackedOut_.clear();
+  // The lights that had maps last frame stay black while they still ask for one, so that a
+  // caller replacing the lights every frame (the viewer, bench) shades them once, not twice.
+  const bool keep = std::all_of(blackedOut_.begin(), blackedOut_.end(), [&](int i) {
+    return static_cast<std::size_t>(i) < lights.size() && lights[static_cast<std::size_t>(i)].shadow;
+  });
+  if (!keep) blackedOut_.clear();
+  if (blackedOut_.empty()) setShadedLights(lights);
+  else setShadedLights(withBlackedOut(lights, blackedOut_, falloff_));
   setShadowLights(lights);
+  if (!shadows_) blackedOut_.clear();
 }
 
 void RendererBase::setShadowLights(std::span<const Light> lights) {
@@ -76,13 +100,7 @@ void RendererBase::drawShadows(const FrameView& view) {
   for (const ShadowMap& map : shadows_->plan().maps) mapped.push_back(map.light);
   std::sort(mapped.begin(), mapped.end());
   if (mapped != blackedOut_) {
-    std::vector<Light> shaded = shadowLights_;
-    for (int index : mapped) {
-      Light& light = shaded[static_cast<std::size_t>(index)];
-      light.color = glm::vec3(0);  // shadowed_lights.glsl draws it
-      light.shadow.reset();
-    }
-    setShadedLights(shaded);
+    setShadedLights(withBlackedOut(shadowLights_, mapped, falloff_));
     blackedOut_ = std::move(mapped);
   }
   if (finishShadowPasses_) glFinish();

@@ -7,6 +7,7 @@
 // shadow-less image exactly (which the parity tests hold to the CPU shading reference).
 #include "gl_test.hpp"
 
+#include "lightpack/error.hpp"
 #include "lightpack/gl/renderer.hpp"
 #include "lightpack/log.hpp"
 #include "lightpack/mesh.hpp"
@@ -447,6 +448,33 @@ TEST_F(ShadowsGL, LightsOverTheBudgetAreNamedOnceAndStillLit) {
     const int py = static_cast<int>((0.5f - clip.y / clip.w * 0.5f) * kSize.y);
     EXPECT_GT(first.pixel(px, py)[0], 0.1f) << "x = " << x;
   }
+}
+
+// A light with a map is black in the layout's copy; replacing the lights still validates it as
+// given, and a light that stops asking for a shadow is lit by the layout again.
+TEST_F(ShadowsGL, ReplacingMappedLightsValidatesThemAndLightsThemAgain) {
+  const SceneAssets assets = builtinMeshAssets(32);
+  Scene scene;
+  scene.objects.push_back(object("plane", {0, 0, 0}, {30, 1, 30}));
+  scene.camera = topDown({0, 0, 0}, 8);
+  scene.lights = {Light::spot({0, 3, 0}, {0, -1, 0}).withOuterAngle(30).withShadow()};
+  const auto renderer = gl::makeRenderer(gl::RendererKind::Forward, scene, assets);
+  const Image shadowed = renderer->render(scene.camera, kSize);
+  std::vector<Light> broken = scene.lights;
+  broken[0].color = {-1, 0, 0};
+  try {
+    renderer->setLights(broken);
+    ADD_FAILURE() << "a negative colour was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("light 0: color"), std::string::npos) << e.what();
+  }
+  std::vector<Light> plain = scene.lights;
+  plain[0].shadow.reset();
+  renderer->setLights(plain);
+  const Image lit = renderer->render(scene.camera, kSize);
+  const std::size_t middle = static_cast<std::size_t>(kSize.y / 2) * kSize.x + kSize.x / 2;
+  EXPECT_GT(luminance(lit, middle), 0.1f);
+  EXPECT_NEAR(luminance(lit, middle), luminance(shadowed, middle), 1e-4f);  // nothing casts here
 }
 
 }  // namespace
