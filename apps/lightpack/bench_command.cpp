@@ -144,14 +144,18 @@ void printRun(const char* renderer, gl::LightLoop loop, int lights, int shadowed
   std::fflush(stdout);
 }
 
-std::vector<int> parseCounts(const std::string& list) {
+// A comma-separated list of whole numbers in [lo, hi] for `option`; `what` says what they count.
+std::vector<int> parseCounts(const std::string& list, const char* option, long lo, long hi, const char* what) {
   std::vector<int> counts;
-  for (const std::string& n : split(list)) {
+  for (const std::string& item : split(list)) {
     char* end = nullptr;
-    const long value = std::strtol(n.c_str(), &end, 10);
-    if (*end != '\0' || value < 1 || value > 1000000) throw UsageError("--lights \"" + n + "\" must be 1 to 1000000");
+    const long value = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || value < lo || value > hi) {
+      throw UsageError(fmt::format("{} \"{}\" must be {} to {}{}", option, item, lo, hi, what));
+    }
     counts.push_back(static_cast<int>(value));
   }
+  if (counts.empty()) throw UsageError(fmt::format("{} needs at least one count", option));
   return counts;
 }
 
@@ -176,22 +180,6 @@ std::vector<gl::LightLoop> parseLoops(const std::string& list) {
   }
   if (loops.empty()) throw UsageError("--loop needs branchless, early-out or both");
   return loops;
-}
-
-// --shadows "0,1,4,16": shadowed spot lights per run, each within the frame's budget.
-std::vector<int> parseShadowCounts(const std::string& list) {
-  std::vector<int> counts;
-  for (const std::string& item : split(list)) {
-    char* end = nullptr;
-    const long n = std::strtol(item.c_str(), &end, 10);
-    if (item.empty() || *end != '\0' || n < 0 || n > kMaxShadowedLights) {
-      throw UsageError(fmt::format("--shadows \"{}\" must be a count from 0 to {} (a frame's budget of shadowed spot lights)",
-                                   item, kMaxShadowedLights));
-    }
-    counts.push_back(static_cast<int>(n));
-  }
-  if (counts.empty()) throw UsageError("--shadows needs at least one count");
-  return counts;
 }
 
 // This run's results by (renderer, lights), first loop and shadow count only: what the goals compare.
@@ -246,10 +234,11 @@ int runBench(const BenchArgs& args) {
     throw UsageError(fmt::format("--size {}x{}: bench draws one framebuffer, at most {} on a side", size.x, size.y,
                                  gl::kMaxTileSide));
   }
-  const std::vector<int> counts = parseCounts(args.lights);
+  const std::vector<int> counts = parseCounts(args.lights, "--lights", 1, 1000000, "");
   const std::vector<gl::RendererKind> kinds = parseRenderers(args.renderers);
   const std::vector<gl::LightLoop> loops = parseLoops(args.loop);
-  const std::vector<int> shadowCounts = parseShadowCounts(args.shadows);
+  const std::vector<int> shadowCounts =
+      parseCounts(args.shadows, "--shadows", 0, kMaxShadowedLights, " (a frame's budget of shadowed spot lights)");
   const std::map<int, double> filament = parseFilament(args.filament);
   const auto context = gl::createHeadlessContext();
   GLint budget = 0;

@@ -158,7 +158,7 @@ TEST(Cli, UsageErrorsExitTwo) {
       {{"render", "examples/sun.json", "-o", out, "--size", "big"}, "must look like 1280x720"},
       {{"bench", "--size", "5000x100"}, "bench draws one framebuffer, at most 4096 on a side"},
       {{"bench", "--loop", "sideways"}, "--loop \"sideways\" must be branchless or early-out"},
-      {{"bench", "--shadows", "17"}, "--shadows \"17\" must be a count from 0 to 16"},
+      {{"bench", "--shadows", "17"}, "--shadows \"17\" must be 0 to 16 (a frame's budget of shadowed spot lights)"},
       {{"bench", "--compare", "--filament", "256"}, "--filament \"256\" must look like 256=99.9 (lights=ms)"},
       {{"render", "examples/sun.json", "-o", out, "--legend"}, "--legend goes with --debug light-count and a .png"},
       {{"render", "examples/sun.json", "-o", (dir / "out.pfm").string(), "--debug", "light-count", "--legend"},
