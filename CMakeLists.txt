@@ -32,6 +32,15 @@ if(LIGHTPACK_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The web build: lightpack::core and lightpack::gl for WebAssembly + WebGL 2, and the pages
+# (apps/web). Nothing else is built there (docs/web.md).
+if(EMSCRIPTEN)
+  include(cmake/web_dependencies.cmake)
+  add_subdirectory(src)
+  add_subdirectory(apps/web)
+  return()
+endif()
+
 include(GNUInstallDirs)
 find_package(glm REQUIRED)
 find_package(fmt REQUIRED)

@@ -1,4 +1,3 @@
-#version 330 core
 // Clustered forward shading (docs/clustered.md): the lights of this fragment's cluster, plus the
 // global ones, through lightpack/clustered_lights.glsl (the include user shaders get too); the
 // lecture's Blinn-Phong, or (LP_SHADING_PBR, a program of its own) glTF's PBR.

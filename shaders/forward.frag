@@ -1,4 +1,3 @@
-#version 330 core
 // The lecture's forward shader: every light in the classic uniform arrays, one formula for all
 // of them (docs/lighting-model.md): the lecture's Blinn-Phong with a layer of a 2D array texture,
 // or (LP_SHADING_PBR, a program of its own) glTF's metallic-roughness PBR.

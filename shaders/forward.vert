@@ -1,4 +1,3 @@
-#version 330 core
 // The built-in renderers' vertex stage: world position, world normal, world tangent, both UV
 // sets and the vertex colour for the fragment stage.
 layout(location = 0) in vec3 a_position;

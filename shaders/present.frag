@@ -1,4 +1,3 @@
-#version 330 core
 // Shows a linear RGBA32F image on an 8-bit window: exposure and tone mapping, clamp to [0, 1],
 // then the sRGB transfer function (IEC 61966-2-1): the same as `lightpack render` does for PNG.
 // LP_HEAT_MAP: the image holds light counts in R; show them on lp_heatMap's ramp.

@@ -1,4 +1,3 @@
-#version 330 core
 // One triangle covering the viewport, for presenting an offscreen image.
 out vec2 v_uv;
 void main() {

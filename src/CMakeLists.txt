@@ -1,9 +1,11 @@
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
-find_package(tinyexr REQUIRED)
-find_package(nlohmann_json REQUIRED)
-find_package(tinyobjloader REQUIRED)
-find_package(TinyGLTF REQUIRED)
+if(NOT EMSCRIPTEN)  # the web build makes these targets in cmake/web_dependencies.cmake
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+  find_package(tinyexr REQUIRED)
+  find_package(nlohmann_json REQUIRED)
+  find_package(tinyobjloader REQUIRED)
+  find_package(TinyGLTF REQUIRED)
+endif()
 
 # lightpack::core — lights, packing, the CPU reference, scenes. No OpenGL in here.
 add_library(lightpack_core STATIC
@@ -35,7 +37,8 @@ add_library(lightpack_core STATIC
   gltf_export.cpp
 )
 add_library(lightpack::core ALIAS lightpack_core)
-target_compile_definitions(lightpack_core PRIVATE LIGHTPACK_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(lightpack_core PRIVATE LIGHTPACK_VERSION="${PROJECT_VERSION}"
+                           $<$<NOT:$<BOOL:${EMSCRIPTEN}>>:LIGHTPACK_HAS_EXR=1>)
 set_target_properties(lightpack_core PROPERTIES EXPORT_NAME core OUTPUT_NAME lightpack_core
                       POSITION_INDEPENDENT_CODE ON)
 target_include_directories(lightpack_core PUBLIC
@@ -49,8 +52,10 @@ if(NOT LIGHTPACK_BUILD_GL)
 endif()
 
 # lightpack::gl — contexts, RAII objects, Program, the renderers. Shaders are embedded.
-pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
-find_package(glfw3 REQUIRED)
+if(NOT EMSCRIPTEN)
+  pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+  find_package(glfw3 REQUIRED)
+endif()
 
 file(GLOB_RECURSE LIGHTPACK_SHADER_FILES CONFIGURE_DEPENDS
      ${PROJECT_SOURCE_DIR}/shaders/*.glsl ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
@@ -62,10 +67,14 @@ add_custom_command(
   DEPENDS ${LIGHTPACK_SHADER_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_shaders.cmake
   COMMENT "Embedding GLSL from shaders/")
 
+if(EMSCRIPTEN)
+  set(LIGHTPACK_CONTEXTS gl/context_web.cpp)  # a WebGL 2 context on a canvas
+else()
+  set(LIGHTPACK_CONTEXTS gl/context_egl.cpp gl/context_glfw.cpp)
+endif()
 add_library(lightpack_gl STATIC
   gl/context_common.cpp
-  gl/context_egl.cpp
-  gl/context_glfw.cpp
+  ${LIGHTPACK_CONTEXTS}
   gl/objects.cpp
   gl/shader_library.cpp
   gl/program.cpp
@@ -82,5 +91,9 @@ add_library(lightpack_gl STATIC
 add_library(lightpack::gl ALIAS lightpack_gl)
 set_target_properties(lightpack_gl PROPERTIES EXPORT_NAME gl OUTPUT_NAME lightpack_gl
                       POSITION_INDEPENDENT_CODE ON)
-target_link_libraries(lightpack_gl PUBLIC lightpack_core PkgConfig::EPOXY
-                      PRIVATE glfw fmt::fmt $<BUILD_INTERFACE:lightpack_warnings>)
+if(EMSCRIPTEN)
+  target_link_libraries(lightpack_gl PUBLIC lightpack_core PRIVATE fmt::fmt lightpack_warnings)
+else()
+  target_link_libraries(lightpack_gl PUBLIC lightpack_core PkgConfig::EPOXY
+                        PRIVATE glfw fmt::fmt $<BUILD_INTERFACE:lightpack_warnings>)
+endif()

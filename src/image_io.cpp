@@ -6,7 +6,9 @@
 #include <fmt/format.h>
 #include <stb_image.h>
 #include <stb_image_write.h>
+#if LIGHTPACK_HAS_EXR
 #include <tinyexr.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -67,12 +69,17 @@ void writePfm(const std::filesystem::path& path, const Image& image) {
 }
 
 void writeExr(const std::filesystem::path& path, const Image& image) {
+#if !LIGHTPACK_HAS_EXR  // the web build: tinyexr needs zlib, which it does not have
+  (void)image;
+  throw Error(fmt::format("{}: this build of lightpack writes no EXR (the web build); use .pfm or .png", path.string()));
+#else
   const char* err = nullptr;
   if (SaveEXR(image.rgba.data(), image.width, image.height, 4, /*save_as_fp16=*/0, path.c_str(), &err) < 0) {
     const std::string why = err ? err : "unknown error";
     FreeEXRErrorMessage(err);
     throw Error(fmt::format("{}: could not write EXR ({})", path.string(), why));
   }
+#endif
 }
 
 }  // namespace

@@ -20,9 +20,8 @@ using Json = nlohmann::ordered_json;
 // "5" rather than "5.0").
 Json scene_json::tidy(float value) {
   if (std::floor(value) == value && std::abs(value) < 1e9f) return static_cast<std::int64_t>(value);
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::strtod(std::string(buffer, result.ptr).c_str(), nullptr);
+  // fmt's shortest form (std::to_chars of a float is missing from the web build's libc++).
+  return std::strtod(fmt::format("{}", value).c_str(), nullptr);
 }
 Json scene_json::array(glm::vec3 v) { return Json::array({tidy(v.x), tidy(v.y), tidy(v.z)}); }
 

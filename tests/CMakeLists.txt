@@ -90,6 +90,7 @@ lightpack_find_test_tool(GLSLANG_VALIDATOR glslangValidator "checking the shippe
 if(GLSLANG_VALIDATOR)
   add_executable(dump_shaders tools/dump_shaders.cpp)
   target_link_libraries(dump_shaders PRIVATE lightpack::gl lightpack_warnings)
+  target_include_directories(dump_shaders PRIVATE ${PROJECT_SOURCE_DIR})  # src/gl/shadow_maps.hpp: the shadow defines
   add_test(NAME ShippedShadersPassGlslangValidator
            COMMAND ${CMAKE_COMMAND} -DDUMP=$<TARGET_FILE:dump_shaders> -DVALIDATOR=${GLSLANG_VALIDATOR}
                    -DDIR=${CMAKE_CURRENT_BINARY_DIR}/assembled_shaders -P ${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_shaders.cmake)

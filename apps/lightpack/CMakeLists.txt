@@ -7,6 +7,9 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(lightpack_ui STATIC
   ui/tool_window.cpp
   ui/plot.cpp
+  ui/settings.cpp
+  explore/attenuation_model.cpp
+  explore/spotlight_model.cpp
   ui/legend.cpp
   ui/shadow_sheet.cpp
   ui/show_options.cpp

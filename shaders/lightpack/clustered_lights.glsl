@@ -6,10 +6,10 @@
 // LP_BRUTE_FORCE loops over every light in the buffer instead (for tests and benchmarks).
 #include "lightpack/light_buffer.glsl"
 
-uniform usamplerBuffer lp_clusterRanges;  // RG32UI per cluster: offset into lp_clusterLights, count;
+uniform LP_UINT_TABLE lp_clusterRanges;   // RG32UI per cluster: offset into lp_clusterLights, count;
                                           // then per tile: the float bits of its slices' scale, bias
-uniform usamplerBuffer lp_clusterLights;  // R32UI light indices, cluster by cluster
-uniform samplerBuffer lp_globalLightTexels;  // this frame's global lights, copied out of lp_lightTexels
+uniform LP_UINT_TABLE lp_clusterLights;   // R32UI light indices, cluster by cluster
+uniform LP_FLOAT_TABLE lp_globalLightTexels;  // this frame's global lights, copied out of lp_lightTexels
 uniform int lp_globalLightCount;          // lights every fragment visits: those in lp_globalLightTexels
 uniform int lp_lightTotal;                // lights in the buffer (brute force)
 uniform mat4 lp_viewMatrix;               // world to view space: the depth slices
@@ -31,10 +31,10 @@ ivec2 lp_clusterRange(vec3 P) {
   int tileIndex = tile.y * lp_gridSize.x + tile.x;
   int tileCount = lp_gridSize.x * lp_gridSize.y;
   // The tile's slicing: the grid's, or its own between its depth bounds (docs/clustered.md).
-  vec2 scaleBias = uintBitsToFloat(texelFetch(lp_clusterRanges, tileCount * lp_gridSize.z + tileIndex).xy);
+  vec2 scaleBias = uintBitsToFloat(LP_TEXEL_FETCH(lp_clusterRanges, tileCount * lp_gridSize.z + tileIndex).xy);
   float depth = -(lp_viewMatrix * vec4(P, 1.0)).z;
   int slice = clamp(int(floor(log(max(depth, 1e-30)) * scaleBias.x + scaleBias.y)), 0, lp_gridSize.z - 1);
-  uvec2 range = texelFetch(lp_clusterRanges, slice * tileCount + tileIndex).xy;
+  uvec2 range = LP_TEXEL_FETCH(lp_clusterRanges, slice * tileCount + tileIndex).xy;
   return ivec2(range);
 #endif
 }
@@ -44,7 +44,7 @@ int lp_clusterLight(int first, int j) {
 #ifdef LP_BRUTE_FORCE
   return first + j;
 #else
-  return int(texelFetch(lp_clusterLights, first + j).r);
+  return int(LP_TEXEL_FETCH(lp_clusterLights, first + j).r);
 #endif
 }
 

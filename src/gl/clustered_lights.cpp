@@ -4,7 +4,7 @@
 #include "lightpack/gl/light_uniforms.hpp"
 #include "lightpack/log.hpp"
 
-#include <epoxy/gl.h>
+#include "lightpack/gl/gl_api.hpp"
 #include <fmt/format.h>
 #include <glm/matrix.hpp>
 
@@ -23,20 +23,26 @@ const Light kFreeSlot = Light::point({0, 0, 0}).withIntensity(0);
 
 constexpr std::size_t kTexelsPerLight = sizeof(PackedLight) / sizeof(glm::vec4);
 
+// A float's bits, as the shader's uintBitsToFloat reads them (std::bit_cast is missing from the
+// web build's libc++).
+std::uint32_t floatBits(float value) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &value, sizeof bits);
+  return bits;
+}
+
 }  // namespace
 
 ClusteredLights::ClusteredLights(const ClusteredLightsOptions& options) : options_(options) {
-  GLint texels = 0;
-  glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &texels);
-  maxTexels_ = static_cast<std::size_t>(texels);
+  maxTexels_ = TexelTable::maxTexels();
 }
 
 // --- Lights ------------------------------------------------------------------------------------
 
 void ClusteredLights::checkRoom(std::size_t lights) const {
   if (lights * kTexelsPerLight > maxTexels_) {
-    throw Error(fmt::format("{} lights need {} texels, but this GL's buffer textures hold {} "
-                            "(GL_MAX_TEXTURE_BUFFER_SIZE)", lights, lights * kTexelsPerLight, maxTexels_));
+    throw Error(fmt::format("{} lights need {} texels, but this GL's texel tables hold {} "
+                            "({} a row × GL_MAX_TEXTURE_SIZE rows)", lights, lights * kTexelsPerLight, maxTexels_, kTexelTableWidth));
   }
 }
 
@@ -181,7 +187,7 @@ void ClusteredLights::prepareFrame(const FrameView& view, glm::ivec2 viewport, s
   viewMatrix_ = view.view;
   if (options_.bruteForce) return;
   ClusterConfig config = options_.clusters;
-  // The index list may not outgrow what a buffer texture holds on this GL.
+  // The index list may not outgrow what a texel table holds on this GL.
   if (config.maxIndices == 0 || config.maxIndices > maxTexels_) config.maxIndices = maxTexels_;
   if (!assigner_ || assigner_->config().maxIndices != config.maxIndices) assigner_.emplace(config);
   assigner_->assign(std::span(lights_).first(static_cast<std::size_t>(count)), view, viewport, options_.falloff,
@@ -196,8 +202,8 @@ void ClusteredLights::prepareFrame(const FrameView& view, glm::ivec2 viewport, s
 void ClusteredLights::uploadTables() {
   rangesAndSlices_.assign(frame_.clusters.begin(), frame_.clusters.end());
   for (const glm::vec2 slicing : frame_.tileSlices) {
-    rangesAndSlices_.push_back(std::bit_cast<std::uint32_t>(slicing.x));
-    rangesAndSlices_.push_back(std::bit_cast<std::uint32_t>(slicing.y));
+    rangesAndSlices_.push_back(floatBits(slicing.x));
+    rangesAndSlices_.push_back(floatBits(slicing.y));
   }
   clusterRanges_.upload(std::as_bytes(std::span(rangesAndSlices_)));
   clusterLights_.upload(std::as_bytes(std::span(frame_.indices)));
@@ -228,6 +234,15 @@ void ClusteredLights::bind(Program& program, int firstTextureUnit) const {
     clusterRanges_.bind(firstTextureUnit + 1);
     clusterLights_.bind(firstTextureUnit + 2);
     globalTexels_.bind(firstTextureUnit + 3);
+  }
+  glActiveTexture(GL_TEXTURE0);
+}
+
+void ClusteredLights::unbind(int firstTextureUnit) const {
+  const TexelTable* tables[] = {&lightTexels_, &clusterRanges_, &clusterLights_, &globalTexels_};
+  for (int i = 0; i < kTextureUnits; ++i) {
+    glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + firstTextureUnit + i));
+    glBindTexture(tables[i]->target(), 0);
   }
   glActiveTexture(GL_TEXTURE0);
 }

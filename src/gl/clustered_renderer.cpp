@@ -4,13 +4,21 @@
 #include "lightpack/gl/clustered_lights.hpp"
 #include "renderer_base.hpp"
 
-#include <epoxy/gl.h>
+#include "lightpack/gl/gl_api.hpp"
 
 #include <chrono>
 #include <optional>
 #include <vector>
 
 namespace lightpack::gl {
+
+// Depth bounds read the depth buffer back (glReadPixels of GL_DEPTH_COMPONENT), which WebGL 2
+// does not allow: the web build slices every tile over the grid's whole depth instead.
+#if defined(__EMSCRIPTEN__)
+constexpr bool kCanReadDepth = false;
+#else
+constexpr bool kCanReadDepth = true;
+#endif
 namespace {
 
 // Texture units 0 and 1 hold the scene's texture arrays; the lights take the next four.
@@ -22,7 +30,7 @@ class ClusteredRenderer final : public RendererBase {
  public:
   ClusteredRenderer(const Scene& scene, const SceneAssets& assets, bool bruteForce, const RendererOptions& options)
       : RendererBase(scene, assets, options), bruteForce_(bruteForce),
-        depthBounds_(!bruteForce && options.clusters.depthBounds), tileSize_(options.clusters.tileSize),
+        depthBounds_(!bruteForce && options.clusters.depthBounds && kCanReadDepth), tileSize_(options.clusters.tileSize),
         lights_({scene.lightFalloff, options.clusters, bruteForce}) {
     ClusteredRenderer::setLights(scene.lights);
   }
@@ -56,11 +64,7 @@ class ClusteredRenderer final : public RendererBase {
     stats_.indexCount = lights_.frame().indices.size();
     stats_.fellBack = lights_.fellBack();
     drawScene(view, viewport, counts);
-    for (int unit = kFirstLightUnit; unit < kFirstLightUnit + ClusteredLights::kTextureUnits; ++unit) {
-      glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
-      glBindTexture(GL_TEXTURE_BUFFER, 0);
-    }
-    glActiveTexture(GL_TEXTURE0);
+    lights_.unbind(kFirstLightUnit);
   }
 
   void prepare(GeometryProgram& target, Pass) override { lights_.bind(target.program, kFirstLightUnit); }

@@ -4,7 +4,7 @@
 #include "lightpack/error.hpp"
 #include "lightpack/log.hpp"
 
-#include <epoxy/gl.h>
+#include "lightpack/gl/gl_api.hpp"
 #include <fmt/format.h>
 
 #include <atomic>
@@ -64,12 +64,19 @@ void Context::readInfo(std::string platform) {
   info_.glslVersion = glString(GL_SHADING_LANGUAGE_VERSION);
   glGetIntegerv(GL_MAJOR_VERSION, &info_.major);
   glGetIntegerv(GL_MINOR_VERSION, &info_.minor);
+#if defined(__EMSCRIPTEN__)
+  if (info_.major < 3) {
+    throw ContextError(fmt::format("{} gave OpenGL ES {} ({}); lightpack needs WebGL 2 (OpenGL ES 3.0)",
+                                   info_.platform, info_.version, info_.renderer));
+  }
+#else
   GLint profile = 0;
   glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
   if (info_.major * 10 + info_.minor < 33 || !(profile & GL_CONTEXT_CORE_PROFILE_BIT)) {
     throw ContextError(fmt::format("{} gave OpenGL {} ({}); lightpack needs OpenGL 3.3 core",
                                    info_.platform, info_.version, info_.renderer));
   }
+#endif
 }
 
 }  // namespace lightpack::gl

@@ -3,7 +3,7 @@
 #include "lightpack/error.hpp"
 #include "lightpack/packing.hpp"
 
-#include <epoxy/gl.h>
+#include "lightpack/gl/gl_api.hpp"
 #include <fmt/format.h>
 
 #include <algorithm>

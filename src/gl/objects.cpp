@@ -13,7 +13,25 @@ namespace lightpack::gl {
 
 namespace {
 std::atomic<int> live{0};
-}
+
+// Binds `texture` to `target` on the active unit for a scope, then puts back what was bound
+// there: making or filling a texture never unbinds one a caller bound for drawing (a Framebuffer
+// made, or a TexelTable filled, after ClusteredLights::bind).
+class TextureScope {
+ public:
+  TextureScope(GLenum target, GLuint texture) : target_(target) {
+    glGetIntegerv(target == GL_TEXTURE_2D ? GL_TEXTURE_BINDING_2D : GL_TEXTURE_BINDING_2D_ARRAY, &previous_);
+    glBindTexture(target, texture);
+  }
+  ~TextureScope() { glBindTexture(target_, static_cast<GLuint>(previous_)); }
+  TextureScope(const TextureScope&) = delete;
+  TextureScope& operator=(const TextureScope&) = delete;
+
+ private:
+  GLenum target_;
+  GLint previous_ = 0;
+};
+}  // namespace
 
 int testing::liveObjectCount() { return live.load(); }
 void detail::noteCreated() { ++live; }
@@ -25,22 +43,125 @@ void Buffer::upload(GLenum target, std::span<const std::byte> bytes, GLenum usag
   size_ = bytes.size();
 }
 
-void TextureBuffer::upload(std::span<const std::byte> bytes) {
+namespace {
+struct TexelFormat {
+  GLenum internal, format, type;
+  std::size_t bytes;
+};
+TexelFormat texelFormat(GLenum internal) {
+  switch (internal) {
+    case GL_RGBA32F: return {GL_RGBA32F, GL_RGBA, GL_FLOAT, 16};
+    case GL_RG32UI: return {GL_RG32UI, GL_RG_INTEGER, GL_UNSIGNED_INT, 8};
+    case GL_R32UI: return {GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, 4};
+    default: throw Error(fmt::format("a texel table holds GL_RGBA32F, GL_RG32UI or GL_R32UI texels, not 0x{:x}", internal));
+  }
+}
+}  // namespace
+
+TexelLayout nativeTexelLayout() {
+#if defined(__EMSCRIPTEN__)
+  return TexelLayout::Rows2D;
+#else
+  return TexelLayout::BufferTexture;
+#endif
+}
+
+TexelTable::TexelTable(GLenum format, TexelLayout layout)
+    : format_(format), layout_(layout), texelBytes_(texelFormat(format).bytes) {
+#if defined(__EMSCRIPTEN__)
+  if (layout == TexelLayout::BufferTexture) throw Error("WebGL 2 has no buffer textures: use TexelLayout::Rows2D");
+#endif
+}
+
+GLenum TexelTable::target() const {
+#if !defined(__EMSCRIPTEN__)
+  if (layout_ == TexelLayout::BufferTexture) return GL_TEXTURE_BUFFER;
+#endif
+  return GL_TEXTURE_2D;
+}
+
+std::size_t TexelTable::maxTexels(TexelLayout layout) {
+  GLint limit = 0;
+#if !defined(__EMSCRIPTEN__)
+  if (layout == TexelLayout::BufferTexture) {
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &limit);
+    return static_cast<std::size_t>(limit);
+  }
+#endif
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &limit);
+  return static_cast<std::size_t>(kTexelTableWidth) * static_cast<std::size_t>(limit);
+}
+
+void TexelTable::upload(std::span<const std::byte> bytes) {
   static const std::byte zero[16] = {};
-  if (bytes.empty()) bytes = std::span<const std::byte>(zero, sizeof zero);
+  if (bytes.empty()) bytes = std::span<const std::byte>(zero, texelBytes_);
+  if (bytes.size() % texelBytes_ != 0) throw Error(fmt::format("a texel table upload of {} bytes is not whole texels", bytes.size()));
+  bytes_ = bytes.size();
+  if (layout_ == TexelLayout::Rows2D) return uploadRows(bytes);
+#if !defined(__EMSCRIPTEN__)
   buffer_.upload(GL_TEXTURE_BUFFER, bytes, GL_STREAM_DRAW);
   glBindTexture(GL_TEXTURE_BUFFER, texture_.id());
   glTexBuffer(GL_TEXTURE_BUFFER, format_, buffer_.id());
   glBindTexture(GL_TEXTURE_BUFFER, 0);
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
+#endif
 }
 
-bool TextureBuffer::update(std::size_t offset, std::span<const std::byte> bytes) {
-  if (offset + bytes.size() > buffer_.size()) return false;
+bool TexelTable::update(std::size_t offset, std::span<const std::byte> bytes) {
+  if (offset + bytes.size() > bytes_ || offset % texelBytes_ != 0 || bytes.size() % texelBytes_ != 0) return false;
+  if (layout_ == TexelLayout::Rows2D) {
+    writeRows(offset / texelBytes_, bytes);
+    return true;
+  }
+#if !defined(__EMSCRIPTEN__)
   glBindBuffer(GL_TEXTURE_BUFFER, buffer_.id());
   glBufferSubData(GL_TEXTURE_BUFFER, static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes.size()), bytes.data());
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
+#endif
   return true;
+}
+
+// Keeps the texture's storage while the number of rows stays the same.
+void TexelTable::uploadRows(std::span<const std::byte> bytes) {
+  const std::size_t texels = bytes.size() / texelBytes_;
+  const int rows = static_cast<int>((texels + kTexelTableWidth - 1) / kTexelTableWidth);
+  if (rows != rows_) {
+    const TexelFormat f = texelFormat(format_);
+    const TextureScope bound(GL_TEXTURE_2D, texture_.id());
+    glTexImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(f.internal), kTexelTableWidth, rows, 0, f.format, f.type, nullptr);
+    // Integer textures are complete only without filtering or mipmaps; texelFetch ignores both.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+    rows_ = rows;
+  }
+  writeRows(0, bytes);
+}
+
+// Texels [first, first + n) row by row: the first row's tail, whole rows, the last row's head.
+void TexelTable::writeRows(std::size_t firstTexel, std::span<const std::byte> bytes) const {
+  const TexelFormat f = texelFormat(format_);
+  const std::size_t width = kTexelTableWidth;
+  const TextureScope bound(GL_TEXTURE_2D, texture_.id());
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  const auto sub = [&](std::size_t texel, std::size_t columns, std::size_t rows) {
+    glTexSubImage2D(GL_TEXTURE_2D, 0, static_cast<GLint>(texel % width), static_cast<GLint>(texel / width),
+                    static_cast<GLsizei>(columns), static_cast<GLsizei>(rows), f.format, f.type,
+                    bytes.data() + (texel - firstTexel) * texelBytes_);
+  };
+  const std::size_t end = firstTexel + bytes.size() / texelBytes_;
+  for (std::size_t texel = firstTexel; texel < end;) {
+    if (texel % width == 0 && end - texel >= width) {  // whole rows at once
+      const std::size_t rows = (end - texel) / width;
+      sub(texel, width, rows);
+      texel += rows * width;
+    } else {  // a row's tail or head
+      const std::size_t count = std::min(width - texel % width, end - texel);
+      sub(texel, count, 1);
+      texel += count;
+    }
+  }
 }
 
 Sampler::Sampler(GLenum wrapS, GLenum wrapT, GLenum magFilter, GLenum minFilter) {
@@ -50,9 +171,9 @@ Sampler::Sampler(GLenum wrapS, GLenum wrapT, GLenum magFilter, GLenum minFilter)
   glSamplerParameteri(id(), GL_TEXTURE_MIN_FILTER, static_cast<GLint>(minFilter));
 }
 
-void TextureBuffer::bind(int unit) const {
+void TexelTable::bind(int unit) const {
   glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + unit));
-  glBindTexture(GL_TEXTURE_BUFFER, texture_.id());
+  glBindTexture(target(), texture_.id());
 }
 
 Texture2DArray::Texture2DArray(glm::ivec2 size, int layers, std::span<const unsigned char> rgba, bool srgb)
@@ -62,7 +183,7 @@ Texture2DArray::Texture2DArray(glm::ivec2 size, int layers, std::span<const unsi
     throw Error(fmt::format("Texture2DArray: {}x{}x{} layers needs {} bytes, got {}", size.x, size.y,
                             layers, expected, rgba.size()));
   }
-  glBindTexture(GL_TEXTURE_2D_ARRAY, id());
+  const TextureScope bound(GL_TEXTURE_2D_ARRAY, id());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, size.x, size.y, layers, 0,
                GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
@@ -71,7 +192,6 @@ Texture2DArray::Texture2DArray(glm::ivec2 size, int layers, std::span<const unsi
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_REPEAT);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_REPEAT);
-  glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
 }
 
 void Texture2DArray::bind(int unit) const {
@@ -83,11 +203,10 @@ FloatTexture2D::FloatTexture2D(glm::ivec2 size, std::span<const float> rgba) {
   if (rgba.size() != static_cast<std::size_t>(size.x) * size.y * 4) {
     throw Error("FloatTexture2D: data size does not match width x height x 4");
   }
-  glBindTexture(GL_TEXTURE_2D, id());
+  const TextureScope bound(GL_TEXTURE_2D, id());
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, size.x, size.y, 0, GL_RGBA, GL_FLOAT, rgba.data());
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 void FloatTexture2D::bind(int unit) const {
@@ -103,7 +222,7 @@ DepthArray::DepthArray(int side, int layers) : side_(side), layers_(layers) {
     throw Error(fmt::format("a depth array of {} layers of {}² texels is more than this GL holds ({} layers of {}²)",
                             layers, side, maxLayers, maxSide));
   }
-  glBindTexture(GL_TEXTURE_2D_ARRAY, texture_.id());
+  const TextureScope bound(GL_TEXTURE_2D_ARRAY, texture_.id());
   glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_DEPTH_COMPONENT32F, side, side, layers, 0, GL_DEPTH_COMPONENT, GL_FLOAT,
                nullptr);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
@@ -112,10 +231,10 @@ DepthArray::DepthArray(int side, int layers) : side_(side), layers_(layers) {
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-  glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
   glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, texture_.id(), 0, 0);
-  glDrawBuffer(GL_NONE);
+  const GLenum none = GL_NONE;
+  glDrawBuffers(1, &none);  // glDrawBuffer is not in OpenGL ES
   glReadBuffer(GL_NONE);
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -125,8 +244,7 @@ DepthArray::DepthArray(int side, int layers) : side_(side), layers_(layers) {
 void DepthArray::drawInto(int layer) const {
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_.id());
   glFramebufferTextureLayer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, texture_.id(), 0, layer);
-  glClearDepth(1.0);
-  glClear(GL_DEPTH_BUFFER_BIT);
+  glClear(GL_DEPTH_BUFFER_BIT);  // to GL's default clear depth, 1: nothing in lightpack changes it
 }
 
 void DepthArray::bind(int unit) const {
@@ -153,11 +271,10 @@ Framebuffer::Framebuffer(glm::ivec2 size) : size_(size) {
     throw Error(fmt::format("framebuffer size {}x{} is outside 1..{} (GL_MAX_RENDERBUFFER_SIZE)", size.x,
                             size.y, maxSize));
   }
-  glBindTexture(GL_TEXTURE_2D, color_.id());
+  const TextureScope bound(GL_TEXTURE_2D, color_.id());
   glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, size.x, size.y, 0, GL_RGBA, GL_FLOAT, nullptr);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glBindTexture(GL_TEXTURE_2D, 0);
   glBindRenderbuffer(GL_RENDERBUFFER, depth_.id());
   glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, size.x, size.y);
   glBindRenderbuffer(GL_RENDERBUFFER, 0);

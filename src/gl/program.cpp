@@ -29,8 +29,10 @@ constexpr TypeFacts kTypes[] = {
     {GL_INT_VEC4, "ivec4", 16, 1},
     {GL_FLOAT_MAT3, "mat3", 36, 3},      {GL_FLOAT_MAT4, "mat4", 64, 4},
     {GL_SAMPLER_2D, "sampler2D", 4, 0},  {GL_SAMPLER_2D_ARRAY, "sampler2DArray", 4, 0},
+#if !defined(__EMSCRIPTEN__)  // buffer textures: users' own desktop shaders (OpenGL ES 3.0 has none)
     {GL_SAMPLER_BUFFER, "samplerBuffer", 4, 0}, {GL_INT_SAMPLER_BUFFER, "isamplerBuffer", 4, 0},
     {GL_UNSIGNED_INT_SAMPLER_BUFFER, "usamplerBuffer", 4, 0},
+#endif
     {GL_INT_SAMPLER_2D, "isampler2D", 4, 0}, {GL_UNSIGNED_INT_SAMPLER_2D, "usampler2D", 4, 0},
     {GL_SAMPLER_3D, "sampler3D", 4, 0},  {GL_INT_SAMPLER_3D, "isampler3D", 4, 0},
     {GL_UNSIGNED_INT_SAMPLER_3D, "usampler3D", 4, 0},
@@ -186,7 +188,11 @@ void Program::release() {
 long testing::uploadCalls(const Program& program) { return program.uploadCalls_; }
 
 void Program::reflect() {
+#if defined(__EMSCRIPTEN__)  // WebGL 2 has no program interface query: every uniform counts as the fragment's
+  const bool interfaceQuery = false;
+#else
   const bool interfaceQuery = epoxy_gl_version() >= 43 || epoxy_has_gl_extension("GL_ARB_program_interface_query");
+#endif
   GLint count = 0, maxLength = 0;
   glGetProgramiv(id_, GL_ACTIVE_UNIFORMS, &count);
   glGetProgramiv(id_, GL_ACTIVE_UNIFORM_MAX_LENGTH, &maxLength);
@@ -210,6 +216,7 @@ void Program::reflect() {
       info.name.resize(info.name.size() - 3);
       info.isArray = true;
     }
+#if !defined(__EMSCRIPTEN__)
     if (interfaceQuery) {
       const GLuint resource = glGetProgramResourceIndex(id_, GL_UNIFORM, fullName.c_str());
       const GLenum property = GL_REFERENCED_BY_FRAGMENT_SHADER;
@@ -217,6 +224,7 @@ void Program::reflect() {
       glGetProgramResourceiv(id_, GL_UNIFORM, resource, 1, &property, 1, nullptr, &referenced);
       info.referencedByFragment = referenced != 0;
     }
+#endif
     const TypeFacts* f = facts(type);
     if (info.referencedByFragment) fragmentVectors_ += (f ? f->vectors : 1) * size;
     Cached cached{std::vector<std::byte>(static_cast<std::size_t>((f ? f->bytes : 16) * size)), std::nullopt, {}};

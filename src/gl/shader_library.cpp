@@ -121,21 +121,49 @@ struct Assembler {
 
 }  // namespace
 
+GlslTarget nativeGlslTarget() {
+#if defined(__EMSCRIPTEN__)
+  return GlslTarget::WebGL2;
+#else
+  return GlslTarget::Desktop;
+#endif
+}
+
+std::string glslHeader(GlslTarget target) {
+  if (target == GlslTarget::Desktop) return "#version 330 core\n";
+  // GLSL ES gives float and int a default precision in vertex shaders only, and samplers other
+  // than sampler2D / samplerCube none at all (GLSL ES 3.00, section 4.5.4): lightpack computes in
+  // highp everywhere, as desktop GLSL does.
+  std::string header = "#version 300 es\n";
+  for (const char* type : {"float", "int", "sampler2D", "sampler2DArray", "sampler2DArrayShadow", "usampler2D",
+                           "isampler2D", "sampler3D", "samplerCube"}) {
+    header += fmt::format("precision highp {};\n", type);
+  }
+  return header + "#define LP_TEXEL_TABLES_2D 1\n";  // no buffer textures (texel_table.glsl)
+}
+
 AssembledSource assemble(const ShaderLibrary& library, std::string_view name,
-                         const std::vector<std::pair<std::string, std::string>>& defines) {
+                         const std::vector<std::pair<std::string, std::string>>& defines, GlslTarget target) {
   const std::string* source = library.find(name);
   if (!source) throw Error(fmt::format("no shader file named \"{}\"", name));
+  // A stage file's own #version line (a user's file written for 330 core) is kept on the desktop;
+  // for WebGL 2 only "330 core" is accepted, and becomes the ES header. lightpack's files have none.
   const std::string first = source->substr(0, source->find('\n'));
   static const std::regex versionLine(R"(^\s*#\s*version\s+(\d+(\s+\w+)?)\s*$)");
   std::smatch match;
-  if (!std::regex_match(first, match, versionLine)) {
-    throw Error(fmt::format("{}:1: a stage file must start with #version", name));
+  const bool ownVersion = std::regex_match(first, match, versionLine);
+  std::string header = glslHeader(target);
+  if (ownVersion && target == GlslTarget::Desktop) {
+    header = first + "\n";
+  } else if (ownVersion && match[1] != "330 core") {
+    throw Error(fmt::format("{}:1: #version {} cannot be compiled for WebGL 2 (leave #version out, or write "
+                            "330 core: lightpack writes the right line for each target)", name, match[1].str()));
   }
   Assembler assembler{library, {}, {}};
-  assembler.out.version = match[1];
-  assembler.out.text = first + "\n";
+  assembler.out.version = header.substr(9, header.find('\n') - 9);
+  assembler.out.text = header;
   for (const auto& [key, value] : defines) assembler.out.text += fmt::format("#define {} {}\n", key, value);
-  assembler.expand(std::string(name), *source, 2);
+  assembler.expand(std::string(name), *source, ownVersion ? 2 : 1);
   return std::move(assembler.out);
 }
 

@@ -4,7 +4,7 @@
 #include "lightpack/log.hpp"
 #include "lightpack/packing.hpp"
 
-#include <epoxy/gl.h>
+#include "lightpack/gl/gl_api.hpp"
 #include <fmt/format.h>
 
 #include <array>

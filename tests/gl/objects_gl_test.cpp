@@ -5,6 +5,14 @@
 
 #include "lightpack/error.hpp"
 #include "lightpack/gl/objects.hpp"
+#include "lightpack/gl/program.hpp"
+#include "lightpack/gl/shader_library.hpp"
+
+#include <glm/vec4.hpp>
+
+#include <cstdint>
+#include <span>
+#include <vector>
 
 #include <type_traits>
 
@@ -84,6 +92,61 @@ TEST_F(GLTest, HeadlessContextIsOpenGL33CoreOrNewer) {
   EXPECT_GE(info.major * 10 + info.minor, 33) << info.version;
   EXPECT_FALSE(info.renderer.empty());
   EXPECT_TRUE(info.platform == "EGL surfaceless" || info.platform == "EGL device") << info.platform;
+}
+
+
+// Texel i of a table is read by LP_TEXEL_FETCH(table, i) (shaders/lightpack/texel_table.glsl), in
+// both layouts: a table of 2,560 texels spans three rows of the 2D layout; each pixel of a 64 × 40
+// target reads the texel of its own index from an R32UI and an RGBA32F table, after an update
+// that crosses a row end.
+TEST_F(GLTest, TexelTablesReadEveryTexelInBothLayouts) {
+  constexpr int kWidth = 64, kHeight = 40, kTexels = kWidth * kHeight;
+  static_assert(kTexels > 2 * gl::kTexelTableWidth);
+  gl::ShaderLibrary shaders = gl::ShaderLibrary::withBuiltins();
+  shaders.add("fullscreen.vert", "void main() {\n  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));\n"
+                                 "  gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);\n}\n");
+  shaders.add("table.frag", "#include \"lightpack/texel_table.glsl\"\nuniform LP_UINT_TABLE ids;\nuniform LP_FLOAT_TABLE values;\n"
+                            "out vec4 color;\nvoid main() {\n  int i = int(gl_FragCoord.y) * 64 + int(gl_FragCoord.x);\n"
+                            "  color = vec4(float(LP_TEXEL_FETCH(ids, i).r), LP_TEXEL_FETCH(values, i).xy, 0.0);\n}\n");
+  for (const gl::TexelLayout layout : {gl::TexelLayout::BufferTexture, gl::TexelLayout::Rows2D}) {
+    SCOPED_TRACE(layout == gl::TexelLayout::Rows2D ? "rows of a 2D texture" : "buffer texture");
+    std::vector<std::pair<std::string, std::string>> defines;
+    if (layout == gl::TexelLayout::Rows2D) defines.emplace_back("LP_TEXEL_TABLES_2D", "1");
+    gl::Program program(gl::ProgramSources{"fullscreen.vert", "table.frag", defines, &shaders, false});
+    std::vector<std::uint32_t> ids(kTexels);
+    std::vector<glm::vec4> values(kTexels);
+    for (int i = 0; i < kTexels; ++i) {
+      ids[i] = static_cast<std::uint32_t>(7 * i + 3);
+      values[i] = glm::vec4(0.5f * static_cast<float>(i), -static_cast<float>(i), 0, 1);
+    }
+    gl::TexelTable idTable(GL_R32UI, layout), valueTable(GL_RGBA32F, layout);
+    idTable.upload(std::as_bytes(std::span(ids)));
+    valueTable.upload(std::as_bytes(std::span(values)));
+    // Rewrite texels [1000, 2100): the first row's tail, the second row whole, the third's head.
+    for (int i = 1000; i < 2100; ++i) ids[i] = static_cast<std::uint32_t>(100000 + i);
+    ASSERT_TRUE(idTable.update(1000 * sizeof(std::uint32_t), std::as_bytes(std::span(ids).subspan(1000, 1100))));
+    EXPECT_FALSE(idTable.update(kTexels * sizeof(std::uint32_t), std::as_bytes(std::span(ids).first(1))));
+
+    gl::Framebuffer target({kWidth, kHeight});
+    target.bind();
+    idTable.bind(0);
+    valueTable.bind(1);
+    program.setUniform("ids", 0);
+    program.setUniform("values", 1);
+    program.updateUniforms();
+    gl::VertexArray empty;
+    empty.bind();
+    glViewport(0, 0, kWidth, kHeight);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    const std::vector<float> pixels = target.readRgba();
+    int wrong = 0;
+    for (int i = 0; i < kTexels; ++i) {
+      const float* p = &pixels[4 * static_cast<std::size_t>(i)];
+      wrong += p[0] != static_cast<float>(ids[i]) || p[1] != values[i].x || p[2] != values[i].y;
+    }
+    EXPECT_EQ(wrong, 0) << "of " << kTexels << " texels";
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
 }
 
 }  // namespace

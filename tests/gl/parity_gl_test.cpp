@@ -132,7 +132,7 @@ TEST_P(ParityGLTest, GpuEqualsCpuReference) {
   if (variant.buffer) defines.emplace_back("LP_BUFFER_LAYOUT", "1");
   gl::Program program(gl::ProgramSources{"fullscreen.vert", "parity.frag", defines, &testShaders(), false});
   gl::Framebuffer target({kSize, kSize});
-  gl::TextureBuffer lightBuffer(GL_RGBA32F);
+  gl::TexelTable lightBuffer(GL_RGBA32F);
   gl::VertexArray empty;
   double maxRelativeError = 0;
   long compared = 0;

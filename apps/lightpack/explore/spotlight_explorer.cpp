@@ -5,6 +5,7 @@
 // packed values; and the hard-edge switch that shows the lecture's two forms are one formula.
 #include "ui/exit_codes.hpp"
 #include "explore/explorers.hpp"
+#include "explore/spotlight_model.hpp"
 #include "ui/plot.hpp"
 #include "ui/tool_window.hpp"
 
@@ -24,74 +25,14 @@ namespace lightpack::explore {
 
 namespace {
 
-struct State {
-  float outerAngle = 30;
-  float innerAngle = 20;
-  bool hardEdge = false;
-  glm::vec3 position{0, 4, 0};
-  glm::vec3 direction{0, -1, 0};
-  glm::vec3 color{1, 0.95f, 0.85f};
-  float intensity = 1;
-};
+using namespace spotlight;
 
-Light lightOf(const State& s) {
-  Light light = Light::spot(s.position, s.direction).withColor(s.color).withIntensity(s.intensity)
-                    .withOuterAngle(s.outerAngle);
-  if (!s.hardEdge) light.innerAngle = s.innerAngle;  // hard edge: inner unset, i.e. = outer
-  return light;
-}
-
-void apply(State& s, const std::string& name, const std::string& value) {
-  if (name == "outerAngle") s.outerAngle = ui::parseFloat(name, value);
-  else if (name == "innerAngle") s.innerAngle = ui::parseFloat(name, value);
-  else if (name == "hardEdge") s.hardEdge = ui::parseFloat(name, value) != 0;
-  else if (name == "position") s.position = ui::parseVec3(name, value);
-  else if (name == "direction") s.direction = ui::parseVec3(name, value);
-  else if (name == "color") s.color = ui::parseVec3(name, value);
-  else if (name == "intensity") s.intensity = ui::parseFloat(name, value);
-  else {
-    throw ui::UsageError(fmt::format("--set {}: unknown control (outerAngle, innerAngle, hardEdge, position, "
-                                      "direction, color, intensity)", name));
+std::vector<ui::Curve> coloured(const std::vector<ui::Series>& series) {
+  std::vector<ui::Curve> curves;
+  for (const ui::Series& s : series) {
+    curves.push_back({s.name, s.name == "spotF" ? IM_COL32(255, 200, 80, 255) : IM_COL32(230, 110, 230, 255), s.values, s.dashed});
   }
-}
-
-// spotF at each angle (degrees from the axis), from the CPU reference: the lecture's linear ramp
-// first, then KHR_lights_punctual's square of it.
-std::vector<ui::Curve> curvesFor(const Light& light, const std::vector<float>& angles) {
-  const PackedLight packed = pack(light);
-  const glm::vec3 axis = glm::normalize(light.direction);
-  const glm::vec3 side = glm::normalize(glm::cross(axis, std::abs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
-  ui::Curve spotF{"spotF", IM_COL32(255, 200, 80, 255), {}};
-  ui::Curve gltf{"gltf", IM_COL32(230, 110, 230, 255), {}, true};
-  for (float degrees : angles) {
-    const float a = glm::radians(degrees);
-    const glm::vec3 fromLight = std::cos(a) * axis + std::sin(a) * side;  // -L
-    spotF.values.push_back(spotFactor(packed, -fromLight));
-    gltf.values.push_back(spotFactor(packed, -fromLight, LightFalloff::Gltf));
-  }
-  return {spotF, gltf};
-}
-
-Scene stageScene(const Light& light) {
-  Scene scene;
-  scene.camera.position = {0, 8, 9};
-  scene.camera.target = {0, 0, 0};
-  scene.camera.fovY = 45;
-  scene.ambient = glm::vec3(0.02f);
-  scene.materials["floor"] = SceneMaterial{.material = blinnPhong(glm::vec3(0.85f), glm::vec3(0.2f), 32)};
-  scene.materials["ball"] = SceneMaterial{.material = blinnPhong(glm::vec3(0.9f, 0.5f, 0.4f), glm::vec3(0.5f), 64)};
-  SceneObject plane;
-  plane.mesh = "plane";
-  plane.material = "floor";
-  plane.scale = {20, 1, 20};
-  SceneObject ball;
-  ball.mesh = "sphere";
-  ball.material = "ball";
-  ball.position = {1.6f, 0.6f, -0.6f};  // at the cone's edge: the fade shows on a curved surface
-  ball.scale = glm::vec3(1.2f);
-  scene.objects = {plane, ball};
-  scene.lights = {light};
-  return scene;
+  return curves;
 }
 
 }  // namespace
@@ -102,7 +43,7 @@ int runSpotlightExplorer(const ui::ScriptOptions& script) {
   Light shown = requireValidStart(lightOf(state));
 
   const std::vector<float> angles = ui::samples(0, 90, 361);  // every quarter degree
-  if (!script.plotCsv.empty()) ui::writeCsv(script.plotCsv, "angle", angles, curvesFor(shown, angles));
+  if (!script.plotCsv.empty()) ui::writeCsv(script.plotCsv, "angle", angles, coloured(curvesFor(shown, angles)));
 
   ui::ToolWindow window("lightpack: spotlight explorer", {1280, 720}, script);
   ExplorerStage stage(stageScene(shown));
@@ -132,7 +73,7 @@ int runSpotlightExplorer(const ui::ScriptOptions& script) {
 
     const PackedLight packed = pack(shown);
     const float inner = shown.effectiveInnerAngle();
-    ui::plot("spotF", angles, curvesFor(shown, angles), 1.1f,
+    ui::plot("spotF", angles, coloured(curvesFor(shown, angles)), 1.1f,
              {{inner, fmt::format("inner {:.3g} deg, cos {:.4f}", inner, packed.color.w)},
               {shown.outerAngle, fmt::format("outer {:.3g} deg, cos {:.4f}", shown.outerAngle, packed.spotDirection.w)}},
              {kPanel - 20, 200}, "deg from axis");

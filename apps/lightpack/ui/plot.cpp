@@ -9,12 +9,6 @@
 
 namespace lightpack::ui {
 
-std::vector<float> samples(float x0, float x1, int count) {
-  std::vector<float> xs(static_cast<std::size_t>(count));
-  for (int i = 0; i < count; ++i) xs[static_cast<std::size_t>(i)] = x0 + (x1 - x0) * static_cast<float>(i) / static_cast<float>(count - 1);
-  return xs;
-}
-
 float niceStep(float rough) {
   const float magnitude = std::pow(10.0f, std::floor(std::log10(rough)));
   for (const float m : {1.0f, 2.0f, 2.5f, 5.0f}) {

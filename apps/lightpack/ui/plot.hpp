@@ -1,6 +1,8 @@
 // Curves drawn with ImGui's draw list (Debian's ImGui 1.86 has no ImPlot), and their CSV.
 #pragma once
 
+#include "ui/settings.hpp"
+
 #include <imgui.h>
 
 #include <string>
@@ -24,8 +26,6 @@ struct Marker {
 /// reader can add up (0.25, 0.5, 1; never 0.375).
 float niceStep(float rough);
 
-/// Samples x uniformly over [x0, x1] (count points, both ends included).
-std::vector<float> samples(float x0, float x1, int count);
 
 /// Draws `curves` over `xs` in a box `size` pixels large, y over [0, yMax], with vertical markers.
 void plot(const char* id, const std::vector<float>& xs, const std::vector<Curve>& curves, float yMax,

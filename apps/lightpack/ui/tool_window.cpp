@@ -26,39 +26,6 @@ void addScriptOptions(CLI::App& command, ScriptOptions& options, bool plots) {
   command.add_flag("--print-view", options.printView, "Print the 3D view's rectangle and camera as JSON");
 }
 
-std::vector<std::pair<std::string, std::string>> parseSets(const std::vector<std::string>& sets) {
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const std::string& s : sets) {
-    const auto eq = s.find('=');
-    if (eq == std::string::npos || eq == 0) throw ui::UsageError(fmt::format("--set \"{}\" must look like NAME=VALUE", s));
-    out.emplace_back(s.substr(0, eq), s.substr(eq + 1));
-  }
-  return out;
-}
-
-float parseFloat(const std::string& name, const std::string& value) {
-  char* end = nullptr;
-  const float v = std::strtof(value.c_str(), &end);
-  if (value.empty() || *end != '\0' || !std::isfinite(v)) {
-    throw ui::UsageError(fmt::format("--set {}={}: \"{}\" is not a number", name, value, value));
-  }
-  return v;
-}
-
-glm::vec3 parseVec3(const std::string& name, const std::string& value) {
-  glm::vec3 v;
-  std::size_t start = 0;
-  for (int i = 0; i < 3; ++i) {
-    const std::size_t comma = value.find(',', start);
-    if ((i < 2) != (comma != std::string::npos)) {
-      throw ui::UsageError(fmt::format("--set {}={}: expected three numbers like 1,0.5,0", name, value));
-    }
-    v[i] = parseFloat(name, value.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    start = comma + 1;
-  }
-  return v;
-}
-
 namespace {
 // A screenshot is PNG data; a name that promises another format is a usage error, caught before
 // the window opens.

@@ -9,6 +9,7 @@
 #include "lightpack/gl/program.hpp"
 #include "lightpack/gl/renderer.hpp"
 #include "lightpack/packing.hpp"
+#include "ui/settings.hpp"
 
 #include <CLI/CLI.hpp>
 #include <glm/vec2.hpp>
@@ -30,13 +31,6 @@ struct ScriptOptions {
   bool printView = false;         ///< print the 3D view's rectangle and camera as JSON (tests)
 };
 void addScriptOptions(CLI::App& command, ScriptOptions& options, bool plots);
-
-/// NAME=VALUE pairs; a malformed one is a usage error.
-std::vector<std::pair<std::string, std::string>> parseSets(const std::vector<std::string>& sets);
-
-/// A float, or "r,g,b" as three floats; throws a usage error naming `name` otherwise.
-float parseFloat(const std::string& name, const std::string& value);
-glm::vec3 parseVec3(const std::string& name, const std::string& value);
 
 /// A window with an OpenGL 3.3 core context and Dear ImGui (GLFW and OpenGL 3 backends).
 class ToolWindow {

@@ -48,12 +48,12 @@ class ClusteredLights {
   /// and this frame's global lights (a copy, so that no fragment fetches an index for them).
   static constexpr int kTextureUnits = 4;
 
-  /// Needs a current context (it reads GL_MAX_TEXTURE_BUFFER_SIZE, which bounds the light count).
+  /// Needs a current context (it reads GL_MAX_TEXTURE_SIZE, which bounds the light count: TexelTable::maxTexels() / 4).
   explicit ClusteredLights(const ClusteredLightsOptions& options = {});
 
   // --- The lights, with LightManager's handles ------------------------------------------------
   /// Validates `light` (lightpack::Error names it: "light 17: …") and puts it in the lowest free
-  /// slot. Throws when this GL's buffer textures cannot hold another light.
+  /// slot. Throws when this GL's texel tables cannot hold another light.
   LightHandle add(const Light& light);
   /// Replaces the light behind `handle`: its 64 bytes are uploaded by the next prepareFrame().
   void update(LightHandle handle, const Light& light);
@@ -79,9 +79,11 @@ class ClusteredLights {
   glm::ivec2 tilesFor(glm::ivec2 viewport) const { return tileCountFor(viewport, options_.clusters.tileSize); }
   void prepareFrame(const glm::mat4& view, const glm::mat4& projection, glm::ivec2 viewport);
 
-  /// Binds the four buffer textures to units firstTextureUnit … +3 and sets the lp_ uniforms
+  /// Binds the four texel tables (2D textures) to units firstTextureUnit … +3 and sets the lp_ uniforms
   /// of clustered_lights.glsl on `program` (deferred: program.updateUniforms() uploads them).
   void bind(Program& program, int firstTextureUnit) const;
+  /// Unbinds them again (units firstTextureUnit … +3), e.g. before the units are used otherwise.
+  void unbind(int firstTextureUnit) const;
 
   /// The `#define`s a program including "lightpack/clustered_lights.glsl" needs: the falloff
   /// (LP_FALLOFF_GLTF) and, for bruteForce, LP_BRUTE_FORCE.
@@ -127,10 +129,10 @@ class ClusteredLights {
   glm::mat4 viewMatrix_{1};
   bool fellBack_ = false;
   bool warnedOverflow_ = false;
-  TextureBuffer lightTexels_{GL_RGBA32F};
-  TextureBuffer clusterRanges_{GL_RG32UI};
-  TextureBuffer clusterLights_{GL_R32UI};
-  TextureBuffer globalTexels_{GL_RGBA32F};
+  TexelTable lightTexels_{GL_RGBA32F};
+  TexelTable clusterRanges_{GL_RG32UI};
+  TexelTable clusterLights_{GL_R32UI};
+  TexelTable globalTexels_{GL_RGBA32F};
 };
 
 /// Each tile's (nearest, farthest) view-space depth in the bound framebuffer's depth buffer, as

@@ -55,6 +55,10 @@ class Context {
 /// to Mesa's surfaceless platform (llvmpipe). Render into a Framebuffer.
 std::unique_ptr<Context> createHeadlessContext(const ContextOptions& options = {});
 
+/// The web build only: a WebGL 2 context on the canvas `selector` names ("#view"). Needs
+/// EXT_color_buffer_float and EXT_float_blend (throws ContextError without them).
+std::unique_ptr<Context> createCanvasContext(const std::string& selector);
+
 /// A window with a context (GLFW). Needs a display (Xvfb in CI).
 class WindowContext final : public Context {
  public:

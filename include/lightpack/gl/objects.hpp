@@ -7,7 +7,7 @@
 
 #include "lightpack/image_io.hpp"
 
-#include <epoxy/gl.h>
+#include "lightpack/gl/gl_api.hpp"
 
 #include <glm/vec2.hpp>
 
@@ -171,24 +171,48 @@ class Sampler {
   detail::Name<detail::SamplerTraits> name_;
 };
 
-/// A buffer object that shaders read as a buffer texture (samplerBuffer, texelFetch; GL 3.1 core),
-/// in one texel format (GL_RGBA32F for lights, GL_R32UI for indices, ...).
-class TextureBuffer {
+/// How a TexelTable stores its texels: a buffer texture (samplerBuffer: OpenGL 3.3, the desktop)
+/// or rows of a 2D texture (sampler2D at (i mod width, i / width): WebGL 2, which has no buffer
+/// textures). Each target keeps its faster one (docs/clustered.md#texel-tables has the figures).
+enum class TexelLayout { BufferTexture, Rows2D };
+/// BufferTexture on desktop OpenGL, Rows2D in the web build (where shaders get LP_TEXEL_TABLES_2D).
+TexelLayout nativeTexelLayout();
+
+/// Row length of the Rows2D layout as a power of two: 2^10 = 1024 texels a row, a whole number of
+/// lights (4 texels each). Mirrored by LP_TEXEL_ROW_BITS in shaders/lightpack/texel_table.glsl
+/// (tests/gl/objects_gl_test.cpp reads texels across row ends through that file).
+inline constexpr int kTexelTableRowBits = 10;
+inline constexpr int kTexelTableWidth = 1 << kTexelTableRowBits;
+
+/// Texels that shaders read by index (texel_table.glsl's LP_TEXEL_FETCH), in one texel format:
+/// GL_RGBA32F (lights), GL_RG32UI (cluster ranges) or GL_R32UI (light indices).
+class TexelTable {
  public:
-  explicit TextureBuffer(GLenum format) : format_(format) {}
-  explicit TextureBuffer(NoCreateT) : buffer_(NoCreate), texture_(NoCreate) {}
-  /// Replaces the contents (never empty: an empty buffer texture is incomplete on some drivers).
+  explicit TexelTable(GLenum format, TexelLayout layout = nativeTexelLayout());
+  explicit TexelTable(NoCreateT) : buffer_(NoCreate), texture_(NoCreate) {}
+  /// Replaces the contents, a whole number of texels (never empty: at least one texel is kept).
   void upload(std::span<const std::byte> bytes);
-  /// Rewrites bytes [offset, offset + bytes.size()) in place (glBufferSubData); the buffer keeps
-  /// its size. Returns false (and writes nothing) when the range is outside it.
+  /// Rewrites bytes [offset, offset + bytes.size()) in place, whole texels; returns false (and
+  /// writes nothing) when the range is outside the last upload.
   bool update(std::size_t offset, std::span<const std::byte> bytes);
   void bind(int unit) const;
-  std::size_t size() const { return buffer_.size(); }
+  std::size_t size() const { return bytes_; }
   GLuint textureId() const { return texture_.id(); }
+  /// GL_TEXTURE_BUFFER or GL_TEXTURE_2D.
+  GLenum target() const;
+  /// The most texels a table of `layout` holds on the current GL (GL_MAX_TEXTURE_BUFFER_SIZE, or
+  /// kTexelTableWidth × GL_MAX_TEXTURE_SIZE).
+  static std::size_t maxTexels(TexelLayout layout = nativeTexelLayout());
 
  private:
+  void uploadRows(std::span<const std::byte> bytes);
+  void writeRows(std::size_t firstTexel, std::span<const std::byte> bytes) const;
   GLenum format_ = GL_RGBA32F;
-  Buffer buffer_;
+  TexelLayout layout_ = TexelLayout::BufferTexture;
+  std::size_t texelBytes_ = 16;
+  std::size_t bytes_ = 0;
+  int rows_ = 0;
+  Buffer buffer_;  // BufferTexture: the texels; Rows2D: unused
   detail::Name<detail::TextureTraits> texture_;
 };
 

@@ -16,7 +16,7 @@
 #include "lightpack/gl/objects.hpp"
 #include "lightpack/gl/shader_library.hpp"
 
-#include <epoxy/gl.h>
+#include "lightpack/gl/gl_api.hpp"
 #include <glm/mat3x3.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>

@@ -36,14 +36,26 @@ class ShaderLibrary {
 struct AssembledSource {
   std::string text;
   std::vector<std::string> files;
-  std::string version;  ///< the #version line's profile, e.g. "330 core"
+  std::string version;  ///< the #version line's profile, e.g. "330 core" or "300 es"
 };
 
-/// Resolves `name` from `library`: keeps its `#version` line first, then the `defines`
+/// The GLSL dialect a stage is assembled for: GLSL 3.30 core (desktop OpenGL 3.3) or GLSL ES 3.00
+/// (WebGL 2, the web build). One source serves both; only the first lines differ.
+enum class GlslTarget { Desktop, WebGL2 };
+/// The target this build of lightpack compiles for (WebGL2 under emscripten).
+GlslTarget nativeGlslTarget();
+/// The lines a stage starts with for `target`: "#version 330 core", or "#version 300 es" and
+/// highp precision statements for float, int and every sampler type lightpack uses, and
+/// LP_TEXEL_TABLES_2D (texel tables in 2D textures: gl::TexelLayout::Rows2D).
+std::string glslHeader(GlslTarget target);
+
+/// Resolves `name` from `library`: the target's header first (glslHeader; a stage file's own
+/// `#version 330 core` line is kept on the desktop and replaced for WebGL 2), then the `defines`
 /// (NAME VALUE pairs, in order), then the file with every `#include "x"` expanded (recursively,
 /// each file at most once, cycles and missing files rejected with file and line).
 AssembledSource assemble(const ShaderLibrary& library, std::string_view name,
-                         const std::vector<std::pair<std::string, std::string>>& defines);
+                         const std::vector<std::pair<std::string, std::string>>& defines,
+                         GlslTarget target = nativeGlslTarget());
 
 /// Rewrites a driver's compile log ("0:12(5): error: ..." from Mesa, "0(12) : error ..." from
 /// NVIDIA, "ERROR: 0:12: ..." from AMD and glslang) so that each location names the file.

@@ -1,0 +1,81 @@
+#include "explore/spotlight_model.hpp"
+
+#include "ui/exit_codes.hpp"
+
+#include "lightpack/material.hpp"
+#include "lightpack/packing.hpp"
+#include "lightpack/shading.hpp"
+
+#include <fmt/format.h>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <cmath>
+
+namespace lightpack::explore::spotlight {
+
+Light lightOf(const State& s) {
+  Light light = Light::spot(s.position, s.direction).withColor(s.color).withIntensity(s.intensity)
+                    .withOuterAngle(s.outerAngle);
+  if (!s.hardEdge) light.innerAngle = s.innerAngle;  // hard edge: inner unset, i.e. = outer
+  return light;
+}
+void apply(State& s, const std::string& name, const std::string& value) {
+  if (name == "outerAngle") s.outerAngle = ui::parseFloat(name, value);
+  else if (name == "innerAngle") s.innerAngle = ui::parseFloat(name, value);
+  else if (name == "hardEdge") s.hardEdge = ui::parseFloat(name, value) != 0;
+  else if (name == "position") s.position = ui::parseVec3(name, value);
+  else if (name == "direction") s.direction = ui::parseVec3(name, value);
+  else if (name == "color") s.color = ui::parseVec3(name, value);
+  else if (name == "intensity") s.intensity = ui::parseFloat(name, value);
+  else {
+    throw ui::UsageError(fmt::format("--set {}: unknown control (outerAngle, innerAngle, hardEdge, position, "
+                                      "direction, color, intensity)", name));
+  }
+}
+
+std::vector<std::pair<std::string, std::string>> settingsOf(const State& s) {
+  using ui::formatFloat;
+  return {{"outerAngle", formatFloat(s.outerAngle)}, {"innerAngle", formatFloat(s.innerAngle)},
+          {"hardEdge", s.hardEdge ? "1" : "0"}, {"position", ui::formatVec3(s.position)},
+          {"direction", ui::formatVec3(s.direction)}, {"color", ui::formatVec3(s.color)},
+          {"intensity", formatFloat(s.intensity)}};
+}
+
+std::vector<ui::Series> curvesFor(const Light& light, const std::vector<float>& angles) {
+  const PackedLight packed = pack(light);
+  const glm::vec3 axis = glm::normalize(light.direction);
+  const glm::vec3 side = glm::normalize(glm::cross(axis, std::abs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
+  ui::Series spotF{"spotF", {}};
+  ui::Series gltf{"gltf", {}, true};
+  for (float degrees : angles) {
+    const float a = glm::radians(degrees);
+    const glm::vec3 fromLight = std::cos(a) * axis + std::sin(a) * side;  // -L
+    spotF.values.push_back(spotFactor(packed, -fromLight));
+    gltf.values.push_back(spotFactor(packed, -fromLight, LightFalloff::Gltf));
+  }
+  return {spotF, gltf};
+}
+Scene stageScene(const Light& light) {
+  Scene scene;
+  scene.camera.position = {0, 8, 9};
+  scene.camera.target = {0, 0, 0};
+  scene.camera.fovY = 45;
+  scene.ambient = glm::vec3(0.02f);
+  scene.materials["floor"] = SceneMaterial{.material = blinnPhong(glm::vec3(0.85f), glm::vec3(0.2f), 32)};
+  scene.materials["ball"] = SceneMaterial{.material = blinnPhong(glm::vec3(0.9f, 0.5f, 0.4f), glm::vec3(0.5f), 64)};
+  SceneObject plane;
+  plane.mesh = "plane";
+  plane.material = "floor";
+  plane.scale = {20, 1, 20};
+  SceneObject ball;
+  ball.mesh = "sphere";
+  ball.material = "ball";
+  ball.position = {1.6f, 0.6f, -0.6f};  // at the cone's edge: the fade shows on a curved surface
+  ball.scale = glm::vec3(1.2f);
+  scene.objects = {plane, ball};
+  scene.lights = {light};
+  return scene;
+}
+
+}  // namespace lightpack::explore::spotlight

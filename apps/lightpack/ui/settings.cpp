@@ -1,0 +1,57 @@
+#include "ui/settings.hpp"
+
+#include "ui/exit_codes.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+
+namespace lightpack::ui {
+
+std::vector<std::pair<std::string, std::string>> parseSets(const std::vector<std::string>& sets) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const std::string& s : sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0) throw ui::UsageError(fmt::format("--set \"{}\" must look like NAME=VALUE", s));
+    out.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+  }
+  return out;
+}
+
+float parseFloat(const std::string& name, const std::string& value) {
+  char* end = nullptr;
+  const float v = std::strtof(value.c_str(), &end);
+  if (value.empty() || *end != '\0' || !std::isfinite(v)) {
+    throw ui::UsageError(fmt::format("--set {}={}: \"{}\" is not a number", name, value, value));
+  }
+  return v;
+}
+
+glm::vec3 parseVec3(const std::string& name, const std::string& value) {
+  glm::vec3 v;
+  std::size_t start = 0;
+  for (int i = 0; i < 3; ++i) {
+    const std::size_t comma = value.find(',', start);
+    if ((i < 2) != (comma != std::string::npos)) {
+      throw ui::UsageError(fmt::format("--set {}={}: expected three numbers like 1,0.5,0", name, value));
+    }
+    v[i] = parseFloat(name, value.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    start = comma + 1;
+  }
+  return v;
+}
+
+std::vector<float> samples(float x0, float x1, int count) {
+  std::vector<float> xs(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) xs[static_cast<std::size_t>(i)] = x0 + (x1 - x0) * static_cast<float>(i) / static_cast<float>(count - 1);
+  return xs;
+}
+
+std::string formatFloat(float value) { return fmt::format("{:.9g}", value); }
+
+std::string formatVec3(glm::vec3 value) {
+  return fmt::format("{},{},{}", formatFloat(value.x), formatFloat(value.y), formatFloat(value.z));
+}
+
+}  // namespace lightpack::ui

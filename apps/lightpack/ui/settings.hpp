@@ -1,0 +1,34 @@
+// A tool's settings as NAME=VALUE text (--set on the command line, the query of a web page's URL)
+// and the sampled curves its plots draw: no window, no UI library, so that the desktop tools and
+// the web pages (apps/web) share them.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace lightpack::ui {
+
+/// NAME=VALUE pairs; a malformed one is a usage error.
+std::vector<std::pair<std::string, std::string>> parseSets(const std::vector<std::string>& sets);
+
+/// A float, or "r,g,b" as three floats; throws a usage error naming `name` otherwise.
+float parseFloat(const std::string& name, const std::string& value);
+glm::vec3 parseVec3(const std::string& name, const std::string& value);
+/// The text parseFloat / parseVec3 read back to the same value ("%.9g": float round trips).
+std::string formatFloat(float value);
+std::string formatVec3(glm::vec3 value);
+
+/// Samples x uniformly over [x0, x1] (count points, both ends included).
+std::vector<float> samples(float x0, float x1, int count);
+
+/// A plotted curve's data: one value per sample of x, from the CPU reference.
+struct Series {
+  std::string name;  ///< legend and CSV header
+  std::vector<float> values;
+  bool dashed = false;
+};
+
+}  // namespace lightpack::ui
