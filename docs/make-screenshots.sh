@@ -10,3 +10,6 @@ run explore spotlight --frames 3 --set outerAngle=30 --set innerAngle=18 --scree
 run view examples/stage.json --frames 3 --select 1 --screenshot docs/images/viewer.png
 "$lightpack" render examples/stage.json -o docs/images/stage-light-count.png --size 640x360 --renderer clustered \
     --debug light-count --legend
+# The web pages (scripts/build-web), as the browser tests leave them, in headless chromium.
+tests/tools/web_pages.sh "$(realpath "$lightpack")" "$PWD" build/web-screenshots "$(command -v xvfb-run)" \
+    "$(command -v chromium)" docs/images

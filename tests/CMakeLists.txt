@@ -164,6 +164,17 @@ if(NPM AND NODE)
   set_tests_properties(GltfFixturesAndExportsPassTheKhronosValidator PROPERTIES LABELS gltf TIMEOUT 300)
 endif()
 
+# The web pages (scripts/build-web: WebAssembly + WebGL 2) in headless chromium, against the
+# desktop's CPU reference and renders (tests/web/pages.test.mjs, docs/web.md#tests).
+lightpack_find_test_tool(EMCC emcc "the web pages' browser tests (Debian's emscripten builds them)")
+lightpack_find_test_tool(CHROMIUM chromium "the web pages' browser tests (Debian's chromium runs them)")
+if(EMCC AND CHROMIUM AND NPM AND NODE AND XVFB_RUN)
+  add_test(NAME WebPagesPassTheBrowserTests
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/web_pages.sh $<TARGET_FILE:lightpack> ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/web_pages ${XVFB_RUN} ${CHROMIUM})
+  set_tests_properties(WebPagesPassTheBrowserTests PROPERTIES LABELS web RESOURCE_LOCK xvfb TIMEOUT 1800)
+endif()
+
 # A glTF file made by another tool: meshoptimizer's gltfpack, quantized (KHR_mesh_quantization)
 # as it writes by default, and not quantized.
 if(GLTFPACK)

@@ -39,6 +39,7 @@ struct BenchArgs {
   std::string shading = "blinn-phong";
   std::string falloff = "lecture";
   std::string loop = "early-out";
+  std::string texelLayout = "native";
   std::string shadows = "0";
   GridOptions grid() const {
     return {shading == "pbr" ? ShadingModel::Pbr : ShadingModel::BlinnPhong,
@@ -82,7 +83,13 @@ Scene gridWithShadows(int lights, int shadowed, const BenchArgs& args) {
   return scene;
 }
 
-RunResult runOne(gl::RendererKind kind, gl::LightLoop loop, int lights, int shadowed, glm::ivec2 size,
+// One configuration of a run: the loop and (clustered, brute force) where the light tables live.
+struct Variant {
+  gl::LightLoop loop;
+  gl::TexelLayout tables;
+};
+
+RunResult runOne(gl::RendererKind kind, Variant variant, int lights, int shadowed, glm::ivec2 size,
                  const BenchArgs& args, const SceneAssets& assets) {
   const Scene original = gridWithShadows(lights, shadowed, args);
   Scene scene = original;
@@ -91,7 +98,8 @@ RunResult runOne(gl::RendererKind kind, gl::LightLoop loop, int lights, int shad
   options.clusters.slices = args.slices;
   options.clusters.boundedSlices = args.boundedSlices;
   options.clusters.depthBounds = !args.noDepthBounds;
-  options.loop = loop;
+  options.loop = variant.loop;
+  options.texelLayout = variant.tables;
   options.finishShadowPasses = shadowed > 0;  // shadow ms: until the GPU has drawn the maps
   const auto renderer = gl::makeRenderer(kind, scene, assets, options);
   gl::Framebuffer target(size);
@@ -124,20 +132,21 @@ RunResult runOne(gl::RendererKind kind, gl::LightLoop loop, int lights, int shad
 }
 
 const char* loopName(gl::LightLoop loop) { return loop == gl::LightLoop::EarlyOut ? "early-out" : "branchless"; }
+const char* layoutName(gl::TexelLayout layout) { return layout == gl::TexelLayout::Rows2D ? "rows2d" : "buffer"; }
 
-void printRun(const char* renderer, gl::LightLoop loop, int lights, int shadowed, glm::ivec2 size, const BenchArgs& args,
+void printRun(const char* renderer, Variant variant, int lights, int shadowed, glm::ivec2 size, const BenchArgs& args,
               const RunResult& r) {
   if (args.json) {
     std::printf("{\"renderer\": \"%s\", \"lights\": %d, \"shading\": \"%s\", \"falloff\": \"%s\", \"width\": %d, "
                 "\"height\": %d, \"frames\": %d, \"ms_median\": %.3f, \"ms_min\": %.3f, \"assign_ms_median\": %.3f, "
                 "\"depth_pass_ms_median\": %.3f, \"pairs_evaluated\": %.0f, \"pairs_affecting\": %.0f, \"ns_per_pair\": %.3f, "
-                "\"loop\": \"%s\", \"shadows\": %d, \"shadow_pass_ms_median\": %.3f}\n", renderer,
+                "\"loop\": \"%s\", \"texel_layout\": \"%s\", \"shadows\": %d, \"shadow_pass_ms_median\": %.3f}\n", renderer,
                 lights, args.shading.c_str(), args.falloff.c_str(), size.x, size.y, args.frames, r.msMedian, r.msMin,
                 r.assignMedian, r.depthPassMedian, r.evaluated, r.affecting, r.evaluated > 0 ? r.msMedian * 1e6 / r.evaluated : 0.0,
-                loopName(loop), shadowed, r.shadowPassMedian);
+                loopName(variant.loop), layoutName(variant.tables), shadowed, r.shadowPassMedian);
   } else {
-    std::printf("| %s | %s | %d | %.1f | %.1f | %.2f | %.2f | %.0f | %.0f | %.2f | %.2f | %d | %.2f |\n", renderer,
-                loopName(loop), lights, r.msMedian, r.msMin, r.assignMedian, r.depthPassMedian, r.evaluated, r.affecting,
+    std::printf("| %s | %s | %s | %d | %.1f | %.1f | %.2f | %.2f | %.0f | %.0f | %.2f | %.2f | %d | %.2f |\n", renderer,
+                loopName(variant.loop), layoutName(variant.tables), lights, r.msMedian, r.msMin, r.assignMedian, r.depthPassMedian, r.evaluated, r.affecting,
                 r.affecting > 0 ? r.evaluated / r.affecting : 0.0, r.evaluated > 0 ? r.msMedian * 1e6 / r.evaluated : 0.0,
                 shadowed, r.shadowPassMedian);
   }
@@ -170,6 +179,16 @@ std::vector<gl::RendererKind> parseRenderers(const std::string& list) {
     }
   }
   return kinds;
+}
+
+std::vector<gl::TexelLayout> parseLayouts(const std::string& list) {
+  std::vector<gl::TexelLayout> layouts;
+  for (const std::string& l : split(list)) {
+    if (l != "buffer" && l != "rows2d" && l != "native") throw UsageError("--texel-layout \"" + l + "\" must be buffer, rows2d or native");
+    layouts.push_back(l == "native" ? gl::nativeTexelLayout() : l == "rows2d" ? gl::TexelLayout::Rows2D : gl::TexelLayout::BufferTexture);
+  }
+  if (layouts.empty()) throw UsageError("--texel-layout needs buffer, rows2d or both");
+  return layouts;
 }
 
 std::vector<gl::LightLoop> parseLoops(const std::string& list) {
@@ -237,6 +256,7 @@ int runBench(const BenchArgs& args) {
   const std::vector<int> counts = parseCounts(args.lights, "--lights", 1, 1000000, "");
   const std::vector<gl::RendererKind> kinds = parseRenderers(args.renderers);
   const std::vector<gl::LightLoop> loops = parseLoops(args.loop);
+  const std::vector<gl::TexelLayout> layouts = parseLayouts(args.texelLayout);
   const std::vector<int> shadowCounts =
       parseCounts(args.shadows, "--shadows", 0, kMaxShadowedLights, " (a frame's budget of shadowed spot lights)");
   const std::map<int, double> filament = parseFilament(args.filament);
@@ -247,25 +267,28 @@ int runBench(const BenchArgs& args) {
     std::printf("%s, %dx%d, %s shading, %s falloff, median of %d frames after %d warm-up\n",
                 context->info().renderer.c_str(), size.x, size.y, args.shading.c_str(), args.falloff.c_str(), args.frames,
                 args.warmup);
-    std::printf("| renderer | loop | lights | ms median | ms min | assign ms | pre-pass ms | pairs evaluated | "
+    std::printf("| renderer | loop | tables | lights | ms median | ms min | assign ms | pre-pass ms | pairs evaluated | "
                 "pairs affecting | evaluated / affecting | ns / pair | shadows | shadow ms |\n"
-                "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+                "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   }
   const SceneAssets assets = builtinAssets(makeGridScene(1, args.grid()));
   Results results;
   for (const int n : counts) {
     for (const gl::RendererKind kind : kinds) {
       if (kind == gl::RendererKind::Forward && !gl::fitsUniformBudget(n, budget)) {
-        if (!args.json) std::printf("| forward | — | %d | — | — | — | — | — | — | does not fit %d uniform vec4 | — |\n", n, budget);
+        if (!args.json) std::printf("| forward | — | — | %d | — | — | — | — | — | — | does not fit %d uniform vec4 | — |\n", n, budget);
         continue;
       }
-      // Loops (and shadow counts) alternate within a renderer and light count, so that their
-      // ratios come from neighbouring frames.
+      // Loops, table layouts and shadow counts alternate within a renderer and light count, so
+      // that their ratios come from neighbouring frames. The forward renderer has no tables.
+      const auto tables = kind == gl::RendererKind::Forward ? std::vector{gl::nativeTexelLayout()} : layouts;
       for (const int shadowed : shadowCounts) {
-        for (const gl::LightLoop loop : loops) {
-          const RunResult r = runOne(kind, loop, n, shadowed, size, args, assets);
-          printRun(gl::toString(kind), loop, n, shadowed, size, args, r);
-          results.try_emplace({gl::toString(kind), n}, r);
+        for (const gl::TexelLayout layout : tables) {
+          for (const gl::LightLoop loop : loops) {
+            const RunResult r = runOne(kind, {loop, layout}, n, shadowed, size, args, assets);
+            printRun(gl::toString(kind), {loop, layout}, n, shadowed, size, args, r);
+            results.try_emplace({gl::toString(kind), n}, r);
+          }
         }
       }
     }
@@ -303,6 +326,9 @@ std::function<int()> addBench(CLI::App& app) {
   command->add_option("--shadows", args->shadows,
                       "Comma-separated counts of shadowed lights: the grid's first N lights become shadowed spot "
                       "lights (at most 16)")->capture_default_str();
+  command->add_option("--texel-layout", args->texelLayout,
+                      "Clustered and bruteforce: where the light tables live, buffer (buffer textures), rows2d (the "
+                      "web build's 2D textures), native, or both (comma-separated)")->capture_default_str();
   command->add_option("--loop", args->loop, "The per-light loop: branchless (the lecture's), early-out, or both (comma-separated)")
       ->capture_default_str();
   return [args]() { return runBench(*args); };

@@ -1,4 +1,5 @@
 #include "lightpack/gl/clustered_lights.hpp"
+#include "lightpack/gl/shader_library.hpp"
 
 #include "lightpack/error.hpp"
 #include "lightpack/gl/light_uniforms.hpp"
@@ -33,8 +34,10 @@ std::uint32_t floatBits(float value) {
 
 }  // namespace
 
-ClusteredLights::ClusteredLights(const ClusteredLightsOptions& options) : options_(options) {
-  maxTexels_ = TexelTable::maxTexels();
+ClusteredLights::ClusteredLights(const ClusteredLightsOptions& options)
+    : options_(options), lightTexels_(GL_RGBA32F, options.layout), clusterRanges_(GL_RG32UI, options.layout),
+      clusterLights_(GL_R32UI, options.layout), globalTexels_(GL_RGBA32F, options.layout) {
+  maxTexels_ = TexelTable::maxTexels(options.layout);
 }
 
 // --- Lights ------------------------------------------------------------------------------------
@@ -238,6 +241,12 @@ void ClusteredLights::bind(Program& program, int firstTextureUnit) const {
   glActiveTexture(GL_TEXTURE0);
 }
 
+std::vector<std::pair<std::string, std::string>> texelLayoutDefines(TexelLayout layout) {
+  // The WebGL 2 header defines LP_TEXEL_TABLES_2D already (glslHeader): that target has no other.
+  if (layout == TexelLayout::Rows2D && nativeGlslTarget() == GlslTarget::Desktop) return {{"LP_TEXEL_TABLES_2D", "1"}};
+  return {};
+}
+
 void ClusteredLights::unbind(int firstTextureUnit) const {
   const TexelTable* tables[] = {&lightTexels_, &clusterRanges_, &clusterLights_, &globalTexels_};
   for (int i = 0; i < kTextureUnits; ++i) {
@@ -291,6 +300,7 @@ std::vector<glm::vec2> readTileDepthBounds(const FrameView& view, glm::ivec2 vie
 std::vector<std::pair<std::string, std::string>> ClusteredLights::defines() const {
   auto defines = falloffDefines(options_.falloff);
   if (options_.bruteForce) defines.emplace_back("LP_BRUTE_FORCE", "1");
+  for (auto& define : texelLayoutDefines(options_.layout)) defines.push_back(std::move(define));
   return defines;
 }
 

@@ -12,6 +12,8 @@
 
 namespace lightpack::gl {
 
+namespace {
+
 // Depth bounds read the depth buffer back (glReadPixels of GL_DEPTH_COMPONENT), which WebGL 2
 // does not allow: the web build slices every tile over the grid's whole depth instead.
 #if defined(__EMSCRIPTEN__)
@@ -19,7 +21,6 @@ constexpr bool kCanReadDepth = false;
 #else
 constexpr bool kCanReadDepth = true;
 #endif
-namespace {
 
 // Texture units 0 and 1 hold the scene's texture arrays; the lights take the next four.
 constexpr int kFirstLightUnit = 2;
@@ -31,7 +32,7 @@ class ClusteredRenderer final : public RendererBase {
   ClusteredRenderer(const Scene& scene, const SceneAssets& assets, bool bruteForce, const RendererOptions& options)
       : RendererBase(scene, assets, options), bruteForce_(bruteForce),
         depthBounds_(!bruteForce && options.clusters.depthBounds && kCanReadDepth), tileSize_(options.clusters.tileSize),
-        lights_({scene.lightFalloff, options.clusters, bruteForce}) {
+        texelLayout_(options.texelLayout), lights_({scene.lightFalloff, options.clusters, bruteForce, options.texelLayout}) {
     ClusteredRenderer::setLights(scene.lights);
   }
 
@@ -43,6 +44,7 @@ class ClusteredRenderer final : public RendererBase {
   ProgramSources sources(Pass pass) const override {
     auto defines = passDefines(pass);  // the model's and the falloff's: lights_.defines() but for brute force
     if (bruteForce_) defines.emplace_back("LP_BRUTE_FORCE", "1");
+    for (auto& define : texelLayoutDefines(texelLayout_)) defines.push_back(std::move(define));
     return {"forward.vert", "clustered.frag", defines, nullptr, pass != Pass::Counts};
   }
 
@@ -89,6 +91,7 @@ class ClusteredRenderer final : public RendererBase {
   bool bruteForce_;
   bool depthBounds_;
   int tileSize_;
+  TexelLayout texelLayout_;
   int listedLastFrame_ = kMinListedLights;  // lights not global in the last frame
   ClusteredLights lights_;
   std::optional<Program> depthProgram_;

@@ -266,5 +266,23 @@ TEST_F(GLTest, EarlyOutLoopDrawsTheBranchlessPicture) {
   }
 }
 
+// The web build's texel tables (rows of 2D textures) hold the same texels as the desktop's buffer
+// textures: the same picture, bit for bit, from the clustered and brute-force renderers; 1,024
+// lights fill four rows of lights and 1.5 of cluster lists.
+TEST_F(GLTest, TexelTablesInTwoDTexturesDrawTheBufferTexturesPicture) {
+  gl::RendererOptions buffer, rows;
+  buffer.texelLayout = gl::TexelLayout::BufferTexture;
+  rows.texelLayout = gl::TexelLayout::Rows2D;
+  for (int n : {64, 1024}) {
+    const Scene scene = makeGridScene(n);
+    const SceneAssets assets = planeAndSphere();
+    for (auto kind : {gl::RendererKind::Clustered, gl::RendererKind::BruteForce}) {
+      const Image a = gl::makeRenderer(kind, scene, assets, buffer)->render(scene.camera, {320, 180});
+      const Image b = gl::makeRenderer(kind, scene, assets, rows)->render(scene.camera, {320, 180});
+      EXPECT_EQ(largestDifference(a, b), 0.0f) << n << " lights, " << gl::toString(kind);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace lightpack::testing

@@ -40,6 +40,8 @@ struct ClusteredLightsOptions {
   /// Every fragment loops over every light, no tables (a reference for tests and benchmarks);
   /// defines() then adds LP_BRUTE_FORCE.
   bool bruteForce = false;
+  /// Where the tables live (the program must be built with defines()).
+  TexelLayout layout = nativeTexelLayout();
 };
 
 class ClusteredLights {
@@ -129,11 +131,15 @@ class ClusteredLights {
   glm::mat4 viewMatrix_{1};
   bool fellBack_ = false;
   bool warnedOverflow_ = false;
-  TexelTable lightTexels_{GL_RGBA32F};
-  TexelTable clusterRanges_{GL_RG32UI};
-  TexelTable clusterLights_{GL_R32UI};
-  TexelTable globalTexels_{GL_RGBA32F};
+  TexelTable lightTexels_;
+  TexelTable clusterRanges_;
+  TexelTable clusterLights_;
+  TexelTable globalTexels_;
 };
+
+/// The defines a program needs to read texel tables of `layout` (LP_TEXEL_TABLES_2D for Rows2D on
+/// the desktop; none otherwise). ClusteredLights::defines() includes them.
+std::vector<std::pair<std::string, std::string>> texelLayoutDefines(TexelLayout layout);
 
 /// Each tile's (nearest, farthest) view-space depth in the bound framebuffer's depth buffer, as
 /// ClusteredLights::prepareFrame takes them, after a depth-only pass of what the frame draws.

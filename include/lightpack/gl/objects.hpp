@@ -8,6 +8,7 @@
 #include "lightpack/image_io.hpp"
 
 #include "lightpack/gl/gl_api.hpp"
+#include "lightpack/gl/texel_layout.hpp"
 
 #include <glm/vec2.hpp>
 
@@ -170,19 +171,6 @@ class Sampler {
  private:
   detail::Name<detail::SamplerTraits> name_;
 };
-
-/// How a TexelTable stores its texels: a buffer texture (samplerBuffer: OpenGL 3.3, the desktop)
-/// or rows of a 2D texture (sampler2D at (i mod width, i / width): WebGL 2, which has no buffer
-/// textures). Each target keeps its faster one (docs/clustered.md#texel-tables has the figures).
-enum class TexelLayout { BufferTexture, Rows2D };
-/// BufferTexture on desktop OpenGL, Rows2D in the web build (where shaders get LP_TEXEL_TABLES_2D).
-TexelLayout nativeTexelLayout();
-
-/// Row length of the Rows2D layout as a power of two: 2^10 = 1024 texels a row, a whole number of
-/// lights (4 texels each). Mirrored by LP_TEXEL_ROW_BITS in shaders/lightpack/texel_table.glsl
-/// (tests/gl/objects_gl_test.cpp reads texels across row ends through that file).
-inline constexpr int kTexelTableRowBits = 10;
-inline constexpr int kTexelTableWidth = 1 << kTexelTableRowBits;
 
 /// Texels that shaders read by index (texel_table.glsl's LP_TEXEL_FETCH), in one texel format:
 /// GL_RGBA32F (lights), GL_RG32UI (cluster ranges) or GL_R32UI (light indices).

@@ -13,6 +13,7 @@
 #include "lightpack/scene.hpp"
 #include "lightpack/scene_assets.hpp"
 #include "lightpack/shadows.hpp"
+#include "lightpack/gl/texel_layout.hpp"
 
 #include <glm/vec2.hpp>
 
@@ -103,6 +104,8 @@ struct RendererOptions {
   /// Waits (glFinish) after the shadow maps' passes, so that FrameStats::shadowPassMs is the time
   /// they take to draw (benchmarks; it costs the overlap of those passes with the rest).
   bool finishShadowPasses = false;
+  /// clustered and bruteforce: where the light tables live (benchmarks compare the two).
+  TexelLayout texelLayout = nativeTexelLayout();
 };
 
 /// Makes a renderer for `scene` (needs a current context for its whole life).

@@ -1,0 +1,50 @@
+// One canvas showing one scene through the library's renderer: what every web page draws with.
+// The picture is the desktop's: the renderer draws linear values into an RGBA32F target, and the
+// presenter scales by the scene's exposure, tone-maps and sRGB-encodes them into the canvas.
+#pragma once
+
+#include "lightpack/gl/context.hpp"
+#include "lightpack/gl/objects.hpp"
+#include "lightpack/gl/presenter.hpp"
+#include "lightpack/gl/renderer.hpp"
+#include "lightpack/scene.hpp"
+#include "lightpack/scene_assets.hpp"
+
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+
+namespace lightpack::web {
+
+class Stage {
+ public:
+  /// A WebGL 2 context on the canvas `selector` names (throws gl::ContextError without one).
+  explicit Stage(const std::string& selector);
+
+  /// Shows `scene` with `assets` through `renderer` ("auto", "forward", "clustered").
+  void show(Scene scene, SceneAssets assets, const std::string& renderer = "auto");
+  bool hasScene() const { return renderer_ != nullptr; }
+  const Scene& scene() const { return scene_; }
+  /// Replaces the scene's lights (validated by the renderer: throws lightpack::Error).
+  void setLights(std::span<const Light> lights);
+  /// Replaces the scene with `edited`, which differs only in its lights, camera, ambient, exposure
+  /// or tone mapper (what the pages edit): no reload, no recompile.
+  void update(const Scene& edited);
+  /// Turns the camera about its target: yaw about the up axis, pitch towards it (degrees, kept
+  /// short of the poles), and the distance scaled by `zoom`.
+  void orbit(float yawDegrees, float pitchDegrees, float zoom);
+  /// Draws a frame into the whole canvas (`size` pixels).
+  void draw(glm::ivec2 size);
+  const char* rendererName() const;
+
+ private:
+  std::unique_ptr<gl::Context> context_;
+  Scene scene_;
+  SceneAssets assets_;
+  std::unique_ptr<gl::Renderer> renderer_;
+  std::optional<gl::Framebuffer> target_;
+  gl::ImagePresenter presenter_;
+};
+
+}  // namespace lightpack::web

@@ -1,0 +1,205 @@
+// lightpack.js's JavaScript API (embind), what the pages in web/ call: one class per page. Each
+// takes the page's settings as [[NAME, VALUE], ...] in URL order (the desktop tools' --set
+// names), and answers in JSON; a call that fails returns its message (field "error", or the
+// string itself for draw and set) instead of throwing into JavaScript.
+#include "stage.hpp"
+
+#include "explore/attenuation_model.hpp"
+#include "explore/spotlight_model.hpp"
+#include "ui/exit_codes.hpp"
+
+#include "lightpack/error.hpp"
+#include "lightpack/packing.hpp"
+#include "lightpack/scene_io.hpp"
+
+#include <emscripten/bind.h>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace lightpack::web {
+
+namespace {
+
+using nlohmann::json;
+
+json vec4(const glm::vec4& v) { return json::array({v.x, v.y, v.z, v.w}); }
+
+json packedJson(const PackedLight& p) {
+  return {{"position", vec4(p.position)}, {"color", vec4(p.color)}, {"spotDirection", vec4(p.spotDirection)},
+          {"attenuation", vec4(p.attenuation)}};
+}
+
+json curvesJson(const std::vector<float>& xs, const std::vector<ui::Series>& curves) {
+  json out = json::array();
+  for (const ui::Series& c : curves) out.push_back({{"name", c.name}, {"dashed", c.dashed}, {"values", c.values}});
+  return {{"xs", xs}, {"curves", out}};
+}
+
+// Applies [[NAME, VALUE], ...] to a default State with the model's apply(); the first bad
+// setting's message goes to `error` (the others still apply).
+template <class State, class Apply>
+State stateFrom(const std::string& settingsJson, Apply apply, std::string& error) {
+  State state;
+  for (const auto& pair : json::parse(settingsJson)) {
+    try {
+      apply(state, pair.at(0).get<std::string>(), pair.at(1).get<std::string>());
+    } catch (const std::exception& e) {
+      if (error.empty()) error = e.what();
+    }
+  }
+  return state;
+}
+
+// A light the sliders made: shown when valid, else the last valid one stays and `error` says why.
+void showIfValid(const Light& candidate, Light& shown, std::string& error) {
+  const auto problems = validate(candidate);
+  if (problems.empty()) shown = candidate;
+  else if (error.empty()) error = describe(0, problems.front()) + " (not applied)";
+}
+
+json settingsJson(const std::vector<std::pair<std::string, std::string>>& settings) {
+  json out = json::array();
+  for (const auto& [name, value] : settings) out.push_back({name, value});
+  return out;
+}
+
+std::string drawOn(Stage& stage, int width, int height) {
+  try {
+    stage.draw({width, height});
+    return "";
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+}
+
+}  // namespace
+
+/// The attenuation explorer (web/attenuation.html).
+class AttenuationPage {
+ public:
+  explicit AttenuationPage(const std::string& selector) : stage_(selector) {
+    const Scene scene = explore::attenuation::planeScene(shown_);
+    stage_.show(scene, builtinAssets(scene), "forward");
+  }
+
+  std::string update(const std::string& settings) {
+    namespace model = explore::attenuation;
+    std::string error;
+    const auto state = stateFrom<model::State>(settings, model::apply, error);
+    showIfValid(model::lightOf(state), shown_, error);
+    stage_.setLights(std::span(&shown_, 1));
+    const std::vector<float> xs = ui::samples(0, std::max(state.maxDistance, 1e-3f), 257);
+    json out = curvesJson(xs, model::curvesFor(shown_, xs));
+    const model::Preset* preset = model::currentPreset(state);
+    out.update({{"error", error}, {"settings", settingsJson(model::settingsOf(state))},
+                {"preset", preset ? json(preset->range) : json()}, {"packed", packedJson(pack(shown_))},
+                {"below256", model::fallsBelow(shown_, 1.0f / 256)}, {"below1024", model::fallsBelow(shown_, 1.0f / 1024)}});
+    json presets = json::array();
+    for (const model::Preset& p : model::presets()) presets.push_back({{"range", p.range}, {"terms", {p.a0, p.a1, p.a2}}});
+    out["presets"] = presets;
+    return out.dump();
+  }
+  std::string draw(int width, int height) { return drawOn(stage_, width, height); }
+  std::string sceneJson() const { return toJson(stage_.scene()); }
+
+ private:
+  Stage stage_;
+  Light shown_ = explore::attenuation::lightOf({});
+};
+
+/// The spotlight explorer (web/spotlight.html).
+class SpotlightPage {
+ public:
+  explicit SpotlightPage(const std::string& selector) : stage_(selector) {
+    const Scene scene = explore::spotlight::stageScene(shown_);
+    stage_.show(scene, builtinAssets(scene), "forward");
+  }
+
+  std::string update(const std::string& settings) {
+    namespace model = explore::spotlight;
+    std::string error;
+    auto state = stateFrom<model::State>(settings, model::apply, error);
+    state.innerAngle = std::min(state.innerAngle, state.outerAngle);  // as the desktop's slider keeps it
+    showIfValid(model::lightOf(state), shown_, error);
+    stage_.setLights(std::span(&shown_, 1));
+    const std::vector<float> xs = ui::samples(0, 90, 361);  // every quarter degree
+    json out = curvesJson(xs, model::curvesFor(shown_, xs));
+    const PackedLight packed = pack(shown_);
+    out.update({{"error", error}, {"settings", settingsJson(model::settingsOf(state))}, {"packed", packedJson(packed)},
+                {"inner", shown_.effectiveInnerAngle()}, {"outer", shown_.outerAngle},
+                {"cosInner", packed.color.w}, {"cosOuter", packed.spotDirection.w}});
+    return out.dump();
+  }
+  std::string draw(int width, int height) { return drawOn(stage_, width, height); }
+  std::string sceneJson() const { return toJson(stage_.scene()); }
+
+ private:
+  Stage stage_;
+  Light shown_ = explore::spotlight::lightOf({});
+};
+
+/// The scene viewer (web/viewer.html): scene files the page wrote into the module's file system.
+class ViewerPage {
+ public:
+  explicit ViewerPage(const std::string& selector) : stage_(selector) {}
+
+  /// Opens a scene JSON or glTF file; answers {"error"} or {"lights", "renderer", "warnings"}.
+  std::string open(const std::string& path, const std::string& renderer) {
+    try {
+      LoadedScene loaded = loadSceneFile(path);
+      if (isUnlit(loaded.scene)) {
+        addDefaultLights(loaded.scene);
+        loaded.warnings.push_back("the scene has no lights: lit by the default rig, a key and a fill light");
+      }
+      stage_.show(std::move(loaded.scene), std::move(loaded.assets), renderer);
+      return json{{"error", ""}, {"warnings", loaded.warnings}, {"renderer", stage_.rendererName()},
+                  {"scene", json::parse(toJson(stage_.scene()))}}.dump();
+    } catch (const std::exception& e) {
+      return json{{"error", e.what()}}.dump();
+    }
+  }
+  /// NAME=VALUE on the open scene (the scene format's paths: "lights[1].intensity",
+  /// "camera.position"); "" or the message.
+  std::string set(const std::string& name, const std::string& value) {
+    try {
+      stage_.update(applySetting(stage_.scene(), name, value));
+      return "";
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+  }
+  void orbit(float yawDegrees, float pitchDegrees, float zoom) {
+    if (stage_.hasScene()) stage_.orbit(yawDegrees, pitchDegrees, zoom);
+  }
+  std::string draw(int width, int height) { return drawOn(stage_, width, height); }
+  std::string sceneJson() const { return stage_.hasScene() ? toJson(stage_.scene()) : ""; }
+
+ private:
+  Stage stage_;
+};
+
+EMSCRIPTEN_BINDINGS(lightpack) {
+  using emscripten::class_;
+  class_<AttenuationPage>("AttenuationPage")
+      .constructor<std::string>()
+      .function("update", &AttenuationPage::update)
+      .function("draw", &AttenuationPage::draw)
+      .function("sceneJson", &AttenuationPage::sceneJson);
+  class_<SpotlightPage>("SpotlightPage")
+      .constructor<std::string>()
+      .function("update", &SpotlightPage::update)
+      .function("draw", &SpotlightPage::draw)
+      .function("sceneJson", &SpotlightPage::sceneJson);
+  class_<ViewerPage>("ViewerPage")
+      .constructor<std::string>()
+      .function("open", &ViewerPage::open)
+      .function("set", &ViewerPage::set)
+      .function("orbit", &ViewerPage::orbit)
+      .function("draw", &ViewerPage::draw)
+      .function("sceneJson", &ViewerPage::sceneJson);
+}
+
+}  // namespace lightpack::web

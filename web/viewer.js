@@ -1,0 +1,189 @@
+// The scene viewer: opens a scene JSON file with its assets, or a glTF file, dropped on the page,
+// picked with the file inputs or named by the URL (?scene=examples/four-lights.json); orbits the
+// camera with the pointer, the wheel or the keyboard; edits the lights. The URL keeps the scene's
+// address, the renderer and every edit (repeated "set=NAME=VALUE", the desktop's --set).
+import { colorSetting, fitCanvas, frameScheduler, hexOf, settingsFromUrl, startLightpack, writeUrl } from "./page.js";
+
+const SCENE_FILE = /\.(json|gltf|glb)$/i;
+const ASSET = /^[^:?#]+\.(obj|mtl|png|jpe?g|bin|gltf|glb|hdr|ktx2?)$/i;  // relative file names a scene refers to
+
+const lightpack = await startLightpack();
+const canvas = document.getElementById("view");
+const viewer = new lightpack.ViewerPage("#view");
+window.lightpackPage = { frames: 0, errors: [], scene: null, renderer: null };
+window.lightpackPageScene = () => viewer.sceneJson();  // the scene as drawn, as scene JSON
+const message = document.getElementById("message");
+let edits = [];        // [NAME, VALUE] in the order made (the URL's "set")
+let source = {};       // the URL's scene and renderer
+let folder = 0;        // each opened scene gets a fresh folder in the module's file system
+
+const draw = frameScheduler(() => {
+  if (!window.lightpackPage.scene) return;
+  const error = viewer.draw(...fitCanvas(canvas));
+  if (error) window.lightpackPage.errors.push(error);
+  window.lightpackPage.frames += 1;
+  if (window.lightpackPage.frames === 1) window.lightpackPage.firstRenderMs = performance.now();
+});
+
+function saveUrl() {
+  const settings = Object.entries(source).filter(([, v]) => v).concat(edits.map(([n, v]) => ["set", `${n}=${v}`]));
+  writeUrl(settings);
+}
+
+// Every relative file name in a scene or .gltf text: the files it needs beside it.
+function referencedFiles(text) {
+  const names = new Set();
+  JSON.parse(text, (key, value) => {
+    if (typeof value === "string" && ASSET.test(value) && !value.startsWith("/")) names.add(value);
+    return value;
+  });
+  return [...names];
+}
+
+// Writes `files` ({relative path: Uint8Array}) into a fresh folder and opens `sceneName` there.
+function openFiles(files, sceneName) {
+  const dir = `/scenes/${++folder}`;
+  for (const [name, bytes] of Object.entries(files)) {
+    const path = `${dir}/${name}`;
+    lightpack.FS.mkdirTree(path.slice(0, path.lastIndexOf("/")));
+    lightpack.FS.writeFile(path, bytes);
+  }
+  const result = JSON.parse(viewer.open(`${dir}/${sceneName}`, document.getElementById("renderer").value));
+  message.textContent = result.error || result.warnings.join("\n");
+  if (result.error) return false;
+  window.lightpackPage.renderer = result.renderer;
+  for (const [name, value] of edits) apply(name, value, false);
+  showScene();
+  return true;
+}
+
+async function openUrl(url) {
+  const response = await fetch(url);
+  if (!response.ok) return (message.textContent = `${url}: ${response.status} ${response.statusText}`);
+  const bytes = new Uint8Array(await response.arrayBuffer());
+  const name = url.split("/").pop();
+  const files = { [name]: bytes };
+  if (!/\.glb$/i.test(name)) {
+    for (const file of referencedFiles(new TextDecoder().decode(bytes))) {
+      const asset = await fetch(new URL(file, new URL(url, location.href)));
+      if (asset.ok) files[file] = new Uint8Array(await asset.arrayBuffer());
+    }
+  }
+  source.scene = url;
+  if (openFiles(files, name)) saveUrl();
+}
+
+// Files from an input or a drop: the scene file first found, its assets by relative path (from a
+// folder) or by name (files picked one by one, wherever the scene says they are).
+async function openLocal(fileList) {
+  const picked = await Promise.all([...fileList].map(async (f) => [f.webkitRelativePath.split("/").slice(1).join("/") || f.name,
+                                                                  new Uint8Array(await f.arrayBuffer())]));
+  // A scene JSON first: a folder of one may hold glTF meshes too.
+  const scene = picked.find(([name]) => /\.json$/i.test(name)) ?? picked.find(([name]) => SCENE_FILE.test(name));
+  if (!scene) return (message.textContent = "no scene among these files: pick a .json, .gltf or .glb file");
+  const files = Object.fromEntries(picked);
+  if (!/\.glb$/i.test(scene[0])) {
+    for (const wanted of referencedFiles(new TextDecoder().decode(scene[1]))) {
+      const match = picked.find(([name]) => name === wanted || name.split("/").pop() === wanted.split("/").pop());
+      if (match) files[wanted] = match[1];
+    }
+  }
+  source.scene = "";
+  edits = [];
+  if (openFiles(files, scene[0])) saveUrl();
+}
+
+function apply(name, value, record = true) {
+  const error = viewer.set(name, value);
+  message.textContent = error;
+  if (error) return false;
+  if (record) {
+    edits = edits.filter(([n]) => n !== name).concat([[name, value]]);
+    saveUrl();
+  }
+  draw();
+  return true;
+}
+
+// One light's controls: colour, intensity, and position or direction, by the scene format's paths.
+function lightControls(light, i) {
+  const box = document.createElement("fieldset");
+  box.className = "light";
+  box.innerHTML = `<legend>light ${i}: ${light.type}</legend>`;
+  const add = (html, field, read) => {
+    const row = document.createElement("div");
+    row.className = "control";
+    row.innerHTML = html;
+    const input = row.querySelector("input");
+    input.addEventListener("change", () => apply(`lights[${i}].${field}`, read(input)));
+    input.addEventListener("input", () => input.type !== "text" && apply(`lights[${i}].${field}`, read(input)));
+    box.appendChild(row);
+  };
+  add(`<label for="l${i}-color">color</label><input id="l${i}-color" type="color" value="${hexOf(light.color ?? [1, 1, 1])}">`,
+      "color", (input) => colorSetting(input.value));
+  add(`<label for="l${i}-intensity">intensity</label><input id="l${i}-intensity" type="range" min="0" max="20" step="0.01"
+       value="${light.intensity ?? 1}">`, "intensity", (input) => input.value);
+  const field = light.type === "directional" ? "direction" : "position";
+  add(`<label for="l${i}-${field}">${field} (x,y,z)</label><input id="l${i}-${field}" type="text"
+       value="${(light[field] ?? [0, 0, 0]).join(",")}">`, field, (input) => input.value);
+  return box;
+}
+
+function showScene() {
+  const scene = JSON.parse(viewer.sceneJson());
+  window.lightpackPage.scene = scene;
+  const list = document.getElementById("lights");
+  list.replaceChildren(...(scene.lights ?? []).map(lightControls));
+  document.getElementById("info").textContent =
+    `${(scene.lights ?? []).length} lights, ${(scene.objects ?? []).length} objects; renderer: ${window.lightpackPage.renderer}`;
+  draw();
+}
+
+// Orbit: drag to turn about the target, the wheel to come closer; on the canvas, the arrow keys
+// turn and + / - zoom. The camera's new position goes into the URL when the motion ends.
+function orbit(yaw, pitch, zoom) {
+  viewer.orbit(yaw, pitch, zoom);
+  draw();
+}
+function keepCamera() {
+  if (!window.lightpackPage.scene) return;
+  const camera = JSON.parse(viewer.sceneJson()).camera;
+  edits = edits.filter(([n]) => n !== "camera.position").concat([["camera.position", camera.position.join(",")]]);
+  saveUrl();
+}
+canvas.addEventListener("pointerdown", (e) => canvas.setPointerCapture(e.pointerId));
+canvas.addEventListener("pointermove", (e) => canvas.hasPointerCapture(e.pointerId) && orbit(-e.movementX * 0.4, e.movementY * 0.4, 1));
+canvas.addEventListener("pointerup", keepCamera);
+canvas.addEventListener("wheel", (e) => { e.preventDefault(); orbit(0, 0, Math.exp(e.deltaY * 0.001)); keepCamera(); }, { passive: false });
+canvas.addEventListener("keydown", (e) => {
+  const moves = { ArrowLeft: [5, 0, 1], ArrowRight: [-5, 0, 1], ArrowUp: [0, 5, 1], ArrowDown: [0, -5, 1], "+": [0, 0, 0.9], "-": [0, 0, 1.1] };
+  if (!moves[e.key]) return;
+  e.preventDefault();
+  orbit(...moves[e.key]);
+  keepCamera();
+});
+
+for (const id of ["files", "folder"]) document.getElementById(id).addEventListener("change", (e) => openLocal(e.target.files));
+const drop = document.getElementById("drop");
+document.addEventListener("dragover", (e) => { e.preventDefault(); drop.classList.add("over"); });
+document.addEventListener("dragleave", () => drop.classList.remove("over"));
+document.addEventListener("drop", (e) => { e.preventDefault(); drop.classList.remove("over"); openLocal(e.dataTransfer.files); });
+document.getElementById("renderer").addEventListener("change", (e) => {
+  source.renderer = e.target.value === "auto" ? "" : e.target.value;
+  if (source.scene) openUrl(source.scene);
+});
+document.getElementById("save").addEventListener("click", () => {
+  const link = document.createElement("a");
+  link.href = URL.createObjectURL(new Blob([viewer.sceneJson()], { type: "application/json" }));
+  link.download = "scene.json";
+  link.click();
+});
+new ResizeObserver(draw).observe(canvas);
+
+const query = settingsFromUrl();
+edits = query.filter(([n]) => n === "set").map(([, v]) => [v.slice(0, v.indexOf("=")), v.slice(v.indexOf("=") + 1)]);
+const wanted = Object.fromEntries(query.filter(([n]) => n !== "set"));
+if (wanted.renderer) document.getElementById("renderer").value = wanted.renderer;
+source = { scene: wanted.scene ?? "", renderer: wanted.renderer ?? "" };
+document.getElementById("status").textContent = "";
+if (source.scene) await openUrl(source.scene);
