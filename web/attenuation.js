@@ -1,6 +1,6 @@
 // The attenuation explorer: the lecture's f(d) = min(1, 1 / (d (d A2 + A1) + A0)) for one point
 // light over a plane (apps/lightpack/explore/attenuation_model.hpp is the model).
-import { runExplorer } from "./explorer.js";
+import { runExplorer, shortest } from "./explorer.js";
 
 const controls = [
   { name: "A0", label: "A0 constant", type: "log", min: 0, max: 10 },
@@ -25,13 +25,14 @@ function presets(form, apply) {
 }
 
 runExplorer({
+  formula: "f = min(1, 1 / (d (d A2 + A1) + A0)): Horner's rule, clamped to at most 1. <em>gltf</em>: KHR_lights_punctual's 1 / d² with its range window, for comparison.",
   model: "AttenuationPage",
   controls,
   extra: presets,
   view(result) {
     const select = window.lightpackPresetSelect;
     if (select.options.length === 1) {
-      for (const p of result.presets) select.add(new Option(`range ${p.range} : (${p.terms.join(", ")})`, p.range));
+      for (const p of result.presets) select.add(new Option(`range ${p.range} : (${p.terms.map(shortest).join(", ")})`, p.range));
     }
     select.value = result.preset ?? "";
     document.getElementById("readout").textContent =

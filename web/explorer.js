@@ -8,6 +8,14 @@ const SLIDER_STEPS = 1000;
 // Logarithmic sliders (as the desktop's): position t in [0, 1] to min + (max - min)(10^3t - 1)/999.
 const fromLog = (t, min, max) => min + ((max - min) * (Math.pow(10, 3 * t) - 1)) / 999;
 const toLog = (v, min, max) => Math.log10(1 + (999 * (v - min)) / (max - min)) / 3;
+// The shortest decimal that is the same float as `text` (the model's settings are 32-bit floats).
+export function shortest(text) {
+  const value = Math.fround(+text);
+  for (let digits = 1; digits < 9; ++digits) {
+    if (Math.fround(+value.toPrecision(digits)) === value) return `${+value.toPrecision(digits)}`;
+  }
+  return `${value}`;
+}
 
 function numberControl(control, onChange) {
   const row = document.createElement("div");
@@ -24,7 +32,7 @@ function numberControl(control, onChange) {
     onChange();
   });
   number.addEventListener("change", onChange);
-  return { row, read: () => number.value, write: (text) => { number.value = +text; range.value = toSlider(+text); },
+  return { row, read: () => number.value, write: (text) => { number.value = shortest(text); range.value = toSlider(+text); },
            setDisabled: (off) => { range.disabled = off; number.disabled = off; } };
 }
 
@@ -62,12 +70,14 @@ function vec3Control(control, onChange) {
 const MAKERS = { range: numberControl, log: numberControl, color: colorControl, checkbox: checkControl, vec3: vec3Control };
 
 /**
- * Runs an explorer page. `model`: the page class's name in lightpack.js; `controls`: [{name,
+ * Runs an explorer page. `model`: the page class's name in lightpack.js; `formula`: the text
+ * above the controls (HTML); `controls`: [{name,
  * label, type, min, max}] in the model's setting names; `view(result)`: the plot's {yMax,
  * markers, xLabel} and the page's own readouts for a model answer; `extra(form, apply)`: controls
  * of the page's own (the attenuation presets).
  */
-export async function runExplorer({ model, controls, view, extra }) {
+export async function runExplorer({ model, formula, controls, view, extra }) {
+  document.getElementById("formula").innerHTML = formula;
   const lightpack = await startLightpack();
   const canvas = document.getElementById("view");
   const page = new lightpack[model]("#view");

@@ -65,10 +65,10 @@ export function plot(svg, xs, curves, yMax, markers = [], xLabel = "") {
   svgElement("text", { x: left, y: height - 6, class: "tick" }, svg).textContent = x0.toPrecision(3);
   svgElement("text", { x: width - right, y: height - 6, class: "tick", "text-anchor": "end" }, svg).textContent =
     `${x1.toPrecision(4)} ${xLabel}`;
-  for (const marker of markers) {
+  markers.forEach((marker, i) => {
     svgElement("line", { x1: px(marker.x), x2: px(marker.x), y1: top, y2: height - bottom, class: "marker" }, svg);
-    svgElement("text", { x: px(marker.x) + 3, y: top + 12, class: "tick" }, svg).textContent = marker.label;
-  }
+    svgElement("text", { x: px(marker.x) + 3, y: top + 12 + 12 * i, class: "tick" }, svg).textContent = marker.label;
+  });
   curves.forEach((curve, i) => {
     const points = xs.map((x, k) => `${px(x).toFixed(2)},${py(curve.values[k]).toFixed(2)}`).join(" ");
     svgElement("polyline", { points, "data-curve": curve.name, stroke: COLORS[curve.name] || "#fff",

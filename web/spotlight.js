@@ -13,6 +13,7 @@ const controls = [
 ];
 
 runExplorer({
+  formula: "spotF = clamp((spotDot − cosOuter) / (cosInner − cosOuter), 0, 1), spotDot = dot(−L, axis). <em>gltf</em>: KHR_lights_punctual squares it.",
   model: "SpotlightPage",
   controls,
   view(result) {

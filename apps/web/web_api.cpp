@@ -77,20 +77,36 @@ std::string drawOn(Stage& stage, int width, int height) {
 
 }  // namespace
 
-/// The attenuation explorer (web/attenuation.html).
-class AttenuationPage {
+/// What both explorer pages share: a stage lit by one light, drawing, and the scene as JSON.
+class ExplorerPage {
  public:
-  explicit AttenuationPage(const std::string& selector) : stage_(selector) {
-    const Scene scene = explore::attenuation::planeScene(shown_);
+  std::string draw(int width, int height) { return drawOn(stage_, width, height); }
+  std::string sceneJson() const { return toJson(stage_.scene()); }
+
+ protected:
+  ExplorerPage(const std::string& selector, const Scene& scene) : stage_(selector), shown_(scene.lights.at(0)) {
     stage_.show(scene, builtinAssets(scene), "forward");
   }
+  // Shows `candidate` when valid (else the last valid light stays, and `error` says why).
+  void show(const Light& candidate, std::string& error) {
+    showIfValid(candidate, shown_, error);
+    stage_.setLights(std::span(&shown_, 1));
+  }
+  Stage stage_;
+  Light shown_;
+};
+
+/// The attenuation explorer (attenuation.html).
+class AttenuationPage : public ExplorerPage {
+ public:
+  explicit AttenuationPage(const std::string& selector)
+      : ExplorerPage(selector, explore::attenuation::planeScene(explore::attenuation::lightOf({}))) {}
 
   std::string update(const std::string& settings) {
     namespace model = explore::attenuation;
     std::string error;
     const auto state = stateFrom<model::State>(settings, model::apply, error);
-    showIfValid(model::lightOf(state), shown_, error);
-    stage_.setLights(std::span(&shown_, 1));
+    show(model::lightOf(state), error);
     const std::vector<float> xs = ui::samples(0, std::max(state.maxDistance, 1e-3f), 257);
     json out = curvesJson(xs, model::curvesFor(shown_, xs));
     const model::Preset* preset = model::currentPreset(state);
@@ -102,29 +118,20 @@ class AttenuationPage {
     out["presets"] = presets;
     return out.dump();
   }
-  std::string draw(int width, int height) { return drawOn(stage_, width, height); }
-  std::string sceneJson() const { return toJson(stage_.scene()); }
-
- private:
-  Stage stage_;
-  Light shown_ = explore::attenuation::lightOf({});
 };
 
-/// The spotlight explorer (web/spotlight.html).
-class SpotlightPage {
+/// The spotlight explorer (spotlight.html).
+class SpotlightPage : public ExplorerPage {
  public:
-  explicit SpotlightPage(const std::string& selector) : stage_(selector) {
-    const Scene scene = explore::spotlight::stageScene(shown_);
-    stage_.show(scene, builtinAssets(scene), "forward");
-  }
+  explicit SpotlightPage(const std::string& selector)
+      : ExplorerPage(selector, explore::spotlight::stageScene(explore::spotlight::lightOf({}))) {}
 
   std::string update(const std::string& settings) {
     namespace model = explore::spotlight;
     std::string error;
     auto state = stateFrom<model::State>(settings, model::apply, error);
     state.innerAngle = std::min(state.innerAngle, state.outerAngle);  // as the desktop's slider keeps it
-    showIfValid(model::lightOf(state), shown_, error);
-    stage_.setLights(std::span(&shown_, 1));
+    show(model::lightOf(state), error);
     const std::vector<float> xs = ui::samples(0, 90, 361);  // every quarter degree
     json out = curvesJson(xs, model::curvesFor(shown_, xs));
     const PackedLight packed = pack(shown_);
@@ -133,15 +140,9 @@ class SpotlightPage {
                 {"cosInner", packed.color.w}, {"cosOuter", packed.spotDirection.w}});
     return out.dump();
   }
-  std::string draw(int width, int height) { return drawOn(stage_, width, height); }
-  std::string sceneJson() const { return toJson(stage_.scene()); }
-
- private:
-  Stage stage_;
-  Light shown_ = explore::spotlight::lightOf({});
 };
 
-/// The scene viewer (web/viewer.html): scene files the page wrote into the module's file system.
+/// The scene viewer (viewer.html): scene files the page wrote into the module's file system.
 class ViewerPage {
  public:
   explicit ViewerPage(const std::string& selector) : stage_(selector) {}
@@ -183,16 +184,16 @@ class ViewerPage {
 
 EMSCRIPTEN_BINDINGS(lightpack) {
   using emscripten::class_;
-  class_<AttenuationPage>("AttenuationPage")
+  using emscripten::base;
+  class_<ExplorerPage>("ExplorerPage")
+      .function("draw", &ExplorerPage::draw)
+      .function("sceneJson", &ExplorerPage::sceneJson);
+  class_<AttenuationPage, base<ExplorerPage>>("AttenuationPage")
       .constructor<std::string>()
-      .function("update", &AttenuationPage::update)
-      .function("draw", &AttenuationPage::draw)
-      .function("sceneJson", &AttenuationPage::sceneJson);
-  class_<SpotlightPage>("SpotlightPage")
+      .function("update", &AttenuationPage::update);
+  class_<SpotlightPage, base<ExplorerPage>>("SpotlightPage")
       .constructor<std::string>()
-      .function("update", &SpotlightPage::update)
-      .function("draw", &SpotlightPage::draw)
-      .function("sceneJson", &SpotlightPage::sceneJson);
+      .function("update", &SpotlightPage::update);
   class_<ViewerPage>("ViewerPage")
       .constructor<std::string>()
       .function("open", &ViewerPage::open)

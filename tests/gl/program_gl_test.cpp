@@ -47,6 +47,35 @@ TEST(ShaderLibrary, AMissingFileIsNamedWithItsResolvedPath) {
   }
 }
 
+// One source, two targets (docs/web.md#one-gl-two-targets): the library writes the first lines.
+TEST(ShaderLibrary, WritesEachTargetsVersionLineAndKeepsAUsersOwn) {
+  gl::ShaderLibrary library;
+  library.add("plain.frag", "out vec4 c;\nvoid main() { c = vec4(1.0); }\n");
+  library.add("own.frag", "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n");
+  library.add("newer.frag", "#version 410 core\nvoid main() {}\n");
+  using gl::GlslTarget;
+  const auto desktop = gl::assemble(library, "plain.frag", {{"A", "1"}}, GlslTarget::Desktop);
+  EXPECT_TRUE(desktop.text.starts_with("#version 330 core\n#define A 1\n")) << desktop.text;
+  EXPECT_EQ(desktop.version, "330 core");
+  const auto web = gl::assemble(library, "plain.frag", {}, GlslTarget::WebGL2);
+  EXPECT_TRUE(web.text.starts_with("#version 300 es\nprecision highp float;\nprecision highp int;\n")) << web.text;
+  for (const char* line : {"precision highp sampler2DArrayShadow;", "precision highp usampler2D;", "#define LP_TEXEL_TABLES_2D 1"}) {
+    EXPECT_NE(web.text.find(line), std::string::npos) << line;
+  }
+  EXPECT_EQ(web.version, "300 es");
+  // Line 2 of the file is still line 2 for the compiler's messages (#line before the file's text).
+  EXPECT_NE(web.text.find("#line 1 0\nout vec4 c;"), std::string::npos) << web.text;
+  EXPECT_NE(gl::assemble(library, "own.frag", {}, GlslTarget::WebGL2).text.find("#line 2 0\nout vec4 c;"), std::string::npos);
+  EXPECT_TRUE(gl::assemble(library, "own.frag", {}, GlslTarget::WebGL2).text.starts_with("#version 300 es\n"));
+  EXPECT_TRUE(gl::assemble(library, "newer.frag", {}, GlslTarget::Desktop).text.starts_with("#version 410 core\n"));
+  try {
+    gl::assemble(library, "newer.frag", {}, GlslTarget::WebGL2);
+    FAIL() << "#version 410 core was assembled for WebGL 2";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("newer.frag:1: #version 410 core cannot be compiled for WebGL 2"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(ProgramGLTest, ArraysAnswerToBothNames) {
   Program program = reflectionProgram();
   for (const char* name : {"lightPositions", "lightColors", "spotlightDirections", "lightAttenuations"}) {

@@ -7,7 +7,8 @@
 //  - moving each slider changes the 3D view where it changes the light, and the plot where it
 //    changes a plotted curve; the URL keeps every setting (a reload shows the same state);
 //  - the viewer opens examples/four-lights.json by URL and from picked files, shows four hues,
-//    edits a light, and keeps the edit in its URL.
+//    edits a light, and keeps the edit in its URL; the clustered renderer and shadows draw the
+//    desktop's pictures.
 // Usage: node pages.test.mjs SITE_DIR LIGHTPACK WORK_DIR XVFB_RUN CHROMIUM [SCREENSHOT_DIR]
 // With SCREENSHOT_DIR, the pages as the checks leave them are saved there (the README's pictures).
 import { chromium } from "playwright-core";
@@ -213,6 +214,10 @@ async function viewerChecks(errors) {
   await page.goto(`${origin}/viewer.html?scene=examples/four-lights.json&renderer=clustered`);
   await page.waitForFunction(() => window.lightpackPage?.frames > 0 && window.lightpackPage.renderer === "clustered", null, { timeout: 120000 });
   await desktopAgreement(page, "viewer-clustered", fourLights, "clustered");
+  // Shadows in WebGL 2: depth-texture arrays and sampler2DArrayShadow, as on the desktop.
+  await page.goto(`${origin}/viewer.html?scene=examples/shadows.json`);
+  await page.waitForFunction(() => window.lightpackPage?.frames > 0, null, { timeout: 120000 });
+  await desktopAgreement(page, "viewer-shadows", join(site, "examples", "shadows.json"));
   // The same scene from picked files (flat: the page finds textures/ and models/ by name).
   await page.goto(`${origin}/viewer.html`);
   await page.setInputFiles("#files", ["four-lights.json", "textures/checker.png", "textures/bricks.png", "models/torus.obj"]
