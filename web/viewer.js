@@ -16,6 +16,7 @@ const message = document.getElementById("message");
 let edits = [];        // [NAME, VALUE] in the order made (the URL's "set")
 let source = {};       // the URL's scene and renderer
 let folder = 0;        // each opened scene gets a fresh folder in the module's file system
+let opened = "";       // the open scene's path there (a renderer change reopens it)
 
 const draw = frameScheduler(() => {
   if (!window.lightpackPage.scene) return;
@@ -48,8 +49,15 @@ function openFiles(files, sceneName) {
     lightpack.FS.mkdirTree(path.slice(0, path.lastIndexOf("/")));
     lightpack.FS.writeFile(path, bytes);
   }
-  const result = JSON.parse(viewer.open(`${dir}/${sceneName}`, document.getElementById("renderer").value));
+  return reopen(`${dir}/${sceneName}`);
+}
+
+// Opens the scene file at `path` of the module's file system with the chosen renderer, and
+// applies the edits made so far.
+function reopen(path) {
+  const result = JSON.parse(viewer.open(path, document.getElementById("renderer").value));
   message.textContent = result.error || result.warnings.join("\n");
+  opened = result.error ? "" : path;
   if (result.error) return false;
   window.lightpackPage.renderer = result.renderer;
   for (const [name, value] of edits) apply(name, value, false);
@@ -73,11 +81,24 @@ async function openUrl(url) {
   if (openFiles(files, name)) saveUrl();
 }
 
-// Files from an input or a drop: the scene file first found, its assets by relative path (from a
-// folder) or by name (files picked one by one, wherever the scene says they are).
-async function openLocal(fileList) {
-  const picked = await Promise.all([...fileList].map(async (f) => [f.webkitRelativePath.split("/").slice(1).join("/") || f.name,
-                                                                  new Uint8Array(await f.arrayBuffer())]));
+// Files from an input or a drop, as [relative path, File]: a picked folder's paths start below
+// the folder; a dropped folder is walked (webkitGetAsEntry) with its subfolders.
+async function droppedFiles(items) {
+  const walk = async (entry, path) => {
+    if (entry.isFile) return [[path, await new Promise((ok, fail) => entry.file(ok, fail))]];
+    const reader = entry.createReader(), children = [];
+    for (let batch; (batch = await new Promise((ok, fail) => reader.readEntries(ok, fail))).length;) children.push(...batch);
+    return (await Promise.all(children.map((child) => walk(child, path ? `${path}/${child.name}` : child.name)))).flat();
+  };
+  const entries = [...items].map((item) => item.webkitGetAsEntry?.()).filter(Boolean);
+  return (await Promise.all(entries.map((entry) => walk(entry, entry.isFile ? entry.name : "")))).flat();
+}
+const pickedFiles = (list) => [...list].map((f) => [f.webkitRelativePath.split("/").slice(1).join("/") || f.name, f]);
+
+// The scene file first found, its assets by relative path (from a folder) or by name (files
+// picked one by one, wherever the scene says they are).
+async function openLocal(named) {
+  const picked = await Promise.all(named.map(async ([name, f]) => [name, new Uint8Array(await f.arrayBuffer())]));
   // A scene JSON first: a folder of one may hold glTF meshes too.
   const scene = picked.find(([name]) => /\.json$/i.test(name)) ?? picked.find(([name]) => SCENE_FILE.test(name));
   if (!scene) return (message.textContent = "no scene among these files: pick a .json, .gltf or .glb file");
@@ -163,14 +184,21 @@ canvas.addEventListener("keydown", (e) => {
   keepCamera();
 });
 
-for (const id of ["files", "folder"]) document.getElementById(id).addEventListener("change", (e) => openLocal(e.target.files));
+for (const id of ["files", "folder"]) document.getElementById(id).addEventListener("change", (e) => openLocal(pickedFiles(e.target.files)));
 const drop = document.getElementById("drop");
 document.addEventListener("dragover", (e) => { e.preventDefault(); drop.classList.add("over"); });
 document.addEventListener("dragleave", () => drop.classList.remove("over"));
-document.addEventListener("drop", (e) => { e.preventDefault(); drop.classList.remove("over"); openLocal(e.dataTransfer.files); });
+document.addEventListener("drop", async (e) => {
+  e.preventDefault();
+  drop.classList.remove("over");
+  // Read both before the first await: the drop's data is gone once the handler returns.
+  const { items, files } = e.dataTransfer;
+  const walked = items?.length ? await droppedFiles(items) : [];
+  openLocal(walked.length ? walked : pickedFiles(files));
+});
 document.getElementById("renderer").addEventListener("change", (e) => {
   source.renderer = e.target.value === "auto" ? "" : e.target.value;
-  if (source.scene) openUrl(source.scene);
+  if (opened && reopen(opened)) saveUrl();
 });
 document.getElementById("save").addEventListener("click", () => {
   const link = document.createElement("a");

@@ -43,7 +43,12 @@ json curvesJson(const std::vector<float>& xs, const std::vector<ui::Series>& cur
 template <class State, class Apply>
 State stateFrom(const std::string& settingsJson, Apply apply, std::string& error) {
   State state;
-  for (const auto& pair : json::parse(settingsJson)) {
+  const json settings = json::parse(settingsJson, nullptr, /*allow_exceptions=*/false);
+  if (!settings.is_array()) {
+    error = "the settings must be [[NAME, VALUE], ...]";
+    return state;
+  }
+  for (const auto& pair : settings) {
     try {
       apply(state, pair.at(0).get<std::string>(), pair.at(1).get<std::string>());
     } catch (const std::exception& e) {

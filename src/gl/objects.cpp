@@ -87,6 +87,8 @@ std::size_t TexelTable::maxTexels(TexelLayout layout) {
     glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &limit);
     return static_cast<std::size_t>(limit);
   }
+#else
+  (void)layout;  // WebGL 2: rows of 2D textures only
 #endif
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &limit);
   return static_cast<std::size_t>(kTexelTableWidth) * static_cast<std::size_t>(limit);

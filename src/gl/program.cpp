@@ -188,9 +188,7 @@ void Program::release() {
 long testing::uploadCalls(const Program& program) { return program.uploadCalls_; }
 
 void Program::reflect() {
-#if defined(__EMSCRIPTEN__)  // WebGL 2 has no program interface query: every uniform counts as the fragment's
-  const bool interfaceQuery = false;
-#else
+#if !defined(__EMSCRIPTEN__)  // WebGL 2 has no program interface query: every uniform counts as the fragment's
   const bool interfaceQuery = epoxy_gl_version() >= 43 || epoxy_has_gl_extension("GL_ARB_program_interface_query");
 #endif
   GLint count = 0, maxLength = 0;

@@ -208,6 +208,23 @@ TEST(Cli, BenchTimesBothLoopsInOneRun) {
   EXPECT_NEAR(lines[0]["ns_per_pair"].get<double>(), ns, 0.0005 * 1e6 / pairs + 1e-3);
 }
 
+// --texel-layout: both layouts of the light tables for the clustered renderer, the forward
+// renderer (no tables) once; the same pairs evaluated; an unknown layout is a usage error.
+TEST(Cli, BenchTimesBothTexelLayoutsInOneRun) {
+  const RunResult run = lightpack({"bench", "--size", "64x36", "--lights", "8", "--renderers", "forward,clustered",
+                                   "--frames", "1", "--texel-layout", "buffer,rows2d", "--json"});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const std::vector<nlohmann::json> lines = jsonLines(run.output);
+  ASSERT_EQ(lines.size(), 3u) << run.output;
+  EXPECT_EQ(lines[0]["renderer"], "forward");
+  EXPECT_EQ(lines[1]["texel_layout"], "buffer");
+  EXPECT_EQ(lines[2]["texel_layout"], "rows2d");
+  EXPECT_EQ(lines[1]["pairs_evaluated"], lines[2]["pairs_evaluated"]);
+  const RunResult bad = lightpack({"bench", "--lights", "8", "--texel-layout", "rows3d"});
+  EXPECT_EQ(bad.exitCode, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--texel-layout \"rows3d\" must be buffer, rows2d or native"), std::string::npos) << bad.output;
+}
+
 // --shadows: one run per count, the passes timed only where there are maps.
 TEST(Cli, BenchTimesEachShadowCount) {
   const RunResult run = lightpack({"bench", "--size", "64x36", "--lights", "8", "--renderers", "clustered", "--frames",

@@ -6,7 +6,7 @@
 //    page's own scene JSON) within 2/255 on 99 % of pixels;
 //  - moving each slider changes the 3D view where it changes the light, and the plot where it
 //    changes a plotted curve; the URL keeps every setting (a reload shows the same state);
-//  - the viewer opens examples/four-lights.json by URL and from picked files, shows four hues,
+//  - the viewer opens examples/four-lights.json by URL, from picked files and from a drop, shows four hues,
 //    edits a light, and keeps the edit in its URL; the clustered renderer and shadows draw the
 //    desktop's pictures.
 // Usage: node pages.test.mjs SITE_DIR LIGHTPACK WORK_DIR XVFB_RUN CHROMIUM [SCREENSHOT_DIR]
@@ -224,6 +224,18 @@ async function viewerChecks(errors) {
     .map((f) => join(site, "examples", f)));
   await page.waitForFunction(() => window.lightpackPage?.frames > 0, null, { timeout: 120000 });
   check(fourHues(await hues(page)), "viewer: the scene and its assets picked as files show four hues");
+  // ... and dropped on the page (a drop event carrying the same four files).
+  await page.goto(`${origin}/viewer.html`);
+  await page.evaluate(async (names) => {
+    const transfer = new DataTransfer();
+    for (const name of names) {
+      const bytes = await (await fetch(`examples/${name}`)).arrayBuffer();
+      transfer.items.add(new File([bytes], name.split("/").pop()));
+    }
+    document.dispatchEvent(new DragEvent("drop", { dataTransfer: transfer, bubbles: true, cancelable: true }));
+  }, ["four-lights.json", "textures/checker.png", "textures/bricks.png", "models/torus.obj"]);
+  await page.waitForFunction(() => window.lightpackPage?.frames > 0, null, { timeout: 120000 });
+  check(fourHues(await hues(page)), "viewer: the scene and its assets dropped on the page show four hues");
   await page.close();
   return firstRender;
 }
