@@ -636,8 +636,9 @@ void noteUnsupported(const tinygltf::Model& m, GltfScene& out, Problems& p) {
 
 }  // namespace
 
-GltfScene loadGltfFromMemory(const std::vector<unsigned char>& bytes, bool binary, const fs::path& baseDir,
-                             const std::string& name, ShadingModel shading) {
+namespace {
+GltfScene importModel(const std::vector<unsigned char>& bytes, bool binary, const fs::path& baseDir,
+                      const std::string& name, ShadingModel shading) {
   gltf::LoadedModel loaded = gltf::loadModel(bytes, binary, baseDir, name);
   const tinygltf::Model& m = loaded.model;
   Problems p(name);
@@ -670,6 +671,18 @@ GltfScene loadGltfFromMemory(const std::vector<unsigned char>& bytes, bool binar
   out.assets.colorTextures = buildTextureArray(textures.color);
   out.assets.dataTextures = buildTextureArray(textures.data, /*srgb=*/false);
   return out;
+}
+}  // namespace
+
+GltfScene loadGltfFromMemory(const std::vector<unsigned char>& bytes, bool binary, const fs::path& baseDir,
+                             const std::string& name, ShadingModel shading) {
+  // A value of the wrong JSON type where no check above looks (an extension's field, read with
+  // nlohmann's value()) is bad input like any other: a message naming the file, not a crash.
+  try {
+    return importModel(bytes, binary, baseDir, name, shading);
+  } catch (const nlohmann::json::exception& e) {
+    throw SceneError({fmt::format("{}: a value has the wrong JSON type ({})", name, e.what())});
+  }
 }
 
 MeshData loadGltfMesh(const fs::path& path) {

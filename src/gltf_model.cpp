@@ -169,9 +169,12 @@ void checkLights(const Json& root, Problems& p) {
       p.add(where, "must be an object");
       continue;
     }
-    const std::string type = l.value("type", std::string());
+    // Read only as a string: any other JSON value there is reported, not thrown (fuzzing found it).
+    const bool named = l.contains("type") && l["type"].is_string();
+    const std::string type = named ? l["type"].get<std::string>() : std::string();
     if (type != "directional" && type != "point" && type != "spot") {
-      p.add(where + ".type", fmt::format("\"{}\" must be \"directional\", \"point\" or \"spot\"", type));
+      p.add(where + ".type", fmt::format("{} must be \"directional\", \"point\" or \"spot\"",
+                                         l.contains("type") ? l["type"].dump() : "\"\""));
     }
     if (l.contains("intensity") && (!l["intensity"].is_number() || l["intensity"].get<double>() < 0)) {
       p.add(where + ".intensity", "must be a number >= 0");
@@ -186,7 +189,13 @@ void checkLights(const Json& root, Problems& p) {
       if (!ok) p.add(where + ".color", "must be 3 numbers >= 0");
     }
     if (type == "spot") {
-      const Json spot = l.value("spot", Json::object());
+      const Json spot = l.contains("spot") ? l["spot"] : Json::object();
+      const bool numbers = spot.is_object() && (!spot.contains("innerConeAngle") || spot["innerConeAngle"].is_number()) &&
+                           (!spot.contains("outerConeAngle") || spot["outerConeAngle"].is_number());
+      if (!numbers) {
+        p.add(where + ".spot", "must be an object whose innerConeAngle and outerConeAngle are numbers");
+        continue;
+      }
       const double inner = spot.value("innerConeAngle", 0.0), outer = spot.value("outerConeAngle", M_PI / 4);
       if (!(inner >= 0)) p.add(where + ".spot.innerConeAngle", fmt::format("{} must be >= 0", inner));
       if (!(outer > inner)) p.add(where + ".spot.innerConeAngle", fmt::format("{} must be less than outerConeAngle {}", inner, outer));

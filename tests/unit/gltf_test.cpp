@@ -113,6 +113,26 @@ TEST(GltfImport, SpotWithoutItsSpotObjectGetsTheDefaultCone) {
   EXPECT_NEAR(g.scene.lights[1].effectiveInnerAngle(), 0, 1e-6);
 }
 
+// Values of the wrong JSON type are reported at their path (fuzz/regressions/gltf/light-type-is-an-object
+// made an uncaught nlohmann type_error of a light's "type": {}).
+TEST(GltfImport, WrongJsonTypesAreReportedNotThrown) {
+  const auto messageOf = [](const std::string& lights) {
+    const std::string text = R"({"asset": {"version": "2.0"}, "extensionsUsed": ["KHR_lights_punctual"],
+                                 "extensions": {"KHR_lights_punctual": {"lights": )" + lights + "}}}";
+    try {
+      loadGltfFromMemory(std::vector<unsigned char>(text.begin(), text.end()), false, ".", "bad.gltf");
+    } catch (const SceneError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(messageOf(R"([{"type": {}}])").find(R"(lights[0].type {} must be "directional", "point" or "spot")"),
+            std::string::npos) << messageOf(R"([{"type": {}}])");
+  EXPECT_NE(messageOf(R"([{"type": "spot", "spot": 3}])").find("lights[0].spot must be an object"), std::string::npos);
+  EXPECT_NE(messageOf(R"([{"type": "spot", "spot": {"outerConeAngle": "wide"}}])").find("lights[0].spot must be an object"),
+            std::string::npos);
+}
+
 TEST(GltfExport, RoundTripGivesTheSameLights) {
   // The glTF falloff: every light is KHR_lights_punctual's own, so the file says it exactly.
   Scene scene = parseScene(R"({
