@@ -42,8 +42,13 @@ function colorControl(control, onChange) {
   const id = `c-${control.name}`;
   row.innerHTML = `<label for="${id}">${control.label}</label><input id="${id}" type="color" name="${control.name}">`;
   const input = row.querySelector("input");
-  input.addEventListener("input", onChange);
-  return { row, read: () => colorSetting(input.value), write: (text) => { input.value = hexOf(text.split(",").map(Number)); } };
+  // The exact value until the picker changes it: a picker holds 8 bits a channel, the model floats.
+  let value = "1,1,1";
+  input.addEventListener("input", () => {
+    value = colorSetting(input.value);
+    onChange();
+  });
+  return { row, read: () => value, write: (text) => { value = text; input.value = hexOf(text.split(",").map(Number)); } };
 }
 
 function checkControl(control, onChange) {
