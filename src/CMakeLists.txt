@@ -9,32 +9,32 @@ endif()
 
 # lightpack::core — lights, packing, the CPU reference, scenes. No OpenGL in here.
 add_library(lightpack_core STATIC
-  file_io.cpp
-  light.cpp
-  packing.cpp
-  shading.cpp
-  material.cpp
-  pbr.cpp
-  tone_mapping.cpp
-  light_manager.cpp
-  log.cpp
-  image_io.cpp
-  scene.cpp
-  shadows.cpp
-  frame_view.cpp
-  scene_reader.cpp
-  scene_writer.cpp
-  scene_material_json.cpp
-  json_fields.cpp
-  json_patch.cpp
-  mesh.cpp
-  texture.cpp
-  scene_assets.cpp
-  clustering.cpp
-  gltf_import.cpp
-  gltf_model.cpp
-  gltf_accessors.cpp
-  gltf_export.cpp
+  base/file_io.cpp
+  base/log.cpp
+  assets/image_io.cpp
+  assets/mesh.cpp
+  assets/texture.cpp
+  lights/light.cpp
+  lights/packing.cpp
+  lights/shading.cpp
+  lights/material.cpp
+  lights/pbr.cpp
+  lights/tone_mapping.cpp
+  lights/light_manager.cpp
+  scene/scene.cpp
+  scene/scene_reader.cpp
+  scene/scene_writer.cpp
+  scene/scene_material_json.cpp
+  scene/json_fields.cpp
+  scene/json_patch.cpp
+  gltf/gltf_import.cpp
+  gltf/gltf_model.cpp
+  gltf/gltf_accessors.cpp
+  gltf/gltf_export.cpp
+  loading/scene_assets.cpp
+  clustering/frame_view.cpp
+  clustering/clustering.cpp
+  shadows/shadows.cpp
 )
 add_library(lightpack::core ALIAS lightpack_core)
 target_compile_definitions(lightpack_core PRIVATE LIGHTPACK_VERSION="${PROJECT_VERSION}"
@@ -42,7 +42,8 @@ target_compile_definitions(lightpack_core PRIVATE LIGHTPACK_VERSION="${PROJECT_V
 set_target_properties(lightpack_core PROPERTIES EXPORT_NAME core OUTPUT_NAME lightpack_core
                       POSITION_INDEPENDENT_CODE ON)
 target_include_directories(lightpack_core PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # src/: private headers by their folder ("scene/problem_list.hpp")
 target_link_libraries(lightpack_core PUBLIC glm::glm
                       PRIVATE fmt::fmt PkgConfig::STB tinyexr::tinyexr $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
                               tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF $<BUILD_INTERFACE:lightpack_warnings>)

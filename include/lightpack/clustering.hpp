@@ -98,7 +98,7 @@ PackedLight packForClusters(const Light& light, int lightIndex = 0, LightFalloff
 std::vector<PackedLight> packForClusters(std::span<const Light> lights, LightFalloff falloff = LightFalloff::Lecture);
 
 namespace detail {
-struct ClusterGeometry;  // tile planes and cluster boxes (src/clustering.cpp)
+struct ClusterGeometry;  // tile planes and cluster boxes (src/clustering/clustering.cpp)
 }
 
 /// Assigns lights to clusters frame after frame, keeping the grid's geometry (tile planes and

@@ -1,5 +1,5 @@
 // lightpack's lighting model (docs/lighting-model.md) for one packed light, branchless. Include it from any
-// shader: #include "lightpack/lighting.glsl". The CPU reference (src/shading.cpp) mirrors it
+// shader: #include "lightpack/lighting.glsl". The CPU reference (src/lights/shading.cpp) mirrors it
 // operation by operation; tests/gl checks the two agree on llvmpipe.
 //
 // A light is four vec4 (the classic layout, docs/light-layouts.md):

@@ -1,7 +1,7 @@
 // The physically based model (docs/lighting-model.md#the-pbr-model): glTF 2.0's
 // metallic-roughness BRDF (the specification's Appendix B, fresnel_mix form) for one packed
 // light, with the lecture's lights and factors. Include it from any shader after
-// lighting.glsl. The CPU reference (src/pbr.cpp) mirrors it operation by operation.
+// lighting.glsl. The CPU reference (src/lights/pbr.cpp) mirrors it operation by operation.
 
 const float LP_PI = 3.14159265358979;
 

@@ -151,7 +151,7 @@ Classes castClasses(const Scene& scene, const SceneAssets& assets, const Light& 
   return out;
 }
 
-// The CPU reference's picture of `scene` with every light unshadowed (src/shading.cpp, the
+// The CPU reference's picture of `scene` with every light unshadowed (src/lights/shading.cpp, the
 // function the parity tests hold the GLSL to), at each pixel's primary hit.
 std::vector<glm::vec3> referenceImage(const Scene& scene, const SceneAssets& assets) {
   const Caster caster(scene, assets);

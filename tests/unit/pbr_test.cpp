@@ -1,4 +1,4 @@
-// The PBR model's CPU reference (src/pbr.cpp) against values worked out by hand from
+// The PBR model's CPU reference (src/lights/pbr.cpp) against values worked out by hand from
 // docs/lighting-model.md#the-pbr-model; the glTF falloff and its squared spot ramp; the tone
 // mappers against their published formulas.
 #include "lightpack/clustering.hpp"

@@ -3,7 +3,7 @@
 #include "lightpack/gltf.hpp"
 
 #include "gltf_model.hpp"
-#include "scene_json.hpp"
+#include "scene/scene_json.hpp"
 #include "lightpack/error.hpp"
 #include "lightpack/file_io.hpp"
 

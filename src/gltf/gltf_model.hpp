@@ -2,7 +2,7 @@
 // tinygltf model and the bounds-checked accessor readers.
 #pragma once
 
-#include "problem_list.hpp"
+#include "scene/problem_list.hpp"
 
 #include <nlohmann/json.hpp>
 #include <tiny_gltf.h>

@@ -1,7 +1,7 @@
 #include "lightpack/texture.hpp"
 
 #include "lightpack/error.hpp"
-#include "printable.hpp"
+#include "base/printable.hpp"
 
 #include <fmt/format.h>
 #include <stb_image.h>

@@ -5,7 +5,7 @@
 #include "lightpack/error.hpp"
 #include "lightpack/file_io.hpp"
 #include "lightpack/scene_io.hpp"
-#include "scene_json.hpp"
+#include "scene/scene_json.hpp"
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
