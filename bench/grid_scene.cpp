@@ -33,7 +33,7 @@ Scene makeGridScene(int lightCount, const GridOptions& options, std::uint32_t se
     const float z = -30 + spacing * (static_cast<float>(k / side) + 0.5f);
     const float r = colour(rng), g = colour(rng), b = colour(rng);
     Light light = Light::point({x, 0.5f, z}).withColor({r, g, b}).withRange(range);
-    if (options.falloff == LightFalloff::Lecture) light.withAttenuation(1, 0, 25 / (range * range));
+    if (options.falloff == LightFalloff::ConstantLinearQuadratic) light.withAttenuation(1, 0, 25 / (range * range));
     else light.withIntensity(range * range / 25);
     scene.lights.push_back(light);
   }

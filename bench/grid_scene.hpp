@@ -17,7 +17,7 @@ namespace lightpack {
 /// no attenuation terms, intensity range² / 25 (the lecture's far field, 1 / (A2 d²)), the same range.
 struct GridOptions {
   ShadingModel shading = ShadingModel::BlinnPhong;
-  LightFalloff falloff = LightFalloff::Lecture;
+  LightFalloff falloff = LightFalloff::ConstantLinearQuadratic;
 };
 
 Scene makeGridScene(int lightCount, const GridOptions& options = {}, std::uint32_t seed = 20261212);

@@ -107,7 +107,7 @@ void lights(const std::uint8_t* data, std::size_t size) {
   if (data[0] & 4) light.range = in.next();
   light.outerAngle = in.next();
   if (data[0] & 8) light.innerAngle = in.next();
-  const LightFalloff falloff = data[0] & 16 ? LightFalloff::Gltf : LightFalloff::Lecture;
+  const LightFalloff falloff = data[0] & 16 ? LightFalloff::Gltf : LightFalloff::ConstantLinearQuadratic;
   if (falloff == LightFalloff::Gltf) light.attenuation = {};
   if (!validate(light, falloff).empty()) return;  // rejected with a message: fine
   // Accepted: packing and shading must stay finite for any fragment, in both models

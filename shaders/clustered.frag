@@ -1,7 +1,7 @@
 // Clustered forward shading (docs/clustered.md): the lights of this fragment's cluster, plus the
 // global ones, through lightpack/clustered_lights.glsl (the include user shaders get too); the
 // lecture's Blinn-Phong, or (LP_SHADING_PBR, a program of its own) glTF's PBR.
-// LP_BRUTE_FORCE loops over every light in the buffer instead (for tests and benchmarks);
+// LP_BRUTE_FORCE loops over every light in the texel table instead (for tests and benchmarks);
 // LP_COUNT_LIGHTS writes (lights evaluated, lights that add something) instead of a colour.
 #include "lightpack/clustered_lights.glsl"
 #include "scene_surface.glsl"
@@ -20,8 +20,7 @@ void main() {
   vec3 V = lp_safeNormalize(eyePos - P);
   LpPbrSurface s = lp_sceneSurface();
   vec3 N = lp_safeNormalize(lp_sceneNormal());
-  vec3 lit = lp_accumulateClusteredLightsPbr(P, N, V, s);
-  color = vec4(s.emissive + lp_pbrAmbient(ambient, s, clamp(dot(N, V), 0.0, 1.0)) + lit, alpha);
+  color = vec4(lp_pbrFinalColor(s, N, V, ambient, lp_accumulateClusteredLightsPbr(P, N, V, s)), alpha);
 #else
   float alpha = lp_sceneAlpha();
   vec3 V = lp_safeNormalize(eyePos - P);

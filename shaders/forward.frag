@@ -1,8 +1,8 @@
-// The lecture's forward shader: every light in the classic uniform arrays, one formula for all
+// The lecture's forward shader: every light in the uniform arrays, one formula for all
 // of them (docs/lighting-model.md): the lecture's Blinn-Phong with a layer of a 2D array texture,
 // or (LP_SHADING_PBR, a program of its own) glTF's metallic-roughness PBR.
 // LP_COUNT_LIGHTS writes (lights evaluated, lights that add something) instead of a colour.
-#include "lightpack/lights.glsl"
+#include "lightpack/uniform_array_lights.glsl"
 #include "scene_surface.glsl"
 
 uniform vec3 eyePos;

@@ -11,6 +11,7 @@ endif()
 add_library(lightpack_core STATIC
   base/file_io.cpp
   base/log.cpp
+  base/slot_pool.cpp
   assets/image_io.cpp
   assets/mesh.cpp
   assets/texture.cpp
@@ -20,6 +21,7 @@ add_library(lightpack_core STATIC
   lights/material.cpp
   lights/pbr.cpp
   lights/tone_mapping.cpp
+  lights/light_table.cpp
   lights/light_manager.cpp
   scene/scene.cpp
   scene/scene_reader.cpp
@@ -79,12 +81,14 @@ add_library(lightpack_gl STATIC
   gl/objects.cpp
   gl/shader_library.cpp
   gl/program.cpp
+  gl/uniform_array_lights.cpp
   gl/light_uniforms.cpp
   gl/scene_geometry.cpp
   gl/shadow_maps.cpp
   gl/renderer.cpp
   gl/presenter.cpp
   gl/forward_renderer.cpp
+  gl/texel_table_lights.cpp
   gl/clustered_lights.cpp
   gl/clustered_renderer.cpp
   ${embedded}

@@ -43,7 +43,7 @@ struct BenchArgs {
   std::string shadows = "0";
   GridOptions grid() const {
     return {shading == "pbr" ? ShadingModel::Pbr : ShadingModel::BlinnPhong,
-            falloff == "gltf" ? LightFalloff::Gltf : LightFalloff::Lecture};
+            falloff == "gltf" ? LightFalloff::Gltf : LightFalloff::ConstantLinearQuadratic};
   }
 };
 

@@ -27,7 +27,7 @@ std::function<int()> addInfo(CLI::App& app) {
     std::printf("limits:          %d fragment uniform vec4, %d px renderbuffers, %d texture-buffer texels, "
                 "%d array layers\n", fragmentVectors, renderbuffer, textureBuffer, layers);
     std::printf("forward path:    MAX_LIGHTS %d by default; this GL's uniform budget holds up to %d\n",
-                kDefaultMaxLights, gl::forwardCapacity(fragmentVectors));
+                kDefaultMaxLights, gl::uniformArrayCapacity(fragmentVectors));
     return kSuccess;
   };
 }

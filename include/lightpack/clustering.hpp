@@ -29,15 +29,15 @@ namespace lightpack {
 
 /// Where the unranged attenuation times the brightest channel of colour × intensity falls to
 /// `fraction` (e.g. 1/256); +infinity when it never does, 0 when it never reaches it.
-float distanceWhereBelow(const Light& light, float fraction, LightFalloff falloff = LightFalloff::Lecture);
+float distanceWhereBelow(const Light& light, float fraction, LightFalloff falloff = LightFalloff::ConstantLinearQuadratic);
 
 /// Where the unranged attenuation, times the brightest colour channel, falls to 1/1024.
 /// +infinity when it never does (no linear or quadratic term): such a light is global.
 /// 0 for a black light (it adds nothing anywhere).
-float automaticRange(const Light& light, LightFalloff falloff = LightFalloff::Lecture);
+float automaticRange(const Light& light, LightFalloff falloff = LightFalloff::ConstantLinearQuadratic);
 
 /// The range the clustered path culls with: the light's own range, else automaticRange().
-float cullingRange(const Light& light, LightFalloff falloff = LightFalloff::Lecture);
+float cullingRange(const Light& light, LightFalloff falloff = LightFalloff::ConstantLinearQuadratic);
 
 struct ClusterConfig {
   int tileSize = 32;  ///< pixels on a side of a screen tile
@@ -71,7 +71,7 @@ struct ClusterGrid {
 };
 
 /// One frame's cluster tables: which lights each cluster lists. Lights are named by their index
-/// in the span given to the assigner; the light buffer itself (packForClusters of each light, in
+/// in the span given to the assigner; the light texel table itself (packForClusters of each light, in
 /// that order) does not depend on the view, so it changes only where lights change.
 struct ClusterFrame {
   /// indices[0, globalCount) are the global lights (every fragment visits them).
@@ -90,12 +90,12 @@ struct ClusterFrame {
   bool overflowed = false;
 };
 
-/// `light` as the clustered path packs it (the classic layout's encoding): an unranged
+/// `light` as the clustered path packs it (the uniform arrays' encoding): an unranged
 /// positional light is cut where it falls below 1/1024 (docs/lighting-model.md#ranges).
-PackedLight packForClusters(const Light& light, int lightIndex = 0, LightFalloff falloff = LightFalloff::Lecture);
+PackedLight packForClusters(const Light& light, int lightIndex = 0, LightFalloff falloff = LightFalloff::ConstantLinearQuadratic);
 
 /// packForClusters() of every light, in order.
-std::vector<PackedLight> packForClusters(std::span<const Light> lights, LightFalloff falloff = LightFalloff::Lecture);
+std::vector<PackedLight> packForClusters(std::span<const Light> lights, LightFalloff falloff = LightFalloff::ConstantLinearQuadratic);
 
 namespace detail {
 struct ClusterGeometry;  // tile planes and cluster boxes (src/clustering/clustering.cpp)
@@ -113,11 +113,11 @@ class ClusterAssigner {
   /// Packs and assigns `lights` to the clusters of `camera` at `viewport` pixels.
   /// Throws lightpack::Error (naming the light) for an invalid light.
   ClusterFrame assign(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport,
-                         LightFalloff falloff = LightFalloff::Lecture);
+                         LightFalloff falloff = LightFalloff::ConstantLinearQuadratic);
   /// The same for any view and projection (a tile of a larger image, a program's own camera);
   /// the depth slices span the projection's near and far planes.
   ClusterFrame assign(std::span<const Light> lights, const FrameView& view, glm::ivec2 viewport,
-                         LightFalloff falloff = LightFalloff::Lecture);
+                         LightFalloff falloff = LightFalloff::ConstantLinearQuadratic);
   /// The same into `out`, reusing its memory (and the assigner's scratch): once warm, a frame
   /// allocates nothing.
   void assign(std::span<const Light> lights, const FrameView& view, glm::ivec2 viewport, LightFalloff falloff,
@@ -126,9 +126,12 @@ class ClusterAssigner {
   /// tile's pixels may shade, one per tile of the grid (x fastest, from the bottom row); a tile
   /// whose nearest is beyond its farthest shades nothing. Each tile is then cut into
   /// ClusterConfig::boundedSlices exponential slices between its own bounds (padded by 0.1 %).
-  /// Throws lightpack::Error when the count is not the grid's tile count.
+  /// Throws lightpack::Error when the count is not the grid's tile count. `leftOut` (empty, or one
+  /// byte per light): a light whose byte is not 0 is listed nowhere (LightTable::exclusions(), the
+  /// lights another loop draws).
   void assign(std::span<const Light> lights, const FrameView& view, glm::ivec2 viewport, LightFalloff falloff,
-              std::span<const glm::vec2> tileDepthBounds, ClusterFrame& out);
+              std::span<const glm::vec2> tileDepthBounds, ClusterFrame& out,
+              std::span<const std::uint8_t> leftOut = {});
   const ClusterConfig& config() const { return config_; }
 
  private:
@@ -138,6 +141,6 @@ class ClusterAssigner {
 
 /// One-off assignment (no cached geometry).
 ClusterFrame assignLights(std::span<const Light> lights, const Camera& camera, glm::ivec2 viewport,
-                             const ClusterConfig& config = {}, LightFalloff falloff = LightFalloff::Lecture);
+                             const ClusterConfig& config = {}, LightFalloff falloff = LightFalloff::ConstantLinearQuadratic);
 
 }  // namespace lightpack

@@ -40,11 +40,14 @@ const char* toString(LightType type);
 
 /// How positional lights fall off with distance (docs/lighting-model.md).
 enum class LightFalloff {
-  Lecture,  ///< f = min(1, 1 / (A2 d² + A1 d + A0)), rebased to 0 at a range; spotF linear in cosine
-  Gltf,     ///< KHR_lights_punctual: f = 1 / max(d², 1e-4) × the range window; spotF squared
+  /// The lecture's (and OpenGL's fixed-function lights'): f = min(1, 1 / (A2 d² + A1 d + A0)),
+  /// rebased to 0 at a range; spotF linear in cosine.
+  ConstantLinearQuadratic,
+  Gltf,  ///< KHR_lights_punctual: f = 1 / max(d², 1e-4) × the range window; spotF squared
+  Lecture [[deprecated("renamed LightFalloff::ConstantLinearQuadratic")]] = ConstantLinearQuadratic,
 };
 
-/// "lecture" or "gltf", as scene files write it.
+/// "constant-linear-quadratic" or "gltf", as scene files write it ("lecture" is read as the first).
 const char* toString(LightFalloff falloff);
 
 /// The three terms of f = 1 / (A2 d² + A1 d + A0). Default: no falloff.
@@ -139,13 +142,13 @@ inline constexpr float kMaxRadiance = 1e10f;
 
 /// Every rule of docs/lighting-model.md#validation that `light` breaks under `falloff`; empty
 /// when it is valid.
-std::vector<Problem> validate(const Light& light, LightFalloff falloff = LightFalloff::Lecture);
+std::vector<Problem> validate(const Light& light, LightFalloff falloff = LightFalloff::ConstantLinearQuadratic);
 
 /// "light 2: innerAngle 35° is larger than outerAngle 30°" — the form the API reports.
 std::string describe(int lightIndex, const Problem& problem);
 
 /// Throws lightpack::Error naming the light and the first broken rule; does nothing if valid.
-void requireValid(const Light& light, int lightIndex, LightFalloff falloff = LightFalloff::Lecture);
+void requireValid(const Light& light, int lightIndex, LightFalloff falloff = LightFalloff::ConstantLinearQuadratic);
 
 /// The unranged attenuation f(d) = min(1, 1 / (d (d A2 + A1) + A0)) (docs/lighting-model.md).
 /// The denominator is kept ≥ 1e-30 so that A0 = 0 at d = 0 gives 1, not 1/0.

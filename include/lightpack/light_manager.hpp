@@ -1,5 +1,7 @@
-// LightManager: owns the packed light arrays of the classic layout (the lecture's LightManager)
-// and knows which parts changed since they were last uploaded.
+// LightManager: the lecture's LightManager, which owns the packed light arrays of the
+// uniform-array layout and knows which parts changed since they were last uploaded. It is a thin
+// adapter over a LightTable of `capacity` slots (light_table.hpp): the table stores and versions
+// the lights; the manager adds the lecture's fixed capacity, its slot API and dirty ranges.
 //
 // Two ways to fill it:
 //  - the lecture's slot API, which writes packed values of slot `index` directly
@@ -15,6 +17,7 @@
 
 #include "lightpack/dirty_range.hpp"
 #include "lightpack/light.hpp"
+#include "lightpack/light_table.hpp"
 #include "lightpack/packing.hpp"
 
 #include <glm/vec3.hpp>
@@ -27,35 +30,22 @@
 
 namespace lightpack {
 
-/// A light owned by a LightManager. Compare, copy and store it freely; it never dangles:
-/// a handle whose light was removed is reported as stale.
-struct LightHandle {
-  std::uint32_t slot = 0;
-  std::uint32_t generation = 0;  ///< 0 is never issued: a default handle is always stale
-  friend bool operator==(const LightHandle&, const LightHandle&) = default;
-};
-
-/// Throws the stale-handle Error: "<owner>::<call>: stale handle (slot 3, generation 2): its
-/// light was removed or it never came from <source>" (LightManager and gl::ClusteredLights).
-[[noreturn]] void throwStaleHandle(const char* owner, const char* call, LightHandle handle, const char* source);
-
-/// The four uniform arrays of the classic layout, plus lightCount.
-enum class LightArray { Positions, Colors, SpotDirections, Attenuations };
-inline constexpr int kLightArrayCount = 4;
-
 class LightManager {
  public:
   /// `capacity` is MAX_LIGHTS of the shader it feeds (default: the lecture's 8), ≥ 1. The
   /// lights are packed for `falloff`; the shader must be built for the same one
   /// (gl::lightDefines() says which).
-  explicit LightManager(int capacity = kDefaultMaxLights, LightFalloff falloff = LightFalloff::Lecture);
+  explicit LightManager(int capacity = kDefaultMaxLights,
+                        LightFalloff falloff = LightFalloff::ConstantLinearQuadratic);
 
-  int capacity() const { return static_cast<int>(slots_.size()); }
-  LightFalloff falloff() const { return falloff_; }
+  int capacity() const { return capacity_; }
+  LightFalloff falloff() const { return table_.falloff(); }
   /// 1 + the highest occupied slot: the shader's lightCount.
-  int lightCount() const;
+  int lightCount() const { return table_.slotCount(); }
   /// How many slots are occupied (by handles or by the slot API).
-  int occupiedCount() const;
+  int occupiedCount() const { return table_.size(); }
+  /// The table behind the manager (what gl::UniformArrayLights reads).
+  const LightTable& table() const { return table_; }
 
   // --- The lecture's slot API -------------------------------------------------------------
   /// xyz = location (positional) or the direction *to* the light (directional); w = positional.
@@ -80,40 +70,30 @@ class LightManager {
   /// Replaces the light behind `handle`; only the arrays whose values changed become dirty.
   void update(LightHandle handle, const Light& light);
   void remove(LightHandle handle);
-  bool contains(LightHandle handle) const;
+  bool contains(LightHandle handle) const { return table_.contains(handle); }
   const Light& get(LightHandle handle) const;
 
   // --- Packed data and change tracking ----------------------------------------------------
   /// capacity() elements each; upload the first lightCount().
-  std::span<const glm::vec4> array(LightArray which) const;
+  std::span<const glm::vec4> array(LightArray which) const { return table_.array(which); }
   PackedLight packed(int index) const;
-  /// The changed slots of one array since markUploaded(); nullopt when nothing changed.
+  /// The changed slots of one array since markUploaded() (the table's versions since then);
+  /// nullopt when nothing changed. Before the first markUploaded(): every slot.
   std::optional<DirtyRange> dirty(LightArray which) const;
   /// True when lightCount() changed since markUploaded().
-  bool countDirty() const { return countDirty_; }
+  bool countDirty() const { return !uploadedOnce_ || uploadedCount_ != lightCount(); }
   bool anyDirty() const;
   void markUploaded();
 
  private:
-  enum class Owner : std::uint8_t { Free, SlotApi, Handle };
-  struct Slot {
-    Owner owner = Owner::Free;
-    std::uint32_t generation = 0;
-    Light light{};  // meaningful when owner == Handle
-  };
-
   int checkedSlotIndex(int index, const char* call) const;
-  int requireHandle(LightHandle handle, const char* call) const;
   void claimForSlotApi(int index, const char* call);
-  void write(int index, LightArray which, glm::vec4 value);
-  void writePacked(int index, const PackedLight& value);
-  void noteCountChange(int before);
 
-  LightFalloff falloff_ = LightFalloff::Lecture;
-  std::vector<Slot> slots_;
-  std::vector<glm::vec4> arrays_[kLightArrayCount];
-  std::optional<DirtyRange> dirty_[kLightArrayCount];
-  bool countDirty_ = true;
+  int capacity_;
+  LightTable table_;
+  bool uploadedOnce_ = false;
+  std::uint64_t uploadedVersion_ = 0;
+  int uploadedCount_ = 0;
 };
 
 }  // namespace lightpack

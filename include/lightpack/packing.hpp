@@ -1,5 +1,5 @@
-// The classic GPU light layout (docs/light-layouts.md): four vec4 per light. This header is the one source
-// of truth for it on the C++ side; shaders/lightpack/lights.glsl declares the same arrays, and
+// The packed GPU light (docs/light-layouts.md): four vec4 per light, in both layouts. This header is the one source
+// of truth for it on the C++ side; shaders/lightpack/uniform_array_lights.glsl declares the same arrays, and
 // tests/gl checks the two agree through the linked program's reflection.
 //
 // The packer is the one place where angles become cosines, directions become directions *to*
@@ -24,7 +24,7 @@ inline constexpr const char* kAttenuations = "lightAttenuations";
 inline constexpr const char* kCount = "lightCount";
 }  // namespace uniform_names
 
-/// The lecture's MAX_LIGHTS: the default capacity of the forward (classic-layout) path.
+/// The lecture's MAX_LIGHTS: the default capacity of the forward (uniform-array) path.
 inline constexpr int kDefaultMaxLights = 8;
 
 /// The smallest cos(inner) - cos(outer) the packer emits, so a hard edge never divides by 0.
@@ -35,7 +35,7 @@ inline constexpr float kMinSpotCosineBand = 1e-4f;
 inline constexpr float kOmniCosOuter = -2.0f;
 inline constexpr float kOmniCosInner = -1.0f;
 
-/// One light in the classic layout. Element i of each uniform array holds light i's field.
+/// One light in the uniform-array layout. Element i of each uniform array holds light i's field.
 struct PackedLight {
   /// lightPositions[i]: xyz = world position, w = 1 (positional); or
   ///                    xyz = unit direction *to* the light, w = 0 (directional).
@@ -57,6 +57,34 @@ struct PackedLight {
 };
 static_assert(sizeof(PackedLight) == 4 * sizeof(glm::vec4), "four vec4 per light, no padding");
 
+/// The vec4 fields of a packed light: one uniform array each in the uniform-array layout, one
+/// texel each (in this order) in the texel-table layout.
+enum class LightArray { Positions, Colors, SpotDirections, Attenuations };
+inline constexpr int kLightArrayCount = 4;
+
+/// Each field: its uniform array's name and its member of PackedLight. The one table that ties
+/// them; a new field is a new member, a new row and its GLSL reads (docs/architecture.md#adding-a-light-field).
+struct LightArrayField {
+  LightArray which;
+  const char* uniformName;
+  glm::vec4 PackedLight::*member;
+};
+inline constexpr LightArrayField kLightArrayFields[kLightArrayCount] = {
+    {LightArray::Positions, uniform_names::kPositions, &PackedLight::position},
+    {LightArray::Colors, uniform_names::kColors, &PackedLight::color},
+    {LightArray::SpotDirections, uniform_names::kSpotDirections, &PackedLight::spotDirection},
+    {LightArray::Attenuations, uniform_names::kAttenuations, &PackedLight::attenuation},
+};
+static_assert(kLightArrayCount * sizeof(glm::vec4) == sizeof(PackedLight), "a row per PackedLight member");
+
+/// Field `which` of `light`.
+inline const glm::vec4& field(const PackedLight& light, LightArray which) {
+  return light.*kLightArrayFields[static_cast<int>(which)].member;
+}
+inline glm::vec4& field(PackedLight& light, LightArray which) {
+  return light.*kLightArrayFields[static_cast<int>(which)].member;
+}
+
 /// A slot that contributes exactly nothing (black, unattenuated, not a spot).
 inline constexpr PackedLight kDarkLight{};
 
@@ -65,9 +93,9 @@ inline constexpr float kGltfMinDistanceSquared = 1e-4f;
 
 /// Packs one light for `falloff`. Throws lightpack::Error (naming `lightIndex`) if the light is
 /// invalid under it.
-PackedLight pack(const Light& light, int lightIndex = 0, LightFalloff falloff = LightFalloff::Lecture);
+PackedLight pack(const Light& light, int lightIndex = 0, LightFalloff falloff = LightFalloff::ConstantLinearQuadratic);
 
 /// Packs every light in order.
-std::vector<PackedLight> pack(std::span<const Light> lights, LightFalloff falloff = LightFalloff::Lecture);
+std::vector<PackedLight> pack(std::span<const Light> lights, LightFalloff falloff = LightFalloff::ConstantLinearQuadratic);
 
 }  // namespace lightpack

@@ -59,10 +59,10 @@ glm::vec3 pbrAmbient(glm::vec3 ambient, const PbrSurface& surface, float NdotV);
 /// Σ over `lights` of radiance · (N·L) · f, radiance = colour × intensity × falloff × spot
 /// factor, at world `position` with `normal`, seen from `eye`.
 glm::vec3 accumulatePbr(glm::vec3 position, glm::vec3 normal, glm::vec3 eye, const PbrSurface& surface,
-                        std::span<const PackedLight> lights, LightFalloff falloff = LightFalloff::Lecture);
+                        std::span<const PackedLight> lights, LightFalloff falloff = LightFalloff::ConstantLinearQuadratic);
 
 /// The linear colour of one PBR fragment: emissive + pbrAmbient + accumulatePbr.
 glm::vec3 shadePbr(glm::vec3 position, glm::vec3 normal, glm::vec3 eye, const PbrSurface& surface, glm::vec3 ambient,
-                   std::span<const PackedLight> lights, LightFalloff falloff = LightFalloff::Lecture);
+                   std::span<const PackedLight> lights, LightFalloff falloff = LightFalloff::ConstantLinearQuadratic);
 
 }  // namespace lightpack

@@ -105,7 +105,7 @@ struct SceneObject {
 struct Scene {
   Camera camera;
   glm::vec3 ambient{0, 0, 0};
-  LightFalloff lightFalloff = LightFalloff::Lecture;  ///< how every positional light falls off
+  LightFalloff lightFalloff = LightFalloff::ConstantLinearQuadratic;  ///< how every positional light falls off
   float exposure = 0;                                 ///< EV: 8-bit output is scaled by 2^exposure
   ToneMapper toneMap = ToneMapper::None;              ///< 8-bit output's tone mapper
   std::vector<Light> lights;

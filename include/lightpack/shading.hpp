@@ -29,12 +29,12 @@ glm::vec3 safeNormalize(glm::vec3 v);
 /// The lecture's: the clamped attenuation f = min(1, 1 / (d (d A2 + A1) + A0)), then the range
 /// rebase max(0, (f - fr) / (1 - fr)), which leaves f unchanged when fr = 0 (no range).
 /// glTF's: max(0, clamp(1 - d⁴ / range⁴, 0, 1) / max(d², 1e-4) - fr).
-float distanceFactor(const PackedLight& light, float d, LightFalloff falloff = LightFalloff::Lecture);
+float distanceFactor(const PackedLight& light, float d, LightFalloff falloff = LightFalloff::ConstantLinearQuadratic);
 
 /// The spot factor for the unit vector L from the surface to the light (docs/lighting-model.md):
 /// t = clamp((dot(-L, axis) - cosOuter) / (cosInner - cosOuter), 0, 1); spotF = t (the
 /// lecture's), or t² (glTF's); 1 for non-spots.
-float spotFactor(const PackedLight& light, glm::vec3 L, LightFalloff falloff = LightFalloff::Lecture);
+float spotFactor(const PackedLight& light, glm::vec3 L, LightFalloff falloff = LightFalloff::ConstantLinearQuadratic);
 
 /// The weight k = distanceFactor × spotFactor of one light at `P`, and L, the unit vector from P
 /// to the light (0 at the light itself).
@@ -48,12 +48,12 @@ struct LightSum {
 
 /// Sums the loop of docs/lighting-model.md over `lights` for a fragment seen from `eye`.
 LightSum accumulateLights(const SurfacePoint& point, glm::vec3 eye, float shininess,
-                          std::span<const PackedLight> lights, LightFalloff falloff = LightFalloff::Lecture);
+                          std::span<const PackedLight> lights, LightFalloff falloff = LightFalloff::ConstantLinearQuadratic);
 
 /// The linear Blinn-Phong colour of one fragment (material.model is not consulted):
 ///   base = baseColor * texel
 ///   out  = ambient * base + diffuse * base + specular * specularColor
 glm::vec3 shade(const SurfacePoint& point, glm::vec3 eye, const Material& material,
-                glm::vec3 ambient, std::span<const PackedLight> lights, LightFalloff falloff = LightFalloff::Lecture);
+                glm::vec3 ambient, std::span<const PackedLight> lights, LightFalloff falloff = LightFalloff::ConstantLinearQuadratic);
 
 }  // namespace lightpack

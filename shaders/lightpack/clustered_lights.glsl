@@ -1,28 +1,28 @@
 // Clustered lights for any fragment shader (docs/clustered.md): #include this, let
-// gl::ClusteredLights set its uniforms, and call lp_accumulateClusteredLights (Blinn-Phong) or
+// gl::TexelTableLights (or gl::ClusteredLights) set its uniforms, and call lp_accumulateClusteredLights (Blinn-Phong) or
 // lp_accumulateClusteredLightsPbr. Each fragment finds its cluster (screen tile × exponential depth
 // slice) and loops over that cluster's lights only, plus the global ones. The built-in clustered
 // renderer draws through exactly these functions.
-// LP_BRUTE_FORCE loops over every light in the buffer instead (for tests and benchmarks).
-#include "lightpack/light_buffer.glsl"
+// LP_BRUTE_FORCE loops over every light in the texel table instead (for tests and benchmarks).
+#include "lightpack/texel_table_lights.glsl"
 
 uniform LP_UINT_TABLE lp_clusterRanges;   // RG32UI per cluster: offset into lp_clusterLights, count;
                                           // then per tile: the float bits of its slices' scale, bias
 uniform LP_UINT_TABLE lp_clusterLights;   // R32UI light indices, cluster by cluster
 uniform LP_FLOAT_TABLE lp_globalLightTexels;  // this frame's global lights, copied out of lp_lightTexels
 uniform int lp_globalLightCount;          // lights every fragment visits: those in lp_globalLightTexels
-uniform int lp_lightTotal;                // lights in the buffer (brute force)
+uniform int lp_lightTotal;                // lights in the texel table (brute force)
 uniform mat4 lp_viewMatrix;               // world to view space: the depth slices
 uniform ivec3 lp_gridSize;                // tiles x, tiles y, slices
 uniform int lp_tileSize;                  // pixels on a side of a tile
 
-// Brute force has no global lights: its loop is the one over the whole buffer, and the global
+// Brute force has no global lights: its loop is the one over the whole table, and the global
 // lights' loops are compiled out (so that lp_globalLightTexels is never an active sampler left on
 // unit 0). The global lights are copied, not listed by index: a fragment visits every one of
 // them, and an index fetch each cost 5 % of a frame of 64 lights on llvmpipe.
 
 // The culled lights this fragment visits: indices [x, x + y) of lp_clusterLights (brute force:
-// of the buffer itself, every light; there are no global lights then).
+// of the table itself, every light; there are no global lights then).
 ivec2 lp_clusterRange(vec3 P) {
 #ifdef LP_BRUTE_FORCE
   return ivec2(0, lp_lightTotal);
@@ -39,7 +39,7 @@ ivec2 lp_clusterRange(vec3 P) {
 #endif
 }
 
-// The buffer index of the j-th listed light from `first`.
+// The table index of the j-th listed light from `first`.
 int lp_clusterLight(int first, int j) {
 #ifdef LP_BRUTE_FORCE
   return first + j;
@@ -57,7 +57,7 @@ void lp_accumulateClusteredLights(vec3 P, vec3 N, vec3 V, float shininess, out v
 #ifndef LP_BRUTE_FORCE
   for (int g = 0; g < lp_globalLightCount; ++g) lp_addTexelLight(diffuse, specular, P, N, V, shininess, lp_globalLightTexels, g);
 #endif
-  for (int j = 0; j < range.y; ++j) lp_addBufferLight(diffuse, specular, P, N, V, shininess, lp_clusterLight(range.x, j));
+  for (int j = 0; j < range.y; ++j) lp_addTexelTableLight(diffuse, specular, P, N, V, shininess, lp_clusterLight(range.x, j));
   lp_addShadowedLights(diffuse, specular, P, N, V, shininess);  // nothing without LP_SHADOWS
 }
 
@@ -68,7 +68,7 @@ vec3 lp_accumulateClusteredLightsPbr(vec3 P, vec3 N, vec3 V, LpPbrSurface s) {
 #ifndef LP_BRUTE_FORCE
   for (int g = 0; g < lp_globalLightCount; ++g) lp_addTexelLightPbr(color, P, N, V, s, lp_globalLightTexels, g);
 #endif
-  for (int j = 0; j < range.y; ++j) lp_addBufferLightPbr(color, P, N, V, s, lp_clusterLight(range.x, j));
+  for (int j = 0; j < range.y; ++j) lp_addTexelTableLightPbr(color, P, N, V, s, lp_clusterLight(range.x, j));
   return color + lp_shadowedLightsPbr(P, N, V, s);
 }
 

@@ -2,7 +2,7 @@
 // shader: #include "lightpack/lighting.glsl". The CPU reference (src/lights/shading.cpp) mirrors it
 // operation by operation; tests/gl checks the two agree on llvmpipe.
 //
-// A light is four vec4 (the classic layout, docs/light-layouts.md):
+// A light is four vec4 (the uniform arrays, docs/light-layouts.md):
 //   position      xyz = position (w = 1) or unit direction *to* the light (w = 0)
 //   color         rgb = colour * intensity, w = cos(innerAngle)   (-1: not a spot)
 //   spotDirection xyz = unit spot axis,      w = cos(outerAngle)   (-2: not a spot)

@@ -75,6 +75,12 @@ vec3 lp_pbrAmbient(vec3 ambient, LpPbrSurface s, float NdotV) {
   return ambient * s.occlusion * (s.baseColor * (1.0 - s.metallic) + f0 * ab.x + ab.y);
 }
 
+// A PBR fragment's colour, in every layout: emissive + the environment + `lit` (the sum over
+// the lights). N and V are unit vectors.
+vec3 lp_pbrFinalColor(LpPbrSurface s, vec3 N, vec3 V, vec3 ambient, vec3 lit) {
+  return s.emissive + lp_pbrAmbient(ambient, s, clamp(dot(N, V), 0.0, 1.0)) + lit;
+}
+
 // Adds one light: radiance (N.L) f, radiance = colour × intensity × falloff × spot factor
 // (× visibility where `shadowSlot` ≥ 0, in programs with LP_SHADOWS).
 void lp_addShadowedLightPbr(inout vec3 color, vec3 P, vec3 N, vec3 V, LpPbrSurface s, vec4 position, vec4 lightColor,

@@ -4,7 +4,7 @@
 // loops a black light in each shadowed light's place. Without LP_SHADOWS both functions add
 // nothing. Needs lighting.glsl and pbr.glsl.
 #ifdef LP_SHADOWS
-uniform vec4 lp_shadowLights[4 * LP_SHADOW_SLOTS];  // slot s's light: the classic layout's four vec4 at 4s …
+uniform vec4 lp_shadowLights[4 * LP_SHADOW_SLOTS];  // slot s's light: the uniform arrays' four vec4 at 4s …
 uniform int lp_shadowCount;                         // slots in use this frame: 0 … lp_shadowCount − 1
 #endif
 

@@ -5,7 +5,8 @@
 //    texel i at (i mod 2^LP_TEXEL_ROW_BITS, i / 2^LP_TEXEL_ROW_BITS).
 // LP_TEXEL_FETCH(table, i) reads texel i either way; a light's four texels share a row, so
 // LP_LIGHT_AT / LP_LIGHT_TEXEL address them from one computed position.
-#define LP_TEXEL_ROW_BITS 10  // = gl::kTexelTableRowBits (include/lightpack/gl/objects.hpp)
+// LP_TEXEL_ROW_BITS is gl::kTexelTableRowBits (include/lightpack/gl/texel_layout.hpp), defined by
+// the shader library in every program it assembles.
 
 #ifdef LP_TEXEL_TABLES_2D
 #define LP_FLOAT_TABLE sampler2D

@@ -336,11 +336,13 @@ bool tileRectangle(const Frame& f, glm::vec3 center, float radius, float zLo, fl
 }
 
 // Each culled light's candidate clusters; lights that reach everywhere are marked in `global`.
-std::vector<Candidate> findCandidates(std::span<const Light> lights, const Frame& f, std::vector<bool>& global) {
+std::vector<Candidate> findCandidates(std::span<const Light> lights, std::span<const std::uint8_t> leftOut,
+                                      const Frame& f, std::vector<bool>& global) {
   std::vector<Candidate> candidates;
   global.assign(lights.size(), false);
   const auto clusterTotal = static_cast<std::size_t>(f.grid.clusterCount());
   for (std::size_t i = 0; i < lights.size(); ++i) {
+    if (i < leftOut.size() && leftOut[i] != 0) continue;
     const Light& light = lights[i];
     global[i] = isGlobal(light, f.falloff);
     if (global[i]) continue;
@@ -457,7 +459,8 @@ void ClusterAssigner::assign(std::span<const Light> lights, const FrameView& vie
 }
 
 void ClusterAssigner::assign(std::span<const Light> lights, const FrameView& view, glm::ivec2 viewport,
-                             LightFalloff falloff, std::span<const glm::vec2> tileDepthBounds, ClusterFrame& out) {
+                             LightFalloff falloff, std::span<const glm::vec2> tileDepthBounds, ClusterFrame& out,
+                             std::span<const std::uint8_t> leftOut) {
   for (std::size_t i = 0; i < lights.size(); ++i) requireValid(lights[i], static_cast<int>(i), falloff);
   const float near = view.nearPlane(), far = view.farPlane();
   const bool bounded = !tileDepthBounds.empty();
@@ -482,7 +485,7 @@ void ClusterAssigner::assign(std::span<const Light> lights, const FrameView& vie
   }
 
   std::vector<bool> global;
-  const std::vector<Candidate> candidates = findCandidates(lights, frame, global);
+  const std::vector<Candidate> candidates = findCandidates(lights, leftOut, frame, global);
   out.grid = grid;
   out.overflowed = false;
   out.indices.clear();

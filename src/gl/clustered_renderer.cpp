@@ -1,11 +1,12 @@
 // The clustered forward renderer (and its brute-force mode): the scene's geometry drawn through
-// gl::ClusteredLights and lightpack/clustered_lights.glsl, the same type and include a program
+// gl::TexelTableLights and lightpack/clustered_lights.glsl, the same type and include a program
 // with its own shaders uses (docs/clustered.md).
-#include "lightpack/gl/clustered_lights.hpp"
+#include "lightpack/gl/texel_table_lights.hpp"
 #include "renderer_base.hpp"
 
 #include "lightpack/gl/gl_api.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <vector>
@@ -22,8 +23,6 @@ constexpr bool kCanReadDepth = false;
 constexpr bool kCanReadDepth = true;
 #endif
 
-// Texture units 0 and 1 hold the scene's texture arrays; the lights take the next four.
-constexpr int kFirstLightUnit = 2;
 // Fewer lights than this left to cull (not global) in the last frame: no depth pre-pass.
 constexpr int kMinListedLights = 16;
 
@@ -32,19 +31,20 @@ class ClusteredRenderer final : public RendererBase {
   ClusteredRenderer(const Scene& scene, const SceneAssets& assets, bool bruteForce, const RendererOptions& options)
       : RendererBase(scene, assets, options), bruteForce_(bruteForce),
         depthBounds_(!bruteForce && options.clusters.depthBounds && kCanReadDepth), tileSize_(options.clusters.tileSize),
-        texelLayout_(options.texelLayout), lights_({scene.lightFalloff, options.clusters, bruteForce, options.texelLayout}) {
+        texels_({options.clusters, bruteForce, options.texelLayout}) {
     ClusteredRenderer::setLights(scene.lights);
   }
 
   RendererKind kind() const override { return bruteForce_ ? RendererKind::BruteForce : RendererKind::Clustered; }
 
-  void setShadedLights(std::span<const Light> lights) override { lights_.setLights(lights); }
+  void checkLights(std::span<const Light> lights) const override { texels_.checkRoom(lights.size()); }
 
  private:
   ProgramSources sources(Pass pass) const override {
-    auto defines = passDefines(pass);  // the model's and the falloff's: lights_.defines() but for brute force
-    if (bruteForce_) defines.emplace_back("LP_BRUTE_FORCE", "1");
-    for (auto& define : texelLayoutDefines(texelLayout_)) defines.push_back(std::move(define));
+    auto defines = passDefines(pass);  // the model's and the falloff's, then the texel tables' own
+    for (auto& define : texels_.defines(falloff_)) {
+      if (std::find(defines.begin(), defines.end(), define) == defines.end()) defines.push_back(std::move(define));
+    }
     return {"forward.vert", "clustered.frag", defines, nullptr, pass != Pass::Counts};
   }
 
@@ -58,18 +58,18 @@ class ClusteredRenderer final : public RendererBase {
     const bool bounded = depthBounds_ && listedLastFrame_ >= kMinListedLights;
     const std::vector<glm::vec2> bounds = bounded ? measureDepthBounds(view, viewport) : std::vector<glm::vec2>{};
     const auto measured = Clock::now();
-    lights_.prepareFrame(view, viewport, bounds);
-    const ClusterFrame& frame = lights_.frame();
-    listedLastFrame_ = lights_.fellBack() ? 0 : lights_.size() - frame.globalCount;
+    texels_.prepareFrame(lights(), view, viewport, bounds);
+    const ClusterFrame& frame = texels_.frame();
+    listedLastFrame_ = texels_.fellBack() ? 0 : lights().size() - frame.globalCount;
     stats_.depthPassMs = std::chrono::duration<double, std::milli>(measured - start).count();
     stats_.assignMs = std::chrono::duration<double, std::milli>(Clock::now() - measured).count();
-    stats_.indexCount = lights_.frame().indices.size();
-    stats_.fellBack = lights_.fellBack();
+    stats_.indexCount = frame.indices.size();
+    stats_.fellBack = texels_.fellBack();
     drawScene(view, viewport, counts);
-    lights_.unbind(kFirstLightUnit);
+    texels_.unbind(texture_units::kFirstLight);
   }
 
-  void prepare(GeometryProgram& target, Pass) override { lights_.bind(target.program, kFirstLightUnit); }
+  void prepare(GeometryProgram& target, Pass) override { texels_.bind(target.program, texture_units::kFirstLight); }
 
   // A depth-only pass of the opaque objects into the bound framebuffer, read back as each
   // tile's depth bounds (docs/clustered.md#depth-bounds); the colour pass clears it again.
@@ -91,9 +91,8 @@ class ClusteredRenderer final : public RendererBase {
   bool bruteForce_;
   bool depthBounds_;
   int tileSize_;
-  TexelLayout texelLayout_;
   int listedLastFrame_ = kMinListedLights;  // lights not global in the last frame
-  ClusteredLights lights_;
+  TexelTableLights texels_;
   std::optional<Program> depthProgram_;
   UniformSlot depthWorld_, depthViewProj_;
 };

@@ -1,7 +1,6 @@
-// The forward renderer: the lecture's classic uniform arrays and loop (docs/light-layouts.md).
+// The forward renderer: the lecture's uniform arrays and loop (docs/light-layouts.md#uniform-arrays).
 #include "lightpack/error.hpp"
-#include "lightpack/gl/light_uniforms.hpp"
-#include "lightpack/light_manager.hpp"
+#include "lightpack/gl/uniform_array_lights.hpp"
 #include "renderer_base.hpp"
 
 #include <fmt/format.h>
@@ -14,51 +13,42 @@ namespace {
 class ForwardRenderer final : public RendererBase {
  public:
   ForwardRenderer(const Scene& scene, const SceneAssets& assets, int maxLights, const RendererOptions& options)
-      : RendererBase(scene, assets, options),
-        capacity_(maxLights),
-        managers_{LightManager(maxLights), LightManager(maxLights), LightManager(maxLights)} {
-    checkUniformBudget(capacity_);
+      : RendererBase(scene, assets, options), uniforms_(maxLights) {
+    checkUniformBudget(uniforms_.capacity());
     ForwardRenderer::setLights(scene.lights);
   }
 
   RendererKind kind() const override { return RendererKind::Forward; }
 
-  void setShadedLights(std::span<const Light> lights) override {
-    if (static_cast<int>(lights.size()) > capacity_) {
+  void checkLights(std::span<const Light> lights) const override {
+    const int capacity = uniforms_.capacity();
+    if (static_cast<int>(lights.size()) > capacity) {
       throw Error(fmt::format("{} lights, but the forward renderer holds at most {} (MAX_LIGHTS, the lecture's "
                               "uniform arrays); the clustered renderer takes thousands",
-                              lights.size(), capacity_));
+                              lights.size(), capacity));
     }
-    LightManager next(capacity_, falloff_);
-    for (const Light& light : lights) next.add(light);  // validates, naming the light's index
     if (std::any_of(lights.begin(), lights.end(), [](const Light& l) { return l.shadow.has_value(); })) {
-      // The shadowed lights' uniforms share the fragment budget with the lecture's arrays.
-      checkUniformBudget(capacity_, kReservedUniformVectors + shadowUniformVectors());
+      // The shadowed lights' uniforms share the fragment budget with the uniform arrays.
+      checkUniformBudget(capacity, kReservedUniformVectors + shadowUniformVectors());
     }
-    // Each pass's program has its own manager, so that each gets every change; a fresh manager
-    // marks every slot changed, and each Program's cache still uploads only the values that
-    // differ from what GL holds.
-    for (LightManager& manager : managers_) manager = next;
   }
 
  private:
   ProgramSources sources(Pass pass) const override {
     auto defines = passDefines(pass);
-    defines.emplace_back("MAX_LIGHTS", std::to_string(capacity_));
+    defines.emplace_back("MAX_LIGHTS", std::to_string(uniforms_.capacity()));
     return {"forward.vert", "forward.frag", defines, nullptr, pass != Pass::Counts};
   }
 
-  void prepare(GeometryProgram& program, Pass pass) override {
-    setLightUniforms(managers_[static_cast<std::size_t>(pass)], program.program);
-  }
+  // One reader for every pass's program: it remembers what each program was given last.
+  void prepare(GeometryProgram& program, Pass) override { uniforms_.setUniforms(lights(), program.program); }
 
   void drawFrame(const FrameView& view, glm::ivec2 viewport, bool counts) override {
     if (!counts) drawShadows(view);
     drawScene(view, viewport, counts);
   }
 
-  int capacity_;
-  std::array<LightManager, kPassCount> managers_;
+  UniformArrayLights uniforms_;
 };
 
 }  // namespace

@@ -141,6 +141,8 @@ Program::Program(const ProgramSources& sources)
                             fragment.version, mapCompileLog(log, fragment.files)));
   }
   reflect();
+  static std::uint64_t lastSerial = 0;  // programs are made on the thread of their context
+  serial_ = ++lastSerial;
 
   GLint budget = 0;
   glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_VECTORS, &budget);
@@ -163,6 +165,7 @@ Program& Program::operator=(Program&& other) noexcept {
   if (this != &other) {
     release();
     id_ = std::exchange(other.id_, 0);
+    serial_ = std::exchange(other.serial_, 0);
     context_ = other.context_;
     uniforms_ = std::move(other.uniforms_);
     cache_ = std::move(other.cache_);

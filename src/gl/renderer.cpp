@@ -51,58 +51,35 @@ std::vector<std::pair<std::string, std::string>> RendererBase::passDefines(Pass 
   return defines;
 }
 
-namespace {
-
-// `lights` with the ones at `indices` black (shadowed_lights.glsl draws those), each validated
-// first as it is (the black copy would pass any rule).
-std::vector<Light> withBlackedOut(std::span<const Light> lights, std::span<const int> indices, LightFalloff falloff) {
-  std::vector<Light> shaded(lights.begin(), lights.end());
-  for (int index : indices) {
-    Light& light = shaded[static_cast<std::size_t>(index)];
-    requireValid(light, index, falloff);
-    light.color = glm::vec3(0);
-    light.shadow.reset();
-  }
-  return shaded;
-}
-
-}  // namespace
-
 void RendererBase::setLights(std::span<const Light> lights) {
-  // The lights that had maps last frame stay black while they still ask for one, so that a
-  // caller replacing the lights every frame (the viewer, bench) shades them once, not twice.
-  const bool keep = std::all_of(blackedOut_.begin(), blackedOut_.end(), [&](int i) {
-    return static_cast<std::size_t>(i) < lights.size() && lights[static_cast<std::size_t>(i)].shadow;
-  });
-  if (!keep) blackedOut_.clear();
-  if (blackedOut_.empty()) setShadedLights(lights);
-  else setShadedLights(withBlackedOut(lights, blackedOut_, falloff_));
-  setShadowLights(lights);
-  if (!shadows_) blackedOut_.clear();
+  checkLights(lights);
+  lights_.assign(lights);
+  // A light keeps its exclusion while it still asks for a shadow, so that a caller replacing
+  // the lights every frame (the viewer, bench) shades it once, not twice; drawShadows() decides.
+  for (int s = 0; s < lights_.slotCount(); ++s) {
+    if (lights_.excluded(s) && !lights[static_cast<std::size_t>(s)].shadow) lights_.exclude(s, false);
+  }
+  updateShadowState();
 }
 
-void RendererBase::setShadowLights(std::span<const Light> lights) {
+void RendererBase::updateShadowState() {
+  const std::span<const Light> lights = lightList();
   const bool casting = std::any_of(lights.begin(), lights.end(), [](const Light& l) { return l.shadow.has_value(); });
   if (casting != shadows_.has_value()) {
     for (auto& p : programs_) p.reset();
     if (casting) shadows_.emplace(); else shadows_.reset();
   }
-  shadowLights_.assign(lights.begin(), lights.end());
-  if (!casting) shadowLights_.clear();
+  if (!casting) lights_.includeAll();
 }
 
 void RendererBase::drawShadows(const FrameView& view) {
   stats_.shadowPassMs = 0;
   if (!shadows_) return;
   const auto start = std::chrono::steady_clock::now();
-  shadows_->render(shadowLights_, falloff_, view, geometry_);
-  std::vector<int> mapped;
-  for (const ShadowMap& map : shadows_->plan().maps) mapped.push_back(map.light);
-  std::sort(mapped.begin(), mapped.end());
-  if (mapped != blackedOut_) {
-    setShadedLights(withBlackedOut(shadowLights_, mapped, falloff_));
-    blackedOut_ = std::move(mapped);
-  }
+  shadows_->render(lightList(), falloff_, view, geometry_);
+  std::vector<bool> mapped(static_cast<std::size_t>(lights_.slotCount()), false);
+  for (const ShadowMap& map : shadows_->plan().maps) mapped[static_cast<std::size_t>(map.light)] = true;
+  for (int s = 0; s < lights_.slotCount(); ++s) lights_.exclude(s, mapped[static_cast<std::size_t>(s)]);
   if (finishShadowPasses_) glFinish();
   stats_.shadowPassMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
@@ -128,11 +105,7 @@ std::vector<Image> RendererBase::shadowMapLayers() const {
 }
 
 void RendererBase::drawLightCounts(const FrameView& view, glm::ivec2 viewport) {
-  if (!blackedOut_.empty()) {
-    // The light-count view has no shadow loop: it counts every light on the layout's path.
-    setShadedLights(shadowLights_);
-    blackedOut_.clear();
-  }
+  lights_.includeAll();  // the light-count view has no shadow loop: it counts every light on the layout's path
   drawFrame(view, viewport, true);
 }
 
@@ -148,7 +121,7 @@ void RendererBase::drawScene(const FrameView& view, glm::ivec2 viewport, bool co
       prepared[static_cast<std::size_t>(pass)] = true;
       p.setFrame(view, ambient_);
       prepare(p, pass);
-      if (shadows_ && pass != Pass::Counts) shadows_->bind(p.program, kShadowMapUnit, shadowLights_, falloff_);
+      if (shadows_ && pass != Pass::Counts) shadows_->bind(p.program, texture_units::kShadowMaps, lightList(), falloff_);
     }
     return p;
   }, view.eye);

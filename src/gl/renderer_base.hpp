@@ -4,8 +4,10 @@
 #pragma once
 
 #include "lightpack/gl/renderer.hpp"
+#include "lightpack/light_table.hpp"
 #include "scene_geometry.hpp"
 #include "shadow_maps.hpp"
+#include "texture_units.hpp"
 
 #include <array>
 #include <memory>
@@ -20,13 +22,10 @@ namespace lightpack::gl {
 enum class Pass { BlinnPhong, Pbr, Counts };
 inline constexpr int kPassCount = 3;
 
-/// Texture units: 0 and 1 the scene's texture arrays, 2 … 5 the clustered lights'
-/// (ClusteredLights::kTextureUnits), 7 the shadow maps (GL 3.3 guarantees 16).
-inline constexpr int kShadowMapUnit = 7;
-
 class RendererBase : public Renderer {
  public:
-  /// The renderer's own setShadedLights(), then the shadows' copy (see setShadowLights).
+  /// Checks the lights against the layout's limits (checkLights), then stores them in the one
+  /// table every pass reads (validated: lightpack::Error names the light).
   void setLights(std::span<const Light> lights) final;
   void setAmbient(glm::vec3 ambient) override { ambient_ = ambient; }
   void setMaterials(const std::map<std::string, SceneMaterial>& materials) override { geometry_.setMaterials(materials); }
@@ -39,12 +38,10 @@ class RendererBase : public Renderer {
  protected:
   RendererBase(const Scene& scene, const SceneAssets& assets, const RendererOptions& options)
       : geometry_(scene, assets), ambient_(scene.ambient), falloff_(scene.lightFalloff), loop_(options.loop),
-        finishShadowPasses_(options.finishShadowPasses) {}
+        finishShadowPasses_(options.finishShadowPasses), lights_(scene.lightFalloff) {}
   virtual void drawFrame(const FrameView& view, glm::ivec2 viewport, bool counts) = 0;
-  /// Replaces the lights the renderer's own layout shades (validated; throws lightpack::Error
-  /// naming the light or the limit). While a light has a shadow map it is black here: the
-  /// shadowed lights have a loop of their own (shaders/lightpack/shadowed_lights.glsl).
-  virtual void setShadedLights(std::span<const Light> lights) = 0;
+  /// Throws lightpack::Error when `lights` do not fit the renderer's layout (naming the limit).
+  virtual void checkLights(std::span<const Light> lights) const = 0;
   /// The sources of `pass`'s program: the renderer's fragment stage and defines.
   virtual ProgramSources sources(Pass pass) const = 0;
   /// Sets the renderer's own uniforms (lights, cluster tables) on `program` for this frame.
@@ -59,8 +56,12 @@ class RendererBase : public Renderer {
   /// the shadows' while a light casts one (never the counts view's).
   std::vector<std::pair<std::string, std::string>> passDefines(Pass pass) const;
   /// Draws this frame's shadow maps (when a light casts a shadow), before anything else; the
-  /// lights that got one go black in the layout's lights (setShadedLights) while they have one.
+  /// lights that got one are excluded from the table (the layouts read them as dark) while they
+  /// have one: the shadowed lights have a loop of their own (shaders/lightpack/shadowed_lights.glsl).
   void drawShadows(const FrameView& view);
+  /// The lights, in the order setLights() gave them; each slot is that light's index.
+  const LightTable& lights() const { return lights_; }
+  std::span<const Light> lightList() const { return lights_.lights().first(static_cast<std::size_t>(lights_.slotCount())); }
   /// The shadow maps while a light casts a shadow, else nullptr.
   const ShadowMaps* shadows() const { return shadows_ ? &*shadows_ : nullptr; }
 
@@ -72,19 +73,18 @@ class RendererBase : public Renderer {
   FrameStats stats_;
 
  private:
-  std::array<std::optional<GeometryProgram>, kPassCount> programs_;
-  // Keeps the lights for the shadow maps; when whether any light casts a shadow changes, the
-  // programs are compiled anew (without LP_SHADOWS a program is the lecture's exactly).
-  void setShadowLights(std::span<const Light> lights);
+  // When whether any light casts a shadow changes, the programs are compiled anew (without
+  // LP_SHADOWS a program is the lecture's exactly).
+  void updateShadowState();
 
-  std::vector<Light> shadowLights_;  // the lights, while one of them casts a shadow
-  std::vector<int> blackedOut_;      // the lights black in the layout's copy: last frame's mapped ones
+  std::array<std::optional<GeometryProgram>, kPassCount> programs_;
+  LightTable lights_;  // excluded: the lights with a shadow map last frame
   std::optional<ShadowMaps> shadows_;
 };
 
 /// The lecture's forward path; `maxLights` 0: max(kDefaultMaxLights, the scene's lights).
 std::unique_ptr<Renderer> makeForwardRenderer(const Scene& scene, const SceneAssets& assets, const RendererOptions& options);
-/// The buffer-texture layout: clustered, or every light for every fragment (`bruteForce`).
+/// The texel-table layout: clustered, or every light for every fragment (`bruteForce`).
 std::unique_ptr<Renderer> makeClusteredRenderer(const Scene& scene, const SceneAssets& assets, bool bruteForce,
                                                 const RendererOptions& options);
 

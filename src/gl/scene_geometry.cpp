@@ -1,4 +1,5 @@
 #include "scene_geometry.hpp"
+#include "texture_units.hpp"
 
 #include <glm/gtc/matrix_inverse.hpp>
 
@@ -208,18 +209,18 @@ const Sampler& SceneGeometry::samplerFor(const TextureMapping& m) {
 // colour array, the first data slot with a texture's for the data array), its sides.
 void SceneGeometry::drawOne(const Draw& d, GeometryProgram& target) {
   Program& program = target.program;
-  program.setUniform(target.colorTextures, 0);
-  program.setUniform(target.dataTextures, 1);
+  program.setUniform(target.colorTextures, texture_units::kColorTextures);
+  program.setUniform(target.dataTextures, texture_units::kDataTextures);
   setMaterial(target, *d.material, *d.layers);
   program.setUniform(target.world, d.world);
   program.setUniform(target.normal, glm::inverseTranspose(glm::mat3(d.world)));
   program.updateUniforms();
   const SceneMaterial& sm = *d.material;
-  samplerFor(sm.mapping(TextureSlot::BaseColor)).bind(0);
+  samplerFor(sm.mapping(TextureSlot::BaseColor)).bind(texture_units::kColorTextures);
   const TextureSlot data = !sm.metallicRoughnessTexture.empty() ? TextureSlot::MetallicRoughness
                            : !sm.normalTexture.empty()           ? TextureSlot::Normal
                                                                  : TextureSlot::Occlusion;
-  samplerFor(sm.mapping(data)).bind(1);
+  samplerFor(sm.mapping(data)).bind(texture_units::kDataTextures);
   drawMesh(d);
 }
 
@@ -258,8 +259,8 @@ void SceneGeometry::draw(const std::function<GeometryProgram&(ShadingModel)>& pr
   glDepthFunc(GL_LESS);
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);
-  colorTextures_.bind(0);
-  dataTextures_.bind(1);
+  colorTextures_.bind(texture_units::kColorTextures);
+  dataTextures_.bind(texture_units::kDataTextures);
   std::vector<Draw> blended;
   for (const ShadingModel model : {ShadingModel::BlinnPhong, ShadingModel::Pbr}) {  // one program after the other
     for (const Draw& d : draws()) {
@@ -278,7 +279,7 @@ void SceneGeometry::draw(const std::function<GeometryProgram&(ShadingModel)>& pr
   for (const Draw& d : blended) drawOne(d, programFor(d.material->material.model));
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
-  for (GLuint unit : {0u, 1u}) glBindSampler(unit, 0);
+  for (int unit : {texture_units::kColorTextures, texture_units::kDataTextures}) glBindSampler(static_cast<GLuint>(unit), 0);
   glBindVertexArray(0);
   glDisable(GL_CULL_FACE);
   glDisable(GL_DEPTH_TEST);

@@ -1,6 +1,7 @@
 #include "lightpack/gl/shader_library.hpp"
 
 #include "lightpack/error.hpp"
+#include "lightpack/gl/texel_layout.hpp"
 
 #include <fmt/format.h>
 
@@ -60,7 +61,7 @@ namespace {
 // included file) while keeping the line: the line alone still names the file.
 constexpr int kLineBase = 100000;
 
-// LP_INCLUDED_LIGHTPACK_LIGHTS_GLSL for "lightpack/lights.glsl".
+// LP_INCLUDED_LIGHTPACK_PBR_GLSL for "lightpack/pbr.glsl".
 std::string includeGuard(const std::string& file) {
   std::string guard = "LP_INCLUDED_";
   for (const char c : file) guard += std::isalnum(static_cast<unsigned char>(c)) ? static_cast<char>(std::toupper(c)) : '_';
@@ -161,7 +162,8 @@ AssembledSource assemble(const ShaderLibrary& library, std::string_view name,
   }
   Assembler assembler{library, {}, {}};
   assembler.out.version = header.substr(9, header.find('\n') - 9);
-  assembler.out.text = header;
+  // Constants the GLSL shares with C++ come from C++, as MAX_LIGHTS does (texel_table.glsl).
+  assembler.out.text = header + fmt::format("#define LP_TEXEL_ROW_BITS {}\n", kTexelTableRowBits);
   for (const auto& [key, value] : defines) assembler.out.text += fmt::format("#define {} {}\n", key, value);
   assembler.expand(std::string(name), *source, ownVersion ? 2 : 1);
   return std::move(assembler.out);

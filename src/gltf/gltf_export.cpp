@@ -343,7 +343,7 @@ float nearestGltfIntensity(const Light& l) {
 Json lightJson(Document& d, const Light& l, std::size_t i, LightFalloff falloff) {
   Json light{{"type", toString(l.type)}, {"color", jsonArray(l.color)}, {"intensity", l.intensity}};
   Json lightpack = Json::object();
-  if (l.isPositional() && falloff == LightFalloff::Lecture) {
+  if (l.isPositional() && falloff == LightFalloff::ConstantLinearQuadratic) {
     const Attenuation& a = l.attenuation;
     light["intensity"] = nearestGltfIntensity(l);
     lightpack["attenuation"] = Json::array({a.constant, a.linear, a.quadratic});

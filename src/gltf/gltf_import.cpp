@@ -558,7 +558,7 @@ void importLight(const gltf::LoadedModel& loaded, const Visit& v, const tinygltf
 // tool) falls off as the inverse square law, the lecture's (0, 0, 1).
 void addLights(std::vector<ImportedLight>& lights, Scene& scene, Problems& p) {
   const bool lecture = std::any_of(lights.begin(), lights.end(), [](const ImportedLight& l) { return l.lecture; });
-  scene.lightFalloff = lecture ? LightFalloff::Lecture : LightFalloff::Gltf;
+  scene.lightFalloff = lecture ? LightFalloff::ConstantLinearQuadratic : LightFalloff::Gltf;
   for (ImportedLight& l : lights) {
     if (lecture && l.light.isPositional() && !l.lecture) l.light.attenuation = {0, 0, 1};
     for (const Problem& problem : validate(l.light, scene.lightFalloff)) p.add(l.where, problem.field + " " + problem.detail);

@@ -21,7 +21,9 @@ const char* toString(LightType type) {
   return "?";
 }
 
-const char* toString(LightFalloff falloff) { return falloff == LightFalloff::Gltf ? "gltf" : "lecture"; }
+const char* toString(LightFalloff falloff) {
+  return falloff == LightFalloff::Gltf ? "gltf" : "constant-linear-quadratic";
+}
 
 Light Light::directional(glm::vec3 direction) {
   Light light;
@@ -126,7 +128,7 @@ void checkFalloff(const Light& light, LightFalloff falloff, Fail fail) {
     if (light.range) fail("range", "is set on a directional light (it has no distance)");
     return;
   }
-  const bool lecture = falloff == LightFalloff::Lecture;
+  const bool lecture = falloff == LightFalloff::ConstantLinearQuadratic;
   const bool termsValid = finite(terms) && !anyNegative(terms) && terms != glm::vec3(0);
   if (!lecture && a != Attenuation{}) {
     fail("attenuation", "is the lecture's falloff; with lightFalloff gltf every light falls off as 1 / d² "

@@ -66,7 +66,7 @@ glm::vec3 pbrAmbient(glm::vec3 ambient, const PbrSurface& s, float NdotV) {
   return ambient * s.occlusion * (s.baseColor * (1.0f - s.metallic) + f0 * ab.x + ab.y);
 }
 
-// Mirrors lp_accumulateLightsPbr (classic layout) and the clustered loop.
+// Mirrors lp_accumulateLightsPbr (uniform arrays) and the clustered loop.
 glm::vec3 accumulatePbr(glm::vec3 position, glm::vec3 normal, glm::vec3 eye, const PbrSurface& surface,
                         std::span<const PackedLight> lights, LightFalloff falloff) {
   const glm::vec3 N = safeNormalize(normal);

@@ -286,8 +286,8 @@ void readRendering(JsonFields& r, const Json& object, const std::string& where, 
   std::string falloff = toString(scene.lightFalloff), toneMap = toString(scene.toneMap);
   r.text(object, where, "lightFalloff", falloff);
   if (falloff == "gltf") scene.lightFalloff = LightFalloff::Gltf;
-  else if (falloff == "lecture") scene.lightFalloff = LightFalloff::Lecture;
-  else r.problem(JsonFields::join(where, "lightFalloff"), fmt::format("\"{}\" must be \"lecture\" or \"gltf\"", falloff));
+  else if (falloff == "constant-linear-quadratic" || falloff == "lecture") scene.lightFalloff = LightFalloff::ConstantLinearQuadratic;
+  else r.problem(JsonFields::join(where, "lightFalloff"), fmt::format("\"{}\" must be \"constant-linear-quadratic\" (or \"lecture\") or \"gltf\"", falloff));
   r.scalar(object, where, "exposure", scene.exposure);
   r.text(object, where, "toneMap", toneMap);
   if (const auto mapper = toneMapperFor(toneMap)) scene.toneMap = *mapper;

@@ -62,7 +62,7 @@ Json scene_json::shadow(const ShadowSettings& s) {
 
 Json scene_json::rendering(const Scene& scene) {
   Json j = Json::object();
-  if (scene.lightFalloff != LightFalloff::Lecture) j["lightFalloff"] = toString(scene.lightFalloff);
+  if (scene.lightFalloff != LightFalloff::ConstantLinearQuadratic) j["lightFalloff"] = toString(scene.lightFalloff);
   if (scene.exposure != 0) j["exposure"] = tidy(scene.exposure);
   if (scene.toneMap != ToneMapper::None) j["toneMap"] = toString(scene.toneMap);
   return j;

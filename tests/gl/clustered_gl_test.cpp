@@ -145,7 +145,7 @@ TEST_F(GLTest, LightCountViewEqualsACpuRecountOfTheClusterLists) {
     const glm::ivec2 tiles = tileCountFor(size, options.clusters.tileSize);
     const std::vector<glm::vec2> bounds(bounded ? static_cast<std::size_t>(tiles.x * tiles.y) : 0, glm::vec2(10, 10));
     ClusterFrame cpu;
-    assigner.assign(scene.lights, FrameView::of(scene.camera, size), size, LightFalloff::Lecture, bounds, cpu);
+    assigner.assign(scene.lights, FrameView::of(scene.camera, size), size, LightFalloff::ConstantLinearQuadratic, bounds, cpu);
     int mismatches = 0;
     std::size_t listed = 0;
     for (int y = 0; y < size.y; ++y) {

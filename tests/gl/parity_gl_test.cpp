@@ -49,7 +49,7 @@ Light randomLight(Rng& rng, LightFalloff falloff) {
   light.color = rng.vec(0, 1);
   light.intensity = rng.uniform(0.5f, 4);
   if (!light.isPositional()) return light;
-  if (falloff == LightFalloff::Lecture) {
+  if (falloff == LightFalloff::ConstantLinearQuadratic) {
     light.attenuation = {rng.uniform(0.2f, 1.5f), rng.uniform(0, 0.5f), rng.uniform(0, 0.3f)};
   }
   if (rng.integer(0, 1)) {
@@ -89,7 +89,8 @@ struct Variant {
 };
 
 std::string nameOf(const Variant& v) {
-  return std::string(v.buffer ? "buffer" : "classic") + "_" + toString(v.falloff) + "_" +
+  return std::string(v.buffer ? "texeltables" : "uniformarrays") + "_" +
+         (v.falloff == LightFalloff::Gltf ? "gltf" : "constlinquad") + "_" +
          (v.model == ShadingModel::Pbr ? "pbr" : "blinnphong");
 }
 
@@ -153,7 +154,7 @@ TEST_P(ParityGLTest, GpuEqualsCpuReference) {
     std::vector<float> positions, normals, texels;
     std::vector<SurfacePoint> points;
     for (int i = 0; i < kSize * kSize; ++i) {
-      const bool atLight = i == 0 && scene[0].isPositional() && variant.falloff == LightFalloff::Lecture;
+      const bool atLight = i == 0 && scene[0].isPositional() && variant.falloff == LightFalloff::ConstantLinearQuadratic;
       SurfacePoint p;
       do {
         p = SurfacePoint{rng.vec(-8, 8), rng.direction() * rng.uniform(0.5f, 2), rng.vec(0, 1)};
@@ -213,13 +214,13 @@ TEST_P(ParityGLTest, GpuEqualsCpuReference) {
 
 INSTANTIATE_TEST_SUITE_P(
     LayoutsFalloffsModels, ParityGLTest,
-    ::testing::Values(Variant{false, LightFalloff::Lecture, ShadingModel::BlinnPhong},
+    ::testing::Values(Variant{false, LightFalloff::ConstantLinearQuadratic, ShadingModel::BlinnPhong},
                       Variant{false, LightFalloff::Gltf, ShadingModel::BlinnPhong},
-                      Variant{false, LightFalloff::Lecture, ShadingModel::Pbr},
+                      Variant{false, LightFalloff::ConstantLinearQuadratic, ShadingModel::Pbr},
                       Variant{false, LightFalloff::Gltf, ShadingModel::Pbr},
-                      Variant{true, LightFalloff::Lecture, ShadingModel::BlinnPhong},
+                      Variant{true, LightFalloff::ConstantLinearQuadratic, ShadingModel::BlinnPhong},
                       Variant{true, LightFalloff::Gltf, ShadingModel::BlinnPhong},
-                      Variant{true, LightFalloff::Lecture, ShadingModel::Pbr},
+                      Variant{true, LightFalloff::ConstantLinearQuadratic, ShadingModel::Pbr},
                       Variant{true, LightFalloff::Gltf, ShadingModel::Pbr}),
     [](const ::testing::TestParamInfo<Variant>& p) { return nameOf(p.param); });
 

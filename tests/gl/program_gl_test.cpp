@@ -55,11 +55,13 @@ TEST(ShaderLibrary, WritesEachTargetsVersionLineAndKeepsAUsersOwn) {
   library.add("newer.frag", "#version 410 core\nvoid main() {}\n");
   using gl::GlslTarget;
   const auto desktop = gl::assemble(library, "plain.frag", {{"A", "1"}}, GlslTarget::Desktop);
-  EXPECT_TRUE(desktop.text.starts_with("#version 330 core\n#define A 1\n")) << desktop.text;
+  // Constants shared with C++ first (the texel tables' row length), then the program's defines.
+  EXPECT_TRUE(desktop.text.starts_with("#version 330 core\n#define LP_TEXEL_ROW_BITS 10\n#define A 1\n")) << desktop.text;
   EXPECT_EQ(desktop.version, "330 core");
   const auto web = gl::assemble(library, "plain.frag", {}, GlslTarget::WebGL2);
   EXPECT_TRUE(web.text.starts_with("#version 300 es\nprecision highp float;\nprecision highp int;\n")) << web.text;
-  for (const char* line : {"precision highp sampler2DArrayShadow;", "precision highp usampler2D;", "#define LP_TEXEL_TABLES_2D 1"}) {
+  for (const char* line : {"precision highp sampler2DArrayShadow;", "precision highp usampler2D;", "#define LP_TEXEL_TABLES_2D 1",
+                           "#define LP_TEXEL_ROW_BITS 10"}) {
     EXPECT_NE(web.text.find(line), std::string::npos) << line;
   }
   EXPECT_EQ(web.version, "300 es");
@@ -156,8 +158,21 @@ TEST_F(ProgramGLTest, MissingIncludeAndMissingMaxLightsAreNamed) {
   EXPECT_EQ(errorOf([&] { Program(ProgramSources{"a.frag", "a.frag", {}, &library}); }),
             "a.frag:3: #include \"nope.glsl\": no such shader file");
   const std::string message = errorOf([&] { Program(ProgramSources{"fullscreen.vert", "reflection.frag", {}, &testShaders()}); });
-  EXPECT_NE(message.find("lightpack/lights.glsl:4:"), std::string::npos) << message;
+  EXPECT_NE(message.find("lightpack/uniform_array_lights.glsl:4:"), std::string::npos) << message;
   EXPECT_NE(message.find("MAX_LIGHTS must be defined"), std::string::npos) << message;
+}
+
+// The files and function names before the layouts were named keep compiling for one release.
+TEST_F(ProgramGLTest, TheLayoutsOldIncludeNamesStillCompile) {
+  gl::ShaderLibrary library = gl::ShaderLibrary::withBuiltins();
+  library.add("old.vert", "void main() { gl_Position = vec4(0.0); }\n");
+  library.add("old.frag",
+              "#include \"lightpack/lights.glsl\"\n#include \"lightpack/light_buffer.glsl\"\nout vec4 c;\n"
+              "void main() {\n  vec3 d = vec3(0.0), s = vec3(0.0);\n"
+              "  lp_addBufferLight(d, s, vec3(0.0), vec3(0.0, 1.0, 0.0), vec3(0.0, 0.0, 1.0), 8.0, 0);\n"
+              "  c = vec4(d + s + vec3(float(lightCount)), 1.0);\n}\n");
+  EXPECT_EQ(errorOf([&] { Program(ProgramSources{"old.vert", "old.frag", {{"MAX_LIGHTS", "4"}}, &library}); }),
+            "(no error)");
 }
 
 TEST_F(ProgramGLTest, UniformBudgetErrorNamesTheBudgetAndTheClusteredPath) {
@@ -170,7 +185,7 @@ TEST_F(ProgramGLTest, UniformBudgetErrorNamesTheBudgetAndTheClusteredPath) {
   EXPECT_EQ(errorOf([] { gl::checkUniformBudget(8); }), "(no error)");
   // The link-time check counts what the fragment stage really uses.
   Program program = reflectionProgram();
-  EXPECT_GE(program.fragmentUniformVectors(), gl::classicLayoutVectors(8));
+  EXPECT_GE(program.fragmentUniformVectors(), gl::uniformArrayVectors(8));
   EXPECT_LE(program.fragmentUniformVectors(), budget);
 }
 

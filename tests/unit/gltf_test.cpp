@@ -208,7 +208,7 @@ TEST(GltfExport, WhatGltfCannotSayComesBackFromExtras) {
   writeGltf(scene, assets, out);
   const GltfScene back = loadGltf(out);
   fs::remove(out);
-  EXPECT_EQ(back.scene.lightFalloff, LightFalloff::Lecture);
+  EXPECT_EQ(back.scene.lightFalloff, LightFalloff::ConstantLinearQuadratic);
   EXPECT_EQ(back.scene.ambient, scene.ambient);
   ASSERT_EQ(back.scene.lights.size(), scene.lights.size());
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {

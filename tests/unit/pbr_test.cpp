@@ -151,7 +151,7 @@ TEST(GltfFalloff, RangeWindowIsTheExtensionsReferenceCode) {
   EXPECT_FLOAT_EQ(inverseSquareAt(0.25f, 0.5f), 15.0f);
   Light small = Light::point({0, 0, 0}).withRange(0.5f);
   EXPECT_TRUE(validate(small, LightFalloff::Gltf).empty());
-  EXPECT_FALSE(validate(small.withAttenuation(0, 0, 1), LightFalloff::Lecture).empty());  // inside the clamp
+  EXPECT_FALSE(validate(small.withAttenuation(0, 0, 1), LightFalloff::ConstantLinearQuadratic).empty());  // inside the clamp
 }
 
 TEST(GltfFalloff, PackedLightsGiveTheSameFactors) {
@@ -176,7 +176,7 @@ TEST(GltfFalloff, SpotRampIsSquared) {
   const PackedLight p = pack(Light::spot({0, 0, 0}, {0, 0, -1}).withOuterAngle(30).withInnerAngle(20), 0, LightFalloff::Gltf);
   const float a = glm::radians(25.0f);
   const glm::vec3 L = -glm::vec3(std::sin(a), 0, -std::cos(a));  // from the surface back to the light
-  EXPECT_NEAR(spotFactor(p, L, LightFalloff::Lecture), 0.5468156f, 2e-5f);
+  EXPECT_NEAR(spotFactor(p, L, LightFalloff::ConstantLinearQuadratic), 0.5468156f, 2e-5f);
   EXPECT_NEAR(spotFactor(p, L, LightFalloff::Gltf), 0.2990073f, 2e-5f);
 }
 

@@ -75,7 +75,7 @@ TEST(ShadowPlan, TheBudgetTakesTheMostImportantLights) {
   lights.push_back(Light::directional({0, -1, 0}).withIntensity(1).withShadow());
   lights.push_back(Light::directional({1, -1, 0}).withIntensity(3).withShadow());
   lights.push_back(Light::point({0, 2, 0}));  // asks for none
-  const ShadowPlan plan = planShadows(lights, LightFalloff::Lecture, viewOf({0, 5, 10}, {0, 0, 0}),
+  const ShadowPlan plan = planShadows(lights, LightFalloff::ConstantLinearQuadratic, viewOf({0, 5, 10}, {0, 0, 0}),
                                       box({-10, 0, -10}, {10, 2, 10}));
   ASSERT_EQ(plan.maps.size(), static_cast<std::size_t>(kMaxShadowedLights + 1));
   // By importance (the lecture's falloff is 1 at the eye for all: no attenuation): spots 19 … 4
@@ -98,9 +98,9 @@ TEST(ShadowPlan, TheBudgetTakesTheMostImportantLights) {
 
 TEST(ShadowPlan, TiesGoToTheLowerIndexAndImportanceIsBrightnessTimesFalloff) {
   const Light a = Light::point({3, 0, 0}).withColor({1, 0.5f, 0}).withIntensity(2).withAttenuation(1, 0, 1);
-  EXPECT_FLOAT_EQ(shadowImportance(a, LightFalloff::Lecture, {0, 0, 0}), 2.0f / 10);  // 2 × 1 / (1 + 3²)
+  EXPECT_FLOAT_EQ(shadowImportance(a, LightFalloff::ConstantLinearQuadratic, {0, 0, 0}), 2.0f / 10);  // 2 × 1 / (1 + 3²)
   std::vector<Light> lights(kMaxShadowedLights + 1, Light::point({0, 1, 0}).withShadow());
-  const ShadowPlan plan = planShadows(lights, LightFalloff::Lecture, viewOf({0, 5, 10}, {0, 0, 0}), box({-1, 0, -1}, {1, 1, 1}));
+  const ShadowPlan plan = planShadows(lights, LightFalloff::ConstantLinearQuadratic, viewOf({0, 5, 10}, {0, 0, 0}), box({-1, 0, -1}, {1, 1, 1}));
   EXPECT_EQ(plan.refused, std::vector<int>{kMaxShadowedLights});
   EXPECT_EQ(plan.layers, kMaxShadowedLights * kCubeFaces);
 }
@@ -110,7 +110,7 @@ TEST(ShadowPlan, KindsLayersAndResolutions) {
       Light::spot({0, 4, 0}, {0, -1, 0}).withOuterAngle(30).withShadow({.resolution = 512}),
       Light::spot({0, 4, 0}, {0, -1, 0}).withOuterAngle(70).withShadow(),  // wider than 60°: six faces
       Light::point({1, 1, 1}).withShadow({.resolution = 2048})};
-  const ShadowPlan plan = planShadows(lights, LightFalloff::Lecture, viewOf({0, 5, 10}, {0, 0, 0}), box({-5, 0, -5}, {5, 1, 5}));
+  const ShadowPlan plan = planShadows(lights, LightFalloff::ConstantLinearQuadratic, viewOf({0, 5, 10}, {0, 0, 0}), box({-5, 0, -5}, {5, 1, 5}));
   ASSERT_EQ(plan.maps.size(), 3u);
   EXPECT_EQ(plan.maps[0].kind, ShadowKind::Perspective);
   EXPECT_EQ(plan.maps[1].kind, ShadowKind::Cube);
@@ -123,14 +123,14 @@ TEST(ShadowPlan, KindsLayersAndResolutions) {
   // A 30° spot's map: 2 tan(1.05 × 30° + 1°) / 512 world units a texel per unit of depth.
   EXPECT_NEAR(plan.maps[0].texelPerDepth, 2 * std::tan(32.5 * M_PI / 180) / 512, 1e-7);
   // Nothing to cast or receive: no maps.
-  EXPECT_TRUE(planShadows(lights, LightFalloff::Lecture, viewOf({0, 5, 10}, {0, 0, 0}), Bounds{}).maps.empty());
+  EXPECT_TRUE(planShadows(lights, LightFalloff::ConstantLinearQuadratic, viewOf({0, 5, 10}, {0, 0, 0}), Bounds{}).maps.empty());
 }
 
 TEST(ShadowPlan, CascadesCoverTheViewOfTheScene) {
   const std::vector<Light> lights = {Light::directional({-0.5f, -1, -0.3f}).withShadow()};
   const FrameView view = viewOf({0, 6, 12}, {0, 0, 0});
   const Bounds scene = box({-20, 0, -20}, {20, 3, 20});
-  const ShadowMap map = planShadows(lights, LightFalloff::Lecture, view, scene).maps.at(0);
+  const ShadowMap map = planShadows(lights, LightFalloff::ConstantLinearQuadratic, view, scene).maps.at(0);
   ASSERT_EQ(map.viewProjections.size(), static_cast<std::size_t>(kShadowCascades));
   for (int c = 1; c < kShadowCascades; ++c) EXPECT_GT(map.cascadeEnds[c], map.cascadeEnds[c - 1]);
   float farthest = 0;  // the farthest visible corner's view depth, within the far plane
@@ -163,7 +163,7 @@ TEST(ShadowPlan, CascadesKeepTheirTexelGridWhenTheCameraMoves) {
   // change when the camera slides (snapped centres move by whole texels) or turns (the box's
   // size is that of a sphere).
   auto texelPhase = [&](glm::vec3 eye, glm::vec3 target) {
-    const ShadowMap map = planShadows(lights, LightFalloff::Lecture, viewOf(eye, target), scene).maps.at(0);
+    const ShadowMap map = planShadows(lights, LightFalloff::ConstantLinearQuadratic, viewOf(eye, target), scene).maps.at(0);
     const glm::vec2 ndc = glm::vec2(map.viewProjections[1] * glm::vec4(1, 0.5f, -2, 1));
     const glm::vec2 texels = (ndc * 0.5f + 0.5f) * static_cast<float>(map.resolution);
     return texels - glm::floor(texels);

@@ -173,7 +173,7 @@ glm::ivec4 viewRectRightOf(float panelWidth, glm::ivec2 window) {
 }
 
 void showPackedLight(const PackedLight& p) {
-  ImGui::Text("What the shader receives (classic layout):");
+  ImGui::Text("What the shader receives (uniform arrays):");
   ImGui::Text("lightPositions[0]      = (%.3g, %.3g, %.3g, %.3g)", p.position.x, p.position.y, p.position.z, p.position.w);
   ImGui::Text("lightColors[0]         = (%.3g, %.3g, %.3g, %.5g)", p.color.x, p.color.y, p.color.z, p.color.w);
   ImGui::Text("spotlightDirections[0] = (%.3g, %.3g, %.3g, %.5g)", p.spotDirection.x, p.spotDirection.y,

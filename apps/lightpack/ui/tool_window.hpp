@@ -97,7 +97,7 @@ void beginSidePanel(const char* title, float width, glm::ivec2 window);
 /// The window right of a control panel `panelWidth` pixels wide: where the tools' 3D view goes.
 glm::ivec4 viewRectRightOf(float panelWidth, glm::ivec2 window);
 
-/// The four vec4 of the classic layout the shader receives for `light`, as ImGui text.
+/// The four vec4 of the uniform arrays the shader receives for `light`, as ImGui text.
 void showPackedLight(const PackedLight& light);
 
 }  // namespace lightpack::ui

@@ -51,7 +51,7 @@ bool editLight(Light& light, LightFalloff falloff) {
   changed |= ImGui::ColorEdit3("color", &light.color.x, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR);
   changed |= ImGui::DragFloat("intensity", &light.intensity, 0.01f, 0.0f, 1000.0f);
   if (light.isPositional()) {
-    if (falloff == LightFalloff::Lecture) {
+    if (falloff == LightFalloff::ConstantLinearQuadratic) {
       changed |= ImGui::DragFloat3("attenuation", &light.attenuation.constant, 0.001f, 0.0f, 100.0f, "%.4g");
     }
     bool ranged = light.range.has_value();
@@ -139,7 +139,7 @@ void lightPanel(Viewer& v) {
   }
   if (ImGui::Button("add point light")) {
     Light added = Light::point(v.orbit.target + glm::vec3(0, 2, 0));
-    if (v.scene.lightFalloff == LightFalloff::Lecture) added.withAttenuation(1, 0.09f, 0.032f);
+    if (v.scene.lightFalloff == LightFalloff::ConstantLinearQuadratic) added.withAttenuation(1, 0.09f, 0.032f);
     v.scene.lights.push_back(added);
     v.select(static_cast<int>(v.scene.lights.size()) - 1);
   }

@@ -1,6 +1,6 @@
 #version 330 core
 // Your own shader, lit by lightpack: include the classic light arrays and loop.
-#include "lightpack/lights.glsl"
+#include "lightpack/uniform_array_lights.glsl"
 uniform vec3 eye;
 in vec3 worldPos;
 out vec4 color;

@@ -2,7 +2,7 @@
 // handle uniform arrays").
 //
 //  - Sources come from a ShaderLibrary; `#include` is resolved and `#define`s are injected from
-//    C++ (MAX_LIGHTS comes from the LightManager's capacity, never typed twice).
+//    C++ (MAX_LIGHTS comes from the uniform arrays' capacity, never typed twice).
 //  - Compile and link errors name the file and line the author wrote, the stage and the GLSL
 //    version.
 //  - Every active uniform is reflected; arrays answer to `name` and `name[0]`.
@@ -24,6 +24,7 @@
 #include <glm/vec4.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <span>
@@ -105,6 +106,9 @@ class Program {
   Program& operator=(const Program&) = delete;
 
   GLuint id() const { return id_; }
+  /// Unique among the programs this process linked (GL reuses the names of deleted programs):
+  /// what a reader that remembers what it gave each program (gl::UniformArrayLights) keys by.
+  std::uint64_t serial() const { return serial_; }
   void use() const { glUseProgram(id_); }
 
   /// `name` or `name[0]`; nullptr if the program has no such active uniform.
@@ -160,6 +164,7 @@ class Program {
 
   std::uint64_t context_ = 0;  // the context it was made in (objects.hpp: requireContext)
   GLuint id_ = 0;
+  std::uint64_t serial_ = 0;
   std::vector<UniformInfo> uniforms_;
   std::vector<Cached> cache_;
   std::map<std::string, int, std::less<>> indexOf_;  // uniform name -> index into uniforms_

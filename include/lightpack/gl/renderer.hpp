@@ -1,9 +1,10 @@
 // Renderers: what draws a scene. All share the scene's geometry and the lighting GLSL.
-//  - forward:    the lecture's classic uniform arrays, every light for every fragment
+//  - forward:    the lecture's uniform arrays, every light for every fragment
 //                (at most MAX_LIGHTS lights, within the fragment uniform budget);
-//  - clustered:  lights in a texel table (a 2D texture), assigned to screen tiles × depth slices on the
-//                CPU each frame; a fragment loops over its cluster's lights (docs/clustered.md);
-//  - bruteforce: the buffer layout, every fragment over every light (tests and benchmarks).
+//  - clustered:  lights in texel tables (buffer textures; rows of a 2D texture in the web
+//                build), assigned to screen tiles × depth slices on the CPU each frame; a
+//                fragment loops over its cluster's lights (docs/clustered.md);
+//  - bruteforce: the texel tables, every fragment over every light (tests and benchmarks).
 // This header is the interface; the implementations are private to the library.
 #pragma once
 

@@ -13,8 +13,9 @@ enum class TexelLayout { BufferTexture, Rows2D };
 TexelLayout nativeTexelLayout();
 
 /// Row length of the Rows2D layout as a power of two: 2^10 = 1024 texels a row, a whole number of
-/// lights (4 texels each). Mirrored by LP_TEXEL_ROW_BITS in shaders/lightpack/texel_table.glsl
-/// (tests/gl/objects_gl_test.cpp reads texels across row ends through that file).
+/// lights (4 texels each). Every program the shader library assembles gets it as LP_TEXEL_ROW_BITS
+/// (shaders/lightpack/texel_table.glsl; tests/gl/objects_gl_test.cpp reads texels across row ends
+/// through that file).
 inline constexpr int kTexelTableRowBits = 10;
 inline constexpr int kTexelTableWidth = 1 << kTexelTableRowBits;
 

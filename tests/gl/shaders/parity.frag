@@ -4,10 +4,10 @@
 // classic arrays, or (LP_BUFFER_LAYOUT) the buffer-texture layout's per-light functions over every
 // light in the buffer. The falloff is whichever LP_FALLOFF_GLTF selects.
 #ifdef LP_BUFFER_LAYOUT
-#include "lightpack/light_buffer.glsl"
+#include "lightpack/texel_table_lights.glsl"
 uniform int lightTotal;
 #else
-#include "lightpack/lights.glsl"
+#include "lightpack/uniform_array_lights.glsl"
 #endif
 
 uniform sampler2D positions;
@@ -30,13 +30,13 @@ out vec4 color;
 vec3 shadeBlinnPhong(vec3 P, vec3 normal, vec3 base) {
   vec3 N = lp_safeNormalize(normal), V = lp_safeNormalize(eyePos - P);
   vec3 diffuse = vec3(0.0), specular = vec3(0.0);
-  for (int i = 0; i < lightTotal; ++i) lp_addBufferLight(diffuse, specular, P, N, V, shininess, i);
+  for (int i = 0; i < lightTotal; ++i) lp_addTexelTableLight(diffuse, specular, P, N, V, shininess, i);
   return lp_combine(ambient, base, diffuse, specular, specularColor);
 }
 vec3 shadePbr(vec3 P, vec3 normal, LpPbrSurface s) {
   vec3 N = lp_safeNormalize(normal), V = lp_safeNormalize(eyePos - P);
   vec3 lit = vec3(0.0);
-  for (int i = 0; i < lightTotal; ++i) lp_addBufferLightPbr(lit, P, N, V, s, i);
+  for (int i = 0; i < lightTotal; ++i) lp_addTexelTableLightPbr(lit, P, N, V, s, i);
   return s.emissive + lp_pbrAmbient(ambient, s, clamp(dot(N, V), 0.0, 1.0)) + lit;
 }
 #else

@@ -1,6 +1,6 @@
 #version 330 core
 // Exercises Program's reflection: the classic arrays, a uniform block, an unused uniform.
-#include "lightpack/lights.glsl"
+#include "lightpack/uniform_array_lights.glsl"
 
 layout(std140) uniform Material {
   vec4 tint;
