@@ -70,14 +70,13 @@ void ShadowMaps::render(std::span<const Light> lights, LightFalloff falloff, con
 void ShadowMaps::bind(Program& program, int unit, std::span<const Light> lights, LightFalloff falloff) const {
   std::array<glm::mat4, kShadowSlots + kShadowCascades> matrices{};
   std::array<glm::vec4, kShadowSlots> mapping{}, offsets{};
-  std::array<glm::vec4, 4 * kShadowSlots> packedLights{};
+  std::array<glm::vec4, kLightArrayCount * kShadowSlots> packedLights{};
   glm::vec4 cascadeEnds{0}, cascadeTexels{0};
   const float side = static_cast<float>(maps_ ? maps_->side() : 1);
   for (const ShadowMap& map : plan_.maps) {
     const auto slot = static_cast<std::size_t>(map.slot);
     const PackedLight light = pack(lights[static_cast<std::size_t>(map.light)], map.slot, falloff);
-    packedLights[4 * slot] = light.position, packedLights[4 * slot + 1] = light.color;
-    packedLights[4 * slot + 2] = light.spotDirection, packedLights[4 * slot + 3] = light.attenuation;
+    for (int f = 0; f < kLightArrayCount; ++f) packedLights[kLightArrayCount * slot + static_cast<std::size_t>(f)] = light.*kLightArrayFields[f].member;
     mapping[slot] = {static_cast<float>(map.kind), static_cast<float>(map.firstLayer),
                      static_cast<float>(map.resolution) / side, map.texelPerDepth};
     offsets[slot] = {map.settings.normalOffset, map.settings.bias, map.near, map.far};

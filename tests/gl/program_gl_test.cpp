@@ -5,6 +5,8 @@
 
 #include "lightpack/error.hpp"
 #include "lightpack/gl/light_uniforms.hpp"
+#include "lightpack/gl/uniform_array_lights.hpp"
+#include "lightpack/light_table.hpp"
 #include "lightpack/gl/program.hpp"
 #include "lightpack/light_manager.hpp"
 #include "lightpack/log.hpp"
@@ -92,6 +94,60 @@ TEST_F(ProgramGLTest, ArraysAnswerToBothNames) {
   ASSERT_NE(count, nullptr);
   EXPECT_EQ(count->type, static_cast<GLenum>(GL_INT));
   EXPECT_FALSE(count->isArray);
+}
+
+// The one table of a light's fields (packing.hpp) is what the linked shader declares: every row
+// an active vec4 array of MAX_LIGHTS, and no other such array.
+TEST_F(ProgramGLTest, TheShadersLightArraysAreTheRowsOfTheFieldTable) {
+  Program program = reflectionProgram();
+  for (const LightArrayField& f : kLightArrayFields) {
+    const gl::UniformInfo* info = program.uniform(f.uniformName);
+    ASSERT_NE(info, nullptr) << f.uniformName;
+    EXPECT_EQ(info->size, 8) << f.uniformName;
+  }
+  int lightArrays = 0;
+  for (const gl::UniformInfo& u : program.uniforms()) lightArrays += u.isArray && u.type == GL_FLOAT_VEC4 && u.size == 8;
+  EXPECT_EQ(lightArrays, kLightArrayCount);
+}
+
+// One reader, one table, two programs: each program gets every element the first time, then only
+// the changed array (one glUniform call), and nothing when nothing changed.
+TEST_F(ProgramGLTest, OneUniformArrayReaderFeedsEveryProgramOnlyWhatChanged) {
+  LightTable table;
+  const LightHandle lamp = table.add(Light::point({0, 1, 0}));
+  table.add(Light::directional({0, -1, 0}));
+  gl::UniformArrayLights uniforms(8);
+  Program a = reflectionProgram(), b = reflectionProgram();
+  auto feed = [&](Program& p) {
+    const long before = gl::testing::uploadCalls(p);
+    uniforms.setUniforms(table, p);
+    p.updateUniforms();
+    return gl::testing::uploadCalls(p) - before;
+  };
+  EXPECT_EQ(feed(a), kLightArrayCount + 1);  // four arrays and lightCount
+  EXPECT_EQ(feed(b), kLightArrayCount + 1);
+  EXPECT_EQ(feed(a), 0);
+  Light brighter = table.get(lamp);
+  table.update(lamp, brighter.withIntensity(3));
+  EXPECT_EQ(feed(a), 1);
+  EXPECT_EQ(feed(b), 1);
+  EXPECT_EQ(feed(b), 0);
+  // What GL holds is the table's packed colour.
+  glm::vec4 color;
+  glGetUniformfv(b.id(), glGetUniformLocation(b.id(), "lightColors[0]"), glm::value_ptr(color));
+  EXPECT_EQ(color, table.packed(0).color);
+  // An excluded light reads as dark, and the count still covers it.
+  const PackedLight sun = table.packed(1);
+  long differing = 0;
+  for (const LightArrayField& f : kLightArrayFields) differing += sun.*f.member != kDarkLight.*f.member;
+  table.exclude(1, true);
+  EXPECT_EQ(feed(a), differing);
+  EXPECT_GE(differing, 2);  // the colour and the direction at least
+  EXPECT_EQ(errorOf([&] {
+              gl::UniformArrayLights small(1);
+              small.setUniforms(table, a);
+            }).find("2 lights, but these uniform arrays hold at most 1"),
+            0u);
 }
 
 TEST_F(ProgramGLTest, MaxLightsComesFromTheDefine) {

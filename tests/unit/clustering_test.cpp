@@ -71,6 +71,34 @@ TEST(ClusterAssignment, LightsOutsideTheViewAreInNoCluster) {
   EXPECT_EQ(a.globalCount, 0);
 }
 
+// The lights another loop draws (LightTable::exclusions()) are listed nowhere, global or not;
+// the others are listed exactly as without them.
+TEST(ClusterAssignment, LeftOutLightsAreListedNowhere) {
+  Scene scene = makeGridScene(16);
+  scene.lights.push_back(Light::directional({0, -1, 0}));
+  const glm::ivec2 viewport{640, 360};
+  const FrameView view = FrameView::of(scene.camera, viewport);
+  ClusterAssigner assigner{ClusterConfig{}};
+  ClusterFrame all, some;
+  assigner.assign(scene.lights, view, viewport, scene.lightFalloff, {}, all);
+  std::vector<std::uint8_t> leftOut(scene.lights.size(), 0);
+  leftOut[3] = leftOut[16] = 1;  // a point light and the directional one
+  assigner.assign(scene.lights, view, viewport, scene.lightFalloff, {}, some, leftOut);
+  auto listed = [](const ClusterFrame& f, std::uint32_t light) {
+    return std::count(f.indices.begin(), f.indices.end(), light);
+  };
+  ASSERT_GT(listed(all, 3), 0);
+  ASSERT_GT(listed(all, 16), 0);
+  EXPECT_EQ(listed(some, 3), 0);
+  EXPECT_EQ(listed(some, 16), 0);
+  EXPECT_EQ(some.globalCount, all.globalCount - 1);
+  for (std::uint32_t light = 0; light < 16; ++light) {
+    if (light != 3) {
+      EXPECT_EQ(listed(some, light), listed(all, light)) << light;
+    }
+  }
+}
+
 TEST(ClusterAssignment, OverflowIsReportedNotTruncated) {
   const Scene scene = makeGridScene(256);
   ClusterConfig config;
