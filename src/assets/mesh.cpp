@@ -1,3 +1,4 @@
+#include "lightpack/file_io.hpp"
 #include "lightpack/mesh.hpp"
 
 #include "lightpack/error.hpp"
@@ -153,14 +154,8 @@ MeshData makeBuiltinMesh(std::string_view name) {
 }
 
 MeshData loadObj(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw Error(fmt::format("{}: no such mesh file", name));
-  if (std::filesystem::file_size(path, ec) > kMaxMeshFileBytes) {
-    throw Error(fmt::format("{}: larger than {} MiB", name, kMaxMeshFileBytes >> 20));
-  }
-  std::ifstream in(path, std::ios::binary);
-  return parseObj(in, name);
+  std::istringstream in(readFileCapped({path, kMaxMeshFileBytes, "mesh file"}));
+  return parseObj(in, path.string());
 }
 
 MeshData parseObj(std::istream& in, const std::string& name) {

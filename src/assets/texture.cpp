@@ -1,3 +1,4 @@
+#include "lightpack/file_io.hpp"
 #include "lightpack/texture.hpp"
 
 #include "lightpack/error.hpp"
@@ -39,16 +40,8 @@ void checkPngChunks(std::span<const unsigned char> bytes, const std::string& nam
 }  // namespace
 
 TextureData loadTexture(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw Error(fmt::format("{}: no such texture file", name));
-  const auto size = std::filesystem::file_size(path, ec);
-  if (size > kMaxTextureFileBytes) throw Error(fmt::format("{}: larger than {} MiB", name, kMaxTextureFileBytes >> 20));
-  std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
-  std::ifstream in(path, std::ios::binary);
-  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  if (!in) throw Error(fmt::format("{}: cannot read", name));
-  return decodeTexture(bytes.data(), bytes.size(), name);
+  const std::vector<unsigned char> bytes = readBytesCapped({path, kMaxTextureFileBytes, "texture file"});
+  return decodeTexture(bytes.data(), bytes.size(), path.string());
 }
 
 TextureData decodeTexture(const unsigned char* data, std::size_t size, const std::string& name) {

@@ -22,7 +22,35 @@ std::string folderProblem(const std::filesystem::path& path) {
   return fmt::format("the folder {} does not exist", folder.string());
 }
 
+// Reads `file` whole into a string or a byte vector, with the messages readFileCapped documents.
+template <class Bytes>
+Bytes readCapped(const FileToRead& file) {
+  namespace fs = std::filesystem;
+  const std::string name = file.name.empty() ? file.path.string() : file.name;
+  std::error_code ec;
+  if (!fs::exists(file.path, ec)) {
+    const fs::path absolute = fs::absolute(file.path, ec).lexically_normal();
+    const std::string where = file.path.is_absolute() ? "" : fmt::format(" ({})", absolute.string());
+    throw Error(fmt::format("{}: no such {}{}", name, file.kind, where));
+  }
+  if (!fs::is_regular_file(file.path, ec)) throw Error(fmt::format("{}: is not a file", name));
+  const std::uintmax_t size = fs::file_size(file.path, ec);
+  if (ec) throw Error(fmt::format("{}: cannot read ({})", name, ec.message()));
+  if (size > file.maxBytes) {
+    throw Error(fmt::format("{}: larger than {} MiB (the most lightpack reads as a {})", name, file.maxBytes >> 20, file.kind));
+  }
+  Bytes bytes(static_cast<std::size_t>(size), 0);
+  std::ifstream in(file.path, std::ios::binary);
+  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  if (!in) throw Error(fmt::format("{}: cannot read", name));
+  return bytes;
+}
+
 }  // namespace
+
+std::string readFileCapped(const FileToRead& file) { return readCapped<std::string>(file); }
+
+std::vector<unsigned char> readBytesCapped(const FileToRead& file) { return readCapped<std::vector<unsigned char>>(file); }
 
 void checkFolderExists(const std::filesystem::path& path) {
   if (const std::string problem = folderProblem(path); !problem.empty()) {

@@ -1,3 +1,4 @@
+#include "lightpack/file_io.hpp"
 #include "lightpack/gl/shader_library.hpp"
 
 #include "lightpack/error.hpp"
@@ -29,17 +30,7 @@ const ShaderLibrary& ShaderLibrary::builtin() {
 void ShaderLibrary::add(std::string name, std::string source) { files_[std::move(name)] = std::move(source); }
 
 void ShaderLibrary::addFile(const std::filesystem::path& path, std::string name) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    std::error_code ec;
-    const std::filesystem::path resolved = std::filesystem::absolute(path, ec);
-    const bool exists = std::filesystem::exists(path, ec);
-    throw Error(fmt::format("{}: cannot read shader file ({} {})", path.string(), exists ? "not readable:" : "no such file:",
-                            resolved.lexically_normal().string()));
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  add(name.empty() ? path.filename().string() : std::move(name), text.str());
+  add(name.empty() ? path.filename().string() : std::move(name), readFileCapped({path, kMaxShaderFileBytes, "shader file"}));
 }
 
 const std::string* ShaderLibrary::find(std::string_view name) const {

@@ -1,5 +1,6 @@
 // glTF export: a scene (meshes, materials, lights, camera) as glTF 2.0 with KHR_lights_punctual,
 // written directly as JSON (plus a binary buffer), so that every byte is under our control.
+#include "lightpack/texture.hpp"
 #include "lightpack/gltf.hpp"
 
 #include "lightpack/error.hpp"
@@ -103,11 +104,11 @@ std::string textureBytes(const Scene& scene, const SceneAssets& assets, const st
     return std::string(it->second.begin(), it->second.end());
   }
   const fs::path path = resolveInside(scene.baseDir, file, where);
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  if (!in) throw Error(fmt::format("{}: cannot read {}", where, path.string()));
-  return bytes.str();
+  try {
+    return readFileCapped({path, kMaxTextureFileBytes, "texture file"});
+  } catch (const Error& e) {
+    throw Error(fmt::format("{}: {}", where, e.what()));
+  }
 }
 
 constexpr int glWrap(TextureWrap wrap) {

@@ -3,6 +3,7 @@
 // lightpack's own image decoder.
 #include "gltf_model.hpp"
 
+#include "lightpack/file_io.hpp"
 #include "lightpack/error.hpp"
 #include "lightpack/gltf.hpp"
 #include "lightpack/scene_io.hpp"
@@ -22,15 +23,11 @@ using Json = nlohmann::ordered_json;
 namespace fs = std::filesystem;
 
 std::vector<unsigned char> readFile(const fs::path& path, const std::string& name) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) throw SceneError({fmt::format("{}: no such file", name)});
-  const auto size = fs::file_size(path, ec);
-  if (size > kMaxGltfFileBytes) throw SceneError({fmt::format("{}: larger than {} MiB", name, kMaxGltfFileBytes >> 20)});
-  std::vector<unsigned char> bytes(static_cast<std::size_t>(size));
-  std::ifstream in(path, std::ios::binary);
-  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  if (!in) throw SceneError({fmt::format("{}: cannot read", name)});
-  return bytes;
+  try {
+    return readBytesCapped({path, kMaxGltfFileBytes, "glTF file", name});
+  } catch (const Error& e) {
+    throw SceneError({e.what()});
+  }
 }
 
 namespace {
@@ -260,15 +257,17 @@ bool fileExists(const std::string& path, void* user) {
 }
 std::string expandFilePath(const std::string& path, void*) { return path; }
 bool readWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
-  std::uintmax_t size = 0;
-  if (!inside(*static_cast<Confinement*>(user), path, &size) || size > kMaxGltfFileBytes) {
+  if (!inside(*static_cast<Confinement*>(user), path, nullptr)) {
     if (err) *err = "refused to read " + path;
     return false;
   }
-  std::ifstream in(path, std::ios::binary);
-  out->resize(static_cast<std::size_t>(size));
-  in.read(reinterpret_cast<char*>(out->data()), static_cast<std::streamsize>(out->size()));
-  return static_cast<bool>(in);
+  try {
+    *out = readBytesCapped({path, kMaxGltfFileBytes, "glTF buffer"});
+    return true;
+  } catch (const Error& e) {
+    if (err) *err = e.what();
+    return false;
+  }
 }
 bool writeWholeFile(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
   if (err) *err = "lightpack does not write through tinygltf";

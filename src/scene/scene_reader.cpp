@@ -1,6 +1,7 @@
 // Reading scene files (docs/scene-format.md): strict, every problem at its JSON path, and
 // warnings for values that are valid but probably a mistake.
 #include "json_fields.hpp"
+#include "lightpack/file_io.hpp"
 #include "lightpack/scene_io.hpp"
 #include "scene_json.hpp"
 
@@ -349,20 +350,13 @@ Scene parseScene(std::string_view text, const std::filesystem::path& baseDir, st
 }
 
 Scene loadScene(const std::filesystem::path& path, std::vector<std::string>* warnings) {
-  namespace fs = std::filesystem;
-  const std::string name = path.string();
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) {
-    throw SceneError({fmt::format("{}: {}", name, fs::exists(path, ec) ? "is not a file" : "no such file")});
+  std::string text;
+  try {
+    text = readFileCapped({path, kMaxSceneFileBytes, "scene file"});
+  } catch (const Error& e) {
+    throw SceneError({e.what()});
   }
-  if (fs::file_size(path, ec) > kMaxSceneFileBytes) {
-    throw SceneError({fmt::format("{}: larger than {} MiB; not a scene file", name, kMaxSceneFileBytes >> 20)});
-  }
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in) throw SceneError({fmt::format("{}: cannot read", name)});
-  return parseScene(text.str(), path.parent_path(), name, warnings);
+  return parseScene(text, path.parent_path(), path.string(), warnings);
 }
 
 }  // namespace lightpack

@@ -146,7 +146,7 @@ TEST(Cli, ValidateAcceptsEveryExample) {
 TEST(Cli, MissingSceneIsBadInput) {
   const RunResult run = lightpack({"render", "no/such/scene.json", "-o", (clitest::kWork / "x.png").string()});
   EXPECT_EQ(run.exitCode, 1);
-  EXPECT_NE(run.output.find("no/such/scene.json: no such file"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("no/such/scene.json: no such scene file"), std::string::npos) << run.output;
 }
 
 TEST(Cli, UsageErrorsExitTwo) {

@@ -44,7 +44,7 @@ TEST(ShaderLibrary, AMissingFileIsNamedWithItsResolvedPath) {
   } catch (const Error& e) {
     const std::string expected =
         (std::filesystem::current_path() / "no-such-dir/quad.vert").lexically_normal().string();
-    EXPECT_NE(std::string(e.what()).find("no-such-dir/quad.vert: cannot read shader file (no such file: " + expected + ")"),
+    EXPECT_NE(std::string(e.what()).find("no-such-dir/quad.vert: no such shader file (" + expected + ")"),
               std::string::npos) << e.what();
   }
 }

@@ -17,6 +17,7 @@
 #include <glm/geometric.hpp>
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -75,13 +76,6 @@ void Viewer::select(int index) {
 }
 
 namespace {
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Orbit (left drag), pan (right or middle drag), zoom (wheel), unless ImGui has the mouse.
 void handleMouse(Viewer& v) {
@@ -177,7 +171,7 @@ Viewer loadViewer(const ViewerOptions& options, const ui::ScriptOptions& script)
   v.shadowMaps = options.shadowMaps;
   LoadedScene loaded = ui::loadToShow(options.scene, options.show);
   v.saved = std::move(loaded.scene);
-  v.savedText = readText(options.scene);
+  v.savedText = readFileCapped({options.scene, std::max(kMaxSceneFileBytes, kMaxGltfFileBytes), "scene file"});  // it just loaded
   v.assets = std::move(loaded.assets);
   v.scene = v.saved;
   applySets(v, script);

@@ -3,6 +3,7 @@
 // includes lightpack's ("lightpack/lighting.glsl") from them.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -10,6 +11,9 @@
 #include <vector>
 
 namespace lightpack::gl {
+
+/// The largest shader file addFile() reads (a GLSL file is kilobytes; this stops a wrong path).
+inline constexpr std::uintmax_t kMaxShaderFileBytes = 16u << 20;
 
 class ShaderLibrary {
  public:
@@ -20,7 +24,8 @@ class ShaderLibrary {
   static ShaderLibrary withBuiltins() { return builtin(); }
 
   void add(std::string name, std::string source);
-  /// Adds a file from disk under `name` (default: its file name).
+  /// Adds a file from disk under `name` (default: its file name). lightpack::Error names the file
+  /// and, for a relative path, where it was looked for.
   void addFile(const std::filesystem::path& path, std::string name = {});
   /// The source of `name`, or nullptr.
   const std::string* find(std::string_view name) const;
