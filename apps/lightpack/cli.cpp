@@ -46,11 +46,13 @@ int runGuarded(const std::string& command, const std::function<int()>& body) {
   } catch (const gl::ContextError& e) {
     printError(command, std::string("no usable OpenGL: ") + e.what());
     return kNoOpenGL;
-  } catch (const SceneError& e) {
-    for (const std::string& problem : e.problems()) std::fprintf(stderr, "%s\n", problem.c_str());
-    return kBadInput;
   } catch (const Error& e) {
-    printError(command, e.what());
+    // A scene file's problems are printed one a line, each naming its file and place.
+    if (const auto* scene = dynamic_cast<const SceneError*>(&e)) {
+      for (const std::string& problem : scene->problems()) std::fprintf(stderr, "%s\n", problem.c_str());
+    } else {
+      printError(command, e.what());
+    }
     return kBadInput;
   } catch (const std::bad_alloc&) {
     printError(command, "out of memory");

@@ -1,4 +1,7 @@
-// The one exception type lightpack throws at its API boundary.
+// The one exception type lightpack throws at its API boundary: every error lightpack reports is
+// a lightpack::Error. Kinds that callers tell apart derive from it: SceneError (scene_io.hpp:
+// every problem of a file), gl::ContextError (gl/context.hpp: no usable OpenGL), and the tools'
+// UsageError.
 #pragma once
 
 #include <stdexcept>

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +34,22 @@ std::string errorFrom(Make make) {
     return e.what();
   }
   return "(no error)";
+}
+
+// "No OpenGL" is a lightpack::Error too (an embedder catching those sees it), of its own kind.
+TEST(GlLifetime, NoUsableContextIsALightpackErrorOfItsOwnKind) {
+  ::setenv("MESA_GL_VERSION_OVERRIDE", "3.1", 1);  // this process only (ctest runs each case alone)
+  bool ofItsKind = false;
+  const std::string message = errorFrom([&] {
+    try {
+      auto context = gl::createHeadlessContext();
+    } catch (const gl::ContextError&) {
+      ofItsKind = true;
+      throw;
+    }
+  });
+  EXPECT_TRUE(ofItsKind);
+  EXPECT_NE(message.find("OpenGL 3.3 core"), std::string::npos) << message;
 }
 
 TEST(GlLifetime, ObjectsAndProgramsMadeBeforeAnyContextThrowSayingWhatToDo) {

@@ -2,7 +2,7 @@
 // (docs/command-line.md). The tools throw UsageError; the executable turns it into exit code 2.
 #pragma once
 
-#include <stdexcept>
+#include "lightpack/error.hpp"
 
 namespace lightpack::ui {
 
@@ -10,8 +10,8 @@ namespace lightpack::ui {
 enum ExitCode : int { kSuccess = 0, kBadInput = 1, kUsage = 2, kNoOpenGL = 3 };
 
 /// A usage error found after the command line was parsed (exit 2): a bad --set, a bad size.
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+struct UsageError : Error {
+  using Error::Error;
 };
 
 }  // namespace lightpack::ui

@@ -2,19 +2,21 @@
 // Floor: OpenGL 3.3 core (docs/architecture.md#opengl-baseline). Functions load through libepoxy.
 #pragma once
 
+#include "lightpack/error.hpp"
+
 #include <cstdint>
 #include <memory>
-#include <stdexcept>
 #include <string>
 
 struct GLFWwindow;
 
 namespace lightpack::gl {
 
-/// No usable OpenGL 3.3 core context could be made. lightpack tools exit with code 3.
-class ContextError : public std::runtime_error {
+/// No usable OpenGL 3.3 core context could be made. A lightpack::Error, so that a caller
+/// catching those sees it too; lightpack tools exit with code 3 for it.
+class ContextError : public Error {
  public:
-  explicit ContextError(const std::string& message) : std::runtime_error(message) {}
+  using Error::Error;
 };
 
 struct ContextInfo {
