@@ -36,14 +36,13 @@ struct BenchArgs {
   bool noDepthBounds = false;
   bool compare = false;
   std::string filament;
-  std::string shading = "blinn-phong";
-  std::string falloff = "lecture";
+  std::string shading = toString(ShadingModel::BlinnPhong);
+  std::string falloff = toString(LightFalloff::ConstantLinearQuadratic);
   std::string loop = "early-out";
   std::string texelLayout = "native";
   std::string shadows = "0";
   GridOptions grid() const {
-    return {shading == "pbr" ? ShadingModel::Pbr : ShadingModel::BlinnPhong,
-            falloff == "gltf" ? LightFalloff::Gltf : LightFalloff::ConstantLinearQuadratic};
+    return {*enumNamed<ShadingModel>(shading), *enumNamed<LightFalloff>(falloff)};  // both checked by IsMember
   }
 };
 
@@ -320,9 +319,10 @@ std::function<int()> addBench(CLI::App& app) {
   command->add_option("--filament", args->filament, "With --compare: Filament's ms by light count, e.g. 8=67.5,256=99.9");
   command->add_flag("--no-depth-bounds", args->noDepthBounds, "Clustered: no depth pre-pass; the view's slices for every tile");
   command->add_option("--shading", args->shading, "The grid's material: blinn-phong (the lecture's) or pbr")
-      ->check(CLI::IsMember({"blinn-phong", "pbr"}))->capture_default_str();
-  command->add_option("--falloff", args->falloff, "The lights' falloff: lecture or gltf")
-      ->check(CLI::IsMember({"lecture", "gltf"}))->capture_default_str();
+      ->check(CLI::IsMember(enumNames<ShadingModel>()))->capture_default_str();
+  command->add_option("--falloff", args->falloff,
+                      "The lights' falloff: constant-linear-quadratic (the lecture's; \"lecture\" is read too) or gltf")
+      ->check(CLI::IsMember(enumNames<LightFalloff>(true)))->capture_default_str();
   command->add_option("--shadows", args->shadows,
                       "Comma-separated counts of shadowed lights: the grid's first N lights become shadowed spot "
                       "lights (at most 16)")->capture_default_str();

@@ -19,6 +19,8 @@
 //    Attenuation terms do not apply there; any range > 0 is valid.
 #pragma once
 
+#include "lightpack/enum_names.hpp"
+
 #include <glm/vec3.hpp>
 
 #include <iosfwd>
@@ -35,8 +37,11 @@ enum class LightType {
   Spot,         ///< positional, shines into a cone around `direction`
 };
 
+inline constexpr EnumName<LightType> kLightTypeNames[] = {
+    {LightType::Directional, "directional"}, {LightType::Point, "point"}, {LightType::Spot, "spot"}};
+constexpr std::span<const EnumName<LightType>> namesOf(LightType) { return kLightTypeNames; }
 /// Name used in messages and scene files: "directional", "point", "spot".
-const char* toString(LightType type);
+inline const char* toString(LightType type) { return nameOf(type); }
 
 /// How positional lights fall off with distance (docs/lighting-model.md).
 enum class LightFalloff {
@@ -47,8 +52,13 @@ enum class LightFalloff {
   Lecture [[deprecated("renamed LightFalloff::ConstantLinearQuadratic")]] = ConstantLinearQuadratic,
 };
 
+inline constexpr EnumName<LightFalloff> kLightFalloffNames[] = {
+    {LightFalloff::ConstantLinearQuadratic, "constant-linear-quadratic"},
+    {LightFalloff::Gltf, "gltf"},
+    {LightFalloff::ConstantLinearQuadratic, "lecture", true}};  // its name until 2026-12
+constexpr std::span<const EnumName<LightFalloff>> namesOf(LightFalloff) { return kLightFalloffNames; }
 /// "constant-linear-quadratic" or "gltf", as scene files write it ("lecture" is read as the first).
-const char* toString(LightFalloff falloff);
+inline const char* toString(LightFalloff falloff) { return nameOf(falloff); }
 
 /// The three terms of f = 1 / (A2 d² + A1 d + A0). Default: no falloff.
 struct Attenuation {

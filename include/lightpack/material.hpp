@@ -17,8 +17,11 @@ enum class ShadingModel {
   Pbr,         ///< glTF 2.0 metallic-roughness (Appendix B's BRDF)
 };
 
+inline constexpr EnumName<ShadingModel> kShadingModelNames[] = {{ShadingModel::BlinnPhong, "blinn-phong"},
+                                                                 {ShadingModel::Pbr, "pbr"}};
+constexpr std::span<const EnumName<ShadingModel>> namesOf(ShadingModel) { return kShadingModelNames; }
 /// "blinn-phong" or "pbr", as scene files write it.
-const char* toString(ShadingModel model);
+inline const char* toString(ShadingModel model) { return nameOf(model); }
 
 /// How the base colour's alpha (factor × texture × vertex colour) is used: glTF's alphaMode.
 enum class AlphaMode {
@@ -27,8 +30,11 @@ enum class AlphaMode {
   Blend,   ///< blended over what is behind ("over"), after the opaque objects, back to front
 };
 
+inline constexpr EnumName<AlphaMode> kAlphaModeNames[] = {
+    {AlphaMode::Opaque, "opaque"}, {AlphaMode::Mask, "mask"}, {AlphaMode::Blend, "blend"}};
+constexpr std::span<const EnumName<AlphaMode>> namesOf(AlphaMode) { return kAlphaModeNames; }
 /// "opaque", "mask" or "blend", as scene files write it.
-const char* toString(AlphaMode mode);
+inline const char* toString(AlphaMode mode) { return nameOf(mode); }
 
 struct Material {
   ShadingModel model = ShadingModel::BlinnPhong;

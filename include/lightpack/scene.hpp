@@ -64,9 +64,21 @@ struct TextureMapping {
 enum class TextureSlot { BaseColor, MetallicRoughness, Normal, Emissive, Occlusion };
 inline constexpr int kTextureSlots = 5;
 
+inline constexpr EnumName<TextureWrap> kTextureWrapNames[] = {{TextureWrap::Repeat, "repeat"},
+                                                               {TextureWrap::ClampToEdge, "clamp-to-edge"},
+                                                               {TextureWrap::MirroredRepeat, "mirrored-repeat"}};
+constexpr std::span<const EnumName<TextureWrap>> namesOf(TextureWrap) { return kTextureWrapNames; }
+inline constexpr EnumName<TextureFilter> kTextureFilterNames[] = {
+    {TextureFilter::Nearest, "nearest"},
+    {TextureFilter::Linear, "linear"},
+    {TextureFilter::NearestMipmapNearest, "nearest-mipmap-nearest"},
+    {TextureFilter::LinearMipmapNearest, "linear-mipmap-nearest"},
+    {TextureFilter::NearestMipmapLinear, "nearest-mipmap-linear"},
+    {TextureFilter::LinearMipmapLinear, "linear-mipmap-linear"}};
+constexpr std::span<const EnumName<TextureFilter>> namesOf(TextureFilter) { return kTextureFilterNames; }
 /// "repeat", "clamp-to-edge", "mirrored-repeat"; "nearest", "linear", "nearest-mipmap-nearest", …
-const char* toString(TextureWrap wrap);
-const char* toString(TextureFilter filter);
+inline const char* toString(TextureWrap wrap) { return nameOf(wrap); }
+inline const char* toString(TextureFilter filter) { return nameOf(filter); }
 
 /// A named material and its textures (paths relative to the scene; empty: none). The base colour
 /// and emissive textures are sRGB colour; the others are linear data.

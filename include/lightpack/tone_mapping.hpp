@@ -8,6 +8,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "lightpack/enum_names.hpp"
+
 #include <optional>
 #include <string_view>
 
@@ -19,10 +21,13 @@ enum class ToneMapper {
   Aces,        ///< Stephen Hill's fit of the ACES RRT + ODT (the Khronos sample renderer's ACES_HILL)
 };
 
+inline constexpr EnumName<ToneMapper> kToneMapperNames[] = {
+    {ToneMapper::None, "none"}, {ToneMapper::PbrNeutral, "pbr-neutral"}, {ToneMapper::Aces, "aces"}};
+constexpr std::span<const EnumName<ToneMapper>> namesOf(ToneMapper) { return kToneMapperNames; }
 /// "none", "pbr-neutral", "aces".
-const char* toString(ToneMapper mapper);
+inline const char* toString(ToneMapper mapper) { return nameOf(mapper); }
 /// The mapper named `name`, or nullopt.
-std::optional<ToneMapper> toneMapperFor(std::string_view name);
+inline std::optional<ToneMapper> toneMapperFor(std::string_view name) { return enumNamed<ToneMapper>(name); }
 
 /// Khronos PBR Neutral: colours whose largest channel stays below 0.76 (after a small offset
 /// near black) pass through, brighter ones are compressed towards 1 and desaturated.

@@ -12,19 +12,6 @@
 
 namespace lightpack {
 
-const char* toString(LightType type) {
-  switch (type) {
-    case LightType::Directional: return "directional";
-    case LightType::Point: return "point";
-    case LightType::Spot: return "spot";
-  }
-  return "?";
-}
-
-const char* toString(LightFalloff falloff) {
-  return falloff == LightFalloff::Gltf ? "gltf" : "constant-linear-quadratic";
-}
-
 Light Light::directional(glm::vec3 direction) {
   Light light;
   light.type = LightType::Directional;

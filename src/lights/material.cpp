@@ -6,17 +6,6 @@
 
 namespace lightpack {
 
-const char* toString(ShadingModel model) { return model == ShadingModel::Pbr ? "pbr" : "blinn-phong"; }
-
-const char* toString(AlphaMode mode) {
-  switch (mode) {
-    case AlphaMode::Opaque: return "opaque";
-    case AlphaMode::Mask: return "mask";
-    case AlphaMode::Blend: return "blend";
-  }
-  return "opaque";
-}
-
 namespace {
 
 bool finite(glm::vec3 c) { return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z); }

@@ -9,22 +9,6 @@
 
 namespace lightpack {
 
-const char* toString(ToneMapper mapper) {
-  switch (mapper) {
-    case ToneMapper::None: return "none";
-    case ToneMapper::PbrNeutral: return "pbr-neutral";
-    case ToneMapper::Aces: return "aces";
-  }
-  return "?";
-}
-
-std::optional<ToneMapper> toneMapperFor(std::string_view name) {
-  for (ToneMapper m : {ToneMapper::None, ToneMapper::PbrNeutral, ToneMapper::Aces}) {
-    if (name == toString(m)) return m;
-  }
-  return std::nullopt;
-}
-
 glm::vec3 toneMapPbrNeutral(glm::vec3 color) {
   constexpr float startCompression = 0.8f - 0.04f;
   constexpr float desaturation = 0.15f;

@@ -61,27 +61,6 @@ glm::mat3 TextureMapping::matrix() const {
   return translation * rotate * scaling;
 }
 
-const char* toString(TextureWrap wrap) {
-  switch (wrap) {
-    case TextureWrap::Repeat: return "repeat";
-    case TextureWrap::ClampToEdge: return "clamp-to-edge";
-    case TextureWrap::MirroredRepeat: return "mirrored-repeat";
-  }
-  return "repeat";
-}
-
-const char* toString(TextureFilter filter) {
-  switch (filter) {
-    case TextureFilter::Nearest: return "nearest";
-    case TextureFilter::Linear: return "linear";
-    case TextureFilter::NearestMipmapNearest: return "nearest-mipmap-nearest";
-    case TextureFilter::LinearMipmapNearest: return "linear-mipmap-nearest";
-    case TextureFilter::NearestMipmapLinear: return "nearest-mipmap-linear";
-    case TextureFilter::LinearMipmapLinear: return "linear-mipmap-linear";
-  }
-  return "linear";
-}
-
 std::array<std::pair<const char*, std::string*>, 5> texturePaths(SceneMaterial& m) {
   return {{{"texture", &m.texture},
            {"metallicRoughnessTexture", &m.metallicRoughnessTexture},

@@ -13,10 +13,8 @@ namespace {
 constexpr const char* kPbrOnly = "it belongs to \"model\": \"pbr\" materials";
 constexpr const char* kBlinnPhongOnly = "specular and shininess are Blinn-Phong's; pbr materials take metallic and roughness";
 
-constexpr std::array<TextureWrap, 3> kWraps = {TextureWrap::Repeat, TextureWrap::ClampToEdge, TextureWrap::MirroredRepeat};
-constexpr std::array<TextureFilter, 6> kFilters = {TextureFilter::Nearest, TextureFilter::Linear,
-                                                   TextureFilter::NearestMipmapNearest, TextureFilter::LinearMipmapNearest,
-                                                   TextureFilter::NearestMipmapLinear, TextureFilter::LinearMipmapLinear};
+// glTF's magFilter takes only the first two filters.
+constexpr std::span<const EnumName<TextureFilter>> kMagFilters = std::span(kTextureFilterNames).first<2>();
 
 // The keys each model takes; the other model's keys get a hint.
 void checkKeys(JsonFields& r, const Json& j, const std::string& where, ShadingModel model) {
@@ -39,30 +37,28 @@ void readAlpha(JsonFields& r, const Json& j, const std::string& where, Material&
   r.scalar(j, where, "alphaCutoff", mat.alphaCutoff);
   std::string mode = toString(mat.alphaMode);
   r.text(j, where, "alphaMode", mode);
-  if (mode == "opaque") mat.alphaMode = AlphaMode::Opaque;
-  else if (mode == "mask") mat.alphaMode = AlphaMode::Mask;
-  else if (mode == "blend") mat.alphaMode = AlphaMode::Blend;
-  else r.problem(where + ".alphaMode", fmt::format("\"{}\" must be \"opaque\", \"mask\" or \"blend\"", mode));
+  if (const auto named = enumNamed<AlphaMode>(mode)) mat.alphaMode = *named;
+  else r.problem(where + ".alphaMode", fmt::format("\"{}\" must be {}", mode, quotedEnumNames<AlphaMode>()));
   if (const auto it = j.find("doubleSided"); it != j.end()) {
     if (it->is_boolean()) mat.doubleSided = it->get<bool>();
     else r.problem(where + ".doubleSided", fmt::format("must be true or false, not {}", jsonTypeName(*it)));
   }
 }
 
-// A wrap or filter name at `key` of `o`, the toString() of one of `values`, into `out`.
-template <class T, std::size_t N>
-void readChoice(JsonFields& r, const Json& o, const std::string& where, const char* key, const std::array<T, N>& values,
-                T& out) {
+// A wrap or filter name at `key` of `o`, one of `choices` (rows of its enum's table), into `out`.
+template <class T>
+void readChoice(JsonFields& r, const Json& o, const std::string& where, const char* key,
+                std::span<const EnumName<T>> choices, T& out) {
   std::string name = toString(out);
   r.text(o, where, key, name);
-  for (const T value : values) {
-    if (name == toString(value)) {
-      out = value;
+  for (const EnumName<T>& choice : choices) {
+    if (name == choice.name) {
+      out = choice.value;
       return;
     }
   }
   std::string names;
-  for (const T value : values) names += fmt::format("{}\"{}\"", names.empty() ? "" : ", ", toString(value));
+  for (const EnumName<T>& choice : choices) names += fmt::format("{}\"{}\"", names.empty() ? "" : ", ", choice.name);
   r.problem(where + "." + key, fmt::format("\"{}\" must be one of {}", name, names));
 }
 
@@ -86,10 +82,10 @@ void readMapping(JsonFields& r, const Json& o, const std::string& where, Texture
   r.scalar(o, where, "texCoord", texCoord);
   if (texCoord != 0 && texCoord != 1) r.problem(where + ".texCoord", fmt::format("{:g} must be 0 or 1", texCoord));
   else m.texCoord = static_cast<int>(texCoord);
-  readChoice(r, o, where, "wrapS", kWraps, m.wrapS);
-  readChoice(r, o, where, "wrapT", kWraps, m.wrapT);
-  readChoice(r, o, where, "magFilter", std::array<TextureFilter, 2>{TextureFilter::Nearest, TextureFilter::Linear}, m.magFilter);
-  readChoice(r, o, where, "minFilter", kFilters, m.minFilter);
+  readChoice(r, o, where, "wrapS", namesOf(TextureWrap{}), m.wrapS);
+  readChoice(r, o, where, "wrapT", namesOf(TextureWrap{}), m.wrapT);
+  readChoice(r, o, where, "magFilter", kMagFilters, m.magFilter);
+  readChoice(r, o, where, "minFilter", namesOf(TextureFilter{}), m.minFilter);
 }
 
 // "mappings": { "<slot key>": {…} } for the slots the model has.
@@ -144,14 +140,14 @@ void writeCoverage(const SceneMaterial& m, Json& j) {
 
 void readMaterial(JsonFields& r, const Json& j, const std::string& where, SceneMaterial& m) {
   if (!r.isObject(j, where)) return;
-  std::string model = "blinn-phong";
+  std::string model = toString(ShadingModel::BlinnPhong);
   r.text(j, where, "model", model);
   Material& mat = m.material;
-  if (model == "pbr" || model == "blinn-phong") {
-    mat.model = model == "pbr" ? ShadingModel::Pbr : ShadingModel::BlinnPhong;
+  if (const auto named = enumNamed<ShadingModel>(model)) {
+    mat.model = *named;
     checkKeys(r, j, where, mat.model);
   } else {
-    r.problem(where + ".model", fmt::format("\"{}\" must be \"blinn-phong\" or \"pbr\"", model));
+    r.problem(where + ".model", fmt::format("\"{}\" must be {}", model, quotedEnumNames<ShadingModel>()));
   }
   r.vec3(j, where, "baseColor", mat.baseColor);
   r.vec3(j, where, "specular", mat.specularColor);

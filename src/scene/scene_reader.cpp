@@ -75,27 +75,29 @@ constexpr const char* kNotADirectional = "directional lights have no position or
 bool readLightType(JsonFields& r, const Json& j, const std::string& where, Light& light) {
   const auto typeIt = j.find("type");
   if (typeIt == j.end()) {
-    r.problem(where, "has no type (\"directional\", \"point\" or \"spot\")");
+    r.problem(where, fmt::format("has no type ({})", quotedEnumNames<LightType>()));
     return false;
   }
   const auto type = r.readString(*typeIt, where + ".type");
   if (!type) return false;
-  if (*type == "directional") {
+  const std::optional<LightType> named = enumNamed<LightType>(*type);
+  if (!named) {
+    r.problem(where + ".type", fmt::format("\"{}\" must be {}", *type, quotedEnumNames<LightType>()));
+    return false;
+  }
+  if (*named == LightType::Directional) {
     light = Light::directional({0, -1, 0});
     // attenuation and range are read so that validation can say why they do not apply.
     r.onlyKeys(j, where, "a directional light", {"type", "direction", "color", "intensity", "attenuation", "range", "shadow"},
                {{"position", kNotADirectional}, {"outerAngle", kNotADirectional}, {"innerAngle", kNotADirectional}});
-  } else if (*type == "point") {
+  } else if (*named == LightType::Point) {
     light = Light::point({0, 0, 0});
     r.onlyKeys(j, where, "a point light", {"type", "position", "color", "intensity", "attenuation", "range", "shadow"},
                {{"direction", kNotAPointLight}, {"outerAngle", kNotAPointLight}, {"innerAngle", kNotAPointLight}});
-  } else if (*type == "spot") {
+  } else {
     light = Light::spot({0, 0, 0}, {0, -1, 0});
     r.onlyKeys(j, where, "a spot light", {"type", "position", "direction", "color", "intensity", "attenuation", "range",
                                           "outerAngle", "innerAngle", "shadow"});
-  } else {
-    r.problem(where + ".type", fmt::format("\"{}\" must be \"directional\", \"point\" or \"spot\"", *type));
-    return false;
   }
   const bool needsPosition = light.type != LightType::Directional;
   const bool needsDirection = light.type != LightType::Point;
@@ -286,13 +288,12 @@ namespace scene_json {
 void readRendering(JsonFields& r, const Json& object, const std::string& where, Scene& scene) {
   std::string falloff = toString(scene.lightFalloff), toneMap = toString(scene.toneMap);
   r.text(object, where, "lightFalloff", falloff);
-  if (falloff == "gltf") scene.lightFalloff = LightFalloff::Gltf;
-  else if (falloff == "constant-linear-quadratic" || falloff == "lecture") scene.lightFalloff = LightFalloff::ConstantLinearQuadratic;
-  else r.problem(JsonFields::join(where, "lightFalloff"), fmt::format("\"{}\" must be \"constant-linear-quadratic\" (or \"lecture\") or \"gltf\"", falloff));
+  if (const auto named = enumNamed<LightFalloff>(falloff)) scene.lightFalloff = *named;
+  else r.problem(JsonFields::join(where, "lightFalloff"), fmt::format("\"{}\" must be {} (\"lecture\" is read as the first)", falloff, quotedEnumNames<LightFalloff>()));
   r.scalar(object, where, "exposure", scene.exposure);
   r.text(object, where, "toneMap", toneMap);
-  if (const auto mapper = toneMapperFor(toneMap)) scene.toneMap = *mapper;
-  else r.problem(JsonFields::join(where, "toneMap"), fmt::format("\"{}\" must be \"none\", \"pbr-neutral\" or \"aces\"", toneMap));
+  if (const auto mapper = enumNamed<ToneMapper>(toneMap)) scene.toneMap = *mapper;
+  else r.problem(JsonFields::join(where, "toneMap"), fmt::format("\"{}\" must be {}", toneMap, quotedEnumNames<ToneMapper>()));
 }
 
 }  // namespace scene_json

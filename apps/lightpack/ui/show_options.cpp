@@ -1,18 +1,23 @@
 #include "ui/show_options.hpp"
 
+#include "ui/exit_codes.hpp"
+
 #include "lightpack/tone_mapping.hpp"
 
+#include <fmt/format.h>
+
 #include <cstdio>
+#include <optional>
 
 namespace lightpack::ui {
 
 void addShowOptions(CLI::App& command, ShowOptions& options) {
   command.add_option("--exposure", options.exposure, "EV: 8-bit output is scaled by 2^EV (default: the scene's, 0)");
   command.add_option("--tone-map", options.toneMap, "none, pbr-neutral or aces, for 8-bit output (default: the scene's, none)")
-      ->check(CLI::IsMember({"none", "pbr-neutral", "aces"}));
+      ->check(CLI::IsMember(enumNames<ToneMapper>()));
   command.add_option("--shading", options.shading,
                      "glTF materials as pbr (exactly, the default) or blinn-phong (mapped onto the lecture's model)")
-      ->check(CLI::IsMember({"pbr", "blinn-phong"}))
+      ->check(CLI::IsMember(enumNames<ShadingModel>()))
       ->capture_default_str();
   command.add_flag("--no-default-lights", options.noDefaultLights,
                    "Keep a scene with no lights dark instead of lighting it with the default rig");
@@ -20,7 +25,9 @@ void addShowOptions(CLI::App& command, ShowOptions& options) {
 
 LoadedScene loadToShow(const std::string& path, const ShowOptions& options) {
   SceneLoadOptions load;
-  load.gltfShading = options.shading == "blinn-phong" ? ShadingModel::BlinnPhong : ShadingModel::Pbr;
+  const std::optional<ShadingModel> shading = enumNamed<ShadingModel>(options.shading);
+  if (!shading) throw UsageError(fmt::format("--shading {} must be {}", options.shading, quotedEnumNames<ShadingModel>()));
+  load.gltfShading = *shading;
   LoadedScene loaded = loadSceneFile(path, load);
   for (const std::string& warning : loaded.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
   Scene& scene = loaded.scene;

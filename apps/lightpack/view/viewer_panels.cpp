@@ -13,12 +13,21 @@
 #include <imgui_stdlib.h>
 
 #include <cmath>
+#include <vector>
 
 namespace lightpack::explore {
 
 namespace {
 
-const char* kTypes[] = {"directional", "point", "spot"};
+// The combo's items in the enum's order (its table's), so that an item's index is its value.
+template <class Enum>
+std::vector<const char*> comboItems() {
+  std::vector<const char*> items;
+  for (const EnumName<Enum>& row : namesOf(Enum{})) {
+    if (!row.alias) items.push_back(row.name);
+  }
+  return items;
+}
 
 // The light's shadow: on or off, and its settings while on (docs/shadows.md#settings).
 bool editShadow(Light& light) {
@@ -41,7 +50,8 @@ bool editShadow(Light& light) {
 bool editLight(Light& light, LightFalloff falloff) {
   bool changed = false;
   int type = static_cast<int>(light.type);
-  if (ImGui::Combo("type", &type, kTypes, 3)) {
+  const std::vector<const char*> types = comboItems<LightType>();
+  if (ImGui::Combo("type", &type, types.data(), static_cast<int>(types.size()))) {
     light.type = static_cast<LightType>(type);
     if (light.type == LightType::Directional) light.attenuation = {}, light.range.reset();
     changed = true;
@@ -83,10 +93,10 @@ bool editLight(Light& light, LightFalloff falloff) {
 // Edits `m` with widgets by its model; true when a widget changed it.
 bool editMaterial(Material& m) {
   bool changed = false;
-  int model = m.model == ShadingModel::Pbr ? 1 : 0;
-  const char* models[] = {"blinn-phong", "pbr"};
-  if (ImGui::Combo("model", &model, models, 2)) {
-    m.model = model == 1 ? ShadingModel::Pbr : ShadingModel::BlinnPhong;
+  int model = static_cast<int>(m.model);
+  const std::vector<const char*> models = comboItems<ShadingModel>();
+  if (ImGui::Combo("model", &model, models.data(), static_cast<int>(models.size()))) {
+    m.model = static_cast<ShadingModel>(model);
     changed = true;
   }
   changed |= ImGui::ColorEdit3("base colour", &m.baseColor.x, ImGuiColorEditFlags_Float);
