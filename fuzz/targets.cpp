@@ -76,7 +76,7 @@ void gltf(const std::uint8_t* data, std::size_t size) {
   const bool binary = data[0] & 1;
   const std::vector<unsigned char> bytes(data + 1, data + size);
   try {
-    const GltfScene g = loadGltfFromMemory(bytes, binary, emptyDir(), binary ? "fuzz.glb" : "fuzz.gltf");
+    const LoadedScene g = loadGltfFromMemory(bytes, binary, emptyDir(), binary ? "fuzz.glb" : "fuzz.gltf");
     for (const auto& [name, mesh] : g.assets.meshes) {
       for (std::uint32_t i : mesh.indices) {
         if (i >= mesh.positions.size()) __builtin_trap();

@@ -24,6 +24,7 @@ add_library(lightpack_core STATIC
   lights/light_table.cpp
   lights/light_manager.cpp
   scene/scene.cpp
+  scene/orbit.cpp
   scene/scene_reader.cpp
   scene/scene_writer.cpp
   scene/scene_material_json.cpp

@@ -1,10 +1,10 @@
 #include "stage.hpp"
 
 #include "lightpack/error.hpp"
+#include "lightpack/orbit.hpp"
 #include "lightpack/gl/gl_api.hpp"
 
 #include <glm/geometric.hpp>
-#include <glm/gtc/quaternion.hpp>
 #include <glm/trigonometric.hpp>
 
 #include <algorithm>
@@ -35,18 +35,10 @@ void Stage::update(const Scene& edited) {
 }
 
 void Stage::orbit(float yawDegrees, float pitchDegrees, float zoom) {
-  Camera& camera = scene_.camera;
-  const glm::vec3 up = glm::normalize(camera.up);
-  glm::vec3 offset = camera.position - camera.target;
-  const float distance = glm::length(offset);
-  // Pitch: keep the direction at least 1° from straight up or down (the view would flip).
-  const float elevation = std::asin(std::clamp(glm::dot(offset / distance, up), -1.0f, 1.0f));
-  const float limit = glm::radians(89.0f);
-  const float pitch = std::clamp(elevation + glm::radians(pitchDegrees), -limit, limit) - elevation;
-  const glm::vec3 side = glm::normalize(glm::cross(up, offset));
-  offset = glm::angleAxis(pitch, -side) * offset;
-  offset = glm::angleAxis(glm::radians(yawDegrees), up) * offset;
-  camera.position = camera.target + offset * std::clamp(zoom, 0.05f, 20.0f);
+  Orbit orbit = Orbit::from(scene_.camera);
+  orbit.turn(glm::radians(yawDegrees), glm::radians(pitchDegrees));
+  orbit.zoom(std::clamp(zoom, 0.05f, 20.0f));
+  scene_.camera = orbit.apply(scene_.camera);
 }
 
 void Stage::draw(glm::ivec2 size) {

@@ -37,20 +37,17 @@ inline constexpr float kMaxGltfShininess = 4096;  ///< roughness 0 would make it
 /// True for a .gltf or .glb path (any case).
 bool isGltfPath(const std::filesystem::path& path);
 
-struct GltfScene {
-  Scene scene;          ///< objects name their meshes "#mesh<i>.<primitive>"
-  SceneAssets assets;   ///< those meshes, the texture array and the material layers
-  std::vector<std::string> warnings;  ///< what was skipped (non-triangle primitives, ...)
-};
+/// What loadGltf returned before it returned a LoadedScene (one release, then removed: CHANGELOG.md).
+using GltfScene [[deprecated("use LoadedScene")]] = LoadedScene;
 
 /// Loads a glTF file as a scene, its materials as `shading` ("pbr": exactly; Blinn-Phong: the
 /// lecture's model by the mapping above) and its lights with the glTF falloff. Throws SceneError
 /// listing the problems.
-GltfScene loadGltf(const std::filesystem::path& path, ShadingModel shading = ShadingModel::Pbr);
+LoadedScene loadGltf(const std::filesystem::path& path, ShadingModel shading = ShadingModel::Pbr);
 
 /// The same from bytes: a .glb container when `binary`, else .gltf JSON; relative URIs resolve
 /// (confined) against `baseDir`; `name` is used in messages.
-GltfScene loadGltfFromMemory(const std::vector<unsigned char>& bytes, bool binary, const std::filesystem::path& baseDir,
+LoadedScene loadGltfFromMemory(const std::vector<unsigned char>& bytes, bool binary, const std::filesystem::path& baseDir,
                              const std::string& name, ShadingModel shading = ShadingModel::Pbr);
 
 /// Loads a glTF file as one mesh: every triangle primitive of its default scene, in world space.

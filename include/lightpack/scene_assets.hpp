@@ -62,11 +62,12 @@ struct SceneLoadOptions {
   ShadingModel gltfShading = ShadingModel::Pbr;
 };
 
-/// A scene file of any kind lightpack reads, with its assets: scene JSON, or glTF (.gltf, .glb).
+/// A scene file of any kind lightpack reads, with its assets: scene JSON, or glTF (.gltf, .glb;
+/// what loadGltf returns too).
 struct LoadedScene {
-  Scene scene;
-  SceneAssets assets;
-  std::vector<std::string> warnings;
+  Scene scene;          ///< from glTF: objects name their meshes "#mesh<i>.<primitive>"
+  SceneAssets assets;   ///< the meshes, the texture array and the material layers
+  std::vector<std::string> warnings;  ///< what was skipped or read leniently, each naming its place
 };
 LoadedScene loadSceneFile(const std::filesystem::path& path, const SceneLoadOptions& options = {});
 

@@ -211,7 +211,7 @@ void appendTransformed(MeshData& into, const MeshData& part, const glm::mat4& wo
 
 }  // namespace
 
-GltfScene loadGltf(const fs::path& path, ShadingModel shading) {
+LoadedScene loadGltf(const fs::path& path, ShadingModel shading) {
   const std::string ext = lowercaseExtension(path);
   return loadGltfFromMemory(gltf::readFile(path, path.string()), ext == ".glb", path.parent_path(), path.string(),
                             shading);
@@ -248,7 +248,7 @@ struct ImportedTextures {
 // time; `fallback` when the material has no such texture or it names no image. `name` receives
 // the image's name ("#image3").
 int layerFor(const tinygltf::Model& m, int textureIndex, bool color, int fallback, const std::string& where,
-             ImportedTextures& t, GltfScene& out, Problems& p, std::string& name) {
+             ImportedTextures& t, LoadedScene& out, Problems& p, std::string& name) {
   if (textureIndex < 0) return fallback;
   const int source =
       textureIndex < static_cast<int>(m.textures.size()) ? m.textures[static_cast<std::size_t>(textureIndex)].source : -1;
@@ -319,7 +319,7 @@ TextureFilter filterFromGl(int filter, TextureFilter fallback) {
 
 // How a textureInfo is sampled: its texture's sampler, its texCoord and KHR_texture_transform
 // (whose texCoord wins). `info` is the textureInfo's JSON ({"index": …, "texCoord": …, …}).
-TextureMapping mappingFor(const tinygltf::Model& m, const gltf::Json& info, const std::string& where, GltfScene& out,
+TextureMapping mappingFor(const tinygltf::Model& m, const gltf::Json& info, const std::string& where, LoadedScene& out,
                           Problems& p) {
   TextureMapping mapping;
   const int texture = info.value("index", -1);
@@ -375,7 +375,7 @@ void coverageFromGltf(const tinygltf::Material& g, const gltf::Json& json, Mater
 // One material, exactly: every factor, and every texture as a layer of its array. A material
 // lightpack wrote as Blinn-Phong comes back from its extras.
 void importMaterial(const gltf::LoadedModel& loaded, std::size_t i, ShadingModel shading, ImportedTextures& t,
-                    GltfScene& out, Problems& p) {
+                    LoadedScene& out, Problems& p) {
   const tinygltf::Model& m = loaded.model;
   const tinygltf::Material& g = m.materials[i];
   const tinygltf::PbrMetallicRoughness& pbr = g.pbrMetallicRoughness;
@@ -433,7 +433,7 @@ struct Bounds {
 };
 
 // An object per triangle primitive of the node's mesh (primitives are loaded once, by key).
-void importMesh(const tinygltf::Model& m, const Visit& v, const std::string& name, GltfScene& out, Bounds& bounds,
+void importMesh(const tinygltf::Model& m, const Visit& v, const std::string& name, LoadedScene& out, Bounds& bounds,
                 Problems& p) {
   const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(v.node)];
   if (node.mesh >= static_cast<int>(m.meshes.size())) {
@@ -609,7 +609,7 @@ bool reads(const std::string& extension) {
 
 // What the file has that lightpack does not draw, each said once: extensions it does not read
 // (an error where the file requires one), animations, skins, morph targets, sparse accessors.
-void noteUnsupported(const tinygltf::Model& m, GltfScene& out, Problems& p) {
+void noteUnsupported(const tinygltf::Model& m, LoadedScene& out, Problems& p) {
   const std::string& file = p.file();
   for (const std::string& e : m.extensionsRequired) {
     if (!reads(e)) p.add("extensionsRequired", fmt::format("\"{}\" is required, and lightpack cannot read it", e));
@@ -637,12 +637,12 @@ void noteUnsupported(const tinygltf::Model& m, GltfScene& out, Problems& p) {
 }  // namespace
 
 namespace {
-GltfScene importModel(const std::vector<unsigned char>& bytes, bool binary, const fs::path& baseDir,
+LoadedScene importModel(const std::vector<unsigned char>& bytes, bool binary, const fs::path& baseDir,
                       const std::string& name, ShadingModel shading) {
   gltf::LoadedModel loaded = gltf::loadModel(bytes, binary, baseDir, name);
   const tinygltf::Model& m = loaded.model;
   Problems p(name);
-  GltfScene out;
+  LoadedScene out;
   out.warnings = loaded.warnings;
   out.scene.baseDir = baseDir;
   noteUnsupported(m, out, p);
@@ -674,7 +674,7 @@ GltfScene importModel(const std::vector<unsigned char>& bytes, bool binary, cons
 }
 }  // namespace
 
-GltfScene loadGltfFromMemory(const std::vector<unsigned char>& bytes, bool binary, const fs::path& baseDir,
+LoadedScene loadGltfFromMemory(const std::vector<unsigned char>& bytes, bool binary, const fs::path& baseDir,
                              const std::string& name, ShadingModel shading) {
   // A value of the wrong JSON type where no check above looks (an extension's field, read with
   // nlohmann's value()) is bad input like any other: a message naming the file, not a crash.
@@ -686,7 +686,7 @@ GltfScene loadGltfFromMemory(const std::vector<unsigned char>& bytes, bool binar
 }
 
 MeshData loadGltfMesh(const fs::path& path) {
-  const GltfScene loaded = loadGltf(path);
+  const LoadedScene loaded = loadGltf(path);
   MeshData merged;
   for (const SceneObject& object : loaded.scene.objects) {
     appendTransformed(merged, loaded.assets.meshes.at(object.mesh), object.worldMatrix());

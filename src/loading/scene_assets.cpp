@@ -67,7 +67,7 @@ std::vector<TextureData> layersOf(const TextureArrayData& array) {
 void importMeshFile(const Scene& scene, const std::string& mesh, std::size_t objectIndex, SceneAssets& assets,
                     LayerList& color, LayerList& data) {
   const auto file = resolveInside(scene.baseDir, mesh, fmt::format("objects[{}].mesh", objectIndex));
-  GltfScene gltf = loadGltf(file);
+  LoadedScene gltf = loadGltf(file);
   const int colorBase = static_cast<int>(color.textures.size()), dataBase = static_cast<int>(data.textures.size());
   for (TextureData& t : layersOf(gltf.assets.colorTextures)) color.textures.push_back(std::move(t));
   for (TextureData& t : layersOf(gltf.assets.dataTextures)) data.textures.push_back(std::move(t));
@@ -134,10 +134,7 @@ SceneAssets loadAssets(const Scene& scene, const std::string& sceneName) {
 }
 
 LoadedScene loadSceneFile(const std::filesystem::path& path, const SceneLoadOptions& options) {
-  if (isGltfPath(path)) {
-    GltfScene gltf = loadGltf(path, options.gltfShading);
-    return {std::move(gltf.scene), std::move(gltf.assets), std::move(gltf.warnings)};
-  }
+  if (isGltfPath(path)) return loadGltf(path, options.gltfShading);
   LoadedScene loaded;
   loaded.scene = loadScene(path, &loaded.warnings);
   loaded.assets = loadAssets(loaded.scene, path.string());

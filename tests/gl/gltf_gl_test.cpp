@@ -23,7 +23,7 @@ TEST_F(GLTest, GltfAndEquivalentJsonSceneRenderTheSame) {
   const LoadedScene original = loadSceneFile(json);
   const fs::path gltf = fs::temp_directory_path() / "lightpack-equivalent.glb";
   EXPECT_EQ(writeGltf(original.scene, original.assets, gltf), std::vector<std::string>{});
-  const GltfScene imported = loadGltf(gltf);
+  const LoadedScene imported = loadGltf(gltf);
   fs::remove(gltf);
   ASSERT_EQ(imported.scene.lights.size(), 3u);
 

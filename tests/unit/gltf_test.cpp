@@ -25,7 +25,7 @@ void expectNear(glm::vec3 a, glm::vec3 b, const std::string& what, float toleran
 class GoodFixture : public testing::TestWithParam<const char*> {};
 
 TEST_P(GoodFixture, LightsAreTheExpectedLightpackLights) {
-  const GltfScene g = loadGltf(kFixtures / "good" / GetParam());
+  const LoadedScene g = loadGltf(kFixtures / "good" / GetParam());
   const std::vector<Light>& l = g.scene.lights;
   ASSERT_EQ(l.size(), 4u);
   // Light 0, point, on node 2 under node 1 (T(0,1,0) S(2)) under node 0 (T(1,2,3) Ry(90°)):
@@ -60,7 +60,7 @@ TEST_P(GoodFixture, LightsAreTheExpectedLightpackLights) {
 }
 
 TEST_P(GoodFixture, MeshesMaterialsAndCamera) {
-  const GltfScene g = loadGltf(kFixtures / "good" / GetParam());
+  const LoadedScene g = loadGltf(kFixtures / "good" / GetParam());
   ASSERT_EQ(g.scene.objects.size(), 4u);
   // Object 0: the quad with unsigned-byte indices, placed by a matrix at z = -2.
   const SceneObject& quad = g.scene.objects[0];
@@ -86,7 +86,7 @@ TEST_P(GoodFixture, MeshesMaterialsAndCamera) {
   // The lecture's mapping, on request (--shading blinn-phong):
   //   baseColor = base x 0.75 = (0.6, 0.45, 0.3); specular = 0.04 x 0.75 + base x 0.25 = (0.23, 0.18, 0.13)
   //   shininess = 2 / 0.5^4 - 2 = 30
-  const GltfScene mapped = loadGltf(kFixtures / "good" / GetParam(), ShadingModel::BlinnPhong);
+  const LoadedScene mapped = loadGltf(kFixtures / "good" / GetParam(), ShadingModel::BlinnPhong);
   const Material& b = mapped.scene.materials.at(quad.material).material;
   EXPECT_EQ(b.model, ShadingModel::BlinnPhong);
   expectNear(b.baseColor, {0.6f, 0.45f, 0.3f}, "baseColor");
@@ -107,7 +107,7 @@ INSTANTIATE_TEST_SUITE_P(ExternalBufferDataUriAndGlb, GoodFixture,
                          });
 
 TEST(GltfImport, SpotWithoutItsSpotObjectGetsTheDefaultCone) {
-  const GltfScene g = loadGltf(kFixtures / "lenient/spot-without-spot-object.gltf");
+  const LoadedScene g = loadGltf(kFixtures / "lenient/spot-without-spot-object.gltf");
   ASSERT_EQ(g.scene.lights.size(), 4u);
   EXPECT_NEAR(g.scene.lights[1].outerAngle, 45, 1e-4);  // pi/4
   EXPECT_NEAR(g.scene.lights[1].effectiveInnerAngle(), 0, 1e-6);
@@ -148,7 +148,7 @@ TEST(GltfExport, RoundTripGivesTheSameLights) {
   const SceneAssets assets = loadAssets(scene, "roundtrip.json");
   const fs::path out = fs::temp_directory_path() / "lightpack-roundtrip.glb";
   const std::vector<std::string> warnings = writeGltf(scene, assets, out);
-  const GltfScene back = loadGltf(out);
+  const LoadedScene back = loadGltf(out);
   ASSERT_EQ(back.scene.lights.size(), scene.lights.size());
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& a = scene.lights[i];
@@ -185,7 +185,7 @@ TEST(GltfExport, PbrMaterialsRoundTripExactly) {
   const SceneAssets assets = loadAssets(scene, "equivalent.json");
   const fs::path out = fs::temp_directory_path() / "lightpack-pbr.glb";
   EXPECT_EQ(writeGltf(scene, assets, out), std::vector<std::string>{});
-  const GltfScene back = loadGltf(out);
+  const LoadedScene back = loadGltf(out);
   fs::remove(out);
   EXPECT_EQ(back.scene.lightFalloff, LightFalloff::Gltf);
   std::size_t i = 0;
@@ -206,7 +206,7 @@ TEST(GltfExport, WhatGltfCannotSayComesBackFromExtras) {
   const SceneAssets assets = loadAssets(scene, "spotlights.json");
   const fs::path out = fs::temp_directory_path() / "lightpack-extras.glb";
   writeGltf(scene, assets, out);
-  const GltfScene back = loadGltf(out);
+  const LoadedScene back = loadGltf(out);
   fs::remove(out);
   EXPECT_EQ(back.scene.lightFalloff, LightFalloff::ConstantLinearQuadratic);
   EXPECT_EQ(back.scene.ambient, scene.ambient);
@@ -299,7 +299,7 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 // A corpus file with one change made to its JSON, loaded from memory.
-GltfScene corpusWith(const std::function<void(nlohmann::json&)>& change) {
+LoadedScene corpusWith(const std::function<void(nlohmann::json&)>& change) {
   std::ifstream in(kFixtures / "corpus/vertex-colors.gltf");
   nlohmann::json doc = nlohmann::json::parse(in);
   change(doc);
@@ -307,15 +307,15 @@ GltfScene corpusWith(const std::function<void(nlohmann::json&)>& change) {
   return loadGltfFromMemory(std::vector<unsigned char>(text.begin(), text.end()), false, kFixtures / "corpus", "changed.gltf");
 }
 
-bool hasWarning(const GltfScene& scene, const std::string& text) {
+bool hasWarning(const LoadedScene& scene, const std::string& text) {
   return std::any_of(scene.warnings.begin(), scene.warnings.end(), [&](const std::string& w) { return w.find(text) != std::string::npos; });
 }
 
 TEST(GltfImport, WhatIsNotDrawnIsSaidOnceAndARequiredExtensionItCannotReadIsAnError) {
   EXPECT_TRUE(corpusWith([](nlohmann::json&) {}).warnings.empty());
-  const GltfScene used = corpusWith([](nlohmann::json& d) { d["extensionsUsed"].push_back("KHR_materials_sheen"); });
+  const LoadedScene used = corpusWith([](nlohmann::json& d) { d["extensionsUsed"].push_back("KHR_materials_sheen"); });
   EXPECT_TRUE(hasWarning(used, "changed.gltf: extension KHR_materials_sheen is not supported: lightpack draws the file as if it were absent"));
-  const GltfScene animated = corpusWith([](nlohmann::json& d) {
+  const LoadedScene animated = corpusWith([](nlohmann::json& d) {
     d["animations"] = nlohmann::json::array({{{"channels", nlohmann::json::array()}, {"samplers", nlohmann::json::array()}}});
   });
   EXPECT_TRUE(hasWarning(animated, "1 animation is not played: lightpack draws the scene as it stands"));

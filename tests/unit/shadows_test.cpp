@@ -223,7 +223,7 @@ TEST(ShadowSettingsIo, GltfKeepsShadowsAndReadsThemFromNodes) {
       "objects": [ { "mesh": "cube" } ] })", ".", "shadows.json");
   const std::filesystem::path out = std::filesystem::temp_directory_path() / "lightpack-shadows.glb";
   writeGltf(scene, builtinAssets(scene), out);
-  const GltfScene back = loadGltf(out);
+  const LoadedScene back = loadGltf(out);
   ASSERT_EQ(back.scene.lights.size(), 2u);
   EXPECT_EQ(back.scene.lights[0].shadow, scene.lights[0].shadow);
   EXPECT_FALSE(back.scene.lights[1].shadow);
@@ -235,7 +235,7 @@ TEST(ShadowSettingsIo, GltfKeepsShadowsAndReadsThemFromNodes) {
       "nodes": [ { "extensions": { "KHR_lights_punctual": { "light": 0 } }, "extras": { "shadow": true } },
                  { "extensions": { "KHR_lights_punctual": { "light": 1 } },
                    "extras": { "lightpack": { "shadow": { "resolution": 512 } } } } ] })";
-  const GltfScene nodes = loadGltfFromMemory(std::vector<unsigned char>(gltf.begin(), gltf.end()), false, ".", "nodes.gltf");
+  const LoadedScene nodes = loadGltfFromMemory(std::vector<unsigned char>(gltf.begin(), gltf.end()), false, ".", "nodes.gltf");
   ASSERT_EQ(nodes.scene.lights.size(), 2u);
   EXPECT_EQ(nodes.scene.lights[0].shadow, ShadowSettings{});
   EXPECT_EQ(nodes.scene.lights[1].shadow, ShadowSettings{.resolution = 512});

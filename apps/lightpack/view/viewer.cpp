@@ -24,24 +24,6 @@
 
 namespace lightpack::explore {
 
-Orbit Orbit::from(const Camera& c) {
-  Orbit o;
-  o.target = c.target;
-  const glm::vec3 offset = c.position - c.target;
-  o.distance = glm::length(offset);
-  o.pitch = std::asin(std::clamp(offset.y / o.distance, -1.0f, 1.0f));
-  o.yaw = std::atan2(offset.x, offset.z);
-  return o;
-}
-
-Camera Orbit::apply(Camera c) const {
-  c.target = target;
-  c.position = target + distance * glm::vec3(std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw));
-  c.up = {0, 1, 0};
-  if (c.type == Camera::Type::Orthographic) c.height = std::max(0.01f, c.height);
-  return c;
-}
-
 void Viewer::ensureRenderer(std::unique_ptr<gl::Renderer>& renderer) {
   const gl::RendererKind wanted = gl::rendererKindFor(options.renderer, scene.lights.size());
   if (!renderer || wanted != kind) {
@@ -81,19 +63,12 @@ namespace {
 void handleMouse(Viewer& v) {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantCaptureMouse) return;
-  if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
-    v.orbit.yaw -= io.MouseDelta.x * 0.01f;
-    v.orbit.pitch = std::clamp(v.orbit.pitch + io.MouseDelta.y * 0.01f, -1.5f, 1.5f);
-  }
+  // 0.01 radian a pixel; a pan moves the target 1/500 of the distance a pixel.
+  if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) v.orbit.turn(-io.MouseDelta.x * 0.01f, io.MouseDelta.y * 0.01f);
   if (ImGui::IsMouseDragging(ImGuiMouseButton_Right) || ImGui::IsMouseDragging(ImGuiMouseButton_Middle)) {
-    const Camera c = v.orbit.apply(v.scene.camera);
-    const glm::vec3 forward = glm::normalize(c.target - c.position);
-    const glm::vec3 right = glm::normalize(glm::cross(forward, glm::vec3(0, 1, 0)));
-    const glm::vec3 up = glm::cross(right, forward);
-    const float scale = v.orbit.distance * 0.002f;
-    v.orbit.target += (-io.MouseDelta.x * right + io.MouseDelta.y * up) * scale;
+    v.orbit.pan(glm::vec2(-io.MouseDelta.x, io.MouseDelta.y) * 0.002f);
   }
-  v.orbit.distance = std::clamp(v.orbit.distance * std::pow(0.9f, io.MouseWheel), 0.05f, 1e4f);
+  v.orbit.zoom(std::pow(0.9f, io.MouseWheel));
 }
 
 // Quitting with unsaved changes asks first (a scripted run reports them instead). True once the
@@ -134,7 +109,7 @@ void drawView(Viewer& v, std::unique_ptr<gl::Renderer>& renderer, ui::SceneView&
               glm::ivec2 window) {
   std::vector<Light> shown = v.scene.lights;
   if (v.solo && v.selected >= 0) shown = {v.scene.lights[static_cast<std::size_t>(v.selected)]};
-  const bool rig = v.scene.lights.empty() && v.scene.ambient == glm::vec3(0) && !v.rigLights.empty();
+  const bool rig = isUnlit(v.scene) && !v.rigLights.empty();
   v.ensureRenderer(renderer);
   if (v.materialsChanged) renderer->setMaterials(v.scene.materials), v.materialsChanged = false;
   renderer->setLights(rig ? v.rigLights : shown);

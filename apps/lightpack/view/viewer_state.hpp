@@ -5,20 +5,13 @@
 #include "explore/explorers.hpp"
 
 #include "lightpack/gl/renderer.hpp"
+#include "lightpack/orbit.hpp"
 #include "lightpack/scene_assets.hpp"
 
 #include <memory>
 #include <string>
 
 namespace lightpack::explore {
-
-// Orbit camera: yaw and pitch around a target at a distance; the scene camera's lens.
-struct Orbit {
-  glm::vec3 target{0};
-  float distance = 10, yaw = 0, pitch = 0.4f;
-  static Orbit from(const Camera& c);
-  Camera apply(Camera c) const;
-};
 
 struct Viewer {
   ViewerOptions options;
