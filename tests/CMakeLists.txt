@@ -28,6 +28,8 @@ add_executable(lightpack_unit_tests
   unit/light_table_test.cpp
   unit/enum_names_test.cpp
   unit/orbit_test.cpp
+  unit/bad_scene_test.cpp
+  unit/scene_edit_test.cpp
   unit/scene_io_test.cpp
   unit/assets_test.cpp
   unit/clustering_test.cpp
