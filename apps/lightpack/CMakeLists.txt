@@ -6,6 +6,9 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 # The windowed tools' shared layer: a GLFW window with Dear ImGui, scripting options, 3D view.
 add_library(lightpack_ui STATIC
   ui/tool_window.cpp
+  ui/script_options.cpp
+  ui/scene_view.cpp
+  ui/panels.cpp
   ui/plot.cpp
   ui/settings.cpp
   explore/attenuation_model.cpp

@@ -1,6 +1,8 @@
-// The lecture's two interactive tools and the scene viewer.
+// The lecture's two interactive tools: the attenuation and spotlight explorers.
 #pragma once
 
+#include "ui/panels.hpp"
+#include "ui/scene_view.hpp"
 #include "ui/show_options.hpp"
 #include "ui/tool_window.hpp"
 
@@ -35,16 +37,4 @@ void showIfValid(const Light& candidate, Light& shown);
 
 int runAttenuationExplorer(const ui::ScriptOptions& script);
 int runSpotlightExplorer(const ui::ScriptOptions& script);
-/// What `lightpack view` was asked to do.
-struct ViewerOptions {
-  std::string scene;             ///< the scene or glTF file
-  std::string renderer = "auto"; ///< a renderer name or "auto"
-  std::string saveAs;            ///< --save-as: save the edited scene here when the window closes
-  bool save = false;             ///< --save: save back to `scene` when the window closes
-  int select = -1;               ///< --select N: light N starts selected (its editor open)
-  ui::ShowOptions show;
-  bool shadowMaps = false;       ///< --shadow-maps: start with the shadow maps' debug view
-};
-int runViewer(const ViewerOptions& options, const ui::ScriptOptions& script);
-
 }  // namespace lightpack::explore

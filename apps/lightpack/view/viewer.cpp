@@ -22,7 +22,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace lightpack::explore {
+namespace lightpack::view {
 
 void Viewer::ensureRenderer(std::unique_ptr<gl::Renderer>& renderer) {
   const gl::RendererKind wanted = gl::rendererKindFor(options.renderer, scene.lights.size());
@@ -210,4 +210,4 @@ int runViewer(const ViewerOptions& options, const ui::ScriptOptions& script) {
   return ui::kSuccess;
 }
 
-}  // namespace lightpack::explore
+}  // namespace lightpack::view

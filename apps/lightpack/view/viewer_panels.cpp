@@ -15,7 +15,7 @@
 #include <cmath>
 #include <vector>
 
-namespace lightpack::explore {
+namespace lightpack::view {
 
 namespace {
 
@@ -250,4 +250,4 @@ void viewerPanel(Viewer& v) {
   savePanel(v);
 }
 
-}  // namespace lightpack::explore
+}  // namespace lightpack::view

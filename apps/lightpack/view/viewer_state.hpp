@@ -2,7 +2,12 @@
 // selection, and what saving writes. Shared by the viewer's loop and its panels.
 #pragma once
 
-#include "explore/explorers.hpp"
+#include "view/viewer.hpp"
+
+#include "ui/panels.hpp"
+#include "ui/scene_view.hpp"
+#include "ui/settings.hpp"
+#include "ui/tool_window.hpp"
 
 #include "lightpack/gl/renderer.hpp"
 #include "lightpack/orbit.hpp"
@@ -11,7 +16,7 @@
 #include <memory>
 #include <string>
 
-namespace lightpack::explore {
+namespace lightpack::view {
 
 struct Viewer {
   ViewerOptions options;
@@ -52,4 +57,4 @@ void viewerPanel(Viewer& v);
 /// Positions, directions and cones of the lights over the 3D view.
 void drawGizmos(const Viewer& v, const Camera& camera, glm::ivec4 rect, glm::ivec2 window);
 
-}  // namespace lightpack::explore
+}  // namespace lightpack::view
