@@ -1,6 +1,8 @@
 find_package(GTest REQUIRED)
 find_package(nlohmann_json REQUIRED)
 include(GoogleTest)
+# tests/support: the helpers every test folder shares (test_support.hpp).
+include_directories(${CMAKE_CURRENT_SOURCE_DIR}/support)
 
 # A test that needs a tool beyond the build (gltfpack, glslangValidator, xvfb-run, Node.js and
 # npm, universal-ctags) is registered only where the tool is found; configuring says what is

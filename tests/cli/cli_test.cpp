@@ -1,5 +1,6 @@
 // The `lightpack` command line, run as a user runs it: exit codes, messages, no partial files,
 // golden images, determinism, and a check of the rendered floats that trusts no golden.
+#include "test_support.hpp"
 #include "run_lightpack.hpp"
 
 #include "lightpack/image_io.hpp"
@@ -30,12 +31,7 @@ namespace fs = std::filesystem;
 // ---------------------------------------------------------------------------------------------
 // Bad input: exit 1 within 5 s, a message naming the problem and the place, no output file.
 
-struct BadScene {
-  const char* file;
-  const char* message;
-};
-
-void PrintTo(const BadScene& b, std::ostream* out) { *out << b.file; }
+using BadScene = test_support::FileAndMessage;
 
 class BadSceneTest : public testing::TestWithParam<BadScene> {};
 
@@ -82,11 +78,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"missing_mesh_file.json", "objects[0].mesh: assets/nothere.obj: no such mesh file"},
         BadScene{"corrupt_png.json", "materials.m.texture: assets/corrupt.png: corrupt PNG"},
         BadScene{"truncated_obj.json", "assets/truncated.obj: face 3 refers to vertex 5 but the file has 4"}),
-    [](const testing::TestParamInfo<BadScene>& p) {
-      std::string name = fs::path(p.param.file).stem().string();
-      for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-      return name;
-    });
+    [](const testing::TestParamInfo<BadScene>& p) { return test_support::testNameOfFile(p.param.file); });
 
 TEST(Cli, ValidatePrintsEveryProblem) {
   const RunResult run = lightpack({"validate", "three_problems.json"}, kSource / "tests/bad_scenes");

@@ -2,6 +2,7 @@
 // throws lightpack::Error with a message that says what to do; destroying one after its context
 // logs once per kind and leaves the process running. Each test runs in its own process (ctest
 // runs gtest cases one by one), so creating and destroying contexts here touches no other test.
+#include "test_support.hpp"
 #include "lightpack/error.hpp"
 #include "lightpack/gl/context.hpp"
 #include "lightpack/gl/objects.hpp"
@@ -19,6 +20,8 @@
 namespace lightpack {
 namespace {
 
+using test_support::errorOf;
+
 gl::ProgramSources presentSources() {
   gl::ProgramSources sources;
   sources.vertex = "present.vert";
@@ -26,21 +29,11 @@ gl::ProgramSources presentSources() {
   return sources;
 }
 
-template <class Make>
-std::string errorFrom(Make make) {
-  try {
-    make();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
-
 // "No OpenGL" is a lightpack::Error too (an embedder catching those sees it), of its own kind.
 TEST(GlLifetime, NoUsableContextIsALightpackErrorOfItsOwnKind) {
   ::setenv("MESA_GL_VERSION_OVERRIDE", "3.1", 1);  // this process only (ctest runs each case alone)
   bool ofItsKind = false;
-  const std::string message = errorFrom([&] {
+  const std::string message = errorOf([&] {
     try {
       auto context = gl::createHeadlessContext();
     } catch (const gl::ContextError&) {
@@ -53,12 +46,12 @@ TEST(GlLifetime, NoUsableContextIsALightpackErrorOfItsOwnKind) {
 }
 
 TEST(GlLifetime, ObjectsAndProgramsMadeBeforeAnyContextThrowSayingWhatToDo) {
-  const std::string buffer = errorFrom([] { gl::Buffer b; });
+  const std::string buffer = errorOf([] { gl::Buffer b; });
   EXPECT_NE(buffer.find("making a buffer needs a current OpenGL context"), std::string::npos) << buffer;
   EXPECT_NE(buffer.find("createHeadlessContext()"), std::string::npos) << buffer;
-  const std::string framebuffer = errorFrom([] { gl::Framebuffer f({8, 8}); });
+  const std::string framebuffer = errorOf([] { gl::Framebuffer f({8, 8}); });
   EXPECT_NE(framebuffer.find("making a framebuffer needs a current OpenGL context"), std::string::npos) << framebuffer;
-  const std::string program = errorFrom([] { gl::Program p(presentSources()); });
+  const std::string program = errorOf([] { gl::Program p(presentSources()); });
   EXPECT_NE(program.find("making a Program needs a current OpenGL context"), std::string::npos) << program;
   EXPECT_EQ(gl::testing::liveObjectCount(), 0);
 }

@@ -1,4 +1,5 @@
 // Program on llvmpipe: reflection, checked setters, deferred uploads, errors at file and line.
+#include "test_support.hpp"
 #include "gl_test.hpp"
 
 #include "lightpack/gl/testing.hpp"
@@ -16,17 +17,10 @@
 namespace lightpack::testing {
 namespace {
 
+using test_support::errorOf;
+
 using gl::Program;
 using gl::ProgramSources;
-
-std::string errorOf(auto&& call) {
-  try {
-    call();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
 
 class ProgramGLTest : public GLTest {
  protected:

@@ -1,12 +1,13 @@
 // Every rule of the scene reader (and of the assets it loads) on a file that breaks it: the
 // problem is reported at its JSON path, without OpenGL or the built executable. The files are
 // tests/bad_scenes/; tests/cli keeps a few of them end to end (exit code, nothing written).
+#include "test_support.hpp"
+
 #include "lightpack/scene_assets.hpp"
 #include "lightpack/scene_io.hpp"
 
 #include <gtest/gtest.h>
 
-#include <cctype>
 #include <filesystem>
 #include <string>
 
@@ -15,12 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct BadScene {
-  const char* file;
-  const char* message;
-};
-
-void PrintTo(const BadScene& b, std::ostream* out) { *out << b.file; }
+using BadScene = test_support::FileAndMessage;
 
 class BadSceneTest : public testing::TestWithParam<BadScene> {};
 
@@ -93,11 +89,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"text_named_png.json", "assets/not_an_image.png: not a PNG or JPEG file"},
         BadScene{"absurd_png_size.json", "assets/huge.png: 100000x100000 is larger than 8192 on a side"},
         BadScene{"truncated_obj.json", "assets/truncated.obj: face 3 refers to vertex 5 but the file has 4"}),
-    [](const testing::TestParamInfo<BadScene>& p) {
-      std::string name = fs::path(p.param.file).stem().string();
-      for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-      return name;
-    });
+    [](const testing::TestParamInfo<BadScene>& p) { return test_support::testNameOfFile(p.param.file); });
 
 }  // namespace
 }  // namespace lightpack

@@ -1,4 +1,5 @@
 // glTF import against hand-computed expectations, export round trips, and hostile files.
+#include "test_support.hpp"
 #include "lightpack/gltf.hpp"
 #include "lightpack/scene_io.hpp"
 
@@ -243,11 +244,7 @@ TEST(GltfExport, WarnsAboutWhatGltfCannotExpress) {
   fs::remove(out);
 }
 
-struct Hostile {
-  const char* file;
-  const char* message;
-};
-void PrintTo(const Hostile& h, std::ostream* out) { *out << h.file; }
+using Hostile = test_support::FileAndMessage;
 
 class HostileFile : public testing::TestWithParam<Hostile> {};
 
@@ -292,11 +289,7 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"not-json.gltf", "is not valid JSON"},
         Hostile{"glb-bad-magic.glb", "is not a GLB file (no glTF magic)"},
         Hostile{"glb-truncated.glb", "GLB's JSON chunk runs past the end of the file"}),
-    [](const testing::TestParamInfo<Hostile>& p) {
-      std::string n = fs::path(p.param.file).stem().string();
-      for (char& c : n) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
-      return n;
-    });
+    [](const testing::TestParamInfo<Hostile>& p) { return test_support::testNameOfFile(p.param.file); });
 
 // A corpus file with one change made to its JSON, loaded from memory.
 LoadedScene corpusWith(const std::function<void(nlohmann::json&)>& change) {

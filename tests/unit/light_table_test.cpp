@@ -1,4 +1,5 @@
 // SlotPool and LightTable: generational handles, versions instead of dirty ranges, exclusions.
+#include "test_support.hpp"
 #include "lightpack/error.hpp"
 #include "lightpack/light_table.hpp"
 #include "lightpack/slot_pool.hpp"
@@ -11,14 +12,7 @@
 namespace lightpack {
 namespace {
 
-std::string errorOf(auto&& call) {
-  try {
-    call();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using test_support::errorOf;
 
 TEST(SlotPool, TakesTheLowestFreeSlotAndAFreedHandleGoesStale) {
   SlotPool pool;
