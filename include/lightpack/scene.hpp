@@ -38,6 +38,12 @@ struct Camera {
   friend bool operator==(const Camera&, const Camera&) = default;
 };
 
+inline constexpr EnumName<Camera::Type> kCameraTypeNames[] = {{Camera::Type::Perspective, "perspective"},
+                                                                {Camera::Type::Orthographic, "orthographic"}};
+constexpr std::span<const EnumName<Camera::Type>> namesOf(Camera::Type) { return kCameraTypeNames; }
+/// "perspective" or "orthographic", as scene files write it.
+inline const char* toString(Camera::Type type) { return nameOf(type); }
+
 /// Every rule a camera breaks (docs/scene-format.md): fovY, height, near/far, position == target, up.
 std::vector<Problem> validate(const Camera& camera);
 

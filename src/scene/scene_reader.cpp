@@ -45,18 +45,19 @@ void warnAboutLikelyMistakes(JsonFields& r, const std::string& where, const Ligh
 void readCamera(JsonFields& r, const Json& j, Camera& camera) {
   const std::string where = "camera";
   if (!r.isObject(j, where)) return;
-  std::string type = "perspective";
+  std::string type = toString(Camera::Type::Perspective);
   r.text(j, where, "type", type);
-  if (type == "perspective") {
+  const std::optional<Camera::Type> named = enumNamed<Camera::Type>(type);
+  if (named == Camera::Type::Perspective) {
     camera.type = Camera::Type::Perspective;
     r.onlyKeys(j, where, "a perspective camera", {"type", "position", "target", "up", "fovY", "near", "far"},
                {{"height", "perspective cameras take fovY; orthographic ones take height"}});
-  } else if (type == "orthographic") {
+  } else if (named == Camera::Type::Orthographic) {
     camera.type = Camera::Type::Orthographic;
     r.onlyKeys(j, where, "an orthographic camera", {"type", "position", "target", "up", "height", "near", "far"},
                {{"fovY", "orthographic cameras take height; perspective ones take fovY"}});
   } else {
-    r.problem("camera.type", fmt::format("\"{}\" must be \"perspective\" or \"orthographic\"", type));
+    r.problem("camera.type", fmt::format("\"{}\" must be {}", type, quotedEnumNames<Camera::Type>()));
   }
   r.vec3(j, where, "position", camera.position);
   r.vec3(j, where, "target", camera.target);

@@ -72,7 +72,7 @@ namespace {
 
 Json cameraJson(const Camera& c) {
   Json camera;
-  camera["type"] = c.type == Camera::Type::Perspective ? "perspective" : "orthographic";
+  camera["type"] = toString(c.type);
   camera["position"] = array(c.position);
   camera["target"] = array(c.target);
   camera["up"] = array(c.up);

@@ -41,6 +41,7 @@ TEST(EnumNames, EveryTableNamesEachValueOnceInOrder) {
   checkTable<TextureWrap>(3);
   checkTable<TextureFilter>(6);
   checkTable<ToneMapper>(3);
+  checkTable<Camera::Type>(2);
 }
 
 TEST(EnumNames, TheNamesScenesAndMessagesUse) {

@@ -32,7 +32,7 @@ void printView(glm::ivec4 rect, glm::ivec2 window, const Camera& camera) {
   std::printf("{\"view\": [%d, %d, %d, %d], \"window\": [%d, %d], \"camera\": {\"type\": \"%s\", \"position\": %s, "
               "\"target\": %s, \"up\": %s, \"fovY\": %g, \"height\": %g, \"near\": %g, \"far\": %g}}\n",
               rect.x, rect.y, rect.z, rect.w, window.x, window.y,
-              camera.type == Camera::Type::Perspective ? "perspective" : "orthographic", v3(camera.position).c_str(),
+              toString(camera.type), v3(camera.position).c_str(),
               v3(camera.target).c_str(), v3(camera.up).c_str(), static_cast<double>(camera.fovY),
               static_cast<double>(camera.height), static_cast<double>(camera.near), static_cast<double>(camera.far));
   std::fflush(stdout);
