@@ -63,6 +63,12 @@ if(Python3_FOUND AND CTAGS)
                    ${CMAKE_CURRENT_BINARY_DIR}/check_structure_selftest)
 endif()
 
+# The API reference (docs/api/Doxyfile): Doxygen over the public headers, every warning an error.
+lightpack_find_test_tool(DOXYGEN doxygen "the API reference's build (scripts/build-api-docs)")
+if(DOXYGEN)
+  add_test(NAME ApiReferenceBuildsWithoutWarnings COMMAND ${PROJECT_SOURCE_DIR}/scripts/build-api-docs)
+endif()
+
 if(NOT LIGHTPACK_BUILD_GL)
   return()
 endif()
