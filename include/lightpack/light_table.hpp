@@ -45,6 +45,13 @@ class LightTable {
  public:
   /// `slots` free slots to begin with (a LightManager's capacity); more are made as lights come.
   explicit LightTable(LightFalloff falloff = LightFalloff::ConstantLinearQuadratic, int slots = 0);
+  /// A copy (or a table moved or assigned into) is another table to the readers: it gets an id of
+  /// its own, so that a reader never takes its versions for the ones it saw of the original.
+  LightTable(const LightTable& other);
+  LightTable(LightTable&& other) noexcept;
+  LightTable& operator=(const LightTable& other);
+  LightTable& operator=(LightTable&& other) noexcept;
+  ~LightTable() = default;
 
   LightFalloff falloff() const { return falloff_; }
   /// Tells tables apart (a reader fed by two tables must not mix their versions); never 0.
@@ -78,7 +85,7 @@ class LightTable {
   PackedLight packed(int slot) const;
   /// True when `slot` holds a light (or a record).
   bool isTaken(int slot) const { return pool_.taken(static_cast<std::uint32_t>(slot)); }
-  bool isRecord(int slot) const { return record_[static_cast<std::size_t>(slot)] != 0; }
+  bool isRecord(int slot) const { return slot >= 0 && slot < slots() && record_[static_cast<std::size_t>(slot)] != 0; }
 
   // --- Excluded slots (drawn by another loop) ----------------------------------------------------
   void exclude(int slot, bool excluded);
@@ -97,10 +104,12 @@ class LightTable {
   std::uint64_t versionOf(int slot) const { return slotVersions_[static_cast<std::size_t>(slot)]; }
 
   // --- Record slots (the lecture's LightManager slot API) ------------------------------------------
-  /// Takes the free `slot` as a record: its fields are kDarkLight's until written.
+  /// Takes the free `slot` as a record: its fields are kDarkLight's until written. Throws
+  /// lightpack::Error when the slot is taken.
   void claimRecord(int slot);
+  /// Writes one field of a record slot (lightpack::Error for a slot that is not one).
   void writeRecord(int slot, LightArray which, glm::vec4 value);
-  /// Frees a record slot.
+  /// Frees a record slot (lightpack::Error for a slot that is not one).
   void freeRecord(int slot);
 
  private:
@@ -111,6 +120,7 @@ class LightTable {
   void writePacked(int slot, const PackedLight& packed);
   void writeField(int slot, LightArray which, glm::vec4 value);
   void release(int slot);
+  void requireRecord(int slot, const char* call) const;
 
   LightFalloff falloff_;
   std::uint64_t id_;

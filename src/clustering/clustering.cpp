@@ -462,6 +462,9 @@ void ClusterAssigner::assign(std::span<const Light> lights, const FrameView& vie
                              LightFalloff falloff, std::span<const glm::vec2> tileDepthBounds, ClusterFrame& out,
                              std::span<const std::uint8_t> leftOut) {
   for (std::size_t i = 0; i < lights.size(); ++i) requireValid(lights[i], static_cast<int>(i), falloff);
+  if (!leftOut.empty() && leftOut.size() != lights.size()) {
+    throw Error(fmt::format("cluster assignment: {} left-out flags for {} lights", leftOut.size(), lights.size()));
+  }
   const float near = view.nearPlane(), far = view.farPlane();
   const bool bounded = !tileDepthBounds.empty();
   const ClusterGrid grid = makeGrid(config_, near, far, viewport, bounded);

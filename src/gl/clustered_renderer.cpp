@@ -60,7 +60,8 @@ class ClusteredRenderer final : public RendererBase {
     const auto measured = Clock::now();
     texels_.prepareFrame(lights(), view, viewport, bounds);
     const ClusterFrame& frame = texels_.frame();
-    listedLastFrame_ = texels_.fellBack() ? 0 : lights().size() - frame.globalCount;
+    const auto excluded = std::count(lights().exclusions().begin(), lights().exclusions().end(), std::uint8_t{1});
+    listedLastFrame_ = texels_.fellBack() ? 0 : lights().size() - frame.globalCount - static_cast<int>(excluded);
     stats_.depthPassMs = std::chrono::duration<double, std::milli>(measured - start).count();
     stats_.assignMs = std::chrono::duration<double, std::milli>(Clock::now() - measured).count();
     stats_.indexCount = frame.indices.size();

@@ -150,9 +150,9 @@ Program::Program(const ProgramSources& sources)
     const int needed = fragmentVectors_;
     release();
     throw Error(fmt::format("program {} + {}: fragment uniforms need {} vec4 but this GL allows {} "
-                            "(GL_MAX_FRAGMENT_UNIFORM_VECTORS); lower MAX_LIGHTS or use the clustered "
-                            "path (gl::ClusteredLights, or lightpack's clustered renderer), which keeps "
-                            "lights in a buffer texture",
+                            "(GL_MAX_FRAGMENT_UNIFORM_VECTORS); lower MAX_LIGHTS or keep the lights in "
+                            "texel tables (gl::TexelTableLights or gl::ClusteredLights, or lightpack's "
+                            "clustered renderer)",
                             sources.vertex, sources.fragment, needed, budget));
   }
 }

@@ -55,7 +55,7 @@ UniformArrayLights::Fed& UniformArrayLights::fedFor(const Program& program) {
   const auto it = std::find_if(fed_.begin(), fed_.end(), [&](const Fed& f) { return f.program == program.serial(); });
   if (it != fed_.end()) return *it;
   if (fed_.size() == kRemembered) fed_.erase(fed_.begin());
-  return fed_.emplace_back(Fed{program.serial(), 0, 0});
+  return fed_.emplace_back(Fed{program.serial(), 0, 0, 0});
 }
 
 void UniformArrayLights::setUniforms(const LightTable& table, Program& program) {
@@ -65,12 +65,16 @@ void UniformArrayLights::setUniforms(const LightTable& table, Program& program) 
                             "(gl::ClusteredLights, the clustered renderer) take thousands", count, capacity_));
   }
   Fed& fed = fedFor(program);
-  const std::uint64_t since = fed.table == table.id() ? fed.version : 0;
+  const bool sameTable = fed.table == table.id();
+  const std::uint64_t since = sameTable ? fed.version : 0;
+  // Slots at or past the count last given were not sent when they changed (the shader did not
+  // read them), so they go up whole: a field equal to the dark light's never gets a new version.
+  const int sentBefore = sameTable ? fed.count : 0;
   for (const LightArrayField& f : kLightArrayFields) {
     // The changed elements of this array, as one range (Program uploads it as one call).
     int first = count, end = 0;
     for (int slot = 0; slot < count; ++slot) {
-      if (since == 0 || table.versionOf(slot, f.which) > since) {
+      if (since == 0 || slot >= sentBefore || table.versionOf(slot, f.which) > since) {
         first = std::min(first, slot);
         end = slot + 1;
       }
@@ -81,7 +85,7 @@ void UniformArrayLights::setUniforms(const LightTable& table, Program& program) 
     }
   }
   program.setUniform(uniform_names::kCount, count);  // Program's cache drops an unchanged value
-  fed = Fed{program.serial(), table.id(), table.version()};
+  fed = Fed{program.serial(), table.id(), table.version(), count};
 }
 
 }  // namespace lightpack::gl

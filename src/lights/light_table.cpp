@@ -29,6 +29,41 @@ void throwStaleHandle(const char* owner, const char* call, LightHandle handle, c
 
 LightTable::LightTable(LightFalloff falloff, int slots) : falloff_(falloff), id_(nextTableId()) { makeSlots(slots); }
 
+// Every member but the id, which stays the table's own (the readers' key).
+LightTable::LightTable(const LightTable& other) : LightTable(other.falloff_) { *this = other; }
+
+LightTable::LightTable(LightTable&& other) noexcept : LightTable(other.falloff_) { *this = std::move(other); }
+
+LightTable& LightTable::operator=(const LightTable& other) {
+  if (this == &other) return *this;
+  falloff_ = other.falloff_;
+  pool_ = other.pool_;
+  lights_ = other.lights_;
+  record_ = other.record_;
+  excluded_ = other.excluded_;
+  packed_ = other.packed_;
+  fieldVersions_ = other.fieldVersions_;
+  slotVersions_ = other.slotVersions_;
+  version_ = other.version_;
+  id_ = nextTableId();
+  return *this;
+}
+
+LightTable& LightTable::operator=(LightTable&& other) noexcept {
+  if (this == &other) return *this;
+  falloff_ = other.falloff_;
+  pool_ = std::move(other.pool_);
+  lights_ = std::move(other.lights_);
+  record_ = std::move(other.record_);
+  excluded_ = std::move(other.excluded_);
+  packed_ = std::move(other.packed_);
+  fieldVersions_ = std::move(other.fieldVersions_);
+  slotVersions_ = std::move(other.slotVersions_);
+  version_ = other.version_;
+  id_ = nextTableId();
+  return *this;
+}
+
 void LightTable::makeSlots(int slots) {
   const auto n = static_cast<std::size_t>(slots);
   if (n <= lights_.size()) return;
@@ -136,13 +171,26 @@ void LightTable::includeAll() {
 }
 
 void LightTable::claimRecord(int slot) {
+  if (slot < 0 || isTaken(slot)) throw Error(fmt::format("LightTable::claimRecord: slot {} is not free", slot));
   makeSlots(slot + 1);
   pool_.takeAt(static_cast<std::uint32_t>(slot));
   record_[static_cast<std::size_t>(slot)] = 1;
 }
 
-void LightTable::writeRecord(int slot, LightArray which, glm::vec4 value) { writeField(slot, which, value); }
+void LightTable::requireRecord(int slot, const char* call) const {
+  if (slot < 0 || slot >= slots() || !isRecord(slot)) {
+    throw Error(fmt::format("LightTable::{}: slot {} is not a record slot (claimRecord)", call, slot));
+  }
+}
 
-void LightTable::freeRecord(int slot) { release(slot); }
+void LightTable::writeRecord(int slot, LightArray which, glm::vec4 value) {
+  requireRecord(slot, "writeRecord");
+  writeField(slot, which, value);
+}
+
+void LightTable::freeRecord(int slot) {
+  requireRecord(slot, "freeRecord");
+  release(slot);
+}
 
 }  // namespace lightpack

@@ -1,6 +1,6 @@
 // GPU = CPU: the shipped GLSL (lighting.glsl, pbr.glsl, and the two layouts' loops) against the
 // CPU reference (src/lights/shading.cpp, src/lights/pbr.cpp) on llvmpipe, over 200 random light sets of every
-// type and option, for each layout (classic arrays, buffer texture), falloff (the lecture's,
+// type and option, for each layout (uniform arrays, texel tables), falloff (the lecture's,
 // glTF's) and model (Blinn-Phong, PBR with random materials).
 #include "gl_test.hpp"
 

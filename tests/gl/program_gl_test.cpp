@@ -144,6 +144,61 @@ TEST_F(ProgramGLTest, OneUniformArrayReaderFeedsEveryProgramOnlyWhatChanged) {
             0u);
 }
 
+// A slot the count grows over was not sent while it was past the count; a field of it that equals
+// the dark light's (a point light's spot axis) never gets a newer version, and must still go up.
+TEST_F(ProgramGLTest, SlotsTheCountGrowsOverGoUpWhole) {
+  auto glValue = [](const Program& p, const std::string& name) {
+    glm::vec4 v;
+    glGetUniformfv(p.id(), glGetUniformLocation(p.id(), name.c_str()), glm::value_ptr(v));
+    return v;
+  };
+  LightTable table;
+  const Light spot = Light::spot({0, 2, 0}, {0, -1, 0}).withOuterAngle(30);
+  std::vector<Light> lights{Light::point({0, 1, 0}), spot};
+  table.assign(lights);
+  gl::UniformArrayLights uniforms(8);
+  Program program = reflectionProgram();
+  auto feed = [&] {
+    uniforms.setUniforms(table, program);
+    program.updateUniforms();
+  };
+  feed();
+  lights.pop_back();  // the spot goes; its slot is past the count, so nothing of it is sent
+  table.assign(lights);
+  feed();
+  lights.push_back(Light::point({3, 1, 0}));  // a point light where the spot was
+  table.assign(lights);
+  feed();
+  for (const LightArrayField& f : kLightArrayFields) {
+    EXPECT_EQ(glValue(program, std::string(f.uniformName) + "[1]"), table.packed(1).*f.member) << f.uniformName;
+  }
+  lights.push_back(Light::point({4, 1, 0}));  // and a slot never sent at all
+  table.assign(lights);
+  feed();
+  EXPECT_EQ(glValue(program, "spotlightDirections[2]"), table.packed(2).spotDirection);
+  EXPECT_EQ(glValue(program, "lightPositions[2]"), table.packed(2).position);
+}
+
+// A copy of a table is another table to a reader: restoring an older copy is uploaded.
+TEST_F(ProgramGLTest, ARestoredCopyOfATableIsUploaded) {
+  LightTable table;
+  const LightHandle lamp = table.add(Light::point({0, 1, 0}));
+  const LightTable saved = table;
+  gl::UniformArrayLights uniforms(8);
+  Program program = reflectionProgram();
+  Light red = table.get(lamp);
+  red.color = {1, 0, 0};
+  table.update(lamp, red);
+  uniforms.setUniforms(table, program);
+  program.updateUniforms();
+  table = saved;
+  uniforms.setUniforms(table, program);
+  program.updateUniforms();
+  glm::vec4 color;
+  glGetUniformfv(program.id(), glGetUniformLocation(program.id(), "lightColors[0]"), glm::value_ptr(color));
+  EXPECT_EQ(color, saved.packed(0).color);
+}
+
 TEST_F(ProgramGLTest, MaxLightsComesFromTheDefine) {
   Program program = reflectionProgram(3);
   EXPECT_EQ(program.uniform("lightColors")->size, 3);

@@ -145,10 +145,32 @@ TEST(LightTable, AnExcludedSlotPacksDarkButKeepsItsLight) {
   EXPECT_TRUE(table.excluded(0));
 }
 
-TEST(LightTable, TablesAreToldApart) {
+TEST(LightTable, TablesAreToldApartAndACopyIsAnotherTable) {
   const LightTable a, b;
   EXPECT_NE(a.id(), b.id());
   EXPECT_NE(a.id(), 0u);
+  LightTable c = a;
+  EXPECT_NE(c.id(), a.id());
+  const std::uint64_t before = c.id();
+  c = b;
+  EXPECT_NE(c.id(), before);
+  EXPECT_NE(c.id(), b.id());
+}
+
+TEST(LightTable, RecordSlotsAreCheckedLikeHandles) {
+  LightTable table;
+  table.add(Light::point({0, 0, 0}));
+  EXPECT_EQ(errorOf([&] { table.claimRecord(0); }), "LightTable::claimRecord: slot 0 is not free");
+  EXPECT_EQ(errorOf([&] { table.writeRecord(0, LightArray::Colors, glm::vec4(1)); }),
+            "LightTable::writeRecord: slot 0 is not a record slot (claimRecord)");
+  EXPECT_EQ(errorOf([&] { table.freeRecord(3); }), "LightTable::freeRecord: slot 3 is not a record slot (claimRecord)");
+  table.claimRecord(1);
+  EXPECT_TRUE(table.isRecord(1));
+  EXPECT_FALSE(table.contains(LightHandle{1, 1})) << "a record slot has no handle";
+  table.writeRecord(1, LightArray::Colors, glm::vec4(1, 0, 0, -1));
+  EXPECT_EQ(table.packed(1).color, glm::vec4(1, 0, 0, -1));
+  table.freeRecord(1);
+  EXPECT_EQ(table.packed(1).color, kDarkLight.color);
 }
 
 }  // namespace

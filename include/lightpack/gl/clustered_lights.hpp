@@ -69,7 +69,7 @@ class ClusteredLights {
   /// Replaces every light: light i goes to slot i; handles from add() become stale. Only the
   /// slots whose packed values changed are uploaded.
   void setLights(std::span<const Light> lights);
-  /// The table the lights live in (read it with another layout, or exclude lights from it).
+  /// The table the lights live in (another reader, a gl::UniformArrayLights say, may read it too).
   const LightTable& table() const { return table_; }
 
   // --- Once a frame -----------------------------------------------------------------------------

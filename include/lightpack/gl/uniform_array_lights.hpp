@@ -64,7 +64,8 @@ class UniformArrayLights {
   std::vector<std::pair<std::string, std::string>> defines(LightFalloff falloff) const;
 
   /// Sets on `program` the elements of the four arrays that changed in `table` since this reader
-  /// last fed `program` (every element the first time), and lightCount. Deferred: the upload is
+  /// last fed `program` (every element the first time, and every element of a slot the count
+  /// grew over), and lightCount. Deferred: the upload is
   /// program.updateUniforms(). Throws lightpack::Error when the table uses more slots than the
   /// capacity.
   void setUniforms(const LightTable& table, Program& program);
@@ -74,6 +75,7 @@ class UniformArrayLights {
     std::uint64_t program = 0;
     std::uint64_t table = 0;
     std::uint64_t version = 0;
+    int count = 0;  // the lightCount it gave: slots past it were never sent, whatever their version
   };
   Fed& fedFor(const Program& program);
 
