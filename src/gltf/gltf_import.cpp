@@ -540,9 +540,11 @@ void importLight(const gltf::LoadedModel& loaded, const Visit& v, const tinygltf
   if (const gltf::Json* extras = lightsJson ? lightpackExtras(element(*lightsJson, "lights", static_cast<std::size_t>(index))) : nullptr) {
     JsonFields fields(p.file());
     const std::string at = fmt::format("extensions.KHR_lights_punctual.lights[{}].extras.lightpack", index);
-    glm::vec3 terms{0, 0, 1};
-    fields.vec3(*extras, at, "attenuation", terms);
-    light.attenuation = {terms.x, terms.y, terms.z};
+    if (extras->contains("attenuation")) {  // only a positional light has one (validation says so otherwise)
+      glm::vec3 terms{0, 0, 1};
+      fields.vec3(*extras, at, "attenuation", terms);
+      light.attenuation = {terms.x, terms.y, terms.z};
+    }
     fields.scalar(*extras, at, "intensity", light.intensity);
     fields.optional(*extras, at, "innerAngle", light.innerAngle, &JsonFields::readNumber);
     scene_json::readShadow(fields, *extras, at, light.shadow);

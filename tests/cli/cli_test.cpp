@@ -349,6 +349,36 @@ TEST(Cli, RendersAndValidatesGltfFiles) {
   EXPECT_EQ(lightpack({"convert", "examples/sun.json", (dir / "sun.obj").string()}).exitCode, 2);
 }
 
+// Every example and every corpus file survives convert: JSON (or glTF) → glb renders, and that
+// glb → glb again keeps its lights and objects and renders too.
+TEST(Cli, EveryExampleAndCorpusFileRoundTripsThroughConvert) {
+  const fs::path dir = freshDir("round-trip");
+  std::vector<fs::path> inputs;
+  for (const char* folder : {"examples", "tests/gltf/corpus"}) {
+    for (const auto& entry : fs::directory_iterator(kSource / folder)) {
+      const std::string ext = entry.path().extension().string();
+      if (ext == ".json" || ext == ".gltf") inputs.push_back(entry.path());
+    }
+  }
+  std::sort(inputs.begin(), inputs.end());
+  ASSERT_GE(inputs.size(), 15u);
+  for (const fs::path& input : inputs) {
+    SCOPED_TRACE(input.string());
+    const fs::path once = dir / (input.stem().string() + ".glb"), twice = dir / (input.stem().string() + "-again.glb");
+    const RunResult first = lightpack({"convert", input.string(), once.string()});
+    ASSERT_EQ(first.exitCode, 0) << first.output;
+    const RunResult second = lightpack({"convert", once.string(), twice.string()});
+    ASSERT_EQ(second.exitCode, 0) << second.output;
+    // "wrote FILE (N lights, M objects)": the same counts both times.
+    const auto counts = [](const std::string& out) { return out.substr(out.find(" (", out.find("wrote "))); };
+    EXPECT_EQ(counts(second.output).substr(0, counts(second.output).find(')')),
+              counts(first.output).substr(0, counts(first.output).find(')')));
+    for (const fs::path& glb : {once, twice}) {
+      const RunResult render = lightpack({"render", glb.string(), "-o", (dir / "out.png").string(), "--size", "48x27"});
+      EXPECT_EQ(render.exitCode, 0) << glb << "\n" << render.output;
+    }
+  }
+}
 
 float brightestChannel(const fs::path& png) {
   const Image image = readPng8(png);
