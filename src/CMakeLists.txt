@@ -47,6 +47,10 @@ set_target_properties(lightpack_core PROPERTIES EXPORT_NAME core OUTPUT_NAME lig
 target_include_directories(lightpack_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # src/: private headers by their folder ("scene/problem_list.hpp")
+# The public headers are C++20 (std::span, defaulted comparisons): a consumer that links the
+# library gets the requirement with it (tests/tools/readme_example.sh builds the README's
+# program with only the README's two CMake lines).
+target_compile_features(lightpack_core PUBLIC cxx_std_20)
 target_link_libraries(lightpack_core PUBLIC glm::glm
                       PRIVATE fmt::fmt PkgConfig::STB tinyexr::tinyexr $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
                               tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF $<BUILD_INTERFACE:lightpack_warnings>)

@@ -3,7 +3,6 @@
 #   cmake -B build -DCMAKE_PREFIX_PATH=/where/lightpack/is/installed && cmake --build build
 cmake_minimum_required(VERSION 3.25)
 project(lightpack_embed_many_lights LANGUAGES C CXX)
-set(CMAKE_CXX_STANDARD 20)
 find_package(lightpack 0.1 REQUIRED COMPONENTS gl)
 add_executable(embed-many-lights main.cpp)
 target_link_libraries(embed-many-lights PRIVATE lightpack::gl)

@@ -2,7 +2,6 @@
 #   cmake -B build -DCMAKE_PREFIX_PATH=/where/lightpack/is/installed && cmake --build build
 cmake_minimum_required(VERSION 3.25)
 project(lightpack_embed LANGUAGES C CXX)
-set(CMAKE_CXX_STANDARD 20)
 find_package(lightpack 0.1 REQUIRED)
 add_executable(embed main.cpp)
 target_link_libraries(embed PRIVATE lightpack::gl)

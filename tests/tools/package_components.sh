@@ -13,7 +13,6 @@ hidden=(-DCMAKE_DISABLE_FIND_PACKAGE_glfw3=ON -DCMAKE_PREFIX_PATH="$work/prefix"
 cat > "$work/core/CMakeLists.txt" <<'CMAKE'
 cmake_minimum_required(VERSION 3.25)
 project(core_only LANGUAGES CXX)
-set(CMAKE_CXX_STANDARD 20)
 find_package(lightpack REQUIRED COMPONENTS core)
 if(TARGET lightpack::gl)
   message(FATAL_ERROR "COMPONENTS core loaded lightpack::gl")

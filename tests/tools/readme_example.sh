@@ -19,7 +19,6 @@ PY
   cat > "$work/$name/project/CMakeLists.txt" <<CMAKE
 cmake_minimum_required(VERSION 3.25)
 project(readme_$name LANGUAGES C CXX)
-set(CMAKE_CXX_STANDARD 20)
 find_package(lightpack REQUIRED COMPONENTS gl)
 add_executable($name main.cpp)
 target_link_libraries($name PRIVATE lightpack::gl)
