@@ -45,14 +45,17 @@ std::function<int()> addValidate(CLI::App& app) {
   command->add_option("scene", args->scene, "Scene file (.json, .gltf or .glb)")->required();
   command->add_flag("--strict", args->strict, "Treat warnings (likely mistakes such as radians for degrees) as errors");
   return [args]() {
-    // The scene file's problems first; its meshes and textures are checked once it is valid.
-    const LoadedScene loaded = loadSceneFile(args->scene);
-    for (const std::string& warning : loaded.warnings) std::printf("warning: %s\n", warning.c_str());
-    if (args->strict && !loaded.warnings.empty()) {
+    // Every problem and every warning in one run: the values, the files they name, the warnings.
+    const SceneCheck check = checkSceneFile(args->scene);
+    for (const std::string& problem : check.problems) std::fprintf(stderr, "%s\n", problem.c_str());
+    for (const std::string& warning : check.warnings) std::printf("warning: %s\n", warning.c_str());
+    if (!check.problems.empty()) return kBadInput;
+    if (args->strict && !check.warnings.empty()) {
       std::fprintf(stderr, "lightpack validate: %s: %s, and --strict makes them errors\n", args->scene.c_str(),
-                   ui::count(loaded.warnings.size(), "warning").c_str());
+                   ui::count(check.warnings.size(), "warning").c_str());
       return kBadInput;
     }
+    const LoadedScene& loaded = *check.loaded;
     std::printf("%s: OK (%s, %s, %s)\n", args->scene.c_str(), ui::count(loaded.scene.lights.size(), "light").c_str(),
                 ui::count(loaded.scene.materials.size(), "material").c_str(),
                 ui::count(loaded.scene.objects.size(), "object").c_str());

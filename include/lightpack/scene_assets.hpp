@@ -7,6 +7,7 @@
 #include "lightpack/texture.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <map>
 #include <string>
 #include <vector>
@@ -70,5 +71,15 @@ struct LoadedScene {
   std::vector<std::string> warnings;  ///< what was skipped or read leniently, each naming its place
 };
 LoadedScene loadSceneFile(const std::filesystem::path& path, const SceneLoadOptions& options = {});
+
+/// Every problem of a scene file in one pass (`lightpack validate`): its syntax; else its
+/// values, each mesh and texture file it names (those of the objects and materials without a
+/// problem of their own), and its warnings. `loaded` is set when there is no problem.
+struct SceneCheck {
+  std::vector<std::string> problems;
+  std::vector<std::string> warnings;
+  std::optional<LoadedScene> loaded;
+};
+SceneCheck checkSceneFile(const std::filesystem::path& path, const SceneLoadOptions& options = {});
 
 }  // namespace lightpack

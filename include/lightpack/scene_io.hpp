@@ -42,6 +42,17 @@ Scene loadScene(const std::filesystem::path& path, std::vector<std::string>* war
 Scene parseScene(std::string_view json, const std::filesystem::path& baseDir, std::string_view fileName,
                  std::vector<std::string>* warnings = nullptr);
 
+/// What the reader made of a scene file's text, without throwing for bad values: the scene as far
+/// as it could be read (an object with a problem is left out), and every problem and warning.
+struct SceneReading {
+  Scene scene;
+  std::vector<std::string> problems;  ///< "FILE: WHERE WHAT", as SceneError lists them
+  std::vector<std::string> warnings;
+};
+/// parseScene's reading, for a caller that reports everything at once (`lightpack validate`).
+/// Text that is not a JSON object still throws SceneError (there is nothing to read).
+SceneReading readSceneLeniently(std::string_view json, const std::filesystem::path& baseDir, std::string_view fileName);
+
 /// The scene as JSON text (2-space indented). parseScene(toJson(s)) == s.
 std::string toJson(const Scene& scene);
 

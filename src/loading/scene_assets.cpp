@@ -1,3 +1,4 @@
+#include "lightpack/file_io.hpp"
 #include "lightpack/scene_assets.hpp"
 
 #include "lightpack/gltf.hpp"
@@ -131,6 +132,32 @@ SceneAssets loadAssets(const Scene& scene, const std::string& sceneName) {
   assets.colorTextures = buildTextureArray(color.textures);
   assets.dataTextures = buildTextureArray(data.textures, /*srgb=*/false);
   return assets;
+}
+
+SceneCheck checkSceneFile(const std::filesystem::path& path, const SceneLoadOptions& options) {
+  SceneCheck check;
+  try {
+    if (isGltfPath(path)) {  // the glTF reader lists every problem of its file in one pass already
+      check.loaded = loadGltf(path, options.gltfShading);
+      check.warnings = check.loaded->warnings;
+      return check;
+    }
+    SceneReading reading = readSceneLeniently(readFileCapped({path, kMaxSceneFileBytes, "scene file"}),
+                                              path.parent_path(), path.string());
+    check.problems = std::move(reading.problems);
+    check.warnings = std::move(reading.warnings);
+    try {
+      SceneAssets assets = loadAssets(reading.scene, path.string());
+      if (check.problems.empty()) check.loaded = LoadedScene{std::move(reading.scene), std::move(assets), check.warnings};
+    } catch (const SceneError& e) {
+      check.problems.insert(check.problems.end(), e.problems().begin(), e.problems().end());
+    }
+  } catch (const SceneError& e) {
+    check.problems.insert(check.problems.end(), e.problems().begin(), e.problems().end());
+  } catch (const Error& e) {
+    check.problems.emplace_back(e.what());
+  }
+  return check;
 }
 
 LoadedScene loadSceneFile(const std::filesystem::path& path, const SceneLoadOptions& options) {

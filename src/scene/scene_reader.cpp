@@ -256,8 +256,14 @@ void readMaterials(JsonFields& r, const Json& root, Scene& scene) {
   for (const auto& [name, value] : it->items()) {
     SceneMaterial material;
     const std::string where = "materials." + name;
+    const std::size_t before = r.problems().size();
     scene_json::readMaterial(r, value, where, material);
     checkTexturePaths(r, material, where, scene.baseDir);
+    // A material with a problem stays (objects name it) without its textures, whose files a
+    // lenient reading would otherwise check again.
+    if (r.problems().size() != before) {
+      for (const auto& slot : texturePaths(material)) slot.second->clear();
+    }
     scene.materials[name] = material;
   }
 }
@@ -272,12 +278,15 @@ void readObjects(JsonFields& r, const Json& root, Scene& scene) {
   for (std::size_t i = 0; i < it->size(); ++i) {
     SceneObject object;
     const std::string where = fmt::format("objects[{}]", i);
+    const std::size_t before = r.problems().size();
     readObject(r, (*it)[i], where, object);
     if (!object.material.empty() && !scene.materials.contains(object.material)) {
       r.problem(where + ".material", fmt::format("\"{}\" is not in materials", object.material));
     }
     checkMeshName(r, object.mesh, where + ".mesh", scene.baseDir);
-    scene.objects.push_back(object);
+    // An object with a problem is left out: what is read leniently (validate) checks the files
+    // of the others, and the object's own problem is already said.
+    if (r.problems().size() == before) scene.objects.push_back(object);
   }
 }
 
@@ -327,12 +336,12 @@ std::filesystem::path resolveInside(const std::filesystem::path& baseDir, const 
   return baseDir / normal;  // as the user wrote it, for messages
 }
 
-Scene parseScene(std::string_view text, const std::filesystem::path& baseDir, std::string_view fileName,
-                 std::vector<std::string>* warnings) {
+SceneReading readSceneLeniently(std::string_view text, const std::filesystem::path& baseDir, std::string_view fileName) {
   const Json root = parseJson(text, fileName);
   if (!root.is_object()) throw SceneError({fmt::format("{}: the scene must be a JSON object", fileName)});
   JsonFields r{std::string(fileName)};
-  Scene scene;
+  SceneReading reading;
+  Scene& scene = reading.scene;
   scene.baseDir = baseDir;
   r.onlyKeys(root, "", "a scene", {"camera", "ambient", "lightFalloff", "exposure", "toneMap", "lights", "materials",
                                    "objects"});
@@ -346,9 +355,17 @@ Scene parseScene(std::string_view text, const std::filesystem::path& baseDir, st
   }
   readMaterials(r, root, scene);
   readObjects(r, root, scene);
-  r.problems().throwIfAny();
-  if (warnings) warnings->insert(warnings->end(), r.warnings().begin(), r.warnings().end());
-  return scene;
+  reading.problems = r.problems().all();
+  reading.warnings = r.warnings();
+  return reading;
+}
+
+Scene parseScene(std::string_view text, const std::filesystem::path& baseDir, std::string_view fileName,
+                 std::vector<std::string>* warnings) {
+  SceneReading reading = readSceneLeniently(text, baseDir, fileName);
+  if (!reading.problems.empty()) throw SceneError(reading.problems);
+  if (warnings) warnings->insert(warnings->end(), reading.warnings.begin(), reading.warnings.end());
+  return std::move(reading.scene);
 }
 
 Scene loadScene(const std::filesystem::path& path, std::vector<std::string>* warnings) {

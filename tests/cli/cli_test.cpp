@@ -80,6 +80,16 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"truncated_obj.json", "assets/truncated.obj: face 3 refers to vertex 5 but the file has 4"}),
     [](const testing::TestParamInfo<BadScene>& p) { return test_support::testNameOfFile(p.param.file); });
 
+// One run, every kind: values, missing files and warnings together (not in rounds).
+TEST(Cli, ValidateReportsEveryKindOfProblemInOneRun) {
+  const RunResult run = lightpack({"validate", "every_kind.json"}, kSource / "tests/bad_scenes");
+  EXPECT_EQ(run.exitCode, 1) << run.output;
+  for (const char* expected : {"lights[0].intensity -2 is negative", "assets/nothere.obj: no such mesh file",
+                               "assets/nothere.png: no such texture file", "warning: every_kind.json: lights[1].outerAngle"}) {
+    EXPECT_NE(run.output.find(expected), std::string::npos) << expected << "\n" << run.output;
+  }
+}
+
 TEST(Cli, ValidatePrintsEveryProblem) {
   const RunResult run = lightpack({"validate", "three_problems.json"}, kSource / "tests/bad_scenes");
   EXPECT_EQ(run.exitCode, 1);

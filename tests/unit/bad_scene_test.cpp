@@ -39,6 +39,31 @@ TEST_P(BadSceneTest, ItsProblemIsReportedAtItsPlace) {
   EXPECT_NE(problems.find(GetParam().message), std::string::npos) << problems;
 }
 
+// Every kind of problem in one pass, as `lightpack validate` reports them: a bad value, a missing
+// mesh and texture file, a name that is not there, and the warnings, none waiting for another.
+TEST(CheckSceneFile, ReportsEveryProblemAndWarningInOneRun) {
+  fs::current_path(fs::path(LIGHTPACK_SOURCE_DIR) / "tests/bad_scenes");
+  const SceneCheck check = checkSceneFile("every_kind.json");
+  std::string problems, warnings;
+  for (const std::string& p : check.problems) problems += p + "\n";
+  for (const std::string& w : check.warnings) warnings += w + "\n";
+  for (const char* expected : {"every_kind.json: lights[0].intensity -2 is negative",
+                               "objects[0].mesh: assets/nothere.obj: no such mesh file",
+                               "materials.m.texture: assets/nothere.png: no such texture file",
+                               "objects[1].material \"nope\" is not in materials"}) {
+    EXPECT_NE(problems.find(expected), std::string::npos) << expected << "\n" << problems;
+  }
+  EXPECT_NE(warnings.find("lights[1].outerAngle 0.5° is a very narrow cone"), std::string::npos) << warnings;
+  EXPECT_NE(warnings.find("lights[2].color"), std::string::npos) << warnings;
+  EXPECT_EQ(check.problems.size(), 4u) << problems;  // each said once
+  EXPECT_FALSE(check.loaded.has_value());
+  // A file that is fine loads as loadSceneFile loads it.
+  const SceneCheck fine = checkSceneFile(fs::path(LIGHTPACK_SOURCE_DIR) / "examples/sun.json");
+  EXPECT_TRUE(fine.problems.empty());
+  ASSERT_TRUE(fine.loaded.has_value());
+  EXPECT_EQ(fine.loaded->scene.lights.size(), 1u);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     Files, BadSceneTest,
     testing::Values(
