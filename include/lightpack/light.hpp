@@ -154,6 +154,11 @@ inline constexpr float kMaxRadiance = 1e10f;
 /// when it is valid.
 std::vector<Problem> validate(const Light& light, LightFalloff falloff = LightFalloff::ConstantLinearQuadratic);
 
+/// What is valid but probably not meant, for warnings (errors under `validate --strict`): a
+/// colour above 1 (written 0-255?), spot angles below 2° (written in radians?). Field names are
+/// the Light's ("color", "outerAngle", "innerAngle").
+std::vector<Problem> likelyMistakes(const Light& light);
+
 /// "light 2: innerAngle 35° is larger than outerAngle 30°" — the form the API reports.
 std::string describe(int lightIndex, const Problem& problem);
 

@@ -558,12 +558,17 @@ void importLight(const gltf::LoadedModel& loaded, const Visit& v, const tinygltf
 // The lights, under the falloff their file implies: glTF's, unless lightpack exported them from
 // a scene with the lecture's (their extras say so); then a light without extras (added in another
 // tool) falls off as the inverse square law, the lecture's (0, 0, 1).
-void addLights(std::vector<ImportedLight>& lights, Scene& scene, Problems& p) {
+void addLights(std::vector<ImportedLight>& lights, Scene& scene, Problems& p, std::vector<std::string>& warnings) {
   const bool lecture = std::any_of(lights.begin(), lights.end(), [](const ImportedLight& l) { return l.lecture; });
   scene.lightFalloff = lecture ? LightFalloff::ConstantLinearQuadratic : LightFalloff::Gltf;
   for (ImportedLight& l : lights) {
     if (lecture && l.light.isPositional() && !l.lecture) l.light.attenuation = {0, 0, 1};
     for (const Problem& problem : validate(l.light, scene.lightFalloff)) p.add(l.where, problem.field + " " + problem.detail);
+    // The scene reader's warning for a colour written 0-255 (the schema's range is [0, 1]). Its
+    // angle warning does not apply: glTF's cone angles are radians, small ones are meant.
+    for (const Problem& mistake : likelyMistakes(l.light)) {
+      if (mistake.field == "color") warnings.push_back(fmt::format("{}: {} color {}", p.file(), l.where, mistake.detail));
+    }
     scene.lights.push_back(l.light);
   }
 }
@@ -666,7 +671,7 @@ LoadedScene importModel(const std::vector<unsigned char>& bytes, bool binary, co
       importLight(loaded, v, ext->second, lights, p);
     }
   }
-  addLights(lights, out.scene, p);
+  addLights(lights, out.scene, p, out.warnings);
   importSceneExtras(loaded, out.scene, p);
   p.throwIfAny();
   if (!haveCamera) frameBounds(out.scene, bounds);

@@ -2,6 +2,7 @@
 // graph, numbers, lights), then tinygltf with file access confined to the file's folder and
 // lightpack's own image decoder.
 #include "gltf_model.hpp"
+#include "scene/scene_json.hpp"
 
 #include "lightpack/file_io.hpp"
 #include "lightpack/error.hpp"
@@ -196,7 +197,13 @@ void checkLights(const Json& root, Problems& p) {
       const double inner = spot.value("innerConeAngle", 0.0), outer = spot.value("outerConeAngle", M_PI / 4);
       if (!(inner >= 0)) p.add(where + ".spot.innerConeAngle", fmt::format("{} must be >= 0", inner));
       if (!(outer > inner)) p.add(where + ".spot.innerConeAngle", fmt::format("{} must be less than outerConeAngle {}", inner, outer));
-      if (!(outer <= M_PI / 2 + 1e-7)) p.add(where + ".spot.outerConeAngle", fmt::format("{} must be at most pi/2", outer));
+      // An angle past pi/2 that is a plausible angle in degrees was most likely written in them.
+      auto degreesHint = [](double angle) {
+        return angle > 2 && angle <= 90 ? fmt::format(" (degrees? {:g}° = {:.4g} rad)", angle, angle * M_PI / 180) : std::string();
+      };
+      if (!(outer <= M_PI / 2 + 1e-7)) {
+        p.add(where + ".spot.outerConeAngle", fmt::format("{} must be at most pi/2{}", outer, degreesHint(outer)));
+      }
     }
   }
 }
@@ -305,8 +312,7 @@ LoadedModel loadModel(const std::vector<unsigned char>& bytes, bool binary, cons
   try {
     root = Json::parse(text);
   } catch (const Json::exception& e) {  // parse errors, and number overflow (1e999)
-    p.add("", fmt::format("is not valid JSON ({})", e.what()));
-    p.throwIfAny();
+    throw SceneError({scene_json::jsonErrorMessage(text, name, e)});
   }
   if (!root.is_object()) p.add("", "is not a glTF JSON object");
   p.throwIfAny();

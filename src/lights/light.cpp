@@ -185,4 +185,22 @@ void requireValid(const Light& light, int lightIndex, LightFalloff falloff) {
   if (!problems.empty()) throw Error(describe(lightIndex, problems.front()));
 }
 
+std::vector<Problem> likelyMistakes(const Light& light) {
+  std::vector<Problem> out;
+  const glm::vec3 c = light.color;
+  if (c.x > 1 || c.y > 1 || c.z > 1) {
+    out.push_back({"color", fmt::format("({:g}, {:g}, {:g}) has components above 1; colours are 0-1 (0-255? divide by "
+                                        "255 and set intensity for brightness)", c.x, c.y, c.z)});
+  }
+  if (light.type != LightType::Spot) return out;
+  for (const auto& [name, angle] : {std::pair{"outerAngle", std::optional(light.outerAngle)},
+                                    std::pair{"innerAngle", light.innerAngle}}) {
+    if (angle && *angle > 0 && *angle < 2) {
+      out.push_back({name, fmt::format("{:g}° is a very narrow cone; angles are degrees (radians? {:g} rad = {:.3g}°)",
+                                       *angle, *angle, *angle * 180 / 3.14159265)});
+    }
+  }
+  return out;
+}
+
 }  // namespace lightpack

@@ -30,4 +30,8 @@ void readShadow(JsonFields& r, const Json& object, const std::string& where, std
 /// Reads lightFalloff, exposure and toneMap from `object` (a scene, or an extras object).
 void readRendering(JsonFields& r, const Json& object, const std::string& where, Scene& scene);
 
+/// A JSON parser's exception as lightpack says it: "FILE:LINE:COLUMN: what" for a syntax error
+/// (the scene reader's and the glTF reader's form), "FILE: what" for anything else.
+std::string jsonErrorMessage(std::string_view text, std::string_view fileName, const nlohmann::json::exception& e);
+
 }  // namespace lightpack::scene_json

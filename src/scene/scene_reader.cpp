@@ -24,22 +24,9 @@ std::string joinLines(const std::vector<std::string>& lines) {
   return out;
 }
 
-std::string vec(glm::vec3 v) { return fmt::format("({:g}, {:g}, {:g})", v.x, v.y, v.z); }
-
 // Valid, but probably not meant: angles that look like radians, colours that look like 0-255.
 void warnAboutLikelyMistakes(JsonFields& r, const std::string& where, const Light& light) {
-  if (light.color.x > 1 || light.color.y > 1 || light.color.z > 1) {
-    r.warning(where + ".color", fmt::format("{} has components above 1; colours are 0-1 (0-255? divide by 255 and "
-                                            "set intensity for brightness)", vec(light.color)));
-  }
-  if (light.type != LightType::Spot) return;
-  for (const auto& [name, angle] : {std::pair{"outerAngle", std::optional(light.outerAngle)},
-                                    std::pair{"innerAngle", light.innerAngle}}) {
-    if (angle && *angle > 0 && *angle < 2) {
-      r.warning(where + "." + name, fmt::format("{:g}° is a very narrow cone; angles are degrees (radians? {:g} rad = "
-                                                "{:.3g}°)", *angle, *angle, *angle * 180 / 3.14159265));
-    }
-  }
+  for (const Problem& p : likelyMistakes(light)) r.warning(where + "." + p.field, p.detail);
 }
 
 void readCamera(JsonFields& r, const Json& j, Camera& camera) {
@@ -236,17 +223,8 @@ std::pair<int, int> lineAndColumn(std::string_view text, std::size_t byte) {
 Json parseJson(std::string_view text, std::string_view fileName) {
   try {
     return Json::parse(text.begin(), text.end());
-  } catch (const Json::out_of_range& e) {  // number overflow while parsing (1e999)
-    std::string message = e.what();
-    message = message.substr(message.find(']') + 2);
-    throw SceneError({fmt::format("{}: {}", fileName, message)});
-  } catch (const Json::parse_error& e) {
-    const auto [line, column] = lineAndColumn(text, e.byte);
-    std::string message = e.what();
-    if (const auto colon = message.find(": ", message.find("parse error")); colon != std::string::npos) {
-      message = message.substr(colon + 2);
-    }
-    throw SceneError({fmt::format("{}:{}:{}: {}", fileName, line, column, message)});
+  } catch (const Json::exception& e) {
+    throw SceneError({scene_json::jsonErrorMessage(text, fileName, e)});
   }
 }
 
@@ -293,6 +271,20 @@ void readObjects(JsonFields& r, const Json& root, Scene& scene) {
 }  // namespace
 
 namespace scene_json {
+
+std::string jsonErrorMessage(std::string_view text, std::string_view fileName, const nlohmann::json::exception& e) {
+  std::string message = e.what();
+  if (const auto* parse = dynamic_cast<const nlohmann::json::parse_error*>(&e)) {
+    const auto [line, column] = lineAndColumn(text, parse->byte);
+    if (const auto colon = message.find(": ", message.find("parse error")); colon != std::string::npos) {
+      message = message.substr(colon + 2);
+    }
+    return fmt::format("{}:{}:{}: {}", fileName, line, column, message);
+  }
+  // Number overflow while parsing (1e999) and the like: the text after "[json.exception.…] ".
+  if (const auto bracket = message.find("] "); bracket != std::string::npos) message = message.substr(bracket + 2);
+  return fmt::format("{}: {}", fileName, message);
+}
 
 // lightFalloff, exposure, toneMap: how lights fall off and how 8-bit output is made.
 void readRendering(JsonFields& r, const Json& object, const std::string& where, Scene& scene) {

@@ -286,7 +286,7 @@ INSTANTIATE_TEST_SUITE_P(
         Hostile{"sparse-accessor.gltf", "accessors[0] is sparse (not supported)"},
         Hostile{"index-out-of-range.gltf", "index 200 at position 5 is not below the vertex count 4"},
         Hostile{"indices-not-triangles.gltf", "has 5 indices, not a multiple of 3"},
-        Hostile{"not-json.gltf", "is not valid JSON"},
+        Hostile{"not-json.gltf", "not-json.gltf:1:42: syntax error while parsing value"},  // the scene reader's form
         Hostile{"glb-bad-magic.glb", "is not a GLB file (no glTF magic)"},
         Hostile{"glb-truncated.glb", "GLB's JSON chunk runs past the end of the file"}),
     [](const testing::TestParamInfo<Hostile>& p) { return test_support::testNameOfFile(p.param.file); });
@@ -320,6 +320,30 @@ TEST(GltfImport, WhatIsNotDrawnIsSaidOnceAndARequiredExtensionItCannotReadIsAnEr
     FAIL() << "a file requiring an unread extension loaded";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("extensionsRequired \"KHR_draco_mesh_compression\" is required, and lightpack cannot read it"),
+              std::string::npos) << e.what();
+  }
+}
+
+// glTF lights get the help scene files get: a colour written 0-255 is warned about (an error
+// under validate --strict), and a cone angle written in degrees is named as such.
+TEST(GltfImport, LightsWithLikelyMistakesGetTheSceneReadersHints) {
+  auto withLight = [](nlohmann::json light) {
+    return [light](nlohmann::json& d) {
+      d["extensionsUsed"].push_back("KHR_lights_punctual");
+      d["extensions"]["KHR_lights_punctual"]["lights"] = nlohmann::json::array({light});
+      d["nodes"].push_back({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+      d["scenes"][0]["nodes"].push_back(d["nodes"].size() - 1);
+    };
+  };
+  const LoadedScene bright = corpusWith(withLight({{"type", "point"}, {"color", {255, 150, 80}}}));
+  EXPECT_TRUE(hasWarning(bright, "changed.gltf: extensions.KHR_lights_punctual.lights[0] (on nodes["))
+      << (bright.warnings.empty() ? "(none)" : bright.warnings[0]);
+  EXPECT_TRUE(hasWarning(bright, "color (255, 150, 80) has components above 1; colours are 0-1 (0-255?"));
+  try {
+    corpusWith(withLight({{"type", "spot"}, {"spot", {{"outerConeAngle", 30}}}}));
+    FAIL() << "a 30 rad cone loaded";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("spot.outerConeAngle 30 must be at most pi/2 (degrees? 30° = 0.5236 rad)"),
               std::string::npos) << e.what();
   }
 }
