@@ -12,6 +12,7 @@ add_library(lightpack_core STATIC
   base/file_io.cpp
   base/log.cpp
   base/slot_pool.cpp
+  base/spelling.cpp
   assets/image_io.cpp
   assets/mesh.cpp
   assets/texture.cpp

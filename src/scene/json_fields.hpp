@@ -4,6 +4,7 @@
 #pragma once
 
 #include "problem_list.hpp"
+#include "lightpack/spelling.hpp"
 
 #include <fmt/format.h>
 #include <glm/vec3.hpp>
@@ -29,8 +30,6 @@ struct KeyHint {
 /// "a number", "a string", … for messages.
 const char* jsonTypeName(const Json& j);
 
-/// Levenshtein distance, for "did you mean" on unknown keys.
-std::size_t editDistance(std::string_view a, std::string_view b);
 
 class JsonFields {
  public:

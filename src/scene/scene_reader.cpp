@@ -183,16 +183,15 @@ void readObject(JsonFields& r, const Json& j, const std::string& where, SceneObj
   }
 }
 
-// A built-in mesh name in the wrong case ("Sphere") is a file name nobody meant.
+// A name close to a built-in mesh's ("Sphere", "spere") that is no file is a typo, not a file
+// nobody has.
 void checkMeshName(JsonFields& r, const std::string& mesh, const std::string& where, const std::filesystem::path& baseDir) {
   if (mesh.empty() || isBuiltinMesh(mesh)) return;
-  for (const std::string& builtin : builtinMeshNames()) {
-    std::string lower = mesh;
-    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (lower == builtin) {
-      r.problem(where, fmt::format("\"{}\" is not a built-in mesh or a file; did you mean \"{}\"?", mesh, builtin));
-      return;
-    }
+  const std::vector<std::string> builtins = builtinMeshNames();
+  std::error_code ec;
+  if (const std::string builtin = closestName(mesh, builtins); !builtin.empty() && !std::filesystem::exists(baseDir / mesh, ec)) {
+    r.problem(where, fmt::format("\"{}\" is not a built-in mesh or a file; did you mean \"{}\"?", mesh, builtin));
+    return;
   }
   try {
     resolveInside(baseDir, mesh, where);
@@ -259,7 +258,11 @@ void readObjects(JsonFields& r, const Json& root, Scene& scene) {
     const std::size_t before = r.problems().size();
     readObject(r, (*it)[i], where, object);
     if (!object.material.empty() && !scene.materials.contains(object.material)) {
-      r.problem(where + ".material", fmt::format("\"{}\" is not in materials", object.material));
+      std::vector<std::string> names;
+      for (const auto& [name, material] : scene.materials) names.push_back(name);
+      const std::string closest = closestName(object.material, names);
+      r.problem(where + ".material", fmt::format("\"{}\" is not in materials{}", object.material,
+                                                 closest.empty() ? "" : fmt::format("; did you mean \"{}\"?", closest)));
     }
     checkMeshName(r, object.mesh, where + ".mesh", scene.baseDir);
     // An object with a problem is left out: what is read leniently (validate) checks the files

@@ -90,6 +90,21 @@ TEST(Cli, ValidateReportsEveryKindOfProblemInOneRun) {
   }
 }
 
+// The explorers' --set: the closest control for a misspelt one, true/false for a switch, and a
+// vector as JSON writes it (all checked before a window opens).
+TEST(Cli, ExplorerSetNamesTheClosestControlAndTakesJsonValues) {
+  const RunResult typo = lightpack({"explore", "spotlight", "--set", "hardEdg=1", "--frames", "1"});
+  EXPECT_EQ(typo.exitCode, 2) << typo.output;
+  EXPECT_NE(typo.output.find("--set hardEdg: unknown control; did you mean hardEdge?"), std::string::npos) << typo.output;
+  // The first two parse; the error is the third's.
+  const RunResult values = lightpack({"explore", "spotlight", "--set", "hardEdge=true", "--set", "position=[1, 3, 0]",
+                                      "--set", "zzz=1", "--frames", "1"});
+  EXPECT_EQ(values.exitCode, 2) << values.output;
+  EXPECT_NE(values.output.find("--set zzz: unknown control (outerAngle, innerAngle, hardEdge"), std::string::npos) << values.output;
+  const RunResult help = lightpack({"explore", "--help"});
+  EXPECT_NE(help.output.find("--set controls, attenuation: A0, A1, A2"), std::string::npos) << help.output;
+}
+
 TEST(Cli, ValidatePrintsEveryProblem) {
   const RunResult run = lightpack({"validate", "three_problems.json"}, kSource / "tests/bad_scenes");
   EXPECT_EQ(run.exitCode, 1);

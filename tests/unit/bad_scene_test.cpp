@@ -97,6 +97,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"material_negative_base.json", "materials.m.baseColor (-0.5, 0.5, 0.5) has a negative component"},
         BadScene{"material_zero_shininess.json", "materials.m.shininess 0 must be greater than 0"},
         BadScene{"unknown_material.json", "objects[0].material \"gold\" is not in materials"},
+        BadScene{"material_wrong_case.json", "objects[0].material \"Metal\" is not in materials; did you mean \"metal\"?"},
+        BadScene{"mesh_misspelled.json", "objects[0].mesh \"spere\" is not a built-in mesh or a file; did you mean \"sphere\"?"},
         BadScene{"object_without_mesh.json", "objects[0] has no mesh"},
         BadScene{"matrix_and_position.json", "objects[0].matrix replaces position, rotation and scale"},
         BadScene{"zero_scale.json", "objects[0].scale makes the object flat"},

@@ -39,6 +39,11 @@ void usePreset(State& s, const Preset& p) {
   s.a0 = p.a0, s.a1 = p.a1, s.a2 = p.a2;
   s.maxDistance = std::stof(p.range);
 }
+const std::vector<std::string>& controlNames() {
+  static const std::vector<std::string> names{"A0", "A1", "A2", "color", "intensity", "height", "range", "maxDistance", "preset"};
+  return names;
+}
+
 void apply(State& s, const std::string& name, const std::string& value) {
   if (name == "A0") s.a0 = ui::parseFloat(name, value);
   else if (name == "A1") s.a1 = ui::parseFloat(name, value);
@@ -57,8 +62,7 @@ void apply(State& s, const std::string& name, const std::string& value) {
     }
     throw ui::UsageError(fmt::format("--set preset={}: presets are 7, 13, 20, 32, 50, 65, 100, 160, 200, 325, 600, 3250", value));
   } else {
-    throw ui::UsageError(fmt::format("--set {}: unknown control (A0, A1, A2, color, intensity, height, range, "
-                                      "maxDistance, preset)", name));
+    ui::throwUnknownControl(name, controlNames());
   }
   if (!(s.maxDistance > 0)) throw ui::UsageError("--set maxDistance must be greater than 0");
 }

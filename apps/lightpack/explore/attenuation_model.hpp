@@ -39,8 +39,10 @@ Light lightOf(const State& state);
 const Preset* currentPreset(const State& state);
 /// A preset's terms, and a plot that reaches its range (so the curve never hugs the axis).
 void usePreset(State& state, const Preset& preset);
-/// Sets one control by name (A0, A1, A2, color, intensity, height, range, maxDistance, preset);
-/// throws ui::UsageError for an unknown name or a bad value.
+/// The controls' names, as --set and the web page's URL take them.
+const std::vector<std::string>& controlNames();
+/// Sets one control by name (controlNames()); throws ui::UsageError for an unknown name (naming
+/// the closest) or a bad value.
 void apply(State& state, const std::string& name, const std::string& value);
 /// Every control as NAME=VALUE text that apply() reads back to the same state.
 std::vector<std::pair<std::string, std::string>> settingsOf(const State& state);

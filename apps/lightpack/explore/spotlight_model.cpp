@@ -20,17 +20,21 @@ Light lightOf(const State& s) {
   if (!s.hardEdge) light.innerAngle = s.innerAngle;  // hard edge: inner unset, i.e. = outer
   return light;
 }
+const std::vector<std::string>& controlNames() {
+  static const std::vector<std::string> names{"outerAngle", "innerAngle", "hardEdge", "position", "direction", "color", "intensity"};
+  return names;
+}
+
 void apply(State& s, const std::string& name, const std::string& value) {
   if (name == "outerAngle") s.outerAngle = ui::parseFloat(name, value);
   else if (name == "innerAngle") s.innerAngle = ui::parseFloat(name, value);
-  else if (name == "hardEdge") s.hardEdge = ui::parseFloat(name, value) != 0;
+  else if (name == "hardEdge") s.hardEdge = ui::parseBool(name, value);
   else if (name == "position") s.position = ui::parseVec3(name, value);
   else if (name == "direction") s.direction = ui::parseVec3(name, value);
   else if (name == "color") s.color = ui::parseVec3(name, value);
   else if (name == "intensity") s.intensity = ui::parseFloat(name, value);
   else {
-    throw ui::UsageError(fmt::format("--set {}: unknown control (outerAngle, innerAngle, hardEdge, position, "
-                                      "direction, color, intensity)", name));
+    ui::throwUnknownControl(name, controlNames());
   }
 }
 

@@ -25,8 +25,10 @@ struct State {
 
 /// The spot light `state` describes; a hard edge leaves innerAngle unset (= outerAngle).
 Light lightOf(const State& state);
-/// Sets one control by name (outerAngle, innerAngle, hardEdge, position, direction, color,
-/// intensity); throws ui::UsageError for an unknown name or a bad value.
+/// The controls' names, as --set and the web page's URL take them.
+const std::vector<std::string>& controlNames();
+/// Sets one control by name (controlNames()); throws ui::UsageError for an unknown name (naming
+/// the closest) or a bad value.
 void apply(State& state, const std::string& name, const std::string& value);
 /// Every control as NAME=VALUE text that apply() reads back to the same state.
 std::vector<std::pair<std::string, std::string>> settingsOf(const State& state);

@@ -1,5 +1,7 @@
 #include "ui/settings.hpp"
 
+#include "lightpack/spelling.hpp"
+
 #include "ui/exit_codes.hpp"
 
 #include <fmt/format.h>
@@ -28,7 +30,12 @@ float parseFloat(const std::string& name, const std::string& value) {
   return v;
 }
 
-glm::vec3 parseVec3(const std::string& name, const std::string& value) {
+glm::vec3 parseVec3(const std::string& name, const std::string& written) {
+  // "[1, 3, 0]" reads as "1,3,0".
+  std::string value;
+  for (const char c : written) {
+    if (c != ' ' && c != '[' && c != ']') value += c;
+  }
   glm::vec3 v;
   std::size_t start = 0;
   for (int i = 0; i < 3; ++i) {
@@ -40,6 +47,21 @@ glm::vec3 parseVec3(const std::string& name, const std::string& value) {
     start = comma + 1;
   }
   return v;
+}
+
+bool parseBool(const std::string& name, const std::string& value) {
+  if (value == "true" || value == "1") return true;
+  if (value == "false" || value == "0") return false;
+  throw ui::UsageError(fmt::format("--set {}={}: \"{}\" is not true or false", name, value, value));
+}
+
+void throwUnknownControl(const std::string& name, const std::vector<std::string>& controls) {
+  if (const std::string closest = closestName(name, controls); !closest.empty()) {
+    throw ui::UsageError(fmt::format("--set {}: unknown control; did you mean {}?", name, closest));
+  }
+  std::string list;
+  for (const std::string& c : controls) list += (list.empty() ? "" : ", ") + c;
+  throw ui::UsageError(fmt::format("--set {}: unknown control ({})", name, list));
 }
 
 std::vector<float> samples(float x0, float x1, int count) {

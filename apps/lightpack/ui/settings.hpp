@@ -14,9 +14,15 @@ namespace lightpack::ui {
 /// NAME=VALUE pairs; a malformed one is a usage error.
 std::vector<std::pair<std::string, std::string>> parseSets(const std::vector<std::string>& sets);
 
-/// A float, or "r,g,b" as three floats; throws a usage error naming `name` otherwise.
+/// A float, or "r,g,b" (or "[r, g, b]", as JSON writes it) as three floats; throws a usage error
+/// naming `name` otherwise.
 float parseFloat(const std::string& name, const std::string& value);
 glm::vec3 parseVec3(const std::string& name, const std::string& value);
+/// true/false (or 1/0); a usage error naming `name` otherwise.
+bool parseBool(const std::string& name, const std::string& value);
+/// The usage error for a control a tool does not have: "--set NAME: unknown control; did you mean
+/// X?" when one is close, else the list of `controls`.
+[[noreturn]] void throwUnknownControl(const std::string& name, const std::vector<std::string>& controls);
 /// The text parseFloat / parseVec3 read back to the same value ("%.9g": float round trips).
 std::string formatFloat(float value);
 std::string formatVec3(glm::vec3 value);
