@@ -38,4 +38,6 @@ add_executable(lightpack
   convert_command.cpp
 )
 target_link_libraries(lightpack PRIVATE lightpack_ui lightpack::gl lightpack_bench_scene CLI11::CLI11 fmt::fmt lightpack_warnings)
+# --version says the project's version (CMakeLists.txt's project()), not a literal of its own.
+target_compile_definitions(lightpack PRIVATE LIGHTPACK_VERSION="${PROJECT_VERSION}")
 install(TARGETS lightpack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

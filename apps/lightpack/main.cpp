@@ -7,7 +7,7 @@ int main(int argc, char** argv) {
   using namespace lightpack::cli;
   CLI::App app{"lightpack: real-time multi-light shading with OpenGL", "lightpack"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "lightpack 0.1.0");
+  app.set_version_flag("--version", "lightpack " LIGHTPACK_VERSION);
   std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
   auto add = [&](std::function<int()> (*adder)(CLI::App&)) {
     const std::size_t before = app.get_subcommands({}).size();

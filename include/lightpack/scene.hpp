@@ -120,11 +120,17 @@ struct SceneObject {
   friend bool operator==(const SceneObject&, const SceneObject&) = default;
 };
 
+/// The largest |exposure| in EV: 2^64 is far past any picture, and 2^128 overflows a float.
+inline constexpr float kMaxExposure = 64;
+/// Why `exposure` (EV) is not one lightpack takes ("nan is not a number", "1e+09 is outside
+/// [-64, 64]"), or "" when it is: one rule for scene files and the --exposure flag.
+std::string exposureProblem(float exposure);
+
 struct Scene {
   Camera camera;
   glm::vec3 ambient{0, 0, 0};
   LightFalloff lightFalloff = LightFalloff::ConstantLinearQuadratic;  ///< how every positional light falls off
-  float exposure = 0;                                 ///< EV: 8-bit output is scaled by 2^exposure
+  float exposure = 0;                                 ///< EV: 8-bit output is scaled by 2^exposure, |EV| ≤ kMaxExposure
   ToneMapper toneMap = ToneMapper::None;              ///< 8-bit output's tone mapper
   std::vector<Light> lights;
   std::map<std::string, SceneMaterial> materials;

@@ -101,4 +101,12 @@ glm::mat4 SceneObject::worldMatrix() const {
   return glm::scale(m, scale);
 }
 
+std::string exposureProblem(float exposure) {
+  if (!std::isfinite(exposure)) return fmt::format("{} is not a finite number", exposure);
+  if (std::abs(exposure) > kMaxExposure) {
+    return fmt::format("{:g} is outside [{:g}, {:g}] (EV: the image is scaled by 2^EV)", exposure, -kMaxExposure, kMaxExposure);
+  }
+  return "";
+}
+
 }  // namespace lightpack

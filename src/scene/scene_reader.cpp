@@ -178,8 +178,13 @@ void readObject(JsonFields& r, const Json& j, const std::string& where, SceneObj
   readMatrix(r, j, where, o);
   // The normal matrix is the inverse transpose of the upper 3x3: it must exist.
   const float det = glm::determinant(glm::mat3(o.worldMatrix()));
-  if (!std::isfinite(det) || std::abs(det) < 1e-12f) {
-    r.problem(where + (o.matrix ? ".matrix" : ".scale"), "makes the object flat (its 3x3 part is singular)");
+  const std::string field = where + (o.matrix ? ".matrix" : ".scale");
+  if (!std::isfinite(det)) {
+    // Not singular: its determinant overflows a float (a scale of 1e20 on two axes, say).
+    r.problem(field, "is too large: its 3x3 part's determinant overflows a 32-bit float (keep the object's extent "
+                     "within about 1e12 on each axis)");
+  } else if (std::abs(det) < 1e-12f) {
+    r.problem(field, "makes the object flat (its 3x3 part is singular)");
   }
 }
 
@@ -296,6 +301,9 @@ void readRendering(JsonFields& r, const Json& object, const std::string& where, 
   if (const auto named = enumNamed<LightFalloff>(falloff)) scene.lightFalloff = *named;
   else r.problem(JsonFields::join(where, "lightFalloff"), fmt::format("\"{}\" must be {} (\"lecture\" is read as the first)", falloff, quotedEnumNames<LightFalloff>()));
   r.scalar(object, where, "exposure", scene.exposure);
+  if (const std::string problem = exposureProblem(scene.exposure); !problem.empty()) {
+    r.problem(JsonFields::join(where, "exposure"), problem);
+  }
   r.text(object, where, "toneMap", toneMap);
   if (const auto mapper = enumNamed<ToneMapper>(toneMap)) scene.toneMap = *mapper;
   else r.problem(JsonFields::join(where, "toneMap"), fmt::format("\"{}\" must be {}", toneMap, quotedEnumNames<ToneMapper>()));

@@ -105,6 +105,30 @@ TEST(Cli, ExplorerSetNamesTheClosestControlAndTakesJsonValues) {
   EXPECT_NE(help.output.find("--set controls, attenuation: A0, A1, A2"), std::string::npos) << help.output;
 }
 
+// --exposure has the scene file's rule: finite, within ±64 EV.
+TEST(Cli, ExposureFlagIsCheckedLikeTheSceneFilesExposure) {
+  const fs::path dir = freshDir("exposure-flag");
+  for (const char* bad : {"nan", "-inf", "1e9"}) {
+    const RunResult run = lightpack({"render", "examples/sun.json", "-o", (dir / "a.png").string(), "--exposure", bad});
+    EXPECT_EQ(run.exitCode, 2) << bad << "\n" << run.output;
+    EXPECT_NE(run.output.find("--exposure "), std::string::npos) << run.output;
+  }
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+// --version is the project's version as CMakeLists.txt declares it.
+TEST(Cli, VersionIsTheProjectsVersion) {
+  std::ifstream cmake(kSource / "CMakeLists.txt");
+  const std::string text((std::istreambuf_iterator<char>(cmake)), std::istreambuf_iterator<char>());
+  const std::string marker = "project(lightpack VERSION ";
+  const auto at = text.find(marker);
+  ASSERT_NE(at, std::string::npos);
+  const std::string version = text.substr(at + marker.size(), text.find(' ', at + marker.size()) - at - marker.size());
+  const RunResult run = lightpack({"--version"});
+  EXPECT_EQ(run.exitCode, 0);
+  EXPECT_NE(run.output.find("lightpack " + version), std::string::npos) << run.output;
+}
+
 TEST(Cli, ValidatePrintsEveryProblem) {
   const RunResult run = lightpack({"validate", "three_problems.json"}, kSource / "tests/bad_scenes");
   EXPECT_EQ(run.exitCode, 1);

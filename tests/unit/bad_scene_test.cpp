@@ -102,6 +102,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"object_without_mesh.json", "objects[0] has no mesh"},
         BadScene{"matrix_and_position.json", "objects[0].matrix replaces position, rotation and scale"},
         BadScene{"zero_scale.json", "objects[0].scale makes the object flat"},
+        BadScene{"scale_too_large.json", "objects[0].scale is too large: its 3x3 part's determinant overflows"},
+        BadScene{"exposure_too_large.json", "exposure 1e+09 is outside [-64, 64]"},
         BadScene{"camera_fov_180.json", "camera.fovY 180° is outside (0°, 180°)"},
         BadScene{"camera_far_before_near.json", "camera.far 0.05 must be greater than near (0.1)"},
         BadScene{"camera_target_is_position.json", "camera.target equals position"},

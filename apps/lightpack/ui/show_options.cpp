@@ -31,7 +31,12 @@ LoadedScene loadToShow(const std::string& path, const ShowOptions& options) {
   LoadedScene loaded = loadSceneFile(path, load);
   for (const std::string& warning : loaded.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
   Scene& scene = loaded.scene;
-  if (options.exposure) scene.exposure = *options.exposure;
+  if (options.exposure) {
+    if (const std::string problem = exposureProblem(*options.exposure); !problem.empty()) {
+      throw UsageError("--exposure " + problem);
+    }
+    scene.exposure = *options.exposure;
+  }
   if (options.toneMap) scene.toneMap = *toneMapperFor(*options.toneMap);
   return loaded;
 }
