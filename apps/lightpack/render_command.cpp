@@ -128,7 +128,11 @@ std::function<int()> addRender(CLI::App& app) {
     if (args->debug.empty()) ui::lightWithDefaultRig(loaded.scene, args->show, args->scene, "lightpack render");
     const Scene& scene = loaded.scene;
     const SceneAssets& assets = loaded.assets;
-    const gl::RendererKind kind = gl::rendererKindFor(args->renderer, scene.lights.size());
+    // The light-count view of the forward renderer is one flat colour (every light everywhere):
+    // unless one is named, it shows what the clustered renderer evaluates per pixel.
+    const bool counts = args->debug == "light-count";
+    const gl::RendererKind kind = counts && args->renderer == "auto" ? gl::RendererKind::Clustered
+                                                                     : gl::rendererKindFor(args->renderer, scene.lights.size());
 
     checkSize(size, imageFormatFor(args->output));
     checkFolderExists(args->output);

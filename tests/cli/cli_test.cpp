@@ -14,9 +14,11 @@
 #include <nlohmann/json.hpp>
 #include <tinyexr.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <set>
 
 namespace lightpack {
 namespace {
@@ -304,6 +306,37 @@ TEST(Cli, RenderWritesTheShadowMapsOrSaysWhyNot) {
 
 // The legend's layout (docs/command-line.md#light-count-legend): box 8 px in from the bottom-left,
 // 6 px padding, an 18 px title line, 4 px, the 256 x 12 bar, 4 px, an 18 px label line.
+// The light-count view with the default renderer shows what a pixel evaluates (the clustered
+// renderer's lists), not the forward renderer's one flat count; naming forward still shows that.
+TEST(Cli, LightCountViewIsClusteredUnlessARendererIsNamed) {
+  const fs::path dir = freshDir("light-count-default");
+  // Four lights of short range over a floor: few enough for the forward renderer under auto.
+  std::ofstream(dir / "four.json") << R"({ "camera": { "position": [0, 9, 6] },
+    "lights": [ { "type": "point", "position": [-3, 0.5, -2], "range": 1.5, "attenuation": [1, 0, 1] },
+                { "type": "point", "position": [3, 0.5, -2], "range": 1.5, "attenuation": [1, 0, 1] },
+                { "type": "point", "position": [-3, 0.5, 2], "range": 1.5, "attenuation": [1, 0, 1] },
+                { "type": "point", "position": [3, 0.5, 2], "range": 1.5, "attenuation": [1, 0, 1] } ],
+    "objects": [ { "mesh": "plane", "scale": [12, 1, 12] } ] })";
+  auto colours = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = {"render", (dir / "four.json").string(), "-o", (dir / "c.png").string(), "--size",
+                                     "160x90", "--debug", "light-count"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const RunResult run = lightpack(args);
+    EXPECT_EQ(run.exitCode, 0) << run.output;
+    const Image png = readPng8(dir / "c.png");
+    std::set<std::array<long, 3>> seen;
+    for (int y = 0; y < png.height; ++y) {
+      for (int x = 0; x < png.width; ++x) {
+        const float* p = png.pixel(x, y);
+        seen.insert({std::lround(p[0] * 255), std::lround(p[1] * 255), std::lround(p[2] * 255)});
+      }
+    }
+    return seen.size();
+  };
+  EXPECT_GT(colours({}), 2u);                            // counts that differ from pixel to pixel
+  EXPECT_LE(colours({"--renderer", "forward"}), 2u);     // the background and one count
+}
+
 TEST(Cli, LightCountLegendShowsTheHeatMapsRampAndItsCounts) {
   const fs::path dir = freshDir("legend");
   const glm::ivec2 size{400, 240};
