@@ -45,17 +45,12 @@ class LightTable {
  public:
   /// `slots` free slots to begin with (a LightManager's capacity); more are made as lights come.
   explicit LightTable(LightFalloff falloff = LightFalloff::ConstantLinearQuadratic, int slots = 0);
-  /// A copy (or a table moved or assigned into) is another table to the readers: it gets an id of
-  /// its own, so that a reader never takes its versions for the ones it saw of the original.
-  LightTable(const LightTable& other);
-  LightTable(LightTable&& other) noexcept;
-  LightTable& operator=(const LightTable& other);
-  LightTable& operator=(LightTable&& other) noexcept;
-  ~LightTable() = default;
+  // A copy (or a table moved or assigned into) is another table to the readers: it gets an id of
+  // its own (FreshId), so that a reader never takes its versions for the ones it saw of the original.
 
   LightFalloff falloff() const { return falloff_; }
   /// Tells tables apart (a reader fed by two tables must not mix their versions); never 0.
-  std::uint64_t id() const { return id_; }
+  std::uint64_t id() const { return id_.value; }
 
   // --- Lights with handles -------------------------------------------------------------------
   /// Validates `light` (lightpack::Error: "light 3: …", naming the slot it would take) and stores
@@ -122,8 +117,20 @@ class LightTable {
   void release(int slot);
   void requireRecord(int slot, const char* call) const;
 
+  // An id no other table has, a copy included: copying or moving one makes a new one.
+  struct FreshId {
+    std::uint64_t value = next();
+    FreshId() = default;
+    FreshId(const FreshId&) : value(next()) {}
+    FreshId& operator=(const FreshId&) {
+      value = next();
+      return *this;
+    }
+    static std::uint64_t next();
+  };
+
   LightFalloff falloff_;
-  std::uint64_t id_;
+  FreshId id_;
   SlotPool pool_;
   std::vector<Light> lights_;
   std::vector<std::uint8_t> record_;

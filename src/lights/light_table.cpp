@@ -15,11 +15,6 @@ namespace {
 // assigned to a cluster.
 const Light kNoLight = Light::point({0, 0, 0}).withIntensity(0);
 
-std::uint64_t nextTableId() {
-  static std::atomic<std::uint64_t> last{0};
-  return ++last;
-}
-
 }  // namespace
 
 void throwStaleHandle(const char* owner, const char* call, LightHandle handle, const char* source) {
@@ -27,42 +22,12 @@ void throwStaleHandle(const char* owner, const char* call, LightHandle handle, c
                           "from {}", owner, call, handle.slot, handle.generation, source));
 }
 
-LightTable::LightTable(LightFalloff falloff, int slots) : falloff_(falloff), id_(nextTableId()) { makeSlots(slots); }
-
-// Every member but the id, which stays the table's own (the readers' key).
-LightTable::LightTable(const LightTable& other) : LightTable(other.falloff_) { *this = other; }
-
-LightTable::LightTable(LightTable&& other) noexcept : LightTable(other.falloff_) { *this = std::move(other); }
-
-LightTable& LightTable::operator=(const LightTable& other) {
-  if (this == &other) return *this;
-  falloff_ = other.falloff_;
-  pool_ = other.pool_;
-  lights_ = other.lights_;
-  record_ = other.record_;
-  excluded_ = other.excluded_;
-  packed_ = other.packed_;
-  fieldVersions_ = other.fieldVersions_;
-  slotVersions_ = other.slotVersions_;
-  version_ = other.version_;
-  id_ = nextTableId();
-  return *this;
+std::uint64_t LightTable::FreshId::next() {
+  static std::atomic<std::uint64_t> last{0};
+  return ++last;
 }
 
-LightTable& LightTable::operator=(LightTable&& other) noexcept {
-  if (this == &other) return *this;
-  falloff_ = other.falloff_;
-  pool_ = std::move(other.pool_);
-  lights_ = std::move(other.lights_);
-  record_ = std::move(other.record_);
-  excluded_ = std::move(other.excluded_);
-  packed_ = std::move(other.packed_);
-  fieldVersions_ = std::move(other.fieldVersions_);
-  slotVersions_ = std::move(other.slotVersions_);
-  version_ = other.version_;
-  id_ = nextTableId();
-  return *this;
-}
+LightTable::LightTable(LightFalloff falloff, int slots) : falloff_(falloff) { makeSlots(slots); }
 
 void LightTable::makeSlots(int slots) {
   const auto n = static_cast<std::size_t>(slots);
