@@ -7,7 +7,6 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(lightpack_ui STATIC
   ui/tool_window.cpp
   ui/script_options.cpp
-  ui/scene_view.cpp
   ui/panels.cpp
   ui/plot.cpp
   ui/settings.cpp

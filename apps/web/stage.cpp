@@ -43,11 +43,7 @@ void Stage::orbit(float yawDegrees, float pitchDegrees, float zoom) {
 
 void Stage::draw(glm::ivec2 size) {
   if (!renderer_) throw Error("no scene is open");
-  if (!target_ || target_->size() != size) target_.emplace(size);
-  target_->bind();
-  renderer_->draw(scene_.camera, size);
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  presenter_.drawImage(target_->colorTexture(), {0, 0, size.x, size.y}, scene_.exposure, scene_.toneMap);
+  view_.draw(*renderer_, scene_.camera, {0, 0, size.x, size.y}, scene_.exposure, scene_.toneMap);
 }
 
 const char* Stage::rendererName() const { return renderer_ ? gl::toString(renderer_->kind()) : "none"; }

@@ -5,8 +5,8 @@
 
 #include "lightpack/gl/context.hpp"
 #include "lightpack/gl/objects.hpp"
-#include "lightpack/gl/presenter.hpp"
 #include "lightpack/gl/renderer.hpp"
+#include "lightpack/gl/scene_view.hpp"
 #include "lightpack/scene.hpp"
 #include "lightpack/scene_assets.hpp"
 
@@ -43,8 +43,7 @@ class Stage {
   Scene scene_;
   SceneAssets assets_;
   std::unique_ptr<gl::Renderer> renderer_;
-  std::optional<gl::Framebuffer> target_;
-  gl::ImagePresenter presenter_;
+  gl::SceneView view_;
 };
 
 }  // namespace lightpack::web

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "ui/panels.hpp"
-#include "ui/scene_view.hpp"
+#include "lightpack/gl/scene_view.hpp"
 #include "ui/show_options.hpp"
 #include "ui/tool_window.hpp"
 
@@ -23,7 +23,7 @@ class ExplorerStage {
   Scene scene_;
   SceneAssets assets_;
   std::unique_ptr<gl::Renderer> renderer_;
-  ui::SceneView view_;
+  gl::SceneView view_;
   bool printed_ = false;
 };
 

@@ -1,6 +1,6 @@
 // The windowed tools' window (explorers, viewer): GLFW with an OpenGL 3.3 core context and Dear
 // ImGui, which sleeps while idle and follows the scripting options (script_options.hpp). The
-// rest of the tools' shared layer: scene_view.hpp (the 3D view), panels.hpp (layout, widgets).
+// rest of the tools' shared layer: panels.hpp (layout, widgets); the 3D view is gl::SceneView.
 #pragma once
 
 #include "lightpack/gl/context.hpp"

@@ -94,7 +94,7 @@ bool unsavedChangesDialog(Viewer& v, ui::ToolWindow& window, bool scripted, bool
 }
 
 // The last frame's shadow maps over the 3D view (ui::shadowMapSheet), 256 pixels a layer.
-void drawShadowMaps(Viewer& v, const gl::Renderer& renderer, ui::SceneView& view, glm::ivec4 rect) {
+void drawShadowMaps(Viewer& v, const gl::Renderer& renderer, gl::SceneView& view, glm::ivec4 rect) {
   const ShadowPlan* plan = renderer.shadowPlan();
   if (!plan || plan->maps.empty()) {
     v.shadowSummary = "(no light casts a shadow)";
@@ -105,7 +105,7 @@ void drawShadowMaps(Viewer& v, const gl::Renderer& renderer, ui::SceneView& view
 }
 
 // The 3D view right of the panel: the scene (or its heat map) with the shown lights, and gizmos.
-void drawView(Viewer& v, std::unique_ptr<gl::Renderer>& renderer, ui::SceneView& view, glm::ivec4 rect,
+void drawView(Viewer& v, std::unique_ptr<gl::Renderer>& renderer, gl::SceneView& view, glm::ivec4 rect,
               glm::ivec2 window) {
   std::vector<Light> shown = v.scene.lights;
   if (v.solo && v.selected >= 0) shown = {v.scene.lights[static_cast<std::size_t>(v.selected)]};
@@ -185,7 +185,7 @@ int runViewer(const ViewerOptions& options, const ui::ScriptOptions& script) {
   ui::ToolWindow window("lightpack view: " + options.scene, {1280, 720}, script);
   // GL objects live inside the window's lifetime: declared after it, destroyed before it.
   std::unique_ptr<gl::Renderer> renderer;
-  ui::SceneView view;
+  gl::SceneView view;
   constexpr float kPanel = 420;
   bool printed = false, asking = false, quit = false;
 

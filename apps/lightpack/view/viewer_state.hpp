@@ -5,7 +5,7 @@
 #include "view/viewer.hpp"
 
 #include "ui/panels.hpp"
-#include "ui/scene_view.hpp"
+#include "lightpack/gl/scene_view.hpp"
 #include "ui/settings.hpp"
 #include "ui/tool_window.hpp"
 

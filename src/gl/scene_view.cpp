@@ -1,26 +1,26 @@
-#include "ui/scene_view.hpp"
+#include "lightpack/gl/scene_view.hpp"
 
 #include "lightpack/gl/gl_api.hpp"
 
 #include <algorithm>
 #include <vector>
 
-namespace lightpack::ui {
+namespace lightpack::gl {
 
-gl::Framebuffer& SceneView::target(glm::ivec4 rect) {
+Framebuffer& SceneView::target(glm::ivec4 rect) {
   const glm::ivec2 size{std::max(rect.z, 1), std::max(rect.w, 1)};
-  if (!target_ || target_->size() != size) target_ = std::make_unique<gl::Framebuffer>(size);
+  if (!target_ || target_->size() != size) target_ = std::make_unique<Framebuffer>(size);
   target_->bind();
   return *target_;
 }
 
-void SceneView::draw(gl::Renderer& renderer, const Camera& camera, glm::ivec4 rect, float exposureEV, ToneMapper mapper) {
+void SceneView::draw(Renderer& renderer, const Camera& camera, glm::ivec4 rect, float exposureEV, ToneMapper mapper) {
   renderer.draw(camera, target(rect).size());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   presenter_.drawImage(target_->colorTexture(), rect, exposureEV, mapper);
 }
 
-void SceneView::drawLightCounts(gl::Renderer& renderer, const Camera& camera, glm::ivec4 rect, float maxCount) {
+void SceneView::drawLightCounts(Renderer& renderer, const Camera& camera, glm::ivec4 rect, float maxCount) {
   renderer.drawLightCounts(camera, target(rect).size());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   presenter_.drawHeatMap(target_->colorTexture(), rect, maxCount);
@@ -34,11 +34,11 @@ void SceneView::drawPicture(const Image& picture, glm::ivec4 rect) {
   for (int y = 0; y < picture.height; ++y) {
     std::copy_n(picture.pixel(0, picture.height - 1 - y), rowFloats, rows.begin() + static_cast<std::ptrdiff_t>(y * rowFloats));
   }
-  const gl::FloatTexture2D texture({picture.width, picture.height}, rows);
+  const FloatTexture2D texture({picture.width, picture.height}, rows);
   const float scale = std::min(static_cast<float>(rect.z) / static_cast<float>(picture.width),
                                static_cast<float>(rect.w) / static_cast<float>(picture.height));
   const glm::ivec2 fitted{static_cast<int>(static_cast<float>(picture.width) * scale), static_cast<int>(static_cast<float>(picture.height) * scale)};
   presenter_.drawImage(texture.id(), {rect.x, rect.y + rect.w - fitted.y, fitted.x, fitted.y});
 }
 
-}  // namespace lightpack::ui
+}  // namespace lightpack::gl

@@ -1,34 +1,36 @@
-// A 3D view in a tool's window: a lightpack renderer's linear image, exposed, tone-mapped and
-// sRGB-encoded as a PNG from `lightpack render` would be.
+// A 3D view in a window or canvas: a renderer's linear image, exposed, tone-mapped and
+// sRGB-encoded as a PNG from `lightpack render` would be. The desktop tools and the web pages
+// draw through it.
 #pragma once
 
 #include "lightpack/gl/objects.hpp"
 #include "lightpack/gl/presenter.hpp"
 #include "lightpack/gl/renderer.hpp"
 #include "lightpack/image_io.hpp"
+#include "lightpack/scene.hpp"
 
 #include <glm/vec4.hpp>
 
 #include <memory>
 
-namespace lightpack::ui {
+namespace lightpack::gl {
 
 /// Shows a renderer's image in a rectangle of the window (x, y, width, height in framebuffer
 /// pixels, origin bottom-left), clamped and sRGB-encoded like a PNG from `lightpack render`.
 class SceneView {
  public:
   /// The renderer's picture, exposed by 2^exposureEV and tone-mapped as a PNG would be.
-  void draw(gl::Renderer& renderer, const Camera& camera, glm::ivec4 rect, float exposureEV = 0,
+  void draw(Renderer& renderer, const Camera& camera, glm::ivec4 rect, float exposureEV = 0,
             ToneMapper mapper = ToneMapper::None);
   /// The light-count debug view as a heat map: black 0, red `maxCount` lights or more.
-  void drawLightCounts(gl::Renderer& renderer, const Camera& camera, glm::ivec4 rect, float maxCount);
+  void drawLightCounts(Renderer& renderer, const Camera& camera, glm::ivec4 rect, float maxCount);
   /// A picture made on the CPU (linear RGB), fitted into `rect` with its aspect kept.
   void drawPicture(const Image& picture, glm::ivec4 rect);
 
  private:
-  gl::Framebuffer& target(glm::ivec4 rect);
-  std::unique_ptr<gl::Framebuffer> target_;
-  gl::ImagePresenter presenter_;
+  Framebuffer& target(glm::ivec4 rect);
+  std::unique_ptr<Framebuffer> target_;
+  ImagePresenter presenter_;
 };
 
-}  // namespace lightpack::ui
+}  // namespace lightpack::gl
