@@ -255,7 +255,7 @@ void writeMaterials(Document& d, const Scene& scene, const SceneAssets& assets) 
                                                                 : blinnPhongMaterial(d, scene, assets, name, m));
     d.materialIndex[name] = static_cast<int>(d.materials.size()) - 1;
   }
-  // The own materials of glTF files used as meshes ("barrel.glb#material0"), for their pieces.
+  // The own materials of glTF files used as meshes ("barrel.glb#rust", "barrel.glb#material0"), for their pieces.
   for (const auto& [name, m] : assets.meshMaterials) {
     d.materials.push_back(m.material.model == ShadingModel::Pbr ? pbrMaterial(d, scene, assets, name, m)
                                                                 : blinnPhongMaterial(d, scene, assets, name, m));

@@ -374,8 +374,8 @@ void coverageFromGltf(const tinygltf::Material& g, const gltf::Json& json, Mater
 
 // One material, exactly: every factor, and every texture as a layer of its array. A material
 // lightpack wrote as Blinn-Phong comes back from its extras.
-void importMaterial(const gltf::LoadedModel& loaded, std::size_t i, ShadingModel shading, ImportedTextures& t,
-                    LoadedScene& out, Problems& p) {
+void importMaterial(const gltf::LoadedModel& loaded, std::size_t i, const std::string& sceneName, ShadingModel shading,
+                    ImportedTextures& t, LoadedScene& out, Problems& p) {
   const tinygltf::Model& m = loaded.model;
   const tinygltf::Material& g = m.materials[i];
   const tinygltf::PbrMetallicRoughness& pbr = g.pbrMetallicRoughness;
@@ -415,9 +415,22 @@ void importMaterial(const gltf::LoadedModel& loaded, std::size_t i, ShadingModel
     layers.occlusion = slot(g.occlusionTexture, false, 0, TextureSlot::Occlusion, material.occlusionTexture);
     layers.emissive = slot(g.emissiveTexture, true, 0, TextureSlot::Emissive, material.emissiveTexture);
   }
-  const std::string name = fmt::format("#material{}", i);
-  out.scene.materials[name] = material;
-  out.assets.materialLayers[name] = layers;
+  out.scene.materials[sceneName] = material;
+  out.assets.materialLayers[sceneName] = layers;
+}
+
+// The scene's name of each glTF material: its own name, so that a convert keeps it, unless it
+// has none or shares it with another ("#material3" then, its index).
+std::vector<std::string> materialKeys(const tinygltf::Model& m) {
+  std::map<std::string, int> uses;
+  for (const tinygltf::Material& g : m.materials) ++uses[g.name];
+  std::vector<std::string> keys;
+  for (std::size_t i = 0; i < m.materials.size(); ++i) {
+    const std::string& name = m.materials[i].name;
+    const bool own = !name.empty() && uses[name] == 1 && name.front() != '#';
+    keys.push_back(own ? name : fmt::format("#material{}", i));
+  }
+  return keys;
 }
 
 // The world-space bounds of everything imported so far, for a default camera.
@@ -433,8 +446,8 @@ struct Bounds {
 };
 
 // An object per triangle primitive of the node's mesh (primitives are loaded once, by key).
-void importMesh(const tinygltf::Model& m, const Visit& v, const std::string& name, LoadedScene& out, Bounds& bounds,
-                Problems& p) {
+void importMesh(const tinygltf::Model& m, const Visit& v, const std::string& name, const std::vector<std::string>& materials,
+                LoadedScene& out, Bounds& bounds, Problems& p) {
   const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(v.node)];
   if (node.mesh >= static_cast<int>(m.meshes.size())) {
     p.add(fmt::format("nodes[{}].mesh", v.node), "is not a mesh index");
@@ -457,7 +470,7 @@ void importMesh(const tinygltf::Model& m, const Visit& v, const std::string& nam
     SceneObject object;
     object.mesh = key;
     if (prim.material >= 0 && prim.material < static_cast<int>(m.materials.size())) {
-      object.material = fmt::format("#material{}", prim.material);
+      object.material = materials[static_cast<std::size_t>(prim.material)];
     } else if (prim.material >= 0) {
       p.add(primWhere + ".material", "is not a material index");
     }
@@ -655,14 +668,15 @@ LoadedScene importModel(const std::vector<unsigned char>& bytes, bool binary, co
   noteUnsupported(m, out, p);
   ImportedTextures textures;
   textures.encoded = &loaded.encodedImages;
-  for (std::size_t i = 0; i < m.materials.size(); ++i) importMaterial(loaded, i, shading, textures, out, p);
+  const std::vector<std::string> materials = materialKeys(m);
+  for (std::size_t i = 0; i < m.materials.size(); ++i) importMaterial(loaded, i, materials[i], shading, textures, out, p);
 
   Bounds bounds;
   bool haveCamera = false;
   std::vector<ImportedLight> lights;
   for (const Visit& v : traverse(m)) {
     const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(v.node)];
-    if (node.mesh >= 0) importMesh(m, v, name, out, bounds, p);
+    if (node.mesh >= 0) importMesh(m, v, name, materials, out, bounds, p);
     if (node.camera >= 0 && !haveCamera && node.camera < static_cast<int>(m.cameras.size())) {
       importCamera(m, v, out.scene.camera, p);
       haveCamera = true;

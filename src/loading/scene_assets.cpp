@@ -63,6 +63,12 @@ std::vector<TextureData> layersOf(const TextureArrayData& array) {
   return out;
 }
 
+// The key of a material a glTF mesh file brings: "barrel.glb#rust" ("barrel.glb#material0" for
+// one with no name of its own), apart from the scene's own materials.
+std::string meshFileMaterialKey(const std::string& mesh, const std::string& material) {
+  return material.starts_with('#') ? mesh + material : mesh + "#" + material;
+}
+
 // A glTF mesh file used by an object with no material: each of its pieces, with its own
 // material and textures (added to the scene's arrays), under keys that start with the file name.
 void importMeshFile(const Scene& scene, const std::string& mesh, std::size_t objectIndex, SceneAssets& assets,
@@ -80,14 +86,14 @@ void importMeshFile(const Scene& scene, const std::string& mesh, std::size_t obj
     for (const auto& slot : texturePaths(own)) {  // "#image3" → "barrel.glb#image3", as export finds it
       if (!slot.second->empty()) *slot.second = mesh + *slot.second;
     }
-    assets.meshMaterials[mesh + name] = own;
-    assets.materialLayers[mesh + name] = layers;
+    assets.meshMaterials[meshFileMaterialKey(mesh, name)] = own;
+    assets.materialLayers[meshFileMaterialKey(mesh, name)] = layers;
   }
   for (auto& [name, bytes] : gltf.assets.embeddedImages) assets.embeddedImages[mesh + name] = std::move(bytes);
   std::vector<MeshPart>& parts = assets.meshParts[mesh];
   for (const SceneObject& piece : gltf.scene.objects) {
     assets.meshes.try_emplace(mesh + piece.mesh, gltf.assets.meshes.at(piece.mesh));
-    parts.push_back({mesh + piece.mesh, piece.material.empty() ? "" : mesh + piece.material, piece.worldMatrix()});
+    parts.push_back({mesh + piece.mesh, piece.material.empty() ? "" : meshFileMaterialKey(mesh, piece.material), piece.worldMatrix()});
   }
 }
 

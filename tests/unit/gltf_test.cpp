@@ -189,9 +189,9 @@ TEST(GltfExport, PbrMaterialsRoundTripExactly) {
   const LoadedScene back = loadGltf(out);
   fs::remove(out);
   EXPECT_EQ(back.scene.lightFalloff, LightFalloff::Gltf);
-  std::size_t i = 0;
-  for (const auto& [name, m] : scene.materials) {  // glTF keeps the scene's (std::map) order
-    const SceneMaterial& b = back.scene.materials.at("#material" + std::to_string(i++));
+  for (const auto& [name, m] : scene.materials) {  // each comes back under its own name
+    ASSERT_TRUE(back.scene.materials.contains(name)) << name;
+    const SceneMaterial& b = back.scene.materials.at(name);
     EXPECT_EQ(b.material, m.material) << name;
     EXPECT_EQ(b.texture.empty(), m.texture.empty()) << name;
     EXPECT_EQ(b.metallicRoughnessTexture.empty(), m.metallicRoughnessTexture.empty()) << name;
@@ -217,12 +217,12 @@ TEST(GltfExport, WhatGltfCannotSayComesBackFromExtras) {
     EXPECT_FLOAT_EQ(back.scene.lights[i].intensity, scene.lights[i].intensity) << i;
     EXPECT_NEAR(back.scene.lights[i].effectiveInnerAngle(), scene.lights[i].effectiveInnerAngle(), 1e-5f) << i;
   }
-  // Materials come back by glTF order (#material0 = floor, #material1 = white, as std::map orders them).
-  const Material& floor = back.scene.materials.at("#material0").material;
+  // Materials come back under the scene's names (glTF's material "name").
+  const Material& floor = back.scene.materials.at("floor").material;
   EXPECT_EQ(floor.model, ShadingModel::BlinnPhong);
   EXPECT_EQ(floor.specularColor, scene.materials.at("floor").material.specularColor);
   EXPECT_EQ(floor.shininess, scene.materials.at("floor").material.shininess);
-  EXPECT_EQ(back.scene.materials.at("#material1").material, scene.materials.at("white").material);
+  EXPECT_EQ(back.scene.materials.at("white").material, scene.materials.at("white").material);
 }
 
 TEST(GltfExport, WarnsAboutWhatGltfCannotExpress) {
@@ -346,6 +346,30 @@ TEST(GltfImport, LightsWithLikelyMistakesGetTheSceneReadersHints) {
     EXPECT_NE(std::string(e.what()).find("spot.outerConeAngle 30 must be at most pi/2 (degrees? 30° = 0.5236 rad)"),
               std::string::npos) << e.what();
   }
+}
+
+// A material keeps its glTF name (convert writes it back); one with no name, or a name it shares,
+// is known by its index; the objects name what their primitives use.
+TEST(GltfImport, MaterialsKeepTheirNamesUnlessTheyHaveNoneOfTheirOwn) {
+  const LoadedScene named = corpusWith([](nlohmann::json& d) { d["materials"][0]["name"] = "rust"; });
+  EXPECT_TRUE(named.scene.materials.contains("rust"));
+  ASSERT_FALSE(named.scene.objects.empty());
+  EXPECT_EQ(named.scene.objects[0].material, "rust");
+  const LoadedScene twice = corpusWith([](nlohmann::json& d) {
+    d["materials"][0]["name"] = "same";
+    d["materials"].push_back(d["materials"][0]);
+    d["materials"].push_back(nlohmann::json{{"pbrMetallicRoughness", nlohmann::json::object()}});
+  });
+  EXPECT_TRUE(twice.scene.materials.contains("#material0"));
+  EXPECT_TRUE(twice.scene.materials.contains("#material1"));
+  EXPECT_TRUE(twice.scene.materials.contains("#material2"));
+  EXPECT_FALSE(twice.scene.materials.contains("same"));
+  // Converted again, the names stay.
+  const fs::path out = fs::temp_directory_path() / "lightpack-names.glb";
+  writeGltf(named.scene, named.assets, out);
+  const LoadedScene back = loadGltf(out);
+  fs::remove(out);
+  EXPECT_TRUE(back.scene.materials.contains("rust"));
 }
 
 TEST(GltfMesh, SceneObjectsCanUseGltfFilesAsMeshes) {
