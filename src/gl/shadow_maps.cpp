@@ -1,12 +1,14 @@
 // Shadow maps on the GPU (docs/shadows.md): one depth array for the frame, a depth pass per layer.
 #include "shadow_maps.hpp"
 
+#include "lightpack/error.hpp"
 #include "lightpack/log.hpp"
 #include "lightpack/packing.hpp"
 
 #include "lightpack/gl/gl_api.hpp"
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 
 namespace lightpack::gl {
@@ -22,6 +24,27 @@ int shadowUniformVectors() {
   const int matrices = 4 * (kShadowSlots + kShadowCascades);
   // + per slot its light (4), mapping and offsets; the cascades' two, the view row, the count.
   return matrices + 6 * kShadowSlots + 4;
+}
+
+void checkShadowMemory(const ShadowPlan& plan, std::span<const Light> lights) {
+  if (plan.maps.empty()) return;
+  GLint maxSide = 0, maxLayers = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSide);
+  glGetIntegerv(GL_MAX_ARRAY_TEXTURE_LAYERS, &maxLayers);
+  const auto bytes = [&](int side) { return std::uint64_t(plan.layers) * std::uint64_t(side) * std::uint64_t(side) * 4; };
+  if (bytes(plan.layerSize) <= kMaxShadowMapBytes && plan.layerSize <= maxSide && plan.layers <= maxLayers) return;
+  // The light that sets the side; the largest power of two that fits both limits.
+  const ShadowMap& largest = *std::max_element(plan.maps.begin(), plan.maps.end(),
+                                               [](const ShadowMap& a, const ShadowMap& b) { return a.resolution < b.resolution; });
+  int fits = kMinShadowResolution;
+  while (fits * 2 <= maxSide && bytes(fits * 2) <= kMaxShadowMapBytes) fits *= 2;
+  const Light& light = lights[static_cast<std::size_t>(largest.light)];
+  throw Error(fmt::format("shadow maps: {} layers of {}² depth texels need {:.2f} GiB; lightpack allocates at most {} "
+                          "GiB for them (this GL: {}² and {} layers at most). Light {} ({}, shadow.resolution {}) sets "
+                          "the side: lower it to {} or less, or shadow fewer lights",
+                          plan.layers, plan.layerSize, static_cast<double>(bytes(plan.layerSize)) / double(1u << 30),
+                          kMaxShadowMapBytes >> 30, maxSide, maxLayers, largest.light, toString(light.type),
+                          largest.resolution, fits));
 }
 
 ShadowMaps::ShadowMaps()
@@ -45,6 +68,7 @@ void ShadowMaps::render(std::span<const Light> lights, LightFalloff falloff, con
   logRefused(lights);
   viewDepthRow_ = -glm::vec4(view.view[0][2], view.view[1][2], view.view[2][2], view.view[3][2]);
   if (plan_.maps.empty()) return;
+  checkShadowMemory(plan_, lights);
   GLint framebuffer = 0;  // before the array is made: making one binds its framebuffer
   std::array<GLint, 4> viewport{};
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &framebuffer);

@@ -3,6 +3,8 @@
 // shaders/lightpack/shadows.glsl its uniforms.
 #pragma once
 
+#include <cstdint>
+
 #include "lightpack/gl/objects.hpp"
 #include "lightpack/gl/program.hpp"
 #include "lightpack/shadows.hpp"
@@ -23,6 +25,15 @@ std::vector<std::pair<std::string, std::string>> shadowDefines();
 /// Vec4 uniforms shadows.glsl and shadowed_lights.glsl take in a fragment stage (the forward
 /// budget counts them).
 int shadowUniformVectors();
+
+/// The most memory the shadow maps' depth array may take: every layer at the largest resolution
+/// asked for, 4 bytes a texel (a point light's six faces at 8192² would be 1.5 GiB).
+inline constexpr std::uint64_t kMaxShadowMapBytes = std::uint64_t{1} << 30;
+
+/// Throws lightpack::Error, before anything is allocated, when `plan`'s array is over
+/// kMaxShadowMapBytes or this GL's limits, naming the light whose resolution sets the layers'
+/// side and the largest resolution that fits.
+void checkShadowMemory(const ShadowPlan& plan, std::span<const Light> lights);
 
 class ShadowMaps {
  public:

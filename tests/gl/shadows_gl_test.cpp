@@ -450,6 +450,28 @@ TEST_F(ShadowsGL, LightsOverTheBudgetAreNamedOnceAndStillLit) {
   }
 }
 
+// A point light's six faces at 8192² (1.5 GiB) are refused before anything is allocated, naming
+// the light and the resolution that fits (the GL would fail with an incomplete framebuffer).
+TEST_F(ShadowsGL, ShadowMapsOverTheMemoryBudgetAreNamedBeforeTheyAreMade) {
+  const SceneAssets assets = builtinMeshAssets(32);
+  Scene scene;
+  scene.objects.push_back(object("plane", {0, 0, 0}, {30, 1, 30}));
+  scene.camera = topDown({0, 0, 0}, 8);
+  ShadowSettings huge;
+  huge.resolution = 8192;
+  scene.lights = {Light::point({0, 3, 0}).withShadow(huge)};
+  const auto renderer = gl::makeRenderer(gl::RendererKind::Forward, scene, assets);
+  try {
+    renderer->render(scene.camera, kSize);
+    ADD_FAILURE() << "1.5 GiB of shadow maps were made";
+  } catch (const Error& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("6 layers of 8192² depth texels need 1.50 GiB"), std::string::npos) << message;
+    EXPECT_NE(message.find("Light 0 (point, shadow.resolution 8192)"), std::string::npos) << message;
+    EXPECT_NE(message.find("lower it to 4096 or less"), std::string::npos) << message;
+  }
+}
+
 // A light with a map is black in the layout's copy; replacing the lights still validates it as
 // given, and a light that stops asking for a shadow is lit by the layout again.
 TEST_F(ShadowsGL, ReplacingMappedLightsValidatesThemAndLightsThemAgain) {
