@@ -25,6 +25,9 @@ class SceneError : public Error {
 
 /// Largest scene file read (a guard against feeding lightpack something that is not a scene).
 inline constexpr std::uintmax_t kMaxSceneFileBytes = 64u << 20;
+/// The scene format this lightpack reads and writes: a file's "version" (absent: 1). A newer
+/// file is refused with a message that says so, not misread.
+inline constexpr int kSceneFormatVersion = 1;
 
 /// A setting's path names nothing a scene has ("bogus", "lights[9].intensity"): a usage mistake,
 /// unlike a value that breaks a rule (SceneError).

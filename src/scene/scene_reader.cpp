@@ -216,6 +216,20 @@ void checkTexturePaths(JsonFields& r, const SceneMaterial& m, const std::string&
   }
 }
 
+// "version": 1 up to kSceneFormatVersion; false for a newer one (then nothing else is read).
+bool readFormatVersion(JsonFields& r, const Json& root) {
+  float version = kSceneFormatVersion;
+  r.scalar(root, "", "version", version);
+  if (version != std::floor(version) || version < 1) {
+    r.problem("version", fmt::format("{:g} must be a whole number from 1 (absent: 1)", version));
+  } else if (version > kSceneFormatVersion) {
+    r.problem("version", fmt::format("{:g}: the file is in a newer scene format than this lightpack reads ({}); "
+                                     "a newer lightpack reads it", version, kSceneFormatVersion));
+    return false;
+  }
+  return true;
+}
+
 std::pair<int, int> lineAndColumn(std::string_view text, std::size_t byte) {
   int line = 1, column = 1;
   for (std::size_t i = 0; i + 1 < byte && i < text.size(); ++i) {
@@ -346,8 +360,12 @@ SceneReading readSceneLeniently(std::string_view text, const std::filesystem::pa
   SceneReading reading;
   Scene& scene = reading.scene;
   scene.baseDir = baseDir;
-  r.onlyKeys(root, "", "a scene", {"camera", "ambient", "lightFalloff", "exposure", "toneMap", "lights", "materials",
-                                   "objects"});
+  r.onlyKeys(root, "", "a scene", {"version", "camera", "ambient", "lightFalloff", "exposure", "toneMap", "lights",
+                                   "materials", "objects"});
+  if (!readFormatVersion(r, root)) {
+    reading.problems = r.problems().all();
+    return reading;  // a newer format: its other keys may mean something else
+  }
   scene_json::readRendering(r, root, "", scene);
   if (const auto it = root.find("camera"); it != root.end()) readCamera(r, *it, scene.camera);
   r.vec3(root, "", "ambient", scene.ambient);

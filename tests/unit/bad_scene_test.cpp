@@ -69,6 +69,7 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(
         BadScene{"syntax_missing_comma.json", "syntax_missing_comma.json:3:10: syntax error"},
         BadScene{"syntax_truncated.json", "syntax_truncated.json:4:1: syntax error"},
+        BadScene{"version_newer.json", "version 2: the file is in a newer scene format than this lightpack reads (1)"},
         BadScene{"not_an_object.json", "not_an_object.json: the scene must be a JSON object"},
         BadScene{"unknown_top_key.json", "light is an unknown key; did you mean lights?"},
         BadScene{"unknown_light_key.json", "lights[0].outerAngel is an unknown key; did you mean outerAngle?"},

@@ -65,6 +65,18 @@ TEST(UpdateSceneJson, AnAddedLightIsAppendedAndTheRestKept) {
   EXPECT_NE(updated.find(R"("objects": [ { "mesh": "sphere" } ])"), std::string::npos) << updated;
 }
 
+// "version": 1 is today's format, written or not; a newer one is refused, and its other keys are
+// not read (an area light there is no error of its own).
+TEST(SceneFormatVersion, OneIsTodaysAndNewerIsRefusedAlone) {
+  EXPECT_EQ(parsed(R"({"version": 1, "ambient": [0.5, 0.5, 0.5]})").ambient, glm::vec3(0.5f));
+  const SceneReading newer = readSceneLeniently(R"({"version": 3, "lights": [{"type": "area"}]})", ".", "new.json");
+  ASSERT_EQ(newer.problems.size(), 1u);
+  EXPECT_NE(newer.problems[0].find("new.json: version 3: the file is in a newer scene format"), std::string::npos);
+  const SceneReading half = readSceneLeniently(R"({"version": 1.5})", ".", "half.json");
+  ASSERT_EQ(half.problems.size(), 1u);
+  EXPECT_NE(half.problems[0].find("version 1.5 must be a whole number"), std::string::npos) << half.problems[0];
+}
+
 TEST(ApplySetting, TakesJsonNumbersListsAndBareWords) {
   const Scene scene = parsed(kAuthored);
   EXPECT_EQ(applySetting(scene, "lights[0].intensity", "2").lights[0].intensity, 2);
