@@ -27,6 +27,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace lightpack {
@@ -114,6 +115,9 @@ struct Light {
   std::optional<float> innerAngle{};
   /// Set: the light casts shadows (docs/shadows.md), made with these settings. Unset: none.
   std::optional<ShadowSettings> shadow{};
+  /// What the file calls the light ("name" in scene files and glTF), kept through convert; ""
+  /// for none. Not shading: the GPU never sees it.
+  std::string name{};
 
   static Light directional(glm::vec3 direction);
   static Light point(glm::vec3 position);
@@ -126,6 +130,7 @@ struct Light {
   Light& withOuterAngle(float degrees) { outerAngle = degrees; return *this; }
   Light& withInnerAngle(float degrees) { innerAngle = degrees; return *this; }
   Light& withShadow(ShadowSettings settings = {}) { shadow = settings; return *this; }
+  Light& withName(std::string n) { name = std::move(n); return *this; }
 
   /// innerAngle, or outerAngle when it is unset.
   float effectiveInnerAngle() const { return innerAngle.value_or(outerAngle); }

@@ -343,6 +343,7 @@ float nearestGltfIntensity(const Light& l) {
 // intensity, a hard edge) in extras.lightpack.
 Json lightJson(Document& d, const Light& l, std::size_t i, LightFalloff falloff) {
   Json light{{"type", toString(l.type)}, {"color", jsonArray(l.color)}, {"intensity", l.intensity}};
+  if (!l.name.empty()) light["name"] = l.name;
   Json lightpack = Json::object();
   if (l.isPositional() && falloff == LightFalloff::ConstantLinearQuadratic) {
     const Attenuation& a = l.attenuation;
@@ -374,7 +375,8 @@ void writeLights(Document& d, const Scene& scene) {
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& l = scene.lights[i];
     d.lights.push_back(lightJson(d, l, i, scene.lightFalloff));
-    Json node{{"name", fmt::format("light {}", i)}, {"extensions", {{"KHR_lights_punctual", {{"light", i}}}}}};
+    Json node{{"name", l.name.empty() ? fmt::format("light {}", i) : l.name},
+              {"extensions", {{"KHR_lights_punctual", {{"light", i}}}}}};
     if (l.isPositional()) node["translation"] = jsonArray(l.position);
     if (l.type != LightType::Point) node["rotation"] = quat(rotationTo(l.direction));
     d.nodes.push_back(node);

@@ -540,6 +540,7 @@ void importLight(const gltf::LoadedModel& loaded, const Visit& v, const tinygltf
   else if (gl.type == "spot") light = Light::spot(position, direction);
   else light = Light::point(position);
   if (gl.color.size() == 3) light.color = glm::vec3(gl.color[0], gl.color[1], gl.color[2]);
+  light.name = gl.name;
   light.intensity = static_cast<float>(gl.intensity);
   if (light.isPositional() && gl.range > 0) light.range = static_cast<float>(gl.range);
   if (light.type == LightType::Spot) {

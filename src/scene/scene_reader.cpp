@@ -76,16 +76,16 @@ bool readLightType(JsonFields& r, const Json& j, const std::string& where, Light
   if (*named == LightType::Directional) {
     light = Light::directional({0, -1, 0});
     // attenuation and range are read so that validation can say why they do not apply.
-    r.onlyKeys(j, where, "a directional light", {"type", "direction", "color", "intensity", "attenuation", "range", "shadow"},
+    r.onlyKeys(j, where, "a directional light", {"type", "direction", "color", "intensity", "attenuation", "range", "shadow", "name"},
                {{"position", kNotADirectional}, {"outerAngle", kNotADirectional}, {"innerAngle", kNotADirectional}});
   } else if (*named == LightType::Point) {
     light = Light::point({0, 0, 0});
-    r.onlyKeys(j, where, "a point light", {"type", "position", "color", "intensity", "attenuation", "range", "shadow"},
+    r.onlyKeys(j, where, "a point light", {"type", "position", "color", "intensity", "attenuation", "range", "shadow", "name"},
                {{"direction", kNotAPointLight}, {"outerAngle", kNotAPointLight}, {"innerAngle", kNotAPointLight}});
   } else {
     light = Light::spot({0, 0, 0}, {0, -1, 0});
-    r.onlyKeys(j, where, "a spot light", {"type", "position", "direction", "color", "intensity", "attenuation", "range",
-                                          "outerAngle", "innerAngle", "shadow"});
+    r.onlyKeys(j, where, "a spot light", {"type", "position", "direction", "color", "intensity", "attenuation",
+                                          "range", "outerAngle", "innerAngle", "shadow", "name"});
   }
   const bool needsPosition = light.type != LightType::Directional;
   const bool needsDirection = light.type != LightType::Point;
@@ -100,6 +100,7 @@ void readLight(JsonFields& r, const Json& j, const std::string& where, LightFall
   Light light;
   if (!readLightType(r, j, where, light)) return;
   const std::size_t before = r.problems().size();
+  r.text(j, where, "name", light.name);
   r.vec3(j, where, "position", light.position);
   r.vec3(j, where, "direction", light.direction);
   r.vec3(j, where, "color", light.color);
@@ -360,8 +361,8 @@ SceneReading readSceneLeniently(std::string_view text, const std::filesystem::pa
   SceneReading reading;
   Scene& scene = reading.scene;
   scene.baseDir = baseDir;
-  r.onlyKeys(root, "", "a scene", {"version", "camera", "ambient", "lightFalloff", "exposure", "toneMap", "lights",
-                                   "materials", "objects"});
+  r.onlyKeys(root, "", "a scene", {"camera", "ambient", "lightFalloff", "exposure", "toneMap", "lights", "materials",
+                                   "objects", "version"});
   if (!readFormatVersion(r, root)) {
     reading.problems = r.problems().all();
     return reading;  // a newer format: its other keys may mean something else

@@ -34,6 +34,7 @@ Json terms(const Attenuation& a) { return array(glm::vec3(a.constant, a.linear, 
 Json scene_json::light(const Light& l) {
   Json j;
   j["type"] = toString(l.type);
+  if (!l.name.empty()) j["name"] = l.name;
   if (l.isPositional()) j["position"] = array(l.position);
   if (l.type != LightType::Point) j["direction"] = array(l.direction);
   j["color"] = array(l.color);

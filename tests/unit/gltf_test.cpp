@@ -372,6 +372,26 @@ TEST(GltfImport, MaterialsKeepTheirNamesUnlessTheyHaveNoneOfTheirOwn) {
   EXPECT_TRUE(back.scene.materials.contains("rust"));
 }
 
+// A light's name goes to glTF (the light's and its node's) and comes back, as the scene file's.
+TEST(GltfExport, LightNamesGoBothWays) {
+  Scene scene = parseScene(R"({"lights": [{"type": "point", "name": "desk lamp", "position": [0, 1, 0]},
+                                         {"type": "directional", "direction": [0, -1, 0]}],
+                              "objects": [{"mesh": "plane"}]})", ".", "named.json");
+  ASSERT_EQ(scene.lights[0].name, "desk lamp");
+  EXPECT_EQ(toJson(scene).find("\"name\": \"desk lamp\"") != std::string::npos, true) << toJson(scene);
+  const fs::path out = fs::temp_directory_path() / "lightpack-light-names.gltf";
+  writeGltf(scene, loadAssets(scene, "named.json"), out);
+  std::ifstream in(out);
+  const nlohmann::json written = nlohmann::json::parse(in);
+  EXPECT_EQ(written["extensions"]["KHR_lights_punctual"]["lights"][0]["name"], "desk lamp");
+  const LoadedScene back = loadGltf(out);
+  fs::remove(out);
+  fs::remove(fs::path(out).replace_extension(".bin"));
+  ASSERT_EQ(back.scene.lights.size(), 2u);
+  EXPECT_EQ(back.scene.lights[0].name, "desk lamp");
+  EXPECT_EQ(back.scene.lights[1].name, "");
+}
+
 TEST(GltfMesh, SceneObjectsCanUseGltfFilesAsMeshes) {
   // All triangle primitives of the default scene, in world space: 2 + 2 + 2 + 1 triangles.
   const MeshData mesh = loadGltfMesh(kFixtures / "good/lights.glb");
