@@ -13,6 +13,7 @@ add_library(lightpack_ui STATIC
   explore/attenuation_model.cpp
   explore/spotlight_model.cpp
   ui/legend.cpp
+  ui/image_text.cpp
   ui/shadow_sheet.cpp
   ui/show_options.cpp
   explore/attenuation_explorer.cpp

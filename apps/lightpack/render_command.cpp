@@ -76,7 +76,7 @@ void checkSize(glm::ivec2 size, ImageFormat format) {
 // `sceneName` casts a shadow.
 Image shadowMaps(gl::Renderer& renderer, const Scene& scene, glm::ivec2 size, const std::string& sceneName) {
   renderer.render(scene.camera, size);
-  Image sheet = ui::shadowMapSheet(renderer);
+  Image sheet = ui::shadowMapSheet(renderer, scene.lights);
   if (sheet.width == 0) throw Error(fmt::format("{}: no light casts a shadow (set \"shadow\": true on one)", sceneName));
   std::printf("shadow maps: %zu, %d layers of %d²\n", renderer.shadowPlan()->maps.size(), renderer.shadowPlan()->layers,
               renderer.shadowPlan()->layerSize);

@@ -293,19 +293,29 @@ TEST(Cli, RenderWritesTheShadowMapsOrSaysWhyNot) {
   ASSERT_EQ(run.exitCode, 0) << run.output;
   EXPECT_NE(run.output.find("shadow maps: 3, 11 layers of 1024²"), std::string::npos) << run.output;
   const Image maps = readPng8(out);
-  EXPECT_EQ(maps.width, 6 * 1024);   // the point light's six faces
-  EXPECT_EQ(maps.height, 3 * 1024);  // three lights
-  // The spot's row (the most important light at the camera) has one layer: the rest is black.
-  EXPECT_EQ(maps.pixel(2 * 1024, 512)[0], 0.0f);
-  EXPECT_GT(maps.pixel(512, 512)[0], 0.0f);
+  // A contact sheet (docs/command-line.md): cells of 256 px, 4 px apart, each under two 18 px
+  // label lines (its light's, its layer's) 4 px apart: the point light's six faces across, three lights down.
+  constexpr int kCell = 256, kBorder = 4, kLabel = 2 * 18 + 3 * 4;
+  EXPECT_EQ(maps.width, 6 * (kCell + kBorder) + kBorder);
+  EXPECT_EQ(maps.height, 3 * (kLabel + kCell) + kBorder);
+  // The spot's row (the most important light at the camera) has one layer; the rest is the
+  // sheet's dark grey (sRGB 0.12 = 97/255), and so are the borders.
+  const auto grey = [&](int x, int y) { return std::lround(maps.pixel(x, y)[0] * 255); };
+  EXPECT_EQ(grey(2 * (kCell + kBorder) + 100, kLabel + 100), 97);
+  EXPECT_EQ(grey(kBorder + kCell + 1, kLabel + 100), 97);
+  EXPECT_GT(grey(kBorder + 128, kLabel + 128), 0);
+  // Each cell has its label: white text in the strip above the first cell.
+  int white = 0;
+  for (int x = kBorder; x < kBorder + kCell; ++x) {
+    for (int y = kBorder; y < kBorder + 18; ++y) white += grey(x, y) == 255;
+  }
+  EXPECT_GT(white, 20) << "no label over the first cell";
   const RunResult none = lightpack({"render", "examples/sun.json", "--debug", "shadow-maps", "-o", (dir / "no.png").string()});
   EXPECT_EQ(none.exitCode, 1) << none.output;
   EXPECT_NE(none.output.find("examples/sun.json: no light casts a shadow"), std::string::npos) << none.output;
   EXPECT_FALSE(fs::exists(dir / "no.png"));
 }
 
-// The legend's layout (docs/command-line.md#light-count-legend): box 8 px in from the bottom-left,
-// 6 px padding, an 18 px title line, 4 px, the 256 x 12 bar, 4 px, an 18 px label line.
 // The light-count view with the default renderer shows what a pixel evaluates (the clustered
 // renderer's lists), not the forward renderer's one flat count; naming forward still shows that.
 TEST(Cli, LightCountViewIsClusteredUnlessARendererIsNamed) {
@@ -337,6 +347,8 @@ TEST(Cli, LightCountViewIsClusteredUnlessARendererIsNamed) {
   EXPECT_LE(colours({"--renderer", "forward"}), 2u);     // the background and one count
 }
 
+// The legend's layout (docs/command-line.md#light-count-legend): box 8 px in from the bottom-left,
+// 6 px padding, an 18 px title line, 4 px, the 256 x 12 bar, 4 px, an 18 px label line.
 TEST(Cli, LightCountLegendShowsTheHeatMapsRampAndItsCounts) {
   const fs::path dir = freshDir("legend");
   const glm::ivec2 size{400, 240};

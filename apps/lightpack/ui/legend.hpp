@@ -13,7 +13,6 @@ inline constexpr int kLegendMargin = 8;
 inline constexpr int kLegendPadding = 6;
 inline constexpr int kLegendBarWidth = 256;
 inline constexpr int kLegendBarHeight = 12;
-inline constexpr int kLegendTextScale = 2;  // stb_easy_font's 7-pixel glyphs drawn at 2×
 
 /// The smallest image a legend fits in.
 inline constexpr int kLegendMinWidth = kLegendBarWidth + 2 * (kLegendMargin + kLegendPadding);

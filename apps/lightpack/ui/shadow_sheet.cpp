@@ -1,14 +1,23 @@
 #include "ui/shadow_sheet.hpp"
 
+#include "ui/image_text.hpp"
+
+#include <fmt/format.h>
+
 #include <algorithm>
 
 namespace lightpack::ui {
 
 namespace {
 
-// Copies the used square of `layer` (its bottom-left `used` texels) into `sheet` at cell
-// (column, row), resampled to `cell` pixels and stretched between its nearest and farthest depth.
-void placeLayer(const Image& layer, int used, Image& sheet, int column, int row, int cell) {
+constexpr float kBackground = 0.12f;  // the borders and the label strips
+// Above each row its light, above each cell its layer: two lines of text.
+constexpr int kLabelHeight = 2 * kTextHeight + 3 * kSheetBorder;
+
+// Copies the used square of `layer` (its bottom-left `used` texels) into `sheet` with its
+// top-left corner at `at`, resampled to `cell` pixels and stretched between its nearest and
+// farthest depth.
+void placeLayer(const Image& layer, int used, Image& sheet, glm::ivec2 at, int cell) {
   float nearest = 1, farthest = 0;
   for (int y = layer.height - used; y < layer.height; ++y) {
     for (int x = 0; x < used; ++x) {
@@ -22,34 +31,48 @@ void placeLayer(const Image& layer, int used, Image& sheet, int column, int row,
       const int sx = x * used / cell, sy = layer.height - used + y * used / cell;  // image rows: top first
       const float d = layer.pixel(sx, sy)[0];
       const float grey = d >= 1 ? 1 : std::clamp((d - nearest) / span, 0.0f, 1.0f);
-      float* out = sheet.pixel(column * cell + x, row * cell + y);
+      float* out = sheet.pixel(at.x + x, at.y + y);
       out[0] = out[1] = out[2] = grey;
-      out[3] = 1;
     }
   }
 }
 
 }  // namespace
 
-Image shadowMapSheet(const gl::Renderer& renderer, int cellSide) {
+std::string shadowRowLabel(const ShadowMap& map, LightType type) {
+  return fmt::format("light {} {}, {} px", map.light, toString(type), map.resolution);  // stb_easy_font is ASCII
+}
+
+std::string shadowLayerLabel(const ShadowMap& map, int layer) {
+  static const char* kFaces[] = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
+  if (map.kind == ShadowKind::Cube) return kFaces[layer];
+  if (map.kind == ShadowKind::Cascades) return fmt::format("cascade {}", layer + 1);
+  return "";
+}
+
+Image shadowMapSheet(const gl::Renderer& renderer, std::span<const Light> lights, int cellSide) {
   const ShadowPlan* plan = renderer.shadowPlan();
   if (!plan || plan->maps.empty()) return Image{0, 0, {}};
   const std::vector<Image> layers = renderer.shadowMapLayers();
-  std::size_t columns = 0;
-  int largest = 0;
+  int columns = 0, largest = 0;
   for (const ShadowMap& map : plan->maps) {
-    columns = std::max(columns, map.viewProjections.size());
+    columns = std::max(columns, static_cast<int>(map.viewProjections.size()));
     largest = std::max(largest, map.resolution);
   }
-  const int cell = cellSide > 0 ? cellSide : largest;
+  const int cell = cellSide > 0 ? cellSide : std::min(largest, kSheetCellSide);
   const int rows = static_cast<int>(plan->maps.size());
-  Image sheet{static_cast<int>(columns) * cell, rows * cell,
-              std::vector<float>(columns * static_cast<std::size_t>(cell) * static_cast<std::size_t>(rows * cell) * 4, 0.0f)};
+  const glm::ivec2 step{cell + kSheetBorder, kLabelHeight + cell};
+  Image sheet{columns * step.x + kSheetBorder, rows * step.y + kSheetBorder, {}};
+  sheet.rgba.assign(static_cast<std::size_t>(sheet.width) * static_cast<std::size_t>(sheet.height) * 4, kBackground);
+  for (std::size_t p = 3; p < sheet.rgba.size(); p += 4) sheet.rgba[p] = 1;
   for (int row = 0; row < rows; ++row) {
     const ShadowMap& map = plan->maps[static_cast<std::size_t>(row)];
-    for (std::size_t i = 0; i < map.viewProjections.size(); ++i) {
-      const Image& layer = layers.at(static_cast<std::size_t>(map.firstLayer) + i);
-      placeLayer(layer, map.resolution, sheet, static_cast<int>(i), row, cell);
+    drawText(sheet, kSheetBorder, row * step.y + kSheetBorder, shadowRowLabel(map, lights[static_cast<std::size_t>(map.light)].type));
+    for (int i = 0; i < static_cast<int>(map.viewProjections.size()); ++i) {
+      const glm::ivec2 corner{kSheetBorder + i * step.x, row * step.y};
+      drawText(sheet, corner.x, corner.y + 2 * kSheetBorder + kTextHeight, shadowLayerLabel(map, i));
+      const Image& layer = layers.at(static_cast<std::size_t>(map.firstLayer + i));
+      placeLayer(layer, map.resolution, sheet, corner + glm::ivec2(0, kLabelHeight), cell);
     }
   }
   return sheet;

@@ -93,15 +93,16 @@ bool unsavedChangesDialog(Viewer& v, ui::ToolWindow& window, bool scripted, bool
   return quit;
 }
 
-// The last frame's shadow maps over the 3D view (ui::shadowMapSheet), 256 pixels a layer.
-void drawShadowMaps(Viewer& v, const gl::Renderer& renderer, gl::SceneView& view, glm::ivec4 rect) {
+// The last frame's shadow maps over the 3D view (ui::shadowMapSheet) of `lights`, the renderer's.
+void drawShadowMaps(Viewer& v, const gl::Renderer& renderer, std::span<const Light> lights, gl::SceneView& view,
+                    glm::ivec4 rect) {
   const ShadowPlan* plan = renderer.shadowPlan();
   if (!plan || plan->maps.empty()) {
     v.shadowSummary = "(no light casts a shadow)";
     return;
   }
   v.shadowSummary = fmt::format("{} maps, {} layers of {}²", plan->maps.size(), plan->layers, plan->layerSize);
-  view.drawPicture(ui::shadowMapSheet(renderer, 256), rect);
+  view.drawPicture(ui::shadowMapSheet(renderer, lights), rect);
 }
 
 // The 3D view right of the panel: the scene (or its heat map) with the shown lights, and gizmos.
@@ -112,14 +113,15 @@ void drawView(Viewer& v, std::unique_ptr<gl::Renderer>& renderer, gl::SceneView&
   const bool rig = isUnlit(v.scene) && !v.rigLights.empty();
   v.ensureRenderer(renderer);
   if (v.materialsChanged) renderer->setMaterials(v.scene.materials), v.materialsChanged = false;
-  renderer->setLights(rig ? v.rigLights : shown);
+  const std::vector<Light>& lit = rig ? v.rigLights : shown;
+  renderer->setLights(lit);
   renderer->setAmbient(rig ? v.rigAmbient : v.scene.ambient);
   const Camera camera = v.orbit.apply(v.scene.camera);
   glClearColor(0, 0, 0, 1);
   glClear(GL_COLOR_BUFFER_BIT);
   if (v.heatMap) view.drawLightCounts(*renderer, camera, rect, 16);
   else view.draw(*renderer, camera, rect, v.scene.exposure, v.scene.toneMap);
-  if (v.shadowMaps) drawShadowMaps(v, *renderer, view, rect);
+  if (v.shadowMaps) drawShadowMaps(v, *renderer, lit, view, rect);
   drawGizmos(v, camera, rect, window);
 }
 
