@@ -55,7 +55,7 @@ enum class TextureFilter { Nearest, Linear, NearestMipmapNearest, LinearMipmapNe
 struct TextureMapping {
   glm::vec2 offset{0, 0};
   glm::vec2 scale{1, 1};
-  float rotation = 0;  ///< degrees; uv' = T(offset) · R(rotation) · S(scale) · uv, R as KHR_texture_transform's
+  float rotation = 0;  ///< degrees; uv' = T(offset) · R(rotation) · S(scale) · uv, R(r): (u, v) → (cos r u + sin r v, −sin r u + cos r v), glTF's v down
   int texCoord = 0;    ///< 0: TEXCOORD_0, 1: TEXCOORD_1
   TextureWrap wrapS = TextureWrap::Repeat, wrapT = TextureWrap::Repeat;
   TextureFilter magFilter = TextureFilter::Linear;

@@ -56,7 +56,11 @@ std::vector<Problem> validate(const Camera& c) {
 glm::mat3 TextureMapping::matrix() const {
   const float r = glm::radians(rotation), c = std::cos(r), s = std::sin(r);
   const glm::mat3 translation(1, 0, 0, 0, 1, 0, offset.x, offset.y, 1);
-  const glm::mat3 rotate(c, s, 0, -s, c, 0, 0, 0, 1);
+  // u' = cos r u + sin r v, v' = −sin r u + cos r v (v down), as the Khronos sample renderer and
+  // the TextureTransformTest asset's markers have it. The extension's sample GLSL, read as GLSL
+  // reads a mat3 (column by column), gives the opposite turn; lightpack followed it until the
+  // asset showed its arrow on the "wrong" marker (docs/scene-format.md#mappings).
+  const glm::mat3 rotate(c, -s, 0, s, c, 0, 0, 0, 1);
   const glm::mat3 scaling(scale.x, 0, 0, 0, scale.y, 0, 0, 0, 1);
   return translation * rotate * scaling;
 }

@@ -118,6 +118,43 @@ TEST(Cli, ExposureFlagIsCheckedLikeTheSceneFilesExposure) {
   EXPECT_TRUE(fs::is_empty(dir));
 }
 
+// The published TextureTransformTest asset checks itself: the rotated quad's arrow must end on
+// the green "correct" marker below it, not at the red "error" marker on its right (where the
+// extension's sample GLSL, read column by column, puts it).
+TEST(Cli, TextureTransformTestArrowsLandOnTheGreenMarkers) {
+  const fs::path dir = freshDir("texture-transform-test");
+  const RunResult run = lightpack({"render", "tests/gltf/published/TextureTransformTest/TextureTransformTest.gltf", "-o",
+                                   (dir / "t.png").string(), "--size", "640x480"});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const Image png = readPng8(dir / "t.png");
+  // The rotation quad is the lower-left one: its markers are the green and red pixels there.
+  auto boxOf = [&](auto&& is) {
+    glm::ivec4 box{png.width, png.height, -1, -1};  // x0, y0, x1, y1
+    for (int y = png.height / 2; y < png.height; ++y) {
+      for (int x = 0; x < png.width * 2 / 5; ++x) {
+        if (is(png.pixel(x, y))) box = {std::min(box.x, x), std::min(box.y, y), std::max(box.z, x), std::max(box.w, y)};
+      }
+    }
+    return box;
+  };
+  const glm::ivec4 green = boxOf([](const float* p) { return p[1] > 0.4f && p[0] < 0.25f && p[2] < 0.25f; });
+  const glm::ivec4 red = boxOf([](const float* p) { return p[0] > 0.5f && p[1] < 0.2f && p[2] < 0.2f; });
+  ASSERT_GE(green.z, green.x) << "no green marker found";
+  ASSERT_GE(red.z, red.x) << "no red marker found";
+  auto darkIn = [&](int x0, int y0, int x1, int y1) {
+    int dark = 0;
+    for (int y = std::max(y0, 0); y <= std::min(y1, png.height - 1); ++y) {
+      for (int x = std::max(x0, 0); x <= std::min(x1, png.width - 1); ++x) {
+        const float* p = png.pixel(x, y);
+        dark += p[0] < 0.12f && p[1] < 0.12f && p[2] < 0.12f;
+      }
+    }
+    return dark;
+  };
+  EXPECT_GT(darkIn(green.x - 12, green.y - 16, green.z + 12, green.y - 1), 5) << "the arrow does not reach the green marker";
+  EXPECT_EQ(darkIn(red.x - 16, red.y, red.x - 1, red.w), 0) << "the arrow points at the red marker";
+}
+
 // --version is the project's version as CMakeLists.txt declares it.
 TEST(Cli, VersionIsTheProjectsVersion) {
   std::ifstream cmake(kSource / "CMakeLists.txt");

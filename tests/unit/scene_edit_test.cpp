@@ -4,7 +4,10 @@
 #include "lightpack/error.hpp"
 #include "lightpack/scene_io.hpp"
 
+#include <glm/trigonometric.hpp>
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include <string>
 
@@ -75,6 +78,26 @@ TEST(SceneFormatVersion, OneIsTodaysAndNewerIsRefusedAlone) {
   const SceneReading half = readSceneLeniently(R"({"version": 1.5})", ".", "half.json");
   ASSERT_EQ(half.problems.size(), 1u);
   EXPECT_NE(half.problems[0].find("version 1.5 must be a whole number"), std::string::npos) << half.problems[0];
+}
+
+// KHR_texture_transform's rotation as the Khronos sample renderer applies it and the
+// TextureTransformTest asset's markers require (issue 26; not this code's own derivation):
+// u' = cos r u + sin r v, v' = −sin r u + cos r v in glTF's UV space, after the scale and before
+// the offset.
+TEST(TextureMapping, RotationTurnsAsTheKhronosRendererDoes) {
+  TextureMapping m;
+  m.rotation = 90;
+  const glm::vec3 turned = m.matrix() * glm::vec3(1, 0, 1);
+  EXPECT_NEAR(turned.x, 0, 1e-6f);
+  EXPECT_NEAR(turned.y, -1, 1e-6f);
+  m.rotation = 30;
+  m.scale = {2, 1};
+  m.offset = {0.25f, 0.5f};
+  const float c = std::cos(glm::radians(30.0f)), s = std::sin(glm::radians(30.0f));
+  const glm::vec2 uv{0.3f, 0.7f}, scaled{0.6f, 0.7f};
+  const glm::vec3 out = m.matrix() * glm::vec3(uv, 1);
+  EXPECT_NEAR(out.x, c * scaled.x + s * scaled.y + 0.25f, 1e-6f);
+  EXPECT_NEAR(out.y, -s * scaled.x + c * scaled.y + 0.5f, 1e-6f);
 }
 
 TEST(ApplySetting, TakesJsonNumbersListsAndBareWords) {
