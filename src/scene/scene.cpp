@@ -59,7 +59,7 @@ glm::mat3 TextureMapping::matrix() const {
   // u' = cos r u + sin r v, v' = −sin r u + cos r v (v down), as the Khronos sample renderer and
   // the TextureTransformTest asset's markers have it. The extension's sample GLSL, read as GLSL
   // reads a mat3 (column by column), gives the opposite turn; lightpack followed it until the
-  // asset showed its arrow on the "wrong" marker (docs/scene-format.md#mappings).
+  // asset showed its arrow on the "wrong" marker (docs/scene-format.md#materials).
   const glm::mat3 rotate(c, -s, 0, s, c, 0, 0, 0, 1);
   const glm::mat3 scaling(scale.x, 0, 0, 0, scale.y, 0, 0, 0, 1);
   return translation * rotate * scaling;

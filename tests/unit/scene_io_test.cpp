@@ -118,11 +118,12 @@ TEST(SceneIo, AlphaSidesAndMappingsReadAsDocumentedAndRoundTrip) {
   EXPECT_EQ(leaf.mapping(TextureSlot::Normal).scale, glm::vec2(4, 4));
   EXPECT_EQ(scene.materials.at("glass").material.alphaMode, AlphaMode::Blend);
   EXPECT_EQ(scene.materials.at("glass").material.doubleSided, std::nullopt) << "unset unless given";
-  // KHR_texture_transform's matrix, by hand: T(0.5, 0) · R(90°) · S(2, 2) takes (1, 0) to
-  // (0.5, 0) + R(2, 0) = (0.5, 2) with R's columns (cos, sin), (−sin, cos).
+  // KHR_texture_transform's matrix: T(0.5, 0) · R(90°) · S(2, 2) takes (1, 0) to (0.5, 0) + R(2, 0)
+  // = (0.5, −2), R turning (u, v) into (cos u + sin v, −sin u + cos v) as the Khronos renderer and
+  // the TextureTransformTest asset have it (this test once shared the opposite sign with the code).
   const glm::vec3 moved = base.matrix() * glm::vec3(1, 0, 1);
   EXPECT_NEAR(moved.x, 0.5f, 1e-6f);
-  EXPECT_NEAR(moved.y, 2.0f, 1e-6f);
+  EXPECT_NEAR(moved.y, -2.0f, 1e-6f);
   const std::string written = toJson(scene);
   EXPECT_EQ(parse(written), scene) << written;
 }
