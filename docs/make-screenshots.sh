@@ -3,7 +3,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 lightpack=${1:-build/release/apps/lightpack/lightpack}
-run() { xvfb-run -a -s "-screen 0 1280x720x24" "$lightpack" "$@"; }
+run() { tests/tools/with_xvfb.sh Xvfb "$lightpack" "$@"; }
 run explore attenuation --frames 3 --set preset=13 --set A0=0.4 --set range=10 --set height=0.6 --set maxDistance=12 \
     --screenshot docs/images/attenuation-explorer.png
 run explore spotlight --frames 3 --set outerAngle=30 --set innerAngle=18 --screenshot docs/images/spotlight-explorer.png
@@ -11,5 +11,5 @@ run view examples/stage.json --frames 3 --select 1 --screenshot docs/images/view
 "$lightpack" render examples/stage.json -o docs/images/stage-light-count.png --size 640x360 --renderer clustered \
     --debug light-count --legend
 # The web pages (scripts/build-web), as the browser tests leave them, in headless chromium.
-tests/tools/web_pages.sh "$(realpath "$lightpack")" "$PWD" build/web-screenshots "$(command -v xvfb-run)" \
+tests/tools/web_pages.sh "$(realpath "$lightpack")" "$PWD" build/web-screenshots "$(command -v Xvfb)" \
     "$(command -v chromium)" docs/images

@@ -4,7 +4,7 @@ include(GoogleTest)
 # tests/support: the helpers every test folder shares (test_support.hpp).
 include_directories(${CMAKE_CURRENT_SOURCE_DIR}/support)
 
-# A test that needs a tool beyond the build (gltfpack, glslangValidator, xvfb-run, Node.js and
+# A test that needs a tool beyond the build (gltfpack, glslangValidator, Xvfb, Node.js and
 # npm, universal-ctags) is registered only where the tool is found; configuring says what is
 # skipped. With LIGHTPACK_REQUIRE_TEST_TOOLS (scripts/test, CI) a missing tool is an error, so
 # there every test runs.
@@ -152,9 +152,11 @@ add_executable(lightpack_large_tests cli/large_image_test.cpp)
 target_link_libraries(lightpack_large_tests PRIVATE run_lightpack PkgConfig::STB GTest::gtest_main lightpack_warnings)
 gtest_discover_tests(lightpack_large_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS large TIMEOUT 600)
 
-# The windowed tools under Xvfb (one X server at a time: xvfb-run -a can race for a display).
-lightpack_find_test_tool(XVFB_RUN xvfb-run "the windowed tools' tests (they run under Xvfb)")
-if(XVFB_RUN)
+# The windowed tools under Xvfb, each run on a server of its own (tests/tools/with_xvfb.sh says
+# why not xvfb-run); one at a time, so that two windowed runs never share the 2 cores.
+lightpack_find_test_tool(XVFB Xvfb "the windowed tools' tests (they run under Xvfb)")
+if(XVFB)
+  set(XVFB_RUN "${CMAKE_CURRENT_SOURCE_DIR}/tools/with_xvfb.sh ${XVFB}")
   add_executable(lightpack_tool_tests cli/tool_test.cpp)
   target_compile_definitions(lightpack_tool_tests PRIVATE XVFB_RUN="${XVFB_RUN}")
   target_link_libraries(lightpack_tool_tests PRIVATE run_lightpack lightpack::core nlohmann_json::nlohmann_json
@@ -162,7 +164,7 @@ if(XVFB_RUN)
   gtest_discover_tests(lightpack_tool_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS tools RESOURCE_LOCK xvfb)
   # Idle windows sleep: each tool left alone uses under 5 % of a core.
   add_test(NAME IdleWindowsUseUnderFivePercentOfACore
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/idle_cpu.sh $<TARGET_FILE:lightpack> ${XVFB_RUN} ${PROJECT_SOURCE_DIR})
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/idle_cpu.sh $<TARGET_FILE:lightpack> ${XVFB} ${PROJECT_SOURCE_DIR})
   set_tests_properties(IdleWindowsUseUnderFivePercentOfACore PROPERTIES LABELS tools RESOURCE_LOCK xvfb TIMEOUT 120)
 endif()
 
@@ -181,10 +183,10 @@ endif()
 # desktop's CPU reference and renders (tests/web/pages.test.mjs, docs/web.md#tests).
 lightpack_find_test_tool(EMCC emcc "the web pages' browser tests (Debian's emscripten builds them)")
 lightpack_find_test_tool(CHROMIUM chromium "the web pages' browser tests (Debian's chromium runs them)")
-if(EMCC AND CHROMIUM AND NPM AND NODE AND XVFB_RUN)
+if(EMCC AND CHROMIUM AND NPM AND NODE AND XVFB)
   add_test(NAME WebPagesPassTheBrowserTests
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/web_pages.sh $<TARGET_FILE:lightpack> ${PROJECT_SOURCE_DIR}
-                   ${CMAKE_CURRENT_BINARY_DIR}/web_pages ${XVFB_RUN} ${CHROMIUM})
+                   ${CMAKE_CURRENT_BINARY_DIR}/web_pages ${XVFB} ${CHROMIUM})
   set_tests_properties(WebPagesPassTheBrowserTests PROPERTIES LABELS web RESOURCE_LOCK xvfb TIMEOUT 1800)
 endif()
 

@@ -19,7 +19,7 @@ struct RunResult {
 };
 
 /// Runs lightpack ARGS in `cwd`; `prefix` goes before the executable (environment variables,
-/// or a wrapper such as xvfb-run).
+/// or a wrapper such as tests/tools/with_xvfb.sh).
 RunResult lightpack(const std::vector<std::string>& args, const fs::path& cwd = kSource, const std::string& prefix = "");
 
 /// An empty folder under the test work folder.

@@ -28,17 +28,8 @@ using clitest::RunResult;
 namespace fs = std::filesystem;
 using Json = nlohmann::json;
 
-// xvfb-run -a takes the first free display from -n on. Each run starts its search at its own
-// number, so that it never races the previous run's server for a display while that one shuts
-// down (once seen failing a test here, and leaving an orphan Xvfb behind).
-std::string xvfbPrefix() {
-  static int runs = 0;
-  const int start = 100 + static_cast<int>(getpid() % 200) * 20 + runs++ % 20;
-  return std::string(XVFB_RUN) + " -a -n " + std::to_string(start) + " -s '-screen 0 1280x720x24'";
-}
-
 RunResult tool(const std::vector<std::string>& args, const fs::path& cwd = kSource) {
-  return clitest::lightpack(args, cwd, xvfbPrefix());
+  return clitest::lightpack(args, cwd, XVFB_RUN);  // tests/tools/with_xvfb.sh XVFB
 }
 
 // The JSON line --print-view wrote.

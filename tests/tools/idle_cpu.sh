@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# idle_cpu.sh LIGHTPACK XVFB_RUN SOURCE_DIR: each windowed tool, left alone (no --frames), uses
+# idle_cpu.sh LIGHTPACK XVFB SOURCE_DIR: each windowed tool, left alone (no --frames), uses
 # under 5 % of a core: it sleeps in glfwWaitEvents instead of redrawing. CPU time is read from
 # /proc/PID/stat (utime + stime) over 4 s after a 2 s start; before the fix an idle explorer
 # used 99 %.
@@ -12,9 +12,7 @@ cpu_ticks() { awk '{ print $14 + $15 }' "/proc/$1/stat"; }
 
 measure() {  # measure NAME ARGS...: prints the tool's idle CPU share, fails above the limit
   local name=$1; shift
-  # A display search of its own per run (tests/cli/tool_test.cpp's xvfbPrefix says why).
-  runs=$((${runs:-0} + 1))
-  "$xvfb" -a -n $((100 + ($$ % 200) * 20 + runs)) -s '-screen 0 1280x720x24' "$exe" "$@" > /dev/null 2>&1 &
+  "$(dirname "$0")/with_xvfb.sh" "$xvfb" "$exe" "$@" > /dev/null 2>&1 &
   local runner=$! pid=""
   for _ in $(seq 100); do
     pid=$(pgrep -f -n "^$exe $1" || true)

@@ -17,7 +17,7 @@ import { createServer } from "node:http";
 import { readFileSync, writeFileSync, existsSync } from "node:fs";
 import { extname, join, normalize } from "node:path";
 
-const [site, lightpack, work, xvfbRun, chromiumPath, screenshots] = process.argv.slice(2);
+const [site, lightpack, work, withXvfb, xvfb, chromiumPath, screenshots] = process.argv.slice(2);
 const screenshot = (page, name) => screenshots && page.screenshot({ path: join(screenshots, `web-${name}.png`) });
 const failures = [];
 const check = (ok, what) => {
@@ -104,7 +104,7 @@ async function desktopAgreement(page, name, scene, renderer = "auto") {
 function desktopCurves(explorer, settings) {
   const csv = join(work, `${explorer}.csv`);
   const sets = settings.flatMap(([n, v]) => ["--set", `${n}=${v}`]);
-  execFileSync(xvfbRun, ["-a", lightpack, "explore", explorer, ...sets, "--plot-csv", csv, "--frames", "1"],
+  execFileSync(withXvfb, [xvfb, lightpack, "explore", explorer, ...sets, "--plot-csv", csv, "--frames", "1"],
                { stdio: ["ignore", "ignore", "inherit"] });
   const [header, ...rows] = readFileSync(csv, "utf8").trim().split("\n");
   const names = header.split(",");
