@@ -29,10 +29,11 @@ struct PbrSurface {
 PbrSurface untexturedSurface(const Material& material);
 
 /// GGX: D = α² / (π ((N·H)² (α² − 1) + 1)²), the inner polynomial evaluated as
-/// (1 − N·H)(1 + N·H) + (N·H)² α² (no cancellation at the peak of smooth surfaces); the
-/// denominator is kept ≥ 1e-30, so α = 0 (roughness 0, a perfect mirror that a point light
-/// never hits) gives 0 instead of 0 / 0.
-float ggxDistribution(float NdotH, float alpha);
+/// |N × H|² + (N·H)² α², with `sinSquaredNH` = |N × H|² (Filament's form: 1 − (N·H)² cancels in
+/// float at the peak of a smooth surface; the cross product does not); the denominator is kept
+/// ≥ 1e-30, so α = 0 (roughness 0, a perfect mirror that a point light never hits) gives 0
+/// instead of 0 / 0.
+float ggxDistribution(float NdotH, float sinSquaredNH, float alpha);
 
 /// The smallest α = roughness² the BRDF uses: below it Vis · D overflows a float (a roughness
 /// of 9e-41 gave inf · 0 = NaN, found by fuzz/run.sh). Roughness under 0.01 looks the same.

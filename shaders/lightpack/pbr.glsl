@@ -20,11 +20,11 @@ struct LpPbrSurface {
 
 // GGX: D = a² / (pi ((N.H)² (a² - 1) + 1)²); the denominator is kept >= 1e-30, so roughness 0 (a
 // perfect mirror, which a point light never hits) gives 0 instead of 0 / 0.
-float lp_ggxDistribution(float NdotH, float alpha) {
+float lp_ggxDistribution(float NdotH, float sinSquaredNH, float alpha) {
   float a2 = alpha * alpha;
-  // (N.H)² (a² - 1) + 1 as (1 - N.H)(1 + N.H) + (N.H)² a²: the same polynomial, without cancelling
-  // 1 against (N.H)² where smooth surfaces peak.
-  float f = (1.0 - NdotH) * (1.0 + NdotH) + NdotH * NdotH * a2;
+  // (N.H)² (a² - 1) + 1 = |N x H|² + (N.H)² a² (Filament's form): near the peak of a smooth surface
+  // 1 - (N.H)² cancels to nothing in float, |N x H|² keeps its digits.
+  float f = sinSquaredNH + NdotH * NdotH * a2;
   return a2 / max(LP_PI * f * f, 1e-30);
 }
 
@@ -52,7 +52,8 @@ vec3 lp_pbrBrdf(vec3 N, vec3 V, vec3 L, LpPbrSurface s) {
   float schlick = x * x * x * x * x;
   float fDielectric = 0.04 + 0.96 * schlick;
   vec3 fMetal = s.baseColor + (vec3(1.0) - s.baseColor) * schlick;
-  float specular = lp_smithVisibility(NdotL, NdotV, alpha) * lp_ggxDistribution(NdotH, alpha);
+  vec3 NxH = cross(N, H);
+  float specular = lp_smithVisibility(NdotL, NdotV, alpha) * lp_ggxDistribution(NdotH, dot(NxH, NxH), alpha);
   vec3 dielectric = mix(s.baseColor / LP_PI, vec3(specular), fDielectric);
   return mix(dielectric, fMetal * specular, s.metallic);
 }

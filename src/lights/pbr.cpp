@@ -20,11 +20,11 @@ PbrSurface untexturedSurface(const Material& m) {
   return {m.baseColor, m.metallic, m.roughness, 1.0f, m.emissive};
 }
 
-float ggxDistribution(float NdotH, float alpha) {
+float ggxDistribution(float NdotH, float sinSquaredNH, float alpha) {
   const float a2 = alpha * alpha;
-  // (N·H)² (α² − 1) + 1, as (1 − N·H)(1 + N·H) + (N·H)² α²: the same polynomial, without
-  // cancelling 1 against (N·H)² where smooth surfaces peak (α² = 6e-6 at roughness 0.05).
-  const float f = (1.0f - NdotH) * (1.0f + NdotH) + NdotH * NdotH * a2;
+  // (N·H)² (α² − 1) + 1 = |N × H|² + (N·H)² α² (Filament's form): near the peak of a smooth
+  // surface 1 − (N·H)² cancels to nothing in float, |N × H|² keeps its digits.
+  const float f = sinSquaredNH + NdotH * NdotH * a2;
   return a2 / std::max(kPi * f * f, 1e-30f);
 }
 
@@ -47,7 +47,8 @@ glm::vec3 pbrBrdf(glm::vec3 N, glm::vec3 V, glm::vec3 L, const PbrSurface& s) {
   const float schlick = pow5(1.0f - VdotH);
   const float fDielectric = 0.04f + 0.96f * schlick;
   const glm::vec3 fMetal = s.baseColor + (glm::vec3(1.0f) - s.baseColor) * schlick;
-  const float specular = smithVisibility(NdotL, NdotV, alpha) * ggxDistribution(NdotH, alpha);
+  const glm::vec3 NxH = glm::cross(N, H);
+  const float specular = smithVisibility(NdotL, NdotV, alpha) * ggxDistribution(NdotH, glm::dot(NxH, NxH), alpha);
   const glm::vec3 dielectric = glm::mix(s.baseColor / kPi, glm::vec3(specular), fDielectric);
   return glm::mix(dielectric, fMetal * specular, s.metallic);
 }

@@ -97,8 +97,37 @@ TEST(PbrBrdf, RoughnessZeroIsTheFloorsNarrowLobeNotNaN) {
   // of base 1 (F = 1) reflects D / 4 = 7.96e6: a finite, very bright highlight.
   const glm::vec3 f = pbrBrdf(kN, kN, kN, surface(glm::vec3(1), 1, 0));
   EXPECT_NEAR(f.x, 1.0 / (4 * 3.14159265 * 1e-8), 1e3);
-  EXPECT_FLOAT_EQ(ggxDistribution(1, 0), 0);  // α itself 0: D = 0 / max(0, 1e-30)
+  EXPECT_FLOAT_EQ(ggxDistribution(1, 0, 0), 0);  // α itself 0: D = 0 / max(0, 1e-30)
   EXPECT_FLOAT_EQ(smithVisibility(0, 0, 0), 0);  // the denominator is 0
+}
+
+// The highlight of a smooth metal (roughness 0.08) near its peak, on a tilted surface, against
+// the same BRDF in float64 from the same float inputs: with 1 − (N·H)² the float result was up
+// to 2e-3 off (N·H rounds to 6e-8 and α² is 4e-5); with |N × H|² it keeps five digits.
+TEST(PbrBrdf, SmoothHighlightNearItsPeakMatchesFloat64) {
+  const glm::dvec3 n = glm::normalize(glm::dvec3(0.3, 0.5, 0.8));
+  const glm::dvec3 side = glm::normalize(glm::cross(n, glm::dvec3(1, 0, 0)));
+  const glm::dvec3 across = glm::cross(n, side);
+  const double alpha = 0.08 * 0.08;
+  double worst = 0;
+  for (double tilt : {0.0, 5e-4, 1e-3, 2e-3, 4e-3, 8e-3}) {  // the angle between N and H, radians
+    const glm::dvec3 h = std::cos(tilt) * n + std::sin(tilt) * side;
+    const glm::dvec3 v = std::cos(0.6) * h + std::sin(0.6) * across;
+    const glm::dvec3 l = 2 * glm::dot(v, h) * h - v;  // V mirrored about H
+    const glm::vec3 N(n), V(v), L(l);
+    // float64 from the float inputs (unit length in float64: a float normal is unit to 6e-8, which
+    // 1 − (N·H)² cannot tell from a tilt); white metal, so f = Vis · D (F = 1).
+    const glm::dvec3 Nd = glm::normalize(glm::dvec3(N)), Vd = glm::normalize(glm::dvec3(V)),
+                     Ld = glm::normalize(glm::dvec3(L)), Hd = glm::normalize(Ld + Vd);
+    const double NdotH = glm::dot(Nd, Hd), NdotL = glm::dot(Nd, Ld), NdotV = glm::dot(Nd, Vd), a2 = alpha * alpha;
+    const double d = NdotH * NdotH * (a2 - 1) + 1;
+    const double D = a2 / (kPiD * d * d);
+    const double vis = 0.5 / (NdotL * std::sqrt(NdotV * NdotV * (1 - a2) + a2) + NdotV * std::sqrt(NdotL * NdotL * (1 - a2) + a2));
+    const double expected = vis * D;
+    const double got = pbrBrdf(N, V, L, surface(glm::vec3(1), 1, 0.08f)).x;
+    worst = std::max(worst, std::abs(got - expected) / expected);
+  }
+  EXPECT_LT(worst, 2e-5) << worst;
 }
 
 TEST(PbrShading, ALightBehindTheSurfaceAddsNothing) {
