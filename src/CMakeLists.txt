@@ -93,6 +93,7 @@ add_library(lightpack_gl STATIC
   gl/shadow_maps.cpp
   gl/renderer.cpp
   gl/presenter.cpp
+  gl/multisample.cpp
   gl/scene_view.cpp
   gl/forward_renderer.cpp
   gl/texel_table_lights.cpp

@@ -137,6 +137,7 @@ std::function<int()> addRender(CLI::App& app) {
     checkSize(size, imageFormatFor(args->output));
     checkFolderExists(args->output);
     const auto context = gl::createHeadlessContext();
+    ui::checkSamples(args->show);
     std::unique_ptr<gl::Renderer> renderer;
     try {
       renderer = gl::makeRenderer(kind, scene, assets);
@@ -158,11 +159,11 @@ std::function<int()> addRender(CLI::App& app) {
     } else if (args->debug == "shadow-maps") {
       image = shadowMaps(*renderer, scene, size, args->scene);
     } else {
-      image = renderer->render(scene.camera, size);
-      // 8-bit output is exposed and tone-mapped; EXR and PFM keep the shader's linear values.
-      if (imageFormatFor(args->output) == ImageFormat::Png) {
-        image = toneMapped(std::move(image), scene.exposure, scene.toneMap);
-      }
+      // 8-bit output is exposed and tone-mapped (each sample, before their average); EXR and PFM
+      // keep the shader's linear values.
+      gl::Sampling sampling{args->show.samples, std::nullopt};
+      if (imageFormatFor(args->output) == ImageFormat::Png) sampling.display = gl::DisplayMapping{scene.exposure, scene.toneMap};
+      image = renderer->render(scene.camera, size, sampling);
     }
     writeImage(args->output, image);
     if (args->debug == "shadow-maps") size = {image.width, image.height};

@@ -86,7 +86,39 @@ class ClusteredRenderer final : public RendererBase {
     depthProgram_->setUniform(depthViewProj_, view.projection * view.view);
     const bool leftOut = geometry_.drawOpaqueDepth(*depthProgram_, depthWorld_);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    return readTileDepthBounds(view, viewport, tileSize_, leftOut);
+    GLint samples = 0;
+    glGetIntegerv(GL_SAMPLES, &samples);
+    if (samples <= 1) return readTileDepthBounds(view, viewport, tileSize_, leftOut);
+    return readSampleDepthBounds(view, viewport, samples, leftOut);
+  }
+
+  // The bounds over every sample of a multisample depth texture (glReadPixels cannot read one):
+  // shaders/depth_range.frag's per-pixel range into a float target, read back. A depth
+  // renderbuffer cannot be sampled: no bounds then (every tile spans the grid's whole depth).
+  std::vector<glm::vec2> readSampleDepthBounds(const FrameView& view, glm::ivec2 viewport, int samples, bool leftOut) {
+    GLint bound = 0, type = 0, depth = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &bound);
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
+    if (type != GL_TEXTURE) return {};
+    glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &depth);
+    if (!rangeProgram_) rangeProgram_.emplace(ProgramSources{"present.vert", "depth_range.frag", {}, nullptr, true});
+    if (!rangeTarget_ || rangeTarget_->size() != viewport) rangeTarget_.emplace(viewport);
+    rangeTarget_->bind();
+    glDisable(GL_DEPTH_TEST);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, static_cast<GLuint>(depth));
+    rangeProgram_->setUniform("depth", 0);
+    rangeProgram_->setUniform("samples", samples);
+    rangeProgram_->updateUniforms();
+    emptyVertices_.bind();
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+    glUseProgram(0);
+    rangeTarget_->readRgba(ranges_);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(bound));
+    glViewport(0, 0, viewport.x, viewport.y);
+    return tileDepthBoundsOfSamples(view, viewport, tileSize_, leftOut, ranges_);
   }
 
   bool bruteForce_;
@@ -96,6 +128,10 @@ class ClusteredRenderer final : public RendererBase {
   TexelTableLights texels_;
   std::optional<Program> depthProgram_;
   UniformSlot depthWorld_, depthViewProj_;
+  std::optional<Program> rangeProgram_;   // multisample depth bounds, made when first needed
+  std::optional<Framebuffer> rangeTarget_;
+  VertexArray emptyVertices_;
+  std::vector<float> ranges_;
 };
 
 }  // namespace

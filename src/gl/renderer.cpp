@@ -1,6 +1,7 @@
 #include "lightpack/error.hpp"
 #include "lightpack/gl/objects.hpp"
 #include "lightpack/gl/light_uniforms.hpp"
+#include "lightpack/gl/multisample.hpp"
 #include "lightpack/gl/presenter.hpp"
 #include "lightpack/gl/testing.hpp"
 #include "renderer_base.hpp"
@@ -186,9 +187,28 @@ float largestRed(const Image& image) {
 
 void testing::setMaxTileSide(int side) { testTileSide = side; }
 
-Image Renderer::render(const Camera& camera, glm::ivec2 size) {
-  return tiled(FrameView::of(camera, size), size, [&](const FrameView& view, glm::ivec2 extent, const Framebuffer&) {
+Image Renderer::render(const Camera& camera, glm::ivec2 size, const Sampling& sampling) {
+  if (sampling.samples == 1) {
+    Image image = tiled(FrameView::of(camera, size), size, [&](const FrameView& view, glm::ivec2 extent, const Framebuffer&) {
+      draw(view, extent);
+    });
+    if (!sampling.display) return image;
+    return toneMapped(std::move(image), sampling.display->exposureEV, sampling.display->mapper);
+  }
+  checkSampleCount(sampling.samples);
+  ImagePresenter resolver;
+  std::optional<MultisampleTarget> samples;
+  return tiled(FrameView::of(camera, size), size, [&](const FrameView& view, glm::ivec2 extent, const Framebuffer& out) {
+    if (!samples || samples->size() != extent) samples.emplace(extent, sampling.samples);
+    samples->bind();
     draw(view, extent);
+    out.bind();
+    const glm::ivec4 rect{0, 0, extent.x, extent.y};
+    if (sampling.display) {
+      resolver.resolveForDisplay(*samples, rect, sampling.display->exposureEV, sampling.display->mapper, /*linearOutput=*/true);
+    } else {
+      resolver.resolveLinear(*samples, rect);
+    }
   });
 }
 

@@ -188,20 +188,26 @@ std::vector<std::pair<std::string, std::string>> texelLayoutDefines(TexelLayout 
   return {};
 }
 
-std::vector<glm::vec2> readTileDepthBounds(const FrameView& view, glm::ivec2 viewport, int tileSize,
-                                           bool onlyOpaqueDrawn) {
-  // As unsigned integers (depth × (2³² − 1)): llvmpipe copies its 24-bit depth out that way at
-  // about twice the speed of converting it to floats.
-  std::vector<std::uint32_t> depth(static_cast<std::size_t>(viewport.x) * static_cast<std::size_t>(viewport.y));
-  glPixelStorei(GL_PACK_ALIGNMENT, 4);
-  glReadPixels(0, 0, viewport.x, viewport.y, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth.data());
+namespace {
+
+constexpr std::uint32_t kCleared = 0xffffffffu;  // window depth 1 as an unsigned integer
+
+// One pixel's window depths (× (2³² − 1)) over its samples: the nearest, the farthest that shows
+// something (0 if none does), and whether any sample shows nothing (still cleared).
+struct PixelDepths {
+  std::uint32_t nearest, farthest;
+  bool uncovered;
+};
+
+// Each tile's view-space bounds from `pixel(x, y)`'s PixelDepths (readTileDepthBounds says how).
+template <class Pixel>
+std::vector<glm::vec2> tileBounds(const FrameView& view, glm::ivec2 viewport, int tileSize, bool onlyOpaqueDrawn,
+                                  Pixel pixel) {
   // Window depth grows with view depth, so each tile's extremes are found in window depth first.
-  constexpr std::uint32_t kCleared = 0xffffffffu;
   const glm::ivec2 tiles = tileCountFor(viewport, tileSize);
   std::vector<glm::uvec2> window(static_cast<std::size_t>(tiles.x * tiles.y), glm::uvec2(kCleared, 0));
   std::vector<bool> uncovered(window.size(), false);
   for (int y = 0; y < viewport.y; ++y) {
-    const std::uint32_t* row = depth.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(viewport.x);
     const std::size_t tileRow = static_cast<std::size_t>((y / tileSize) * tiles.x);
     for (int x0 = 0; x0 < viewport.x; x0 += tileSize) {
       glm::uvec2& w = window[tileRow + static_cast<std::size_t>(x0 / tileSize)];
@@ -209,9 +215,10 @@ std::vector<glm::vec2> readTileDepthBounds(const FrameView& view, glm::ivec2 vie
       std::uint32_t lo = w.x, hi = w.y;
       bool empty = false;
       for (int x = x0; x < x1; ++x) {
-        empty |= row[x] == kCleared;
-        lo = std::min(lo, row[x]);
-        hi = std::max(hi, row[x] == kCleared ? 0u : row[x]);
+        const PixelDepths p = pixel(x, y);
+        empty |= p.uncovered;
+        lo = std::min(lo, p.nearest);
+        hi = std::max(hi, p.farthest);
       }
       w = {lo, hi};
       if (empty) uncovered[tileRow + static_cast<std::size_t>(x0 / tileSize)] = true;
@@ -227,6 +234,32 @@ std::vector<glm::vec2> readTileDepthBounds(const FrameView& view, glm::ivec2 vie
     bounds[t] = b;
   }
   return bounds;
+}
+
+}  // namespace
+
+std::vector<glm::vec2> readTileDepthBounds(const FrameView& view, glm::ivec2 viewport, int tileSize,
+                                           bool onlyOpaqueDrawn) {
+  // As unsigned integers (depth × (2³² − 1)): llvmpipe copies its 24-bit depth out that way at
+  // about twice the speed of converting it to floats.
+  std::vector<std::uint32_t> depth(static_cast<std::size_t>(viewport.x) * static_cast<std::size_t>(viewport.y));
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, viewport.x, viewport.y, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, depth.data());
+  const auto width = static_cast<std::size_t>(viewport.x);
+  return tileBounds(view, viewport, tileSize, onlyOpaqueDrawn, [&](int x, int y) {
+    const std::uint32_t d = depth[static_cast<std::size_t>(y) * width + static_cast<std::size_t>(x)];
+    return PixelDepths{d, d == kCleared ? 0u : d, d == kCleared};
+  });
+}
+
+std::vector<glm::vec2> tileDepthBoundsOfSamples(const FrameView& view, glm::ivec2 viewport, int tileSize,
+                                                bool onlyOpaqueDrawn, std::span<const float> ranges) {
+  const auto width = static_cast<std::size_t>(viewport.x);
+  const auto integer = [](float windowDepth) { return static_cast<std::uint32_t>(double(windowDepth) * kCleared); };
+  return tileBounds(view, viewport, tileSize, onlyOpaqueDrawn, [&](int x, int y) {
+    const float* r = &ranges[(static_cast<std::size_t>(y) * width + static_cast<std::size_t>(x)) * 4];
+    return PixelDepths{integer(r[0]), integer(r[1]), r[2] > 0.5f};
+  });
 }
 
 }  // namespace lightpack::gl

@@ -3,6 +3,7 @@
 #include "gl_test.hpp"
 
 #include "lightpack/clustering.hpp"
+#include "lightpack/gl/multisample.hpp"
 #include "lightpack/gl/renderer.hpp"
 #include "bench/grid_scene.hpp"
 #include "lightpack/log.hpp"
@@ -30,11 +31,12 @@ float largestDifference(const Image& a, const Image& b) {
 }
 
 // Largest per-channel difference between the clustered and brute-force renders.
-float clusteredVersusBruteForce(const Scene& scene, const SceneAssets& assets, glm::ivec2 size = kSize) {
+float clusteredVersusBruteForce(const Scene& scene, const SceneAssets& assets, glm::ivec2 size = kSize,
+                                const gl::Sampling& sampling = {}) {
   const auto clustered = gl::makeRenderer(gl::RendererKind::Clustered, scene, assets);
   const auto brute = gl::makeRenderer(gl::RendererKind::BruteForce, scene, assets);
-  const Image a = clustered->render(scene.camera, size);
-  return largestDifference(a, brute->render(scene.camera, size));
+  const Image a = clustered->render(scene.camera, size, sampling);
+  return largestDifference(a, brute->render(scene.camera, size, sampling));
 }
 
 TEST_F(GLTest, ClusteredEqualsBruteForceOnTheGridScene) {
@@ -245,6 +247,41 @@ TEST_F(GLTest, DepthBoundsKeepTheLightsOfBlendedObjects) {
     scene.lights.push_back(Light::point(p).withColor({uniform(0.3f, 1), uniform(0.3f, 1), 1}).withAttenuation(1, 0, 4).withRange(0.7f));
   }
   EXPECT_LE(clusteredVersusBruteForce(scene, planeAndSphere(), {320, 180}), 1.0f / 255);
+}
+
+// With 4 samples per pixel the depth bounds come from every sample (shaders/depth_range.frag).
+// Sixteen boxes a tenth of a pixel wide, each at another sixteenth of a pixel, against nothing,
+// each lit by a small light in front of it: some are hit by none of the pixels' first samples,
+// so bounds from one sample (a blit, or sample 0) leave their tiles empty and the boxes dark.
+TEST_F(GLTest, DepthBoundsOfAMultisampleTargetKeepEveryLight) {
+  if (gl::supportedSampleCounts().back() < 4) GTEST_SKIP() << "this GL offers no 4-sample target";
+  Scene scene;
+  scene.camera.type = Camera::Type::Orthographic;
+  scene.camera.position = {0, 0, 10};
+  scene.camera.height = 12;  // 120 pixels: 0.1 a pixel, x from -32 at the left edge of 640
+  scene.ambient = glm::vec3(0);
+  scene.materials["m"] = SceneMaterial{.material = blinnPhong(glm::vec3(0.8f), glm::vec3(0.3f), 24)};
+  for (int k = 0; k < 16; ++k) {
+    SceneObject box;
+    box.mesh = "cube";
+    box.material = "m";
+    const float kf = static_cast<float>(k), column = 40 * kf + 20 + (kf + 0.5f) / 16;  // a box per 32-pixel tile
+    box.position = {-32 + 0.1f * column, 0, 0};
+    box.scale = {0.01f, 10, 0.5f};
+    scene.objects.push_back(box);
+    for (float y : {-2.0f, 2.0f}) scene.lights.push_back(Light::point({box.position.x, y, 1}).withAttenuation(1, 0, 4).withRange(1.5f));
+  }
+  const glm::ivec2 size{640, 120};
+  const gl::Sampling four{4, std::nullopt};
+  const auto clustered = gl::makeRenderer(gl::RendererKind::Clustered, scene, planeAndSphere());
+  const Image a = clustered->render(scene.camera, size, four);
+  EXPECT_GT(clustered->stats().depthPassMs, 0) << "the depth pre-pass did not run";
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  const Image b = gl::makeRenderer(gl::RendererKind::BruteForce, scene, planeAndSphere())->render(scene.camera, size, four);
+  EXPECT_LE(largestDifference(a, b), 1.0f / 255);
+  float lit = 0;
+  for (std::size_t p = 0; p < b.rgba.size(); p += 4) lit = std::max(lit, b.rgba[p]);
+  EXPECT_GT(lit, 0.02f) << "the boxes are not lit at all: the test shows nothing";
 }
 
 // The early-out loop (docs/lighting-model.md#the-per-light-loop) skips only lights that add 0,

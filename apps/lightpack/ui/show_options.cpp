@@ -2,6 +2,7 @@
 
 #include "ui/exit_codes.hpp"
 
+#include "lightpack/gl/multisample.hpp"
 #include "lightpack/tone_mapping.hpp"
 
 #include <fmt/format.h>
@@ -21,6 +22,17 @@ void addShowOptions(CLI::App& command, ShowOptions& options) {
       ->capture_default_str();
   command.add_flag("--no-default-lights", options.noDefaultLights,
                    "Keep a scene with no lights dark instead of lighting it with the default rig");
+  command.add_option("--samples", options.samples,
+                     "Anti-aliasing: samples per pixel (MSAA), 1 for none; the counts this GL offers (llvmpipe: 1, 4)")
+      ->capture_default_str();
+}
+
+void checkSamples(const ShowOptions& options) {
+  try {
+    gl::checkSampleCount(options.samples);
+  } catch (const Error& e) {
+    throw UsageError(std::string("--samples: ") + e.what());
+  }
 }
 
 LoadedScene loadToShow(const std::string& path, const ShowOptions& options) {

@@ -1,5 +1,6 @@
 // How `render` and `view` show a scene beyond what its file says: the glTF materials' model,
-// exposure and tone mapping for 8-bit output, and the default rig for a scene with no light.
+// exposure and tone mapping for 8-bit output, the default rig for a scene with no light, and
+// the anti-aliasing samples.
 #pragma once
 
 #include "lightpack/scene_assets.hpp"
@@ -16,14 +17,18 @@ struct ShowOptions {
   std::optional<std::string> toneMap;   ///< --tone-map NAME; unset: the scene's
   std::string shading = "pbr";          ///< --shading: how glTF materials import
   bool noDefaultLights = false;         ///< --no-default-lights
+  int samples = 4;                      ///< --samples: MSAA samples per pixel
 };
 
-/// --exposure, --tone-map, --shading, --no-default-lights.
+/// --exposure, --tone-map, --shading, --no-default-lights, --samples.
 void addShowOptions(CLI::App& command, ShowOptions& options);
 
 /// Loads `path` (a scene or glTF file) as `options` say (glTF shading, exposure, tone mapper),
 /// printing its warnings.
 LoadedScene loadToShow(const std::string& path, const ShowOptions& options);
+
+/// Throws UsageError when --samples is not a count this GL offers (a context must be current).
+void checkSamples(const ShowOptions& options);
 
 /// For an unlit scene: adds the default rig (docs/scene-format.md#default-lights) unless
 /// --no-default-lights, and says so in one line on standard error ("<who>: <file> has no

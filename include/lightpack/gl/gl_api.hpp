@@ -5,6 +5,9 @@
 
 #if defined(__EMSCRIPTEN__)
 #include <GLES3/gl3.h>
+// Multisample textures are OpenGL ES 3.1: the web build never makes one (supportedSampleCounts()
+// is {1} there), but the resolve pass names their target.
+#define GL_TEXTURE_2D_MULTISAMPLE 0x9100
 #else
 #include <epoxy/gl.h>
 #endif

@@ -2,6 +2,7 @@
 // the windowed tools show a renderer's picture, and the way light counts become a heat map.
 #pragma once
 
+#include "lightpack/gl/multisample.hpp"
 #include "lightpack/gl/objects.hpp"
 #include "lightpack/gl/program.hpp"
 #include "lightpack/tone_mapping.hpp"
@@ -26,10 +27,19 @@ class ImagePresenter {
   /// The heat map's ramp itself into `rect`, 0 lights at its left edge to `maxCount` at its
   /// right: the colour bar of a legend.
   void drawHeatMapRamp(glm::ivec4 rect, float maxCount, bool linear = false);
+  /// Resolves the multisample `source` into `rect` for 8-bit output: each sample exposed,
+  /// tone-mapped and clamped to [0, 1], then the samples averaged, then sRGB-encoded (or, with
+  /// `linearOutput`, left linear for a float target that the PNG writer encodes).
+  void resolveForDisplay(const MultisampleTarget& source, glm::ivec4 rect, float exposureEV, ToneMapper mapper,
+                         bool linearOutput = false);
+  /// The plain average of each pixel's samples, RGBA as the shader wrote them (EXR, PFM).
+  void resolveLinear(const MultisampleTarget& source, glm::ivec4 rect);
 
  private:
   void draw(Program& program, GLuint texture, glm::ivec4 rect);
-  std::optional<Program> image_, heatMap_, linearHeatMap_, ramp_, linearRamp_;  // compiled when first used
+  void drawSamples(Program& program, const MultisampleTarget& source, glm::ivec4 rect);
+  // Compiled when first used.
+  std::optional<Program> image_, heatMap_, linearHeatMap_, ramp_, linearRamp_, display_, displayLinear_, average_;
   VertexArray empty_;
 };
 

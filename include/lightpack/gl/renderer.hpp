@@ -14,6 +14,7 @@
 #include "lightpack/scene.hpp"
 #include "lightpack/scene_assets.hpp"
 #include "lightpack/shadows.hpp"
+#include "lightpack/tone_mapping.hpp"
 #include "lightpack/gl/texel_layout.hpp"
 
 #include <glm/vec2.hpp>
@@ -21,6 +22,7 @@
 #include <array>
 #include <map>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -46,6 +48,21 @@ struct FrameStats {
   bool fellBack = false;        ///< the index list overflowed: every fragment looped over every light
 };
 
+/// An 8-bit picture's mapping from the shader's linear values (docs/lighting-model.md#exposure-and-tone-mapping).
+struct DisplayMapping {
+  float exposureEV = 0;
+  ToneMapper mapper = ToneMapper::None;
+};
+
+/// How Renderer::render samples a picture (docs/anti-aliasing.md).
+struct Sampling {
+  int samples = 1;  ///< MSAA samples per pixel: 1 (none) or one of gl::supportedSampleCounts()
+  /// For 8-bit output: each sample is exposed, tone-mapped and clamped to [0, 1] before a pixel's
+  /// samples are averaged, and the image holds those display-linear values (the PNG writer
+  /// sRGB-encodes them). nullopt: the shader's linear values, the samples' plain average (EXR, PFM).
+  std::optional<DisplayMapping> display;
+};
+
 class Renderer {
  public:
   virtual ~Renderer() = default;
@@ -67,10 +84,13 @@ class Renderer {
   void drawLightCounts(const Camera& camera, glm::ivec2 viewport) { drawLightCounts(FrameView::of(camera, viewport), viewport); }
   virtual void drawLightCounts(const FrameView& view, glm::ivec2 viewport) = 0;
 
-  /// Renders offscreen into RGBA32F targets: the linear values the shader computed. Images larger
-  /// than a tile (kMaxTileSide, or this GL's framebuffer limit) are drawn tile by tile, each
-  /// through its part of the camera's frustum, and stitched: the same picture.
-  Image render(const Camera& camera, glm::ivec2 size);
+  /// Renders offscreen into RGBA32F targets: the linear values the shader computed, or with
+  /// `sampling.display` the exposed and tone-mapped ones; with `sampling.samples` > 1 each pixel
+  /// is the average of that many samples (throws lightpack::Error for a count this GL does not
+  /// offer, naming those it does). Images larger than a tile (kMaxTileSide, or this GL's
+  /// framebuffer limit) are drawn tile by tile, each through its part of the camera's frustum,
+  /// and stitched: the same picture.
+  Image render(const Camera& camera, glm::ivec2 size, const Sampling& sampling = {});
   Image renderLightCounts(const Camera& camera, glm::ivec2 size);
   /// The light-count view as a heat map (linear RGB; shaders/lightpack/heat_map.glsl's ramp):
   /// black for 0 lights, red for `maxCount` or more; `maxCount` 0: the image's largest count.

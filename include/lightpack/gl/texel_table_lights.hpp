@@ -124,5 +124,10 @@ std::vector<std::pair<std::string, std::string>> texelLayoutDefines(TexelLayout 
 /// no opaque object), which still holds every fragment those objects shade.
 std::vector<glm::vec2> readTileDepthBounds(const FrameView& view, glm::ivec2 viewport, int tileSize,
                                            bool onlyOpaqueDrawn);
+/// The same for a multisample depth buffer, from `ranges`: per pixel (rows bottom first) RGBA
+/// floats of window depth, R = the nearest sample, G = the farthest sample that is not the
+/// cleared 1 (0 if none), B = 1 where a sample is still cleared (shaders/depth_range.frag).
+std::vector<glm::vec2> tileDepthBoundsOfSamples(const FrameView& view, glm::ivec2 viewport, int tileSize,
+                                                bool onlyOpaqueDrawn, std::span<const float> ranges);
 
 }  // namespace lightpack::gl
