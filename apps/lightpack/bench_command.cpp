@@ -2,10 +2,13 @@
 // renderer and light count. Frame time is the median of --frames frames after --warmup frames,
 // each ended by glFinish; the lights move a little every frame so that assignment runs each time.
 #include "cli.hpp"
+#include "ui/show_options.hpp"
 
 #include "lightpack/error.hpp"
 #include "lightpack/gl/context.hpp"
 #include "lightpack/gl/light_uniforms.hpp"
+#include "lightpack/gl/multisample.hpp"
+#include "lightpack/gl/presenter.hpp"
 #include "lightpack/gl/renderer.hpp"
 #include "bench/grid_scene.hpp"
 #include "lightpack/mesh.hpp"
@@ -17,6 +20,7 @@
 #include <chrono>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace lightpack::cli {
@@ -41,6 +45,7 @@ struct BenchArgs {
   std::string loop = "early-out";
   std::string texelLayout = "native";
   std::string shadows = "0";
+  std::string samples = "1";
   GridOptions grid() const {
     return {*enumNamed<ShadingModel>(shading), *enumNamed<LightFalloff>(falloff)};  // both checked by IsMember
   }
@@ -82,10 +87,12 @@ Scene gridWithShadows(int lights, int shadowed, const BenchArgs& args) {
   return scene;
 }
 
-// One configuration of a run: the loop and (clustered, brute force) where the light tables live.
+// One configuration of a run: the loop, (clustered, brute force) where the light tables live, and
+// the samples per pixel (MSAA; above 1 a frame includes resolving them, tone-mapped, into one).
 struct Variant {
   gl::LightLoop loop;
   gl::TexelLayout tables;
+  int samples = 1;
 };
 
 RunResult runOne(gl::RendererKind kind, Variant variant, int lights, int shadowed, glm::ivec2 size,
@@ -102,13 +109,20 @@ RunResult runOne(gl::RendererKind kind, Variant variant, int lights, int shadowe
   options.finishShadowPasses = shadowed > 0;  // shadow ms: until the GPU has drawn the maps
   const auto renderer = gl::makeRenderer(kind, scene, assets, options);
   gl::Framebuffer target(size);
-  target.bind();
+  std::optional<gl::MultisampleTarget> samples;
+  if (variant.samples > 1) samples.emplace(size, variant.samples);
+  gl::ImagePresenter resolver;
   std::vector<double> frameMs, assignMs, depthPassMs, shadowPassMs;
   for (int frame = 0; frame < args.warmup + args.frames; ++frame) {
     animateGridLights(scene, original, frame);
     const auto start = std::chrono::steady_clock::now();
     renderer->setLights(scene.lights);
+    if (samples) samples->bind(); else target.bind();
     renderer->draw(scene.camera, size);
+    if (samples) {
+      target.bind();
+      resolver.resolveForDisplay(*samples, {0, 0, size.x, size.y}, 0, ToneMapper::None, /*linearOutput=*/true);
+    }
     glFinish();
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (frame >= args.warmup) {
@@ -119,6 +133,7 @@ RunResult runOne(gl::RendererKind kind, Variant variant, int lights, int shadowe
     }
   }
   RunResult r;
+  target.bind();
   const Image pairs = renderer->renderLightCounts(scene.camera, size);
   for (std::size_t p = 0; p < pairs.rgba.size(); p += 4) r.evaluated += pairs.rgba[p], r.affecting += pairs.rgba[p + 1];
   r.msMedian = median(frameMs);
@@ -130,6 +145,18 @@ RunResult runOne(gl::RendererKind kind, Variant variant, int lights, int shadowe
   return r;
 }
 
+// Every layout × loop × sample count, in that nesting order.
+std::vector<Variant> variantsOf(const std::vector<gl::TexelLayout>& layouts, const std::vector<gl::LightLoop>& loops,
+                                const std::vector<int>& sampleCounts) {
+  std::vector<Variant> variants;
+  for (const gl::TexelLayout layout : layouts) {
+    for (const gl::LightLoop loop : loops) {
+      for (const int samples : sampleCounts) variants.push_back({loop, layout, samples});
+    }
+  }
+  return variants;
+}
+
 const char* loopName(gl::LightLoop loop) { return loop == gl::LightLoop::EarlyOut ? "early-out" : "branchless"; }
 const char* layoutName(gl::TexelLayout layout) { return layout == gl::TexelLayout::Rows2D ? "rows2d" : "buffer"; }
 
@@ -139,13 +166,13 @@ void printRun(const char* renderer, Variant variant, int lights, int shadowed, g
     std::printf("{\"renderer\": \"%s\", \"lights\": %d, \"shading\": \"%s\", \"falloff\": \"%s\", \"width\": %d, "
                 "\"height\": %d, \"frames\": %d, \"ms_median\": %.3f, \"ms_min\": %.3f, \"assign_ms_median\": %.3f, "
                 "\"depth_pass_ms_median\": %.3f, \"pairs_evaluated\": %.0f, \"pairs_affecting\": %.0f, \"ns_per_pair\": %.3f, "
-                "\"loop\": \"%s\", \"texel_layout\": \"%s\", \"shadows\": %d, \"shadow_pass_ms_median\": %.3f}\n", renderer,
+                "\"loop\": \"%s\", \"texel_layout\": \"%s\", \"samples\": %d, \"shadows\": %d, \"shadow_pass_ms_median\": %.3f}\n", renderer,
                 lights, args.shading.c_str(), args.falloff.c_str(), size.x, size.y, args.frames, r.msMedian, r.msMin,
                 r.assignMedian, r.depthPassMedian, r.evaluated, r.affecting, r.evaluated > 0 ? r.msMedian * 1e6 / r.evaluated : 0.0,
-                loopName(variant.loop), layoutName(variant.tables), shadowed, r.shadowPassMedian);
+                loopName(variant.loop), layoutName(variant.tables), variant.samples, shadowed, r.shadowPassMedian);
   } else {
-    std::printf("| %s | %s | %s | %d | %.1f | %.1f | %.2f | %.2f | %.0f | %.0f | %.2f | %.2f | %d | %.2f |\n", renderer,
-                loopName(variant.loop), layoutName(variant.tables), lights, r.msMedian, r.msMin, r.assignMedian, r.depthPassMedian, r.evaluated, r.affecting,
+    std::printf("| %s | %s | %s | %d | %d | %.1f | %.1f | %.2f | %.2f | %.0f | %.0f | %.2f | %.2f | %d | %.2f |\n", renderer,
+                loopName(variant.loop), layoutName(variant.tables), variant.samples, lights, r.msMedian, r.msMin, r.assignMedian, r.depthPassMedian, r.evaluated, r.affecting,
                 r.affecting > 0 ? r.evaluated / r.affecting : 0.0, r.evaluated > 0 ? r.msMedian * 1e6 / r.evaluated : 0.0,
                 shadowed, r.shadowPassMedian);
   }
@@ -259,35 +286,35 @@ int runBench(const BenchArgs& args) {
   const std::vector<int> shadowCounts =
       parseCounts(args.shadows, "--shadows", 0, kMaxShadowedLights, " (a frame's budget of shadowed spot lights)");
   const std::map<int, double> filament = parseFilament(args.filament);
+  const std::vector<int> sampleCounts = parseCounts(args.samples, "--samples", 1, 64, " (samples per pixel)");
   const auto context = gl::createHeadlessContext();
+  for (const int count : sampleCounts) ui::checkSamples(count);
   GLint budget = 0;
   glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_VECTORS, &budget);
   if (!args.json) {
     std::printf("%s, %dx%d, %s shading, %s falloff, median of %d frames after %d warm-up\n",
                 context->info().renderer.c_str(), size.x, size.y, args.shading.c_str(), args.falloff.c_str(), args.frames,
                 args.warmup);
-    std::printf("| renderer | loop | tables | lights | ms median | ms min | assign ms | pre-pass ms | pairs evaluated | "
+    std::printf("| renderer | loop | tables | samples | lights | ms median | ms min | assign ms | pre-pass ms | pairs evaluated | "
                 "pairs affecting | evaluated / affecting | ns / pair | shadows | shadow ms |\n"
-                "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+                "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   }
   const SceneAssets assets = builtinAssets(makeGridScene(1, args.grid()));
   Results results;
   for (const int n : counts) {
     for (const gl::RendererKind kind : kinds) {
       if (kind == gl::RendererKind::Forward && !gl::fitsUniformBudget(n, budget)) {
-        if (!args.json) std::printf("| forward | — | — | %d | — | — | — | — | — | — | does not fit %d uniform vec4 | — |\n", n, budget);
+        if (!args.json) std::printf("| forward | — | — | — | %d | — | — | — | — | — | — | does not fit %d uniform vec4 | — |\n", n, budget);
         continue;
       }
       // Loops, table layouts and shadow counts alternate within a renderer and light count, so
       // that their ratios come from neighbouring frames. The forward renderer has no tables.
       const auto tables = kind == gl::RendererKind::Forward ? std::vector{gl::nativeTexelLayout()} : layouts;
       for (const int shadowed : shadowCounts) {
-        for (const gl::TexelLayout layout : tables) {
-          for (const gl::LightLoop loop : loops) {
-            const RunResult r = runOne(kind, {loop, layout}, n, shadowed, size, args, assets);
-            printRun(gl::toString(kind), {loop, layout}, n, shadowed, size, args, r);
-            results.try_emplace({gl::toString(kind), n}, r);
-          }
+        for (const Variant& variant : variantsOf(tables, loops, sampleCounts)) {
+          const RunResult r = runOne(kind, variant, n, shadowed, size, args, assets);
+          printRun(gl::toString(kind), variant, n, shadowed, size, args, r);
+          results.try_emplace({gl::toString(kind), n}, r);
         }
       }
     }
@@ -329,6 +356,9 @@ std::function<int()> addBench(CLI::App& app) {
   command->add_option("--texel-layout", args->texelLayout,
                       "Clustered and bruteforce: where the light tables live, buffer (buffer textures), rows2d (the "
                       "web build's 2D textures), native, or both (comma-separated)")->capture_default_str();
+  command->add_option("--samples", args->samples,
+                      "Comma-separated samples per pixel (MSAA; the counts this GL offers): a frame above 1 includes "
+                      "the resolve")->capture_default_str();
   command->add_option("--loop", args->loop, "The per-light loop: branchless (the lecture's), early-out, or both (comma-separated)")
       ->capture_default_str();
   return [args]() { return runBench(*args); };

@@ -31,15 +31,25 @@ namespace {
 // free) the render is refused before it starts rather than failing half way.
 constexpr double kMemoryCapBytes = 16.0 * (1u << 30);
 
-// Bytes a render of `size` into `format` needs at its peak: the linear RGBA32F image (16 B per
-// pixel) plus what the encoder holds beside it (PNG: 8-bit pixels, stb's filtered rows and zlib
-// output; EXR: tinyexr's planar copy and compressed blocks), plus one tile's framebuffer and
-// read-back (kMaxTileSide², RGBA32F colour + depth, and the read copy).
-double bytesNeeded(glm::ivec2 size, ImageFormat format) {
+// How a render samples its pixels: MSAA samples, and the supersampling factor on each side.
+struct PixelSampling {
+  int samples = 1;
+  int supersample = 1;
+};
+
+// Bytes a render of `size` into `format` needs at its peak: the RGBA32F image drawn (16 B per
+// pixel, supersample² as many pixels), the image written and what the encoder holds beside it
+// (PNG: 8-bit pixels, stb's filtered rows and zlib output; EXR: tinyexr's planar copy and
+// compressed blocks), plus one tile's framebuffer and read-back (kMaxTileSide², RGBA32F colour +
+// depth, and the read copy) and its multisample target (kMaxMultisampleTileSide², 20 B a sample).
+double bytesNeeded(glm::ivec2 size, ImageFormat format, PixelSampling sampling) {
   const double pixels = static_cast<double>(size.x) * size.y;
+  const double drawn = sampling.supersample > 1 ? pixels * sampling.supersample * sampling.supersample * 16 : 0;
   const double encoder = format == ImageFormat::Png ? 12 : format == ImageFormat::Exr ? 32 : 0;
-  const double tile = static_cast<double>(std::min(size.x, gl::kMaxTileSide)) * std::min(size.y, gl::kMaxTileSide);
-  return pixels * (16 + encoder) + tile * (16 + 4 + 16);
+  const glm::ivec2 big = size * sampling.supersample;
+  const auto tileOf = [&](int side) { return static_cast<double>(std::min(big.x, side)) * std::min(big.y, side); };
+  const double multisample = sampling.samples > 1 ? tileOf(gl::kMaxMultisampleTileSide) * sampling.samples * 20 : 0;
+  return drawn + pixels * (16 + encoder) + tileOf(gl::kMaxTileSide) * (16 + 4 + 16) + multisample;
 }
 
 // MemAvailable from /proc/meminfo, in bytes; 0 where it cannot be read.
@@ -56,19 +66,20 @@ double memoryAvailable() {
 
 // Refuses, before anything starts, sizes the output format cannot hold or that need more memory
 // than the cap or than this machine has free.
-void checkSize(glm::ivec2 size, ImageFormat format) {
+void checkSize(glm::ivec2 size, ImageFormat format, PixelSampling sampling) {
   if (const std::string problem = imageSizeProblem(format, size.x, size.y); !problem.empty()) {
     throw UsageError("--size: " + problem);
   }
-  const double needed = bytesNeeded(size, format), available = memoryAvailable();
+  const double needed = bytesNeeded(size, format, sampling), available = memoryAvailable();
   const auto gib = [](double bytes) { return bytes / (1u << 30); };
+  const std::string what = fmt::format("--size {}x{}{}", size.x, size.y,
+                                       sampling.supersample > 1 ? fmt::format(" with --supersample {}", sampling.supersample) : "");
   if (needed > kMemoryCapBytes) {
-    throw UsageError(fmt::format("--size {}x{} needs {:.1f} GiB, more than lightpack render's cap of {:.0f} GiB",
-                                 size.x, size.y, gib(needed), gib(kMemoryCapBytes)));
+    throw UsageError(fmt::format("{} needs {:.1f} GiB, more than lightpack render's cap of {:.0f} GiB", what,
+                                 gib(needed), gib(kMemoryCapBytes)));
   }
   if (available > 0 && needed > available) {
-    throw Error(fmt::format("--size {}x{} needs {:.1f} GiB; this machine has {:.1f} GiB free", size.x, size.y,
-                            gib(needed), gib(available)));
+    throw Error(fmt::format("{} needs {:.1f} GiB; this machine has {:.1f} GiB free", what, gib(needed), gib(available)));
   }
 }
 
@@ -89,9 +100,35 @@ struct RenderArgs {
   std::string size = "1280x720";
   std::string renderer = "auto";
   std::string debug;
+  int supersample = 1;
   bool legend = false;
   ui::ShowOptions show;
 };
+
+// The picture `args` ask for: the scene, its light counts or its shadow maps.
+Image picture(gl::Renderer& renderer, const Scene& scene, glm::ivec2 size, const RenderArgs& args) {
+  const ImageFormat format = imageFormatFor(args.output);
+  if (args.debug == "light-count") {
+    float most = 0;
+    Image image;
+    if (format == ImageFormat::Png) {
+      image = renderer.renderHeatMap(scene.camera, size, 0, &most);
+      if (args.legend) ui::addHeatMapLegend(image, most);
+    } else {
+      image = renderer.renderLightCounts(scene.camera, size);
+      for (std::size_t p = 0; p < image.rgba.size(); p += 4) most = std::max(most, image.rgba[p]);
+    }
+    std::printf("light count: at most %g lights evaluated per pixel\n", static_cast<double>(most));
+    return image;
+  }
+  if (args.debug == "shadow-maps") return shadowMaps(renderer, scene, size, args.scene);
+  // 8-bit output is exposed and tone-mapped (each sample, before their average); EXR and PFM
+  // keep the shader's linear values.
+  gl::Sampling sampling{args.show.samples, std::nullopt};
+  if (format == ImageFormat::Png) sampling.display = gl::DisplayMapping{scene.exposure, scene.toneMap};
+  Image image = renderer.render(scene.camera, size * args.supersample, sampling);
+  return args.supersample > 1 ? boxDownsampled(image, args.supersample) : image;
+}
 }  // namespace
 
 std::function<int()> addRender(CLI::App& app) {
@@ -108,6 +145,11 @@ std::function<int()> addRender(CLI::App& app) {
                       "G = lights that add something); shadow-maps: the frame's shadow maps, a row per shadowed "
                       "light (its layer, six cube faces or four cascades), grey from each layer's nearest to farthest depth")
       ->check(CLI::IsMember({"light-count", "shadow-maps"}));
+  command->add_option("--supersample", args->supersample,
+                      "Draw N times larger on each side (in tiles, each with --samples inside) and box-filter down: "
+                      "offline pictures cleaner than MSAA alone; 1 to 8")
+      ->check(CLI::Range(1, 8))
+      ->capture_default_str();
   command->add_flag("--legend", args->legend,
                     "With --debug light-count and a .png: a colour bar, 0 to the largest count, in the picture");
   ui::addShowOptions(*command, args->show);
@@ -134,10 +176,11 @@ std::function<int()> addRender(CLI::App& app) {
     const gl::RendererKind kind = counts && args->renderer == "auto" ? gl::RendererKind::Clustered
                                                                      : gl::rendererKindFor(args->renderer, scene.lights.size());
 
-    checkSize(size, imageFormatFor(args->output));
+    if (args->supersample > 1 && !args->debug.empty()) throw UsageError("--supersample does not go with --debug");
+    checkSize(size, imageFormatFor(args->output), {args->show.samples, args->supersample});
     checkFolderExists(args->output);
     const auto context = gl::createHeadlessContext();
-    ui::checkSamples(args->show);
+    ui::checkSamples(args->show.samples);
     std::unique_ptr<gl::Renderer> renderer;
     try {
       renderer = gl::makeRenderer(kind, scene, assets);
@@ -145,26 +188,7 @@ std::function<int()> addRender(CLI::App& app) {
       const bool forward = kind == gl::RendererKind::Forward;
       throw Error(fmt::format("{}: {}{}", args->scene, e.what(), forward ? " (try --renderer clustered, or auto)" : ""));
     }
-    Image image;
-    if (args->debug == "light-count") {
-      float most = 0;
-      if (imageFormatFor(args->output) == ImageFormat::Png) {
-        image = renderer->renderHeatMap(scene.camera, size, 0, &most);
-        if (args->legend) ui::addHeatMapLegend(image, most);
-      } else {
-        image = renderer->renderLightCounts(scene.camera, size);
-        for (std::size_t p = 0; p < image.rgba.size(); p += 4) most = std::max(most, image.rgba[p]);
-      }
-      std::printf("light count: at most %g lights evaluated per pixel\n", static_cast<double>(most));
-    } else if (args->debug == "shadow-maps") {
-      image = shadowMaps(*renderer, scene, size, args->scene);
-    } else {
-      // 8-bit output is exposed and tone-mapped (each sample, before their average); EXR and PFM
-      // keep the shader's linear values.
-      gl::Sampling sampling{args->show.samples, std::nullopt};
-      if (imageFormatFor(args->output) == ImageFormat::Png) sampling.display = gl::DisplayMapping{scene.exposure, scene.toneMap};
-      image = renderer->render(scene.camera, size, sampling);
-    }
+    const Image image = picture(*renderer, scene, size, *args);
     writeImage(args->output, image);
     if (args->debug == "shadow-maps") size = {image.width, image.height};
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -19,6 +19,10 @@ struct Image {
   const float* pixel(int x, int y) const { return &rgba[(static_cast<std::size_t>(y) * width + x) * 4]; }
 };
 
+/// `image` shrunk by `factor` on each side, each pixel the mean of the factor × factor pixels it
+/// covers (a box filter: render --supersample). Sides must be multiples of `factor` (≥ 1).
+Image boxDownsampled(const Image& image, int factor);
+
 enum class ImageFormat { Png, Exr, Pfm };
 
 /// From the extension (.png, .exr, .pfm, any case); throws lightpack::Error for anything else.

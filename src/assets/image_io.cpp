@@ -19,6 +19,24 @@
 
 namespace lightpack {
 
+Image boxDownsampled(const Image& image, int factor) {
+  if (factor < 1 || image.width % factor != 0 || image.height % factor != 0) {
+    throw Error(fmt::format("a {}x{} image cannot shrink by {} (its sides must be multiples of it)", image.width,
+                            image.height, factor));
+  }
+  Image small{image.width / factor, image.height / factor, {}};
+  small.rgba.assign(static_cast<std::size_t>(small.width) * small.height * 4, 0.0f);
+  const float weight = 1.0f / static_cast<float>(factor * factor);
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      float* out = small.pixel(x / factor, y / factor);
+      const float* in = image.pixel(x, y);
+      for (int c = 0; c < 4; ++c) out[c] += in[c] * weight;
+    }
+  }
+  return small;
+}
+
 ImageFormat imageFormatFor(const std::filesystem::path& path) {
   const std::string ext = lowercaseExtension(path);
   if (ext == ".png") return ImageFormat::Png;

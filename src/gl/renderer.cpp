@@ -153,8 +153,8 @@ const Framebuffer& sized(std::optional<Framebuffer>& cached, glm::ivec2 size) {
 // Calls draw(tile view, tile size, target) for every tile of a `size` image and stitches what the
 // targets hold into one image (rows top first).
 Image tiled(const FrameView& full, glm::ivec2 size,
-            const std::function<void(const FrameView&, glm::ivec2, const Framebuffer&)>& draw) {
-  const int side = tileSide();
+            const std::function<void(const FrameView&, glm::ivec2, const Framebuffer&)>& draw, int largestSide = kMaxTileSide) {
+  const int side = std::min(tileSide(), largestSide);
   Image image{size.x, size.y, std::vector<float>(static_cast<std::size_t>(size.x) * size.y * 4)};
   std::optional<Framebuffer> target;
   std::vector<float> part;  // one tile, bottom row first
@@ -209,7 +209,7 @@ Image Renderer::render(const Camera& camera, glm::ivec2 size, const Sampling& sa
     } else {
       resolver.resolveLinear(*samples, rect);
     }
-  });
+  }, kMaxMultisampleTileSide);
 }
 
 Image Renderer::renderLightCounts(const Camera& camera, glm::ivec2 size) {

@@ -14,7 +14,28 @@ Framebuffer& SceneView::target(glm::ivec4 rect) {
   return *target_;
 }
 
+MultisampleTarget& SceneView::samplesTarget(glm::ivec4 rect) {
+  const glm::ivec2 size{std::max(rect.z, 1), std::max(rect.w, 1)};
+  if (!samplesTarget_ || samplesTarget_->size() != size || samplesTarget_->samples() != samples_) {
+    samplesTarget_ = std::make_unique<MultisampleTarget>(size, samples_);
+  }
+  samplesTarget_->bind();
+  return *samplesTarget_;
+}
+
+void SceneView::setSamples(int samples) {
+  checkSampleCount(samples);
+  samples_ = samples;
+  if (samples_ == 1) samplesTarget_.reset();
+}
+
 void SceneView::draw(Renderer& renderer, const Camera& camera, glm::ivec4 rect, float exposureEV, ToneMapper mapper) {
+  if (samples_ > 1) {
+    renderer.draw(camera, samplesTarget(rect).size());
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    presenter_.resolveForDisplay(*samplesTarget_, rect, exposureEV, mapper);
+    return;
+  }
   renderer.draw(camera, target(rect).size());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   presenter_.drawImage(target_->colorTexture(), rect, exposureEV, mapper);

@@ -437,8 +437,8 @@ TEST(Cli, SizesBeyondTheMemoryCapOrWhatPngHoldsAreRefusedBeforeRendering) {
     const char* size;
     const char* message;
   };
-  for (const Case& c : {Case{"big.pfm", "32768x32768", "needs 16.6 GiB, more than lightpack render's cap of 16 GiB"},
-                        Case{"big.exr", "23000x23000", "needs 24.2 GiB, more than lightpack render's cap of 16 GiB"},
+  for (const Case& c : {Case{"big.pfm", "32768x32768", "needs 16.9 GiB, more than lightpack render's cap of 16 GiB"},
+                        Case{"big.exr", "23000x23000", "needs 24.5 GiB, more than lightpack render's cap of 16 GiB"},
                         Case{"big.png", "24000x24000", "PNG would hold 2.15 GiB of pixels; lightpack writes PNGs up to 1.5 GiB (use .exr or .pfm)"},
                         Case{"big.png", "40000x10", "must be 1 to 32768 on a side"}}) {
     const fs::path dir = freshDir("too-big");
@@ -602,20 +602,22 @@ std::vector<GoldenCase> goldenCases() {
   return cases;
 }
 
-TEST(Golden, ExamplesMatchTheirGoldenImages) {
-  const fs::path dir = freshDir("golden");
-  for (const GoldenCase& example : goldenCases()) {
+// Renders each case (with `extra` arguments) and holds it to its golden: Filament's rule, a pixel
+// fails when a channel differs by more than 5/255, and at most 0.1 % of pixels may fail
+// (llvmpipe renders these bit-exactly from run to run; the slack is for other Mesa versions and
+// drivers). A failing case leaves a diff image in `dir`.
+void expectGoldens(const std::vector<GoldenCase>& cases, const fs::path& dir, const std::vector<std::string>& extra = {}) {
+  for (const GoldenCase& example : cases) {
     const std::string name = fs::path(example.scene).filename().string();
     const fs::path out = dir / (name + ".png");
-    const RunResult run = lightpack({"render", example.scene, "-o", out.string(), "--size", example.size});
+    std::vector<std::string> args{"render", example.scene, "-o", out.string(), "--size", example.size};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const RunResult run = lightpack(args);
     ASSERT_EQ(run.exitCode, 0) << run.output;
     const Image actual = readPng8(out);
     const Image golden = readPng8(kSource / "tests/golden" / example.golden);
     ASSERT_EQ(actual.width, golden.width);
     ASSERT_EQ(actual.height, golden.height);
-    // Filament's rule: a pixel fails when a channel differs by more than 5/255; at most 0.1 %
-    // of pixels may fail. (llvmpipe renders these bit-exactly from run to run; the slack is for
-    // other Mesa versions and drivers.)
     Image diff{actual.width, actual.height, std::vector<float>(actual.rgba.size(), 1.0f)};
     long failing = 0;
     for (std::size_t p = 0; p < actual.rgba.size(); p += 4) {
@@ -628,6 +630,16 @@ TEST(Golden, ExamplesMatchTheirGoldenImages) {
     if (failing > allowed) writeImage(dir / (name + "-diff.png"), diff);
     EXPECT_LE(failing, allowed) << name << ": " << failing << " pixels differ; diff image in " << dir;
   }
+}
+
+TEST(Golden, ExamplesMatchTheirGoldenImages) { expectGoldens(goldenCases(), freshDir("golden")); }
+
+// tests/golden/single-sample holds two goldens as they were before anti-aliasing (the default
+// became 4 samples): --samples 1 still draws them.
+TEST(Golden, OneSamplePerPixelDrawsThePicturesOfBeforeAntiAliasing) {
+  expectGoldens({{"examples/shadows.json", "single-sample/shadows.png"},
+                 {"examples/four-lights.json", "single-sample/four-lights.png"}},
+                freshDir("golden-single-sample"), {"--samples", "1"});
 }
 
 TEST(Golden, RendersAreDeterministic) {
@@ -644,11 +656,14 @@ TEST(Golden, RendersAreDeterministic) {
   }
 }
 
+// One sample per pixel: with several, a PNG pixel is the mean of its clamped samples and a float
+// one the mean of the samples as they are (tests/cli/anti_aliasing_test.cpp checks that).
 TEST(Golden, ExrAndPfmHoldTheSameLinearFloats) {
   const fs::path dir = freshDir("formats");
-  ASSERT_EQ(lightpack({"render", "examples/stage.json", "-o", (dir / "a.pfm").string(), "--size", "64x36"}).exitCode, 0);
-  ASSERT_EQ(lightpack({"render", "examples/stage.json", "-o", (dir / "a.exr").string(), "--size", "64x36"}).exitCode, 0);
-  ASSERT_EQ(lightpack({"render", "examples/stage.json", "-o", (dir / "a.png").string(), "--size", "64x36"}).exitCode, 0);
+  for (const char* name : {"a.pfm", "a.exr", "a.png"}) {
+    const RunResult run = lightpack({"render", "examples/stage.json", "-o", (dir / name).string(), "--size", "64x36", "--samples", "1"});
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+  }
   const Image pfm = readPfm(dir / "a.pfm");
   float* rgba = nullptr;
   int w = 0, h = 0;

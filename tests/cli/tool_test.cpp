@@ -240,6 +240,36 @@ TEST(Tools, ViewerTogglesShadowsAndShowsTheirMaps) {
   EXPECT_GT(coloured, 100) << "the scene view there should be the coloured scene";
 }
 
+// The viewer anti-aliases its 3D view as render does (4 samples by default): against --samples 1
+// only edge pixels change, and some do; a count the GL does not offer is a usage error.
+TEST(Tools, ViewerAntiAliasesItsViewWithTheSamplesAsked) {
+  const fs::path dir = freshDir("viewer-samples");
+  std::array<Image, 2> shots;
+  for (int i = 0; i < 2; ++i) {
+    const fs::path shot = dir / (i ? "four.png" : "one.png");
+    const RunResult run = tool({"view", "examples/shadows.json", "--frames", "2", "--samples", i ? "4" : "1",
+                                "--screenshot", shot.string()});
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    shots[static_cast<std::size_t>(i)] = readPng8(shot);
+  }
+  const Json view = viewOf(tool({"view", "examples/shadows.json", "--frames", "1", "--print-view"}).output);
+  const int left = view["view"][0].get<int>(), width = view["view"][2].get<int>(), height = view["view"][3].get<int>();
+  long changed = 0;
+  for (int y = 0; y < height; ++y) {
+    for (int x = left; x < left + width; ++x) {
+      const float* a = shots[0].pixel(x, y);
+      const float* b = shots[1].pixel(x, y);
+      changed += a[0] != b[0] || a[1] != b[1] || a[2] != b[2];
+    }
+  }
+  const long pixels = static_cast<long>(width) * height;
+  EXPECT_GT(changed, pixels / 1000) << "4 samples drew what 1 sample did";
+  EXPECT_LT(changed, pixels / 20) << "more than the edges changed";
+  const RunResult refused = tool({"view", "examples/shadows.json", "--frames", "1", "--samples", "3"});
+  EXPECT_EQ(refused.exitCode, 2) << refused.output;
+  EXPECT_NE(refused.output.find("--samples: this GL offers 1"), std::string::npos) << refused.output;
+}
+
 std::vector<std::string> linesOf(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);

@@ -1,7 +1,8 @@
 // Writes every shipped stage file (shaders/*.vert, *.frag), assembled as Program would assemble
 // it, into DIR/TARGET/VARIANT/, so that glslangValidator can check it: for the desktop (GLSL 3.30)
 // and for WebGL 2 (GLSL ES 3.00, whose stricter rules the desktop compiler would not enforce),
-// each with the define sets the renderers compile (MAX_LIGHTS injected in all).
+// each with the define sets the renderers compile (MAX_LIGHTS injected in all). Multisample
+// textures are desktop only (OpenGL ES 3.1): their stage and variants are not written for WebGL 2.
 #include "lightpack/gl/shader_library.hpp"
 #include "lightpack/packing.hpp"
 #include "src/gl/shadow_maps.hpp"
@@ -22,7 +23,13 @@ std::vector<std::pair<std::string, Defines>> variants() {
           {"pbr", {maxLights, {"LP_SHADING_PBR", "1"}, {"LP_FALLOFF_GLTF", "1"}}},
           {"counts", {maxLights, {"LP_COUNT_LIGHTS", "1"}}},
           {"early_out", {maxLights, {"LP_EARLY_OUT", "1"}, {"LP_BRUTE_FORCE", "1"}}},
-          {"shadows", shadows}};
+          {"shadows", shadows},
+          {"multisample", {maxLights, {"LP_MULTISAMPLE", "1"}}},
+          {"multisample_average", {maxLights, {"LP_MULTISAMPLE", "1"}, {"LP_RAW_AVERAGE", "1"}}}};
+}
+
+bool desktopOnly(const std::string& variant, const std::string& stage) {
+  return variant.starts_with("multisample") || stage == "depth_range.frag";
 }
 }  // namespace
 
@@ -40,6 +47,7 @@ int main(int argc, char** argv) {
       std::filesystem::create_directories(dir);
       for (const std::string& name : library.names()) {
         if (!name.ends_with(".vert") && !name.ends_with(".frag")) continue;
+        if (target == GlslTarget::WebGL2 && desktopOnly(variant, name)) continue;
         std::ofstream(dir / name) << lightpack::gl::assemble(library, name, defines, target).text;
         std::printf("%s\n", (dir / name).c_str());
         ++written;

@@ -1,4 +1,5 @@
 // Built-in meshes (docs/scene-format.md), OBJ loading, texture decoding and the texture array, images.
+#include "test_support.hpp"
 #include "lightpack/error.hpp"
 #include "lightpack/image_io.hpp"
 #include "lightpack/mesh.hpp"
@@ -14,6 +15,7 @@ namespace lightpack {
 namespace {
 
 namespace fs = std::filesystem;
+using test_support::errorOf;
 const fs::path kExamples = fs::path(LIGHTPACK_SOURCE_DIR) / "examples";
 
 fs::path scratch(const std::string& name) {
@@ -118,6 +120,22 @@ TEST(Textures, ArrayHasAWhiteLayerZeroAndCommonSize) {
   const TextureArrayData none = buildTextureArray({});
   EXPECT_EQ(none.layers, 1);
   EXPECT_EQ(none.width, 1);
+}
+
+TEST(Images, BoxDownsamplingAveragesEachBlock) {
+  // A 4x2 image, factor 2: the left block holds 0, 1, 2, 3 (mean 1.5), the right 10, 10, 10, 14 (11).
+  Image image{4, 2, std::vector<float>(32, 1.0f)};
+  const float values[2][4] = {{0, 1, 10, 10}, {2, 3, 10, 14}};
+  for (int y = 0; y < 2; ++y) {
+    for (int x = 0; x < 4; ++x) image.pixel(x, y)[0] = values[y][x];
+  }
+  const Image small = boxDownsampled(image, 2);
+  ASSERT_EQ(small.width, 2);
+  ASSERT_EQ(small.height, 1);
+  EXPECT_FLOAT_EQ(small.pixel(0, 0)[0], 1.5f);
+  EXPECT_FLOAT_EQ(small.pixel(1, 0)[0], 11.0f);
+  EXPECT_FLOAT_EQ(small.pixel(1, 0)[3], 1.0f);  // alpha averages too
+  EXPECT_EQ(errorOf([&] { boxDownsampled(image, 3); }), "a 4x2 image cannot shrink by 3 (its sides must be multiples of it)");
 }
 
 TEST(Images, SrgbEncodingOfHandPickedValues) {

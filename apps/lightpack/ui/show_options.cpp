@@ -27,9 +27,9 @@ void addShowOptions(CLI::App& command, ShowOptions& options) {
       ->capture_default_str();
 }
 
-void checkSamples(const ShowOptions& options) {
+void checkSamples(int samples) {
   try {
-    gl::checkSampleCount(options.samples);
+    gl::checkSampleCount(samples);
   } catch (const Error& e) {
     throw UsageError(std::string("--samples: ") + e.what());
   }

@@ -27,8 +27,8 @@ void addShowOptions(CLI::App& command, ShowOptions& options);
 /// printing its warnings.
 LoadedScene loadToShow(const std::string& path, const ShowOptions& options);
 
-/// Throws UsageError when --samples is not a count this GL offers (a context must be current).
-void checkSamples(const ShowOptions& options);
+/// Throws UsageError when `samples` (--samples) is not a count this GL offers (a context must be current).
+void checkSamples(int samples);
 
 /// For an unlit scene: adds the default rig (docs/scene-format.md#default-lights) unless
 /// --no-default-lights, and says so in one line on standard error ("<who>: <file> has no

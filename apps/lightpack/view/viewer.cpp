@@ -188,6 +188,8 @@ int runViewer(const ViewerOptions& options, const ui::ScriptOptions& script) {
   // GL objects live inside the window's lifetime: declared after it, destroyed before it.
   std::unique_ptr<gl::Renderer> renderer;
   gl::SceneView view;
+  ui::checkSamples(options.show.samples);
+  view.setSamples(options.show.samples);
   constexpr float kPanel = 420;
   bool printed = false, asking = false, quit = false;
 

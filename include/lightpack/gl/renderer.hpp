@@ -111,6 +111,8 @@ class Renderer {
 /// The largest side of one offscreen tile (GL allows more on some drivers; llvmpipe's RGBA32F
 /// framebuffers above about 11,000² are incomplete, so lightpack never asks for one).
 inline constexpr int kMaxTileSide = 4096;
+/// The same with several samples per pixel: a 4-sample RGBA32F + depth tile of 2048² is 320 MiB.
+inline constexpr int kMaxMultisampleTileSide = 2048;
 
 /// How the shader's per-light loop body is compiled: the lecture's branchless form, or one that
 /// skips the shading of a light that adds nothing (k = 0, or N·L ≤ 0). Same picture, bit for bit

@@ -3,6 +3,7 @@
 // draw through it.
 #pragma once
 
+#include "lightpack/gl/multisample.hpp"
 #include "lightpack/gl/objects.hpp"
 #include "lightpack/gl/presenter.hpp"
 #include "lightpack/gl/renderer.hpp"
@@ -19,6 +20,10 @@ namespace lightpack::gl {
 /// pixels, origin bottom-left), clamped and sRGB-encoded like a PNG from `lightpack render`.
 class SceneView {
  public:
+  /// Samples per pixel of the scene picture from now on (MSAA; 1: none): each sample is exposed
+  /// and tone-mapped before a pixel's samples are averaged. Throws lightpack::Error for a count
+  /// this GL does not offer. The light-count view stays at one sample.
+  void setSamples(int samples);
   /// The renderer's picture, exposed by 2^exposureEV and tone-mapped as a PNG would be.
   void draw(Renderer& renderer, const Camera& camera, glm::ivec4 rect, float exposureEV = 0,
             ToneMapper mapper = ToneMapper::None);
@@ -29,7 +34,10 @@ class SceneView {
 
  private:
   Framebuffer& target(glm::ivec4 rect);
+  MultisampleTarget& samplesTarget(glm::ivec4 rect);
   std::unique_ptr<Framebuffer> target_;
+  std::unique_ptr<MultisampleTarget> samplesTarget_;
+  int samples_ = 1;
   ImagePresenter presenter_;
 };
 
