@@ -50,30 +50,20 @@ void ImagePresenter::resolveLinear(const MultisampleTarget& source, glm::ivec4 r
 
 void ImagePresenter::drawSamples(Program& program, const MultisampleTarget& source, glm::ivec4 rect) {
   program.setUniform("samples", source.samples());
-  glViewport(rect.x, rect.y, std::max(rect.z, 1), std::max(rect.w, 1));
-  glDisable(GL_DEPTH_TEST);
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, source.colorTexture());
-  program.setUniform("image", 0);
-  program.updateUniforms();
-  empty_.bind();
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glBindVertexArray(0);
-  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
-  glUseProgram(0);
+  draw(program, source.colorTexture(), rect, GL_TEXTURE_2D_MULTISAMPLE);
 }
 
-void ImagePresenter::draw(Program& program, GLuint texture, glm::ivec4 rect) {
+void ImagePresenter::draw(Program& program, GLuint texture, glm::ivec4 rect, GLenum target) {
   glViewport(rect.x, rect.y, std::max(rect.z, 1), std::max(rect.w, 1));
   glDisable(GL_DEPTH_TEST);
   glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, texture);
+  glBindTexture(target, texture);
   program.setUniform("image", 0);
   program.updateUniforms();
   empty_.bind();
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);
-  glBindTexture(GL_TEXTURE_2D, 0);
+  glBindTexture(target, 0);
   glUseProgram(0);
 }
 

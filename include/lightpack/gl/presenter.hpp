@@ -36,7 +36,7 @@ class ImagePresenter {
   void resolveLinear(const MultisampleTarget& source, glm::ivec4 rect);
 
  private:
-  void draw(Program& program, GLuint texture, glm::ivec4 rect);
+  void draw(Program& program, GLuint texture, glm::ivec4 rect, GLenum target = GL_TEXTURE_2D);
   void drawSamples(Program& program, const MultisampleTarget& source, glm::ivec4 rect);
   // Compiled when first used.
   std::optional<Program> image_, heatMap_, linearHeatMap_, ramp_, linearRamp_, display_, displayLinear_, average_;
