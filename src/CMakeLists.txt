@@ -16,11 +16,14 @@ add_library(lightpack_core STATIC
   assets/image_io.cpp
   assets/mesh.cpp
   assets/texture.cpp
+  assets/panorama.cpp
   lights/light.cpp
   lights/packing.cpp
   lights/shading.cpp
   lights/material.cpp
   lights/pbr.cpp
+  lights/ibl.cpp
+  lights/ggx_lut_table.cpp
   lights/tone_mapping.cpp
   lights/light_table.cpp
   lights/light_manager.cpp

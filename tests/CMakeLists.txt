@@ -24,6 +24,7 @@ add_executable(lightpack_unit_tests
   unit/spotlight_test.cpp
   unit/shading_test.cpp
   unit/pbr_test.cpp
+  unit/ibl_test.cpp
   unit/validation_test.cpp
   unit/packing_test.cpp
   unit/light_manager_test.cpp
@@ -97,6 +98,11 @@ gtest_discover_tests(lightpack_gl_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABEL
 add_executable(lightpack_gl_lifetime_tests gl/lifetime_gl_test.cpp)
 target_link_libraries(lightpack_gl_lifetime_tests PRIVATE lightpack::gl GTest::gtest_main lightpack_warnings)
 gtest_discover_tests(lightpack_gl_lifetime_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS gl)
+
+# Writes src/lights/ggx_lut_table.cpp (the split-sum table the renderers ship):
+# build/release/tests/make_ggx_lut src/lights/ggx_lut_table.cpp
+add_executable(make_ggx_lut tools/make_ggx_lut.cpp)
+target_link_libraries(make_ggx_lut PRIVATE lightpack::core lightpack_warnings)
 
 # Every shipped shader, assembled as Program assembles it, passes the reference compiler.
 lightpack_find_test_tool(GLSLANG_VALIDATOR glslangValidator "checking the shipped shaders with the reference compiler")
