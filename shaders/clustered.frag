@@ -27,6 +27,6 @@ void main() {
   vec3 N = lp_safeNormalize(lp_sideNormal(v_normal));
   vec3 diffuse, specular;
   lp_accumulateClusteredLights(P, N, V, shininess, diffuse, specular);
-  color = vec4(lp_combine(ambient, lp_sceneBaseColor(), diffuse, specular, specularColor), alpha);
+  color = vec4(lp_combine(lp_ambientWithEnvironment(ambient, N), lp_sceneBaseColor(), diffuse, specular, specularColor), alpha);
 #endif
 }

@@ -24,6 +24,7 @@ void main() {
   color = vec4(lp_shadePbr(v_worldPos, lp_sceneNormal(), eyePos, lp_sceneSurface(), ambient), alpha);
 #else
   float alpha = lp_sceneAlpha();
-  color = vec4(lp_shade(v_worldPos, lp_sideNormal(v_normal), eyePos, lp_sceneBaseColor(), specularColor, shininess, ambient), alpha);
+  vec3 ambientHere = lp_ambientWithEnvironment(ambient, lp_safeNormalize(lp_sideNormal(v_normal)));
+  color = vec4(lp_shade(v_worldPos, lp_sideNormal(v_normal), eyePos, lp_sceneBaseColor(), specularColor, shininess, ambientHere), alpha);
 #endif
 }

@@ -97,6 +97,7 @@ add_library(lightpack_gl STATIC
   gl/renderer.cpp
   gl/presenter.cpp
   gl/multisample.cpp
+  gl/environment_maps.cpp
   gl/scene_view.cpp
   gl/forward_renderer.cpp
   gl/texel_table_lights.cpp

@@ -82,6 +82,7 @@ add_executable(lightpack_gl_tests
   gl/present_gl_test.cpp
   gl/objects_gl_test.cpp
   gl/clustered_gl_test.cpp
+  gl/environment_gl_test.cpp
   gl/clustered_lights_gl_test.cpp
   gl/tiles_gl_test.cpp
   gl/gltf_gl_test.cpp

@@ -44,6 +44,8 @@ std::vector<glm::vec2> ggxLut(int size, int samples);
 ///   Ems = 1 − (A + B),  F_avg = f0 + (1 − f0) / 21,  FmsEms = Ems FssEss F_avg / (1 − F_avg Ems),
 /// returned as FssEss + FmsEms.
 glm::vec3 iblGgxFresnel(glm::vec2 ab, float NdotV, float roughness, glm::vec3 f0);
+/// Its multiple-scattering part alone, FmsEms.
+glm::vec3 iblMultipleScattering(glm::vec2 ab, float NdotV, float roughness, glm::vec3 f0);
 
 /// A PBR fragment's environment light from prefiltered values, as the Khronos sample renderer
 /// composes it: `irradiance` the cosine-weighted mean radiance about N, `specular` the
@@ -55,7 +57,10 @@ glm::vec3 pbrEnvironment(const PbrSurface& surface, glm::vec3 irradiance, glm::v
 
 /// The radiance pbrBrdf reflects towards V from `panorama` (samplePanorama, turned by
 /// `rotationDegrees` about +Y) on a surface with normal N: its diffuse part by cosine-weighted
-/// samples, its specular part by GGX samples, `samples` of each (Hammersley). Slow; for tests.
+/// samples, its specular part by GGX samples, `samples` of each (Hammersley); plus the energy
+/// the single-scattering BRDF loses (70 % for a rough metal: its albedo at roughness 1 seen head
+/// on is 1 − ln 2), put back as Fdez-Agüera does, iblMultipleScattering of the exact albedo
+/// (ggxSplitSum) times the cosine-weighted mean radiance. Slow; for tests.
 glm::vec3 environmentReference(const Image& panorama, float rotationDegrees, glm::vec3 N, glm::vec3 V,
                                const PbrSurface& surface, int samples);
 

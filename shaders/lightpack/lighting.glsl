@@ -8,6 +8,7 @@
 //   spotDirection xyz = unit spot axis,      w = cos(outerAngle)   (-2: not a spot)
 //   attenuation   xyz = A0, A1, A2,          w = fr = f(range)     (0: no range)
 
+#include "lightpack/environment.glsl"
 #include "lightpack/shadows.glsl"
 
 // normalize(v), but 0 instead of NaN for a zero vector (a fragment at a light's position, a

@@ -76,10 +76,28 @@ vec3 lp_pbrAmbient(vec3 ambient, LpPbrSurface s, float NdotV) {
   return ambient * s.occlusion * (s.baseColor * (1.0 - s.metallic) + f0 * ab.x + ab.y);
 }
 
-// A PBR fragment's colour, in every layout: emissive + the environment + `lit` (the sum over
-// the lights). N and V are unit vectors.
+#ifdef LP_ENVIRONMENT
+// The environment light as the Khronos renderer composes it (pbrEnvironment, src/lights/ibl.cpp):
+// metal = F_ibl(base) specular, dielectric = mix(irradiance base, specular, F_ibl(0.04)),
+// occlusion × mix(dielectric, metal, metallic).
+vec3 lp_pbrEnvironment(LpPbrSurface s, vec3 N, vec3 V, float NdotV) {
+  vec2 ab = lp_environmentSplitSum(NdotV, s.roughness);
+  vec3 specular = lp_environmentSpecular(reflect(-V, N), s.roughness);
+  vec3 metal = lp_iblGgxFresnel(ab, NdotV, s.roughness, s.baseColor) * specular;
+  vec3 dielectric = mix(lp_environmentIrradiance(N) * s.baseColor, specular, lp_iblGgxFresnel(ab, NdotV, s.roughness, vec3(0.04)));
+  return s.occlusion * mix(dielectric, metal, s.metallic);
+}
+#endif
+
+// A PBR fragment's colour, in every layout: emissive + the constant ambient + the environment
+// light (with LP_ENVIRONMENT) + `lit` (the sum over the lights). N and V are unit vectors.
 vec3 lp_pbrFinalColor(LpPbrSurface s, vec3 N, vec3 V, vec3 ambient, vec3 lit) {
-  return s.emissive + lp_pbrAmbient(ambient, s, clamp(dot(N, V), 0.0, 1.0)) + lit;
+  float NdotV = clamp(dot(N, V), 0.0, 1.0);
+  vec3 environment = lp_pbrAmbient(ambient, s, NdotV);
+#ifdef LP_ENVIRONMENT
+  environment += lp_pbrEnvironment(s, N, V, NdotV);
+#endif
+  return s.emissive + environment + lit;
 }
 
 // Adds one light: radiance (N.L) f, radiance = colour × intensity × falloff × spot factor

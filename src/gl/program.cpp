@@ -29,6 +29,7 @@ constexpr TypeFacts kTypes[] = {
     {GL_INT_VEC4, "ivec4", 16, 1},
     {GL_FLOAT_MAT3, "mat3", 36, 3},      {GL_FLOAT_MAT4, "mat4", 64, 4},
     {GL_SAMPLER_2D, "sampler2D", 4, 0},  {GL_SAMPLER_2D_ARRAY, "sampler2DArray", 4, 0},
+    {GL_SAMPLER_CUBE, "samplerCube", 4, 0},
 #if !defined(__EMSCRIPTEN__)  // buffer and multisample textures (OpenGL ES 3.0 has neither)
     {GL_SAMPLER_2D_MULTISAMPLE, "sampler2DMS", 4, 0},
     {GL_SAMPLER_BUFFER, "samplerBuffer", 4, 0}, {GL_INT_SAMPLER_BUFFER, "isamplerBuffer", 4, 0},

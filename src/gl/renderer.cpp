@@ -49,7 +49,19 @@ std::vector<std::pair<std::string, std::string>> RendererBase::passDefines(Pass 
   if (shadows_ && pass != Pass::Counts) {
     for (auto& define : shadowDefines()) defines.push_back(std::move(define));
   }
+  if (environment_ && pass != Pass::Counts) defines.emplace_back("LP_ENVIRONMENT", "1");
   return defines;
+}
+
+void RendererBase::setEnvironment(std::shared_ptr<const EnvironmentMaps> maps, float intensity, float rotationDegrees) {
+  // Programs are compiled anew when the environment comes or goes: without LP_ENVIRONMENT a
+  // program is exactly what it was before environments existed.
+  if (static_cast<bool>(maps) != static_cast<bool>(environment_)) {
+    for (auto& p : programs_) p.reset();
+  }
+  environment_ = std::move(maps);
+  environmentIntensity_ = intensity;
+  environmentRotation_ = rotationDegrees;
 }
 
 void RendererBase::setLights(std::span<const Light> lights) {
@@ -123,9 +135,13 @@ void RendererBase::drawScene(const FrameView& view, glm::ivec2 viewport, bool co
       p.setFrame(view, ambient_);
       prepare(p, pass);
       if (shadows_ && pass != Pass::Counts) shadows_->bind(p.program, texture_units::kShadowMaps, lightList(), falloff_);
+      if (environment_ && pass != Pass::Counts) {
+        environment_->bind(p.program, texture_units::kEnvironment, environmentIntensity_, environmentRotation_);
+      }
     }
     return p;
   }, view.eye);
+  if (environment_) EnvironmentMaps::unbind(texture_units::kEnvironment);
 }
 
 namespace {

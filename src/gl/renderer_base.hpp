@@ -3,6 +3,7 @@
 // factories makeRenderer() chooses between.
 #pragma once
 
+#include "lightpack/gl/environment_maps.hpp"
 #include "lightpack/gl/renderer.hpp"
 #include "lightpack/light_table.hpp"
 #include "scene_geometry.hpp"
@@ -28,6 +29,7 @@ class RendererBase : public Renderer {
   /// table every pass reads (validated: lightpack::Error names the light).
   void setLights(std::span<const Light> lights) final;
   void setAmbient(glm::vec3 ambient) override { ambient_ = ambient; }
+  void setEnvironment(std::shared_ptr<const EnvironmentMaps> maps, float intensity, float rotationDegrees) override;
   void setMaterials(const std::map<std::string, SceneMaterial>& materials) override { geometry_.setMaterials(materials); }
   void draw(const FrameView& view, glm::ivec2 viewport) override { drawFrame(view, viewport, false); }
   void drawLightCounts(const FrameView& view, glm::ivec2 viewport) override;
@@ -78,6 +80,8 @@ class RendererBase : public Renderer {
   void updateShadowState();
 
   std::array<std::optional<GeometryProgram>, kPassCount> programs_;
+  std::shared_ptr<const EnvironmentMaps> environment_;  // with LP_ENVIRONMENT in the colour passes
+  float environmentIntensity_ = 1, environmentRotation_ = 0;
   LightTable lights_;  // excluded: the lights with a shadow map last frame
   std::optional<ShadowMaps> shadows_;
 };

@@ -15,6 +15,9 @@ inline constexpr int kFirstLight = 2;
 /// The shadow maps (one sampler2DArrayShadow).
 inline constexpr int kShadowMaps = kFirstLight + TexelTableLights::kTextureUnits + 1;
 
-static_assert(kShadowMaps < 16, "GL 3.3 guarantees 16 fragment texture units");
+/// The environment light: specular cube, irradiance cube, split-sum table (gl::EnvironmentMaps::bind).
+inline constexpr int kEnvironment = kShadowMaps + 1;
+
+static_assert(kEnvironment + 2 < 16, "GL 3.3 guarantees 16 fragment texture units");
 
 }  // namespace lightpack::gl::texture_units

@@ -81,14 +81,23 @@ std::vector<glm::vec2> ggxLut(int size, int samples) {
   return table;
 }
 
-glm::vec3 iblGgxFresnel(glm::vec2 ab, float NdotV, float roughness, glm::vec3 f0) {
+namespace {
+// Fdez-Agüera's FssEss: the single-scattering part.
+glm::vec3 singleScattering(glm::vec2 ab, float NdotV, float roughness, glm::vec3 f0) {
   const glm::vec3 fr = glm::max(glm::vec3(1 - roughness), f0) - f0;
   const glm::vec3 kS = f0 + fr * pow5(1 - NdotV);
-  const glm::vec3 fssEss = kS * ab.x + ab.y;
+  return kS * ab.x + ab.y;
+}
+}  // namespace
+
+glm::vec3 iblMultipleScattering(glm::vec2 ab, float NdotV, float roughness, glm::vec3 f0) {
   const float ems = 1 - (ab.x + ab.y);
   const glm::vec3 fAvg = f0 + (1.0f - f0) / 21.0f;
-  const glm::vec3 fmsEms = ems * fssEss * fAvg / (1.0f - fAvg * ems);
-  return fssEss + fmsEms;
+  return ems * singleScattering(ab, NdotV, roughness, f0) * fAvg / (1.0f - fAvg * ems);
+}
+
+glm::vec3 iblGgxFresnel(glm::vec2 ab, float NdotV, float roughness, glm::vec3 f0) {
+  return singleScattering(ab, NdotV, roughness, f0) + iblMultipleScattering(ab, NdotV, roughness, f0);
 }
 
 glm::vec3 pbrEnvironment(const PbrSurface& s, glm::vec3 irradiance, glm::vec3 specular, glm::vec2 ab, float NdotV) {
@@ -110,12 +119,13 @@ glm::vec3 environmentReference(const Image& panorama, float rotationDegrees, glm
   const float alpha = std::max(s.roughness * s.roughness, kMinAlpha);
   const float NdotV = std::max(glm::dot(N, V), 0.0f);
   const auto radiance = [&](glm::vec3 L) { return samplePanorama(panorama, environmentLookup(L, rotationDegrees)); };
-  glm::dvec3 diffuse(0), specular(0);
+  glm::dvec3 diffuse(0), specular(0), meanRadiance(0);
   for (int i = 0; i < samples; ++i) {
     const glm::vec2 xi = hammersley(static_cast<unsigned>(i), static_cast<unsigned>(samples));
     // Diffuse part (1 − m)(1 − F_dielectric) base / π, cosine-weighted: the π and the cos cancel.
     const glm::vec3 Ld = sampleCosine(xi, N, t, b);
     const float VdotHd = std::max(glm::dot(V, glm::normalize(Ld + V)), 0.0f);
+    meanRadiance += glm::dvec3(radiance(Ld));
     diffuse += glm::dvec3((1 - s.metallic) * (1 - (0.04f + 0.96f * pow5(1 - VdotHd))) * s.baseColor * radiance(Ld));
     // Specular part ((1 − m) F_dielectric + m F_metal) Vis D, GGX-sampled: f cos / pdf = F Vis 4 (V·H)(N·L) / (N·H).
     const glm::vec3 H = sampleGgx(xi, alpha, N, t, b);
@@ -128,7 +138,11 @@ glm::vec3 environmentReference(const Image& panorama, float rotationDegrees, glm
     const float g = smithVisibility(NdotL, NdotV, alpha) * 4 * VdotH * NdotL / NdotH;
     specular += glm::dvec3(F * g * radiance(L));
   }
-  return s.occlusion * glm::vec3((diffuse + specular) / static_cast<double>(samples));
+  const glm::vec2 albedo = ggxSplitSum(NdotV, s.roughness, samples);
+  const glm::vec3 lost = (1 - s.metallic) * iblMultipleScattering(albedo, NdotV, s.roughness, glm::vec3(0.04f)) +
+                         s.metallic * iblMultipleScattering(albedo, NdotV, s.roughness, s.baseColor);
+  const glm::dvec3 multiple = glm::dvec3(lost) * meanRadiance;
+  return s.occlusion * glm::vec3((diffuse + specular + multiple) / static_cast<double>(samples));
 }
 
 }  // namespace lightpack

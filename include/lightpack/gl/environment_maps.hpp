@@ -1,0 +1,50 @@
+// An environment light's prefiltered maps on the GPU (docs/environment.md#prefiltering): the
+// panorama resampled into a radiance cube, GGX-prefiltered specular mips (roughness 0 at the
+// largest, 1 at the smallest), a Lambertian irradiance cube, and the split-sum GGX table.
+// Built once, by draws, when made; the renderers' PBR and Blinn-Phong programs read them.
+#pragma once
+
+#include "lightpack/gl/objects.hpp"
+#include "lightpack/gl/program.hpp"
+#include "lightpack/image_io.hpp"
+
+#include <array>
+
+namespace lightpack::gl {
+
+/// How an environment is prefiltered. The defaults are the Khronos sample renderer's.
+struct EnvironmentFilter {
+  int faceSize = 256;            ///< the specular cube's largest level, texels on a side
+  int levels = 5;                ///< specular levels: faceSize down to faceSize / 2^(levels − 1)
+  int specularSamples = 1024;    ///< GGX importance samples per texel
+  int irradianceSize = 32;       ///< the irradiance cube's side
+  int irradianceSamples = 2048;  ///< cosine samples per texel
+};
+
+class EnvironmentMaps {
+ public:
+  /// Prefilters `panorama` (linear RGB, row 0 at the top). Throws lightpack::Error for sizes this
+  /// GL cannot hold or a filter it cannot draw.
+  EnvironmentMaps(const Image& panorama, const EnvironmentFilter& filter = {});
+
+  /// Binds the specular cube, the irradiance cube and the table to units `first` … `first` + 2
+  /// and sets the lp_env* uniforms of shaders/lightpack/environment.glsl on `program`.
+  void bind(Program& program, int first, float intensity, float rotationDegrees) const;
+  /// Unbinds the three units again.
+  static void unbind(int first);
+
+  int levels() const { return filter_.levels; }
+  const EnvironmentFilter& filter() const { return filter_; }
+  /// Milliseconds the prefiltering took, until the GPU had drawn it.
+  double prefilterMs() const { return prefilterMs_; }
+  /// One face of a level as linear RGBA (row 0 at the top of the face as GL stores it: t = 0
+  /// first); `irradiance` reads the irradiance cube, else the specular one. For tests.
+  Image readFace(bool irradiance, int face, int level) const;
+
+ private:
+  EnvironmentFilter filter_;
+  detail::Name<detail::TextureTraits> specular_, irradiance_, lut_;
+  double prefilterMs_ = 0;
+};
+
+}  // namespace lightpack::gl

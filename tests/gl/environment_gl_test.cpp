@@ -1,0 +1,110 @@
+// The environment light on the GPU (docs/environment.md): the prefiltered maps against the
+// panorama, and spheres of every roughness × metallic against the Monte Carlo reference of
+// src/lights/ibl.cpp, at small sizes so that the suite stays fast.
+#include "gl_test.hpp"
+
+#include "lightpack/gl/environment_maps.hpp"
+#include "lightpack/gl/renderer.hpp"
+#include "lightpack/ibl.hpp"
+#include "lightpack/material.hpp"
+#include "lightpack/panorama.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+namespace lightpack {
+namespace {
+
+using testing::GLTest;
+
+// Small maps: 64² faces, 256 GGX samples (the suite's budget; the tool's defaults are larger).
+gl::EnvironmentFilter smallFilter() { return {.faceSize = 64, .levels = 5, .specularSamples = 256, .irradianceSize = 16, .irradianceSamples = 512}; }
+
+// The irradiance cube at three face centres (+Y, +X, −Y) against the panorama's cosine-weighted mean
+// radiance about +Y, by 16,384 cosine samples on the CPU.
+TEST_F(GLTest, IrradianceIsTheCosineWeightedMeanOfThePanorama) {
+  const Image neutral = neutralPanorama(256);
+  gl::EnvironmentFilter filter = smallFilter();
+  filter.faceSize = 128, filter.irradianceSize = 32, filter.irradianceSamples = 2048;
+  const gl::EnvironmentMaps maps(neutral, filter);
+  std::printf("prefiltered in %.0f ms\n", maps.prefilterMs());
+  for (const auto& [face, direction] : {std::pair{2, glm::vec3(0, 1, 0)}, std::pair{0, glm::vec3(1, 0, 0)}, std::pair{3, glm::vec3(0, -1, 0)}}) {
+    const Image irradiance = maps.readFace(true, face, 0);
+    const float* centre = irradiance.pixel(16, 16);
+    // A white Lambertian surface (metallic 0, no Fresnel weighting) is not what pbrEnvironment computes, so
+    // the mean is taken directly: the diffuse estimator of environmentReference with base 1 and F = 0 is it.
+    glm::dvec3 mean(0);
+    const glm::vec3 t = std::abs(direction.y) > 0.5f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+    const glm::vec3 u = glm::normalize(glm::cross(t, direction)), v = glm::cross(direction, u);
+    constexpr int n = 16384;
+    for (int i = 0; i < n; ++i) {
+      const glm::vec2 xi = hammersley(static_cast<unsigned>(i), n);
+      const float r = std::sqrt(xi.x), phi = 6.2831853f * xi.y;
+      const glm::vec3 L = r * std::cos(phi) * u + r * std::sin(phi) * v + std::sqrt(1 - xi.x) * direction;
+      mean += glm::dvec3(samplePanorama(neutral, L));
+    }
+    mean /= n;
+    std::printf("face %d: %.4f against %.4f\n", face, centre[1], mean.y);
+    EXPECT_NEAR(centre[1], mean.y, 0.05 * mean.y) << "face " << face;  // the PDF-chosen source mips blur a little
+  }
+}
+
+struct SphereCase {
+  float roughness, metallic;
+};
+
+// An orthographic view of a unit sphere from +Z, 96² pixels over a height of 2.4: pixel (x, y)
+// (row 0 at the top) sees the sphere where its normal is ((px, py), sqrt(1 − px² − py²)).
+TEST_F(GLTest, SpheresUnderTheEnvironmentMatchTheMonteCarloReference) {
+  const Image neutral = neutralPanorama(256);
+  const auto maps = std::make_shared<const gl::EnvironmentMaps>(neutral, smallFilter());
+  constexpr int kSide = 96;
+  const float rotation = 30;
+  double worstMean = 0;
+  for (const float metallic : {0.0f, 1.0f}) {
+    for (const float roughness : {0.0f, 0.25f, 0.5f, 0.75f, 1.0f}) {
+      Scene scene;
+      scene.camera.type = Camera::Type::Orthographic;
+      scene.camera.position = {0, 0, 5};
+      scene.camera.height = 2.4f;
+      scene.ambient = glm::vec3(0);
+      scene.materials["m"] = SceneMaterial{.material = pbr(glm::vec3(0.9f, 0.6f, 0.3f), metallic, roughness)};
+      SceneObject ball;
+      ball.mesh = "sphere";
+      ball.material = "m";
+      ball.scale = glm::vec3(2);
+      scene.objects = {ball};
+      const auto renderer = gl::makeRenderer(gl::RendererKind::Forward, scene, testing::builtinMeshAssets(96));
+      renderer->setEnvironment(maps, 1, rotation);
+      const Image image = renderer->render(scene.camera, {kSide, kSide});
+      double error = 0, reference = 0;
+      int pixels = 0;
+      for (int y = 4; y < kSide; y += 8) {
+        for (int x = 4; x < kSide; x += 8) {
+          const float px = (static_cast<float>(x) + 0.5f) / kSide * 2.4f - 1.2f, py = 1.2f - (static_cast<float>(y) + 0.5f) / kSide * 2.4f;
+          if (px * px + py * py > 0.8f) continue;  // the rim: the mesh's facets and grazing views
+          const glm::vec3 N{px, py, std::sqrt(1 - px * px - py * py)};
+          PbrSurface s = untexturedSurface(scene.materials["m"].material);
+          const glm::vec3 expected = environmentReference(neutral, rotation, N, {0, 0, 1}, s, 4096);
+          const float* got = image.pixel(x, y);
+          for (int c = 0; c < 3; ++c) {
+            error += std::abs(got[c] - expected[c]);
+            reference += expected[c];
+          }
+          ++pixels;
+        }
+      }
+      const double mean = error / reference;
+      std::printf("roughness %.2f metallic %.0f: mean relative error %.4f over %d pixels\n", roughness, metallic, mean, pixels);
+      worstMean = std::max(worstMean, mean);
+      EXPECT_LT(mean, metallic > 0 ? 0.2 : 0.08) << "roughness " << roughness << ", metallic " << metallic;
+    }
+  }
+  std::printf("worst mean relative error %.4f\n", worstMean);
+}
+
+}  // namespace
+}  // namespace lightpack
