@@ -16,6 +16,7 @@ add_library(lightpack_ui STATIC
   ui/image_text.cpp
   ui/shadow_sheet.cpp
   ui/show_options.cpp
+  ui/environment_light.cpp
   explore/attenuation_explorer.cpp
   explore/spotlight_explorer.cpp
   explore/explorer_frame.cpp

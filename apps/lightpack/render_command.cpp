@@ -188,6 +188,7 @@ std::function<int()> addRender(CLI::App& app) {
       const bool forward = kind == gl::RendererKind::Forward;
       throw Error(fmt::format("{}: {}{}", args->scene, e.what(), forward ? " (try --renderer clustered, or auto)" : ""));
     }
+    ui::lightWithEnvironment(*renderer, scene);
     const Image image = picture(*renderer, scene, size, *args);
     writeImage(args->output, image);
     if (args->debug == "shadow-maps") size = {image.width, image.height};

@@ -126,6 +126,17 @@ inline constexpr float kMaxExposure = 64;
 /// [-64, 64]"), or "" when it is: one rule for scene files and the --exposure flag.
 std::string exposureProblem(float exposure);
 
+/// The scene's environment light (docs/environment.md): an HDR panorama or the built-in studio.
+struct SceneEnvironment {
+  std::string file;      ///< a .hdr or .exr relative to the scene's folder, or "neutral"
+  float intensity = 1;   ///< its radiance is scaled by this, ≥ 0
+  float rotation = 0;    ///< degrees about +Y (counter-clockwise seen from above)
+  friend bool operator==(const SceneEnvironment&, const SceneEnvironment&) = default;
+};
+
+/// The name of the built-in environment in scene files and on the command line.
+inline constexpr const char* kNeutralEnvironment = "neutral";
+
 struct Scene {
   Camera camera;
   glm::vec3 ambient{0, 0, 0};
@@ -135,17 +146,18 @@ struct Scene {
   std::vector<Light> lights;
   std::map<std::string, SceneMaterial> materials;
   std::vector<SceneObject> objects;
+  std::optional<SceneEnvironment> environment;  ///< none: the constant ambient light only
   /// The folder relative paths resolve against (the scene file's folder).
   std::filesystem::path baseDir;
 
   friend bool operator==(const Scene& a, const Scene& b) {
     return a.camera == b.camera && a.ambient == b.ambient && a.lightFalloff == b.lightFalloff &&
            a.exposure == b.exposure && a.toneMap == b.toneMap && a.lights == b.lights &&
-           a.materials == b.materials && a.objects == b.objects;
+           a.materials == b.materials && a.objects == b.objects && a.environment == b.environment;
   }
 };
 
-/// True when the scene gives no light at all (no lights, no ambient): it would render black.
+/// True when the scene gives no light at all (no lights, no ambient, no environment): it would render black.
 bool isUnlit(const Scene& scene);
 
 /// The default rig for an unlit scene (docs/scene-format.md#default-lights): a key light from

@@ -31,6 +31,50 @@ Image checkedSize(Image image, const std::string& name) {
   return image;
 }
 
+// stb_image reads a truncated Radiance file as if the rest were zeros: walk its scanlines first
+// (flat RGBE, or the new run-length form: per channel, runs "128 + n, value" and literals "n, n
+// values") and say where the pixels end. `at` is the first byte after the header.
+void checkHdrComplete(const std::vector<unsigned char>& bytes, std::size_t at, int width, int height, const std::string& name) {
+  const std::size_t size = bytes.size();
+  for (int row = 0; row < height; ++row) {
+    const bool runLength = width >= 8 && width < 32768 && at + 4 <= size && bytes[at] == 2 && bytes[at + 1] == 2 &&
+                           ((bytes[at + 2] << 8) | bytes[at + 3]) == width;
+    if (!runLength) {  // flat: every remaining pixel is 4 bytes
+      if (size - std::min(at, size) < static_cast<std::size_t>(width) * static_cast<std::size_t>(height - row) * 4) {
+        throw Error(fmt::format("{}: corrupt or truncated Radiance HDR (the pixels end in row {} of {})", name, row + 1, height));
+      }
+      return;
+    }
+    at += 4;
+    for (int channel = 0; channel < 4; ++channel) {
+      for (int x = 0; x < width;) {
+        if (at >= size) throw Error(fmt::format("{}: corrupt or truncated Radiance HDR (the pixels end in row {} of {})", name, row + 1, height));
+        const int count = bytes[at++];
+        const bool run = count > 128;
+        const int n = run ? count - 128 : count;
+        if (n == 0 || x + n > width) throw Error(fmt::format("{}: corrupt Radiance HDR (a run overflows row {})", name, row + 1));
+        at += run ? 1 : static_cast<std::size_t>(n);
+        x += n;
+      }
+    }
+    if (at > size) throw Error(fmt::format("{}: corrupt or truncated Radiance HDR (the pixels end in row {} of {})", name, row + 1, height));
+  }
+}
+
+// The first byte after the header: the blank line, then the resolution line.
+std::size_t hdrPixelStart(const std::vector<unsigned char>& bytes) {
+  std::size_t at = 0;
+  bool blank = false;
+  while (at < bytes.size() && !blank) {
+    const std::size_t start = at;
+    while (at < bytes.size() && bytes[at] != '\n') ++at;
+    blank = at == start;
+    ++at;
+  }
+  while (at < bytes.size() && bytes[at] != '\n') ++at;  // "-Y H +X W"
+  return at + 1;
+}
+
 Image readHdr(const std::vector<unsigned char>& bytes, const std::string& name) {
   const int length = static_cast<int>(bytes.size());
   int w = 0, h = 0, channels = 0;
@@ -40,6 +84,7 @@ Image readHdr(const std::vector<unsigned char>& bytes, const std::string& name) 
   if (w > kMaxPanoramaSide || h > kMaxPanoramaSide) {
     throw Error(fmt::format("{}: {}x{} is larger than {} on a side", name, w, h, kMaxPanoramaSide));
   }
+  checkHdrComplete(bytes, hdrPixelStart(bytes), w, h, name);
   std::unique_ptr<float, void (*)(void*)> pixels(stbi_loadf_from_memory(bytes.data(), length, &w, &h, &channels, 4),
                                                 stbi_image_free);
   if (!pixels) throw Error(fmt::format("{}: corrupt or truncated Radiance HDR ({})", name, stbi_failure_reason()));

@@ -166,7 +166,50 @@ EnvironmentMaps::EnvironmentMaps(const Image& panorama, const EnvironmentFilter&
   prefilterMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
+EnvironmentMaps::EnvironmentMaps(const PrefilteredEnvironment& prefiltered) : filter_(prefiltered.filter) {
+  const EnvironmentFilter& f = filter_;
+  const auto facesOf = [](int side) { return static_cast<std::size_t>(kFaces) * side * side * 4; };
+  bool sizesMatch = static_cast<int>(prefiltered.specular.size()) == f.levels &&
+                    prefiltered.irradiance.size() == facesOf(f.irradianceSize);
+  for (int level = 0; sizesMatch && level < f.levels; ++level) {
+    sizesMatch = prefiltered.specular[static_cast<std::size_t>(level)].size() == facesOf(std::max(f.faceSize >> level, 1));
+  }
+  if (!sizesMatch) throw Error("prefiltered environment maps whose sizes do not match their filter");
+  allocateCube(specular_.id(), f.faceSize, f.levels);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  const auto upload = [](int level, int side, const std::vector<float>& faces) {
+    for (int face = 0; face < kFaces; ++face) {
+      glTexSubImage2D(static_cast<GLenum>(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face), level, 0, 0, side, side, GL_RGBA, GL_FLOAT,
+                      faces.data() + static_cast<std::size_t>(face) * side * side * 4);
+    }
+  };
+  for (int level = 0; level < f.levels; ++level) upload(level, std::max(f.faceSize >> level, 1), prefiltered.specular[static_cast<std::size_t>(level)]);
+  allocateCube(irradiance_.id(), f.irradianceSize, 1);
+  upload(0, f.irradianceSize, prefiltered.irradiance);
+  uploadLut(lut_.id());
+  glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
+  glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+PrefilteredEnvironment EnvironmentMaps::download() const {
+  PrefilteredEnvironment out{filter_, {}, {}};
+  const auto faces = [&](bool irradiance, int level) {
+    std::vector<float> all;
+    for (int face = 0; face < kFaces; ++face) {
+      const Image image = readFace(irradiance, face, level);
+      all.insert(all.end(), image.rgba.begin(), image.rgba.end());
+    }
+    return all;
+  };
+  for (int level = 0; level < filter_.levels; ++level) out.specular.push_back(faces(false, level));
+  out.irradiance = faces(true, 0);
+  return out;
+}
+
 void EnvironmentMaps::bind(Program& program, int first, float intensity, float rotationDegrees) const {
+#ifdef GL_TEXTURE_CUBE_MAP_SEAMLESS
+  glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);  // the maps are read across face edges as they were filtered
+#endif
   glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + first));
   glBindTexture(GL_TEXTURE_CUBE_MAP, specular_.id());
   glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + first + 1));
@@ -174,14 +217,18 @@ void EnvironmentMaps::bind(Program& program, int first, float intensity, float r
   glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + first + 2));
   glBindTexture(GL_TEXTURE_2D, lut_.id());
   glActiveTexture(GL_TEXTURE0);
-  program.setUniform("lp_envSpecular", first);
-  program.setUniform("lp_envIrradiance", first + 1);
-  program.setUniform("lp_envGgxLut", first + 2);
-  program.setUniform("lp_envIntensity", intensity);
-  program.setUniform("lp_envLevels", static_cast<float>(filter_.levels));
+  // The lecture's model reads the irradiance only: what a program does not use is not set.
+  const auto set = [&](const char* name, const auto& value) {
+    if (program.uniform(name)) program.setUniform(name, value);
+  };
+  set("lp_envSpecular", first);
+  set("lp_envIrradiance", first + 1);
+  set("lp_envGgxLut", first + 2);
+  set("lp_envIntensity", intensity);
+  set("lp_envLevels", static_cast<float>(filter_.levels));
   // environmentLookup (src/lights/ibl.cpp): the panorama is read at R_y(−rotation) · d.
   const float r = glm::radians(rotationDegrees), c = std::cos(r), s = std::sin(r);
-  program.setUniform("lp_envRotation", glm::mat3(c, 0, s, 0, 1, 0, -s, 0, c));
+  set("lp_envRotation", glm::mat3(c, 0, s, 0, 1, 0, -s, 0, c));
 }
 
 void EnvironmentMaps::unbind(int first) {

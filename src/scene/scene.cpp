@@ -80,7 +80,7 @@ std::array<std::pair<const char*, const std::string*>, 5> texturePaths(const Sce
   return out;
 }
 
-bool isUnlit(const Scene& scene) { return scene.lights.empty() && scene.ambient == glm::vec3(0); }
+bool isUnlit(const Scene& scene) { return scene.lights.empty() && scene.ambient == glm::vec3(0) && !scene.environment; }
 
 void addDefaultLights(Scene& scene) {
   const Camera& c = scene.camera;

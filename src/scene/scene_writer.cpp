@@ -66,6 +66,12 @@ Json scene_json::rendering(const Scene& scene) {
   if (scene.lightFalloff != LightFalloff::ConstantLinearQuadratic) j["lightFalloff"] = toString(scene.lightFalloff);
   if (scene.exposure != 0) j["exposure"] = tidy(scene.exposure);
   if (scene.toneMap != ToneMapper::None) j["toneMap"] = toString(scene.toneMap);
+  if (scene.environment) {
+    Json environment{{"file", scene.environment->file}};
+    if (scene.environment->intensity != 1) environment["intensity"] = tidy(scene.environment->intensity);
+    if (scene.environment->rotation != 0) environment["rotation"] = tidy(scene.environment->rotation);
+    j["environment"] = environment;
+  }
   return j;
 }
 
@@ -146,6 +152,7 @@ Scene rebased(const Scene& scene, const std::filesystem::path& newBaseDir) {
   for (std::size_t i = 0; i < out.objects.size(); ++i) {
     if (!isBuiltinMesh(out.objects[i].mesh)) move(out.objects[i].mesh, fmt::format("objects[{}].mesh", i));
   }
+  if (out.environment && out.environment->file != kNeutralEnvironment) move(out.environment->file, "environment.file");
   return out;
 }
 

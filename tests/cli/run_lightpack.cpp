@@ -19,7 +19,12 @@ std::string quote(const std::string& s) {
 }  // namespace
 
 RunResult lightpack(const std::vector<std::string>& args, const fs::path& cwd, const std::string& prefix) {
-  std::string command = "cd " + quote(cwd.string()) + " && " + prefix + " " + quote(LIGHTPACK_EXE);
+  // The environment cache of every run lives in the test work folder (not the user's ~/.cache),
+  // unless the prefix names its own.
+  const std::string cache = prefix.find("LIGHTPACK_CACHE_DIR=") == std::string::npos
+                                ? "LIGHTPACK_CACHE_DIR=" + quote((kWork / "environment-cache").string()) + " "
+                                : "";
+  std::string command = "cd " + quote(cwd.string()) + " && " + cache + prefix + " " + quote(LIGHTPACK_EXE);
   for (const std::string& a : args) command += " " + quote(a);
   command += " 2>&1";
   const auto start = std::chrono::steady_clock::now();

@@ -74,6 +74,7 @@ TEST(SceneIo, RoundTripGivesTheSameScene) {
     "camera": { "type": "perspective", "position": [0, 4, 8], "target": [0, 0.5, 0], "up": [0, 1, 0],
                 "fovY": 50, "near": 0.2, "far": 80 },
     "ambient": [0.05, 0.04, 0.03],
+    "environment": { "file": "neutral", "intensity": 0.8, "rotation": -45 },
     "lights": [
       { "type": "directional", "direction": [-0.3, -1, -0.2], "color": [1, 0.95, 0.9], "intensity": 0.5 },
       { "type": "point", "position": [2, 1, 0], "color": [1, 0.2, 0.2], "attenuation": [1, 0.09, 0.032] },
@@ -89,6 +90,8 @@ TEST(SceneIo, RoundTripGivesTheSameScene) {
   const std::string written = toJson(first);
   const Scene second = parse(written);
   EXPECT_EQ(first, second) << written;
+  ASSERT_TRUE(second.environment.has_value());
+  EXPECT_EQ(second.environment->rotation, -45);
   EXPECT_NE(written.find("0.09"), std::string::npos) << "floats are written in their short form";
   EXPECT_EQ(toJson(second), written);  // a fixed point
 }

@@ -1,5 +1,6 @@
 #include "ui/show_options.hpp"
 
+#include "ui/environment_light.hpp"
 #include "ui/exit_codes.hpp"
 
 #include "lightpack/gl/multisample.hpp"
@@ -22,6 +23,13 @@ void addShowOptions(CLI::App& command, ShowOptions& options) {
       ->capture_default_str();
   command.add_flag("--no-default-lights", options.noDefaultLights,
                    "Keep a scene with no lights dark instead of lighting it with the default rig");
+  command.add_option("--environment", options.environment,
+                     "Environment light: an equirectangular .hdr or .exr panorama, neutral (the built-in studio) or none "
+                     "(default: the scene's; a glTF file with no lights gets neutral)");
+  command.add_option("--environment-intensity", options.environmentIntensity, "Scales the environment's radiance (default: the scene's, 1)")
+      ->check(CLI::NonNegativeNumber);
+  command.add_option("--environment-rotation", options.environmentRotation,
+                     "Turns the environment about +Y, degrees counter-clockwise seen from above (default: the scene's, 0)");
   command.add_option("--samples", options.samples,
                      "Anti-aliasing: samples per pixel (MSAA), 1 for none; the counts this GL offers (llvmpipe: 1, 4)")
       ->capture_default_str();
@@ -33,6 +41,37 @@ void checkSamples(int samples) {
   } catch (const Error& e) {
     throw UsageError(std::string("--samples: ") + e.what());
   }
+}
+
+namespace {
+// --environment and its intensity and rotation over what the scene says. A file named on the
+// command line is relative to the working folder (the scene's own are relative to its folder).
+void applyEnvironmentOptions(Scene& scene, const ShowOptions& options) {
+  if (options.environment) {
+    if (*options.environment == "none") {
+      scene.environment.reset();
+    } else {
+      const bool neutral = *options.environment == kNeutralEnvironment;
+      scene.environment = SceneEnvironment{neutral ? *options.environment : std::filesystem::absolute(*options.environment).string()};
+    }
+  }
+  if ((options.environmentIntensity || options.environmentRotation) && !scene.environment) {
+    throw UsageError("--environment-intensity and --environment-rotation need an environment (--environment FILE|neutral, or the scene's)");
+  }
+  if (options.environmentIntensity) scene.environment->intensity = *options.environmentIntensity;
+  if (options.environmentRotation) scene.environment->rotation = *options.environmentRotation;
+}
+
+bool isGltf(const std::string& path) {
+  const std::string extension = std::filesystem::path(path).extension().string();
+  return extension == ".gltf" || extension == ".glb" || extension == ".GLTF" || extension == ".GLB";
+}
+}  // namespace
+
+void lightWithEnvironment(gl::Renderer& renderer, const Scene& scene) {
+  if (!scene.environment) return;
+  renderer.setEnvironment(environmentMaps(*scene.environment, scene.baseDir), scene.environment->intensity,
+                          scene.environment->rotation);
 }
 
 LoadedScene loadToShow(const std::string& path, const ShowOptions& options) {
@@ -50,6 +89,7 @@ LoadedScene loadToShow(const std::string& path, const ShowOptions& options) {
     scene.exposure = *options.exposure;
   }
   if (options.toneMap) scene.toneMap = *toneMapperFor(*options.toneMap);
+  applyEnvironmentOptions(scene, options);
   return loaded;
 }
 
@@ -59,6 +99,12 @@ bool lightWithDefaultRig(Scene& scene, const ShowOptions& options, const std::st
     std::fprintf(stderr, "%s: %s has no lights and no ambient light: the image will be black\n", who.c_str(),
                  path.c_str());
     return false;
+  }
+  if (isGltf(path)) {
+    scene.environment = SceneEnvironment{kNeutralEnvironment};
+    std::fprintf(stderr, "%s: %s has no lights; lit by the neutral studio environment, as glTF viewers light it "
+                 "(--environment FILE picks another, --no-default-lights keeps it dark)\n", who.c_str(), path.c_str());
+    return true;
   }
   addDefaultLights(scene);
   std::fprintf(stderr, "%s: %s has no lights; lit by the default rig, a key and a fill light "

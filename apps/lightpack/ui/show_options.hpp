@@ -3,6 +3,7 @@
 // the anti-aliasing samples.
 #pragma once
 
+#include "lightpack/gl/renderer.hpp"
 #include "lightpack/scene_assets.hpp"
 
 #include <CLI/CLI.hpp>
@@ -18,21 +19,29 @@ struct ShowOptions {
   std::string shading = "pbr";          ///< --shading: how glTF materials import
   bool noDefaultLights = false;         ///< --no-default-lights
   int samples = 4;                      ///< --samples: MSAA samples per pixel
+  std::optional<std::string> environment;          ///< --environment FILE|neutral|none; unset: the scene's
+  std::optional<float> environmentIntensity;       ///< --environment-intensity
+  std::optional<float> environmentRotation;        ///< --environment-rotation DEG
 };
 
-/// --exposure, --tone-map, --shading, --no-default-lights, --samples.
+/// --exposure, --tone-map, --shading, --no-default-lights, --samples, --environment and its
+/// intensity and rotation.
 void addShowOptions(CLI::App& command, ShowOptions& options);
 
 /// Loads `path` (a scene or glTF file) as `options` say (glTF shading, exposure, tone mapper),
 /// printing its warnings.
 LoadedScene loadToShow(const std::string& path, const ShowOptions& options);
 
+/// Sets `renderer`'s environment light from `scene` (ui::environmentMaps; none: nothing).
+void lightWithEnvironment(gl::Renderer& renderer, const Scene& scene);
+
 /// Throws UsageError when `samples` (--samples) is not a count this GL offers (a context must be current).
 void checkSamples(int samples);
 
-/// For an unlit scene: adds the default rig (docs/scene-format.md#default-lights) unless
-/// --no-default-lights, and says so in one line on standard error ("<who>: <file> has no
-/// lights; ..."). True when it added the rig.
+/// For an unlit scene, unless --no-default-lights: a glTF file gets the neutral studio
+/// environment (as glTF viewers light one), a scene file the default rig
+/// (docs/scene-format.md#default-lights); says so in one line on standard error ("<who>: <file>
+/// has no lights; ..."). True when it added either.
 bool lightWithDefaultRig(Scene& scene, const ShowOptions& options, const std::string& path, const std::string& who);
 
 }  // namespace lightpack::ui

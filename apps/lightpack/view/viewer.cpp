@@ -4,6 +4,7 @@
 // first; a scripted run says what it did not save.
 #include "view/viewer_state.hpp"
 
+#include "ui/environment_light.hpp"
 #include "ui/exit_codes.hpp"
 #include "ui/shadow_sheet.hpp"
 
@@ -30,6 +31,18 @@ void Viewer::ensureRenderer(std::unique_ptr<gl::Renderer>& renderer) {
     renderer = gl::makeRenderer(wanted, scene, assets);
     kind = wanted;
   }
+}
+
+void Viewer::showEnvironment(gl::Renderer& renderer, const std::optional<SceneEnvironment>& wanted) {
+  if (!wanted) {
+    renderer.setEnvironment(nullptr);
+    return;
+  }
+  if (!environment || environmentFile != wanted->file) {
+    environment = ui::environmentMaps(*wanted, scene.baseDir);
+    environmentFile = wanted->file;
+  }
+  renderer.setEnvironment(environment, wanted->intensity, wanted->rotation);
 }
 
 void Viewer::save(const std::string& target) {
@@ -110,8 +123,9 @@ void drawView(Viewer& v, std::unique_ptr<gl::Renderer>& renderer, gl::SceneView&
               glm::ivec2 window) {
   std::vector<Light> shown = v.scene.lights;
   if (v.solo && v.selected >= 0) shown = {v.scene.lights[static_cast<std::size_t>(v.selected)]};
-  const bool rig = isUnlit(v.scene) && !v.rigLights.empty();
+  const bool rig = isUnlit(v.scene) && (!v.rigLights.empty() || v.rigEnvironment);
   v.ensureRenderer(renderer);
+  v.showEnvironment(*renderer, rig ? v.rigEnvironment : v.scene.environment);
   if (v.materialsChanged) renderer->setMaterials(v.scene.materials), v.materialsChanged = false;
   const std::vector<Light>& lit = rig ? v.rigLights : shown;
   renderer->setLights(lit);
@@ -156,6 +170,7 @@ Viewer loadViewer(const ViewerOptions& options, const ui::ScriptOptions& script)
   if (ui::lightWithDefaultRig(rig, options.show, options.scene, "lightpack view")) {
     v.rigLights = rig.lights;
     v.rigAmbient = rig.ambient;
+    v.rigEnvironment = rig.environment;
   }
   if (options.select >= 0) {
     if (options.select >= static_cast<int>(v.scene.lights.size())) {

@@ -14,6 +14,7 @@
 #include "lightpack/scene_assets.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace lightpack::view {
@@ -26,6 +27,9 @@ struct Viewer {
   SceneAssets assets;
   std::vector<Light> rigLights;  // the default rig, shown (never saved) while the scene has no light
   glm::vec3 rigAmbient{0};
+  std::optional<SceneEnvironment> rigEnvironment;  // a glTF file's neutral studio, while it has no light
+  std::shared_ptr<const gl::EnvironmentMaps> environment;  // the maps of environmentFile
+  std::string environmentFile;
   gl::RendererKind kind{};
   Orbit orbit;
   int selected = -1;
@@ -44,6 +48,9 @@ struct Viewer {
   bool dirty() const { return !(scene == saved); }
   /// The renderer for the current light count (auto: forward up to 8 lights, clustered above).
   void ensureRenderer(std::unique_ptr<gl::Renderer>& renderer);
+  /// Lights `renderer` with `wanted` (the scene's environment or the rig's), prefiltering a
+  /// panorama only when its file changes.
+  void showEnvironment(gl::Renderer& renderer, const std::optional<SceneEnvironment>& wanted);
   /// Writes the edits into `target`'s text (only their bytes change); another folder gets its
   /// relative paths rebased. Failures become the status line.
   void save(const std::string& target);

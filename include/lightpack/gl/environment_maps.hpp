@@ -9,6 +9,7 @@
 #include "lightpack/image_io.hpp"
 
 #include <array>
+#include <vector>
 
 namespace lightpack::gl {
 
@@ -21,11 +22,24 @@ struct EnvironmentFilter {
   int irradianceSamples = 2048;  ///< cosine samples per texel
 };
 
+/// The prefiltered maps as plain floats (RGBA, each face's rows as GL stores them, faces in GL's
+/// order): what a cache keeps on disk so that a later run uploads instead of filtering.
+struct PrefilteredEnvironment {
+  EnvironmentFilter filter;
+  std::vector<std::vector<float>> specular;  ///< per level: 6 faces of side² RGBA texels
+  std::vector<float> irradiance;             ///< 6 faces of irradianceSize² RGBA texels
+};
+
 class EnvironmentMaps {
  public:
   /// Prefilters `panorama` (linear RGB, row 0 at the top). Throws lightpack::Error for sizes this
   /// GL cannot hold or a filter it cannot draw.
   EnvironmentMaps(const Image& panorama, const EnvironmentFilter& filter = {});
+  /// Uploads maps prefiltered before (download()); throws lightpack::Error when their sizes do
+  /// not match their filter.
+  explicit EnvironmentMaps(const PrefilteredEnvironment& prefiltered);
+  /// The maps as floats (waits for the GPU).
+  PrefilteredEnvironment download() const;
 
   /// Binds the specular cube, the irradiance cube and the table to units `first` … `first` + 2
   /// and sets the lp_env* uniforms of shaders/lightpack/environment.glsl on `program`.
