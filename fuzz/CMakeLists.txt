@@ -1,6 +1,6 @@
 # libFuzzer targets (clang: cmake --preset fuzz). The target bodies (targets.cpp) are also built
 # into the normal test suite, which replays the corpus and every kept regression input.
-foreach(target scene_json obj gltf texture lights)
+foreach(target scene_json obj gltf texture lights panorama)
   set(function ${target})
   if(target STREQUAL "scene_json")
     set(function sceneJson)

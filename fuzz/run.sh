@@ -12,7 +12,7 @@ cmake --build --preset fuzz
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
 printf '| target | seconds | executions | corpus files | result |\n|---|---|---|---|---|\n' > build/fuzz/summary.md
 status=0
-for target in scene_json obj gltf texture lights; do
+for target in scene_json obj gltf texture lights panorama; do
   work=build/fuzz/corpus/$target artifacts=build/fuzz/artifacts/$target
   mkdir -p "$work" "$artifacts"
   log=build/fuzz/$target.log

@@ -7,6 +7,7 @@
 #include "lightpack/scene_io.hpp"
 #include "lightpack/pbr.hpp"
 #include "lightpack/shading.hpp"
+#include "lightpack/panorama.hpp"
 #include "lightpack/texture.hpp"
 
 #include <cmath>
@@ -128,12 +129,22 @@ void lights(const std::uint8_t* data, std::size_t size) {
   }
 }
 
+void panorama(const std::uint8_t* data, std::size_t size) {
+  if (size == 0) return;
+  try {
+    const Image p = decodePanorama({data + 1, size - 1}, data[0] % 2 ? ".exr" : ".hdr", "fuzz");
+    if (p.rgba.size() != static_cast<std::size_t>(p.width) * p.height * 4) __builtin_trap();
+  } catch (const Error&) {
+  }
+}
+
 Target targetNamed(const std::string& name) {
   if (name == "scene_json") return sceneJson;
   if (name == "obj") return obj;
   if (name == "gltf") return gltf;
   if (name == "texture") return texture;
   if (name == "lights") return lights;
+  if (name == "panorama") return panorama;
   return nullptr;
 }
 

@@ -15,8 +15,9 @@ void obj(const std::uint8_t* data, std::size_t size);        ///< parseObj on ar
 void gltf(const std::uint8_t* data, std::size_t size);       ///< glTF JSON or GLB (first byte picks)
 void texture(const std::uint8_t* data, std::size_t size);    ///< decodeTexture on arbitrary bytes
 void lights(const std::uint8_t* data, std::size_t size);     ///< arbitrary floats -> validate, pack, shade
+void panorama(const std::uint8_t* data, std::size_t size);   ///< decodePanorama: .hdr or .exr (first byte picks)
 
-/// By name ("scene_json", "obj", "gltf", "texture", "lights"); nullptr for an unknown name.
+/// By name ("scene_json", "obj", "gltf", "texture", "lights", "panorama"); nullptr for an unknown name.
 using Target = void (*)(const std::uint8_t*, std::size_t);
 Target targetNamed(const std::string& name);
 

@@ -11,6 +11,8 @@
 #include <glm/vec3.hpp>
 
 #include <filesystem>
+#include <span>
+#include <string>
 
 namespace lightpack {
 
@@ -29,6 +31,9 @@ glm::vec3 samplePanorama(const Image& panorama, glm::vec3 d);
 /// RGBA floats, row 0 at the top. Throws lightpack::Error naming the file for anything else, a
 /// corrupt or truncated file, or a side over kMaxPanoramaSide.
 Image loadPanorama(const std::filesystem::path& path);
+/// The same from the bytes of a file: `extension` (".hdr" or ".exr", any case) picks the reader,
+/// `name` is what messages call it.
+Image decodePanorama(std::span<const unsigned char> bytes, std::string extension, const std::string& name);
 
 /// The built-in "neutral" studio environment, made in code (docs/environment.md#neutral): a soft
 /// overhead box light of radiance 3 within 25° of +Y, a warm key panel of 2.5 at azimuth 45° and

@@ -16,13 +16,14 @@
 #include <cmath>
 #include <cstdlib>
 #include <memory>
+#include <limits>
 #include <numbers>
 
 namespace lightpack {
 
 namespace {
 constexpr float kPi = std::numbers::pi_v<float>;
-constexpr std::uintmax_t kMaxPanoramaBytes = std::uintmax_t{1} << 31;  // 2 GiB: a 16384 × 8192 EXR fits
+constexpr std::uintmax_t kMaxPanoramaBytes = (std::uintmax_t{1} << 31) - 1;  // stb_image counts in an int
 
 Image checkedSize(Image image, const std::string& name) {
   if (image.width > kMaxPanoramaSide || image.height > kMaxPanoramaSide) {
@@ -34,7 +35,7 @@ Image checkedSize(Image image, const std::string& name) {
 // stb_image reads a truncated Radiance file as if the rest were zeros: walk its scanlines first
 // (flat RGBE, or the new run-length form: per channel, runs "128 + n, value" and literals "n, n
 // values") and say where the pixels end. `at` is the first byte after the header.
-void checkHdrComplete(const std::vector<unsigned char>& bytes, std::size_t at, int width, int height, const std::string& name) {
+void checkHdrComplete(std::span<const unsigned char> bytes, std::size_t at, int width, int height, const std::string& name) {
   const std::size_t size = bytes.size();
   for (int row = 0; row < height; ++row) {
     const bool runLength = width >= 8 && width < 32768 && at + 4 <= size && bytes[at] == 2 && bytes[at + 1] == 2 &&
@@ -62,7 +63,7 @@ void checkHdrComplete(const std::vector<unsigned char>& bytes, std::size_t at, i
 }
 
 // The first byte after the header: the blank line, then the resolution line.
-std::size_t hdrPixelStart(const std::vector<unsigned char>& bytes) {
+std::size_t hdrPixelStart(std::span<const unsigned char> bytes) {
   std::size_t at = 0;
   bool blank = false;
   while (at < bytes.size() && !blank) {
@@ -75,7 +76,7 @@ std::size_t hdrPixelStart(const std::vector<unsigned char>& bytes) {
   return at + 1;
 }
 
-Image readHdr(const std::vector<unsigned char>& bytes, const std::string& name) {
+Image readHdr(std::span<const unsigned char> bytes, const std::string& name) {
   const int length = static_cast<int>(bytes.size());
   int w = 0, h = 0, channels = 0;
   if (!stbi_is_hdr_from_memory(bytes.data(), length) || !stbi_info_from_memory(bytes.data(), length, &w, &h, &channels)) {
@@ -93,7 +94,7 @@ Image readHdr(const std::vector<unsigned char>& bytes, const std::string& name) 
   return image;
 }
 
-Image readExr(const std::vector<unsigned char>& bytes, const std::string& name) {
+Image readExr(std::span<const unsigned char> bytes, const std::string& name) {
 #if LIGHTPACK_HAS_EXR
   float* rgba = nullptr;
   int w = 0, h = 0;
@@ -141,14 +142,24 @@ glm::vec3 samplePanorama(const Image& panorama, glm::vec3 d) {
   return glm::mix(glm::mix(texel(x0, y0), texel(x0 + 1, y0), fx), glm::mix(texel(x0, y0 + 1), texel(x0 + 1, y0 + 1), fx), fy);
 }
 
-Image loadPanorama(const std::filesystem::path& path) {
-  const std::string name = path.string();
-  const std::vector<unsigned char> bytes = readBytesCapped({path, kMaxPanoramaBytes, "environment", name});
-  std::string extension = path.extension().string();
+Image decodePanorama(std::span<const unsigned char> bytes, std::string extension, const std::string& name) {
   std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+    throw Error(fmt::format("{}: larger than stb_image reads (2 GiB)", name));
+  }
   if (extension == ".hdr") return readHdr(bytes, name);
   if (extension == ".exr") return readExr(bytes, name);
   throw Error(fmt::format("{}: an environment is a .hdr or .exr panorama, not \"{}\"", name, extension));
+}
+
+Image loadPanorama(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  const std::string extension = path.extension().string();
+  if (std::string lower = extension; std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); }),
+      lower != ".hdr" && lower != ".exr") {
+    throw Error(fmt::format("{}: an environment is a .hdr or .exr panorama, not \"{}\"", name, extension));
+  }
+  return decodePanorama(readBytesCapped({path, kMaxPanoramaBytes, "environment", name}), extension, name);
 }
 
 Image neutralPanorama(int width) {

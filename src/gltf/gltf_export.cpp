@@ -383,8 +383,8 @@ void writeLights(Document& d, const Scene& scene) {
   }
 }
 
-// What a glTF scene cannot say: the ambient light, the falloff and 8-bit output settings; kept in
-// scenes[0].extras.lightpack.
+// What a glTF scene cannot say: the ambient light, the falloff, 8-bit output settings and the
+// environment light; kept in scenes[0].extras.lightpack.
 Json sceneExtras(Document& d, const Scene& scene) {
   Json lightpack = scene_json::rendering(scene);
   if (scene.ambient != glm::vec3(0)) {
@@ -396,6 +396,10 @@ Json sceneExtras(Document& d, const Scene& scene) {
     d.warnings.push_back("exposure and toneMap are viewer settings, not part of glTF: other viewers use their own "
                          "(lightpack reads them back from extras)");
   }
+  if (scene.environment) {
+    d.warnings.push_back(fmt::format("the environment \"{}\" is a viewer setting, not part of glTF: other viewers light "
+                                     "the file with their own (lightpack reads it back from extras)", scene.environment->file));
+  }
   // With positional lights the falloff is implied (lights with extras are the lecture's); it is
   // kept for a scene without them, whose falloff would otherwise read back as glTF's.
   if (std::any_of(scene.lights.begin(), scene.lights.end(), [](const Light& l) { return l.isPositional(); })) {
@@ -404,6 +408,24 @@ Json sceneExtras(Document& d, const Scene& scene) {
     lightpack["lightFalloff"] = toString(scene.lightFalloff);  // even the default: glTF's is the importer's
   }
   return lightpack;
+}
+
+// `scene` with its environment file relative to the glTF's folder (what the glTF's reader
+// resolves it against); without it, with a warning, where that path would leave the folder.
+Scene environmentBesideFile(Document& d, const Scene& scene, const fs::path& path) {
+  Scene out = scene;
+  if (!out.environment || out.environment->file == kNeutralEnvironment) return out;
+  const fs::path from = fs::weakly_canonical(scene.baseDir.empty() ? fs::path(".") : scene.baseDir);
+  const fs::path to = fs::weakly_canonical(path.parent_path().empty() ? fs::path(".") : path.parent_path());
+  const std::string moved = (from / out.environment->file).lexically_normal().lexically_relative(to).generic_string();
+  if (moved.empty() || moved.rfind("..", 0) == 0) {
+    d.warnings.push_back(fmt::format("the environment \"{}\" is left out: it would have to leave the folder of {} "
+                                     "(write the glTF beside it, or copy it)", out.environment->file, path.string()));
+    out.environment.reset();
+  } else {
+    out.environment->file = moved;
+  }
+  return out;
 }
 
 // The camera: its node looks down its own -Z with +Y up (glTF §3.10).
@@ -483,7 +505,7 @@ std::vector<std::string> writeGltf(const Scene& scene, const SceneAssets& assets
   writeObjects(d, scene, assets);
   writeLights(d, scene);
   writeCamera(d, scene.camera);
-  d.sceneExtras = sceneExtras(d, scene);
+  d.sceneExtras = sceneExtras(d, environmentBesideFile(d, scene, path));
 
   const std::vector<unsigned char>& buffer = d.w.buffer();
   if (ext == ".glb") {

@@ -587,7 +587,7 @@ void addLights(std::vector<ImportedLight>& lights, Scene& scene, Problems& p, st
   }
 }
 
-// What a lightpack export kept of the scene: its ambient light, exposure and tone mapper.
+// What a lightpack export kept of the scene: its ambient light, exposure, tone mapper and environment.
 void importSceneExtras(const gltf::LoadedModel& loaded, Scene& scene, Problems& p) {
   const int s = loaded.model.defaultScene >= 0 ? loaded.model.defaultScene : 0;
   const gltf::Json* extras = lightpackExtras(element(loaded.json, "scenes", static_cast<std::size_t>(s)));
@@ -597,6 +597,7 @@ void importSceneExtras(const gltf::LoadedModel& loaded, Scene& scene, Problems& 
   fields.vec3(*extras, at, "ambient", scene.ambient);
   const LightFalloff falloff = scene.lightFalloff;
   scene_json::readRendering(fields, *extras, at, scene);
+  scene_json::readEnvironment(fields, *extras, at, scene);
   // Positional lights decide the falloff (addLights); a scene without them keeps the extras' one.
   if (std::any_of(scene.lights.begin(), scene.lights.end(), [](const Light& l) { return l.isPositional(); })) {
     scene.lightFalloff = falloff;

@@ -29,6 +29,8 @@ void readMaterial(JsonFields& r, const Json& j, const std::string& where, SceneM
 void readShadow(JsonFields& r, const Json& object, const std::string& where, std::optional<ShadowSettings>& shadow);
 /// Reads lightFalloff, exposure and toneMap from `object` (a scene, or an extras object).
 void readRendering(JsonFields& r, const Json& object, const std::string& where, Scene& scene);
+/// `object`'s "environment" (where.environment in messages), its file relative to scene.baseDir.
+void readEnvironment(JsonFields& r, const Json& object, const std::string& where, Scene& scene);
 
 /// A JSON parser's exception as lightpack says it: "FILE:LINE:COLUMN: what" for a syntax error
 /// (the scene reader's and the glTF reader's form), "FILE: what" for anything else.

@@ -291,38 +291,6 @@ void readObjects(JsonFields& r, const Json& root, Scene& scene) {
   }
 }
 
-// "environment": {"file": "studio.hdr" | "neutral", "intensity": 1, "rotation": 0}.
-void readEnvironment(JsonFields& r, const Json& root, Scene& scene) {
-  const auto it = root.find("environment");
-  if (it == root.end() || !r.isObject(*it, "environment")) return;
-  r.onlyKeys(*it, "environment", "an environment", {"file", "intensity", "rotation"});
-  SceneEnvironment environment;
-  if (!it->contains("file")) {
-    r.problem("environment", "has no \"file\" (a .hdr or .exr panorama, or \"neutral\")");
-    return;
-  }
-  r.text(*it, "environment", "file", environment.file);
-  r.scalar(*it, "environment", "intensity", environment.intensity);
-  r.scalar(*it, "environment", "rotation", environment.rotation);
-  if (!(environment.intensity >= 0) || !std::isfinite(environment.intensity)) {
-    r.problem("environment.intensity", fmt::format("{} must be a finite number ≥ 0", environment.intensity));
-  }
-  if (!std::isfinite(environment.rotation)) r.problem("environment.rotation", "must be a finite number of degrees");
-  if (environment.file != kNeutralEnvironment) {
-    try {
-      const std::filesystem::path path = resolveInside(scene.baseDir, environment.file, "environment.file");
-      std::error_code ec;
-      if (!std::filesystem::is_regular_file(path, ec)) {
-        r.problem("environment.file", fmt::format("\"{}\" is not a file (looked for {})", environment.file,
-                                                  std::filesystem::absolute(path, ec).string()));
-      }
-    } catch (const Error& e) {
-      r.problem("", e.what());
-    }
-  }
-  scene.environment = environment;
-}
-
 }  // namespace
 
 namespace scene_json {
@@ -339,6 +307,39 @@ std::string jsonErrorMessage(std::string_view text, std::string_view fileName, c
   // Number overflow while parsing (1e999) and the like: the text after "[json.exception.…] ".
   if (const auto bracket = message.find("] "); bracket != std::string::npos) message = message.substr(bracket + 2);
   return fmt::format("{}: {}", fileName, message);
+}
+
+// "environment": {"file": "studio.hdr" | "neutral", "intensity": 1, "rotation": 0}.
+void readEnvironment(JsonFields& r, const Json& object, const std::string& where, Scene& scene) {
+  const std::string at = JsonFields::join(where, "environment");
+  const auto it = object.find("environment");
+  if (it == object.end() || !r.isObject(*it, at)) return;
+  r.onlyKeys(*it, at, "an environment", {"file", "intensity", "rotation"});
+  SceneEnvironment environment;
+  if (!it->contains("file")) {
+    r.problem(at, "has no \"file\" (a .hdr or .exr panorama, or \"neutral\")");
+    return;
+  }
+  r.text(*it, at, "file", environment.file);
+  r.scalar(*it, at, "intensity", environment.intensity);
+  r.scalar(*it, at, "rotation", environment.rotation);
+  if (!(environment.intensity >= 0) || !std::isfinite(environment.intensity)) {
+    r.problem(at + ".intensity", fmt::format("{} must be a finite number ≥ 0", environment.intensity));
+  }
+  if (!std::isfinite(environment.rotation)) r.problem(at + ".rotation", "must be a finite number of degrees");
+  if (environment.file != kNeutralEnvironment) {
+    try {
+      const std::filesystem::path path = resolveInside(scene.baseDir, environment.file, at + ".file");
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(path, ec)) {
+        r.problem(at + ".file", fmt::format("\"{}\" is not a file (looked for {})", environment.file,
+                                            std::filesystem::absolute(path, ec).string()));
+      }
+    } catch (const Error& e) {
+      r.problem("", e.what());
+    }
+  }
+  scene.environment = environment;
 }
 
 // lightFalloff, exposure, toneMap: how lights fall off and how 8-bit output is made.
@@ -407,7 +408,7 @@ SceneReading readSceneLeniently(std::string_view text, const std::filesystem::pa
     if (!it->is_array()) r.problem("lights", fmt::format("must be an array, not {}", jsonTypeName(*it)));
     else for (std::size_t i = 0; i < it->size(); ++i) readLight(r, (*it)[i], fmt::format("lights[{}]", i), scene.lightFalloff, scene.lights);
   }
-  readEnvironment(r, root, scene);
+  scene_json::readEnvironment(r, root, "", scene);
   readMaterials(r, root, scene);
   readObjects(r, root, scene);
   reading.problems = r.problems().all();

@@ -529,13 +529,14 @@ TEST(Cli, GltfLightsOfAnyRangeRenderAndLightlessFilesAreLit) {
   const RunResult small = lightpack({"render", (dir / "small.glb").string(), "-o", (dir / "small.png").string(), "--size", "64x64"});
   EXPECT_EQ(small.exitCode, 0) << small.output;
   EXPECT_GT(brightestChannel(dir / "small.png"), 0.2f);
-  // A glTF file with no light at all, as most are: lit by the default rig, and said so.
+  // A glTF file with no light at all, as most are: lit by the neutral studio environment, as
+  // glTF viewers light it, and said so.
   std::ofstream(dir / "none.json") << R"({ "materials": { "m": { "model": "pbr", "baseColor": [0.8, 0.5, 0.3] } },
     "objects": [ { "mesh": "sphere", "material": "m" } ] })";
   ASSERT_EQ(lightpack({"convert", (dir / "none.json").string(), (dir / "none.glb").string()}).exitCode, 0);
   const RunResult none = lightpack({"render", (dir / "none.glb").string(), "-o", (dir / "none.png").string(), "--size", "64x64"});
   EXPECT_EQ(none.exitCode, 0) << none.output;
-  EXPECT_NE(none.output.find("none.glb has no lights; lit by the default rig"), std::string::npos) << none.output;
+  EXPECT_NE(none.output.find("none.glb has no lights; lit by the neutral studio environment"), std::string::npos) << none.output;
   EXPECT_GT(brightestChannel(dir / "none.png"), 0.2f);
 }
 
@@ -581,7 +582,7 @@ TEST(Cli, InfoReportsTheContext) {
 // ---------------------------------------------------------------------------------------------
 // Golden images (Filament's render-diff rule) and determinism.
 
-constexpr const char* kExamples[] = {"four-lights", "sun", "spotlights", "stage", "materials", "showcase", "shadows"};
+constexpr const char* kExamples[] = {"four-lights", "sun", "spotlights", "stage", "materials", "showcase", "shadows", "environment"};
 
 struct GoldenCase {
   std::string scene;   // from the source root

@@ -1,5 +1,5 @@
 // The environment light as users get it (docs/environment.md): --environment and the scene's
-// "environment", a glTF file with no lights under the neutral studio, the disk cache (a second
+// "environment" (through convert too), a glTF file with no lights under the neutral studio, the disk cache (a second
 // run reads it, a corrupt entry is filtered again), and bad panoramas refused with their name.
 #include "run_lightpack.hpp"
 
@@ -121,6 +121,13 @@ TEST(Environment, TheSceneKeyIsReadValidatedAndWrittenBack) {
   const RunResult render = lightpack({"render", "scene.json", "-o", "s.png", "--size", "32x18"}, dir);
   EXPECT_EQ(render.exitCode, 0) << render.output;
   EXPECT_EQ(render.output.find("default rig"), std::string::npos) << "an environment lights the scene: " << render.output;
+  // convert keeps it in extras.lightpack, says what other viewers do, and lightpack reads it back.
+  const RunResult converted = lightpack({"convert", "scene.json", "scene.glb"}, dir);
+  EXPECT_EQ(converted.exitCode, 0) << converted.output;
+  EXPECT_NE(converted.output.find("the environment \"sky.hdr\" is a viewer setting"), std::string::npos) << converted.output;
+  const RunResult glb = lightpack({"render", "scene.glb", "-o", "g.png", "--size", "32x18"}, dir);
+  EXPECT_EQ(glb.exitCode, 0) << glb.output;
+  EXPECT_NE(glb.output.find("environment sky.hdr"), std::string::npos) << glb.output;
   std::ofstream(dir / "bad.json") << R"({"environment": {"file": "gone.hdr", "intensity": -1, "rotaton": 3}})";
   const RunResult bad = lightpack({"validate", "bad.json"}, dir);
   EXPECT_EQ(bad.exitCode, 1) << bad.output;

@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 lightpack=${1:-build/release/apps/lightpack/lightpack}
 "$lightpack" convert examples/showcase.json examples/showcase.glb
-for name in four-lights sun spotlights stage materials showcase shadows; do
+for name in four-lights sun spotlights stage materials showcase shadows environment; do
   "$lightpack" render "examples/$name.json" -o "tests/golden/$name.png" --size 640x360
 done
 # The glTF material corpus: its goldens back the sampled checks of tests/gl/gltf_corpus_gl_test.cpp.

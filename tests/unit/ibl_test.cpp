@@ -1,5 +1,6 @@
 // Image-based lighting on the CPU (docs/environment.md): the split-sum table against a float64
 // quadrature, Fdez-Agüera's Fresnel by hand, the panorama's orientation and the neutral studio.
+#include "test_support.hpp"
 #include "lightpack/ibl.hpp"
 #include "lightpack/panorama.hpp"
 
@@ -100,6 +101,31 @@ TEST(Ibl, TheNeutralStudioIsBrightAboveAndDarkBelow) {
   const glm::vec3 key = samplePanorama(neutral, glm::normalize(glm::vec3(0.612f, 0.5f, 0.612f)));  // azimuth 45°, elevation 30°
   EXPECT_NEAR(key.r, 2.5f, 1e-3f);
   EXPECT_GT(key.r, key.b);  // warm
+}
+
+// Radiance files both ways stb_image reads them: flat RGBE pixels, and the run-length scanlines
+// of width 8 to 32767; cut short, each is refused with where its pixels end (stb_image alone
+// reads the missing pixels as zeros).
+TEST(Panorama, FlatAndRunLengthHdrDecodeAndTruncatedOnesAreRefused) {
+  const std::string header = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n";
+  std::string flat = header + "-Y 1 +X 2\n";
+  for (int x = 0; x < 2; ++x) flat += std::string{char(128), char(64), char(32), char(129)};  // (1, 0.5, 0.25)
+  std::string rle = header + "-Y 1 +X 8\n" + std::string{2, 2, 0, 8};
+  for (const char mantissa : {char(128), char(128), char(128)}) rle += std::string{char(128 + 8), mantissa};
+  rle += std::string{char(128 + 8), char(130)};  // exponent 130: 0.5 × 2^(130 − 128) = 2
+  const auto bytes = [](const std::string& s) { return std::span(reinterpret_cast<const unsigned char*>(s.data()), s.size()); };
+  const Image a = decodePanorama(bytes(flat), ".hdr", "flat.hdr");
+  ASSERT_EQ(a.width, 2);
+  EXPECT_NEAR(a.pixel(1, 0)[1], 0.5f, 1e-6f);
+  const Image b = decodePanorama(bytes(rle), ".HDR", "rle.hdr");
+  ASSERT_EQ(b.width, 8);
+  EXPECT_NEAR(b.pixel(7, 0)[0], 2.0f, 1e-6f);
+  EXPECT_EQ(test_support::errorOf([&] { decodePanorama(bytes(flat.substr(0, flat.size() - 3)), ".hdr", "cut.hdr"); }),
+            "cut.hdr: corrupt or truncated Radiance HDR (the pixels end in row 1 of 1)");
+  EXPECT_EQ(test_support::errorOf([&] { decodePanorama(bytes(rle.substr(0, rle.size() - 1)), ".hdr", "cut.hdr"); }),
+            "cut.hdr: corrupt or truncated Radiance HDR (the pixels end in row 1 of 1)");
+  EXPECT_EQ(test_support::errorOf([&] { decodePanorama(bytes(flat), ".png", "sky.png"); }),
+            "sky.png: an environment is a .hdr or .exr panorama, not \".png\"");
 }
 
 }  // namespace
