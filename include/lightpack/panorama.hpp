@@ -35,7 +35,7 @@ Image loadPanorama(const std::filesystem::path& path);
 /// `name` is what messages call it.
 Image decodePanorama(std::span<const unsigned char> bytes, std::string extension, const std::string& name);
 
-/// The built-in "neutral" studio environment, made in code (docs/environment.md#neutral): a soft
+/// The built-in "neutral" studio environment, made in code (docs/environment.md#input): a soft
 /// overhead box light of radiance 3 within 25° of +Y, a warm key panel of 2.5 at azimuth 45° and
 /// elevation 30° (20° × 15°), a horizon band of 0.8 fading into a grey sky of 0.35 above and a
 /// darker floor of 0.12 below; every edge a smoothstep over 4°. `width` × width/2 pixels.

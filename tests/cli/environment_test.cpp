@@ -36,7 +36,8 @@ float meanOf(const Image& image) {
 
 TEST(Environment, LightsAMetalThatTheAmbientLeavesDark) {
   const fs::path dir = freshDir("environment-metal");
-  const RunResult dark = lightpack({"render", "examples/materials.json", "-o", (dir / "dark.pfm").string(), "--size", "160x90"});
+  const RunResult dark = lightpack({"render", "examples/materials.json", "-o", (dir / "dark.pfm").string(), "--size", "160x90",
+                                    "--environment", "none"});
   ASSERT_EQ(dark.exitCode, 0) << dark.output;
   const RunResult lit = lightpack({"render", "examples/materials.json", "-o", (dir / "lit.pfm").string(), "--size", "160x90",
                                    "--environment", "neutral"});

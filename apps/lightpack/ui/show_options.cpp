@@ -100,7 +100,7 @@ bool lightWithDefaultRig(Scene& scene, const ShowOptions& options, const std::st
                  path.c_str());
     return false;
   }
-  if (isGltf(path)) {
+  if (isGltf(path) && options.environment != "none") {  // --environment none: the rig, as before environments
     scene.environment = SceneEnvironment{kNeutralEnvironment};
     std::fprintf(stderr, "%s: %s has no lights; lit by the neutral studio environment, as glTF viewers light it "
                  "(--environment FILE picks another, --no-default-lights keeps it dark)\n", who.c_str(), path.c_str());

@@ -39,7 +39,7 @@ void lightWithEnvironment(gl::Renderer& renderer, const Scene& scene);
 void checkSamples(int samples);
 
 /// For an unlit scene, unless --no-default-lights: a glTF file gets the neutral studio
-/// environment (as glTF viewers light one), a scene file the default rig
+/// environment (as glTF viewers light one; with --environment none the rig), a scene file the default rig
 /// (docs/scene-format.md#default-lights); says so in one line on standard error ("<who>: <file>
 /// has no lights; ..."). True when it added either.
 bool lightWithDefaultRig(Scene& scene, const ShowOptions& options, const std::string& path, const std::string& who);
