@@ -2,6 +2,7 @@
 // renderer and light count. Frame time is the median of --frames frames after --warmup frames,
 // each ended by glFinish; the lights move a little every frame so that assignment runs each time.
 #include "cli.hpp"
+#include "ui/environment_light.hpp"
 #include "ui/show_options.hpp"
 
 #include "lightpack/error.hpp"
@@ -46,6 +47,7 @@ struct BenchArgs {
   std::string texelLayout = "native";
   std::string shadows = "0";
   std::string samples = "1";
+  std::string environment = "none";  // comma-separated: none, neutral or panorama files, alternating
   GridOptions grid() const {
     return {*enumNamed<ShadingModel>(shading), *enumNamed<LightFalloff>(falloff)};  // both checked by IsMember
   }
@@ -87,12 +89,20 @@ Scene gridWithShadows(int lights, int shadowed, const BenchArgs& args) {
   return scene;
 }
 
-// One configuration of a run: the loop, (clustered, brute force) where the light tables live, and
-// the samples per pixel (MSAA; above 1 a frame includes resolving them, tone-mapped, into one).
+// An environment of --environment: its name and its maps (nullptr for none).
+struct BenchEnvironment {
+  std::string name;
+  std::shared_ptr<const gl::EnvironmentMaps> maps;
+};
+
+// One configuration of a run: the loop, (clustered, brute force) where the light tables live,
+// the samples per pixel (MSAA; above 1 a frame includes resolving them, tone-mapped, into one),
+// and the environment light.
 struct Variant {
   gl::LightLoop loop;
   gl::TexelLayout tables;
   int samples = 1;
+  const BenchEnvironment* environment = nullptr;
 };
 
 RunResult runOne(gl::RendererKind kind, Variant variant, int lights, int shadowed, glm::ivec2 size,
@@ -108,6 +118,7 @@ RunResult runOne(gl::RendererKind kind, Variant variant, int lights, int shadowe
   options.texelLayout = variant.tables;
   options.finishShadowPasses = shadowed > 0;  // shadow ms: until the GPU has drawn the maps
   const auto renderer = gl::makeRenderer(kind, scene, assets, options);
+  if (variant.environment->maps) renderer->setEnvironment(variant.environment->maps);
   gl::Framebuffer target(size);
   std::optional<gl::MultisampleTarget> samples;
   if (variant.samples > 1) samples.emplace(size, variant.samples);
@@ -145,13 +156,15 @@ RunResult runOne(gl::RendererKind kind, Variant variant, int lights, int shadowe
   return r;
 }
 
-// Every layout × loop × sample count, in that nesting order.
+// Every layout × loop × sample count × environment, in that nesting order.
 std::vector<Variant> variantsOf(const std::vector<gl::TexelLayout>& layouts, const std::vector<gl::LightLoop>& loops,
-                                const std::vector<int>& sampleCounts) {
+                                const std::vector<int>& sampleCounts, const std::vector<BenchEnvironment>& environments) {
   std::vector<Variant> variants;
   for (const gl::TexelLayout layout : layouts) {
     for (const gl::LightLoop loop : loops) {
-      for (const int samples : sampleCounts) variants.push_back({loop, layout, samples});
+      for (const int samples : sampleCounts) {
+        for (const BenchEnvironment& environment : environments) variants.push_back({loop, layout, samples, &environment});
+      }
     }
   }
   return variants;
@@ -166,13 +179,14 @@ void printRun(const char* renderer, Variant variant, int lights, int shadowed, g
     std::printf("{\"renderer\": \"%s\", \"lights\": %d, \"shading\": \"%s\", \"falloff\": \"%s\", \"width\": %d, "
                 "\"height\": %d, \"frames\": %d, \"ms_median\": %.3f, \"ms_min\": %.3f, \"assign_ms_median\": %.3f, "
                 "\"depth_pass_ms_median\": %.3f, \"pairs_evaluated\": %.0f, \"pairs_affecting\": %.0f, \"ns_per_pair\": %.3f, "
-                "\"loop\": \"%s\", \"texel_layout\": \"%s\", \"samples\": %d, \"shadows\": %d, \"shadow_pass_ms_median\": %.3f}\n", renderer,
+                "\"loop\": \"%s\", \"texel_layout\": \"%s\", \"samples\": %d, \"environment\": \"%s\", \"shadows\": %d, \"shadow_pass_ms_median\": %.3f}\n", renderer,
                 lights, args.shading.c_str(), args.falloff.c_str(), size.x, size.y, args.frames, r.msMedian, r.msMin,
                 r.assignMedian, r.depthPassMedian, r.evaluated, r.affecting, r.evaluated > 0 ? r.msMedian * 1e6 / r.evaluated : 0.0,
-                loopName(variant.loop), layoutName(variant.tables), variant.samples, shadowed, r.shadowPassMedian);
+                loopName(variant.loop), layoutName(variant.tables), variant.samples, variant.environment->name.c_str(), shadowed,
+                r.shadowPassMedian);
   } else {
-    std::printf("| %s | %s | %s | %d | %d | %.1f | %.1f | %.2f | %.2f | %.0f | %.0f | %.2f | %.2f | %d | %.2f |\n", renderer,
-                loopName(variant.loop), layoutName(variant.tables), variant.samples, lights, r.msMedian, r.msMin, r.assignMedian, r.depthPassMedian, r.evaluated, r.affecting,
+    std::printf("| %s | %s | %s | %d | %s | %d | %.1f | %.1f | %.2f | %.2f | %.0f | %.0f | %.2f | %.2f | %d | %.2f |\n", renderer,
+                loopName(variant.loop), layoutName(variant.tables), variant.samples, variant.environment->name.c_str(), lights, r.msMedian, r.msMin, r.assignMedian, r.depthPassMedian, r.evaluated, r.affecting,
                 r.affecting > 0 ? r.evaluated / r.affecting : 0.0, r.evaluated > 0 ? r.msMedian * 1e6 / r.evaluated : 0.0,
                 shadowed, r.shadowPassMedian);
   }
@@ -289,29 +303,36 @@ int runBench(const BenchArgs& args) {
   const std::vector<int> sampleCounts = parseCounts(args.samples, "--samples", 1, 64, " (samples per pixel)");
   const auto context = gl::createHeadlessContext();
   for (const int count : sampleCounts) ui::checkSamples(count);
+  std::vector<BenchEnvironment> environments;  // prefiltered once, before the runs
+  for (const std::string& name : split(args.environment)) {
+    const bool neutral = name == kNeutralEnvironment;
+    environments.push_back({name, name == "none" ? nullptr : ui::environmentMaps({neutral ? name : std::filesystem::absolute(name).string()}, {})});
+  }
+  if (environments.empty()) throw ui::UsageError("--environment: name none, neutral or a panorama file");
   GLint budget = 0;
   glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_VECTORS, &budget);
   if (!args.json) {
-    std::printf("%s, %dx%d, %s shading, %s falloff, median of %d frames after %d warm-up\n",
-                context->info().renderer.c_str(), size.x, size.y, args.shading.c_str(), args.falloff.c_str(), args.frames,
+    std::printf("%s, %dx%d, %s shading, %s falloff, %s, median of %d frames after %d warm-up\n",
+                context->info().renderer.c_str(), size.x, size.y, args.shading.c_str(), args.falloff.c_str(),
+                ("environment " + args.environment).c_str(), args.frames,
                 args.warmup);
-    std::printf("| renderer | loop | tables | samples | lights | ms median | ms min | assign ms | pre-pass ms | pairs evaluated | "
+    std::printf("| renderer | loop | tables | samples | environment | lights | ms median | ms min | assign ms | pre-pass ms | pairs evaluated | "
                 "pairs affecting | evaluated / affecting | ns / pair | shadows | shadow ms |\n"
-                "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+                "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   }
   const SceneAssets assets = builtinAssets(makeGridScene(1, args.grid()));
   Results results;
   for (const int n : counts) {
     for (const gl::RendererKind kind : kinds) {
       if (kind == gl::RendererKind::Forward && !gl::fitsUniformBudget(n, budget)) {
-        if (!args.json) std::printf("| forward | — | — | — | %d | — | — | — | — | — | — | does not fit %d uniform vec4 | — |\n", n, budget);
+        if (!args.json) std::printf("| forward | — | — | — | — | %d | — | — | — | — | — | — | does not fit %d uniform vec4 | — |\n", n, budget);
         continue;
       }
       // Loops, table layouts and shadow counts alternate within a renderer and light count, so
       // that their ratios come from neighbouring frames. The forward renderer has no tables.
       const auto tables = kind == gl::RendererKind::Forward ? std::vector{gl::nativeTexelLayout()} : layouts;
       for (const int shadowed : shadowCounts) {
-        for (const Variant& variant : variantsOf(tables, loops, sampleCounts)) {
+        for (const Variant& variant : variantsOf(tables, loops, sampleCounts, environments)) {
           const RunResult r = runOne(kind, variant, n, shadowed, size, args, assets);
           printRun(gl::toString(kind), variant, n, shadowed, size, args, r);
           results.try_emplace({gl::toString(kind), n}, r);
@@ -356,6 +377,9 @@ std::function<int()> addBench(CLI::App& app) {
   command->add_option("--texel-layout", args->texelLayout,
                       "Clustered and bruteforce: where the light tables live, buffer (buffer textures), rows2d (the "
                       "web build's 2D textures), native, or both (comma-separated)")->capture_default_str();
+  command->add_option("--environment", args->environment,
+                      "Comma-separated environment lights to alternate: none, neutral or .hdr/.exr panoramas (prefiltered "
+                      "before the runs)")->capture_default_str();
   command->add_option("--samples", args->samples,
                       "Comma-separated samples per pixel (MSAA; the counts this GL offers): a frame above 1 includes "
                       "the resolve")->capture_default_str();

@@ -25,13 +25,6 @@ namespace {
 constexpr float kPi = std::numbers::pi_v<float>;
 constexpr std::uintmax_t kMaxPanoramaBytes = (std::uintmax_t{1} << 31) - 1;  // stb_image counts in an int
 
-Image checkedSize(Image image, const std::string& name) {
-  if (image.width > kMaxPanoramaSide || image.height > kMaxPanoramaSide) {
-    throw Error(fmt::format("{}: {}x{} is larger than {} on a side", name, image.width, image.height, kMaxPanoramaSide));
-  }
-  return image;
-}
-
 // stb_image reads a truncated Radiance file as if the rest were zeros: walk its scanlines first
 // (flat RGBE, or the new run-length form: per channel, runs "128 + n, value" and literals "n, n
 // values") and say where the pixels end. `at` is the first byte after the header.
@@ -105,7 +98,10 @@ Image readExr(std::span<const unsigned char> bytes, const std::string& name) {
     throw Error(fmt::format("{}: corrupt or truncated OpenEXR ({})", name, why));
   }
   std::unique_ptr<float, void (*)(void*)> owned(rgba, std::free);
-  return checkedSize(Image{w, h, std::vector<float>(rgba, rgba + static_cast<std::size_t>(w) * h * 4)}, name);
+  if (w > kMaxPanoramaSide || h > kMaxPanoramaSide) {
+    throw Error(fmt::format("{}: {}x{} is larger than {} on a side", name, w, h, kMaxPanoramaSide));
+  }
+  return Image{w, h, std::vector<float>(rgba, rgba + static_cast<std::size_t>(w) * h * 4)};
 #else
   (void)bytes;
   throw Error(fmt::format("{}: OpenEXR is not in this build (the web build has no zlib); use .hdr", name));

@@ -106,5 +106,45 @@ TEST_F(GLTest, SpheresUnderTheEnvironmentMatchTheMonteCarloReference) {
   std::printf("worst mean relative error %.4f\n", worstMean);
 }
 
+// Every renderer reads the environment the same way, in both shading models: the clustered and
+// brute-force pictures equal the forward one, and without the environment the picture is the one
+// of before (no LP_ENVIRONMENT, the constant ambient only).
+TEST_F(GLTest, EveryRendererAndBothModelsReadTheEnvironmentAlike) {
+  const auto maps = std::make_shared<const gl::EnvironmentMaps>(neutralPanorama(128), smallFilter());
+  Scene scene;
+  scene.camera.position = {0, 1, 4};
+  scene.ambient = glm::vec3(0.02f);
+  scene.materials["metal"] = SceneMaterial{.material = pbr(glm::vec3(0.9f), 1, 0.3f)};
+  scene.materials["plastic"] = SceneMaterial{.material = blinnPhong(glm::vec3(0.6f, 0.2f, 0.1f), glm::vec3(0.3f), 32)};
+  SceneObject a, b;
+  a.mesh = b.mesh = "sphere";
+  a.material = "metal", b.material = "plastic";
+  a.position = {-0.7f, 0, 0}, b.position = {0.7f, 0, 0};
+  scene.objects = {a, b};
+  scene.lights = {Light::directional({0.3f, -1, -0.4f}).withIntensity(0.5f)};
+  const SceneAssets assets = testing::builtinMeshAssets(32);
+  std::vector<Image> lit, plain;
+  for (const auto kind : {gl::RendererKind::Forward, gl::RendererKind::Clustered, gl::RendererKind::BruteForce}) {
+    const auto renderer = gl::makeRenderer(kind, scene, assets);
+    plain.push_back(renderer->render(scene.camera, {96, 64}));
+    renderer->setEnvironment(maps, 0.8f, 45);
+    lit.push_back(renderer->render(scene.camera, {96, 64}));
+  }
+  float brighter = 0;
+  for (std::size_t k = 1; k < lit.size(); ++k) {
+    for (std::size_t i = 0; i < lit[0].rgba.size(); ++i) {
+      EXPECT_NEAR(lit[k].rgba[i], lit[0].rgba[i], 1.0f / 255) << "renderer " << k << ", value " << i;
+      if (lit[k].rgba[i] - lit[0].rgba[i] > 1.0f / 255) break;
+    }
+  }
+  for (std::size_t i = 0; i < lit[0].rgba.size(); ++i) brighter = std::max(brighter, lit[0].rgba[i] - plain[0].rgba[i]);
+  EXPECT_GT(brighter, 0.1f) << "the environment adds no light";
+  // Taken away again, the renderer draws what it drew before it had one.
+  const auto renderer = gl::makeRenderer(gl::RendererKind::Forward, scene, assets);
+  renderer->setEnvironment(maps);
+  renderer->setEnvironment(nullptr);
+  EXPECT_EQ(renderer->render(scene.camera, {96, 64}).rgba, plain[0].rgba);
+}
+
 }  // namespace
 }  // namespace lightpack
