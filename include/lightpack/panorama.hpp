@@ -16,7 +16,8 @@
 
 namespace lightpack {
 
-/// The largest panorama side lightpack reads (a 16384 × 8192 HDR is 2 GiB of floats).
+/// The largest panorama side lightpack reads; a .hdr must also stay under 2 GiB of floats
+/// (stb_image's limit: 16384 × 8191 at most).
 inline constexpr int kMaxPanoramaSide = 16384;
 
 /// (u, v) in [0, 1]² of unit direction `d`: u = 0.5 + atan2(z, x) / (2π), v = acos(y) / π (v = 0 the top).

@@ -33,8 +33,8 @@ void checkHdrComplete(std::span<const unsigned char> bytes, std::size_t at, int 
   for (int row = 0; row < height; ++row) {
     const bool runLength = width >= 8 && width < 32768 && at + 4 <= size && bytes[at] == 2 && bytes[at + 1] == 2 &&
                            ((bytes[at + 2] << 8) | bytes[at + 3]) == width;
-    if (!runLength) {  // flat: every remaining pixel is 4 bytes
-      if (size - std::min(at, size) < static_cast<std::size_t>(width) * static_cast<std::size_t>(height - row) * 4) {
+    if (!runLength) {  // flat: stb_image then reads every pixel flat from here, from the first row again
+      if (size - std::min(at, size) < static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4) {
         throw Error(fmt::format("{}: corrupt or truncated Radiance HDR (the pixels end in row {} of {})", name, row + 1, height));
       }
       return;
@@ -69,19 +69,32 @@ std::size_t hdrPixelStart(std::span<const unsigned char> bytes) {
   return at + 1;
 }
 
+// stb_image's reason for its last failure ("unknown" where it set none).
+std::string stbReason() {
+  const char* reason = stbi_failure_reason();
+  return reason ? reason : "unknown";
+}
+
 Image readHdr(std::span<const unsigned char> bytes, const std::string& name) {
   const int length = static_cast<int>(bytes.size());
   int w = 0, h = 0, channels = 0;
-  if (!stbi_is_hdr_from_memory(bytes.data(), length) || !stbi_info_from_memory(bytes.data(), length, &w, &h, &channels)) {
-    throw Error(fmt::format("{}: not a Radiance HDR file ({})", name, stbi_failure_reason()));
+  if (!stbi_is_hdr_from_memory(bytes.data(), length)) {
+    throw Error(fmt::format("{}: not a Radiance HDR file (it does not start with #?RADIANCE or #?RGBE)", name));
+  }
+  if (!stbi_info_from_memory(bytes.data(), length, &w, &h, &channels) || w < 1 || h < 1) {
+    throw Error(fmt::format("{}: corrupt Radiance HDR header ({})", name, stbReason()));
   }
   if (w > kMaxPanoramaSide || h > kMaxPanoramaSide) {
     throw Error(fmt::format("{}: {}x{} is larger than {} on a side", name, w, h, kMaxPanoramaSide));
   }
+  if (static_cast<double>(w) * h * 16 >= 2147483648.0) {  // stb_image's own limit on what it allocates
+    throw Error(fmt::format("{}: {}x{} needs {:.1f} GiB of floats; stb_image reads at most 2 GiB (16384 x 8191)", name, w, h,
+                            static_cast<double>(w) * h * 16 / (1u << 30)));
+  }
   checkHdrComplete(bytes, hdrPixelStart(bytes), w, h, name);
   std::unique_ptr<float, void (*)(void*)> pixels(stbi_loadf_from_memory(bytes.data(), length, &w, &h, &channels, 4),
                                                 stbi_image_free);
-  if (!pixels) throw Error(fmt::format("{}: corrupt or truncated Radiance HDR ({})", name, stbi_failure_reason()));
+  if (!pixels) throw Error(fmt::format("{}: corrupt or truncated Radiance HDR ({})", name, stbReason()));
   Image image{w, h, std::vector<float>(pixels.get(), pixels.get() + static_cast<std::size_t>(w) * h * 4)};
   for (std::size_t p = 3; p < image.rgba.size(); p += 4) image.rgba[p] = 1;
   return image;

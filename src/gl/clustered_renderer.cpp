@@ -98,6 +98,7 @@ class ClusteredRenderer final : public RendererBase {
   std::vector<glm::vec2> readSampleDepthBounds(const FrameView& view, glm::ivec2 viewport, int samples, bool leftOut) {
     GLint bound = 0, type = 0, depth = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &bound);
+    if (bound == 0) return {};  // a multisample window: its depth is no texture (and has no GL_DEPTH_ATTACHMENT)
     glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, &type);
     if (type != GL_TEXTURE) return {};
     glGetFramebufferAttachmentParameteriv(GL_DRAW_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, &depth);

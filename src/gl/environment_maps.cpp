@@ -85,6 +85,35 @@ class FaceDrawer {
   VertexArray empty_;
 };
 
+// The state the prefiltering changes, restored however it ends (an incomplete face throws).
+class FilterState {
+ public:
+  FilterState() {
+    glGetIntegerv(GL_FRAMEBUFFER_BINDING, &framebuffer_);
+    glGetIntegerv(GL_VIEWPORT, viewport_);
+    depthTest_ = glIsEnabled(GL_DEPTH_TEST);
+    blend_ = glIsEnabled(GL_BLEND);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+  }
+  ~FilterState() {
+    glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glUseProgram(0);
+    glBindVertexArray(0);
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(framebuffer_));
+    glViewport(viewport_[0], viewport_[1], viewport_[2], viewport_[3]);
+    if (depthTest_) glEnable(GL_DEPTH_TEST);
+    if (blend_) glEnable(GL_BLEND);
+  }
+  FilterState(const FilterState&) = delete;
+  FilterState& operator=(const FilterState&) = delete;
+
+ private:
+  GLint framebuffer_ = 0, viewport_[4] = {0, 0, 0, 0};
+  GLboolean depthTest_ = GL_FALSE, blend_ = GL_FALSE;
+};
+
 Program filterProgram(const char* define) {
   return Program(ProgramSources{"present.vert", "environment_filter.frag", {{define, "1"}}});
 }
@@ -111,14 +140,10 @@ void checkFilter(const Image& panorama, const EnvironmentFilter& f) {
 EnvironmentMaps::EnvironmentMaps(const Image& panorama, const EnvironmentFilter& filter) : filter_(filter) {
   checkFilter(panorama, filter);
   const auto start = std::chrono::steady_clock::now();
-  GLint framebuffer = 0, viewport[4] = {0, 0, 0, 0};
-  glGetIntegerv(GL_FRAMEBUFFER_BINDING, &framebuffer);
-  glGetIntegerv(GL_VIEWPORT, viewport);
+  const FilterState state;
 #ifdef GL_TEXTURE_CUBE_MAP_SEAMLESS
   glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);  // filtering across face edges (always on in OpenGL ES 3)
 #endif
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_BLEND);
   FaceDrawer faces;
   // 1. The panorama resampled into a radiance cube with every mip (the filters' sources).
   detail::Name<detail::TextureTraits> source, radiance;
@@ -157,11 +182,6 @@ EnvironmentMaps::EnvironmentMaps(const Image& panorama, const EnvironmentFilter&
   lambert.setUniform("samples", filter.irradianceSamples);
   faces.draw(lambert, irradiance_.id(), 0, filter.irradianceSize);
   uploadLut(lut_.id());
-  glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
-  glBindTexture(GL_TEXTURE_2D, 0);
-  glUseProgram(0);
-  glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(framebuffer));
-  glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
   glFinish();
   prefilterMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }

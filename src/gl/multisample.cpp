@@ -18,7 +18,8 @@ MultisampleTarget::MultisampleTarget(glm::ivec2, int) : size_{0, 0}, samples_(1)
 void MultisampleTarget::bind() const {}
 #else
 namespace {
-// The counts glGetInternalformativ lists for `format` as a multisample texture (descending).
+// The counts glGetInternalformativ (OpenGL 4.2, or ARB_internalformat_query) lists for `format`
+// as a multisample texture (descending).
 std::vector<int> countsFor(GLenum format) {
   GLint n = 0;
   glGetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, format, GL_NUM_SAMPLE_COUNTS, 1, &n);
@@ -30,9 +31,16 @@ std::vector<int> countsFor(GLenum format) {
 
 std::vector<int> supportedSampleCounts() {
   std::vector<int> supported{1};
-  const std::vector<int> depth = countsFor(GL_DEPTH_COMPONENT32F);
-  for (int count : countsFor(GL_RGBA32F)) {
-    if (count > 1 && std::find(depth.begin(), depth.end(), count) != depth.end()) supported.push_back(count);
+  if (epoxy_gl_version() >= 42 || epoxy_has_gl_extension("GL_ARB_internalformat_query")) {
+    const std::vector<int> depth = countsFor(GL_DEPTH_COMPONENT32F);
+    for (int count : countsFor(GL_RGBA32F)) {
+      if (count > 1 && std::find(depth.begin(), depth.end(), count) != depth.end()) supported.push_back(count);
+    }
+  } else {  // OpenGL 3.3 without the query: the powers of two up to both multisample texture limits
+    GLint color = 0, depth = 0;
+    glGetIntegerv(GL_MAX_COLOR_TEXTURE_SAMPLES, &color);
+    glGetIntegerv(GL_MAX_DEPTH_TEXTURE_SAMPLES, &depth);
+    for (int count = 2; count <= std::min(color, depth); count *= 2) supported.push_back(count);
   }
   std::sort(supported.begin(), supported.end());
   return supported;

@@ -209,7 +209,13 @@ Image Renderer::render(const Camera& camera, glm::ivec2 size, const Sampling& sa
       draw(view, extent);
     });
     if (!sampling.display) return image;
-    return toneMapped(std::move(image), sampling.display->exposureEV, sampling.display->mapper);
+    // Clamped as each sample of a multisample target is, so that a supersampled picture averages
+    // display values too (the PNG writer's own clamp then changes nothing).
+    image = toneMapped(std::move(image), sampling.display->exposureEV, sampling.display->mapper);
+    for (std::size_t p = 0; p < image.rgba.size(); p += 4) {
+      for (std::size_t c = 0; c < 3; ++c) image.rgba[p + c] = std::clamp(image.rgba[p + c], 0.0f, 1.0f);
+    }
+    return image;
   }
   checkSampleCount(sampling.samples);
   ImagePresenter resolver;

@@ -2,6 +2,7 @@
 
 #include "lightpack/error.hpp"
 #include "lightpack/file_io.hpp"
+#include "lightpack/gl/shader_library.hpp"
 #include "lightpack/panorama.hpp"
 
 #include <fmt/format.h>
@@ -30,10 +31,14 @@ std::uint64_t fnv1a(const void* bytes, std::size_t size, std::uint64_t hash = 14
   return hash;
 }
 
-// What the maps depend on: the format, the filter and every texel of the panorama.
+// What the maps depend on: the format, the filter's shaders and sizes, and every texel of the
+// panorama (a change to the filter's GLSL is a new key, without a version to bump by hand).
 std::uint64_t keyOf(const Image& panorama, const gl::EnvironmentFilter& f) {
   const int header[] = {panorama.width, panorama.height, f.faceSize, f.levels, f.specularSamples, f.irradianceSize, f.irradianceSamples};
   std::uint64_t hash = fnv1a(kMagic, sizeof kMagic);
+  for (const char* stage : {"present.vert", "environment_filter.frag"}) {
+    if (const std::string* source = gl::ShaderLibrary::builtin().find(stage)) hash = fnv1a(source->data(), source->size(), hash);
+  }
   hash = fnv1a(header, sizeof header, hash);
   return fnv1a(panorama.rgba.data(), panorama.rgba.size() * sizeof(float), hash);
 }

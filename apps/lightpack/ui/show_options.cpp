@@ -44,9 +44,14 @@ void checkSamples(int samples) {
 }
 
 namespace {
+bool isGltf(const std::string& path) {
+  const std::string extension = std::filesystem::path(path).extension().string();
+  return extension == ".gltf" || extension == ".glb" || extension == ".GLTF" || extension == ".GLB";
+}
+
 // --environment and its intensity and rotation over what the scene says. A file named on the
 // command line is relative to the working folder (the scene's own are relative to its folder).
-void applyEnvironmentOptions(Scene& scene, const ShowOptions& options) {
+void applyEnvironmentOptions(Scene& scene, const ShowOptions& options, const std::string& path) {
   if (options.environment) {
     if (*options.environment == "none") {
       scene.environment.reset();
@@ -55,17 +60,17 @@ void applyEnvironmentOptions(Scene& scene, const ShowOptions& options) {
       scene.environment = SceneEnvironment{neutral ? *options.environment : std::filesystem::absolute(*options.environment).string()};
     }
   }
-  if ((options.environmentIntensity || options.environmentRotation) && !scene.environment) {
+  const bool tuned = options.environmentIntensity || options.environmentRotation;
+  if (tuned && !scene.environment && isGltf(path) && isUnlit(scene) && !options.noDefaultLights && options.environment != "none") {
+    scene.environment = SceneEnvironment{kNeutralEnvironment};  // the default it gets (lightWithDefaultRig), tuned
+  }
+  if (tuned && !scene.environment) {
     throw UsageError("--environment-intensity and --environment-rotation need an environment (--environment FILE|neutral, or the scene's)");
   }
   if (options.environmentIntensity) scene.environment->intensity = *options.environmentIntensity;
   if (options.environmentRotation) scene.environment->rotation = *options.environmentRotation;
 }
 
-bool isGltf(const std::string& path) {
-  const std::string extension = std::filesystem::path(path).extension().string();
-  return extension == ".gltf" || extension == ".glb" || extension == ".GLTF" || extension == ".GLB";
-}
 }  // namespace
 
 void lightWithEnvironment(gl::Renderer& renderer, const Scene& scene) {
@@ -89,7 +94,7 @@ LoadedScene loadToShow(const std::string& path, const ShowOptions& options) {
     scene.exposure = *options.exposure;
   }
   if (options.toneMap) scene.toneMap = *toneMapperFor(*options.toneMap);
-  applyEnvironmentOptions(scene, options);
+  applyEnvironmentOptions(scene, options, path);
   return loaded;
 }
 

@@ -203,6 +203,11 @@ int runViewer(const ViewerOptions& options, const ui::ScriptOptions& script) {
   // GL objects live inside the window's lifetime: declared after it, destroyed before it.
   std::unique_ptr<gl::Renderer> renderer;
   gl::SceneView view;
+  // The environment's maps go with the other GL objects, before the window's context.
+  struct ReleaseEnvironment {
+    Viewer& viewer;
+    ~ReleaseEnvironment() { viewer.environment.reset(); }
+  } releaseEnvironment{v};
   ui::checkSamples(options.show.samples);
   view.setSamples(options.show.samples);
   constexpr float kPanel = 420;
