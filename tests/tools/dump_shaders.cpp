@@ -24,6 +24,8 @@ std::vector<std::pair<std::string, Defines>> variants() {
           {"counts", {maxLights, {"LP_COUNT_LIGHTS", "1"}}},
           {"early_out", {maxLights, {"LP_EARLY_OUT", "1"}, {"LP_BRUTE_FORCE", "1"}}},
           {"shadows", shadows},
+          {"environment", {maxLights, {"LP_ENVIRONMENT", "1"}, {"LP_SHADING_PBR", "1"}}},
+          {"environment_blinn_phong", {maxLights, {"LP_ENVIRONMENT", "1"}}},
           {"multisample", {maxLights, {"LP_MULTISAMPLE", "1"}}},
           {"multisample_average", {maxLights, {"LP_MULTISAMPLE", "1"}, {"LP_RAW_AVERAGE", "1"}}}};
 }
