@@ -67,6 +67,10 @@ void main() {
   vec2 uv = vec2(0.5 + atan(N.z, N.x) / (2.0 * LP_PI), acos(clamp(N.y, -1.0, 1.0)) / LP_PI);
   color = vec4(textureLod(panorama, uv, panoramaLod).rgb, 1.0);
 #elif defined(LP_GGX)
+  if (roughness == 0.0) {  // a mirror: the radiance itself, read at its own level
+    color = vec4(textureLod(radiance, N, 0.0).rgb, 1.0);
+    return;
+  }
   mat3 frame = lp_frameOf(N);
   float alpha = max(roughness * roughness, 1e-4);
   float a2 = alpha * alpha;
@@ -81,7 +85,8 @@ void main() {
     vec3 L = 2.0 * NdotH * H - N;
     float NdotL = dot(N, L);
     if (NdotL <= 0.0) continue;
-    float f = (1.0 - NdotH * NdotH) + NdotH * NdotH * a2;
+    vec3 NxH = cross(N, H);  // |N x H|² for 1 - (N.H)², which cancels near the lobe's peak (pbr.glsl)
+    float f = dot(NxH, NxH) + NdotH * NdotH * a2;
     float pdf = a2 / (LP_PI * f * f) / 4.0;  // D (N.H) / (4 V.H), with V = N
     sum += textureLod(radiance, L, lp_sourceLod(pdf)).rgb * NdotL;
     weight += NdotL;

@@ -41,8 +41,11 @@ void main() {
 #if defined(LP_RAW_AVERAGE)
   color = lp_resolve();
 #else
+  float alpha = 1.0;  // coverage: kept in float targets (a "none" background is transparent), not on screen
 #if defined(LP_MULTISAMPLE)
-  vec3 c = lp_resolve().rgb;
+  vec4 resolved = lp_resolve();
+  vec3 c = resolved.rgb;
+  alpha = resolved.a;
 #elif defined(LP_HEAT_RAMP)
   vec3 c = lp_heatMap(v_uv.x * heatMax, heatMax);
 #elif defined(LP_HEAT_MAP)
@@ -51,7 +54,7 @@ void main() {
   vec3 c = clamp(lp_toneMap(texture(image, v_uv).rgb, exposure, toneMapper), 0.0, 1.0);
 #endif
 #ifdef LP_LINEAR_OUTPUT
-  color = vec4(c, 1.0);
+  color = vec4(c, alpha);
 #else
   color = vec4(mix(12.92 * c, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c)), 1.0);
 #endif

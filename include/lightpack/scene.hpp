@@ -126,11 +126,23 @@ inline constexpr float kMaxExposure = 64;
 /// [-64, 64]"), or "" when it is: one rule for scene files and the --exposure flag.
 std::string exposureProblem(float exposure);
 
+/// What is drawn where no object is, while an environment lights the scene (docs/environment.md#background).
+enum class Background {
+  None,     ///< black, and alpha 0 in PNG output (for compositing)
+  Color,    ///< a flat colour: the environment's mean radiance
+  Sharp,    ///< the environment itself (its roughness-0 level)
+  Blurred,  ///< the environment blurred (its roughness-0.5 level): the default
+};
+inline constexpr EnumName<Background> kBackgroundNames[] = {
+    {Background::None, "none"}, {Background::Color, "color"}, {Background::Sharp, "sharp"}, {Background::Blurred, "blurred"}};
+constexpr std::span<const EnumName<Background>> namesOf(Background) { return kBackgroundNames; }
+
 /// The scene's environment light (docs/environment.md): an HDR panorama or the built-in studio.
 struct SceneEnvironment {
   std::string file;      ///< a .hdr or .exr relative to the scene's folder, or "neutral"
   float intensity = 1;   ///< its radiance is scaled by this, ≥ 0
   float rotation = 0;    ///< degrees about +Y (counter-clockwise seen from above)
+  Background background = Background::Blurred;
   friend bool operator==(const SceneEnvironment&, const SceneEnvironment&) = default;
 };
 

@@ -159,7 +159,7 @@ EnvironmentMaps::EnvironmentMaps(const Image& panorama, const EnvironmentFilter&
   faces.draw(resample, radiance.id(), 0, filter.faceSize);
   glBindTexture(GL_TEXTURE_CUBE_MAP, radiance.id());
   glGenerateMipmap(GL_TEXTURE_CUBE_MAP);
-  // 2. Specular levels: roughness level / (levels − 1); level 0 (a mirror) is one sample, a copy.
+  // 2. Specular levels: roughness level / (levels − 1); level 0 (a mirror) is the radiance copied.
   allocateCube(specular_.id(), filter.faceSize, filter.levels);
   Program ggx = filterProgram("LP_GGX");
   glActiveTexture(GL_TEXTURE0);
@@ -169,7 +169,7 @@ EnvironmentMaps::EnvironmentMaps(const Image& panorama, const EnvironmentFilter&
   for (int level = 0; level < filter.levels; ++level) {
     const float roughness = filter.levels > 1 ? static_cast<float>(level) / static_cast<float>(filter.levels - 1) : 0.0f;
     ggx.setUniform("roughness", roughness);
-    ggx.setUniform("samples", level == 0 ? 1 : filter.specularSamples);
+    ggx.setUniform("samples", filter.specularSamples);
     faces.draw(ggx, specular_.id(), level, std::max(filter.faceSize >> level, 1));
   }
   // 3. Irradiance.
@@ -182,7 +182,12 @@ EnvironmentMaps::EnvironmentMaps(const Image& panorama, const EnvironmentFilter&
   lambert.setUniform("samples", filter.irradianceSamples);
   faces.draw(lambert, irradiance_.id(), 0, filter.irradianceSize);
   uploadLut(lut_.id());
-  glFinish();
+  std::vector<float> irradiance;
+  for (int face = 0; face < kFaces; ++face) {
+    const Image image = readFace(true, face, 0);
+    irradiance.insert(irradiance.end(), image.rgba.begin(), image.rgba.end());
+  }
+  meanRadiance_ = meanOfFaces(irradiance);
   prefilterMs_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
@@ -207,8 +212,15 @@ EnvironmentMaps::EnvironmentMaps(const PrefilteredEnvironment& prefiltered) : fi
   allocateCube(irradiance_.id(), f.irradianceSize, 1);
   upload(0, f.irradianceSize, prefiltered.irradiance);
   uploadLut(lut_.id());
+  meanRadiance_ = meanOfFaces(prefiltered.irradiance);
   glBindTexture(GL_TEXTURE_CUBE_MAP, 0);
   glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+glm::vec3 meanOfFaces(const std::vector<float>& irradiance) {
+  glm::dvec3 sum(0);
+  for (std::size_t p = 0; p + 3 < irradiance.size(); p += 4) sum += glm::dvec3(irradiance[p], irradiance[p + 1], irradiance[p + 2]);
+  return irradiance.empty() ? glm::vec3(0) : glm::vec3(sum / static_cast<double>(irradiance.size() / 4));
 }
 
 PrefilteredEnvironment EnvironmentMaps::download() const {

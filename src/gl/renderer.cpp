@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstring>
 #include <functional>
+#include <glm/matrix.hpp>
 #include <optional>
 
 namespace lightpack::gl {
@@ -53,7 +54,9 @@ std::vector<std::pair<std::string, std::string>> RendererBase::passDefines(Pass 
   return defines;
 }
 
-void RendererBase::setEnvironment(std::shared_ptr<const EnvironmentMaps> maps, float intensity, float rotationDegrees) {
+void RendererBase::setEnvironment(std::shared_ptr<const EnvironmentMaps> maps, float intensity, float rotationDegrees,
+                                  Background background) {
+  background_ = background;
   // Programs are compiled anew when the environment comes or goes: without LP_ENVIRONMENT a
   // program is exactly what it was before environments existed.
   if (static_cast<bool>(maps) != static_cast<bool>(environment_)) {
@@ -122,10 +125,38 @@ void RendererBase::drawLightCounts(const FrameView& view, glm::ivec2 viewport) {
   drawFrame(view, viewport, true);
 }
 
+void RendererBase::drawBackground(const FrameView& view) {
+  const bool none = environment_ && background_ == Background::None;
+  const glm::vec3 flat = environment_ && background_ == Background::Color ? environment_->meanRadiance() * environmentIntensity_ : glm::vec3(0);
+  glClearColor(flat.r, flat.g, flat.b, none ? 0.0f : 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (!environment_ || (background_ != Background::Sharp && background_ != Background::Blurred)) return;
+  if (!backgroundProgram_) {
+    backgroundProgram_.emplace(ProgramSources{"present.vert", "environment_background.frag", {{"LP_ENVIRONMENT", "1"}}});
+    backgroundTriangle_ = VertexArray();
+  }
+  Program& p = *backgroundProgram_;
+  environment_->bind(p, texture_units::kEnvironment, environmentIntensity_, environmentRotation_);
+  p.setUniform("inverseViewProj", glm::inverse(view.projection * view.view));
+  p.setUniform("roughness", background_ == Background::Sharp ? 0.0f : 0.5f);
+  p.updateUniforms();
+  glDisable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
+  backgroundTriangle_.bind();
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+  glDepthMask(GL_TRUE);
+  glUseProgram(0);
+}
+
 void RendererBase::drawScene(const FrameView& view, glm::ivec2 viewport, bool counts) {
   glViewport(0, 0, viewport.x, viewport.y);
-  glClearColor(0, 0, 0, 1);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (counts) {
+    glClearColor(0, 0, 0, 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  } else {
+    drawBackground(view);
+  }
   std::array<bool, kPassCount> prepared{};
   geometry_.draw([&](ShadingModel model) -> GeometryProgram& {
     const Pass pass = counts ? Pass::Counts : model == ShadingModel::Pbr ? Pass::Pbr : Pass::BlinnPhong;

@@ -29,7 +29,8 @@ class RendererBase : public Renderer {
   /// table every pass reads (validated: lightpack::Error names the light).
   void setLights(std::span<const Light> lights) final;
   void setAmbient(glm::vec3 ambient) override { ambient_ = ambient; }
-  void setEnvironment(std::shared_ptr<const EnvironmentMaps> maps, float intensity, float rotationDegrees) override;
+  void setEnvironment(std::shared_ptr<const EnvironmentMaps> maps, float intensity, float rotationDegrees,
+                      Background background) override;
   void setMaterials(const std::map<std::string, SceneMaterial>& materials) override { geometry_.setMaterials(materials); }
   void draw(const FrameView& view, glm::ivec2 viewport) override { drawFrame(view, viewport, false); }
   void drawLightCounts(const FrameView& view, glm::ivec2 viewport) override;
@@ -82,6 +83,11 @@ class RendererBase : public Renderer {
   std::array<std::optional<GeometryProgram>, kPassCount> programs_;
   std::shared_ptr<const EnvironmentMaps> environment_;  // with LP_ENVIRONMENT in the colour passes
   float environmentIntensity_ = 1, environmentRotation_ = 0;
+  Background background_ = Background::Blurred;
+  std::optional<Program> backgroundProgram_;  // shaders/environment_background.frag, made when first drawn
+  VertexArray backgroundTriangle_{NoCreate};
+  // The clear (and, for sharp and blurred, the environment drawn) behind the objects.
+  void drawBackground(const FrameView& view);
   LightTable lights_;  // excluded: the lights with a shadow map last frame
   std::optional<ShadowMaps> shadows_;
 };

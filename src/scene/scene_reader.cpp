@@ -314,7 +314,7 @@ void readEnvironment(JsonFields& r, const Json& object, const std::string& where
   const std::string at = JsonFields::join(where, "environment");
   const auto it = object.find("environment");
   if (it == object.end() || !r.isObject(*it, at)) return;
-  r.onlyKeys(*it, at, "an environment", {"file", "intensity", "rotation"});
+  r.onlyKeys(*it, at, "an environment", {"file", "intensity", "rotation", "background"});
   SceneEnvironment environment;
   if (!it->contains("file")) {
     r.problem(at, "has no \"file\" (a .hdr or .exr panorama, or \"neutral\")");
@@ -327,6 +327,10 @@ void readEnvironment(JsonFields& r, const Json& object, const std::string& where
     r.problem(at + ".intensity", fmt::format("{} must be a finite number ≥ 0", environment.intensity));
   }
   if (!std::isfinite(environment.rotation)) r.problem(at + ".rotation", "must be a finite number of degrees");
+  std::string background = nameOf(environment.background);
+  r.text(*it, at, "background", background);
+  if (const auto named = enumNamed<Background>(background)) environment.background = *named;
+  else r.problem(at + ".background", fmt::format("\"{}\" must be {}", background, quotedEnumNames<Background>()));
   if (environment.file != kNeutralEnvironment) {
     try {
       const std::filesystem::path path = resolveInside(scene.baseDir, environment.file, at + ".file");

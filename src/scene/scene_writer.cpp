@@ -70,6 +70,7 @@ Json scene_json::rendering(const Scene& scene) {
     Json environment{{"file", scene.environment->file}};
     if (scene.environment->intensity != 1) environment["intensity"] = tidy(scene.environment->intensity);
     if (scene.environment->rotation != 0) environment["rotation"] = tidy(scene.environment->rotation);
+    if (scene.environment->background != Background::Blurred) environment["background"] = nameOf(scene.environment->background);
     j["environment"] = environment;
   }
   return j;

@@ -86,6 +86,27 @@ TEST(Environment, AGltfFileWithNoLightsGetsTheNeutralStudio) {
   EXPECT_EQ(meanOf(readPfm(dir / "d.pfm")), 0.0f);
 }
 
+// --background none leaves a PNG's empty pixels transparent, for compositing; the default
+// (blurred) draws the environment there.
+TEST(Environment, ABackgroundOfNoneIsTransparentInPng) {
+  const fs::path dir = freshDir("environment-background");
+  for (const char* background : {"none", "blurred"}) {
+    const fs::path out = dir / (std::string(background) + ".png");
+    const RunResult r = lightpack({"render", "examples/environment.json", "-o", out.string(), "--size", "96x54",
+                                   "--background", background});
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const Image image = readPng8(out);
+    const float* corner = image.pixel(2, 2);  // above the floor: nothing but the background
+    if (std::string(background) == "none") {
+      EXPECT_EQ(corner[3], 0.0f);
+      EXPECT_EQ(image.pixel(48, 30)[3], 1.0f) << "a sphere is opaque";
+    } else {
+      EXPECT_EQ(corner[3], 1.0f);
+      EXPECT_GT(corner[1], 0.3f) << "the studio's grey";
+    }
+  }
+}
+
 TEST(Environment, BadPanoramasAndSettingsAreRefusedWithTheirName) {
   const fs::path dir = freshDir("environment-bad");
   std::ofstream(dir / "cut.hdr", std::ios::binary) << "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 2 +X 4\n\x40\x60";
@@ -101,6 +122,7 @@ TEST(Environment, BadPanoramasAndSettingsAreRefusedWithTheirName) {
       {{"--environment", (dir / "none.hdr").string()}, 1, "none.hdr: no such environment"},
       {{"--environment-intensity", "2"}, 2, "need an environment"},
       {{"--environment", "neutral", "--environment-intensity", "-1"}, 2, "--environment-intensity"},
+      {{"--environment", "neutral", "--background", "fog"}, 2, "--background"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args{"render", "examples/four-lights.json", "-o", (dir / "x.png").string(), "--size", "32x18"};

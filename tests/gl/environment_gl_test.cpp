@@ -4,6 +4,7 @@
 #include "gl_test.hpp"
 
 #include "lightpack/gl/environment_maps.hpp"
+#include "lightpack/gl/multisample.hpp"
 #include "lightpack/gl/renderer.hpp"
 #include "lightpack/ibl.hpp"
 #include "lightpack/material.hpp"
@@ -144,6 +145,36 @@ TEST_F(GLTest, EveryRendererAndBothModelsReadTheEnvironmentAlike) {
   renderer->setEnvironment(maps);
   renderer->setEnvironment(nullptr);
   EXPECT_EQ(renderer->render(scene.camera, {96, 64}).rgba, plain[0].rgba);
+}
+
+// What is drawn where no object is: the environment itself (sharp: the panorama in the view
+// direction, turned and scaled), its mean colour, or transparent black, through both resolves.
+TEST_F(GLTest, TheBackgroundIsTheEnvironmentItsMeanOrNothing) {
+  const Image neutral = neutralPanorama(256);
+  gl::EnvironmentFilter filter = smallFilter();
+  filter.faceSize = 128;
+  const auto maps = std::make_shared<const gl::EnvironmentMaps>(neutral, filter);
+  Scene scene;
+  scene.camera.position = {0, 0, 0};
+  scene.camera.target = {0, 0.2f, -1};
+  const auto renderer = gl::makeRenderer(gl::RendererKind::Forward, scene, testing::builtinMeshAssets(8));
+  const glm::ivec2 size{64, 36};
+  const glm::vec3 centre = glm::normalize(glm::vec3(0, 0.2f, -1));
+  renderer->setEnvironment(maps, 0.5f, 60, Background::Sharp);
+  const Image sharp = renderer->render(scene.camera, size);
+  const glm::vec3 expected = 0.5f * samplePanorama(neutral, environmentLookup(centre, 60));
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(sharp.pixel(32, 18)[c], expected[c], 0.03f * expected[c] + 1e-3f) << c;
+  renderer->setEnvironment(maps, 0.5f, 60, Background::Color);
+  const Image flat = renderer->render(scene.camera, size);
+  EXPECT_NEAR(flat.pixel(3, 3)[1], 0.5f * maps->meanRadiance().g, 1e-5f);
+  EXPECT_NEAR(flat.pixel(60, 30)[1], flat.pixel(3, 3)[1], 1e-6f);
+  renderer->setEnvironment(maps, 0.5f, 60, Background::None);
+  for (const int samples : {1, 4}) {
+    if (samples > gl::supportedSampleCounts().back()) continue;
+    const Image none = renderer->render(scene.camera, size, {samples, gl::DisplayMapping{}});
+    EXPECT_EQ(none.pixel(32, 18)[3], 0.0f) << samples << " samples";
+    EXPECT_EQ(none.pixel(32, 18)[1], 0.0f) << samples << " samples";
+  }
 }
 
 }  // namespace

@@ -30,6 +30,10 @@ void addShowOptions(CLI::App& command, ShowOptions& options) {
       ->check(CLI::NonNegativeNumber);
   command.add_option("--environment-rotation", options.environmentRotation,
                      "Turns the environment about +Y, degrees counter-clockwise seen from above (default: the scene's, 0)");
+  command.add_option("--background", options.background,
+                     "Behind the scene while an environment lights it: none (black, alpha 0 in PNG), color (its mean), "
+                     "sharp or blurred (the environment itself; default: the scene's, blurred)")
+      ->check(CLI::IsMember(enumNames<Background>()));
   command.add_option("--samples", options.samples,
                      "Anti-aliasing: samples per pixel (MSAA), 1 for none; the counts this GL offers (llvmpipe: 1, 4)")
       ->capture_default_str();
@@ -60,15 +64,17 @@ void applyEnvironmentOptions(Scene& scene, const ShowOptions& options, const std
       scene.environment = SceneEnvironment{neutral ? *options.environment : std::filesystem::absolute(*options.environment).string()};
     }
   }
-  const bool tuned = options.environmentIntensity || options.environmentRotation;
+  const bool tuned = options.environmentIntensity || options.environmentRotation || options.background;
   if (tuned && !scene.environment && isGltf(path) && isUnlit(scene) && !options.noDefaultLights && options.environment != "none") {
     scene.environment = SceneEnvironment{kNeutralEnvironment};  // the default it gets (lightWithDefaultRig), tuned
   }
   if (tuned && !scene.environment) {
-    throw UsageError("--environment-intensity and --environment-rotation need an environment (--environment FILE|neutral, or the scene's)");
+    throw UsageError("--environment-intensity, --environment-rotation and --background need an environment "
+                     "(--environment FILE|neutral, or the scene's)");
   }
   if (options.environmentIntensity) scene.environment->intensity = *options.environmentIntensity;
   if (options.environmentRotation) scene.environment->rotation = *options.environmentRotation;
+  if (options.background) scene.environment->background = *enumNamed<Background>(*options.background);
 }
 
 }  // namespace
@@ -76,7 +82,7 @@ void applyEnvironmentOptions(Scene& scene, const ShowOptions& options, const std
 void lightWithEnvironment(gl::Renderer& renderer, const Scene& scene) {
   if (!scene.environment) return;
   renderer.setEnvironment(environmentMaps(*scene.environment, scene.baseDir), scene.environment->intensity,
-                          scene.environment->rotation);
+                          scene.environment->rotation, scene.environment->background);
 }
 
 LoadedScene loadToShow(const std::string& path, const ShowOptions& options) {

@@ -22,6 +22,7 @@ struct ShowOptions {
   std::optional<std::string> environment;          ///< --environment FILE|neutral|none; unset: the scene's
   std::optional<float> environmentIntensity;       ///< --environment-intensity
   std::optional<float> environmentRotation;        ///< --environment-rotation DEG
+  std::optional<std::string> background;           ///< --background none|color|sharp|blurred
 };
 
 /// --exposure, --tone-map, --shading, --no-default-lights, --samples, --environment and its

@@ -42,7 +42,7 @@ void Viewer::showEnvironment(gl::Renderer& renderer, const std::optional<SceneEn
     environment = ui::environmentMaps(*wanted, scene.baseDir);
     environmentFile = wanted->file;
   }
-  renderer.setEnvironment(environment, wanted->intensity, wanted->rotation);
+  renderer.setEnvironment(environment, wanted->intensity, wanted->rotation, wanted->background);
 }
 
 void Viewer::save(const std::string& target) {

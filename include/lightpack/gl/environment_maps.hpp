@@ -8,6 +8,8 @@
 #include "lightpack/gl/program.hpp"
 #include "lightpack/image_io.hpp"
 
+#include <glm/vec3.hpp>
+
 #include <array>
 #include <vector>
 
@@ -48,6 +50,8 @@ class EnvironmentMaps {
   static void unbind(int first);
 
   int levels() const { return filter_.levels; }
+  /// The environment's mean radiance (the irradiance cube's mean texel): Background::Color.
+  glm::vec3 meanRadiance() const { return meanRadiance_; }
   const EnvironmentFilter& filter() const { return filter_; }
   /// Milliseconds the prefiltering took, until the GPU had drawn it.
   double prefilterMs() const { return prefilterMs_; }
@@ -59,6 +63,10 @@ class EnvironmentMaps {
   EnvironmentFilter filter_;
   detail::Name<detail::TextureTraits> specular_, irradiance_, lut_;
   double prefilterMs_ = 0;
+  glm::vec3 meanRadiance_{0};
 };
+
+/// The mean RGB of `irradiance` (PrefilteredEnvironment::irradiance: six faces of RGBA texels).
+glm::vec3 meanOfFaces(const std::vector<float>& irradiance);
 
 }  // namespace lightpack::gl

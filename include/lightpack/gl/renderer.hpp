@@ -76,9 +76,11 @@ class Renderer {
   virtual void setLights(std::span<const Light> lights) = 0;
   virtual void setAmbient(glm::vec3 ambient) = 0;
   /// Lights the scene with an environment (docs/environment.md): `maps` prefiltered from a
-  /// panorama (nullptr: none), scaled by `intensity` and turned by `rotationDegrees` about +Y.
-  /// It adds to the constant ambient light; the maps may be shared by any number of renderers.
-  virtual void setEnvironment(std::shared_ptr<const EnvironmentMaps> maps, float intensity = 1, float rotationDegrees = 0) = 0;
+  /// panorama (nullptr: none), scaled by `intensity` and turned by `rotationDegrees` about +Y,
+  /// and shown behind it as `background` says. It adds to the constant ambient light; the maps
+  /// may be shared by any number of renderers.
+  virtual void setEnvironment(std::shared_ptr<const EnvironmentMaps> maps, float intensity = 1, float rotationDegrees = 0,
+                              Background background = Background::Blurred) = 0;
   /// Replaces the factors of the scene's materials (by name); their textures stay as loaded.
   virtual void setMaterials(const std::map<std::string, SceneMaterial>& materials) = 0;
 
