@@ -2,6 +2,9 @@
 // from the inverse of the view-projection, read from the specular levels at `roughness`
 // (0: sharp, 0.5: blurred) with the environment's rotation and intensity. Drawn first, at the
 // far plane, without depth.
+#ifndef LP_ENVIRONMENT
+#define LP_ENVIRONMENT 1  // this stage is the environment: it always reads it
+#endif
 #include "lightpack/environment.glsl"
 
 uniform mat4 inverseViewProj;

@@ -132,7 +132,7 @@ void RendererBase::drawBackground(const FrameView& view) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   if (!environment_ || (background_ != Background::Sharp && background_ != Background::Blurred)) return;
   if (!backgroundProgram_) {
-    backgroundProgram_.emplace(ProgramSources{"present.vert", "environment_background.frag", {{"LP_ENVIRONMENT", "1"}}});
+    backgroundProgram_.emplace(ProgramSources{"present.vert", "environment_background.frag", {}});
     backgroundTriangle_ = VertexArray();
   }
   Program& p = *backgroundProgram_;
