@@ -277,6 +277,32 @@ std::vector<std::string> linesOf(const std::string& text) {
   return lines;
 }
 
+// The viewer edits the environment as every setting (--set drives what its panel does) and saves
+// only that: the rotation turns the picture, the file keeps every other line.
+TEST(Tools, ViewerEditsTheEnvironmentAndSavesOnlyTheEdit) {
+  const fs::path dir = freshDir("viewer-environment");
+  fs::copy(kSource / "examples/environment.json", dir / "scene.json");
+  const std::string before = readBytes(dir / "scene.json");
+  std::array<Image, 2> shots;
+  for (int turned = 0; turned < 2; ++turned) {
+    const fs::path shot = dir / (turned ? "turned.png" : "plain.png");
+    std::vector<std::string> args{"view", "scene.json", "--frames", "2", "--screenshot", shot.string()};
+    if (turned) args.insert(args.end(), {"--set", "environment.rotation=150", "--save"});
+    const RunResult run = tool(args, dir);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    shots[static_cast<std::size_t>(turned)] = readPng8(shot);
+  }
+  EXPECT_NE(shots[0].rgba, shots[1].rgba) << "turning the environment changed nothing";
+  const Json saved = readJson(dir / "scene.json");
+  EXPECT_EQ(saved["environment"]["rotation"], 150);
+  const std::vector<std::string> a = linesOf(before), b = linesOf(readBytes(dir / "scene.json"));
+  ASSERT_EQ(a.size(), b.size());
+  int changed = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) changed += a[i] != b[i];
+  EXPECT_EQ(changed, 1) << readBytes(dir / "scene.json");
+}
+
+
 // The README's promise, "only what changed": stage.json's one-line-per-light layout survives an
 // edit; every line but the edited one is byte-identical, and so is the camera's once --set moves it.
 TEST(Tools, ViewerSaveChangesOnlyTheEditedLines) {

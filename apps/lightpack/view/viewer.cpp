@@ -33,14 +33,25 @@ void Viewer::ensureRenderer(std::unique_ptr<gl::Renderer>& renderer) {
   }
 }
 
-void Viewer::showEnvironment(gl::Renderer& renderer, const std::optional<SceneEnvironment>& wanted) {
+void Viewer::showEnvironment(gl::Renderer& renderer, std::optional<SceneEnvironment>& wanted) {
   if (!wanted) {
     renderer.setEnvironment(nullptr);
     return;
   }
   if (!environment || environmentFile != wanted->file) {
-    environment = ui::environmentMaps(*wanted, scene.baseDir);
-    environmentFile = wanted->file;
+    try {
+      environment = ui::environmentMaps(*wanted, scene.baseDir);
+      environmentFile = wanted->file;
+    } catch (const Error& e) {
+      status = e.what();  // a panorama that cannot be read: say so, and go back to what was shown
+      if (environment) {
+        wanted->file = environmentFile;
+      } else {
+        wanted.reset();
+        renderer.setEnvironment(nullptr);
+        return;
+      }
+    }
   }
   renderer.setEnvironment(environment, wanted->intensity, wanted->rotation, wanted->background);
 }

@@ -1,4 +1,4 @@
-// The viewer's panels: the light list and editor, the material editor, saving; and the light
+// The viewer's panels: the light list and editor, the material editor, the environment, saving; and the light
 // gizmos over the 3D view. Edits are validated before they are applied (the message shows inline
 // instead); sliders clamp, never crash.
 #include "view/viewer_state.hpp"
@@ -178,6 +178,39 @@ void lightPanel(Viewer& v) {
   }
 }
 
+// The environment light (docs/environment.md): a panorama by name (relative to the scene's folder,
+// or "neutral"; "none" takes it away), its intensity, rotation and background. A glTF file's
+// default studio is edited as shown, never saved.
+void environmentPanel(Viewer& v) {
+  ImGui::Separator();
+  std::optional<SceneEnvironment>& edited = v.scene.environment || !v.rigEnvironment ? v.scene.environment : v.rigEnvironment;
+  ImGui::SetNextItemWidth(200);
+  ImGui::InputText("##panorama", &v.environmentDraft);
+  ImGui::SameLine();
+  if (ImGui::Button("environment") && !v.environmentDraft.empty()) {
+    if (v.environmentDraft == "none") {
+      edited.reset();
+    } else {
+      SceneEnvironment next = edited.value_or(SceneEnvironment{});
+      next.file = v.environmentDraft;
+      edited = next;
+    }
+  }
+  if (!edited) {
+    ImGui::TextUnformatted("no environment: type a .hdr or .exr, or neutral");
+    return;
+  }
+  ImGui::Text("%s", edited->file.c_str());
+  ImGui::DragFloat("intensity##environment", &edited->intensity, 0.01f, 0.0f, 64.0f);
+  edited->intensity = std::max(edited->intensity, 0.0f);  // clamp, never invalid
+  ImGui::SliderFloat("rotation##environment", &edited->rotation, -180.0f, 180.0f, "%.0f deg");
+  static const std::vector<const char*> backgrounds = comboItems<Background>();
+  int background = static_cast<int>(edited->background);
+  if (ImGui::Combo("background", &background, backgrounds.data(), static_cast<int>(backgrounds.size()))) {
+    edited->background = static_cast<Background>(background);
+  }
+}
+
 void savePanel(Viewer& v) {
   ImGui::Separator();
   if (ImGui::Button("save")) v.save(v.path());
@@ -247,6 +280,7 @@ void drawGizmos(const Viewer& v, const Camera& camera, glm::ivec4 rect, glm::ive
 void viewerPanel(Viewer& v) {
   lightPanel(v);
   materialPanel(v);
+  environmentPanel(v);
   savePanel(v);
 }
 

@@ -30,6 +30,7 @@ struct Viewer {
   std::optional<SceneEnvironment> rigEnvironment;  // a glTF file's neutral studio, while it has no light
   std::shared_ptr<const gl::EnvironmentMaps> environment;  // the maps of environmentFile
   std::string environmentFile;
+  std::string environmentDraft;  // the panorama typed into the environment panel
   gl::RendererKind kind{};
   Orbit orbit;
   int selected = -1;
@@ -49,8 +50,9 @@ struct Viewer {
   /// The renderer for the current light count (auto: forward up to 8 lights, clustered above).
   void ensureRenderer(std::unique_ptr<gl::Renderer>& renderer);
   /// Lights `renderer` with `wanted` (the scene's environment or the rig's), prefiltering a
-  /// panorama only when its file changes.
-  void showEnvironment(gl::Renderer& renderer, const std::optional<SceneEnvironment>& wanted);
+  /// panorama only when its file changes; one that cannot be read is named in the status line and
+  /// `wanted` goes back to the file shown before (or to none).
+  void showEnvironment(gl::Renderer& renderer, std::optional<SceneEnvironment>& wanted);
   /// Writes the edits into `target`'s text (only their bytes change); another folder gets its
   /// relative paths rebased. Failures become the status line.
   void save(const std::string& target);
