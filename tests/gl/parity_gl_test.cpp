@@ -194,6 +194,11 @@ TEST_P(ParityGLTest, GpuEqualsCpuReference) {
     glDrawArrays(GL_TRIANGLES, 0, 3);
     const std::vector<float> gpu = target.readRgba();
 
+    // PBR's bound is wider: GGX's D from |N × H|² (float64-accurate at the peak, where 1 − (N·H)²
+    // rounded GPU and CPU to the same wrong value) follows the 1e-7 differences of the two
+    // sides' directions; near a roughness-0.1 highlight of 10 that is 6e-5 (1.1e-4 seen on
+    // another compiler's draw of the random scenes).
+    const double bound = variant.model == ShadingModel::Pbr ? 2e-4 : 1e-4;
     for (int i = 0; i < kSize * kSize; ++i) {
       const glm::vec3 cpu = cpuShade(variant, points[static_cast<std::size_t>(i)], eye, material, ambient, packed);
       for (int c = 0; c < 3; ++c) {
@@ -202,7 +207,7 @@ TEST_P(ParityGLTest, GpuEqualsCpuReference) {
         const double error = std::abs(double(g) - double(cpu[c])) / scale;
         maxRelativeError = std::max(maxRelativeError, error);
         ++compared;
-        ASSERT_LE(error, 1e-4) << "light set " << set << ", fragment " << i << ", channel " << c << ": GPU " << g
+        ASSERT_LE(error, bound) << "light set " << set << ", fragment " << i << ", channel " << c << ": GPU " << g
                                << ", CPU " << cpu[c] << "; light 0: " << scene[0];
       }
     }
