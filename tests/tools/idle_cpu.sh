@@ -20,7 +20,19 @@ measure() {  # measure NAME ARGS...: prints the tool's idle CPU share, fails abo
     sleep 0.1
   done
   [ -n "$pid" ] || { echo "$name did not start" >&2; kill "$runner" 2>/dev/null; return 1; }
-  sleep 2  # start-up and the first frames
+  # Start-up and the first frames (three after any input): wait until a second passes with the
+  # tool under the limit (at most 30 s; a tool that never settles is then measured busy). A fixed
+  # 2 s was too short for the viewer's first multisampled frames under ASan.
+  local settled=0 mark
+  for _ in $(seq 30); do
+    mark=$(cpu_ticks "$pid")
+    sleep 1
+    if awk -v d=$(($(cpu_ticks "$pid") - mark)) -v t="$ticks" -v l="$limit_percent" 'BEGIN { exit !(d * 100 / t < l) }'; then
+      settled=1
+      break
+    fi
+  done
+  [ "$settled" = 1 ] || echo "$name: still busy after 30 s" >&2
   local before after
   before=$(cpu_ticks "$pid")
   sleep 4
