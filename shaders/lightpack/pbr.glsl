@@ -52,9 +52,10 @@ vec3 lp_pbrBrdf(vec3 N, vec3 V, vec3 L, LpPbrSurface s) {
   float schlick = x * x * x * x * x;
   float fDielectric = 0.04 + 0.96 * schlick;
   vec3 fMetal = s.baseColor + (vec3(1.0) - s.baseColor) * schlick;
-  // |N x H|² as sin²; 1 where H = 0 (L + V has no direction), as the CPU reference (src/lights/pbr.cpp).
+  // |N x H|² as sin² of the clamped angle; 1 where H = 0 (L + V has no direction) or N.H <= 0, as
+  // the CPU reference (src/lights/pbr.cpp).
   vec3 NxH = cross(N, H);
-  float sin2 = mix(1.0, dot(NxH, NxH), step(0.5, dot(H, H)));
+  float sin2 = mix(1.0, dot(NxH, NxH), step(0.5, dot(H, H)) * step(1e-30, dot(N, H)));
   float specular = lp_smithVisibility(NdotL, NdotV, alpha) * lp_ggxDistribution(NdotH, sin2, alpha);
   vec3 dielectric = mix(s.baseColor / LP_PI, vec3(specular), fDielectric);
   return mix(dielectric, fMetal * specular, s.metallic);

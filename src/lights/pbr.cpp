@@ -47,10 +47,11 @@ glm::vec3 pbrBrdf(glm::vec3 N, glm::vec3 V, glm::vec3 L, const PbrSurface& s) {
   const float schlick = pow5(1.0f - VdotH);
   const float fDielectric = 0.04f + 0.96f * schlick;
   const glm::vec3 fMetal = s.baseColor + (glm::vec3(1.0f) - s.baseColor) * schlick;
-  // |N × H|² as sin²; where L + V is too short to have a direction (H = 0) it says nothing, and
-  // 1 (as 1 − (N·H)² gives) keeps D at α² / π (the light fuzzer found D = α² / 1e-30 · Vis = inf).
+  // |N × H|² as sin² of the clamped angle: where L + V is too short to have a direction (H = 0),
+  // or H points away from N (N·H clamped to 0), it is 1, as 1 − (N·H)² gives, which keeps D at
+  // α² / π (the light fuzzer found both: |N × H|² = 0 there, D = α² / 1e-30 and Vis · D = inf).
   const glm::vec3 NxH = glm::cross(N, H);
-  const float sin2 = glm::dot(H, H) > 0.5f ? glm::dot(NxH, NxH) : 1.0f;
+  const float sin2 = glm::dot(H, H) > 0.5f && glm::dot(N, H) > 0.0f ? glm::dot(NxH, NxH) : 1.0f;
   const float specular = smithVisibility(NdotL, NdotV, alpha) * ggxDistribution(NdotH, sin2, alpha);
   const glm::vec3 dielectric = glm::mix(s.baseColor / kPi, glm::vec3(specular), fDielectric);
   return glm::mix(dielectric, fMetal * specular, s.metallic);
