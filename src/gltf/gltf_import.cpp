@@ -525,11 +525,13 @@ void importLight(const gltf::LoadedModel& loaded, const Visit& v, const tinygltf
                  std::vector<ImportedLight>& lights, Problems& p) {
   const tinygltf::Model& m = loaded.model;
   const std::string node = fmt::format("nodes[{}]", v.node);
-  const int index = value.Has("light") && value.Get("light").IsNumber() ? value.Get("light").GetNumberAsInt() : -1;
-  if (index < 0 || index >= static_cast<int>(m.lights.size())) {
+  // As a double first: tinygltf's GetNumberAsInt casts without a range check (UB past INT_MAX).
+  const double number = value.Has("light") && value.Get("light").IsNumber() ? value.Get("light").GetNumberAsDouble() : -1.0;
+  if (!(number >= 0.0 && number < static_cast<double>(m.lights.size())) || number != std::floor(number)) {
     p.add(node + ".extensions.KHR_lights_punctual.light", "is not a light index");
     return;
   }
+  const int index = static_cast<int>(number);
   const tinygltf::Light& gl = m.lights[static_cast<std::size_t>(index)];
   const glm::vec3 position = glm::vec3(v.world[3]);
   const glm::vec3 direction = glm::normalize(glm::mat3(v.world) * glm::vec3(0, 0, -1));

@@ -348,6 +348,24 @@ TEST(GltfImport, LightsWithLikelyMistakesGetTheSceneReadersHints) {
   }
 }
 
+// A node's light index that is no index (past INT_MAX, fractional, negative) is named, never cast
+// (fuzz/regressions/gltf/light-index-past-int-max: tinygltf's int cast of 2.2e27 is undefined).
+TEST(GltfImport, ALightIndexThatIsNoIndexIsNamed) {
+  for (const double index : {2.22222e27, 0.5, -1.0}) {
+    try {
+      corpusWith([index](nlohmann::json& d) {
+        d["extensions"]["KHR_lights_punctual"]["lights"] = nlohmann::json::array({{{"type", "point"}}});
+        d["nodes"].push_back({{"extensions", {{"KHR_lights_punctual", {{"light", index}}}}}});
+        d["scenes"][0]["nodes"].push_back(d["nodes"].size() - 1);
+      });
+      FAIL() << "light index " << index << " loaded";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("].extensions.KHR_lights_punctual.light is not a light index"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
 // A material keeps its glTF name (convert writes it back); one with no name, or a name it shares,
 // is known by its index; the objects name what their primitives use.
 TEST(GltfImport, MaterialsKeepTheirNamesUnlessTheyHaveNoneOfTheirOwn) {
