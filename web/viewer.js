@@ -5,7 +5,7 @@
 import { colorSetting, fitCanvas, frameScheduler, hexOf, settingsFromUrl, startLightpack, writeUrl } from "./page.js";
 
 const SCENE_FILE = /\.(json|gltf|glb)$/i;
-const ASSET = /^[^:?#]+\.(obj|mtl|png|jpe?g|bin|gltf|glb|hdr|ktx2?)$/i;  // relative file names a scene refers to
+const ASSET = /^[^:?#]+\.(obj|mtl|png|jpe?g|bin|gltf|glb|hdr|exr|ktx2?)$/i;  // relative file names a scene refers to
 
 const lightpack = await startLightpack();
 const canvas = document.getElementById("view");
@@ -60,6 +60,7 @@ function reopen(path) {
   opened = result.error ? "" : path;
   if (result.error) return false;
   window.lightpackPage.renderer = result.renderer;
+  window.lightpackPage.environmentPrefilterMs = result.environmentPrefilterMs;
   for (const [name, value] of edits) apply(name, value, false);
   showScene();
   return true;
@@ -150,9 +151,34 @@ function lightControls(light, i) {
   return box;
 }
 
+// The environment's controls show the scene's: its panorama (a file of its own is offered beside
+// none and the studio), intensity, rotation and background; without one, only the choice of light.
+function showEnvironment(environment) {
+  const file = document.getElementById("env-file");
+  for (const option of [...file.options]) if (!["none", "neutral"].includes(option.value)) option.remove();
+  if (environment && environment.file !== "neutral") file.add(new Option(environment.file, environment.file));
+  file.value = environment ? environment.file : "none";
+  const fields = { "env-intensity": "intensity", "env-rotation": "rotation", "env-background": "background" };
+  for (const [id, key] of Object.entries(fields)) {
+    const input = document.getElementById(id);
+    input.disabled = !environment;
+    if (environment && environment[key] !== undefined) input.value = environment[key];
+  }
+}
+document.getElementById("env-file").addEventListener("change", (e) => {
+  const current = window.lightpackPage.scene?.environment;
+  const chosen = e.target.value === "none" ? null : { ...(current ?? {}), file: e.target.value };
+  edits = edits.filter(([n]) => !n.startsWith("environment."));  // the new value carries them
+  if (apply("environment", JSON.stringify(chosen))) showScene();
+});
+for (const [id, key] of [["env-intensity", "intensity"], ["env-rotation", "rotation"], ["env-background", "background"]]) {
+  document.getElementById(id).addEventListener("input", (e) => apply(`environment.${key}`, e.target.value));
+}
+
 function showScene() {
   const scene = JSON.parse(viewer.sceneJson());
   window.lightpackPage.scene = scene;
+  showEnvironment(scene.environment);
   const list = document.getElementById("lights");
   list.replaceChildren(...(scene.lights ?? []).map(lightControls));
   document.getElementById("info").textContent =

@@ -16,9 +16,23 @@ Stage::Stage(const std::string& selector) : context_(gl::createCanvasContext(sel
 
 void Stage::show(Scene scene, SceneAssets assets, const std::string& renderer) {
   renderer_.reset();  // the old renderer's GL objects go before the new one's are made
+  lastPrefilterMs_ = 0;
   scene_ = std::move(scene);
   assets_ = std::move(assets);
   renderer_ = gl::makeRenderer(gl::rendererKindFor(renderer, scene_.lights.size()), scene_, assets_);
+  applyEnvironment();
+}
+
+void Stage::applyEnvironment() {
+  if (!scene_.environment) return renderer_->setEnvironment(nullptr);
+  const SceneEnvironment& wanted = *scene_.environment;
+  const std::string key = wanted.file == kNeutralEnvironment ? wanted.file : (scene_.baseDir / wanted.file).string();
+  std::shared_ptr<const gl::EnvironmentMaps>& maps = environments_[key];
+  if (!maps) {
+    maps = std::make_shared<const gl::EnvironmentMaps>(environmentPanorama(wanted, scene_.baseDir));
+    lastPrefilterMs_ = maps->prefilterMs();
+  }
+  renderer_->setEnvironment(maps, wanted.intensity, wanted.rotation, wanted.background);
 }
 
 void Stage::setLights(std::span<const Light> lights) {
@@ -31,7 +45,9 @@ void Stage::update(const Scene& edited) {
   if (!renderer_) throw Error("no scene is open");
   if (edited.lights != scene_.lights) renderer_->setLights(edited.lights);
   if (edited.ambient != scene_.ambient) renderer_->setAmbient(edited.ambient);
+  const bool environmentChanged = edited.environment != scene_.environment;
   scene_ = edited;
+  if (environmentChanged) applyEnvironment();
 }
 
 void Stage::orbit(float yawDegrees, float pitchDegrees, float zoom) {

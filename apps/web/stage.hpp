@@ -4,12 +4,14 @@
 #pragma once
 
 #include "lightpack/gl/context.hpp"
+#include "lightpack/gl/environment_maps.hpp"
 #include "lightpack/gl/objects.hpp"
 #include "lightpack/gl/renderer.hpp"
 #include "lightpack/gl/scene_view.hpp"
 #include "lightpack/scene.hpp"
 #include "lightpack/scene_assets.hpp"
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <span>
@@ -28,8 +30,8 @@ class Stage {
   const Scene& scene() const { return scene_; }
   /// Replaces the scene's lights (validated by the renderer: throws lightpack::Error).
   void setLights(std::span<const Light> lights);
-  /// Replaces the scene with `edited`, which differs only in its lights, camera, ambient, exposure
-  /// or tone mapper (what the pages edit): no reload, no recompile.
+  /// Replaces the scene with `edited`, which differs only in its lights, camera, ambient, exposure,
+  /// tone mapper or environment (what the pages edit): no reload, no recompile.
   void update(const Scene& edited);
   /// Turns the camera about its target: yaw about the up axis, pitch towards it (degrees, kept
   /// short of the poles), and the distance scaled by `zoom`.
@@ -37,13 +39,23 @@ class Stage {
   /// Draws a frame into the whole canvas (`size` pixels).
   void draw(glm::ivec2 size);
   const char* rendererName() const;
+  /// How long the environment the last show() filtered took on the GPU (0: none filtered, or
+  /// one filtered before).
+  double lastPrefilterMs() const { return lastPrefilterMs_; }
 
  private:
+  /// Lights the renderer with the scene's environment (none: the ambient light alone).
+  void applyEnvironment();
+
   std::unique_ptr<gl::Context> context_;
+  /// The prefiltered maps of each panorama shown so far (by its path, or "neutral"): switching
+  /// back to one does not filter it again.
+  std::map<std::string, std::shared_ptr<const gl::EnvironmentMaps>> environments_;
   Scene scene_;
   SceneAssets assets_;
   std::unique_ptr<gl::Renderer> renderer_;
   gl::SceneView view_;
+  double lastPrefilterMs_ = 0;
 };
 
 }  // namespace lightpack::web

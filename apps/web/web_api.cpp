@@ -8,6 +8,7 @@
 #include "explore/spotlight_model.hpp"
 #include "ui/exit_codes.hpp"
 
+#include "lightpack/gltf.hpp"
 #include "lightpack/error.hpp"
 #include "lightpack/packing.hpp"
 #include "lightpack/scene_io.hpp"
@@ -152,16 +153,21 @@ class ViewerPage {
  public:
   explicit ViewerPage(const std::string& selector) : stage_(selector) {}
 
-  /// Opens a scene JSON or glTF file; answers {"error"} or {"lights", "renderer", "warnings"}.
+  /// Opens a scene JSON or glTF file; answers {"error"} or {"scene", "renderer", "warnings",
+  /// "environmentPrefilterMs"}.
   std::string open(const std::string& path, const std::string& renderer) {
     try {
       LoadedScene loaded = loadSceneFile(path);
-      if (isUnlit(loaded.scene)) {
+      if (isUnlit(loaded.scene) && isGltfPath(path)) {  // as `lightpack view` lights it (docs/environment.md)
+        loaded.scene.environment = SceneEnvironment{kNeutralEnvironment};
+        loaded.warnings.push_back("the file has no lights: lit by the neutral studio environment, as glTF viewers light it");
+      } else if (isUnlit(loaded.scene)) {
         addDefaultLights(loaded.scene);
         loaded.warnings.push_back("the scene has no lights: lit by the default rig, a key and a fill light");
       }
       stage_.show(std::move(loaded.scene), std::move(loaded.assets), renderer);
       return json{{"error", ""}, {"warnings", loaded.warnings}, {"renderer", stage_.rendererName()},
+                  {"environmentPrefilterMs", stage_.lastPrefilterMs()},
                   {"scene", json::parse(toJson(stage_.scene()))}}.dump();
     } catch (const std::exception& e) {
       return json{{"error", e.what()}}.dump();

@@ -5,6 +5,7 @@
 #include "lightpack/light.hpp"
 #include "lightpack/mesh.hpp"
 #include "lightpack/material.hpp"
+#include "lightpack/image_io.hpp"
 #include "lightpack/tone_mapping.hpp"
 
 #include <glm/mat3x3.hpp>
@@ -148,6 +149,13 @@ struct SceneEnvironment {
 
 /// The name of the built-in environment in scene files and on the command line.
 inline constexpr const char* kNeutralEnvironment = "neutral";
+
+/// The width the neutral studio is made at (1024 × 512).
+inline constexpr int kNeutralPanoramaWidth = 1024;
+
+/// The panorama `environment` names: its file read (relative to `baseDir`; throws
+/// lightpack::Error naming the file when it cannot be read), or neutralPanorama(kNeutralPanoramaWidth).
+Image environmentPanorama(const SceneEnvironment& environment, const std::filesystem::path& baseDir);
 
 struct Scene {
   Camera camera;

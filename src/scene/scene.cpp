@@ -1,5 +1,7 @@
 #include "lightpack/scene.hpp"
 
+#include "lightpack/panorama.hpp"
+
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -111,6 +113,11 @@ std::string exposureProblem(float exposure) {
     return fmt::format("{:g} is outside [{:g}, {:g}] (EV: the image is scaled by 2^EV)", exposure, -kMaxExposure, kMaxExposure);
   }
   return "";
+}
+
+Image environmentPanorama(const SceneEnvironment& environment, const std::filesystem::path& baseDir) {
+  if (environment.file == kNeutralEnvironment) return neutralPanorama(kNeutralPanoramaWidth);
+  return loadPanorama(baseDir / environment.file);
 }
 
 }  // namespace lightpack

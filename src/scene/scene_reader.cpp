@@ -309,11 +309,12 @@ std::string jsonErrorMessage(std::string_view text, std::string_view fileName, c
   return fmt::format("{}: {}", fileName, message);
 }
 
-// "environment": {"file": "studio.hdr" | "neutral", "intensity": 1, "rotation": 0}.
+// "environment": {"file": "studio.hdr" | "neutral", "intensity": 1, "rotation": 0}; null is none
+// (what --set environment=null and the web viewer's "none" write).
 void readEnvironment(JsonFields& r, const Json& object, const std::string& where, Scene& scene) {
   const std::string at = JsonFields::join(where, "environment");
   const auto it = object.find("environment");
-  if (it == object.end() || !r.isObject(*it, at)) return;
+  if (it == object.end() || it->is_null() || !r.isObject(*it, at)) return;
   r.onlyKeys(*it, at, "an environment", {"file", "intensity", "rotation", "background"});
   SceneEnvironment environment;
   if (!it->contains("file")) {

@@ -7,8 +7,8 @@
 //  - moving each slider changes the 3D view where it changes the light, and the plot where it
 //    changes a plotted curve; the URL keeps every setting (a reload shows the same state);
 //  - the viewer opens examples/four-lights.json by URL, from picked files and from a drop, shows four hues,
-//    edits a light, and keeps the edit in its URL; the clustered renderer and shadows draw the
-//    desktop's pictures.
+//    edits a light, and keeps the edit in its URL; the clustered renderer, shadows and the
+//    environment light draw the desktop's pictures; the environment's controls work.
 // Usage: node pages.test.mjs SITE_DIR LIGHTPACK WORK_DIR XVFB_RUN CHROMIUM [SCREENSHOT_DIR]
 // With SCREENSHOT_DIR, the pages as the checks leave them are saved there (the README's pictures).
 import { chromium } from "playwright-core";
@@ -190,6 +190,61 @@ async function hues(page) {
 }
 const fourHues = ({ counts, total }) => Object.values(counts).every((n) => n >= 0.003 * total);
 
+// The mean of a snapshot's RGB bytes (0-255).
+const meanByte = (page, key) => page.evaluate((k) => {
+  const { data } = window.__snapshots[k];
+  let sum = 0;
+  for (let i = 0; i < data.length; i += 4) sum += data[i] + data[i + 1] + data[i + 2];
+  return sum / (3 * data.length / 4);
+}, key);
+async function changeControl(page, id, value) {
+  const before = await frames(page);
+  await page.evaluate(([i, v]) => {
+    const input = document.getElementById(i);
+    input.value = v;
+    input.dispatchEvent(new Event(input.tagName === "SELECT" ? "change" : "input", { bubbles: true }));
+  }, [id, value]);
+  await nextFrame(page, before);
+}
+
+// The environment light in WebGL 2 (prefiltered on the GPU at load, as on the desktop): the
+// desktop's picture; its controls change the view and stay in the URL; a glTF file with no
+// lights gets the neutral studio, as `lightpack view` gives it.
+async function environmentChecks(page) {
+  const scene = join(site, "examples", "environment.json");
+  await page.goto(`${origin}/viewer.html?scene=examples/environment.json`);
+  await page.waitForFunction(() => window.lightpackPage?.frames > 0, null, { timeout: 120000 });
+  const prefilterMs = await page.evaluate(() => window.lightpackPage.environmentPrefilterMs);
+  check(prefilterMs > 0, `viewer: the neutral studio was prefiltered on the GPU (in ${Math.round(prefilterMs)} ms)`);
+  await desktopAgreement(page, "viewer-environment", scene);
+  await screenshot(page, "viewer-environment");
+  const lit = await meanByte(page, "shown");
+  await changeControl(page, "env-intensity", "0.25");
+  await snapshot(page, "dimmer");
+  const dimmer = await meanByte(page, "dimmer");
+  check(dimmer < 0.8 * lit, `viewer: the environment's intensity slider at 0.25 dims the view (mean ${lit.toFixed(1)} -> ${dimmer.toFixed(1)})`);
+  await page.waitForFunction(() => location.search.includes("environment.intensity"));
+  await page.goto(page.url());
+  await page.waitForFunction(() => window.lightpackPage?.frames > 0, null, { timeout: 120000 });
+  check((await page.evaluate(() => window.lightpackPage.scene.environment?.intensity)) === 0.25,
+        "viewer: the environment's intensity survives a reload of the URL");
+  await changeControl(page, "env-file", "none");
+  await snapshot(page, "unlit");
+  const unlit = await meanByte(page, "unlit");
+  check(unlit < 1, `viewer: environment "none" leaves examples/environment.json (no lights, no ambient) black (mean ${unlit.toFixed(2)})`);
+  const json = JSON.parse(readFileSync(scene, "utf8"));
+  delete json.environment;
+  writeFileSync(join(work, "unlit.json"), JSON.stringify(json));
+  execFileSync(lightpack, ["convert", join(work, "unlit.json"), join(work, "unlit.glb")], { stdio: ["ignore", "ignore", "inherit"] });
+  await page.goto(`${origin}/viewer.html`);
+  await page.setInputFiles("#files", [join(work, "unlit.glb")]);
+  await page.waitForFunction(() => window.lightpackPage?.frames > 0, null, { timeout: 120000 });
+  const environment = await page.evaluate(() => window.lightpackPage.scene.environment?.file);
+  const said = await page.evaluate(() => document.getElementById("message").textContent);
+  check(environment === "neutral" && said.includes("neutral studio"),
+        `viewer: a glTF file with no lights is lit by the neutral studio and says so (${environment}; "${said}")`);
+}
+
 async function viewerChecks(errors) {
   const page = await open("viewer.html?scene=examples/four-lights.json", errors);
   const firstRender = await page.evaluate(() => window.lightpackPage.firstRenderMs);
@@ -218,6 +273,7 @@ async function viewerChecks(errors) {
   await page.goto(`${origin}/viewer.html?scene=examples/shadows.json`);
   await page.waitForFunction(() => window.lightpackPage?.frames > 0, null, { timeout: 120000 });
   await desktopAgreement(page, "viewer-shadows", join(site, "examples", "shadows.json"));
+  await environmentChecks(page);
   // The same scene from picked files (flat: the page finds textures/ and models/ by name).
   await page.goto(`${origin}/viewer.html`);
   await page.setInputFiles("#files", ["four-lights.json", "textures/checker.png", "textures/bricks.png", "models/torus.obj"]

@@ -112,17 +112,12 @@ fs::path cacheFolder() {
   return {};
 }
 
-Image panoramaOf(const SceneEnvironment& environment, const fs::path& baseDir) {
-  if (environment.file == kNeutralEnvironment) return neutralPanorama(kNeutralPanoramaWidth);
-  return loadPanorama(baseDir / environment.file);
-}
-
 std::shared_ptr<const gl::EnvironmentMaps> environmentMaps(const SceneEnvironment& environment, const fs::path& baseDir,
                                                            const gl::EnvironmentFilter& filter) {
   // The maps this process made, while something still holds them (they live in its one context).
   static std::map<std::uint64_t, std::weak_ptr<const gl::EnvironmentMaps>> made;
   const auto start = Clock::now();
-  const Image panorama = panoramaOf(environment, baseDir);
+  const Image panorama = environmentPanorama(environment, baseDir);
   const std::uint64_t key = keyOf(panorama, filter);
   if (auto maps = made[key].lock()) return maps;
   const fs::path folder = cacheFolder();

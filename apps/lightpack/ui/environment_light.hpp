@@ -25,10 +25,4 @@ std::shared_ptr<const gl::EnvironmentMaps> environmentMaps(const SceneEnvironmen
 /// $XDG_CACHE_HOME/lightpack, else $HOME/.cache/lightpack; empty when none can be named.
 std::filesystem::path cacheFolder();
 
-/// The panorama `environment` names: the file read, or neutralPanorama(kNeutralPanoramaWidth).
-Image panoramaOf(const SceneEnvironment& environment, const std::filesystem::path& baseDir);
-
-/// The width the neutral studio is made at (1024 × 512).
-inline constexpr int kNeutralPanoramaWidth = 1024;
-
 }  // namespace lightpack::ui
