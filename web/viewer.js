@@ -14,7 +14,7 @@ window.lightpackPage = { frames: 0, errors: [], scene: null, renderer: null };
 window.lightpackPageScene = () => viewer.sceneJson();  // the scene as drawn, as scene JSON
 const message = document.getElementById("message");
 let edits = [];        // [NAME, VALUE] in the order made (the URL's "set")
-let source = {};       // the URL's scene and renderer
+let source = {};       // the URL's scene, renderer and samples per pixel
 let folder = 0;        // each opened scene gets a fresh folder in the module's file system
 let opened = "";       // the open scene's path there (a renderer change reopens it)
 
@@ -226,6 +226,15 @@ document.getElementById("renderer").addEventListener("change", (e) => {
   source.renderer = e.target.value === "auto" ? "" : e.target.value;
   if (opened && reopen(opened)) saveUrl();
 });
+// Anti-aliasing: 4 samples per pixel by default (as lightpack render), 1 for none; in the URL.
+function setSamples(value) {
+  const error = viewer.setSamples(Number(value));
+  message.textContent = error;
+  if (error) return;
+  source.samples = value === "4" ? "" : value;
+  draw();
+}
+document.getElementById("samples").addEventListener("change", (e) => { setSamples(e.target.value); saveUrl(); });
 document.getElementById("save").addEventListener("click", () => {
   const link = document.createElement("a");
   link.href = URL.createObjectURL(new Blob([viewer.sceneJson()], { type: "application/json" }));
@@ -238,6 +247,10 @@ const query = settingsFromUrl();
 edits = query.filter(([n]) => n === "set").map(([, v]) => [v.slice(0, v.indexOf("=")), v.slice(v.indexOf("=") + 1)]);
 const wanted = Object.fromEntries(query.filter(([n]) => n !== "set"));
 if (wanted.renderer) document.getElementById("renderer").value = wanted.renderer;
-source = { scene: wanted.scene ?? "", renderer: wanted.renderer ?? "" };
+source = { scene: wanted.scene ?? "", renderer: wanted.renderer ?? "", samples: "" };
+if (wanted.samples) {
+  document.getElementById("samples").value = wanted.samples;
+  setSamples(wanted.samples);
+}
 document.getElementById("status").textContent = "";
 if (source.scene) await openUrl(source.scene);

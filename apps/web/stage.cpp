@@ -4,6 +4,7 @@
 #include "lightpack/orbit.hpp"
 #include "lightpack/gl/gl_api.hpp"
 
+#include <fmt/format.h>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -12,7 +13,11 @@
 
 namespace lightpack::web {
 
-Stage::Stage(const std::string& selector) : context_(gl::createCanvasContext(selector)) {}
+Stage::Stage(const std::string& selector) : context_(gl::createCanvasContext(selector)) {
+  view_.setSamples(kDefaultSamples);
+}
+
+void Stage::setSamples(int samples) { view_.setSamples(samples); }
 
 void Stage::show(Scene scene, SceneAssets assets, const std::string& renderer) {
   renderer_.reset();  // the old renderer's GL objects go before the new one's are made
@@ -24,13 +29,20 @@ void Stage::show(Scene scene, SceneAssets assets, const std::string& renderer) {
 }
 
 void Stage::applyEnvironment() {
+  environmentProblem_.clear();
   if (!scene_.environment) return renderer_->setEnvironment(nullptr);
   const SceneEnvironment& wanted = *scene_.environment;
   const std::string key = wanted.file == kNeutralEnvironment ? wanted.file : (scene_.baseDir / wanted.file).string();
   std::shared_ptr<const gl::EnvironmentMaps>& maps = environments_[key];
   if (!maps) {
-    maps = std::make_shared<const gl::EnvironmentMaps>(environmentPanorama(wanted, scene_.baseDir));
-    lastPrefilterMs_ = maps->prefilterMs();
+    try {
+      maps = std::make_shared<const gl::EnvironmentMaps>(environmentPanorama(wanted, scene_.baseDir));
+      lastPrefilterMs_ = maps->prefilterMs();
+    } catch (const Error& e) {  // the scene still shows, with its other lights (and keeps the key)
+      environments_.erase(key);
+      environmentProblem_ = fmt::format("the environment is not shown: {}", e.what());
+      return renderer_->setEnvironment(nullptr);
+    }
   }
   renderer_->setEnvironment(maps, wanted.intensity, wanted.rotation, wanted.background);
 }

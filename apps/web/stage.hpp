@@ -24,6 +24,10 @@ class Stage {
   /// A WebGL 2 context on the canvas `selector` names (throws gl::ContextError without one).
   explicit Stage(const std::string& selector);
 
+  /// Samples per pixel from now on: 1 or 4 (the default, as `lightpack render`'s), drawn as
+  /// passes (gl::SampleMethod::Passes). Throws lightpack::Error for another count.
+  void setSamples(int samples);
+  static constexpr int kDefaultSamples = 4;
   /// Shows `scene` with `assets` through `renderer` ("auto", "forward", "clustered").
   void show(Scene scene, SceneAssets assets, const std::string& renderer = "auto");
   bool hasScene() const { return renderer_ != nullptr; }
@@ -42,6 +46,9 @@ class Stage {
   /// How long the environment the last show() filtered took on the GPU (0: none filtered, or
   /// one filtered before).
   double lastPrefilterMs() const { return lastPrefilterMs_; }
+  /// Why the scene's environment is not shown (a file that cannot be read, a browser without
+  /// filtered float textures), or "".
+  const std::string& environmentProblem() const { return environmentProblem_; }
 
  private:
   /// Lights the renderer with the scene's environment (none: the ambient light alone).
@@ -56,6 +63,7 @@ class Stage {
   std::unique_ptr<gl::Renderer> renderer_;
   gl::SceneView view_;
   double lastPrefilterMs_ = 0;
+  std::string environmentProblem_;
 };
 
 }  // namespace lightpack::web

@@ -166,6 +166,7 @@ class ViewerPage {
         loaded.warnings.push_back("the scene has no lights: lit by the default rig, a key and a fill light");
       }
       stage_.show(std::move(loaded.scene), std::move(loaded.assets), renderer);
+      if (!stage_.environmentProblem().empty()) loaded.warnings.push_back(stage_.environmentProblem());
       return json{{"error", ""}, {"warnings", loaded.warnings}, {"renderer", stage_.rendererName()},
                   {"environmentPrefilterMs", stage_.lastPrefilterMs()},
                   {"scene", json::parse(toJson(stage_.scene()))}}.dump();
@@ -178,7 +179,7 @@ class ViewerPage {
   std::string set(const std::string& name, const std::string& value) {
     try {
       stage_.update(applySetting(stage_.scene(), name, value));
-      return "";
+      return name.starts_with("environment") ? stage_.environmentProblem() : "";
     } catch (const std::exception& e) {
       return e.what();
     }
@@ -188,6 +189,15 @@ class ViewerPage {
   }
   std::string draw(int width, int height) { return drawOn(stage_, width, height); }
   std::string sceneJson() const { return stage_.hasScene() ? toJson(stage_.scene()) : ""; }
+  /// Samples per pixel (1 or 4); "" or the message.
+  std::string setSamples(int samples) {
+    try {
+      stage_.setSamples(samples);
+      return "";
+    } catch (const std::exception& e) {
+      return e.what();
+    }
+  }
 
  private:
   Stage stage_;
@@ -211,6 +221,7 @@ EMSCRIPTEN_BINDINGS(lightpack) {
       .function("set", &ViewerPage::set)
       .function("orbit", &ViewerPage::orbit)
       .function("draw", &ViewerPage::draw)
+      .function("setSamples", &ViewerPage::setSamples)
       .function("sceneJson", &ViewerPage::sceneJson);
 }
 

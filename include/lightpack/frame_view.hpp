@@ -24,6 +24,11 @@ struct FrameView {
   /// to that rectangle, so that drawing every tile and stitching gives the full image.
   FrameView tile(glm::ivec2 full, glm::ivec2 origin, glm::ivec2 size) const;
 
+  /// The view whose pixel centres see what this view's pixels see at their centre + `offset`
+  /// (pixels, x right, y up) in an image of `size` pixels: one sample position of a pattern,
+  /// drawn as a pass of its own (the web pages' anti-aliasing, docs/anti-aliasing.md#web).
+  FrameView shifted(glm::vec2 offset, glm::ivec2 size) const;
+
   /// The near and far planes' view-space distances, read back from the projection (perspective
   /// or orthographic).
   float nearPlane() const { return depthAt(-1); }

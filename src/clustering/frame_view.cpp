@@ -21,6 +21,15 @@ FrameView FrameView::tile(glm::ivec2 full, glm::ivec2 origin, glm::ivec2 size) c
   return {view, narrow * projection, eye};
 }
 
+FrameView FrameView::shifted(glm::vec2 offset, glm::ivec2 size) const {
+  // What sits at window position c + offset must land at c: move everything by −offset, in NDC
+  // −2 offset / size, after the projection.
+  glm::mat4 shift(1);
+  shift[3][0] = -2.0f * offset.x / static_cast<float>(size.x);
+  shift[3][1] = -2.0f * offset.y / static_cast<float>(size.y);
+  return {view, shift * projection, eye};
+}
+
 // glm's projections: perspective has P[2][3] = −1, P[2][2] = −(f + n) / (f − n),
 // P[3][2] = −2 f n / (f − n); orthographic has P[2][3] = 0, P[2][2] = −2 / (f − n),
 // P[3][2] = −(f + n) / (f − n).

@@ -3,6 +3,9 @@
 #include "lightpack/error.hpp"
 #include "lightpack/ibl.hpp"
 
+#if defined(__EMSCRIPTEN__)
+#include <emscripten/html5.h>
+#endif
 #include <fmt/format.h>
 #include <glm/mat3x3.hpp>
 #include <glm/trigonometric.hpp>
@@ -118,7 +121,18 @@ Program filterProgram(const char* define) {
   return Program(ProgramSources{"present.vert", "environment_filter.frag", {{define, "1"}}});
 }
 
+// WebGL 2 filters float textures only with OES_texture_float_linear; the maps are read filtered.
+void checkFloatFiltering() {
+#if defined(__EMSCRIPTEN__)
+  if (!emscripten_webgl_enable_extension(emscripten_webgl_get_current_context(), "OES_texture_float_linear")) {
+    throw Error("this browser's WebGL 2 lacks OES_texture_float_linear, which the environment light needs "
+                "(its float cube maps are read filtered)");
+  }
+#endif
+}
+
 void checkFilter(const Image& panorama, const EnvironmentFilter& f) {
+  checkFloatFiltering();
   GLint maxCube = 0, maxTexture = 0;
   glGetIntegerv(GL_MAX_CUBE_MAP_TEXTURE_SIZE, &maxCube);
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxTexture);
@@ -192,6 +206,7 @@ EnvironmentMaps::EnvironmentMaps(const Image& panorama, const EnvironmentFilter&
 }
 
 EnvironmentMaps::EnvironmentMaps(const PrefilteredEnvironment& prefiltered) : filter_(prefiltered.filter) {
+  checkFloatFiltering();
   const EnvironmentFilter& f = filter_;
   const auto facesOf = [](int side) { return static_cast<std::size_t>(kFaces) * side * side * 4; };
   bool sizesMatch = static_cast<int>(prefiltered.specular.size()) == f.levels &&

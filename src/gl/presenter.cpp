@@ -21,6 +21,13 @@ void ImagePresenter::drawImage(GLuint texture, glm::ivec4 rect, float exposureEV
   draw(program, texture, rect);
 }
 
+void ImagePresenter::drawMapped(GLuint texture, glm::ivec4 rect, float exposureEV, ToneMapper mapper) {
+  Program& program = compiled(mapped_, {{"LP_LINEAR_OUTPUT", "1"}});
+  program.setUniform("exposure", exposureEV);
+  program.setUniform("toneMapper", static_cast<int>(mapper));
+  draw(program, texture, rect);
+}
+
 void ImagePresenter::drawHeatMap(GLuint counts, glm::ivec4 rect, float maxCount, bool linear) {
   Program& program = linear ? compiled(linearHeatMap_, {{"LP_HEAT_MAP", "1"}, {"LP_LINEAR_OUTPUT", "1"}})
                             : compiled(heatMap_, {{"LP_HEAT_MAP", "1"}});

@@ -1,8 +1,13 @@
 #include "lightpack/gl/scene_view.hpp"
 
+#include "lightpack/error.hpp"
+#include "lightpack/frame_view.hpp"
 #include "lightpack/gl/gl_api.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
+#include <iterator>
 #include <vector>
 
 namespace lightpack::gl {
@@ -23,13 +28,52 @@ MultisampleTarget& SceneView::samplesTarget(glm::ivec4 rect) {
   return *samplesTarget_;
 }
 
-void SceneView::setSamples(int samples) {
-  checkSampleCount(samples);
+namespace {
+// The standard 4× positions (1/16 pixel from the centre; Mesa's llvmpipe and most GPUs use them).
+constexpr glm::vec2 kSamplePattern4[] = {{-2 / 16.0f, -6 / 16.0f}, {6 / 16.0f, -2 / 16.0f},
+                                         {-6 / 16.0f, 2 / 16.0f}, {2 / 16.0f, 6 / 16.0f}};
+}  // namespace
+
+void SceneView::setSamples(int samples, SampleMethod method) {
+  if (method == SampleMethod::Multisample) {
+    checkSampleCount(samples);
+  } else if (samples != 1 && samples != static_cast<int>(std::size(kSamplePattern4))) {
+    throw Error(fmt::format("samples drawn as passes are 1 or 4 per pixel, not {}", samples));
+  }
   samples_ = samples;
-  if (samples_ == 1) samplesTarget_.reset();
+  method_ = method;
+  samplesTarget_.reset();
+  passAverage_.reset();
+}
+
+// WebGL 2 has no sampler2DMS (GLSL ES 3.00), so a multisample buffer's samples cannot be mapped
+// one by one before the resolve. The samples are passes instead: the scene drawn once per pattern
+// position, each pass exposed, tone-mapped and clamped, then added with weight 1/N to a float
+// average that is sRGB-encoded last: the desktop resolve's per-sample mapping, at N× the shading.
+void SceneView::drawSamplePasses(Renderer& renderer, const Camera& camera, glm::ivec4 rect, float exposureEV,
+                                 ToneMapper mapper) {
+  const glm::ivec2 size = target(rect).size();
+  if (!passAverage_ || passAverage_->size() != size) passAverage_ = std::make_unique<Framebuffer>(size);
+  passAverage_->bind();
+  glClearColor(0, 0, 0, 0);
+  glClear(GL_COLOR_BUFFER_BIT);
+  const FrameView view = FrameView::of(camera, size);
+  for (const glm::vec2 offset : kSamplePattern4) {
+    target_->bind();
+    renderer.draw(view.shifted(offset, size), size);
+    passAverage_->bind();
+    glEnable(GL_BLEND);
+    glBlendColor(0, 0, 0, 1.0f / static_cast<float>(std::size(kSamplePattern4)));
+    glBlendFunc(GL_CONSTANT_ALPHA, GL_ONE);
+    presenter_.drawMapped(target_->colorTexture(), {0, 0, size.x, size.y}, exposureEV, mapper);
+    glDisable(GL_BLEND);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  presenter_.drawImage(passAverage_->colorTexture(), rect);  // already mapped: the sRGB encoding alone
 }
 
 void SceneView::draw(Renderer& renderer, const Camera& camera, glm::ivec4 rect, float exposureEV, ToneMapper mapper) {
+  if (samples_ > 1 && method_ == SampleMethod::Passes) return drawSamplePasses(renderer, camera, rect, exposureEV, mapper);
   if (samples_ > 1) {
     renderer.draw(camera, samplesTarget(rect).size());
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

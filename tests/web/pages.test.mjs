@@ -86,14 +86,14 @@ const agreement = (page, a, b, tolerance) => page.evaluate(([a, b, t]) => {
 
 // The page's scene rendered by the desktop's `lightpack render` at the canvas's size.
 // `scene`: the page's scene JSON, or (a scene with files beside it) the path of its file.
-async function desktopAgreement(page, name, scene, renderer = "auto") {
+async function desktopAgreement(page, name, scene, renderer = "auto", samples = 4) {
   const [width, height] = await snapshot(page, "shown");
   const png = join(work, `${name}-desktop.png`);
   if (scene.trimStart().startsWith("{")) {
     writeFileSync(join(work, `${name}.json`), scene);
     scene = join(work, `${name}.json`);
   }
-  execFileSync(lightpack, ["render", scene, "-o", png, "--size", `${width}x${height}`, "--renderer", renderer],
+  execFileSync(lightpack, ["render", scene, "-o", png, "--size", `${width}x${height}`, "--renderer", renderer, "--samples", `${samples}`],
                { stdio: ["ignore", "ignore", "inherit"] });
   await pngSnapshot(page, "desktop", png);
   const share = await agreement(page, "shown", "desktop", 2);
@@ -245,14 +245,46 @@ async function environmentChecks(page) {
         `viewer: a glTF file with no lights is lit by the neutral studio and says so (${environment}; "${said}")`);
 }
 
+// Anti-aliasing in WebGL 2 (4 samples as 4 passes, each tone-mapped before the average): a quad
+// glowing 50× above white on black, turned 17°, has edge pixels between black and white (none
+// with 1 sample; almost none if the passes were averaged before the clamp), and equals the
+// desktop's 4× MSAA render.
+async function antiAliasingChecks(page) {
+  const quad = { camera: { type: "orthographic", position: [0, 10, 0], target: [0, 0, 0], up: [0, 0, -1], height: 10, near: 1, far: 20 },
+                 ambient: [0, 0, 0], lights: [], materials: { glow: { model: "pbr", baseColor: [0, 0, 0], emissive: [50, 50, 50] } },
+                 objects: [{ mesh: "plane", material: "glow", rotation: [0, 17, 0], scale: [8, 1, 6] }] };
+  const file = join(work, "bright-quad.json");
+  writeFileSync(file, JSON.stringify(quad));
+  const between = async (key) => {
+    await snapshot(page, key);
+    return page.evaluate((k) => {
+      const { data } = window.__snapshots[k];
+      let n = 0;
+      for (let i = 0; i < data.length; i += 4) n += data[i] > 20 && data[i] < 235;
+      return n;
+    }, key);
+  };
+  await page.goto(`${origin}/viewer.html`);
+  await page.setInputFiles("#files", [file]);
+  await page.waitForFunction(() => window.lightpackPage?.frames > 0, null, { timeout: 120000 });
+  const four = await between("aa-four");
+  await desktopAgreement(page, "viewer-anti-aliasing", file);
+  await changeControl(page, "samples", "1");
+  const one = await between("aa-one");
+  check(four > 300 && one === 0, `viewer: 4 samples give the bright quad's edges ${four} pixels between black and white (> 300), 1 sample ${one}`);
+  await page.waitForFunction(() => location.search.includes("samples=1"));
+}
+
 async function viewerChecks(errors) {
-  const page = await open("viewer.html?scene=examples/four-lights.json", errors);
+  // One sample on both sides where the shading itself is compared: the web's 4 samples are shaded
+  // each (passes), the desktop's MSAA once per pixel, so textured surfaces differ by a little blur.
+  const page = await open("viewer.html?scene=examples/four-lights.json&samples=1", errors);
   const firstRender = await page.evaluate(() => window.lightpackPage.firstRenderMs);
   let seen = await hues(page);
   check(fourHues(seen), `viewer: examples/four-lights.json shows four hues (${JSON.stringify(seen.counts)})`);
   await screenshot(page, "viewer");
   const fourLights = join(site, "examples", "four-lights.json");
-  await desktopAgreement(page, "viewer-four-lights", fourLights);
+  await desktopAgreement(page, "viewer-four-lights", fourLights, "auto", 1);
   // Light 0 (red) off through its intensity slider; the edit is in the URL and survives a reload.
   await page.evaluate(() => {
     const input = document.getElementById("l0-intensity");
@@ -266,14 +298,15 @@ async function viewerChecks(errors) {
   check(seen.counts.red < 0.001 * seen.total && seen.counts.green > 0.003 * seen.total,
         `viewer: light 0's intensity 0, from its slider, survives a reload of the URL (red ${seen.counts.red}, green ${seen.counts.green})`);
   // The clustered renderer in WebGL 2 (texel tables in 2D textures) draws the desktop's picture.
-  await page.goto(`${origin}/viewer.html?scene=examples/four-lights.json&renderer=clustered`);
+  await page.goto(`${origin}/viewer.html?scene=examples/four-lights.json&renderer=clustered&samples=1`);
   await page.waitForFunction(() => window.lightpackPage?.frames > 0 && window.lightpackPage.renderer === "clustered", null, { timeout: 120000 });
-  await desktopAgreement(page, "viewer-clustered", fourLights, "clustered");
+  await desktopAgreement(page, "viewer-clustered", fourLights, "clustered", 1);
   // Shadows in WebGL 2: depth-texture arrays and sampler2DArrayShadow, as on the desktop.
   await page.goto(`${origin}/viewer.html?scene=examples/shadows.json`);
   await page.waitForFunction(() => window.lightpackPage?.frames > 0, null, { timeout: 120000 });
   await desktopAgreement(page, "viewer-shadows", join(site, "examples", "shadows.json"));
   await environmentChecks(page);
+  await antiAliasingChecks(page);
   // The same scene from picked files (flat: the page finds textures/ and models/ by name).
   await page.goto(`${origin}/viewer.html`);
   await page.setInputFiles("#files", ["four-lights.json", "textures/checker.png", "textures/bricks.png", "models/torus.obj"]

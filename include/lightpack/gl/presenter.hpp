@@ -21,6 +21,9 @@ class ImagePresenter {
   /// the bound framebuffer: scaled by 2^exposureEV, tone-mapped, clamped to [0, 1] and
   /// sRGB-encoded, as a PNG from lightpack render.
   void drawImage(GLuint texture, glm::ivec4 rect, float exposureEV = 0, ToneMapper mapper = ToneMapper::None);
+  /// The same mapping as drawImage (exposed, tone-mapped, clamped to [0, 1]) left linear, for a
+  /// float target that averages passes (the web pages' samples, SceneView).
+  void drawMapped(GLuint texture, glm::ivec4 rect, float exposureEV, ToneMapper mapper);
   /// The heat map of a light-count texture (R = lights evaluated) into `rect`, on the ramp of
   /// shaders/lightpack/heat_map.glsl: sRGB-encoded for a window, or `linear` for a float target.
   void drawHeatMap(GLuint counts, glm::ivec4 rect, float maxCount, bool linear = false);
@@ -39,7 +42,7 @@ class ImagePresenter {
   void draw(Program& program, GLuint texture, glm::ivec4 rect, GLenum target = GL_TEXTURE_2D);
   void drawSamples(Program& program, const MultisampleTarget& source, glm::ivec4 rect);
   // Compiled when first used.
-  std::optional<Program> image_, heatMap_, linearHeatMap_, ramp_, linearRamp_, display_, displayLinear_, average_;
+  std::optional<Program> image_, mapped_, heatMap_, linearHeatMap_, ramp_, linearRamp_, display_, displayLinear_, average_;
   VertexArray empty_;
 };
 
