@@ -48,6 +48,7 @@ struct BenchArgs {
   std::string shadows = "0";
   std::string samples = "1";
   std::string environment = "none";  // comma-separated: none, neutral or panorama files, alternating
+  std::string prefilterFaces;         // comma-separated face sizes: time the prefilter alone
   GridOptions grid() const {
     return {*enumNamed<ShadingModel>(shading), *enumNamed<LightFalloff>(falloff)};  // both checked by IsMember
   }
@@ -286,6 +287,28 @@ std::map<int, double> parseFilament(const std::string& list) {
   return out;
 }
 
+// --prefilter-faces: each panorama of --environment prefiltered on the GPU at each face size
+// (the other settings EnvironmentFilter's defaults), with no cache: the environment light's
+// load cost, as docs/environment.md#prefiltering tabulates it.
+int timePrefilter(const BenchArgs& args, const std::string& renderer) {
+  const std::vector<int> faces = parseCounts(args.prefilterFaces, "--prefilter-faces", 1, 8192, " (texels on a cube face's side)");
+  std::printf("%s: environment prefilter, no cache\n| environment | face | levels | GGX samples | irradiance | ms |\n"
+              "|---|---|---|---|---|---|\n", renderer.c_str());
+  for (const std::string& name : split(args.environment)) {
+    if (name == "none") continue;
+    const bool neutral = name == kNeutralEnvironment;
+    const Image panorama = environmentPanorama({neutral ? name : std::filesystem::absolute(name).string()}, {});
+    for (const int face : faces) {
+      gl::EnvironmentFilter filter;
+      filter.faceSize = face;
+      const gl::EnvironmentMaps maps(panorama, filter);
+      std::printf("| %s | %d² | %d | %d | %d² × %d | %.0f |\n", name.c_str(), face, filter.levels, filter.specularSamples,
+                  filter.irradianceSize, filter.irradianceSamples, maps.prefilterMs());
+    }
+  }
+  return kSuccess;
+}
+
 int runBench(const BenchArgs& args) {
   const glm::ivec2 size = parseSize(args.size);
   if (size.x > gl::kMaxTileSide || size.y > gl::kMaxTileSide) {
@@ -302,6 +325,7 @@ int runBench(const BenchArgs& args) {
   const std::map<int, double> filament = parseFilament(args.filament);
   const std::vector<int> sampleCounts = parseCounts(args.samples, "--samples", 1, 64, " (samples per pixel)");
   const auto context = gl::createHeadlessContext();
+  if (!args.prefilterFaces.empty()) return timePrefilter(args, context->info().renderer);
   for (const int count : sampleCounts) ui::checkSamples(count);
   std::vector<BenchEnvironment> environments;  // prefiltered once, before the runs
   for (const std::string& name : split(args.environment)) {
@@ -380,6 +404,9 @@ std::function<int()> addBench(CLI::App& app) {
   command->add_option("--environment", args->environment,
                       "Comma-separated environment lights to alternate: none, neutral or .hdr/.exr panoramas (prefiltered "
                       "before the runs)")->capture_default_str();
+  command->add_option("--prefilter-faces", args->prefilterFaces,
+                      "Comma-separated cube face sizes: time only the prefilter of each --environment at each (no "
+                      "cache), then stop");
   command->add_option("--samples", args->samples,
                       "Comma-separated samples per pixel (MSAA; the counts this GL offers): a frame above 1 includes "
                       "the resolve")->capture_default_str();

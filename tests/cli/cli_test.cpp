@@ -279,6 +279,18 @@ TEST(Cli, BenchTimesEachShadowCount) {
   EXPECT_GT(lines[1]["shadow_pass_ms_median"].get<double>(), 0.0);
 }
 
+// --prefilter-faces: one row per panorama and face size, the frames not run; "none" has no row.
+TEST(Cli, BenchTimesThePrefilterAtEachFaceSize) {
+  const RunResult run = lightpack({"bench", "--environment", "none,neutral", "--prefilter-faces", "16,32"});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("| neutral | 16² | 5 | 1024 |"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("| neutral | 32² | 5 | 1024 |"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("| none |"), std::string::npos) << run.output;
+  EXPECT_EQ(run.output.find("ms median"), std::string::npos) << "no frame table: " << run.output;
+  const RunResult bad = lightpack({"bench", "--environment", "neutral", "--prefilter-faces", "0"});
+  EXPECT_EQ(bad.exitCode, 2) << bad.output;
+}
+
 // --compare: each goal's ratio from the run's own frames, and whether it holds.
 TEST(Cli, BenchCompareStatesEachGoalFromTheRun) {
   const RunResult run = lightpack({"bench", "--size", "64x36", "--lights", "8", "--renderers", "forward,clustered",
