@@ -171,6 +171,15 @@ document.getElementById("env-file").addEventListener("change", (e) => {
   edits = edits.filter(([n]) => !n.startsWith("environment."));  // the new value carries them
   if (apply("environment", JSON.stringify(chosen))) showScene();
 });
+// A panorama picked here goes beside the open scene (paths stay inside its folder) and lights it.
+document.getElementById("env-open").addEventListener("change", async (e) => {
+  const [file] = e.target.files;
+  if (!file || !opened) return;
+  lightpack.FS.writeFile(`${opened.slice(0, opened.lastIndexOf("/"))}/${file.name}`, new Uint8Array(await file.arrayBuffer()));
+  const current = window.lightpackPage.scene?.environment;
+  edits = edits.filter(([n]) => !n.startsWith("environment."));
+  if (apply("environment", JSON.stringify({ ...(current ?? {}), file: file.name }))) showScene();
+});
 for (const [id, key] of [["env-intensity", "intensity"], ["env-rotation", "rotation"], ["env-background", "background"]]) {
   document.getElementById(id).addEventListener("input", (e) => apply(`environment.${key}`, e.target.value));
 }

@@ -228,6 +228,27 @@ async function environmentChecks(page) {
   await page.waitForFunction(() => window.lightpackPage?.frames > 0, null, { timeout: 120000 });
   check((await page.evaluate(() => window.lightpackPage.scene.environment?.intensity)) === 0.25,
         "viewer: the environment's intensity survives a reload of the URL");
+  // A panorama of the user's: a 16 × 8 Radiance file of one warm colour (RGBE 128, 64, 32, 129:
+  // radiance 1, 0.5, 0.25), picked in the environment panel, lights the spheres warm.
+  const hdr = join(work, "warm.hdr");
+  writeFileSync(hdr, Buffer.concat([Buffer.from("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 8 +X 16\n"),
+                                    Buffer.from(Array(16 * 8).fill([128, 64, 32, 129]).flat())]));
+  const warmth = async (key) => {
+    await snapshot(page, key);
+    return page.evaluate((k) => {
+      const { data } = window.__snapshots[k];
+      let r = 0, b = 0;
+      for (let i = 0; i < data.length; i += 4) r += data[i], b += data[i + 2];
+      return r / Math.max(b, 1);
+    }, key);
+  };
+  const studio = await warmth("studio");
+  const framesBefore = await frames(page);
+  await page.setInputFiles("#env-open", [hdr]);
+  await page.waitForFunction(() => window.lightpackPage.scene?.environment?.file === "warm.hdr", null, { timeout: 120000 });
+  await nextFrame(page, framesBefore);
+  const warm = await warmth("warm");
+  check(warm > 1.3 * studio, `viewer: a panorama picked in the environment panel lights the scene (red / blue ${studio.toFixed(2)} -> ${warm.toFixed(2)})`);
   await changeControl(page, "env-file", "none");
   await snapshot(page, "unlit");
   const unlit = await meanByte(page, "unlit");
