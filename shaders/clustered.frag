@@ -1,6 +1,7 @@
 // Clustered forward shading (docs/clustered.md): the lights of this fragment's cluster, plus the
 // global ones, through lightpack/clustered_lights.glsl (the include user shaders get too); the
-// lecture's Blinn-Phong, or (LP_SHADING_PBR, a program of its own) glTF's PBR.
+// lecture's Blinn-Phong, or (LP_SHADING_PBR, a program of its own) glTF's PBR, or (LP_SHADING_UNLIT)
+// KHR_materials_unlit's base colour, lit by nothing.
 // LP_BRUTE_FORCE loops over every light in the texel table instead (for tests and benchmarks);
 // LP_COUNT_LIGHTS writes (lights evaluated, lights that add something) instead of a colour.
 #include "lightpack/clustered_lights.glsl"
@@ -15,6 +16,8 @@ void main() {
   vec3 P = v_worldPos;
 #if defined(LP_COUNT_LIGHTS)
   color = vec4(lp_countClusteredLights(P, lp_safeNormalize(v_normal)), 0.0, 1.0);
+#elif defined(LP_SHADING_UNLIT)
+  color = vec4(lp_sceneBaseColor(), lp_sceneAlpha());  // KHR_materials_unlit: the base colour term as it is
 #elif defined(LP_SHADING_PBR)
   float alpha = lp_sceneAlpha();
   vec3 V = lp_safeNormalize(eyePos - P);

@@ -391,7 +391,7 @@ std::function<int()> addBench(CLI::App& app) {
   command->add_option("--filament", args->filament, "With --compare: Filament's ms by light count, e.g. 8=67.5,256=99.9");
   command->add_flag("--no-depth-bounds", args->noDepthBounds, "Clustered: no depth pre-pass; the view's slices for every tile");
   command->add_option("--shading", args->shading, "The grid's material: blinn-phong (the lecture's) or pbr")
-      ->check(CLI::IsMember(enumNames<ShadingModel>()))->capture_default_str();
+      ->check(CLI::IsMember({toString(ShadingModel::BlinnPhong), toString(ShadingModel::Pbr)}))->capture_default_str();
   command->add_option("--falloff", args->falloff,
                       "The lights' falloff: constant-linear-quadratic (the lecture's; \"lecture\" is read too) or gltf")
       ->check(CLI::IsMember(enumNames<LightFalloff>(true)))->capture_default_str();

@@ -15,12 +15,14 @@ namespace lightpack {
 enum class ShadingModel {
   BlinnPhong,  ///< the lecture's: ambient·base + diffuse·base + specular·specularColor
   Pbr,         ///< glTF 2.0 metallic-roughness (Appendix B's BRDF)
+  Unlit,       ///< KHR_materials_unlit: the base colour (× texture × vertex colour) as it is, no light
 };
 
 inline constexpr EnumName<ShadingModel> kShadingModelNames[] = {{ShadingModel::BlinnPhong, "blinn-phong"},
-                                                                 {ShadingModel::Pbr, "pbr"}};
+                                                                 {ShadingModel::Pbr, "pbr"},
+                                                                 {ShadingModel::Unlit, "unlit"}};
 constexpr std::span<const EnumName<ShadingModel>> namesOf(ShadingModel) { return kShadingModelNames; }
-/// "blinn-phong" or "pbr", as scene files write it.
+/// "blinn-phong", "pbr" or "unlit", as scene files write it.
 inline const char* toString(ShadingModel model) { return nameOf(model); }
 
 /// How the base colour's alpha (factor × texture × vertex colour) is used: glTF's alphaMode.

@@ -56,4 +56,8 @@ LightSum accumulateLights(const SurfacePoint& point, glm::vec3 eye, float shinin
 glm::vec3 shade(const SurfacePoint& point, glm::vec3 eye, const Material& material,
                 glm::vec3 ambient, std::span<const PackedLight> lights, LightFalloff falloff = LightFalloff::ConstantLinearQuadratic);
 
+/// The linear colour of an unlit fragment (KHR_materials_unlit: "color = <baseColorTerm>"): the
+/// base colour factor × texel × vertex colour, whatever lights there are.
+glm::vec3 shadeUnlit(const Material& material, glm::vec3 texel, glm::vec3 vertexColor = glm::vec3(1));
+
 }  // namespace lightpack

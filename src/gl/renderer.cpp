@@ -38,19 +38,36 @@ std::unique_ptr<Renderer> makeRenderer(RendererKind kind, const Scene& scene, co
 
 GeometryProgram& RendererBase::program(Pass pass) {
   std::optional<GeometryProgram>& p = programs_[static_cast<std::size_t>(pass)];
-  if (!p) p.emplace(sources(pass), pass == Pass::Pbr ? ShadingModel::Pbr : ShadingModel::BlinnPhong, pass == Pass::Counts);
+  if (!p) {
+    const ShadingModel model = pass == Pass::Pbr ? ShadingModel::Pbr : pass == Pass::Unlit ? ShadingModel::Unlit : ShadingModel::BlinnPhong;
+    ProgramSources passSources = sources(pass);
+    passSources.warnUnused = isLit(pass);  // the unlit pass reads none of the lights it is given
+    p.emplace(passSources, model, pass == Pass::Counts);
+  }
   return *p;
 }
+
+namespace {
+Pass passOf(ShadingModel model) {
+  switch (model) {
+    case ShadingModel::Pbr: return Pass::Pbr;
+    case ShadingModel::Unlit: return Pass::Unlit;
+    case ShadingModel::BlinnPhong: break;
+  }
+  return Pass::BlinnPhong;
+}
+}  // namespace
 
 std::vector<std::pair<std::string, std::string>> RendererBase::passDefines(Pass pass) const {
   auto defines = falloffDefines(falloff_);
   if (pass == Pass::Pbr) defines.emplace_back("LP_SHADING_PBR", "1");
+  if (pass == Pass::Unlit) defines.emplace_back("LP_SHADING_UNLIT", "1");
   if (pass == Pass::Counts) defines.emplace_back("LP_COUNT_LIGHTS", "1");
   if (loop_ == LightLoop::EarlyOut) defines.emplace_back("LP_EARLY_OUT", "1");
-  if (shadows_ && pass != Pass::Counts) {
+  if (shadows_ && isLit(pass)) {
     for (auto& define : shadowDefines()) defines.push_back(std::move(define));
   }
-  if (environment_ && pass != Pass::Counts) defines.emplace_back("LP_ENVIRONMENT", "1");
+  if (environment_ && isLit(pass)) defines.emplace_back("LP_ENVIRONMENT", "1");
   return defines;
 }
 
@@ -159,14 +176,14 @@ void RendererBase::drawScene(const FrameView& view, glm::ivec2 viewport, bool co
   }
   std::array<bool, kPassCount> prepared{};
   geometry_.draw([&](ShadingModel model) -> GeometryProgram& {
-    const Pass pass = counts ? Pass::Counts : model == ShadingModel::Pbr ? Pass::Pbr : Pass::BlinnPhong;
+    const Pass pass = counts ? Pass::Counts : passOf(model);
     GeometryProgram& p = program(pass);
     if (!prepared[static_cast<std::size_t>(pass)]) {
       prepared[static_cast<std::size_t>(pass)] = true;
       p.setFrame(view, ambient_);
       prepare(p, pass);
-      if (shadows_ && pass != Pass::Counts) shadows_->bind(p.program, texture_units::kShadowMaps, lightList(), falloff_);
-      if (environment_ && pass != Pass::Counts) {
+      if (shadows_ && isLit(pass)) shadows_->bind(p.program, texture_units::kShadowMaps, lightList(), falloff_);
+      if (environment_ && isLit(pass)) {
         environment_->bind(p.program, texture_units::kEnvironment, environmentIntensity_, environmentRotation_);
       }
     }

@@ -20,8 +20,11 @@ namespace lightpack::gl {
 /// variant for every model). Each is compiled separately (LP_SHADING_PBR, LP_COUNT_LIGHTS), so
 /// that the lecture's path carries no instruction of the PBR one: on llvmpipe a uniform branch
 /// around the PBR code cost 40 % of a frame of the grid scene.
-enum class Pass { BlinnPhong, Pbr, Counts };
-inline constexpr int kPassCount = 3;
+enum class Pass { BlinnPhong, Pbr, Unlit, Counts };
+inline constexpr int kPassCount = 4;
+/// Whether `pass` shades with the lights (and shadows and the environment): not the unlit
+/// materials' pass, not the light-count view.
+constexpr bool isLit(Pass pass) { return pass == Pass::BlinnPhong || pass == Pass::Pbr; }
 
 class RendererBase : public Renderer {
  public:

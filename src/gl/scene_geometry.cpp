@@ -27,6 +27,7 @@ GeometryProgram::GeometryProgram(const ProgramSources& sources, ShadingModel sha
     uvX[static_cast<std::size_t>(slot)] = program.slot(std::string(kPrefixes[slot]) + "UvX");
     uvY[static_cast<std::size_t>(slot)] = program.slot(std::string(kPrefixes[slot]) + "UvY");
   }
+  if (model == ShadingModel::Unlit) return;  // the base colour and coverage alone
   if (model == ShadingModel::BlinnPhong) {
     specularColor = program.slot("specularColor");
     shininess = program.slot("shininess");
@@ -112,6 +113,7 @@ void setMaterial(GeometryProgram& target, const SceneMaterial& sm, const Materia
   Program& program = target.program;
   program.setUniform(target.baseColor, m.baseColor);
   program.setUniform(target.baseLayer, static_cast<float>(layers.baseColor));
+  if (target.model == ShadingModel::Unlit) return;
   if (target.model == ShadingModel::BlinnPhong) {
     program.setUniform(target.specularColor, m.specularColor);
     program.setUniform(target.shininess, m.shininess);
@@ -262,7 +264,7 @@ void SceneGeometry::draw(const std::function<GeometryProgram&(ShadingModel)>& pr
   colorTextures_.bind(texture_units::kColorTextures);
   dataTextures_.bind(texture_units::kDataTextures);
   std::vector<Draw> blended;
-  for (const ShadingModel model : {ShadingModel::BlinnPhong, ShadingModel::Pbr}) {  // one program after the other
+  for (const ShadingModel model : {ShadingModel::BlinnPhong, ShadingModel::Pbr, ShadingModel::Unlit}) {  // one program after the other
     for (const Draw& d : draws()) {
       if (d.material->material.model != model) continue;
       GeometryProgram& target = programFor(model);

@@ -232,11 +232,39 @@ Json blinnPhongMaterial(Document& d, const Scene& scene, const SceneAssets& asse
   return out;
 }
 
+// An unlit material: KHR_materials_unlit, with the fallback its specification suggests for viewers
+// without it (metallic 0, roughness 0.9, no other texture): they light the base colour.
+Json unlitMaterial(Document& d, const Scene& scene, const SceneAssets& assets, const std::string& name,
+                   const SceneMaterial& m) {
+  const Material& mat = m.material;
+  Json pbr{{"baseColorFactor", Json::array({mat.baseColor.x, mat.baseColor.y, mat.baseColor.z, 1.0})},
+           {"metallicFactor", 0.0}, {"roughnessFactor", 0.9}};
+  if (!m.texture.empty()) {
+    pbr["baseColorTexture"] = textureInfo(d, scene, assets, m.texture, "materials." + name + ".texture",
+                                          m.mapping(TextureSlot::BaseColor));
+  }
+  Json out{{"name", name}, {"pbrMetallicRoughness", pbr}, {"extensions", {{"KHR_materials_unlit", Json::object()}}}};
+  d.extensionsUsed.insert("KHR_materials_unlit");
+  writeCoverage(d, mat, out);
+  return out;
+}
+
+Json materialJson(Document& d, const Scene& scene, const SceneAssets& assets, const std::string& name,
+                  const SceneMaterial& m) {
+  switch (m.material.model) {
+    case ShadingModel::Pbr: return pbrMaterial(d, scene, assets, name, m);
+    case ShadingModel::Unlit: return unlitMaterial(d, scene, assets, name, m);
+    case ShadingModel::BlinnPhong: break;
+  }
+  return blinnPhongMaterial(d, scene, assets, name, m);
+}
+
 // A PBR material with unset sides on an open mesh: glTF has no "unset", and its default (false)
-// culls the back faces that lightpack draws. (Blinn-Phong materials keep it in their extras.)
+// culls the back faces that lightpack draws (PBR and unlit materials; Blinn-Phong ones keep it in
+// their extras).
 void warnAboutSides(Document& d, const Scene& scene, const SceneAssets& assets, const std::string& name,
                     const Material& m) {
-  if (m.model != ShadingModel::Pbr || m.doubleSided) return;
+  if (m.model == ShadingModel::BlinnPhong || m.doubleSided) return;
   for (const SceneObject& object : scene.objects) {
     const auto mesh = assets.meshes.find(object.mesh);
     if (object.material == name && mesh != assets.meshes.end() && !mesh->second.closed) {
@@ -251,14 +279,12 @@ void warnAboutSides(Document& d, const Scene& scene, const SceneAssets& assets, 
 void writeMaterials(Document& d, const Scene& scene, const SceneAssets& assets) {
   for (const auto& [name, m] : scene.materials) {
     warnAboutSides(d, scene, assets, name, m.material);
-    d.materials.push_back(m.material.model == ShadingModel::Pbr ? pbrMaterial(d, scene, assets, name, m)
-                                                                : blinnPhongMaterial(d, scene, assets, name, m));
+    d.materials.push_back(materialJson(d, scene, assets, name, m));
     d.materialIndex[name] = static_cast<int>(d.materials.size()) - 1;
   }
   // The own materials of glTF files used as meshes ("barrel.glb#rust", "barrel.glb#material0"), for their pieces.
   for (const auto& [name, m] : assets.meshMaterials) {
-    d.materials.push_back(m.material.model == ShadingModel::Pbr ? pbrMaterial(d, scene, assets, name, m)
-                                                                : blinnPhongMaterial(d, scene, assets, name, m));
+    d.materials.push_back(materialJson(d, scene, assets, name, m));
     d.materialIndex[name] = static_cast<int>(d.materials.size()) - 1;
   }
 }

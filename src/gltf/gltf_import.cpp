@@ -285,10 +285,18 @@ glm::vec3 vec3Of(const std::vector<double>& v, glm::vec3 fallback) {
   return v.size() >= 3 ? glm::vec3(v[0], v[1], v[2]) : fallback;
 }
 
-// The material's factors: glTF's exactly, or mapped onto Blinn-Phong.
+// The material's factors: glTF's exactly, or mapped onto Blinn-Phong. KHR_materials_unlit asks for
+// the base colour alone whatever the shading (its other factors are fallbacks for viewers
+// without the extension: the extension's "Extending Materials").
 Material materialFactors(const tinygltf::Material& g, ShadingModel shading) {
   const tinygltf::PbrMetallicRoughness& pbr = g.pbrMetallicRoughness;
   const glm::vec3 base = vec3Of(pbr.baseColorFactor, glm::vec3(1));
+  if (g.extensions.contains("KHR_materials_unlit")) {
+    Material unlit;
+    unlit.model = ShadingModel::Unlit;
+    unlit.baseColor = base;
+    return unlit;
+  }
   const float metallic = std::clamp(static_cast<float>(pbr.metallicFactor), 0.0f, 1.0f);
   const float roughness = std::clamp(static_cast<float>(pbr.roughnessFactor), 0.0f, 1.0f);
   if (shading == ShadingModel::BlinnPhong) return blinnPhongFromGltf(base, metallic, roughness);
@@ -408,7 +416,7 @@ void importMaterial(const gltf::LoadedModel& loaded, std::size_t i, const std::s
     material.mapping(TextureSlot::BaseColor) = mapping;
     scene_json::readMaterial(fields, *extras, where + ".extras.lightpack", material);
     p.addAll(fields.problems());
-  } else if (shading == ShadingModel::Pbr) {
+  } else if (material.material.model == ShadingModel::Pbr) {
     layers.metallicRoughness = slot(pbr.metallicRoughnessTexture, false, 0, TextureSlot::MetallicRoughness,
                                     material.metallicRoughnessTexture);
     layers.normal = slot(g.normalTexture, false, -1, TextureSlot::Normal, material.normalTexture);
@@ -625,7 +633,7 @@ namespace {
 
 // The extensions lightpack reads; any other is drawn as if absent (docs/scene-format.md#gltf).
 constexpr const char* kReadExtensions[] = {"KHR_lights_punctual", "KHR_mesh_quantization", "KHR_texture_transform",
-                                           "KHR_materials_emissive_strength"};
+                                           "KHR_materials_emissive_strength", "KHR_materials_unlit"};
 
 bool reads(const std::string& extension) {
   return std::any_of(std::begin(kReadExtensions), std::end(kReadExtensions), [&](const char* e) { return extension == e; });

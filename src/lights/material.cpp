@@ -32,6 +32,7 @@ std::vector<Problem> validate(const Material& m) {
   if (!std::isfinite(m.alphaCutoff) || m.alphaCutoff < 0) {
     problems.push_back({"alphaCutoff", fmt::format("{:g} must be a number ≥ 0", m.alphaCutoff)});
   }
+  if (m.model == ShadingModel::Unlit) return problems;  // the base colour and alpha are all it has
   if (m.model == ShadingModel::BlinnPhong) {
     checkColor(problems, "specular", m.specularColor);
     if (!std::isfinite(m.shininess)) {

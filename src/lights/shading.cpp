@@ -71,4 +71,8 @@ glm::vec3 shade(const SurfacePoint& point, glm::vec3 eye, const Material& materi
   return ambient * base + sum.diffuse * base + sum.specular * material.specularColor;
 }
 
+glm::vec3 shadeUnlit(const Material& material, glm::vec3 texel, glm::vec3 vertexColor) {
+  return material.baseColor * texel * vertexColor;
+}
+
 }  // namespace lightpack

@@ -25,6 +25,15 @@ void checkKeys(JsonFields& r, const Json& j, const std::string& where, ShadingMo
                {{"specular", kBlinnPhongOnly}, {"shininess", kBlinnPhongOnly}});
     return;
   }
+  if (model == ShadingModel::Unlit) {
+    constexpr const char* kLit = "an unlit material shows its base colour as it is, lit by nothing";
+    r.onlyKeys(j, where, "an unlit material", {"model", "baseColor", "texture", "alpha", "alphaMode", "alphaCutoff",
+               "doubleSided", "mappings"},
+               {{"specular", kLit}, {"shininess", kLit}, {"metallic", kLit}, {"roughness", kLit}, {"emissive", kLit},
+                {"metallicRoughnessTexture", kLit}, {"emissiveTexture", kLit}, {"normalTexture", kLit},
+                {"normalScale", kLit}, {"occlusionTexture", kLit}, {"occlusionStrength", kLit}});
+    return;
+  }
   r.onlyKeys(j, where, "a blinn-phong material", {"model", "baseColor", "texture", "specular", "shininess", "alpha",
              "alphaMode", "alphaCutoff", "doubleSided", "mappings"},
              {{"metallic", kPbrOnly}, {"roughness", kPbrOnly}, {"metallicRoughnessTexture", kPbrOnly},
@@ -100,7 +109,8 @@ void readMappings(JsonFields& r, const Json& j, const std::string& where, SceneM
     if (!allowed) {
       r.problem(where + ".mappings." + key, m.material.model == ShadingModel::Pbr
                                                 ? "is not a texture slot (texture, metallicRoughnessTexture, normalTexture, emissiveTexture, occlusionTexture)"
-                                                : "is not a texture slot of a blinn-phong material (it has \"texture\")");
+                                                : fmt::format("is not a texture slot of {} material (it has \"texture\")",
+                                                              m.material.model == ShadingModel::Unlit ? "an unlit" : "a blinn-phong"));
       continue;
     }
     readMapping(r, value, where + ".mappings." + key, m.mappings[slot]);
@@ -166,10 +176,12 @@ void readMaterial(JsonFields& r, const Json& j, const std::string& where, SceneM
 Json material(const SceneMaterial& m) {
   const Material& mat = m.material;
   Json j;
-  if (mat.model == ShadingModel::Pbr) j["model"] = "pbr";
+  if (mat.model != ShadingModel::BlinnPhong) j["model"] = toString(mat.model);
   j["baseColor"] = array(mat.baseColor);
   if (!m.texture.empty()) j["texture"] = m.texture;
-  if (mat.model == ShadingModel::BlinnPhong) {
+  if (mat.model == ShadingModel::Unlit) {
+    // the base colour alone
+  } else if (mat.model == ShadingModel::BlinnPhong) {
     j["specular"] = array(mat.specularColor);
     j["shininess"] = tidy(mat.shininess);
   } else {

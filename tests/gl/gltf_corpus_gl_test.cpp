@@ -8,9 +8,11 @@
 #include "lightpack/gltf.hpp"
 #include "lightpack/image_io.hpp"
 #include "lightpack/pbr.hpp"
+#include "lightpack/shading.hpp"
 #include "lightpack/scene_assets.hpp"
 
 #include <glm/geometric.hpp>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -138,6 +140,28 @@ TEST_F(GLTest, CorpusVertexColoursMultiplyTheBaseColour) {
 
 TEST_F(GLTest, CorpusEmissiveStrengthScalesTheEmissiveFactor) {
   for (const Rendered& r : render("emissive-strength")) expectNear(r.at(0, 0), {4, 2, 1}, 1e-4f, r.renderer);
+}
+
+// KHR_materials_unlit: each stripe is shadeUnlit's 0.5 × its colour in both renderers, lights and
+// all; the same file with the extension taken out is lit as its fallback, and differs.
+TEST_F(GLTest, CorpusUnlitShowsTheBaseColourTermAsItIs) {
+  Material half;
+  half.baseColor = glm::vec3(0.5f);
+  const glm::vec3 expected[] = {shadeUnlit(half, {1, 0, 0}), shadeUnlit(half, {0, 1, 0}), shadeUnlit(half, {0, 0, 1}),
+                                shadeUnlit(half, {1, 1, 1})};
+  EXPECT_EQ(expected[3], glm::vec3(0.5f));  // the reference by hand: 0.5 × white
+  for (const Rendered& r : render("unlit")) {
+    for (int i = 0; i < 4; ++i) expectNear(r.at(-1.5f + static_cast<float>(i), 0), expected[i], 1e-6f, r.renderer);
+  }
+  std::ifstream in(fs::path(LIGHTPACK_SOURCE_DIR) / "tests/gltf/corpus/unlit.gltf");
+  nlohmann::json doc = nlohmann::json::parse(in);
+  doc["materials"][0].erase("extensions");
+  doc["extensionsUsed"] = nlohmann::json::array({"KHR_lights_punctual"});
+  const std::string text = doc.dump();
+  const LoadedScene lit = loadGltfFromMemory(std::vector<unsigned char>(text.begin(), text.end()), false,
+                                             fs::path(LIGHTPACK_SOURCE_DIR) / "tests/gltf/corpus", "lit.gltf");
+  const Rendered r{gl::makeRenderer(gl::RendererKind::Forward, lit.scene, lit.assets)->render(lit.scene.camera, kSize), "forward"};
+  EXPECT_GT(glm::length(r.at(1.5f, 0) - expected[3]), 0.05f) << "without the extension the fallback is lit";
 }
 
 // A scene file that uses a glTF file as a mesh: with no material named, each piece keeps the

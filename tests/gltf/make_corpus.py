@@ -176,4 +176,14 @@ doc.quad(-2, -1, 2, 1, 0, doc.material(**pbr((0, 0, 0, 1)), emissiveFactor=[1, 0
 doc.use('KHR_materials_emissive_strength')
 doc.write()
 
+# KHR_materials_unlit: the stripes at half strength (baseColorFactor 0.5) under the corpus's light
+# of 2 lux, with the extension's suggested fallback (metallic 0, roughness 0.9): unlit, each stripe
+# is exactly 0.5 x its colour; lit as the fallback, a rough dielectric, it would be about 0.3 x.
+doc = Doc('unlit')
+tex = doc.texture(4, 1, STRIPES, NEAREST)
+doc.quad(-2, -1, 2, 1, 0, doc.material(**pbr((0.5, 0.5, 0.5, 1), 0.0, 0.9), extensions={'KHR_materials_unlit': {}}))
+doc.d['materials'][0]['pbrMetallicRoughness']['baseColorTexture'] = {'index': tex}
+doc.use('KHR_materials_unlit')
+doc.write()
+
 print('corpus written to', out)

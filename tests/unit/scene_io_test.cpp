@@ -146,6 +146,28 @@ TEST(SceneIo, BadAlphaAndMappingValuesAreNamed) {
   }
 }
 
+// "model": "unlit" (KHR_materials_unlit): the base colour, its texture and coverage; lit keys are
+// named as what an unlit material does not have; written back as read.
+TEST(SceneIo, UnlitMaterialsTakeTheBaseColourAloneAndRoundTrip) {
+  const Scene scene = parse(R"({ "materials": {
+    "sign": { "model": "unlit", "baseColor": [0.2, 0.4, 0.6], "texture": "sign.png", "alpha": 0.5, "alphaMode": "blend",
+              "doubleSided": true } } })");
+  const SceneMaterial& sign = scene.materials.at("sign");
+  EXPECT_EQ(sign.material.model, ShadingModel::Unlit);
+  EXPECT_EQ(sign.material.baseColor, glm::vec3(0.2f, 0.4f, 0.6f));
+  EXPECT_EQ(sign.texture, "sign.png");
+  const std::string written = toJson(scene);
+  EXPECT_NE(written.find("\"unlit\""), std::string::npos) << written;
+  EXPECT_EQ(written.find("metallic"), std::string::npos) << written;
+  EXPECT_EQ(parse(written), scene) << written;
+  const std::string problems = problemsOf(R"({ "materials": {
+    "u": { "model": "unlit", "roughness": 0.5, "mappings": { "normalTexture": {} } } } })");
+  for (const char* expected : {"materials.u.roughness is an unknown key (an unlit material shows its base colour as it is, lit by nothing)",
+                               "materials.u.mappings.normalTexture is not a texture slot of an unlit material"}) {
+    EXPECT_NE(problems.find(expected), std::string::npos) << expected << "\n" << problems;
+  }
+}
+
 TEST(SceneIo, WriteSceneIsAtomicAndReadable) {
   const auto dir = std::filesystem::temp_directory_path() / "lightpack-scene-io-test";
   std::filesystem::create_directories(dir);

@@ -87,8 +87,11 @@ void lightWithEnvironment(gl::Renderer& renderer, const Scene& scene) {
 
 LoadedScene loadToShow(const std::string& path, const ShowOptions& options) {
   SceneLoadOptions load;
+  // glTF's materials shade as PBR or as the lecture's Blinn-Phong; unlit is a material's own choice.
   const std::optional<ShadingModel> shading = enumNamed<ShadingModel>(options.shading);
-  if (!shading) throw UsageError(fmt::format("--shading {} must be {}", options.shading, quotedEnumNames<ShadingModel>()));
+  if (!shading || *shading == ShadingModel::Unlit) {
+    throw UsageError(fmt::format("--shading {} must be \"pbr\" or \"blinn-phong\"", options.shading));
+  }
   load.gltfShading = *shading;
   LoadedScene loaded = loadSceneFile(path, load);
   for (const std::string& warning : loaded.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());

@@ -103,7 +103,7 @@ bool editMaterial(Material& m) {
   if (m.model == ShadingModel::Pbr) {
     changed |= ImGui::SliderFloat("metallic", &m.metallic, 0.0f, 1.0f);
     changed |= ImGui::SliderFloat("roughness", &m.roughness, 0.0f, 1.0f);
-  } else {
+  } else if (m.model == ShadingModel::BlinnPhong) {  // an unlit material has its base colour alone
     changed |= ImGui::ColorEdit3("specular", &m.specularColor.x, ImGuiColorEditFlags_Float);
     changed |= ImGui::DragFloat("shininess", &m.shininess, 0.5f, 0.5f, 4096.0f, "%.3g");
   }
