@@ -36,7 +36,7 @@ void checkTable(int valueCount) {
 TEST(EnumNames, EveryTableNamesEachValueOnceInOrder) {
   checkTable<LightType>(3);
   checkTable<LightFalloff>(2);
-  checkTable<ShadingModel>(2);
+  checkTable<ShadingModel>(3);
   checkTable<AlphaMode>(3);
   checkTable<TextureWrap>(3);
   checkTable<TextureFilter>(6);
