@@ -44,6 +44,8 @@ uniform float roughness;
 uniform vec3 emissive;
 uniform float normalScale;
 uniform float occlusionStrength;
+uniform vec3 dielectricF0;          // ((ior - 1) / (ior + 1))² × specular colour (KHR_materials_ior, _specular)
+uniform float specularWeight;       // KHR_materials_specular's factor
 uniform sampler2DArray dataTex;     // data textures (normals, metallic-roughness, occlusion): linear; layer 0 white
 uniform float emissiveLayer;        // in tex
 uniform float metallicRoughnessLayer;  // in dataTex
@@ -91,6 +93,7 @@ LpPbrSurface lp_sceneSurface() {
   vec4 mr = texture(dataTex, vec3(lp_slotUv(metallicRoughnessUvX, metallicRoughnessUvY), metallicRoughnessLayer));
   float ao = texture(dataTex, vec3(lp_slotUv(occlusionUvX, occlusionUvY), occlusionLayer)).r;
   vec3 e = emissive * texture(tex, vec3(lp_slotUv(emissiveUvX, emissiveUvY), emissiveLayer)).rgb;
-  return LpPbrSurface(lp_sceneBaseColor(), metallic * mr.b, roughness * mr.g, 1.0 + occlusionStrength * (ao - 1.0), e);
+  return LpPbrSurface(lp_sceneBaseColor(), metallic * mr.b, roughness * mr.g, 1.0 + occlusionStrength * (ao - 1.0), e,
+                      min(dielectricF0, vec3(1.0)), specularWeight);
 }
 #endif

@@ -39,19 +39,20 @@ std::span<const glm::vec2> shippedGgxLut();
 std::vector<glm::vec2> ggxLut(int size, int samples);
 
 /// Fdez-Agüera's roughness-dependent Fresnel with multiple scattering (the Khronos sample
-/// renderer's getIBLGGXFresnel, specular weight 1): from the table's (A, B) at (N·V, roughness),
-///   k_S = f0 + (max(1 − roughness, f0) − f0)(1 − N·V)⁵,  FssEss = k_S A + B,
-///   Ems = 1 − (A + B),  F_avg = f0 + (1 − f0) / 21,  FmsEms = Ems FssEss F_avg / (1 − F_avg Ems),
+/// renderer's getIBLGGXFresnel): from the table's (A, B) at (N·V, roughness), with w the
+/// specular weight (KHR_materials_specular; 1 for metals),
+///   k_S = f0 + (max(1 − roughness, f0) − f0)(1 − N·V)⁵,  FssEss = w (k_S A + B),
+///   Ems = 1 − (A + B),  F_avg = w (f0 + (1 − f0) / 21),  FmsEms = Ems FssEss F_avg / (1 − F_avg Ems),
 /// returned as FssEss + FmsEms.
-glm::vec3 iblGgxFresnel(glm::vec2 ab, float NdotV, float roughness, glm::vec3 f0);
+glm::vec3 iblGgxFresnel(glm::vec2 ab, float NdotV, float roughness, glm::vec3 f0, float specularWeight = 1);
 /// Its multiple-scattering part alone, FmsEms.
-glm::vec3 iblMultipleScattering(glm::vec2 ab, float NdotV, float roughness, glm::vec3 f0);
+glm::vec3 iblMultipleScattering(glm::vec2 ab, float NdotV, float roughness, glm::vec3 f0, float specularWeight = 1);
 
 /// A PBR fragment's environment light from prefiltered values, as the Khronos sample renderer
 /// composes it: `irradiance` the cosine-weighted mean radiance about N, `specular` the
 /// prefiltered radiance about R at this roughness, `ab` the table's entry;
 ///   metal = iblGgxFresnel(base) · specular,
-///   dielectric = mix(irradiance · base, specular, iblGgxFresnel(0.04)),
+///   dielectric = mix(irradiance · base, specular, iblGgxFresnel(f0Dielectric, specularWeight)),
 ///   out = occlusion × mix(dielectric, metal, metallic).
 glm::vec3 pbrEnvironment(const PbrSurface& surface, glm::vec3 irradiance, glm::vec3 specular, glm::vec2 ab, float NdotV);
 

@@ -50,6 +50,9 @@ struct Material {
   glm::vec3 emissive{0, 0, 0};      ///< linear, added as it is; ≥ 0
   float normalScale = 1;            ///< scales the normal texture's X and Y
   float occlusionStrength = 1;      ///< in [0, 1]: 1 + strength × (occlusion − 1), ambient only
+  float ior = 1.5f;                 ///< KHR_materials_ior: ≥ 1, or 0; the dielectric F0 = ((ior − 1) / (ior + 1))²
+  float specularWeight = 1;         ///< KHR_materials_specular's specularFactor, in [0, 1]: scales the dielectric's Fresnel
+  glm::vec3 specularTint{1, 1, 1};  ///< KHR_materials_specular's specularColorFactor, ≥ 0: tints the dielectric's F0
   // Both models: coverage and sides
   float alpha = 1;                  ///< base colour alpha factor, in [0, 1]
   AlphaMode alphaMode = AlphaMode::Opaque;
@@ -79,6 +82,11 @@ inline Material pbr(glm::vec3 baseColor, float metallic, float roughness) {
   m.roughness = roughness;
   return m;
 }
+
+/// The dielectric F0 of a PBR material before the clamp to 1 and any texture:
+/// ((ior − 1) / (ior + 1))² × specularTint (KHR_materials_ior, KHR_materials_specular; 0.04 at
+/// their defaults).
+glm::vec3 dielectricF0(const Material& material);
 
 /// Every rule a material breaks (negative colours, shininess ≤ 0, factors outside [0, 1],
 /// a negative alphaCutoff, non-finite numbers).

@@ -23,6 +23,8 @@ struct PbrSurface {
   float roughness = 0.5f;        ///< perceptual, [0, 1]; α = roughness²
   float occlusion = 1;           ///< 1 + strength × (texel − 1); scales the ambient term only
   glm::vec3 emissive{0, 0, 0};   ///< linear, added as it is
+  glm::vec3 f0Dielectric{0.04f}; ///< the dielectric's F0, ≤ 1: min(dielectricF0(material), 1)
+  float specularWeight = 1;      ///< scales the dielectric's Fresnel (its F0 and F90)
 };
 
 /// The surface of `material` with no textures (every texel white, occlusion 1).

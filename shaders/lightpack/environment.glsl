@@ -23,13 +23,13 @@ vec2 lp_environmentSplitSum(float NdotV, float roughness) {
 }
 
 // Fdez-Aguera's Fresnel with multiple scattering (iblGgxFresnel, include/lightpack/ibl.hpp).
-vec3 lp_iblGgxFresnel(vec2 ab, float NdotV, float roughness, vec3 f0) {
+vec3 lp_iblGgxFresnel(vec2 ab, float NdotV, float roughness, vec3 f0, float specularWeight) {
   vec3 fr = max(vec3(1.0 - roughness), f0) - f0;
   float x = 1.0 - NdotV;
   vec3 kS = f0 + fr * (x * x * x * x * x);
-  vec3 fssEss = kS * ab.x + ab.y;
+  vec3 fssEss = specularWeight * (kS * ab.x + ab.y);
   float ems = 1.0 - (ab.x + ab.y);
-  vec3 fAvg = f0 + (1.0 - f0) / 21.0;
+  vec3 fAvg = specularWeight * (f0 + (1.0 - f0) / 21.0);
   return fssEss + ems * fssEss * fAvg / (1.0 - fAvg * ems);
 }
 #endif

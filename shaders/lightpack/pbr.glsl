@@ -12,6 +12,8 @@ struct LpPbrSurface {
   float roughness;  // perceptual, [0, 1]; alpha = roughness²
   float occlusion;  // scales the ambient term only
   vec3 emissive;    // added as it is
+  vec3 f0Dielectric;     // the dielectric's F0, <= 1 (KHR_materials_ior, _specular; 0.04 by default)
+  float specularWeight;  // scales the dielectric's Fresnel, its F0 and F90 (KHR_materials_specular)
 };
 
 // The smallest alpha (= roughness²) the BRDF uses: below it Vis · D overflows a float (found by
@@ -39,7 +41,8 @@ float lp_smithVisibility(float NdotL, float NdotV, float alpha) {
 }
 
 // f(L, V): every dot product clamped to [0, 1], H = normalize(L + V);
-// F_dielectric = 0.04 + 0.96 (1 - V.H)^5, F_metal = base + (1 - base) (1 - V.H)^5,
+// F_dielectric = f0 w + (w - f0 w) (1 - V.H)^5 (f0 = f0Dielectric, w = specularWeight: 0.04 and 1
+// by default), F_metal = base + (1 - base) (1 - V.H)^5,
 // f = mix(mix(base / pi, Vis D, F_dielectric), F_metal Vis D, metallic).
 vec3 lp_pbrBrdf(vec3 N, vec3 V, vec3 L, LpPbrSurface s) {
   vec3 H = lp_safeNormalize(L + V);
@@ -50,7 +53,8 @@ vec3 lp_pbrBrdf(vec3 N, vec3 V, vec3 L, LpPbrSurface s) {
   float alpha = max(s.roughness * s.roughness, LP_MIN_ALPHA);
   float x = 1.0 - VdotH;
   float schlick = x * x * x * x * x;
-  float fDielectric = 0.04 + 0.96 * schlick;
+  vec3 f0 = s.f0Dielectric * s.specularWeight;
+  vec3 fDielectric = f0 + (vec3(s.specularWeight) - f0) * schlick;
   vec3 fMetal = s.baseColor + (vec3(1.0) - s.baseColor) * schlick;
   // |N x H|² as sin² of the clamped angle; 1 where H = 0 (L + V has no direction) or N.H <= 0, as
   // the CPU reference (src/lights/pbr.cpp).
@@ -71,23 +75,25 @@ vec2 lp_environmentBrdf(float roughness, float NdotV) {
   return vec2(-1.04, 1.04) * a004 + r.zw;
 }
 
-// The constant environment: ambient × occlusion × (base (1 - metallic) + f0 A + B),
-// f0 = mix(0.04, base, metallic).
+// The constant environment: ambient × occlusion × (base (1 - metallic) + f0 A + f90 B),
+// f0 = mix(f0Dielectric w, base, metallic), f90 = mix(w, 1, metallic).
 vec3 lp_pbrAmbient(vec3 ambient, LpPbrSurface s, float NdotV) {
-  vec3 f0 = mix(vec3(0.04), s.baseColor, s.metallic);
+  vec3 f0 = mix(s.f0Dielectric * s.specularWeight, s.baseColor, s.metallic);
+  float f90 = mix(s.specularWeight, 1.0, s.metallic);
   vec2 ab = lp_environmentBrdf(s.roughness, NdotV);
-  return ambient * s.occlusion * (s.baseColor * (1.0 - s.metallic) + f0 * ab.x + ab.y);
+  return ambient * s.occlusion * (s.baseColor * (1.0 - s.metallic) + f0 * ab.x + f90 * ab.y);
 }
 
 #ifdef LP_ENVIRONMENT
 // The environment light as the Khronos renderer composes it (pbrEnvironment, src/lights/ibl.cpp):
-// metal = F_ibl(base) specular, dielectric = mix(irradiance base, specular, F_ibl(0.04)),
+// metal = F_ibl(base, 1) specular, dielectric = mix(irradiance base, specular, F_ibl(f0Dielectric, w)),
 // occlusion × mix(dielectric, metal, metallic).
 vec3 lp_pbrEnvironment(LpPbrSurface s, vec3 N, vec3 V, float NdotV) {
   vec2 ab = lp_environmentSplitSum(NdotV, s.roughness);
   vec3 specular = lp_environmentSpecular(reflect(-V, N), s.roughness);
-  vec3 metal = lp_iblGgxFresnel(ab, NdotV, s.roughness, s.baseColor) * specular;
-  vec3 dielectric = mix(lp_environmentIrradiance(N) * s.baseColor, specular, lp_iblGgxFresnel(ab, NdotV, s.roughness, vec3(0.04)));
+  vec3 metal = lp_iblGgxFresnel(ab, NdotV, s.roughness, s.baseColor, 1.0) * specular;
+  vec3 dielectric = mix(lp_environmentIrradiance(N) * s.baseColor, specular,
+                        lp_iblGgxFresnel(ab, NdotV, s.roughness, s.f0Dielectric, s.specularWeight));
   return s.occlusion * mix(dielectric, metal, s.metallic);
 }
 #endif

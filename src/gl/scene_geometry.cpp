@@ -38,6 +38,8 @@ GeometryProgram::GeometryProgram(const ProgramSources& sources, ShadingModel sha
   emissive = program.slot("emissive");
   normalScale = program.slot("normalScale");
   occlusionStrength = program.slot("occlusionStrength");
+  dielectricF0 = program.slot("dielectricF0");
+  specularWeight = program.slot("specularWeight");
   emissiveLayer = program.slot("emissiveLayer");
   metallicRoughnessLayer = program.slot("metallicRoughnessLayer");
   occlusionLayer = program.slot("occlusionLayer");
@@ -124,6 +126,8 @@ void setMaterial(GeometryProgram& target, const SceneMaterial& sm, const Materia
   program.setUniform(target.emissive, m.emissive);
   program.setUniform(target.normalScale, m.normalScale);
   program.setUniform(target.occlusionStrength, m.occlusionStrength);
+  program.setUniform(target.dielectricF0, dielectricF0(m));
+  program.setUniform(target.specularWeight, m.specularWeight);
   program.setUniform(target.emissiveLayer, static_cast<float>(layers.emissive));
   program.setUniform(target.metallicRoughnessLayer, static_cast<float>(layers.metallicRoughness));
   program.setUniform(target.occlusionLayer, static_cast<float>(layers.occlusion));

@@ -82,6 +82,12 @@ std::vector<glm::vec2> ggxLut(int size, int samples) {
 }
 
 namespace {
+// Schlick's dielectric Fresnel at (1 − V·H)⁵ = fc, F0 = f0 w, F90 = w (KHR_materials_specular).
+glm::vec3 dielectricFresnel(const PbrSurface& s, float fc) {
+  const glm::vec3 f0 = s.f0Dielectric * s.specularWeight;
+  return f0 + (glm::vec3(s.specularWeight) - f0) * fc;
+}
+
 // Fdez-Agüera's FssEss: the single-scattering part.
 glm::vec3 singleScattering(glm::vec2 ab, float NdotV, float roughness, glm::vec3 f0) {
   const glm::vec3 fr = glm::max(glm::vec3(1 - roughness), f0) - f0;
@@ -90,19 +96,21 @@ glm::vec3 singleScattering(glm::vec2 ab, float NdotV, float roughness, glm::vec3
 }
 }  // namespace
 
-glm::vec3 iblMultipleScattering(glm::vec2 ab, float NdotV, float roughness, glm::vec3 f0) {
+glm::vec3 iblMultipleScattering(glm::vec2 ab, float NdotV, float roughness, glm::vec3 f0, float specularWeight) {
   const float ems = 1 - (ab.x + ab.y);
-  const glm::vec3 fAvg = f0 + (1.0f - f0) / 21.0f;
-  return ems * singleScattering(ab, NdotV, roughness, f0) * fAvg / (1.0f - fAvg * ems);
+  const glm::vec3 fAvg = specularWeight * (f0 + (1.0f - f0) / 21.0f);
+  return ems * specularWeight * singleScattering(ab, NdotV, roughness, f0) * fAvg / (1.0f - fAvg * ems);
 }
 
-glm::vec3 iblGgxFresnel(glm::vec2 ab, float NdotV, float roughness, glm::vec3 f0) {
-  return singleScattering(ab, NdotV, roughness, f0) + iblMultipleScattering(ab, NdotV, roughness, f0);
+glm::vec3 iblGgxFresnel(glm::vec2 ab, float NdotV, float roughness, glm::vec3 f0, float specularWeight) {
+  return specularWeight * singleScattering(ab, NdotV, roughness, f0) +
+         iblMultipleScattering(ab, NdotV, roughness, f0, specularWeight);
 }
 
 glm::vec3 pbrEnvironment(const PbrSurface& s, glm::vec3 irradiance, glm::vec3 specular, glm::vec2 ab, float NdotV) {
   const glm::vec3 metal = iblGgxFresnel(ab, NdotV, s.roughness, s.baseColor) * specular;
-  const glm::vec3 dielectric = glm::mix(irradiance * s.baseColor, specular, iblGgxFresnel(ab, NdotV, s.roughness, glm::vec3(0.04f)));
+  const glm::vec3 dielectric = glm::mix(irradiance * s.baseColor, specular,
+                                        iblGgxFresnel(ab, NdotV, s.roughness, s.f0Dielectric, s.specularWeight));
   return s.occlusion * glm::mix(dielectric, metal, s.metallic);
 }
 
@@ -126,7 +134,7 @@ glm::vec3 environmentReference(const Image& panorama, float rotationDegrees, glm
     const glm::vec3 Ld = sampleCosine(xi, N, t, b);
     const float VdotHd = std::max(glm::dot(V, glm::normalize(Ld + V)), 0.0f);
     meanRadiance += glm::dvec3(radiance(Ld));
-    diffuse += glm::dvec3((1 - s.metallic) * (1 - (0.04f + 0.96f * pow5(1 - VdotHd))) * s.baseColor * radiance(Ld));
+    diffuse += glm::dvec3((1 - s.metallic) * (1.0f - dielectricFresnel(s, pow5(1 - VdotHd))) * s.baseColor * radiance(Ld));
     // Specular part ((1 − m) F_dielectric + m F_metal) Vis D, GGX-sampled: f cos / pdf = F Vis 4 (V·H)(N·L) / (N·H).
     const glm::vec3 H = sampleGgx(xi, alpha, N, t, b);
     const float VdotH = glm::dot(V, H);
@@ -134,12 +142,12 @@ glm::vec3 environmentReference(const Image& panorama, float rotationDegrees, glm
     const float NdotL = glm::dot(N, L), NdotH = glm::dot(N, H);
     if (NdotL <= 0 || VdotH <= 0) continue;
     const float fc = pow5(1 - VdotH);
-    const glm::vec3 F = (1 - s.metallic) * glm::vec3(0.04f + 0.96f * fc) + s.metallic * (s.baseColor + (1.0f - s.baseColor) * fc);
+    const glm::vec3 F = (1 - s.metallic) * dielectricFresnel(s, fc) + s.metallic * (s.baseColor + (1.0f - s.baseColor) * fc);
     const float g = smithVisibility(NdotL, NdotV, alpha) * 4 * VdotH * NdotL / NdotH;
     specular += glm::dvec3(F * g * radiance(L));
   }
   const glm::vec2 albedo = ggxSplitSum(NdotV, s.roughness, samples);
-  const glm::vec3 lost = (1 - s.metallic) * iblMultipleScattering(albedo, NdotV, s.roughness, glm::vec3(0.04f)) +
+  const glm::vec3 lost = (1 - s.metallic) * iblMultipleScattering(albedo, NdotV, s.roughness, s.f0Dielectric, s.specularWeight) +
                          s.metallic * iblMultipleScattering(albedo, NdotV, s.roughness, s.baseColor);
   const glm::dvec3 multiple = glm::dvec3(lost) * meanRadiance;
   return s.occlusion * glm::vec3((diffuse + specular + multiple) / static_cast<double>(samples));

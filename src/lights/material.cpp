@@ -48,7 +48,17 @@ std::vector<Problem> validate(const Material& m) {
   checkColor(problems, "emissive", m.emissive);
   if (!std::isfinite(m.normalScale)) problems.push_back({"normalScale", fmt::format("{:g} is not finite", m.normalScale)});
   checkUnit(problems, "occlusionStrength", m.occlusionStrength);
+  if (!std::isfinite(m.ior) || !(m.ior >= 1 || m.ior == 0)) {
+    problems.push_back({"ior", fmt::format("{:g} must be ≥ 1, or 0 (KHR_materials_ior)", m.ior)});
+  }
+  checkUnit(problems, "specularWeight", m.specularWeight);
+  checkColor(problems, "specularColor", m.specularTint);
   return problems;
+}
+
+glm::vec3 dielectricF0(const Material& m) {
+  const float r = (m.ior - 1) / (m.ior + 1);
+  return r * r * m.specularTint;
 }
 
 }  // namespace lightpack

@@ -17,7 +17,7 @@ float pow5(float x) { return x * x * x * x * x; }
 }  // namespace
 
 PbrSurface untexturedSurface(const Material& m) {
-  return {m.baseColor, m.metallic, m.roughness, 1.0f, m.emissive};
+  return {m.baseColor, m.metallic, m.roughness, 1.0f, m.emissive, glm::min(dielectricF0(m), glm::vec3(1)), m.specularWeight};
 }
 
 float ggxDistribution(float NdotH, float sinSquaredNH, float alpha) {
@@ -45,7 +45,9 @@ glm::vec3 pbrBrdf(glm::vec3 N, glm::vec3 V, glm::vec3 L, const PbrSurface& s) {
   const float VdotH = clamp01(glm::dot(V, H));
   const float alpha = std::max(s.roughness * s.roughness, kMinAlpha);  // pbr.glsl's LP_MIN_ALPHA
   const float schlick = pow5(1.0f - VdotH);
-  const float fDielectric = 0.04f + 0.96f * schlick;
+  // Schlick with F0 = f0 w and F90 = w (KHR_materials_specular; 0.04 + 0.96 schlick by default).
+  const glm::vec3 f0 = s.f0Dielectric * s.specularWeight;
+  const glm::vec3 fDielectric = f0 + (glm::vec3(s.specularWeight) - f0) * schlick;
   const glm::vec3 fMetal = s.baseColor + (glm::vec3(1.0f) - s.baseColor) * schlick;
   // |N × H|² as sin² of the clamped angle: where L + V is too short to have a direction (H = 0),
   // or H points away from N (N·H clamped to 0), it is 1, as 1 − (N·H)² gives, which keeps D at
@@ -66,9 +68,11 @@ glm::vec2 environmentBrdf(float roughness, float NdotV) {
 }
 
 glm::vec3 pbrAmbient(glm::vec3 ambient, const PbrSurface& s, float NdotV) {
-  const glm::vec3 f0 = glm::mix(glm::vec3(0.04f), s.baseColor, s.metallic);
+  // The split sum of Schlick's F0 + (F90 − F0)(1 − V·H)⁵ is F0 A + F90 B.
+  const glm::vec3 f0 = glm::mix(s.f0Dielectric * s.specularWeight, s.baseColor, s.metallic);
+  const float f90 = glm::mix(s.specularWeight, 1.0f, s.metallic);
   const glm::vec2 ab = environmentBrdf(s.roughness, NdotV);
-  return ambient * s.occlusion * (s.baseColor * (1.0f - s.metallic) + f0 * ab.x + ab.y);
+  return ambient * s.occlusion * (s.baseColor * (1.0f - s.metallic) + f0 * ab.x + f90 * ab.y);
 }
 
 // Mirrors lp_accumulateLightsPbr (uniform arrays) and the clustered loop.

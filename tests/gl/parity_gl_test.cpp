@@ -104,13 +104,19 @@ Material randomMaterial(Rng& rng, ShadingModel model) {
   Material m = pbr(rng.vec(0.05f, 1), metallic, rng.uniform(0.05f, 1));
   m.emissive = rng.vec(0, 0.2f);
   m.occlusionStrength = rng.uniform(0.2f, 1);  // used as the surface's occlusion here
+  if (rng.integer(0, 1) == 1) {  // KHR_materials_ior and _specular half the time
+    m.ior = rng.uniform(1, 3);
+    m.specularWeight = rng.uniform(0, 1);
+    m.specularTint = rng.vec(0, 2);
+  }
   return m;
 }
 
 glm::vec3 cpuShade(const Variant& v, const SurfacePoint& p, glm::vec3 eye, const Material& m, glm::vec3 ambient,
                    std::span<const PackedLight> lights) {
   if (v.model == ShadingModel::BlinnPhong) return shade(p, eye, m, ambient, lights, v.falloff);
-  const PbrSurface s{m.baseColor * p.texel, m.metallic, m.roughness, m.occlusionStrength, m.emissive};
+  const PbrSurface s{m.baseColor * p.texel, m.metallic,      m.roughness, m.occlusionStrength, m.emissive,
+                     glm::min(dielectricF0(m), glm::vec3(1)), m.specularWeight};
   return shadePbr(p.position, p.normal, eye, s, ambient, lights, v.falloff);
 }
 
@@ -123,6 +129,8 @@ void setMaterial(gl::Program& program, const Material& m) {
   program.setUniform("roughness", m.roughness);
   program.setUniform("occlusion", m.occlusionStrength);
   program.setUniform("emissive", m.emissive);
+  program.setUniform("f0Dielectric", glm::min(dielectricF0(m), glm::vec3(1)));
+  program.setUniform("specularWeight", m.specularWeight);
 }
 
 TEST_P(ParityGLTest, GpuEqualsCpuReference) {

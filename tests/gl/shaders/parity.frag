@@ -23,6 +23,8 @@ uniform float metallic;
 uniform float roughness;
 uniform float occlusion;
 uniform vec3 emissive;
+uniform vec3 f0Dielectric;
+uniform float specularWeight;
 
 out vec4 color;
 
@@ -52,7 +54,7 @@ void main() {
   vec3 N = texelFetch(normals, pixel, 0).xyz;
   vec3 base = baseColor * texelFetch(texels, pixel, 0).rgb;
   if (shadingModel == 1) {
-    color = vec4(shadePbr(P, N, LpPbrSurface(base, metallic, roughness, occlusion, emissive)), 1.0);
+    color = vec4(shadePbr(P, N, LpPbrSurface(base, metallic, roughness, occlusion, emissive, f0Dielectric, specularWeight)), 1.0);
   } else {
     color = vec4(shadeBlinnPhong(P, N, base), 1.0);
   }
