@@ -179,6 +179,20 @@ void writeCoverage(Document& d, const Material& mat, Json& out) {
   }
 }
 
+// KHR_materials_ior and KHR_materials_specular, where a factor is not its default.
+void writeSpecular(Document& d, const Material& mat, Json& out) {
+  const Material defaults;
+  if (mat.ior != defaults.ior) {
+    out["extensions"]["KHR_materials_ior"] = {{"ior", mat.ior}};
+    d.extensionsUsed.insert("KHR_materials_ior");
+  }
+  if (mat.specularWeight != defaults.specularWeight || mat.specularTint != defaults.specularTint) {
+    out["extensions"]["KHR_materials_specular"] = {{"specularFactor", mat.specularWeight},
+                                                   {"specularColorFactor", jsonArray(mat.specularTint)}};
+    d.extensionsUsed.insert("KHR_materials_specular");
+  }
+}
+
 // A PBR material: glTF's own model, written exactly.
 Json pbrMaterial(Document& d, const Scene& scene, const SceneAssets& assets, const std::string& name,
                  const SceneMaterial& m) {
@@ -206,6 +220,7 @@ Json pbrMaterial(Document& d, const Scene& scene, const SceneAssets& assets, con
     out["occlusionTexture"]["strength"] = mat.occlusionStrength;
   }
   writeCoverage(d, mat, out);
+  writeSpecular(d, mat, out);
   return out;
 }
 

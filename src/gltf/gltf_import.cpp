@@ -380,6 +380,43 @@ void coverageFromGltf(const tinygltf::Material& g, const gltf::Json& json, Mater
   }
 }
 
+// KHR_materials_ior's ior and KHR_materials_specular's factors (docs/scene-format.md#gltf), each
+// checked as the scene format checks it; the specular textures are not read yet, and say so.
+void specularFromGltf(const gltf::Json& json, const std::string& where, Material& material, LoadedScene& out, Problems& p) {
+  if (!json.contains("extensions") || !json["extensions"].is_object()) return;
+  const gltf::Json& ext = json["extensions"];
+  auto number = [&](const gltf::Json& o, const char* key, const std::string& at, float& value) {
+    if (!o.contains(key)) return;
+    if (o[key].is_number()) value = o[key].get<float>();
+    else p.add(at + "." + key, "must be a number");
+  };
+  const std::string ior = where + ".extensions.KHR_materials_ior";
+  if (ext.contains("KHR_materials_ior") && ext["KHR_materials_ior"].is_object()) number(ext["KHR_materials_ior"], "ior", ior, material.ior);
+  const std::string at = where + ".extensions.KHR_materials_specular";
+  if (ext.contains("KHR_materials_specular") && ext["KHR_materials_specular"].is_object()) {
+    const gltf::Json& specular = ext["KHR_materials_specular"];
+    number(specular, "specularFactor", at, material.specularWeight);
+    if (specular.contains("specularColorFactor")) {
+      const gltf::Json& c = specular["specularColorFactor"];
+      if (c.is_array() && c.size() == 3 && std::all_of(c.begin(), c.end(), [](const gltf::Json& v) { return v.is_number(); })) {
+        material.specularTint = glm::vec3(c[0].get<float>(), c[1].get<float>(), c[2].get<float>());
+      } else {
+        p.add(at + ".specularColorFactor", "must be 3 numbers");
+      }
+    }
+    for (const char* texture : {"specularTexture", "specularColorTexture"}) {
+      if (specular.contains(texture)) {
+        out.warnings.push_back(fmt::format("{}: {}.{} is not read yet: lightpack uses the factor alone", p.file(), at, texture));
+      }
+    }
+  }
+  for (const Problem& problem : validate(material)) {
+    if (problem.field == "ior") p.add(ior + ".ior", problem.detail);
+    if (problem.field == "specularWeight") p.add(at + ".specularFactor", problem.detail);
+    if (problem.field == "specularColor") p.add(at + ".specularColorFactor", problem.detail);
+  }
+}
+
 // One material, exactly: every factor, and every texture as a layer of its array. A material
 // lightpack wrote as Blinn-Phong comes back from its extras.
 void importMaterial(const gltf::LoadedModel& loaded, std::size_t i, const std::string& sceneName, ShadingModel shading,
@@ -417,6 +454,7 @@ void importMaterial(const gltf::LoadedModel& loaded, std::size_t i, const std::s
     scene_json::readMaterial(fields, *extras, where + ".extras.lightpack", material);
     p.addAll(fields.problems());
   } else if (material.material.model == ShadingModel::Pbr) {
+    specularFromGltf(json, where, material.material, out, p);
     layers.metallicRoughness = slot(pbr.metallicRoughnessTexture, false, 0, TextureSlot::MetallicRoughness,
                                     material.metallicRoughnessTexture);
     layers.normal = slot(g.normalTexture, false, -1, TextureSlot::Normal, material.normalTexture);
@@ -633,7 +671,8 @@ namespace {
 
 // The extensions lightpack reads; any other is drawn as if absent (docs/scene-format.md#gltf).
 constexpr const char* kReadExtensions[] = {"KHR_lights_punctual", "KHR_mesh_quantization", "KHR_texture_transform",
-                                           "KHR_materials_emissive_strength", "KHR_materials_unlit"};
+                                           "KHR_materials_emissive_strength", "KHR_materials_unlit", "KHR_materials_ior",
+                                           "KHR_materials_specular"};
 
 bool reads(const std::string& extension) {
   return std::any_of(std::begin(kReadExtensions), std::end(kReadExtensions), [&](const char* e) { return extension == e; });

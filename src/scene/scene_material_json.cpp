@@ -11,7 +11,8 @@ namespace lightpack::scene_json {
 namespace {
 
 constexpr const char* kPbrOnly = "it belongs to \"model\": \"pbr\" materials";
-constexpr const char* kBlinnPhongOnly = "specular and shininess are Blinn-Phong's; pbr materials take metallic and roughness";
+constexpr const char* kBlinnPhongOnly =
+    "specular and shininess are Blinn-Phong's; pbr materials take metallic and roughness (and specularColor, specularWeight, ior)";
 
 // glTF's magFilter takes only the first two filters.
 constexpr std::span<const EnumName<TextureFilter>> kMagFilters = std::span(kTextureFilterNames).first<2>();
@@ -21,7 +22,8 @@ void checkKeys(JsonFields& r, const Json& j, const std::string& where, ShadingMo
   if (model == ShadingModel::Pbr) {
     r.onlyKeys(j, where, "a pbr material", {"model", "baseColor", "texture", "metallic", "roughness",
                "metallicRoughnessTexture", "emissive", "emissiveTexture", "normalTexture", "normalScale",
-               "occlusionTexture", "occlusionStrength", "alpha", "alphaMode", "alphaCutoff", "doubleSided", "mappings"},
+               "occlusionTexture", "occlusionStrength", "ior", "specularWeight", "specularColor", "alpha", "alphaMode",
+               "alphaCutoff", "doubleSided", "mappings"},
                {{"specular", kBlinnPhongOnly}, {"shininess", kBlinnPhongOnly}});
     return;
   }
@@ -31,14 +33,16 @@ void checkKeys(JsonFields& r, const Json& j, const std::string& where, ShadingMo
                "doubleSided", "mappings"},
                {{"specular", kLit}, {"shininess", kLit}, {"metallic", kLit}, {"roughness", kLit}, {"emissive", kLit},
                 {"metallicRoughnessTexture", kLit}, {"emissiveTexture", kLit}, {"normalTexture", kLit},
-                {"normalScale", kLit}, {"occlusionTexture", kLit}, {"occlusionStrength", kLit}});
+                {"normalScale", kLit}, {"occlusionTexture", kLit}, {"occlusionStrength", kLit}, {"ior", kLit},
+                {"specularWeight", kLit}, {"specularColor", kLit}});
     return;
   }
   r.onlyKeys(j, where, "a blinn-phong material", {"model", "baseColor", "texture", "specular", "shininess", "alpha",
              "alphaMode", "alphaCutoff", "doubleSided", "mappings"},
              {{"metallic", kPbrOnly}, {"roughness", kPbrOnly}, {"metallicRoughnessTexture", kPbrOnly},
               {"emissive", kPbrOnly}, {"emissiveTexture", kPbrOnly}, {"normalTexture", kPbrOnly},
-              {"normalScale", kPbrOnly}, {"occlusionTexture", kPbrOnly}, {"occlusionStrength", kPbrOnly}});
+              {"normalScale", kPbrOnly}, {"occlusionTexture", kPbrOnly}, {"occlusionStrength", kPbrOnly},
+              {"ior", kPbrOnly}, {"specularWeight", kPbrOnly}, {"specularColor", kPbrOnly}});
 }
 
 void readAlpha(JsonFields& r, const Json& j, const std::string& where, Material& mat) {
@@ -167,6 +171,9 @@ void readMaterial(JsonFields& r, const Json& j, const std::string& where, SceneM
   r.vec3(j, where, "emissive", mat.emissive);
   r.scalar(j, where, "normalScale", mat.normalScale);
   r.scalar(j, where, "occlusionStrength", mat.occlusionStrength);
+  r.scalar(j, where, "ior", mat.ior);
+  r.scalar(j, where, "specularWeight", mat.specularWeight);
+  r.vec3(j, where, "specularColor", mat.specularTint);
   for (const auto& [key, path] : texturePaths(m)) r.text(j, where, key, *path);
   readAlpha(r, j, where, mat);
   readMappings(r, j, where, m);
@@ -195,6 +202,10 @@ Json material(const SceneMaterial& m) {
       j["occlusionTexture"] = m.occlusionTexture;
       j["occlusionStrength"] = tidy(mat.occlusionStrength);
     }
+    const Material defaults;  // KHR_materials_ior and _specular: written where they are not the defaults
+    if (mat.ior != defaults.ior) j["ior"] = tidy(mat.ior);
+    if (mat.specularWeight != defaults.specularWeight) j["specularWeight"] = tidy(mat.specularWeight);
+    if (mat.specularTint != defaults.specularTint) j["specularColor"] = array(mat.specularTint);
   }
   writeCoverage(m, j);
   return j;

@@ -61,13 +61,28 @@ char stripe(glm::vec3 c) {
 
 // A dielectric or metal of `base` at (x, y, 0) lit head-on (N = L = +Z) by the corpus's light
 // (2 lux), seen from the camera at (0, 0, 5) (lightpack's V = normalize(eye − P), orthographic too).
+glm::vec3 headOn(const PbrSurface& surface, float x = 0, float y = 0) {
+  const glm::vec3 z(0, 0, 1);
+  return 2.0f * pbrBrdf(z, glm::normalize(glm::vec3(-x, -y, 5)), z, surface);
+}
 glm::vec3 headOn(glm::vec3 base, float metallic, float roughness, float x = 0, float y = 0) {
   PbrSurface surface;
   surface.baseColor = base;
   surface.metallic = metallic;
   surface.roughness = roughness;
-  const glm::vec3 z(0, 0, 1);
-  return 2.0f * pbrBrdf(z, glm::normalize(glm::vec3(-x, -y, 5)), z, surface);
+  return headOn(surface, x, y);
+}
+
+// The corpus file `name` with its material extensions taken out, drawn by the forward renderer.
+Rendered withoutExtensions(const std::string& name) {
+  std::ifstream in(fs::path(LIGHTPACK_SOURCE_DIR) / "tests/gltf/corpus" / (name + ".gltf"));
+  nlohmann::json doc = nlohmann::json::parse(in);
+  for (nlohmann::json& material : doc["materials"]) material.erase("extensions");
+  doc["extensionsUsed"] = nlohmann::json::array({"KHR_lights_punctual"});
+  const std::string text = doc.dump();
+  const LoadedScene plain = loadGltfFromMemory(std::vector<unsigned char>(text.begin(), text.end()), false,
+                                               fs::path(LIGHTPACK_SOURCE_DIR) / "tests/gltf/corpus", name + "-plain.gltf");
+  return {gl::makeRenderer(gl::RendererKind::Forward, plain.scene, plain.assets)->render(plain.scene.camera, kSize), "forward"};
 }
 
 void expectNear(glm::vec3 actual, glm::vec3 expected, float relative, const std::string& what) {
@@ -153,15 +168,38 @@ TEST_F(GLTest, CorpusUnlitShowsTheBaseColourTermAsItIs) {
   for (const Rendered& r : render("unlit")) {
     for (int i = 0; i < 4; ++i) expectNear(r.at(-1.5f + static_cast<float>(i), 0), expected[i], 1e-6f, r.renderer);
   }
-  std::ifstream in(fs::path(LIGHTPACK_SOURCE_DIR) / "tests/gltf/corpus/unlit.gltf");
-  nlohmann::json doc = nlohmann::json::parse(in);
-  doc["materials"][0].erase("extensions");
-  doc["extensionsUsed"] = nlohmann::json::array({"KHR_lights_punctual"});
-  const std::string text = doc.dump();
-  const LoadedScene lit = loadGltfFromMemory(std::vector<unsigned char>(text.begin(), text.end()), false,
-                                             fs::path(LIGHTPACK_SOURCE_DIR) / "tests/gltf/corpus", "lit.gltf");
-  const Rendered r{gl::makeRenderer(gl::RendererKind::Forward, lit.scene, lit.assets)->render(lit.scene.camera, kSize), "forward"};
-  EXPECT_GT(glm::length(r.at(1.5f, 0) - expected[3]), 0.05f) << "without the extension the fallback is lit";
+  EXPECT_GT(glm::length(withoutExtensions("unlit").at(1.5f, 0) - expected[3]), 0.05f)
+      << "without the extension the fallback is lit";
+}
+
+// KHR_materials_ior and _specular: black dielectrics seen head-on show only F0 (V·H ≈ 1). Right
+// against left is what the F0 formula gives by hand (25/9 for ior 2; 0.5 × (1, 0.5, 0.25) for
+// the specular factors), and each side is the CPU reference; without the extensions, 1.
+void expectFresnelRatio(const std::string& name, const Material& right, glm::vec3 byHand) {
+  PbrSurface surface = untexturedSurface(right);
+  surface.baseColor = glm::vec3(0);
+  // (±0.99, −0.01) are pixel centres, mirror images of each other: the same V·H on both sides.
+  constexpr float x = 0.99f, y = -0.01f;
+  for (const Rendered& r : render(name)) {
+    const glm::vec3 left = r.at(-x, y), shown = r.at(x, y);
+    expectNear(shown / left, byHand, 1e-3f, name + " " + r.renderer + ": right / left");
+    expectNear(shown, headOn(surface, x, y), 2e-4f, name + " " + r.renderer + ": the CPU reference");
+  }
+  const Rendered plain = withoutExtensions(name);
+  expectNear(plain.at(x, y) / plain.at(-x, y), glm::vec3(1), 1e-3f, name + " without its extension");
+}
+
+TEST_F(GLTest, CorpusIorSetsTheDielectricsF0) {
+  Material ior2 = pbr(glm::vec3(0), 0, 0.5f);
+  ior2.ior = 2;
+  expectFresnelRatio("ior", ior2, glm::vec3((1.0f / 9) / 0.04f));
+}
+
+TEST_F(GLTest, CorpusSpecularScalesAndTintsTheDielectricsFresnel) {
+  Material specular = pbr(glm::vec3(0), 0, 0.5f);
+  specular.specularWeight = 0.5f;
+  specular.specularTint = {1, 0.5f, 0.25f};
+  expectFresnelRatio("specular", specular, glm::vec3(0.5f, 0.25f, 0.125f));
 }
 
 // A scene file that uses a glTF file as a mesh: with no material named, each piece keeps the

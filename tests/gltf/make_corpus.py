@@ -186,4 +186,23 @@ doc.d['materials'][0]['pbrMetallicRoughness']['baseColorTexture'] = {'index': te
 doc.use('KHR_materials_unlit')
 doc.write()
 
+# KHR_materials_ior: two black dielectrics of roughness 0.5 lit head-on, so that all they show is
+# the Fresnel reflection of F0: the left one at glTF's default ior 1.5 (F0 = 0.04), the right one
+# at ior 2 (F0 = ((2 - 1) / (2 + 1))^2 = 1/9): 25/9 times as bright.
+doc = Doc('ior')
+doc.quad(-2, -1, 0, 1, 0, doc.material(**pbr((0, 0, 0, 1), 0.0, 0.5)))
+doc.quad(0, -1, 2, 1, 0, doc.material(**pbr((0, 0, 0, 1), 0.0, 0.5), extensions={'KHR_materials_ior': {'ior': 2.0}}))
+doc.use('KHR_materials_ior')
+doc.write()
+
+# KHR_materials_specular: the same pair; the right one has specularFactor 0.5 and
+# specularColorFactor (1, 0.5, 0.25): F0 = 0.04 x 0.5 x (1, 0.5, 0.25), F90 = 0.5, so head-on it
+# is (0.5, 0.25, 0.125) times the left one.
+doc = Doc('specular')
+doc.quad(-2, -1, 0, 1, 0, doc.material(**pbr((0, 0, 0, 1), 0.0, 0.5)))
+doc.quad(0, -1, 2, 1, 0, doc.material(**pbr((0, 0, 0, 1), 0.0, 0.5), extensions={
+    'KHR_materials_specular': {'specularFactor': 0.5, 'specularColorFactor': [1, 0.5, 0.25]}}))
+doc.use('KHR_materials_specular')
+doc.write()
+
 print('corpus written to', out)

@@ -366,6 +366,27 @@ TEST(GltfImport, ALightIndexThatIsNoIndexIsNamed) {
   }
 }
 
+// KHR_materials_ior and _specular are read as the scene format reads its keys: a value out of
+// range is named at its path; the specular textures, not read yet, are said.
+TEST(GltfImport, IorAndSpecularAreCheckedAndTheirTexturesSaidToBeUnread) {
+  const LoadedScene read = corpusWith([](nlohmann::json& d) {
+    d["materials"][0]["extensions"] = {{"KHR_materials_ior", {{"ior", 1.33}}},
+                                       {"KHR_materials_specular", {{"specularFactor", 0.25}, {"specularColorTexture", {{"index", 0}}}}}};
+  });
+  ASSERT_FALSE(read.scene.materials.empty());
+  const Material& m = read.scene.materials.begin()->second.material;
+  EXPECT_FLOAT_EQ(m.ior, 1.33f);
+  EXPECT_FLOAT_EQ(m.specularWeight, 0.25f);
+  EXPECT_TRUE(hasWarning(read, "materials[0].extensions.KHR_materials_specular.specularColorTexture is not read yet"));
+  try {
+    corpusWith([](nlohmann::json& d) { d["materials"][0]["extensions"] = {{"KHR_materials_ior", {{"ior", 0.5}}}}; });
+    FAIL() << "ior 0.5 loaded";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("materials[0].extensions.KHR_materials_ior.ior 0.5 must be ≥ 1, or 0"), std::string::npos)
+        << e.what();
+  }
+}
+
 // A material keeps its glTF name (convert writes it back); one with no name, or a name it shares,
 // is known by its index; the objects name what their primitives use.
 TEST(GltfImport, MaterialsKeepTheirNamesUnlessTheyHaveNoneOfTheirOwn) {

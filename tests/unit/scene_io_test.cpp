@@ -168,6 +168,29 @@ TEST(SceneIo, UnlitMaterialsTakeTheBaseColourAloneAndRoundTrip) {
   }
 }
 
+// KHR_materials_ior and _specular's keys: read, checked, and written only where not the default.
+TEST(SceneIo, IorAndSpecularKeysReadCheckAndRoundTrip) {
+  const Scene scene = parse(R"({ "materials": {
+    "glass": { "model": "pbr", "ior": 1.33, "specularWeight": 0.5, "specularColor": [1, 0.8, 0.6] },
+    "plain": { "model": "pbr" } } })");
+  const Material& glass = scene.materials.at("glass").material;
+  EXPECT_FLOAT_EQ(glass.ior, 1.33f);
+  EXPECT_FLOAT_EQ(glass.specularWeight, 0.5f);
+  EXPECT_EQ(glass.specularTint, glm::vec3(1, 0.8f, 0.6f));
+  const float r = (1.33f - 1) / (1.33f + 1);
+  EXPECT_NEAR(dielectricF0(glass).y, r * r * 0.8f, 1e-7f);
+  EXPECT_NEAR(dielectricF0(scene.materials.at("plain").material).x, 0.04f, 1e-8f) << "(0.5 / 2.5)² by hand";
+  const std::string written = toJson(scene);
+  EXPECT_EQ(parse(written), scene) << written;
+  EXPECT_EQ(written.find("\"ior\": 1.5"), std::string::npos) << "defaults are not written: " << written;
+  const std::string problems = problemsOf(R"({ "materials": {
+    "a": { "model": "pbr", "ior": 0.9, "specularWeight": 2 }, "b": { "ior": 1.5 } } })");
+  for (const char* expected : {"materials.a.ior 0.9 must be ≥ 1, or 0", "materials.a.specularWeight 2 is outside [0, 1]",
+                               "materials.b.ior is an unknown key (it belongs to \"model\": \"pbr\" materials)"}) {
+    EXPECT_NE(problems.find(expected), std::string::npos) << expected << "\n" << problems;
+  }
+}
+
 TEST(SceneIo, WriteSceneIsAtomicAndReadable) {
   const auto dir = std::filesystem::temp_directory_path() / "lightpack-scene-io-test";
   std::filesystem::create_directories(dir);
