@@ -103,6 +103,9 @@ bool editMaterial(Material& m) {
   if (m.model == ShadingModel::Pbr) {
     changed |= ImGui::SliderFloat("metallic", &m.metallic, 0.0f, 1.0f);
     changed |= ImGui::SliderFloat("roughness", &m.roughness, 0.0f, 1.0f);
+    changed |= ImGui::SliderFloat("ior", &m.ior, 1.0f, 3.0f);  // KHR_materials_ior (0 is valid too, typed)
+    changed |= ImGui::SliderFloat("specular weight", &m.specularWeight, 0.0f, 1.0f);
+    changed |= ImGui::ColorEdit3("specular colour", &m.specularTint.x, ImGuiColorEditFlags_Float);
   } else if (m.model == ShadingModel::BlinnPhong) {  // an unlit material has its base colour alone
     changed |= ImGui::ColorEdit3("specular", &m.specularColor.x, ImGuiColorEditFlags_Float);
     changed |= ImGui::DragFloat("shininess", &m.shininess, 0.5f, 0.5f, 4096.0f, "%.3g");
@@ -110,6 +113,8 @@ bool editMaterial(Material& m) {
   m.baseColor = glm::max(m.baseColor, glm::vec3(0));  // clamp, never invalid
   m.specularColor = glm::max(m.specularColor, glm::vec3(0));
   m.shininess = std::max(m.shininess, 0.5f);
+  m.specularTint = glm::max(m.specularTint, glm::vec3(0));
+  if (m.ior != 0) m.ior = std::max(m.ior, 1.0f);
   return changed;
 }
 
