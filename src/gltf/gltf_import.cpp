@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
@@ -654,15 +655,23 @@ void importSceneExtras(const gltf::LoadedModel& loaded, Scene& scene, Problems& 
   p.addAll(fields.problems());
 }
 
-// A camera that frames the scene's bounds, for files without one.
+// A camera for files without one, as glTF viewers frame a file (the Khronos sample renderer's
+// fit to the extents): from +Z towards −Z at the bounds' centre, back far enough that the bounds'
+// front face fills the view in its tighter direction, at 45° vertically and the default 16:9
+// picture (docs/scene-format.md#gltf), with 5 % to spare.
 void frameBounds(Scene& scene, const Bounds& bounds) {
-  const glm::vec3 center = scene.objects.empty() ? glm::vec3(0) : (bounds.lo + bounds.hi) * 0.5f;
-  const float radius = scene.objects.empty() ? 1.0f : std::max(glm::length(bounds.hi - bounds.lo) * 0.5f, 1e-3f);
+  const bool empty = scene.objects.empty();
+  const glm::vec3 center = empty ? glm::vec3(0) : (bounds.lo + bounds.hi) * 0.5f;
+  const glm::vec3 half = empty ? glm::vec3(1) : glm::max((bounds.hi - bounds.lo) * 0.5f, glm::vec3(1e-3f));
+  constexpr float kFovY = 45, kAspect = 16.0f / 9.0f, kMargin = 1.05f;
+  const float tanY = std::tan(glm::radians(kFovY) / 2), tanX = tanY * kAspect;
+  const float distance = half.z + kMargin * std::max(half.y / tanY, half.x / tanX);
   scene.camera.target = center;
-  scene.camera.position = center + glm::normalize(glm::vec3(0, 0.5f, 1)) * radius * 2.6f;
-  scene.camera.fovY = 45;
-  scene.camera.near = radius * 0.01f;
-  scene.camera.far = radius * 20;
+  scene.camera.position = center + glm::vec3(0, 0, distance);
+  scene.camera.fovY = kFovY;
+  const float radius = glm::length(half);  // near and far hold the whole bounding sphere
+  scene.camera.near = std::max(distance - radius, distance * 1e-3f) * 0.5f;
+  scene.camera.far = (distance + radius) * 2;
 }
 
 }  // namespace

@@ -172,6 +172,25 @@ TEST_F(GLTest, CorpusUnlitShowsTheBaseColourTermAsItIs) {
       << "without the extension the fallback is lit";
 }
 
+// A file with no camera is framed as glTF viewers frame it: from +Z, its bounds' front face filling
+// the tighter direction of a 16:9 view with 5 % to spare. The corpus quad is 4 × 2, wider than
+// 16:9, so by hand its width is 640 / 1.05 = 610 of 640 pixels (the old framing showed ~45 %).
+TEST_F(GLTest, AFileWithNoCameraIsFramedTightly) {
+  std::ifstream in(fs::path(LIGHTPACK_SOURCE_DIR) / "tests/gltf/corpus/vertex-colors.gltf");
+  nlohmann::json doc = nlohmann::json::parse(in);
+  doc.erase("cameras");
+  doc["nodes"][0].erase("camera");
+  const std::string text = doc.dump();
+  const LoadedScene framed = loadGltfFromMemory(std::vector<unsigned char>(text.begin(), text.end()), false,
+                                                fs::path(LIGHTPACK_SOURCE_DIR) / "tests/gltf/corpus", "no-camera.gltf");
+  const glm::ivec2 size{640, 360};
+  const Image image = gl::makeRenderer(gl::RendererKind::Forward, framed.scene, framed.assets)->render(framed.scene.camera, size);
+  int lit = 0;
+  for (int x = 0; x < size.x; ++x) lit += image.pixel(x, size.y / 2)[0] + image.pixel(x, size.y / 2)[2] > 0.01f;
+  EXPECT_NEAR(lit, 610, 3) << "lit pixels across the middle row";
+  EXPECT_EQ(framed.scene.camera.target, glm::vec3(0));
+}
+
 // KHR_materials_ior and _specular: black dielectrics seen head-on show only F0 (V·H ≈ 1). Right
 // against left is what the F0 formula gives by hand (25/9 for ior 2; 0.5 × (1, 0.5, 0.25) for
 // the specular factors), and each side is the CPU reference; without the extensions, 1.
