@@ -32,6 +32,7 @@ struct Camera {
   float height = 10;   ///< orthographic: visible height in world units, > 0
   float near = 0.1f;   ///< 0 < near < far
   float far = 100;
+  std::string name;    ///< optional; glTF's camera name both ways (convert keeps it)
 
   glm::mat4 view() const;
   /// `aspect` = image width / height. Orthographic: width = height * aspect.
@@ -111,6 +112,7 @@ std::array<std::pair<const char*, std::string*>, 5> texturePaths(SceneMaterial& 
 struct SceneObject {
   std::string mesh;      ///< "plane", "cube", "sphere" or a path relative to the scene file
   std::string material;  ///< a key of Scene::materials; empty: the default material
+  std::string name;      ///< optional; glTF's node name both ways (convert keeps it)
   glm::vec3 position{0, 0, 0};
   glm::vec3 rotation{0, 0, 0};  ///< Euler angles, degrees: R = Rz * Ry * Rx
   glm::vec3 scale{1, 1, 1};

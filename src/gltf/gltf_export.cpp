@@ -342,6 +342,9 @@ Json meshJson(Document& d, const std::string& name, const Json& accessors, const
   return {{"name", name}, {"primitives", Json::array({primitive})}};
 }
 
+// An object's node name: its own, else its mesh's.
+std::string nodeName(const SceneObject& object) { return object.name.empty() ? object.mesh : object.name; }
+
 // Meshes: one glTF mesh per (mesh, material) pair, its vertex data written once per mesh, and a
 // node per object.
 void writeObjects(Document& d, const Scene& scene, const SceneAssets& assets) {
@@ -362,9 +365,9 @@ void writeObjects(Document& d, const Scene& scene, const SceneAssets& assets) {
   for (const SceneObject& object : scene.objects) {
     const auto parts = assets.meshParts.find(object.mesh);
     if (parts != assets.meshParts.end() && object.material.empty()) {  // a glTF file's pieces, own materials
-      for (const MeshPart& part : parts->second) node(part.mesh, part.material, object.worldMatrix() * part.matrix, object.mesh);
+      for (const MeshPart& part : parts->second) node(part.mesh, part.material, object.worldMatrix() * part.matrix, nodeName(object));
     } else {
-      node(object.mesh, object.material, object.worldMatrix(), object.mesh);
+      node(object.mesh, object.material, object.worldMatrix(), nodeName(object));
     }
   }
 }
@@ -478,7 +481,8 @@ void writeCamera(Document& d, const Camera& c) {
                  ? Json{{"type", "perspective"}, {"perspective", {{"yfov", c.fovY * M_PI / 180}, {"znear", c.near}, {"zfar", c.far}}}}
                  : Json{{"type", "orthographic"},
                         {"orthographic", {{"xmag", c.height / 2}, {"ymag", c.height / 2}, {"znear", c.near}, {"zfar", c.far}}}};
-  d.nodes.push_back({{"name", "camera"}, {"camera", 0}, {"translation", Json::array({c.position.x, c.position.y, c.position.z})},
+  if (!c.name.empty()) d.camera["name"] = c.name;
+  d.nodes.push_back({{"name", c.name.empty() ? std::string("camera") : c.name}, {"camera", 0}, {"translation", Json::array({c.position.x, c.position.y, c.position.z})},
                      {"rotation", quat(glm::normalize(glm::quat_cast(basis)))}});
 }
 

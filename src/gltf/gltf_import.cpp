@@ -516,6 +516,7 @@ void importMesh(const tinygltf::Model& m, const Visit& v, const std::string& nam
     }
     SceneObject object;
     object.mesh = key;
+    object.name = node.name;
     if (prim.material >= 0 && prim.material < static_cast<int>(m.materials.size())) {
       object.material = materials[static_cast<std::size_t>(prim.material)];
     } else if (prim.material >= 0) {
@@ -531,6 +532,7 @@ void importMesh(const tinygltf::Model& m, const Visit& v, const std::string& nam
 void importCamera(const tinygltf::Model& m, const Visit& v, Camera& cam, Problems& p) {
   const int index = m.nodes[static_cast<std::size_t>(v.node)].camera;
   const tinygltf::Camera& c = m.cameras[static_cast<std::size_t>(index)];
+  cam.name = c.name;
   cam.position = glm::vec3(v.world[3]);
   cam.target = cam.position + glm::normalize(glm::mat3(v.world) * glm::vec3(0, 0, -1));
   cam.up = glm::normalize(glm::mat3(v.world) * glm::vec3(0, 1, 0));

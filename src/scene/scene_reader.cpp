@@ -34,14 +34,15 @@ void readCamera(JsonFields& r, const Json& j, Camera& camera) {
   if (!r.isObject(j, where)) return;
   std::string type = toString(Camera::Type::Perspective);
   r.text(j, where, "type", type);
+  r.text(j, where, "name", camera.name);
   const std::optional<Camera::Type> named = enumNamed<Camera::Type>(type);
   if (named == Camera::Type::Perspective) {
     camera.type = Camera::Type::Perspective;
-    r.onlyKeys(j, where, "a perspective camera", {"type", "position", "target", "up", "fovY", "near", "far"},
+    r.onlyKeys(j, where, "a perspective camera", {"type", "name", "position", "target", "up", "fovY", "near", "far"},
                {{"height", "perspective cameras take fovY; orthographic ones take height"}});
   } else if (named == Camera::Type::Orthographic) {
     camera.type = Camera::Type::Orthographic;
-    r.onlyKeys(j, where, "an orthographic camera", {"type", "position", "target", "up", "height", "near", "far"},
+    r.onlyKeys(j, where, "an orthographic camera", {"type", "name", "position", "target", "up", "height", "near", "far"},
                {{"fovY", "orthographic cameras take height; perspective ones take fovY"}});
   } else {
     r.problem("camera.type", fmt::format("\"{}\" must be {}", type, quotedEnumNames<Camera::Type>()));
@@ -169,10 +170,11 @@ void readMatrix(JsonFields& r, const Json& j, const std::string& where, SceneObj
 
 void readObject(JsonFields& r, const Json& j, const std::string& where, SceneObject& o) {
   if (!r.isObject(j, where)) return;
-  r.onlyKeys(j, where, "an object", {"mesh", "material", "position", "rotation", "scale", "matrix"});
+  r.onlyKeys(j, where, "an object", {"mesh", "material", "name", "position", "rotation", "scale", "matrix"});
   if (!j.contains("mesh")) r.problem(where, "has no mesh (\"plane\", \"cube\", \"sphere\" or a file)");
   r.text(j, where, "mesh", o.mesh);
   r.text(j, where, "material", o.material);
+  r.text(j, where, "name", o.name);
   r.vec3(j, where, "position", o.position);
   r.vec3(j, where, "rotation", o.rotation);
   r.vec3(j, where, "scale", o.scale);

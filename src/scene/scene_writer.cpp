@@ -81,6 +81,7 @@ namespace {
 Json cameraJson(const Camera& c) {
   Json camera;
   camera["type"] = toString(c.type);
+  if (!c.name.empty()) camera["name"] = c.name;
   camera["position"] = array(c.position);
   camera["target"] = array(c.target);
   camera["up"] = array(c.up);
@@ -94,6 +95,7 @@ Json objectJson(const SceneObject& o) {
   Json j;
   j["mesh"] = o.mesh;
   if (!o.material.empty()) j["material"] = o.material;
+  if (!o.name.empty()) j["name"] = o.name;
   if (o.matrix) {
     j["matrix"] = Json::array();
     for (int i = 0; i < 16; ++i) j["matrix"].push_back(tidy((*o.matrix)[i / 4][i % 4]));

@@ -431,6 +431,28 @@ TEST(GltfExport, LightNamesGoBothWays) {
   EXPECT_EQ(back.scene.lights[1].name, "");
 }
 
+// Object and camera names go to glTF (the node's, the camera's) and come back, both ways; an
+// object without one keeps its mesh's name as its node's, as before.
+TEST(GltfExport, ObjectAndCameraNamesGoBothWays) {
+  Scene scene = parseScene(R"({"camera": {"name": "front", "position": [0, 1, 5]},
+                              "objects": [{"mesh": "plane", "name": "floor"}, {"mesh": "cube"}]})", ".", "named.json");
+  ASSERT_EQ(scene.objects[0].name, "floor");
+  ASSERT_EQ(scene.camera.name, "front");
+  EXPECT_EQ(parseScene(toJson(scene), ".", "again.json"), scene) << toJson(scene);
+  const fs::path out = fs::temp_directory_path() / "lightpack-object-names.gltf";
+  writeGltf(scene, loadAssets(scene, "named.json"), out);
+  std::ifstream in(out);
+  const nlohmann::json written = nlohmann::json::parse(in);
+  EXPECT_EQ(written["cameras"][0]["name"], "front");
+  const LoadedScene back = loadGltf(out);
+  fs::remove(out);
+  fs::remove(fs::path(out).replace_extension(".bin"));
+  ASSERT_EQ(back.scene.objects.size(), 2u);
+  EXPECT_EQ(back.scene.objects[0].name, "floor");
+  EXPECT_EQ(back.scene.objects[1].name, "cube");
+  EXPECT_EQ(back.scene.camera.name, "front");
+}
+
 TEST(GltfMesh, SceneObjectsCanUseGltfFilesAsMeshes) {
   // All triangle primitives of the default scene, in world space: 2 + 2 + 2 + 1 triangles.
   const MeshData mesh = loadGltfMesh(kFixtures / "good/lights.glb");
