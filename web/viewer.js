@@ -61,6 +61,8 @@ function reopen(path) {
   if (result.error) return false;
   window.lightpackPage.renderer = result.renderer;
   window.lightpackPage.environmentPrefilterMs = result.environmentPrefilterMs;
+  const ownFile = result.scene?.environment?.file;
+  panoramas = new Set(ownFile && ownFile !== "neutral" ? [ownFile] : []);
   for (const [name, value] of edits) apply(name, value, false);
   showScene();
   return true;
@@ -115,11 +117,15 @@ async function openLocal(named) {
   if (openFiles(files, scene[0])) saveUrl();
 }
 
+// NAME=VALUE on the open scene. `record`: a user's edit, kept in the URL, and the message line is
+// its own (an edit of the environment may leave a note, such as why it is not shown); edits
+// replayed on a reopen leave the open's warnings in place unless one fails.
 function apply(name, value, record = true) {
   const error = viewer.set(name, value);
-  message.textContent = error;
+  if (error) message.textContent = error;
   if (error) return false;
   if (record) {
+    message.textContent = name.startsWith("environment") ? viewer.environmentProblem() : "";
     edits = edits.filter(([n]) => n !== name).concat([[name, value]]);
     saveUrl();
   }
@@ -153,32 +159,49 @@ function lightControls(light, i) {
 
 // The environment's controls show the scene's: its panorama (a file of its own is offered beside
 // none and the studio), intensity, rotation and background; without one, only the choice of light.
+const ENVIRONMENT_DEFAULTS = { intensity: 1, rotation: 0, background: "blurred" };  // docs/environment.md
+let panoramas = new Set();  // the open scene's own panorama and those opened here, offered beside none and the studio
+
+// The environment's controls show the scene's: its panorama (the scene's own, and those opened
+// here, are offered beside none and the studio), intensity, rotation and background (the writer leaves
+// out defaults); without one, only the choice of light.
 function showEnvironment(environment) {
   const file = document.getElementById("env-file");
   for (const option of [...file.options]) if (!["none", "neutral"].includes(option.value)) option.remove();
-  if (environment && environment.file !== "neutral") file.add(new Option(environment.file, environment.file));
+  for (const name of new Set([...panoramas, environment?.file])) {
+    if (name && name !== "neutral") file.add(new Option(name, name));
+  }
   file.value = environment ? environment.file : "none";
   const fields = { "env-intensity": "intensity", "env-rotation": "rotation", "env-background": "background" };
   for (const [id, key] of Object.entries(fields)) {
     const input = document.getElementById(id);
     input.disabled = !environment;
-    if (environment && environment[key] !== undefined) input.value = environment[key];
+    if (environment) input.value = environment[key] ?? ENVIRONMENT_DEFAULTS[key];
   }
 }
-document.getElementById("env-file").addEventListener("change", (e) => {
-  const current = window.lightpackPage.scene?.environment;
-  const chosen = e.target.value === "none" ? null : { ...(current ?? {}), file: e.target.value };
-  edits = edits.filter(([n]) => !n.startsWith("environment."));  // the new value carries them
-  if (apply("environment", JSON.stringify(chosen))) showScene();
-});
-// A panorama picked here goes beside the open scene (paths stay inside its folder) and lights it.
+
+// A new environment light: `file` ("none" for none) with the current intensity, rotation and
+// background (read from the scene as drawn, so a slider's last edit is kept), which it carries
+// in the URL in place of the separate edits.
+function chooseEnvironment(file) {
+  const current = JSON.parse(viewer.sceneJson()).environment;
+  const chosen = file === "none" ? null : { ...(current ?? {}), file };
+  if (!apply("environment", JSON.stringify(chosen))) return;
+  edits = edits.filter(([n]) => !n.startsWith("environment."));
+  saveUrl();
+  showScene();
+}
+document.getElementById("env-file").addEventListener("change", (e) => chooseEnvironment(e.target.value));
+// A panorama picked here goes beside the open scene (paths stay inside its folder) and lights it;
+// one replacing a file of the same name is read again.
 document.getElementById("env-open").addEventListener("change", async (e) => {
   const [file] = e.target.files;
+  e.target.value = "";  // picking the same file again is a change too
   if (!file || !opened) return;
   lightpack.FS.writeFile(`${opened.slice(0, opened.lastIndexOf("/"))}/${file.name}`, new Uint8Array(await file.arrayBuffer()));
-  const current = window.lightpackPage.scene?.environment;
-  edits = edits.filter(([n]) => !n.startsWith("environment."));
-  if (apply("environment", JSON.stringify({ ...(current ?? {}), file: file.name }))) showScene();
+  viewer.reloadEnvironment();
+  panoramas.add(file.name);
+  chooseEnvironment(file.name);
 });
 for (const [id, key] of [["env-intensity", "intensity"], ["env-rotation", "rotation"], ["env-background", "background"]]) {
   document.getElementById(id).addEventListener("input", (e) => apply(`environment.${key}`, e.target.value));

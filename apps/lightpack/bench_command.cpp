@@ -292,9 +292,13 @@ std::map<int, double> parseFilament(const std::string& list) {
 // load cost, as docs/environment.md#prefiltering tabulates it.
 int timePrefilter(const BenchArgs& args, const std::string& renderer) {
   const std::vector<int> faces = parseCounts(args.prefilterFaces, "--prefilter-faces", 1, 8192, " (texels on a cube face's side)");
+  const std::vector<std::string> names = split(args.environment);
+  if (std::all_of(names.begin(), names.end(), [](const std::string& n) { return n == "none"; })) {
+    throw ui::UsageError("--prefilter-faces needs --environment neutral or a panorama file to filter");
+  }
   std::printf("%s: environment prefilter, no cache\n| environment | face | levels | GGX samples | irradiance | ms |\n"
               "|---|---|---|---|---|---|\n", renderer.c_str());
-  for (const std::string& name : split(args.environment)) {
+  for (const std::string& name : names) {
     if (name == "none") continue;
     const bool neutral = name == kNeutralEnvironment;
     const Image panorama = environmentPanorama({neutral ? name : std::filesystem::absolute(name).string()}, {});

@@ -6,6 +6,7 @@ add_executable(lightpack_web
   stage.cpp
   third_party.cpp
   ${PROJECT_SOURCE_DIR}/apps/lightpack/ui/settings.cpp
+  ${PROJECT_SOURCE_DIR}/apps/lightpack/ui/environment_light.cpp
   ${PROJECT_SOURCE_DIR}/apps/lightpack/explore/attenuation_model.cpp
   ${PROJECT_SOURCE_DIR}/apps/lightpack/explore/spotlight_model.cpp)
 target_include_directories(lightpack_web PRIVATE ${PROJECT_SOURCE_DIR}/apps/lightpack)

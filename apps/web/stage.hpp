@@ -11,7 +11,7 @@
 #include "lightpack/scene.hpp"
 #include "lightpack/scene_assets.hpp"
 
-#include <map>
+#include <vector>
 #include <memory>
 #include <optional>
 #include <span>
@@ -46,6 +46,8 @@ class Stage {
   /// How long the environment the last show() filtered took on the GPU (0: none filtered, or
   /// one filtered before).
   double lastPrefilterMs() const { return lastPrefilterMs_; }
+  /// Reads the environment's panorama again (a file of that name was replaced) and shows it.
+  void reloadEnvironment();
   /// Why the scene's environment is not shown (a file that cannot be read, a browser without
   /// filtered float textures), or "".
   const std::string& environmentProblem() const { return environmentProblem_; }
@@ -55,9 +57,13 @@ class Stage {
   void applyEnvironment();
 
   std::unique_ptr<gl::Context> context_;
-  /// The prefiltered maps of each panorama shown so far (by its path, or "neutral"): switching
-  /// back to one does not filter it again.
-  std::map<std::string, std::shared_ptr<const gl::EnvironmentMaps>> environments_;
+  /// The maps shown and the panorama they are of (its path, or "neutral"): a slider's edit keeps
+  /// them; another panorama gets its maps from ui::environmentMaps (by content).
+  std::shared_ptr<const gl::EnvironmentMaps> shownMaps_;
+  std::string shownPath_;
+  /// The last few panoramas' maps, held so that switching back to one does not filter it again.
+  static constexpr std::size_t kKeptEnvironments = 4;
+  std::vector<std::shared_ptr<const gl::EnvironmentMaps>> recentMaps_;
   Scene scene_;
   SceneAssets assets_;
   std::unique_ptr<gl::Renderer> renderer_;

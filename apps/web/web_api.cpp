@@ -158,7 +158,8 @@ class ViewerPage {
   std::string open(const std::string& path, const std::string& renderer) {
     try {
       LoadedScene loaded = loadSceneFile(path);
-      if (isUnlit(loaded.scene) && isGltfPath(path)) {  // as `lightpack view` lights it (docs/environment.md)
+      const bool studioByDefault = isUnlit(loaded.scene) && isGltfPath(path);  // as `lightpack view` lights it
+      if (studioByDefault) {  // (docs/environment.md)
         loaded.scene.environment = SceneEnvironment{kNeutralEnvironment};
         loaded.warnings.push_back("the file has no lights: lit by the neutral studio environment, as glTF viewers light it");
       } else if (isUnlit(loaded.scene)) {
@@ -166,7 +167,16 @@ class ViewerPage {
         loaded.warnings.push_back("the scene has no lights: lit by the default rig, a key and a fill light");
       }
       stage_.show(std::move(loaded.scene), std::move(loaded.assets), renderer);
-      if (!stage_.environmentProblem().empty()) loaded.warnings.push_back(stage_.environmentProblem());
+      if (!stage_.environmentProblem().empty()) {
+        loaded.warnings.push_back(stage_.environmentProblem());
+        if (studioByDefault) {  // no studio: the default rig, rather than a black picture
+          Scene rigged = stage_.scene();
+          rigged.environment.reset();
+          addDefaultLights(rigged);
+          stage_.update(rigged);
+          loaded.warnings.push_back("lit by the default rig instead, a key and a fill light");
+        }
+      }
       return json{{"error", ""}, {"warnings", loaded.warnings}, {"renderer", stage_.rendererName()},
                   {"environmentPrefilterMs", stage_.lastPrefilterMs()},
                   {"scene", json::parse(toJson(stage_.scene()))}}.dump();
@@ -179,7 +189,7 @@ class ViewerPage {
   std::string set(const std::string& name, const std::string& value) {
     try {
       stage_.update(applySetting(stage_.scene(), name, value));
-      return name.starts_with("environment") ? stage_.environmentProblem() : "";
+      return "";
     } catch (const std::exception& e) {
       return e.what();
     }
@@ -189,6 +199,12 @@ class ViewerPage {
   }
   std::string draw(int width, int height) { return drawOn(stage_, width, height); }
   std::string sceneJson() const { return stage_.hasScene() ? toJson(stage_.scene()) : ""; }
+  /// Why the environment is not shown (after an edit of it), or "": a note, not an error.
+  std::string environmentProblem() const { return stage_.environmentProblem(); }
+  /// After the page replaced the environment's file: read it again.
+  void reloadEnvironment() {
+    if (stage_.hasScene()) stage_.reloadEnvironment();
+  }
   /// Samples per pixel (1 or 4); "" or the message.
   std::string setSamples(int samples) {
     try {
@@ -222,6 +238,8 @@ EMSCRIPTEN_BINDINGS(lightpack) {
       .function("orbit", &ViewerPage::orbit)
       .function("draw", &ViewerPage::draw)
       .function("setSamples", &ViewerPage::setSamples)
+      .function("environmentProblem", &ViewerPage::environmentProblem)
+      .function("reloadEnvironment", &ViewerPage::reloadEnvironment)
       .function("sceneJson", &ViewerPage::sceneJson);
 }
 

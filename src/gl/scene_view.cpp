@@ -68,6 +68,8 @@ void SceneView::drawSamplePasses(Renderer& renderer, const Camera& camera, glm::
     presenter_.drawMapped(target_->colorTexture(), {0, 0, size.x, size.y}, exposureEV, mapper);
     glDisable(GL_BLEND);
   }
+  glBlendFunc(GL_ONE, GL_ZERO);  // GL's defaults again
+  glBlendColor(0, 0, 0, 0);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   presenter_.drawImage(passAverage_->colorTexture(), rect);  // already mapped: the sRGB encoding alone
 }

@@ -342,7 +342,14 @@ TextureMapping mappingFor(const tinygltf::Model& m, const gltf::Json& info, cons
       mapping.minFilter = filterFromGl(s.minFilter, mapping.minFilter);
     }
   }
-  int texCoord = info.value("texCoord", 0);
+  // Numbers read as doubles and checked before any cast (an int cast of 1e30 is undefined).
+  auto number = [&](const gltf::Json& o, const char* key, double fallback, const std::string& at) {
+    if (!o.contains(key)) return fallback;
+    if (o[key].is_number()) return o[key].get<double>();
+    p.add(at + "." + key, "must be a number");
+    return fallback;
+  };
+  double texCoord = number(info, "texCoord", 0, where);
   const gltf::Json none;
   const gltf::Json& ext = info.contains("extensions") ? info["extensions"] : none;
   if (ext.is_object() && ext.contains("KHR_texture_transform") && ext["KHR_texture_transform"].is_object()) {
@@ -354,13 +361,14 @@ TextureMapping mappingFor(const tinygltf::Model& m, const gltf::Json& info, cons
     };
     mapping.offset = vec2("offset", mapping.offset);
     mapping.scale = vec2("scale", mapping.scale);
-    mapping.rotation = glm::degrees(t.value("rotation", 0.0f));
-    texCoord = t.value("texCoord", texCoord);
+    const std::string at = where + ".extensions.KHR_texture_transform";
+    mapping.rotation = glm::degrees(static_cast<float>(number(t, "rotation", 0, at)));
+    texCoord = number(t, "texCoord", texCoord, at);
   }
   if (texCoord == 0 || texCoord == 1) {
-    mapping.texCoord = texCoord;
+    mapping.texCoord = static_cast<int>(texCoord);
   } else {
-    out.warnings.push_back(fmt::format("{}: {} uses TEXCOORD_{}; lightpack reads TEXCOORD_0 and TEXCOORD_1 only, "
+    out.warnings.push_back(fmt::format("{}: {} uses TEXCOORD_{:g}; lightpack reads TEXCOORD_0 and TEXCOORD_1 only, "
                                        "and samples TEXCOORD_0 instead", p.file(), where, texCoord));
   }
   return mapping;
@@ -570,12 +578,16 @@ void importNodeShadow(const gltf::LoadedModel& loaded, int nodeIndex, Light& lig
   p.addAll(fields.problems());
 }
 
-void importLight(const gltf::LoadedModel& loaded, const Visit& v, const tinygltf::Value& value,
-                 std::vector<ImportedLight>& lights, Problems& p) {
+void importLight(const gltf::LoadedModel& loaded, const Visit& v, std::vector<ImportedLight>& lights, Problems& p) {
   const tinygltf::Model& m = loaded.model;
   const std::string node = fmt::format("nodes[{}]", v.node);
-  // As a double first: tinygltf's GetNumberAsInt casts without a range check (UB past INT_MAX).
-  const double number = value.Has("light") && value.Get("light").IsNumber() ? value.Get("light").GetNumberAsDouble() : -1.0;
+  // From the file's own JSON, as a double: tinygltf's value has been through an int already (2^32
+  // arrives as 0), and its GetNumberAsInt casts without a range check (undefined past INT_MAX).
+  const gltf::Json& raw = element(loaded.json, "nodes", static_cast<std::size_t>(v.node));
+  const gltf::Json* ext = raw.contains("extensions") && raw["extensions"].is_object() && raw["extensions"].contains("KHR_lights_punctual")
+                              ? &raw["extensions"]["KHR_lights_punctual"] : nullptr;
+  const double number = ext && ext->is_object() && ext->contains("light") && (*ext)["light"].is_number()
+                            ? (*ext)["light"].get<double>() : -1.0;
   if (!(number >= 0.0 && number < static_cast<double>(m.lights.size())) || number != std::floor(number)) {
     p.add(node + ".extensions.KHR_lights_punctual.light", "is not a light index");
     return;
@@ -743,9 +755,7 @@ LoadedScene importModel(const std::vector<unsigned char>& bytes, bool binary, co
       importCamera(m, v, out.scene.camera, p);
       haveCamera = true;
     }
-    if (const auto ext = node.extensions.find("KHR_lights_punctual"); ext != node.extensions.end()) {
-      importLight(loaded, v, ext->second, lights, p);
-    }
+    if (node.extensions.contains("KHR_lights_punctual")) importLight(loaded, v, lights, p);
   }
   addLights(lights, out.scene, p, out.warnings);
   importSceneExtras(loaded, out.scene, p);

@@ -289,6 +289,9 @@ TEST(Cli, BenchTimesThePrefilterAtEachFaceSize) {
   EXPECT_EQ(run.output.find("ms median"), std::string::npos) << "no frame table: " << run.output;
   const RunResult bad = lightpack({"bench", "--environment", "neutral", "--prefilter-faces", "0"});
   EXPECT_EQ(bad.exitCode, 2) << bad.output;
+  const RunResult nothing = lightpack({"bench", "--prefilter-faces", "16"});  // --environment none: nothing to time
+  EXPECT_EQ(nothing.exitCode, 2) << nothing.output;
+  EXPECT_NE(nothing.output.find("--prefilter-faces needs --environment"), std::string::npos) << nothing.output;
 }
 
 // --compare: each goal's ratio from the run's own frames, and whether it holds.

@@ -292,8 +292,8 @@ INSTANTIATE_TEST_SUITE_P(
     [](const testing::TestParamInfo<Hostile>& p) { return test_support::testNameOfFile(p.param.file); });
 
 // A corpus file with one change made to its JSON, loaded from memory.
-LoadedScene corpusWith(const std::function<void(nlohmann::json&)>& change) {
-  std::ifstream in(kFixtures / "corpus/vertex-colors.gltf");
+LoadedScene corpusWith(const std::function<void(nlohmann::json&)>& change, const char* file = "vertex-colors.gltf") {
+  std::ifstream in(kFixtures / "corpus" / file);
   nlohmann::json doc = nlohmann::json::parse(in);
   change(doc);
   const std::string text = doc.dump();
@@ -351,7 +351,7 @@ TEST(GltfImport, LightsWithLikelyMistakesGetTheSceneReadersHints) {
 // A node's light index that is no index (past INT_MAX, fractional, negative) is named, never cast
 // (fuzz/regressions/gltf/light-index-past-int-max: tinygltf's int cast of 2.2e27 is undefined).
 TEST(GltfImport, ALightIndexThatIsNoIndexIsNamed) {
-  for (const double index : {2.22222e27, 0.5, -1.0}) {
+  for (const double index : {2.22222e27, 4294967296.0, 0.5, -1.0}) {  // 2^32: tinygltf's int would be 0
     try {
       corpusWith([index](nlohmann::json& d) {
         d["extensions"]["KHR_lights_punctual"]["lights"] = nlohmann::json::array({{{"type", "point"}}});
@@ -363,6 +363,23 @@ TEST(GltfImport, ALightIndexThatIsNoIndexIsNamed) {
       EXPECT_NE(std::string(e.what()).find("].extensions.KHR_lights_punctual.light is not a light index"), std::string::npos)
           << e.what();
     }
+  }
+}
+
+// A texCoord that is no small integer is said, never cast (an int cast of 1e30 is undefined); one
+// of the wrong type is named.
+TEST(GltfImport, ATexCoordThatIsNoIndexIsSaidOrNamed) {
+  const LoadedScene far = corpusWith([](nlohmann::json& d) {
+    d["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["texCoord"] = 1e30;
+  }, "texture-transform.gltf");
+  EXPECT_TRUE(hasWarning(far, "uses TEXCOORD_1e+30; lightpack reads TEXCOORD_0 and TEXCOORD_1 only"));
+  try {
+    corpusWith([](nlohmann::json& d) {
+      d["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]["KHR_texture_transform"]["rotation"] = "90";
+    }, "texture-transform.gltf");
+    FAIL() << "a rotation of \"90\" loaded";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("KHR_texture_transform.rotation must be a number"), std::string::npos) << e.what();
   }
 }
 

@@ -243,12 +243,18 @@ async function environmentChecks(page) {
     }, key);
   };
   const studio = await warmth("studio");
+  await changeControl(page, "env-intensity", "0.5");  // a slider's edit, then another panorama: it is kept
   const framesBefore = await frames(page);
   await page.setInputFiles("#env-open", [hdr]);
   await page.waitForFunction(() => window.lightpackPage.scene?.environment?.file === "warm.hdr", null, { timeout: 120000 });
   await nextFrame(page, framesBefore);
   const warm = await warmth("warm");
-  check(warm > 1.3 * studio, `viewer: a panorama picked in the environment panel lights the scene (red / blue ${studio.toFixed(2)} -> ${warm.toFixed(2)})`);
+  const kept = await page.evaluate(() => window.lightpackPage.scene.environment.intensity);
+  check(warm > 1.3 * studio && kept === 0.5,
+        `viewer: a panorama picked in the environment panel lights the scene (red / blue ${studio.toFixed(2)} -> ${warm.toFixed(2)}) at the slider's intensity (${kept})`);
+  await changeControl(page, "env-file", "neutral");
+  check((await page.evaluate(() => [...document.getElementById("env-file").options].map((o) => o.value))).includes("warm.hdr"),
+        "viewer: the panorama opened stays offered after switching back to the studio");
   await changeControl(page, "env-file", "none");
   await snapshot(page, "unlit");
   const unlit = await meanByte(page, "unlit");

@@ -19,7 +19,7 @@ void addShowOptions(CLI::App& command, ShowOptions& options) {
       ->check(CLI::IsMember(enumNames<ToneMapper>()));
   command.add_option("--shading", options.shading,
                      "glTF materials as pbr (exactly, the default) or blinn-phong (mapped onto the lecture's model)")
-      ->check(CLI::IsMember(enumNames<ShadingModel>()))
+      ->check(CLI::IsMember({toString(ShadingModel::Pbr), toString(ShadingModel::BlinnPhong)}))
       ->capture_default_str();
   command.add_flag("--no-default-lights", options.noDefaultLights,
                    "Keep a scene with no lights dark instead of lighting it with the default rig");

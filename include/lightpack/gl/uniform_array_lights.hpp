@@ -31,8 +31,9 @@ std::vector<std::pair<std::string, std::string>> falloffDefines(LightFalloff fal
 int uniformArrayVectors(int capacity);
 
 /// Vec4 slots the renderers' shaders keep for their other uniforms (material, its texture slots'
-/// UV maps, coverage, eye, ambient, …: 28 in the PBR program).
-inline constexpr int kReservedUniformVectors = 32;
+/// UV maps, coverage, eye, ambient, the environment light, …: at most 31 in the PBR program with
+/// the environment light, counted uniform by uniform; 40 leaves room for the material extensions).
+inline constexpr int kReservedUniformVectors = 40;
 
 /// True when `capacity` lights and `reserved` other vec4 fit `budget` vec4 of fragment uniforms.
 bool fitsUniformBudget(int capacity, int budget, int reserved = kReservedUniformVectors);
