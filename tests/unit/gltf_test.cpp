@@ -428,6 +428,21 @@ TEST(GltfImport, MaterialsKeepTheirNamesUnlessTheyHaveNoneOfTheirOwn) {
   EXPECT_TRUE(back.scene.materials.contains("rust"));
 }
 
+// `scene` written as a .gltf in the temporary folder: the JSON written, and the scene read back.
+struct Exported {
+  nlohmann::json json;
+  LoadedScene back;
+};
+Exported exportAndReadBack(const Scene& scene, const char* fileName) {
+  const fs::path out = fs::temp_directory_path() / fileName;
+  writeGltf(scene, loadAssets(scene, "named.json"), out);
+  std::ifstream in(out);
+  Exported exported{nlohmann::json::parse(in), loadGltf(out)};
+  fs::remove(out);
+  fs::remove(fs::path(out).replace_extension(".bin"));
+  return exported;
+}
+
 // A light's name goes to glTF (the light's and its node's) and comes back, as the scene file's.
 TEST(GltfExport, LightNamesGoBothWays) {
   Scene scene = parseScene(R"({"lights": [{"type": "point", "name": "desk lamp", "position": [0, 1, 0]},
@@ -435,14 +450,8 @@ TEST(GltfExport, LightNamesGoBothWays) {
                               "objects": [{"mesh": "plane"}]})", ".", "named.json");
   ASSERT_EQ(scene.lights[0].name, "desk lamp");
   EXPECT_EQ(toJson(scene).find("\"name\": \"desk lamp\"") != std::string::npos, true) << toJson(scene);
-  const fs::path out = fs::temp_directory_path() / "lightpack-light-names.gltf";
-  writeGltf(scene, loadAssets(scene, "named.json"), out);
-  std::ifstream in(out);
-  const nlohmann::json written = nlohmann::json::parse(in);
+  const auto [written, back] = exportAndReadBack(scene, "lightpack-light-names.gltf");
   EXPECT_EQ(written["extensions"]["KHR_lights_punctual"]["lights"][0]["name"], "desk lamp");
-  const LoadedScene back = loadGltf(out);
-  fs::remove(out);
-  fs::remove(fs::path(out).replace_extension(".bin"));
   ASSERT_EQ(back.scene.lights.size(), 2u);
   EXPECT_EQ(back.scene.lights[0].name, "desk lamp");
   EXPECT_EQ(back.scene.lights[1].name, "");
@@ -456,14 +465,8 @@ TEST(GltfExport, ObjectAndCameraNamesGoBothWays) {
   ASSERT_EQ(scene.objects[0].name, "floor");
   ASSERT_EQ(scene.camera.name, "front");
   EXPECT_EQ(parseScene(toJson(scene), ".", "again.json"), scene) << toJson(scene);
-  const fs::path out = fs::temp_directory_path() / "lightpack-object-names.gltf";
-  writeGltf(scene, loadAssets(scene, "named.json"), out);
-  std::ifstream in(out);
-  const nlohmann::json written = nlohmann::json::parse(in);
+  const auto [written, back] = exportAndReadBack(scene, "lightpack-object-names.gltf");
   EXPECT_EQ(written["cameras"][0]["name"], "front");
-  const LoadedScene back = loadGltf(out);
-  fs::remove(out);
-  fs::remove(fs::path(out).replace_extension(".bin"));
   ASSERT_EQ(back.scene.objects.size(), 2u);
   EXPECT_EQ(back.scene.objects[0].name, "floor");
   EXPECT_EQ(back.scene.objects[1].name, "cube");

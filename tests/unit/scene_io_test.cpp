@@ -214,7 +214,7 @@ TEST(SceneIo, EveryProblemIsListedWithItsPath) {
   EXPECT_EQ(problems,
             "test.json: ambient must be an array of 3 numbers, not 2 values\n"
             "test.json: lights[0].innerAngle 40° is larger than outerAngle 30°\n"
-            "test.json: objects[0].colour is an unknown key; an object takes mesh, material, position, rotation, "
+            "test.json: objects[0].colour is an unknown key; an object takes mesh, material, name, position, rotation, "
             "scale, matrix");
 }
 
