@@ -326,6 +326,23 @@ TextureFilter filterFromGl(int filter, TextureFilter fallback) {
   }
 }
 
+// The number at `key` of `o` as a double (checked before any cast: an int cast of 1e30 is
+// undefined), `fallback` where there is none; one of another type is named at `at`.KEY.
+double numberAt(const gltf::Json& o, const char* key, double fallback, const std::string& at, Problems& p) {
+  if (!o.contains(key)) return fallback;
+  if (o[key].is_number()) return o[key].get<double>();
+  p.add(at + "." + key, "must be a number");
+  return fallback;
+}
+
+// `d` as a float, ±inf beyond its range (a plain cast of 1e300 is undefined); the checks that
+// follow name a non-finite value.
+float floatOf(double d) {
+  constexpr double kMax = std::numeric_limits<float>::max();
+  return d > kMax ? std::numeric_limits<float>::infinity() : d < -kMax ? -std::numeric_limits<float>::infinity()
+                                                                        : static_cast<float>(d);
+}
+
 // How a textureInfo is sampled: its texture's sampler, its texCoord and KHR_texture_transform
 // (whose texCoord wins). `info` is the textureInfo's JSON ({"index": …, "texCoord": …, …}).
 TextureMapping mappingFor(const tinygltf::Model& m, const gltf::Json& info, const std::string& where, LoadedScene& out,
@@ -342,14 +359,7 @@ TextureMapping mappingFor(const tinygltf::Model& m, const gltf::Json& info, cons
       mapping.minFilter = filterFromGl(s.minFilter, mapping.minFilter);
     }
   }
-  // Numbers read as doubles and checked before any cast (an int cast of 1e30 is undefined).
-  auto number = [&](const gltf::Json& o, const char* key, double fallback, const std::string& at) {
-    if (!o.contains(key)) return fallback;
-    if (o[key].is_number()) return o[key].get<double>();
-    p.add(at + "." + key, "must be a number");
-    return fallback;
-  };
-  double texCoord = number(info, "texCoord", 0, where);
+  double texCoord = numberAt(info, "texCoord", 0, where, p);
   const gltf::Json none;
   const gltf::Json& ext = info.contains("extensions") ? info["extensions"] : none;
   if (ext.is_object() && ext.contains("KHR_texture_transform") && ext["KHR_texture_transform"].is_object()) {
@@ -362,8 +372,8 @@ TextureMapping mappingFor(const tinygltf::Model& m, const gltf::Json& info, cons
     mapping.offset = vec2("offset", mapping.offset);
     mapping.scale = vec2("scale", mapping.scale);
     const std::string at = where + ".extensions.KHR_texture_transform";
-    mapping.rotation = glm::degrees(static_cast<float>(number(t, "rotation", 0, at)));
-    texCoord = number(t, "texCoord", texCoord, at);
+    mapping.rotation = glm::degrees(floatOf(numberAt(t, "rotation", 0, at, p)));
+    texCoord = numberAt(t, "texCoord", texCoord, at, p);
   }
   if (texCoord == 0 || texCoord == 1) {
     mapping.texCoord = static_cast<int>(texCoord);
@@ -395,9 +405,7 @@ void specularFromGltf(const gltf::Json& json, const std::string& where, Material
   if (!json.contains("extensions") || !json["extensions"].is_object()) return;
   const gltf::Json& ext = json["extensions"];
   auto number = [&](const gltf::Json& o, const char* key, const std::string& at, float& value) {
-    if (!o.contains(key)) return;
-    if (o[key].is_number()) value = o[key].get<float>();
-    else p.add(at + "." + key, "must be a number");
+    value = floatOf(numberAt(o, key, value, at, p));
   };
   const std::string ior = where + ".extensions.KHR_materials_ior";
   if (ext.contains("KHR_materials_ior") && ext["KHR_materials_ior"].is_object()) number(ext["KHR_materials_ior"], "ior", ior, material.ior);
@@ -408,7 +416,7 @@ void specularFromGltf(const gltf::Json& json, const std::string& where, Material
     if (specular.contains("specularColorFactor")) {
       const gltf::Json& c = specular["specularColorFactor"];
       if (c.is_array() && c.size() == 3 && std::all_of(c.begin(), c.end(), [](const gltf::Json& v) { return v.is_number(); })) {
-        material.specularTint = glm::vec3(c[0].get<float>(), c[1].get<float>(), c[2].get<float>());
+        material.specularTint = glm::vec3(floatOf(c[0].get<double>()), floatOf(c[1].get<double>()), floatOf(c[2].get<double>()));
       } else {
         p.add(at + ".specularColorFactor", "must be 3 numbers");
       }

@@ -402,6 +402,12 @@ TEST(GltfImport, IorAndSpecularAreCheckedAndTheirTexturesSaidToBeUnread) {
     EXPECT_NE(std::string(e.what()).find("materials[0].extensions.KHR_materials_ior.ior 0.5 must be ≥ 1, or 0"), std::string::npos)
         << e.what();
   }
+  try {  // beyond a float's range: named as infinite, not cast (undefined)
+    corpusWith([](nlohmann::json& d) { d["materials"][0]["extensions"] = {{"KHR_materials_ior", {{"ior", 1e300}}}}; });
+    FAIL() << "ior 1e300 loaded";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("KHR_materials_ior.ior inf must be ≥ 1, or 0"), std::string::npos) << e.what();
+  }
 }
 
 // A material keeps its glTF name (convert writes it back); one with no name, or a name it shares,
