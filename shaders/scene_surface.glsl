@@ -46,6 +46,7 @@ uniform float normalScale;
 uniform float occlusionStrength;
 uniform vec3 dielectricF0;          // ((ior - 1) / (ior + 1))² × specular colour (KHR_materials_ior, _specular)
 uniform float specularWeight;       // KHR_materials_specular's factor
+uniform vec2 clearcoat;             // KHR_materials_clearcoat's factor and roughness
 uniform sampler2DArray dataTex;     // data textures (normals, metallic-roughness, occlusion): linear; layer 0 white
 uniform float emissiveLayer;        // in tex
 uniform float metallicRoughnessLayer;  // in dataTex
@@ -93,7 +94,10 @@ LpPbrSurface lp_sceneSurface() {
   vec4 mr = texture(dataTex, vec3(lp_slotUv(metallicRoughnessUvX, metallicRoughnessUvY), metallicRoughnessLayer));
   float ao = texture(dataTex, vec3(lp_slotUv(occlusionUvX, occlusionUvY), occlusionLayer)).r;
   vec3 e = emissive * texture(tex, vec3(lp_slotUv(emissiveUvX, emissiveUvY), emissiveLayer)).rgb;
+  // The clear coat lies over the geometry: its normal is the interpolated one, not the normal map's
+  // (KHR_materials_clearcoat, with no clearcoatNormalTexture).
+  vec3 coatNormal = lp_sideNormal(lp_safeNormalize(v_normal));
   return LpPbrSurface(lp_sceneBaseColor(), metallic * mr.b, roughness * mr.g, 1.0 + occlusionStrength * (ao - 1.0), e,
-                      min(dielectricF0, vec3(1.0)), specularWeight);
+                      min(dielectricF0, vec3(1.0)), specularWeight, clearcoat.x, clearcoat.y, coatNormal);
 }
 #endif

@@ -53,10 +53,13 @@ glm::vec3 iblMultipleScattering(glm::vec2 ab, float NdotV, float roughness, glm:
 /// prefiltered radiance about R at this roughness, `ab` the table's entry;
 ///   metal = iblGgxFresnel(base) · specular,
 ///   dielectric = mix(irradiance · base, specular, iblGgxFresnel(f0Dielectric, specularWeight)),
-///   out = occlusion × mix(dielectric, metal, metallic).
-glm::vec3 pbrEnvironment(const PbrSurface& surface, glm::vec3 irradiance, glm::vec3 specular, glm::vec2 ab, float NdotV);
+///   out = occlusion × mix(mix(dielectric, metal, metallic), clearcoatSpecular, w),
+/// with `clearcoatSpecular` the prefiltered radiance about reflect(−V, Nc) at the coat's roughness
+/// and w = clearcoatWeight(surface, Nc·V) (KHR_materials_clearcoat; 0 without a coat).
+glm::vec3 pbrEnvironment(const PbrSurface& surface, glm::vec3 irradiance, glm::vec3 specular, glm::vec2 ab, float NdotV,
+                         glm::vec3 clearcoatSpecular = glm::vec3(0), float clearcoatWeight = 0);
 
-/// The radiance pbrBrdf reflects towards V from `panorama` (samplePanorama, turned by
+/// The radiance pbrBrdf (the base, with no clear coat) reflects towards V from `panorama` (samplePanorama, turned by
 /// `rotationDegrees` about +Y) on a surface with normal N: its diffuse part by cosine-weighted
 /// samples, its specular part by GGX samples, `samples` of each (Hammersley); plus the energy
 /// the single-scattering BRDF loses (70 % for a rough metal: its albedo at roughness 1 seen head

@@ -53,6 +53,8 @@ struct Material {
   float ior = 1.5f;                 ///< KHR_materials_ior: ≥ 1, or 0; the dielectric F0 = ((ior − 1) / (ior + 1))²
   float specularWeight = 1;         ///< KHR_materials_specular's specularFactor, in [0, 1]: scales the dielectric's Fresnel
   glm::vec3 specularTint{1, 1, 1};  ///< KHR_materials_specular's specularColorFactor, ≥ 0: tints the dielectric's F0
+  float clearcoat = 0;              ///< KHR_materials_clearcoat's clearcoatFactor, in [0, 1]: a clear layer over the base
+  float clearcoatRoughness = 0;     ///< KHR_materials_clearcoat's clearcoatRoughnessFactor, in [0, 1]: the layer's perceptual roughness
   // Both models: coverage and sides
   float alpha = 1;                  ///< base colour alpha factor, in [0, 1]
   AlphaMode alphaMode = AlphaMode::Opaque;

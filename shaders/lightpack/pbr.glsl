@@ -14,7 +14,13 @@ struct LpPbrSurface {
   vec3 emissive;    // added as it is
   vec3 f0Dielectric;     // the dielectric's F0, <= 1 (KHR_materials_ior, _specular; 0.04 by default)
   float specularWeight;  // scales the dielectric's Fresnel, its F0 and F90 (KHR_materials_specular)
+  float clearcoat;           // KHR_materials_clearcoat: the clear layer's factor, [0, 1]
+  float clearcoatRoughness;  // the layer's perceptual roughness, [0, 1]
+  vec3 clearcoatNormal;      // the layer's unit normal; 0: the shading normal N
 };
+
+// The clear coat's F0: its index of refraction is 1.5 (KHR_materials_clearcoat), whatever the base's.
+const float LP_CLEARCOAT_F0 = 0.04;
 
 // The smallest alpha (= roughness²) the BRDF uses: below it Vis · D overflows a float (found by
 // fuzz/run.sh: a roughness of 9e-41 gave inf · 0). Roughness under 0.01 looks the same either way.
@@ -40,6 +46,13 @@ float lp_smithVisibility(float NdotL, float NdotV, float alpha) {
   return denominator > 1e-30 ? 0.5 / denominator : 0.0;
 }
 
+// |N x H|² as sin² of the clamped angle; 1 where H = 0 (L + V has no direction) or N.H <= 0, as
+// the CPU reference (src/lights/pbr.cpp).
+float lp_sinSquared(vec3 N, vec3 H) {
+  vec3 NxH = cross(N, H);
+  return mix(1.0, dot(NxH, NxH), step(0.5, dot(H, H)) * step(1e-30, dot(N, H)));
+}
+
 // f(L, V): every dot product clamped to [0, 1], H = normalize(L + V);
 // F_dielectric = f0 w + (w - f0 w) (1 - V.H)^5 (f0 = f0Dielectric, w = specularWeight: 0.04 and 1
 // by default), F_metal = base + (1 - base) (1 - V.H)^5,
@@ -56,13 +69,31 @@ vec3 lp_pbrBrdf(vec3 N, vec3 V, vec3 L, LpPbrSurface s) {
   vec3 f0 = s.f0Dielectric * s.specularWeight;
   vec3 fDielectric = f0 + (vec3(s.specularWeight) - f0) * schlick;
   vec3 fMetal = s.baseColor + (vec3(1.0) - s.baseColor) * schlick;
-  // |N x H|² as sin² of the clamped angle; 1 where H = 0 (L + V has no direction) or N.H <= 0, as
-  // the CPU reference (src/lights/pbr.cpp).
-  vec3 NxH = cross(N, H);
-  float sin2 = mix(1.0, dot(NxH, NxH), step(0.5, dot(H, H)) * step(1e-30, dot(N, H)));
-  float specular = lp_smithVisibility(NdotL, NdotV, alpha) * lp_ggxDistribution(NdotH, sin2, alpha);
+  float specular = lp_smithVisibility(NdotL, NdotV, alpha) * lp_ggxDistribution(NdotH, lp_sinSquared(N, H), alpha);
   vec3 dielectric = mix(s.baseColor / LP_PI, vec3(specular), fDielectric);
   return mix(dielectric, fMetal * specular, s.metallic);
+}
+
+vec3 lp_clearcoatNormal(LpPbrSurface s, vec3 N) { return dot(s.clearcoatNormal, s.clearcoatNormal) > 0.5 ? s.clearcoatNormal : N; }
+
+// The clear coat's share of the light leaving the surface: clearcoat × F, F = 0.04 + 0.96 (1 - Nc.V)^5.
+float lp_clearcoatWeight(LpPbrSurface s, float NcdotV) {
+  float x = 1.0 - clamp(NcdotV, 0.0, 1.0);
+  return s.clearcoat * (LP_CLEARCOAT_F0 + (1.0 - LP_CLEARCOAT_F0) * (x * x * x * x * x));
+}
+
+// A light of unit radiance from L, towards V: the base's (N.L) f under the clear coat,
+// mix((N.L) f, (Nc.L) Vis_c D_c, lp_clearcoatWeight), GGX at alpha = clearcoatRoughness² about Nc.
+vec3 lp_pbrReflected(vec3 N, vec3 V, vec3 L, LpPbrSurface s) {
+  vec3 base = clamp(dot(N, L), 0.0, 1.0) * lp_pbrBrdf(N, V, L, s);
+  if (s.clearcoat <= 0.0) return base;
+  vec3 Nc = lp_clearcoatNormal(s, N);
+  vec3 H = lp_safeNormalize(L + V);
+  float NcdotL = clamp(dot(Nc, L), 0.0, 1.0), NcdotV = clamp(dot(Nc, V), 0.0, 1.0);
+  float alpha = max(s.clearcoatRoughness * s.clearcoatRoughness, LP_MIN_ALPHA);
+  float coat = NcdotL * lp_smithVisibility(NcdotL, NcdotV, alpha) *
+               lp_ggxDistribution(clamp(dot(Nc, H), 0.0, 1.0), lp_sinSquared(Nc, H), alpha);
+  return mix(base, vec3(coat), lp_clearcoatWeight(s, NcdotV));
 }
 
 // Karis' analytic environment BRDF ("Physically Based Shading on Mobile", 2014): (A, B) with the
@@ -99,30 +130,37 @@ vec3 lp_pbrEnvironment(LpPbrSurface s, vec3 N, vec3 V, float NdotV) {
 #endif
 
 // A PBR fragment's colour, in every layout: emissive + the constant ambient + the environment
-// light (with LP_ENVIRONMENT) + `lit` (the sum over the lights). N and V are unit vectors.
+// light (with LP_ENVIRONMENT), each seen through the clear coat (weight w: the coat reflects the
+// constant ambient as it is, and the environment's prefiltered radiance about reflect(-V, Nc) at its
+// roughness, as the Khronos renderer), + `lit` (the sum over the lights). N and V are unit vectors.
 vec3 lp_pbrFinalColor(LpPbrSurface s, vec3 N, vec3 V, vec3 ambient, vec3 lit) {
   float NdotV = clamp(dot(N, V), 0.0, 1.0);
-  vec3 environment = lp_pbrAmbient(ambient, s, NdotV);
+  vec3 Nc = lp_clearcoatNormal(s, N);
+  float coat = lp_clearcoatWeight(s, dot(Nc, V));
+  vec3 environment = mix(lp_pbrAmbient(ambient, s, NdotV), ambient * s.occlusion, coat);
 #ifdef LP_ENVIRONMENT
-  environment += lp_pbrEnvironment(s, N, V, NdotV);
+  vec3 image = lp_pbrEnvironment(s, N, V, NdotV);
+  if (coat > 0.0) image = mix(image, s.occlusion * lp_environmentSpecular(reflect(-V, Nc), s.clearcoatRoughness), coat);
+  environment += image;
 #endif
-  return s.emissive + environment + lit;
+  return s.emissive * (1.0 - coat) + environment + lit;
 }
 
-// Adds one light: radiance (N.L) f, radiance = colour × intensity × falloff × spot factor
+// Adds one light: radiance × lp_pbrReflected, radiance = colour × intensity × falloff × spot factor
 // (× visibility where `shadowSlot` ≥ 0, in programs with LP_SHADOWS).
 void lp_addShadowedLightPbr(inout vec3 color, vec3 P, vec3 N, vec3 V, LpPbrSurface s, vec4 position, vec4 lightColor,
                             vec4 spotDirection, vec4 attenuation, int shadowSlot) {
   vec3 L;
   float k = lp_lightFactor(P, position, lightColor, spotDirection, attenuation, L);
-  float NdotL = clamp(dot(N, L), 0.0, 1.0);
 #ifdef LP_EARLY_OUT
-  if (k * NdotL <= 0.0) return;  // adds exactly 0 (lighting.glsl's lp_addLight says when)
+  // Adds exactly 0 (lighting.glsl's lp_addLight says when) where neither the base nor the coat faces L.
+  float NdotL = max(dot(N, L), s.clearcoat > 0.0 ? dot(lp_clearcoatNormal(s, N), L) : 0.0);
+  if (k * NdotL <= 0.0) return;
 #endif
 #ifdef LP_SHADOWS
   if (shadowSlot >= 0) k *= lp_shadowVisibility(shadowSlot, P, L, position.xyz);
 #endif
-  color += lightColor.rgb * k * NdotL * lp_pbrBrdf(N, V, L, s);
+  color += lightColor.rgb * k * lp_pbrReflected(N, V, L, s);
 }
 
 void lp_addLightPbr(inout vec3 color, vec3 P, vec3 N, vec3 V, LpPbrSurface s, vec4 position, vec4 lightColor,

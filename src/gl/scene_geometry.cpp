@@ -40,6 +40,7 @@ GeometryProgram::GeometryProgram(const ProgramSources& sources, ShadingModel sha
   occlusionStrength = program.slot("occlusionStrength");
   dielectricF0 = program.slot("dielectricF0");
   specularWeight = program.slot("specularWeight");
+  clearcoat = program.slot("clearcoat");
   emissiveLayer = program.slot("emissiveLayer");
   metallicRoughnessLayer = program.slot("metallicRoughnessLayer");
   occlusionLayer = program.slot("occlusionLayer");
@@ -128,6 +129,7 @@ void setMaterial(GeometryProgram& target, const SceneMaterial& sm, const Materia
   program.setUniform(target.occlusionStrength, m.occlusionStrength);
   program.setUniform(target.dielectricF0, dielectricF0(m));
   program.setUniform(target.specularWeight, m.specularWeight);
+  program.setUniform(target.clearcoat, glm::vec2(m.clearcoat, m.clearcoatRoughness));
   program.setUniform(target.emissiveLayer, static_cast<float>(layers.emissive));
   program.setUniform(target.metallicRoughnessLayer, static_cast<float>(layers.metallicRoughness));
   program.setUniform(target.occlusionLayer, static_cast<float>(layers.occlusion));

@@ -31,7 +31,7 @@ struct GeometryProgram {
   UniformSlot viewProj, eye, ambient;  // per frame
   UniformSlot world, normal;           // per object
   UniformSlot baseColor, specularColor, shininess, metallic, roughness, emissive, normalScale,
-      occlusionStrength, dielectricF0, specularWeight;  // per material
+      occlusionStrength, dielectricF0, specularWeight, clearcoat;  // per material
   UniformSlot baseLayer, emissiveLayer, metallicRoughnessLayer, occlusionLayer, normalLayer;
   UniformSlot colorTextures, dataTextures;
   UniformSlot coverage;                                // alpha, cutoff, mode, two-sided

@@ -179,8 +179,8 @@ void writeCoverage(Document& d, const Material& mat, Json& out) {
   }
 }
 
-// KHR_materials_ior and KHR_materials_specular, where a factor is not its default.
-void writeSpecular(Document& d, const Material& mat, Json& out) {
+// KHR_materials_ior, KHR_materials_specular and KHR_materials_clearcoat, where a factor is not its default.
+void writeMaterialExtensions(Document& d, const Material& mat, Json& out) {
   const Material defaults;
   if (mat.ior != defaults.ior) {
     out["extensions"]["KHR_materials_ior"] = {{"ior", mat.ior}};
@@ -190,6 +190,11 @@ void writeSpecular(Document& d, const Material& mat, Json& out) {
     out["extensions"]["KHR_materials_specular"] = {{"specularFactor", mat.specularWeight},
                                                    {"specularColorFactor", jsonArray(mat.specularTint)}};
     d.extensionsUsed.insert("KHR_materials_specular");
+  }
+  if (mat.clearcoat != defaults.clearcoat || mat.clearcoatRoughness != defaults.clearcoatRoughness) {
+    out["extensions"]["KHR_materials_clearcoat"] = {{"clearcoatFactor", mat.clearcoat},
+                                                    {"clearcoatRoughnessFactor", mat.clearcoatRoughness}};
+    d.extensionsUsed.insert("KHR_materials_clearcoat");
   }
 }
 
@@ -220,7 +225,7 @@ Json pbrMaterial(Document& d, const Scene& scene, const SceneAssets& assets, con
     out["occlusionTexture"]["strength"] = mat.occlusionStrength;
   }
   writeCoverage(d, mat, out);
-  writeSpecular(d, mat, out);
+  writeMaterialExtensions(d, mat, out);
   return out;
 }
 

@@ -399,38 +399,61 @@ void coverageFromGltf(const tinygltf::Material& g, const gltf::Json& json, Mater
   }
 }
 
-// KHR_materials_ior's ior and KHR_materials_specular's factors (docs/scene-format.md#gltf), each
-// checked as the scene format checks it; the specular textures are not read yet, and say so.
-void specularFromGltf(const gltf::Json& json, const std::string& where, Material& material, LoadedScene& out, Problems& p) {
-  if (!json.contains("extensions") || !json["extensions"].is_object()) return;
-  const gltf::Json& ext = json["extensions"];
-  auto number = [&](const gltf::Json& o, const char* key, const std::string& at, float& value) {
-    value = floatOf(numberAt(o, key, value, at, p));
-  };
-  const std::string ior = where + ".extensions.KHR_materials_ior";
-  if (ext.contains("KHR_materials_ior") && ext["KHR_materials_ior"].is_object()) number(ext["KHR_materials_ior"], "ior", ior, material.ior);
-  const std::string at = where + ".extensions.KHR_materials_specular";
-  if (ext.contains("KHR_materials_specular") && ext["KHR_materials_specular"].is_object()) {
-    const gltf::Json& specular = ext["KHR_materials_specular"];
-    number(specular, "specularFactor", at, material.specularWeight);
-    if (specular.contains("specularColorFactor")) {
-      const gltf::Json& c = specular["specularColorFactor"];
-      if (c.is_array() && c.size() == 3 && std::all_of(c.begin(), c.end(), [](const gltf::Json& v) { return v.is_number(); })) {
-        material.specularTint = glm::vec3(floatOf(c[0].get<double>()), floatOf(c[1].get<double>()), floatOf(c[2].get<double>()));
-      } else {
-        p.add(at + ".specularColorFactor", "must be 3 numbers");
-      }
-    }
-    for (const char* texture : {"specularTexture", "specularColorTexture"}) {
-      if (specular.contains(texture)) {
-        out.warnings.push_back(fmt::format("{}: {}.{} is not read yet: lightpack uses the factor alone", p.file(), at, texture));
-      }
+// Says that the extension's textures named in `textures` are not read yet.
+void unreadTextures(const gltf::Json& extension, const std::string& at, std::initializer_list<const char*> textures,
+                    LoadedScene& out, const Problems& p) {
+  for (const char* texture : textures) {
+    if (extension.contains(texture)) {
+      out.warnings.push_back(fmt::format("{}: {}.{} is not read yet: lightpack uses the factor alone", p.file(), at, texture));
     }
   }
+}
+
+// KHR_materials_specular's factors; its textures are not read yet, and say so.
+void specularFromGltf(const gltf::Json& specular, const std::string& at, Material& material, LoadedScene& out, Problems& p) {
+  material.specularWeight = floatOf(numberAt(specular, "specularFactor", material.specularWeight, at, p));
+  if (specular.contains("specularColorFactor")) {
+    const gltf::Json& c = specular["specularColorFactor"];
+    if (c.is_array() && c.size() == 3 && std::all_of(c.begin(), c.end(), [](const gltf::Json& v) { return v.is_number(); })) {
+      material.specularTint = glm::vec3(floatOf(c[0].get<double>()), floatOf(c[1].get<double>()), floatOf(c[2].get<double>()));
+    } else {
+      p.add(at + ".specularColorFactor", "must be 3 numbers");
+    }
+  }
+  unreadTextures(specular, at, {"specularTexture", "specularColorTexture"}, out, p);
+}
+
+// KHR_materials_clearcoat's factors; its textures are not read yet, and say so.
+void clearcoatFromGltf(const gltf::Json& coat, const std::string& at, Material& material, LoadedScene& out, Problems& p) {
+  material.clearcoat = floatOf(numberAt(coat, "clearcoatFactor", material.clearcoat, at, p));
+  material.clearcoatRoughness = floatOf(numberAt(coat, "clearcoatRoughnessFactor", material.clearcoatRoughness, at, p));
+  unreadTextures(coat, at, {"clearcoatTexture", "clearcoatRoughnessTexture", "clearcoatNormalTexture"}, out, p);
+}
+
+// The material extensions lightpack reads (docs/scene-format.md#gltf), each checked as the scene
+// format checks it: a problem of the Material's field is named at the extension's key.
+void extensionsFromGltf(const gltf::Json& json, const std::string& where, Material& material, LoadedScene& out, Problems& p) {
+  if (!json.contains("extensions") || !json["extensions"].is_object()) return;
+  const gltf::Json& ext = json["extensions"];
+  auto read = [&](const char* name, auto reader) {
+    if (ext.contains(name) && ext[name].is_object()) reader(ext[name], where + ".extensions." + name, material, out, p);
+  };
+  read("KHR_materials_ior", [](const gltf::Json& e, const std::string& at, Material& m, LoadedScene&, Problems& problems) {
+    m.ior = floatOf(numberAt(e, "ior", m.ior, at, problems));
+  });
+  read("KHR_materials_specular", specularFromGltf);
+  read("KHR_materials_clearcoat", clearcoatFromGltf);
+  // The Material's field → where the file says it.
+  constexpr std::pair<const char*, const char*> kKeys[] = {
+      {"ior", "KHR_materials_ior.ior"},
+      {"specularWeight", "KHR_materials_specular.specularFactor"},
+      {"specularColor", "KHR_materials_specular.specularColorFactor"},
+      {"clearcoat", "KHR_materials_clearcoat.clearcoatFactor"},
+      {"clearcoatRoughness", "KHR_materials_clearcoat.clearcoatRoughnessFactor"}};
   for (const Problem& problem : validate(material)) {
-    if (problem.field == "ior") p.add(ior + ".ior", problem.detail);
-    if (problem.field == "specularWeight") p.add(at + ".specularFactor", problem.detail);
-    if (problem.field == "specularColor") p.add(at + ".specularColorFactor", problem.detail);
+    for (const auto& [field, key] : kKeys) {
+      if (problem.field == field) p.add(where + ".extensions." + key, problem.detail);
+    }
   }
 }
 
@@ -471,7 +494,7 @@ void importMaterial(const gltf::LoadedModel& loaded, std::size_t i, const std::s
     scene_json::readMaterial(fields, *extras, where + ".extras.lightpack", material);
     p.addAll(fields.problems());
   } else if (material.material.model == ShadingModel::Pbr) {
-    specularFromGltf(json, where, material.material, out, p);
+    extensionsFromGltf(json, where, material.material, out, p);
     layers.metallicRoughness = slot(pbr.metallicRoughnessTexture, false, 0, TextureSlot::MetallicRoughness,
                                     material.metallicRoughnessTexture);
     layers.normal = slot(g.normalTexture, false, -1, TextureSlot::Normal, material.normalTexture);
@@ -703,7 +726,7 @@ namespace {
 // The extensions lightpack reads; any other is drawn as if absent (docs/scene-format.md#gltf).
 constexpr const char* kReadExtensions[] = {"KHR_lights_punctual", "KHR_mesh_quantization", "KHR_texture_transform",
                                            "KHR_materials_emissive_strength", "KHR_materials_unlit", "KHR_materials_ior",
-                                           "KHR_materials_specular"};
+                                           "KHR_materials_specular", "KHR_materials_clearcoat"};
 
 bool reads(const std::string& extension) {
   return std::any_of(std::begin(kReadExtensions), std::end(kReadExtensions), [&](const char* e) { return extension == e; });

@@ -107,11 +107,12 @@ glm::vec3 iblGgxFresnel(glm::vec2 ab, float NdotV, float roughness, glm::vec3 f0
          iblMultipleScattering(ab, NdotV, roughness, f0, specularWeight);
 }
 
-glm::vec3 pbrEnvironment(const PbrSurface& s, glm::vec3 irradiance, glm::vec3 specular, glm::vec2 ab, float NdotV) {
+glm::vec3 pbrEnvironment(const PbrSurface& s, glm::vec3 irradiance, glm::vec3 specular, glm::vec2 ab, float NdotV,
+                         glm::vec3 clearcoatSpecular, float clearcoatWeight) {
   const glm::vec3 metal = iblGgxFresnel(ab, NdotV, s.roughness, s.baseColor) * specular;
   const glm::vec3 dielectric = glm::mix(irradiance * s.baseColor, specular,
                                         iblGgxFresnel(ab, NdotV, s.roughness, s.f0Dielectric, s.specularWeight));
-  return s.occlusion * glm::mix(dielectric, metal, s.metallic);
+  return s.occlusion * glm::mix(glm::mix(dielectric, metal, s.metallic), clearcoatSpecular, clearcoatWeight);
 }
 
 glm::vec3 environmentLookup(glm::vec3 d, float rotationDegrees) {

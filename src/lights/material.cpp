@@ -53,6 +53,8 @@ std::vector<Problem> validate(const Material& m) {
   }
   checkUnit(problems, "specularWeight", m.specularWeight);
   checkColor(problems, "specularColor", m.specularTint);
+  checkUnit(problems, "clearcoat", m.clearcoat);
+  checkUnit(problems, "clearcoatRoughness", m.clearcoatRoughness);
   return problems;
 }
 

@@ -14,10 +14,19 @@ namespace lightpack {
 namespace {
 float clamp01(float v) { return glm::clamp(v, 0.0f, 1.0f); }
 float pow5(float x) { return x * x * x * x * x; }
+
+// |N × H|² as sin² of the clamped angle: where L + V is too short to have a direction (H = 0),
+// or H points away from N (N·H clamped to 0), it is 1, as 1 − (N·H)² gives, which keeps D at
+// α² / π (the light fuzzer found both: |N × H|² = 0 there, D = α² / 1e-30 and Vis · D = inf).
+float sinSquared(glm::vec3 N, glm::vec3 H) {
+  const glm::vec3 NxH = glm::cross(N, H);
+  return glm::dot(H, H) > 0.5f && glm::dot(N, H) > 0.0f ? glm::dot(NxH, NxH) : 1.0f;
+}
 }  // namespace
 
 PbrSurface untexturedSurface(const Material& m) {
-  return {m.baseColor, m.metallic, m.roughness, 1.0f, m.emissive, glm::min(dielectricF0(m), glm::vec3(1)), m.specularWeight};
+  return {m.baseColor,        m.metallic, m.roughness, 1.0f, m.emissive, glm::min(dielectricF0(m), glm::vec3(1)),
+          m.specularWeight, m.clearcoat, m.clearcoatRoughness};
 }
 
 float ggxDistribution(float NdotH, float sinSquaredNH, float alpha) {
@@ -49,14 +58,30 @@ glm::vec3 pbrBrdf(glm::vec3 N, glm::vec3 V, glm::vec3 L, const PbrSurface& s) {
   const glm::vec3 f0 = s.f0Dielectric * s.specularWeight;
   const glm::vec3 fDielectric = f0 + (glm::vec3(s.specularWeight) - f0) * schlick;
   const glm::vec3 fMetal = s.baseColor + (glm::vec3(1.0f) - s.baseColor) * schlick;
-  // |N × H|² as sin² of the clamped angle: where L + V is too short to have a direction (H = 0),
-  // or H points away from N (N·H clamped to 0), it is 1, as 1 − (N·H)² gives, which keeps D at
-  // α² / π (the light fuzzer found both: |N × H|² = 0 there, D = α² / 1e-30 and Vis · D = inf).
-  const glm::vec3 NxH = glm::cross(N, H);
-  const float sin2 = glm::dot(H, H) > 0.5f && glm::dot(N, H) > 0.0f ? glm::dot(NxH, NxH) : 1.0f;
-  const float specular = smithVisibility(NdotL, NdotV, alpha) * ggxDistribution(NdotH, sin2, alpha);
+  const float specular = smithVisibility(NdotL, NdotV, alpha) * ggxDistribution(NdotH, sinSquared(N, H), alpha);
   const glm::vec3 dielectric = glm::mix(s.baseColor / kPi, glm::vec3(specular), fDielectric);
   return glm::mix(dielectric, fMetal * specular, s.metallic);
+}
+
+glm::vec3 clearcoatNormalOf(const PbrSurface& s, glm::vec3 N) {
+  return glm::dot(s.clearcoatNormal, s.clearcoatNormal) > 0.5f ? s.clearcoatNormal : N;
+}
+
+float clearcoatWeight(const PbrSurface& s, float NcdotV) {
+  return s.clearcoat * (kClearcoatF0 + (1.0f - kClearcoatF0) * pow5(1.0f - clamp01(NcdotV)));
+}
+
+// Mirrors lp_pbrReflected in shaders/lightpack/pbr.glsl.
+glm::vec3 pbrReflected(glm::vec3 N, glm::vec3 V, glm::vec3 L, const PbrSurface& s) {
+  const glm::vec3 base = clamp01(glm::dot(N, L)) * pbrBrdf(N, V, L, s);
+  if (s.clearcoat <= 0) return base;
+  const glm::vec3 Nc = clearcoatNormalOf(s, N);
+  const glm::vec3 H = safeNormalize(L + V);
+  const float NcdotL = clamp01(glm::dot(Nc, L)), NcdotV = clamp01(glm::dot(Nc, V));
+  const float alpha = std::max(s.clearcoatRoughness * s.clearcoatRoughness, kMinAlpha);
+  const float coat = NcdotL * smithVisibility(NcdotL, NcdotV, alpha) *
+                     ggxDistribution(clamp01(glm::dot(Nc, H)), sinSquared(Nc, H), alpha);
+  return glm::mix(base, glm::vec3(coat), clearcoatWeight(s, NcdotV));
 }
 
 glm::vec2 environmentBrdf(float roughness, float NdotV) {
@@ -84,18 +109,17 @@ glm::vec3 accumulatePbr(glm::vec3 position, glm::vec3 normal, glm::vec3 eye, con
   for (const PackedLight& light : lights) {
     glm::vec3 L;
     const float k = lightFactor(light, position, falloff, L);
-    const float NdotL = clamp01(glm::dot(N, L));
-    sum += glm::vec3(light.color) * k * NdotL * pbrBrdf(N, V, L, surface);
+    sum += glm::vec3(light.color) * k * pbrReflected(N, V, L, surface);
   }
   return sum;
 }
 
 glm::vec3 shadePbr(glm::vec3 position, glm::vec3 normal, glm::vec3 eye, const PbrSurface& surface, glm::vec3 ambient,
                    std::span<const PackedLight> lights, LightFalloff falloff) {
-  const glm::vec3 N = safeNormalize(normal);
-  const float NdotV = clamp01(glm::dot(N, safeNormalize(eye - position)));
-  return surface.emissive + pbrAmbient(ambient, surface, NdotV) +
-         accumulatePbr(position, normal, eye, surface, lights, falloff);
+  const glm::vec3 N = safeNormalize(normal), V = safeNormalize(eye - position);
+  const float coat = clearcoatWeight(surface, glm::dot(clearcoatNormalOf(surface, N), V));
+  const glm::vec3 environment = glm::mix(pbrAmbient(ambient, surface, clamp01(glm::dot(N, V))), ambient * surface.occlusion, coat);
+  return surface.emissive * (1.0f - coat) + environment + accumulatePbr(position, normal, eye, surface, lights, falloff);
 }
 
 }  // namespace lightpack

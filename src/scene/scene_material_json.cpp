@@ -12,7 +12,7 @@ namespace {
 
 constexpr const char* kPbrOnly = "it belongs to \"model\": \"pbr\" materials";
 constexpr const char* kBlinnPhongOnly =
-    "specular and shininess are Blinn-Phong's; pbr materials take metallic and roughness (and specularColor, specularWeight, ior)";
+    "specular and shininess are Blinn-Phong's; pbr materials take metallic and roughness (and specularColor, specularWeight, ior, clearcoat)";
 
 // glTF's magFilter takes only the first two filters.
 constexpr std::span<const EnumName<TextureFilter>> kMagFilters = std::span(kTextureFilterNames).first<2>();
@@ -22,7 +22,8 @@ void checkKeys(JsonFields& r, const Json& j, const std::string& where, ShadingMo
   if (model == ShadingModel::Pbr) {
     r.onlyKeys(j, where, "a pbr material", {"model", "baseColor", "texture", "metallic", "roughness",
                "metallicRoughnessTexture", "emissive", "emissiveTexture", "normalTexture", "normalScale",
-               "occlusionTexture", "occlusionStrength", "ior", "specularWeight", "specularColor", "alpha", "alphaMode",
+               "occlusionTexture", "occlusionStrength", "ior", "specularWeight", "specularColor", "clearcoat",
+               "clearcoatRoughness", "alpha", "alphaMode",
                "alphaCutoff", "doubleSided", "mappings"},
                {{"specular", kBlinnPhongOnly}, {"shininess", kBlinnPhongOnly}});
     return;
@@ -34,7 +35,7 @@ void checkKeys(JsonFields& r, const Json& j, const std::string& where, ShadingMo
                {{"specular", kLit}, {"shininess", kLit}, {"metallic", kLit}, {"roughness", kLit}, {"emissive", kLit},
                 {"metallicRoughnessTexture", kLit}, {"emissiveTexture", kLit}, {"normalTexture", kLit},
                 {"normalScale", kLit}, {"occlusionTexture", kLit}, {"occlusionStrength", kLit}, {"ior", kLit},
-                {"specularWeight", kLit}, {"specularColor", kLit}});
+                {"specularWeight", kLit}, {"specularColor", kLit}, {"clearcoat", kLit}, {"clearcoatRoughness", kLit}});
     return;
   }
   r.onlyKeys(j, where, "a blinn-phong material", {"model", "baseColor", "texture", "specular", "shininess", "alpha",
@@ -42,7 +43,8 @@ void checkKeys(JsonFields& r, const Json& j, const std::string& where, ShadingMo
              {{"metallic", kPbrOnly}, {"roughness", kPbrOnly}, {"metallicRoughnessTexture", kPbrOnly},
               {"emissive", kPbrOnly}, {"emissiveTexture", kPbrOnly}, {"normalTexture", kPbrOnly},
               {"normalScale", kPbrOnly}, {"occlusionTexture", kPbrOnly}, {"occlusionStrength", kPbrOnly},
-              {"ior", kPbrOnly}, {"specularWeight", kPbrOnly}, {"specularColor", kPbrOnly}});
+              {"ior", kPbrOnly}, {"specularWeight", kPbrOnly}, {"specularColor", kPbrOnly},
+              {"clearcoat", kPbrOnly}, {"clearcoatRoughness", kPbrOnly}});
 }
 
 void readAlpha(JsonFields& r, const Json& j, const std::string& where, Material& mat) {
@@ -174,6 +176,8 @@ void readMaterial(JsonFields& r, const Json& j, const std::string& where, SceneM
   r.scalar(j, where, "ior", mat.ior);
   r.scalar(j, where, "specularWeight", mat.specularWeight);
   r.vec3(j, where, "specularColor", mat.specularTint);
+  r.scalar(j, where, "clearcoat", mat.clearcoat);
+  r.scalar(j, where, "clearcoatRoughness", mat.clearcoatRoughness);
   for (const auto& [key, path] : texturePaths(m)) r.text(j, where, key, *path);
   readAlpha(r, j, where, mat);
   readMappings(r, j, where, m);
@@ -206,6 +210,8 @@ Json material(const SceneMaterial& m) {
     if (mat.ior != defaults.ior) j["ior"] = tidy(mat.ior);
     if (mat.specularWeight != defaults.specularWeight) j["specularWeight"] = tidy(mat.specularWeight);
     if (mat.specularTint != defaults.specularTint) j["specularColor"] = array(mat.specularTint);
+    if (mat.clearcoat != defaults.clearcoat) j["clearcoat"] = tidy(mat.clearcoat);
+    if (mat.clearcoatRoughness != defaults.clearcoatRoughness) j["clearcoatRoughness"] = tidy(mat.clearcoatRoughness);
   }
   writeCoverage(m, j);
   return j;

@@ -147,6 +147,63 @@ TEST_F(GLTest, EveryRendererAndBothModelsReadTheEnvironmentAlike) {
   EXPECT_EQ(renderer->render(scene.camera, {96, 64}).rgba, plain[0].rgba);
 }
 
+// KHR_materials_clearcoat under a uniform environment of radiance c: the coat's prefiltered
+// radiance is c at every roughness, so a coated pixel is mix(uncoated, c, w) with the hand formula
+// w = clearcoat × (0.04 + 0.96 (1 − N·V)⁵) (the coat's normal is the sphere's), in both renderers.
+// An uncoated base of the same material is the "under" of each pixel.
+TEST_F(GLTest, AClearcoatReflectsTheEnvironmentByItsFresnelWeight) {
+  const glm::vec3 c(0.8f, 0.5f, 0.2f);
+  Image uniform{64, 32, {}};
+  for (int i = 0; i < 64 * 32; ++i) uniform.rgba.insert(uniform.rgba.end(), {c.r, c.g, c.b, 1});
+  const auto maps = std::make_shared<const gl::EnvironmentMaps>(uniform, smallFilter());
+  constexpr int kSide = 64;
+  Scene scene;
+  scene.camera.type = Camera::Type::Orthographic;
+  scene.camera.position = {0, 0, 5};
+  scene.camera.height = 2.4f;
+  scene.ambient = glm::vec3(0);
+  Material plain = pbr(glm::vec3(0.1f, 0.3f, 0.6f), 0, 0.7f), coated = plain;
+  coated.clearcoat = 0.8f;
+  coated.clearcoatRoughness = 0.4f;
+  SceneObject ball;
+  ball.mesh = "sphere";
+  ball.material = "m";
+  ball.scale = glm::vec3(2);
+  scene.objects = {ball};
+  for (const auto kind : {gl::RendererKind::Forward, gl::RendererKind::Clustered}) {
+    std::vector<Image> images;
+    for (const Material& m : {plain, coated}) {
+      scene.materials["m"] = SceneMaterial{.material = m};
+      const auto renderer = gl::makeRenderer(kind, scene, testing::builtinMeshAssets(96));
+      renderer->setEnvironment(maps, 1, 0);
+      images.push_back(renderer->render(scene.camera, {kSide, kSide}));
+    }
+    int compared = 0;
+    for (int y = 4; y < kSide; y += 8) {
+      for (int x = 4; x < kSide; x += 8) {
+        const float px = (static_cast<float>(x) + 0.5f) / kSide * 2.4f - 1.2f, py = 1.2f - (static_cast<float>(y) + 0.5f) / kSide * 2.4f;
+        if (px * px + py * py > 0.8f) continue;  // the rim: the mesh's facets
+        // On the unit sphere P = N; lightpack's V is normalize(eye − P), orthographic too.
+        const glm::vec3 N{px, py, std::sqrt(1 - px * px - py * py)};
+        const float NdotV = glm::dot(N, glm::normalize(scene.camera.position - N));
+        const float w = 0.8f * (0.04f + 0.96f * std::pow(1 - NdotV, 5.0f));
+        // The weight each channel shows, (coated − under) / (c − under): one weight for all three
+        // (the coat is colourless), and the hand formula's within 1 % (the mesh's facets move N·V a little
+        // where it is small: 0.16682 seen for 0.16562 at N·V = 0.30).
+        for (int ch = 0; ch < 3; ++ch) {
+          const float under = images[0].pixel(x, y)[ch];
+          const float seen = (images[1].pixel(x, y)[ch] - under) / (c[ch] - under);
+          EXPECT_NEAR(seen, w, 0.01f * w) << gl::toString(kind) << " at " << x << ", " << y << ", channel " << ch;
+          const float red = (images[1].pixel(x, y)[0] - images[0].pixel(x, y)[0]) / (c[0] - images[0].pixel(x, y)[0]);
+          EXPECT_NEAR(seen, red, 1e-4f * w) << gl::toString(kind) << " at " << x << ", " << y << ": one weight for every channel";
+        }
+        ++compared;
+      }
+    }
+    EXPECT_GT(compared, 20);
+  }
+}
+
 // What is drawn where no object is: the environment itself (sharp: the panorama in the view
 // direction, turned and scaled), its mean colour, or transparent black, through both resolves.
 TEST_F(GLTest, TheBackgroundIsTheEnvironmentItsMeanOrNothing) {

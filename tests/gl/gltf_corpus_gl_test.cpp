@@ -63,7 +63,7 @@ char stripe(glm::vec3 c) {
 // (2 lux), seen from the camera at (0, 0, 5) (lightpack's V = normalize(eye − P), orthographic too).
 glm::vec3 headOn(const PbrSurface& surface, float x = 0, float y = 0) {
   const glm::vec3 z(0, 0, 1);
-  return 2.0f * pbrBrdf(z, glm::normalize(glm::vec3(-x, -y, 5)), z, surface);
+  return 2.0f * pbrReflected(z, glm::normalize(glm::vec3(-x, -y, 5)), z, surface);
 }
 glm::vec3 headOn(glm::vec3 base, float metallic, float roughness, float x = 0, float y = 0) {
   PbrSurface surface;
@@ -194,11 +194,11 @@ TEST_F(GLTest, AFileWithNoCameraIsFramedTightly) {
 // KHR_materials_ior and _specular: black dielectrics seen head-on show only F0 (V·H ≈ 1). Right
 // against left is what the F0 formula gives by hand (25/9 for ior 2; 0.5 × (1, 0.5, 0.25) for
 // the specular factors), and each side is the CPU reference; without the extensions, 1.
-void expectFresnelRatio(const std::string& name, const Material& right, glm::vec3 byHand) {
+// (±x, −0.01) are pixel centres (x = 0.01 + k / 50), mirror images of each other: the same V·H on both sides.
+void expectFresnelRatio(const std::string& name, const Material& right, glm::vec3 byHand, float x = 0.99f) {
   PbrSurface surface = untexturedSurface(right);
   surface.baseColor = glm::vec3(0);
-  // (±0.99, −0.01) are pixel centres, mirror images of each other: the same V·H on both sides.
-  constexpr float x = 0.99f, y = -0.01f;
+  constexpr float y = -0.01f;
   for (const Rendered& r : render(name)) {
     const glm::vec3 left = r.at(-x, y), shown = r.at(x, y);
     expectNear(shown / left, byHand, 1e-3f, name + " " + r.renderer + ": right / left");
@@ -219,6 +219,16 @@ TEST_F(GLTest, CorpusSpecularScalesAndTintsTheDielectricsFresnel) {
   specular.specularWeight = 0.5f;
   specular.specularTint = {1, 0.5f, 0.25f};
   expectFresnelRatio("specular", specular, glm::vec3(0.5f, 0.25f, 0.125f));
+}
+
+// KHR_materials_clearcoat: over the same black dielectric (roughness 0.5) a coat of roughness 0.3,
+// seen head-on (x = ±0.01: V is 0.1° from N), weighs 0.04 and reflects its lobe 0.25 / (π 0.09²):
+// right / left = 0.96 + 0.04 · 0.25 / 0.0081 / 0.16 = 8.676 by hand (the base's lobe 0.16 / π).
+TEST_F(GLTest, CorpusClearcoatAddsItsOwnLobeOverTheBase) {
+  Material coated = pbr(glm::vec3(0), 0, 0.5f);
+  coated.clearcoat = 1;
+  coated.clearcoatRoughness = 0.3f;
+  expectFresnelRatio("clearcoat", coated, glm::vec3(0.96f + 0.04f * 0.25f / 0.0081f / 0.16f), 0.01f);
 }
 
 // A scene file that uses a glTF file as a mesh: with no material named, each piece keeps the

@@ -109,14 +109,19 @@ Material randomMaterial(Rng& rng, ShadingModel model) {
     m.specularWeight = rng.uniform(0, 1);
     m.specularTint = rng.vec(0, 2);
   }
+  if (rng.integer(0, 1) == 1) {  // KHR_materials_clearcoat half the time
+    m.clearcoat = rng.uniform(0, 1);
+    m.clearcoatRoughness = rng.uniform(0.05f, 1);
+  }
   return m;
 }
 
 glm::vec3 cpuShade(const Variant& v, const SurfacePoint& p, glm::vec3 eye, const Material& m, glm::vec3 ambient,
                    std::span<const PackedLight> lights) {
   if (v.model == ShadingModel::BlinnPhong) return shade(p, eye, m, ambient, lights, v.falloff);
-  const PbrSurface s{m.baseColor * p.texel, m.metallic,      m.roughness, m.occlusionStrength, m.emissive,
-                     glm::min(dielectricF0(m), glm::vec3(1)), m.specularWeight};
+  PbrSurface s = untexturedSurface(m);
+  s.baseColor *= p.texel;
+  s.occlusion = m.occlusionStrength;
   return shadePbr(p.position, p.normal, eye, s, ambient, lights, v.falloff);
 }
 
@@ -131,6 +136,7 @@ void setMaterial(gl::Program& program, const Material& m) {
   program.setUniform("emissive", m.emissive);
   program.setUniform("f0Dielectric", glm::min(dielectricF0(m), glm::vec3(1)));
   program.setUniform("specularWeight", m.specularWeight);
+  program.setUniform("clearcoat", glm::vec2(m.clearcoat, m.clearcoatRoughness));
 }
 
 TEST_P(ParityGLTest, GpuEqualsCpuReference) {
@@ -156,7 +162,9 @@ TEST_P(ParityGLTest, GpuEqualsCpuReference) {
     const std::vector<PackedLight> packed = pack(scene, variant.falloff);
     const glm::vec3 eye = rng.vec(-10, 10);
     const Material material = randomMaterial(rng, variant.model);
-    const float roughness = variant.model == ShadingModel::Pbr ? material.roughness : 1.0f;
+    // The sharpest lobe decides which points sit too close to a highlight to compare.
+    const float coatRoughness = material.clearcoat > 0 ? material.clearcoatRoughness : 1.0f;
+    const float roughness = variant.model == ShadingModel::Pbr ? std::min(material.roughness, coatRoughness) : 1.0f;
     const glm::vec3 ambient = rng.vec(0, 0.2f);
 
     std::vector<float> positions, normals, texels;

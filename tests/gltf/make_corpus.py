@@ -205,4 +205,14 @@ doc.quad(0, -1, 2, 1, 0, doc.material(**pbr((0, 0, 0, 1), 0.0, 0.5), extensions=
 doc.use('KHR_materials_specular')
 doc.write()
 
+# KHR_materials_clearcoat: the same pair; the right one under a clear coat of roughness 0.3. Head-on
+# the coat's weight is clearcoatFactor x 0.04 and its lobe Vis D = 0.25 / (pi 0.09^4), the base's
+# (roughness 0.5) 0.04 x 0.25 / (pi 0.25^2): right / left = 0.96 + 0.04 x 0.25 / 0.0081 / 0.16 = 8.676.
+doc = Doc('clearcoat')
+doc.quad(-2, -1, 0, 1, 0, doc.material(**pbr((0, 0, 0, 1), 0.0, 0.5)))
+doc.quad(0, -1, 2, 1, 0, doc.material(**pbr((0, 0, 0, 1), 0.0, 0.5), extensions={
+    'KHR_materials_clearcoat': {'clearcoatFactor': 1.0, 'clearcoatRoughnessFactor': 0.3}}))
+doc.use('KHR_materials_clearcoat')
+doc.write()
+
 print('corpus written to', out)

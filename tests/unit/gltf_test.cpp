@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -477,6 +478,39 @@ TEST(GltfExport, ObjectAndCameraNamesGoBothWays) {
   EXPECT_EQ(back.scene.objects[0].name, "floor");
   EXPECT_EQ(back.scene.objects[1].name, "cube");
   EXPECT_EQ(back.scene.camera.name, "front");
+}
+
+// KHR_materials_clearcoat: its factors read and checked at their paths, its textures said to be
+// unread; a coated material goes to glTF with the extension (declared used) and comes back the same.
+TEST(GltfImport, ClearcoatIsReadCheckedAndWrittenBack) {
+  const LoadedScene read = corpusWith([](nlohmann::json& d) {
+    d["materials"][0]["extensions"] = {
+        {"KHR_materials_clearcoat", {{"clearcoatFactor", 0.75}, {"clearcoatRoughnessFactor", 0.2}, {"clearcoatNormalTexture", {{"index", 0}}}}}};
+  });
+  ASSERT_FALSE(read.scene.materials.empty());
+  const Material& m = read.scene.materials.begin()->second.material;
+  EXPECT_FLOAT_EQ(m.clearcoat, 0.75f);
+  EXPECT_FLOAT_EQ(m.clearcoatRoughness, 0.2f);
+  EXPECT_TRUE(hasWarning(read, "materials[0].extensions.KHR_materials_clearcoat.clearcoatNormalTexture is not read yet"));
+  try {
+    corpusWith([](nlohmann::json& d) { d["materials"][0]["extensions"] = {{"KHR_materials_clearcoat", {{"clearcoatFactor", 1.5}}}}; });
+    FAIL() << "clearcoatFactor 1.5 loaded";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("materials[0].extensions.KHR_materials_clearcoat.clearcoatFactor 1.5 is outside [0, 1]"),
+              std::string::npos)
+        << e.what();
+  }
+  const Scene scene = parseScene(R"({"materials": {"lacquer": {"model": "pbr", "clearcoat": 0.75, "clearcoatRoughness": 0.2}},
+                                    "objects": [{"mesh": "cube", "material": "lacquer"}]})", ".", "named.json");
+  const auto [written, back] = exportAndReadBack(scene, "lightpack-clearcoat.gltf");
+  const auto lacquer = std::find_if(written["materials"].begin(), written["materials"].end(),
+                                    [](const nlohmann::json& g) { return g.value("name", "") == "lacquer"; });
+  ASSERT_NE(lacquer, written["materials"].end()) << written["materials"];
+  EXPECT_EQ((*lacquer)["extensions"]["KHR_materials_clearcoat"]["clearcoatFactor"], 0.75);
+  EXPECT_NE(written["extensionsUsed"].dump().find("KHR_materials_clearcoat"), std::string::npos) << written["extensionsUsed"];
+  const Material& again = back.scene.materials.at("lacquer").material;  // doubleSided comes back set: glTF says it
+  EXPECT_EQ(again.clearcoat, 0.75f);
+  EXPECT_EQ(again.clearcoatRoughness, 0.2f);
 }
 
 TEST(GltfMesh, SceneObjectsCanUseGltfFilesAsMeshes) {

@@ -161,6 +161,55 @@ TEST(PbrShading, AmbientIsKarisEnvironmentBrdfOverAConstantEnvironment) {
   expectRelative(shaded, glm::vec3(expected + 0.3f, expected, expected), 1e-5, "emissive + ambient");
 }
 
+// --- KHR_materials_clearcoat ---------------------------------------------------------------
+
+// A clear coat of roughness r head-on (L = V = N = Nc): its Fresnel weight is 0.04 (the coat's
+// ior 1.5), its lobe Vis · D = 0.25 / (π α²). Under it a black dielectric of roughness 0.5 reflects
+// 0.04 · 0.25 / (π 0.0625) = 0.16 / π.
+TEST(Clearcoat, HeadOnTheCoatAddsItsLobeByFourPercent) {
+  PbrSurface s = surface(glm::vec3(0), 0, 0.5f);
+  expectRelative(pbrReflected(kN, kN, kN, s), glm::vec3(float(0.16 / kPiD)), 1e-6, "no coat");
+  s.clearcoat = 1;
+  s.clearcoatRoughness = 0.5f;  // α = 0.25: lobe 4 / π
+  expectRelative(pbrReflected(kN, kN, kN, s), glm::vec3(float((0.96 * 0.16 + 0.04 * 4) / kPiD)), 1e-6, "rough coat");
+  s.clearcoatRoughness = 0.1f;  // α = 0.01: lobe 2500 / π
+  expectRelative(pbrReflected(kN, kN, kN, s), glm::vec3(float((0.96 * 0.16 + 0.04 * 2500) / kPiD)), 1e-5, "smooth coat");
+  s.clearcoat = 0.5f;  // half a coat: weight 0.02
+  expectRelative(pbrReflected(kN, kN, kN, s), glm::vec3(float((0.98 * 0.16 + 0.02 * 2500) / kPiD)), 1e-5, "half a coat");
+}
+
+// Schlick's weight at 80° from the coat's normal: 0.04 + 0.96 (1 − cos 80°)⁵ = 0.04 + 0.96 · 0.385321.
+TEST(Clearcoat, TheWeightIsSchlicksFresnelOfTheCoatTimesItsFactor) {
+  PbrSurface s;
+  s.clearcoat = 0.5f;
+  EXPECT_NEAR(clearcoatWeight(s, std::cos(glm::radians(80.0f))), 0.5 * (0.04 + 0.96 * 0.385321), 1e-6);
+  EXPECT_NEAR(clearcoatWeight(s, 1), 0.02, 1e-7);
+  EXPECT_NEAR(clearcoatWeight(s, -0.3f), 0.5, 1e-7);  // clamped: seen edge-on
+}
+
+// The coat has a normal of its own: a base whose normal faces away from the light (N ⊥ L) shows
+// nothing but the coat, 0.04 · 4 / π.
+TEST(Clearcoat, TheCoatLitThroughItsOwnNormal) {
+  PbrSurface s = surface(glm::vec3(0.8f), 0, 0.5f);
+  s.clearcoat = 1;
+  s.clearcoatRoughness = 0.5f;
+  s.clearcoatNormal = kN;
+  const glm::vec3 sideways{1, 0, 0};
+  expectRelative(pbrReflected(sideways, kN, kN, s), glm::vec3(float(0.16 / kPiD)), 1e-6, "coat alone");
+}
+
+// Emission is seen through the coat (× (1 − w)); the constant ambient is the base's under it,
+// mixed with the ambient itself, which the coat reflects as it is: head-on w = 0.04.
+TEST(Clearcoat, EmissionAndAmbientAreSeenThroughTheCoat) {
+  PbrSurface s = surface(glm::vec3(0.5f), 0, 0.5f);
+  s.emissive = {0.3f, 0, 0};
+  s.clearcoat = 1;
+  const float base = 0.1f * (0.5f + 0.04f * 0.72326354f + 0.00173646f);  // as in AmbientIsKaris… above
+  const float ambient = 0.96f * base + 0.04f * 0.1f;
+  const glm::vec3 shaded = shadePbr({0, 0, 0}, kN, {0, 0, 5}, s, glm::vec3(0.1f), {});
+  expectRelative(shaded, glm::vec3(0.96f * 0.3f + ambient, ambient, ambient), 1e-5, "emissive + ambient");
+}
+
 // --- The glTF falloff --------------------------------------------------------------------
 
 TEST(GltfFalloff, InverseSquareWithItsFloorAndNoClamp) {

@@ -191,6 +191,24 @@ TEST(SceneIo, IorAndSpecularKeysReadCheckAndRoundTrip) {
   }
 }
 
+// KHR_materials_clearcoat's keys: read, checked, written only where not the default, PBR's alone.
+TEST(SceneIo, ClearcoatKeysReadCheckAndRoundTrip) {
+  const Scene scene = parse(R"({ "materials": {
+    "lacquer": { "model": "pbr", "clearcoat": 1, "clearcoatRoughness": 0.1 }, "plain": { "model": "pbr" } } })");
+  const Material& lacquer = scene.materials.at("lacquer").material;
+  EXPECT_FLOAT_EQ(lacquer.clearcoat, 1);
+  EXPECT_FLOAT_EQ(lacquer.clearcoatRoughness, 0.1f);
+  const std::string written = toJson(scene);
+  EXPECT_EQ(parse(written), scene) << written;
+  EXPECT_EQ(written.find("\"clearcoat\": 0"), std::string::npos) << "defaults are not written: " << written;
+  const std::string problems = problemsOf(R"({ "materials": {
+    "a": { "model": "pbr", "clearcoat": -0.5, "clearcoatRoughness": 2 }, "b": { "clearcoat": 1 } } })");
+  for (const char* expected : {"materials.a.clearcoat -0.5 is outside [0, 1]", "materials.a.clearcoatRoughness 2 is outside [0, 1]",
+                               "materials.b.clearcoat is an unknown key (it belongs to \"model\": \"pbr\" materials)"}) {
+    EXPECT_NE(problems.find(expected), std::string::npos) << expected << "\n" << problems;
+  }
+}
+
 TEST(SceneIo, WriteSceneIsAtomicAndReadable) {
   const auto dir = std::filesystem::temp_directory_path() / "lightpack-scene-io-test";
   std::filesystem::create_directories(dir);

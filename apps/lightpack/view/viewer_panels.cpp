@@ -106,6 +106,8 @@ bool editMaterial(Material& m) {
     changed |= ImGui::SliderFloat("ior", &m.ior, 1.0f, 3.0f);  // KHR_materials_ior (0 is valid too, typed)
     changed |= ImGui::SliderFloat("specular weight", &m.specularWeight, 0.0f, 1.0f);
     changed |= ImGui::ColorEdit3("specular colour", &m.specularTint.x, ImGuiColorEditFlags_Float);
+    changed |= ImGui::SliderFloat("clearcoat", &m.clearcoat, 0.0f, 1.0f);  // KHR_materials_clearcoat
+    changed |= ImGui::SliderFloat("clearcoat roughness", &m.clearcoatRoughness, 0.0f, 1.0f);
   } else if (m.model == ShadingModel::BlinnPhong) {  // an unlit material has its base colour alone
     changed |= ImGui::ColorEdit3("specular", &m.specularColor.x, ImGuiColorEditFlags_Float);
     changed |= ImGui::DragFloat("shininess", &m.shininess, 0.5f, 0.5f, 4096.0f, "%.3g");

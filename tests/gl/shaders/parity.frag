@@ -25,6 +25,7 @@ uniform float occlusion;
 uniform vec3 emissive;
 uniform vec3 f0Dielectric;
 uniform float specularWeight;
+uniform vec2 clearcoat;  // factor, roughness; its normal: the fragment's
 
 out vec4 color;
 
@@ -39,7 +40,7 @@ vec3 shadePbr(vec3 P, vec3 normal, LpPbrSurface s) {
   vec3 N = lp_safeNormalize(normal), V = lp_safeNormalize(eyePos - P);
   vec3 lit = vec3(0.0);
   for (int i = 0; i < lightTotal; ++i) lp_addTexelTableLightPbr(lit, P, N, V, s, i);
-  return s.emissive + lp_pbrAmbient(ambient, s, clamp(dot(N, V), 0.0, 1.0)) + lit;
+  return lp_pbrFinalColor(s, N, V, ambient, lit);
 }
 #else
 vec3 shadeBlinnPhong(vec3 P, vec3 normal, vec3 base) {
@@ -54,7 +55,8 @@ void main() {
   vec3 N = texelFetch(normals, pixel, 0).xyz;
   vec3 base = baseColor * texelFetch(texels, pixel, 0).rgb;
   if (shadingModel == 1) {
-    color = vec4(shadePbr(P, N, LpPbrSurface(base, metallic, roughness, occlusion, emissive, f0Dielectric, specularWeight)), 1.0);
+    color = vec4(shadePbr(P, N, LpPbrSurface(base, metallic, roughness, occlusion, emissive, f0Dielectric, specularWeight,
+                                                   clearcoat.x, clearcoat.y, vec3(0.0))), 1.0);
   } else {
     color = vec4(shadeBlinnPhong(P, N, base), 1.0);
   }
