@@ -46,14 +46,20 @@ uniform float normalScale;
 uniform float occlusionStrength;
 uniform vec3 dielectricF0;          // ((ior - 1) / (ior + 1))² × specular colour (KHR_materials_ior, _specular)
 uniform float specularWeight;       // KHR_materials_specular's factor
-uniform vec2 clearcoat;             // KHR_materials_clearcoat's factor and roughness
-uniform sampler2DArray dataTex;     // data textures (normals, metallic-roughness, occlusion): linear; layer 0 white
+uniform vec3 clearcoat;             // KHR_materials_clearcoat's factor, roughness and normal scale
+uniform sampler2DArray dataTex;     // data textures (normals, metallic-roughness, occlusion, …): linear; layer 0 white
 uniform float emissiveLayer;        // in tex
 uniform float metallicRoughnessLayer;  // in dataTex
 uniform float occlusionLayer;       // in dataTex
 uniform float normalLayer;          // in dataTex; < 0: no normal map
+uniform float specularLayer;        // in dataTex: A scales specularWeight (KHR_materials_specular)
+uniform float specularColorLayer;   // in tex: RGB tints the dielectric's F0
+uniform float clearcoatLayer;       // in dataTex: R scales the coat (KHR_materials_clearcoat)
+uniform float clearcoatRoughnessLayer;  // in dataTex: G scales the coat's roughness
+uniform float clearcoatNormalLayer; // in dataTex; < 0: the coat takes the interpolated normal
 uniform vec4 metallicRoughnessUvX, metallicRoughnessUvY, normalUvX, normalUvY, emissiveUvX, emissiveUvY,
-    occlusionUvX, occlusionUvY;
+    occlusionUvX, occlusionUvY, specularUvX, specularUvY, specularColorUvX, specularColorUvY, clearcoatUvX,
+    clearcoatUvY, clearcoatRoughnessUvX, clearcoatRoughnessUvY, clearcoatNormalUvX, clearcoatNormalUvY;
 
 in vec4 v_tangent;                  // xyz world tangent, w handedness; 0: derive from derivatives
 
@@ -69,35 +75,49 @@ mat3 lp_cotangentFrame(vec3 N, vec3 p, vec2 uv) {
   return mat3(T * scale, B * scale, N);
 }
 
-// The shading normal: the interpolated one, or the normal map's in its tangent frame
-// (glTF: n = normalize((texel * 2 - 1) * (scale, scale, 1))).
-vec3 lp_frontNormal() {
-  if (normalLayer < 0.0) return v_normal;
+// The normal of a normal map in `layer` of dataTex at `uv`, in the interpolated normal's tangent
+// frame (glTF: n = normalize((texel * 2 - 1) * (scale, scale, 1))); the interpolated one where
+// there is no map (layer < 0).
+vec3 lp_mappedNormal(float layer, vec2 uv, float scale) {
+  if (layer < 0.0) return v_normal;
   vec3 N = lp_safeNormalize(v_normal);
   mat3 frame;
   if (dot(v_tangent.xyz, v_tangent.xyz) > 0.0) {
     vec3 T = lp_safeNormalize(v_tangent.xyz - N * dot(N, v_tangent.xyz));
     frame = mat3(T, cross(N, T) * v_tangent.w, N);
   } else {
-    frame = lp_cotangentFrame(N, v_worldPos, lp_slotUv(normalUvX, normalUvY));
+    frame = lp_cotangentFrame(N, v_worldPos, uv);
   }
-  vec3 n = texture(dataTex, vec3(lp_slotUv(normalUvX, normalUvY), normalLayer)).xyz * 2.0 - 1.0;
-  return lp_safeNormalize(frame * (n * vec3(normalScale, normalScale, 1.0)));
+  vec3 n = texture(dataTex, vec3(uv, layer)).xyz * 2.0 - 1.0;
+  return lp_safeNormalize(frame * (n * vec3(scale, scale, 1.0)));
 }
 
 // The shading normal of this side of the surface.
-vec3 lp_sceneNormal() { return lp_sideNormal(lp_frontNormal()); }
+vec3 lp_sceneNormal() { return lp_sideNormal(lp_mappedNormal(normalLayer, lp_slotUv(normalUvX, normalUvY), normalScale)); }
+
+// One channel of a data texture's texel; 1 (layer 0 is white) without a sample where the slot is empty.
+float lp_dataTexel(float layer, vec4 uvX, vec4 uvY, int channel) {
+  return layer > 0.5 ? texture(dataTex, vec3(lp_slotUv(uvX, uvY), layer))[channel] : 1.0;
+}
 
 // The PBR material at this fragment: each factor times its texel (glTF: metallic in B,
-// roughness in G; occlusion in R, mixed in by its strength).
+// roughness in G; occlusion in R, mixed in by its strength; the specular weight in A, its colour
+// in RGB; the coat in R, its roughness in G: the extensions' channels).
 LpPbrSurface lp_sceneSurface() {
   vec4 mr = texture(dataTex, vec3(lp_slotUv(metallicRoughnessUvX, metallicRoughnessUvY), metallicRoughnessLayer));
-  float ao = texture(dataTex, vec3(lp_slotUv(occlusionUvX, occlusionUvY), occlusionLayer)).r;
+  float ao = lp_dataTexel(occlusionLayer, occlusionUvX, occlusionUvY, 0);
   vec3 e = emissive * texture(tex, vec3(lp_slotUv(emissiveUvX, emissiveUvY), emissiveLayer)).rgb;
-  // The clear coat lies over the geometry: its normal is the interpolated one, not the normal map's
-  // (KHR_materials_clearcoat, with no clearcoatNormalTexture).
-  vec3 coatNormal = lp_sideNormal(lp_safeNormalize(v_normal));
+  vec3 tint = specularColorLayer > 0.5 ? texture(tex, vec3(lp_slotUv(specularColorUvX, specularColorUvY), specularColorLayer)).rgb
+                                       : vec3(1.0);
+  float weight = specularWeight * lp_dataTexel(specularLayer, specularUvX, specularUvY, 3);
+  // The clear coat lies over the geometry: its normal is the interpolated one, or its own normal
+  // map's; never the base's (KHR_materials_clearcoat).
+  vec3 coatNormal = lp_sideNormal(lp_safeNormalize(
+      lp_mappedNormal(clearcoatNormalLayer, lp_slotUv(clearcoatNormalUvX, clearcoatNormalUvY), clearcoat.z)));
   return LpPbrSurface(lp_sceneBaseColor(), metallic * mr.b, roughness * mr.g, 1.0 + occlusionStrength * (ao - 1.0), e,
-                      min(dielectricF0, vec3(1.0)), specularWeight, clearcoat.x, clearcoat.y, coatNormal);
+                      min(dielectricF0 * tint, vec3(1.0)), weight,
+                      clearcoat.x * lp_dataTexel(clearcoatLayer, clearcoatUvX, clearcoatUvY, 0),
+                      clearcoat.y * lp_dataTexel(clearcoatRoughnessLayer, clearcoatRoughnessUvX, clearcoatRoughnessUvY, 1),
+                      coatNormal);
 }
 #endif

@@ -55,6 +55,7 @@ struct Material {
   glm::vec3 specularTint{1, 1, 1};  ///< KHR_materials_specular's specularColorFactor, ≥ 0: tints the dielectric's F0
   float clearcoat = 0;              ///< KHR_materials_clearcoat's clearcoatFactor, in [0, 1]: a clear layer over the base
   float clearcoatRoughness = 0;     ///< KHR_materials_clearcoat's clearcoatRoughnessFactor, in [0, 1]: the layer's perceptual roughness
+  float clearcoatNormalScale = 1;   ///< scales the clearcoat normal texture's X and Y (its normalTextureInfo's scale)
   // Both models: coverage and sides
   float alpha = 1;                  ///< base colour alpha factor, in [0, 1]
   AlphaMode alphaMode = AlphaMode::Opaque;

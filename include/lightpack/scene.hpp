@@ -69,8 +69,23 @@ struct TextureMapping {
 };
 
 /// The texture slots of a material, in the order of SceneMaterial::mappings and texturePaths().
-enum class TextureSlot { BaseColor, MetallicRoughness, Normal, Emissive, Occlusion };
-inline constexpr int kTextureSlots = 5;
+enum class TextureSlot {
+  BaseColor,
+  MetallicRoughness,
+  Normal,
+  Emissive,
+  Occlusion,
+  Specular,            ///< KHR_materials_specular's specularTexture
+  SpecularColor,       ///< its specularColorTexture
+  Clearcoat,           ///< KHR_materials_clearcoat's clearcoatTexture
+  ClearcoatRoughness,  ///< its clearcoatRoughnessTexture
+  ClearcoatNormal,     ///< its clearcoatNormalTexture
+};
+inline constexpr int kTextureSlots = 10;
+/// The slots whose textures are colour (sRGB, the colour array); the others are linear data.
+constexpr bool isColorSlot(TextureSlot slot) {
+  return slot == TextureSlot::BaseColor || slot == TextureSlot::Emissive || slot == TextureSlot::SpecularColor;
+}
 
 inline constexpr EnumName<TextureWrap> kTextureWrapNames[] = {{TextureWrap::Repeat, "repeat"},
                                                                {TextureWrap::ClampToEdge, "clamp-to-edge"},
@@ -97,6 +112,11 @@ struct SceneMaterial {
   std::string normalTexture{};             ///< pbr: tangent-space normals, +Y up (glTF's convention)
   std::string emissiveTexture{};           ///< pbr: multiplies `emissive`
   std::string occlusionTexture{};          ///< pbr: R = ambient occlusion
+  std::string specularTexture{};           ///< pbr: A scales specularWeight (KHR_materials_specular)
+  std::string specularColorTexture{};      ///< pbr: sRGB RGB tints the dielectric's F0 (KHR_materials_specular)
+  std::string clearcoatTexture{};          ///< pbr: R scales clearcoat (KHR_materials_clearcoat)
+  std::string clearcoatRoughnessTexture{}; ///< pbr: G scales clearcoatRoughness
+  std::string clearcoatNormalTexture{};    ///< pbr: the coat's tangent-space normals (clearcoatNormalScale)
   /// How each slot is sampled, by TextureSlot.
   std::array<TextureMapping, kTextureSlots> mappings{};
   TextureMapping& mapping(TextureSlot slot) { return mappings[static_cast<std::size_t>(slot)]; }
@@ -106,8 +126,8 @@ struct SceneMaterial {
 
 /// A material's texture slots with their scene-file keys ("texture", "normalTexture", …), for
 /// code that treats every slot alike (path checks, loading, moving a scene).
-std::array<std::pair<const char*, const std::string*>, 5> texturePaths(const SceneMaterial& material);
-std::array<std::pair<const char*, std::string*>, 5> texturePaths(SceneMaterial& material);
+std::array<std::pair<const char*, const std::string*>, kTextureSlots> texturePaths(const SceneMaterial& material);
+std::array<std::pair<const char*, std::string*>, kTextureSlots> texturePaths(SceneMaterial& material);
 
 struct SceneObject {
   std::string mesh;      ///< "plane", "cube", "sphere" or a path relative to the scene file

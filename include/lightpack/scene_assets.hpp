@@ -22,6 +22,14 @@ struct MaterialLayers {
   int metallicRoughness = 0;  ///< data array (linear); 0: white (the factors alone)
   int occlusion = 0;          ///< data array; 0: white (no occlusion)
   int normal = -1;            ///< data array; -1: no normal map
+  int specular = 0;           ///< data array; 0: white (specularWeight alone)
+  int specularColor = 0;      ///< colour array; 0: white (the specular colour alone)
+  int clearcoat = 0;          ///< data array; 0: white (the clearcoat factor alone)
+  int clearcoatRoughness = 0; ///< data array; 0: white (the clearcoat roughness alone)
+  int clearcoatNormal = -1;   ///< data array; -1: the coat takes the interpolated normal
+  /// The layer of `slot` (in the colour array where isColorSlot(slot), else the data array).
+  int& of(TextureSlot slot);
+  int of(TextureSlot slot) const { return const_cast<MaterialLayers&>(*this).of(slot); }
   friend bool operator==(const MaterialLayers&, const MaterialLayers&) = default;
 };
 

@@ -18,14 +18,18 @@ GeometryProgram::GeometryProgram(const ProgramSources& sources, ShadingModel sha
   normal = program.slot("normalMatrix");
   if (counts) return;  // the light-count view shades nothing
   baseColor = program.slot("baseColor");
-  baseLayer = program.slot("texLayer");
   colorTextures = program.slot("tex");
   coverage = program.slot("coverage");
-  // The uniforms of each slot's UV map: "<prefix>UvX", "<prefix>UvY" (scene_surface.glsl).
-  constexpr const char* kPrefixes[kTextureSlots] = {"base", "metallicRoughness", "normal", "emissive", "occlusion"};
+  // Each slot's uniforms (scene_surface.glsl): its layer "<prefix>Layer" (the base colour's is the
+  // lecture's "texLayer") and its UV map "<prefix>UvX", "<prefix>UvY".
+  constexpr const char* kPrefixes[kTextureSlots] = {"base",     "metallicRoughness", "normal",    "emissive",
+                                                    "occlusion", "specular",         "specularColor", "clearcoat",
+                                                    "clearcoatRoughness", "clearcoatNormal"};
   for (int slot = 0; slot < (model == ShadingModel::Pbr ? kTextureSlots : 1); ++slot) {
-    uvX[static_cast<std::size_t>(slot)] = program.slot(std::string(kPrefixes[slot]) + "UvX");
-    uvY[static_cast<std::size_t>(slot)] = program.slot(std::string(kPrefixes[slot]) + "UvY");
+    const std::string prefix = kPrefixes[slot];
+    layer[static_cast<std::size_t>(slot)] = program.slot(slot == 0 ? "texLayer" : prefix + "Layer");
+    uvX[static_cast<std::size_t>(slot)] = program.slot(prefix + "UvX");
+    uvY[static_cast<std::size_t>(slot)] = program.slot(prefix + "UvY");
   }
   if (model == ShadingModel::Unlit) return;  // the base colour and coverage alone
   if (model == ShadingModel::BlinnPhong) {
@@ -41,10 +45,6 @@ GeometryProgram::GeometryProgram(const ProgramSources& sources, ShadingModel sha
   dielectricF0 = program.slot("dielectricF0");
   specularWeight = program.slot("specularWeight");
   clearcoat = program.slot("clearcoat");
-  emissiveLayer = program.slot("emissiveLayer");
-  metallicRoughnessLayer = program.slot("metallicRoughnessLayer");
-  occlusionLayer = program.slot("occlusionLayer");
-  normalLayer = program.slot("normalLayer");
   dataTextures = program.slot("dataTex");
 }
 
@@ -115,7 +115,9 @@ void setMaterial(GeometryProgram& target, const SceneMaterial& sm, const Materia
   const Material& m = sm.material;
   Program& program = target.program;
   program.setUniform(target.baseColor, m.baseColor);
-  program.setUniform(target.baseLayer, static_cast<float>(layers.baseColor));
+  for (int slot = 0; slot < (target.model == ShadingModel::Pbr ? kTextureSlots : 1); ++slot) {
+    program.setUniform(target.layer[static_cast<std::size_t>(slot)], static_cast<float>(layers.of(static_cast<TextureSlot>(slot))));
+  }
   if (target.model == ShadingModel::Unlit) return;
   if (target.model == ShadingModel::BlinnPhong) {
     program.setUniform(target.specularColor, m.specularColor);
@@ -129,11 +131,7 @@ void setMaterial(GeometryProgram& target, const SceneMaterial& sm, const Materia
   program.setUniform(target.occlusionStrength, m.occlusionStrength);
   program.setUniform(target.dielectricF0, dielectricF0(m));
   program.setUniform(target.specularWeight, m.specularWeight);
-  program.setUniform(target.clearcoat, glm::vec2(m.clearcoat, m.clearcoatRoughness));
-  program.setUniform(target.emissiveLayer, static_cast<float>(layers.emissive));
-  program.setUniform(target.metallicRoughnessLayer, static_cast<float>(layers.metallicRoughness));
-  program.setUniform(target.occlusionLayer, static_cast<float>(layers.occlusion));
-  program.setUniform(target.normalLayer, static_cast<float>(layers.normal));
+  program.setUniform(target.clearcoat, glm::vec3(m.clearcoat, m.clearcoatRoughness, m.clearcoatNormalScale));
 }
 
 }  // namespace

@@ -32,9 +32,9 @@ struct GeometryProgram {
   UniformSlot world, normal;           // per object
   UniformSlot baseColor, specularColor, shininess, metallic, roughness, emissive, normalScale,
       occlusionStrength, dielectricF0, specularWeight, clearcoat;  // per material
-  UniformSlot baseLayer, emissiveLayer, metallicRoughnessLayer, occlusionLayer, normalLayer;
   UniformSlot colorTextures, dataTextures;
   UniformSlot coverage;                                // alpha, cutoff, mode, two-sided
+  std::array<UniformSlot, kTextureSlots> layer;        // each slot's layer in its array, by TextureSlot
   std::array<UniformSlot, kTextureSlots> uvX, uvY;     // each slot's UV map, by TextureSlot
 };
 

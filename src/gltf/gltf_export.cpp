@@ -226,6 +226,18 @@ Json pbrMaterial(Document& d, const Scene& scene, const SceneAssets& assets, con
   }
   writeCoverage(d, mat, out);
   writeMaterialExtensions(d, mat, out);
+  // The extensions' textures, beside their factors (the extension is written for a texture alone too).
+  const auto extensionTexture = [&](const char* extension, const std::string& file, const char* key) {
+    if (file.empty()) return;
+    out["extensions"][extension][key] = texture(file, key);
+    d.extensionsUsed.insert(extension);
+  };
+  extensionTexture("KHR_materials_specular", m.specularTexture, "specularTexture");
+  extensionTexture("KHR_materials_specular", m.specularColorTexture, "specularColorTexture");
+  extensionTexture("KHR_materials_clearcoat", m.clearcoatTexture, "clearcoatTexture");
+  extensionTexture("KHR_materials_clearcoat", m.clearcoatRoughnessTexture, "clearcoatRoughnessTexture");
+  extensionTexture("KHR_materials_clearcoat", m.clearcoatNormalTexture, "clearcoatNormalTexture");
+  if (!m.clearcoatNormalTexture.empty()) out["extensions"]["KHR_materials_clearcoat"]["clearcoatNormalTexture"]["scale"] = mat.clearcoatNormalScale;
   return out;
 }
 

@@ -399,48 +399,86 @@ void coverageFromGltf(const tinygltf::Material& g, const gltf::Json& json, Mater
   }
 }
 
-// Says that the extension's textures named in `textures` are not read yet.
-void unreadTextures(const gltf::Json& extension, const std::string& at, std::initializer_list<const char*> textures,
-                    LoadedScene& out, const Problems& p) {
-  for (const char* texture : textures) {
-    if (extension.contains(texture)) {
-      out.warnings.push_back(fmt::format("{}: {}.{} is not read yet: lightpack uses the factor alone", p.file(), at, texture));
-    }
+// What an extension's reader fills: the material and its layers, from the model's textures.
+struct ExtensionTarget {
+  const tinygltf::Model& model;
+  ImportedTextures& textures;
+  SceneMaterial& material;
+  MaterialLayers& layers;
+  LoadedScene& out;
+  Problems& p;
+};
+
+// An extension's texture (tinygltf reads no extension's textureInfo): its index checked, its
+// image a layer of its array, its sampler and transform the slot's mapping; for a normal map its
+// scale too.
+void extensionTexture(const gltf::Json& extension, const char* key, const std::string& at, TextureSlot which, ExtensionTarget& x) {
+  if (!extension.contains(key)) return;
+  const std::string where = at + "." + key;
+  const gltf::Json& info = extension[key];
+  if (!info.is_object()) {
+    x.p.add(where, "must be a textureInfo object ({\"index\": …})");
+    return;
+  }
+  if (!info.contains("index")) {
+    x.p.add(where + ".index", "is missing: a textureInfo names its texture");
+    return;
+  }
+  const double index = numberAt(info, "index", -1, where, x.p);
+  if (!info["index"].is_number()) return;  // named by numberAt
+  if (!(index >= 0 && index == std::floor(index) && index < static_cast<double>(x.model.textures.size()))) {
+    x.p.add(where + ".index", fmt::format("{:g} names no texture (the file has {})", index, x.model.textures.size()));
+    return;
+  }
+  std::string& name = *texturePaths(x.material)[static_cast<std::size_t>(which)].second;
+  const int fallback = which == TextureSlot::ClearcoatNormal ? -1 : 0;
+  x.layers.of(which) = layerFor(x.model, static_cast<int>(index), isColorSlot(which), fallback, where, x.textures, x.out, x.p, name);
+  x.material.mapping(which) = mappingFor(x.model, info, where, x.out, x.p);
+  if (which == TextureSlot::ClearcoatNormal) {
+    x.material.material.clearcoatNormalScale = floatOf(numberAt(info, "scale", 1, where, x.p));
   }
 }
 
-// KHR_materials_specular's factors; its textures are not read yet, and say so.
-void specularFromGltf(const gltf::Json& specular, const std::string& at, Material& material, LoadedScene& out, Problems& p) {
-  material.specularWeight = floatOf(numberAt(specular, "specularFactor", material.specularWeight, at, p));
+// KHR_materials_ior's ior.
+void iorFromGltf(const gltf::Json& ior, const std::string& at, ExtensionTarget& x) {
+  x.material.material.ior = floatOf(numberAt(ior, "ior", x.material.material.ior, at, x.p));
+}
+
+// KHR_materials_specular's factors and textures.
+void specularFromGltf(const gltf::Json& specular, const std::string& at, ExtensionTarget& x) {
+  Material& material = x.material.material;
+  material.specularWeight = floatOf(numberAt(specular, "specularFactor", material.specularWeight, at, x.p));
   if (specular.contains("specularColorFactor")) {
     const gltf::Json& c = specular["specularColorFactor"];
     if (c.is_array() && c.size() == 3 && std::all_of(c.begin(), c.end(), [](const gltf::Json& v) { return v.is_number(); })) {
       material.specularTint = glm::vec3(floatOf(c[0].get<double>()), floatOf(c[1].get<double>()), floatOf(c[2].get<double>()));
     } else {
-      p.add(at + ".specularColorFactor", "must be 3 numbers");
+      x.p.add(at + ".specularColorFactor", "must be 3 numbers");
     }
   }
-  unreadTextures(specular, at, {"specularTexture", "specularColorTexture"}, out, p);
+  extensionTexture(specular, "specularTexture", at, TextureSlot::Specular, x);
+  extensionTexture(specular, "specularColorTexture", at, TextureSlot::SpecularColor, x);
 }
 
-// KHR_materials_clearcoat's factors; its textures are not read yet, and say so.
-void clearcoatFromGltf(const gltf::Json& coat, const std::string& at, Material& material, LoadedScene& out, Problems& p) {
-  material.clearcoat = floatOf(numberAt(coat, "clearcoatFactor", material.clearcoat, at, p));
-  material.clearcoatRoughness = floatOf(numberAt(coat, "clearcoatRoughnessFactor", material.clearcoatRoughness, at, p));
-  unreadTextures(coat, at, {"clearcoatTexture", "clearcoatRoughnessTexture", "clearcoatNormalTexture"}, out, p);
+// KHR_materials_clearcoat's factors and textures.
+void clearcoatFromGltf(const gltf::Json& coat, const std::string& at, ExtensionTarget& x) {
+  Material& material = x.material.material;
+  material.clearcoat = floatOf(numberAt(coat, "clearcoatFactor", material.clearcoat, at, x.p));
+  material.clearcoatRoughness = floatOf(numberAt(coat, "clearcoatRoughnessFactor", material.clearcoatRoughness, at, x.p));
+  extensionTexture(coat, "clearcoatTexture", at, TextureSlot::Clearcoat, x);
+  extensionTexture(coat, "clearcoatRoughnessTexture", at, TextureSlot::ClearcoatRoughness, x);
+  extensionTexture(coat, "clearcoatNormalTexture", at, TextureSlot::ClearcoatNormal, x);
 }
 
 // The material extensions lightpack reads (docs/scene-format.md#gltf), each checked as the scene
 // format checks it: a problem of the Material's field is named at the extension's key.
-void extensionsFromGltf(const gltf::Json& json, const std::string& where, Material& material, LoadedScene& out, Problems& p) {
+void extensionsFromGltf(const gltf::Json& json, const std::string& where, ExtensionTarget& x) {
   if (!json.contains("extensions") || !json["extensions"].is_object()) return;
   const gltf::Json& ext = json["extensions"];
-  auto read = [&](const char* name, auto reader) {
-    if (ext.contains(name) && ext[name].is_object()) reader(ext[name], where + ".extensions." + name, material, out, p);
+  auto read = [&](const char* name, void (*reader)(const gltf::Json&, const std::string&, ExtensionTarget&)) {
+    if (ext.contains(name) && ext[name].is_object()) reader(ext[name], where + ".extensions." + name, x);
   };
-  read("KHR_materials_ior", [](const gltf::Json& e, const std::string& at, Material& m, LoadedScene&, Problems& problems) {
-    m.ior = floatOf(numberAt(e, "ior", m.ior, at, problems));
-  });
+  read("KHR_materials_ior", iorFromGltf);
   read("KHR_materials_specular", specularFromGltf);
   read("KHR_materials_clearcoat", clearcoatFromGltf);
   // The Material's field → where the file says it.
@@ -449,10 +487,11 @@ void extensionsFromGltf(const gltf::Json& json, const std::string& where, Materi
       {"specularWeight", "KHR_materials_specular.specularFactor"},
       {"specularColor", "KHR_materials_specular.specularColorFactor"},
       {"clearcoat", "KHR_materials_clearcoat.clearcoatFactor"},
-      {"clearcoatRoughness", "KHR_materials_clearcoat.clearcoatRoughnessFactor"}};
-  for (const Problem& problem : validate(material)) {
+      {"clearcoatRoughness", "KHR_materials_clearcoat.clearcoatRoughnessFactor"},
+      {"clearcoatNormalScale", "KHR_materials_clearcoat.clearcoatNormalTexture.scale"}};
+  for (const Problem& problem : validate(x.material.material)) {
     for (const auto& [field, key] : kKeys) {
-      if (problem.field == field) p.add(where + ".extensions." + key, problem.detail);
+      if (problem.field == field) x.p.add(where + ".extensions." + key, problem.detail);
     }
   }
 }
@@ -494,7 +533,8 @@ void importMaterial(const gltf::LoadedModel& loaded, std::size_t i, const std::s
     scene_json::readMaterial(fields, *extras, where + ".extras.lightpack", material);
     p.addAll(fields.problems());
   } else if (material.material.model == ShadingModel::Pbr) {
-    extensionsFromGltf(json, where, material.material, out, p);
+    ExtensionTarget target{m, t, material, layers, out, p};
+    extensionsFromGltf(json, where, target);
     layers.metallicRoughness = slot(pbr.metallicRoughnessTexture, false, 0, TextureSlot::MetallicRoughness,
                                     material.metallicRoughnessTexture);
     layers.normal = slot(g.normalTexture, false, -1, TextureSlot::Normal, material.normalTexture);

@@ -55,6 +55,9 @@ std::vector<Problem> validate(const Material& m) {
   checkColor(problems, "specularColor", m.specularTint);
   checkUnit(problems, "clearcoat", m.clearcoat);
   checkUnit(problems, "clearcoatRoughness", m.clearcoatRoughness);
+  if (!std::isfinite(m.clearcoatNormalScale)) {
+    problems.push_back({"clearcoatNormalScale", fmt::format("{:g} is not finite", m.clearcoatNormalScale)});
+  }
   return problems;
 }
 

@@ -37,6 +37,22 @@ MeshData loadMesh(const Scene& scene, const std::string& mesh, std::size_t objec
 
 }  // namespace
 
+int& MaterialLayers::of(TextureSlot slot) {
+  switch (slot) {
+    case TextureSlot::BaseColor: return baseColor;
+    case TextureSlot::MetallicRoughness: return metallicRoughness;
+    case TextureSlot::Normal: return normal;
+    case TextureSlot::Emissive: return emissive;
+    case TextureSlot::Occlusion: return occlusion;
+    case TextureSlot::Specular: return specular;
+    case TextureSlot::SpecularColor: return specularColor;
+    case TextureSlot::Clearcoat: return clearcoat;
+    case TextureSlot::ClearcoatRoughness: return clearcoatRoughness;
+    case TextureSlot::ClearcoatNormal: return clearcoatNormal;
+  }
+  return baseColor;  // unreachable: every slot is listed
+}
+
 SceneAssets builtinAssets(const Scene& scene) {
   SceneAssets assets;
   for (const SceneObject& object : scene.objects) {
@@ -80,8 +96,10 @@ void importMeshFile(const Scene& scene, const std::string& mesh, std::size_t obj
   for (TextureData& t : layersOf(gltf.assets.dataTextures)) data.textures.push_back(std::move(t));
   for (const auto& [name, material] : gltf.scene.materials) {
     MaterialLayers layers = gltf.assets.materialLayers[name];
-    for (int* layer : {&layers.baseColor, &layers.emissive}) *layer += *layer > 0 ? colorBase : 0;
-    for (int* layer : {&layers.metallicRoughness, &layers.occlusion, &layers.normal}) *layer += *layer > 0 ? dataBase : 0;
+    for (int slot = 0; slot < kTextureSlots; ++slot) {
+      int& layer = layers.of(static_cast<TextureSlot>(slot));
+      if (layer > 0) layer += isColorSlot(static_cast<TextureSlot>(slot)) ? colorBase : dataBase;
+    }
     SceneMaterial own = material;
     for (const auto& slot : texturePaths(own)) {  // "#image3" → "barrel.glb#image3", as export finds it
       if (!slot.second->empty()) *slot.second = mesh + *slot.second;
@@ -125,14 +143,12 @@ SceneAssets loadAssets(const Scene& scene, const std::string& sceneName) {
   for (const auto& [name, m] : scene.materials) {
     const std::string where = "materials." + name + ".";
     MaterialLayers& layers = assets.materialLayers[name];
-    auto slot = [&](const std::string& file, const char* key, LayerList& list, int& layer) {
-      if (!file.empty()) layer = layerFor(scene, file, where + key, list, problems, sceneName);
-    };
-    slot(m.texture, "texture", color, layers.baseColor);
-    slot(m.emissiveTexture, "emissiveTexture", color, layers.emissive);
-    slot(m.metallicRoughnessTexture, "metallicRoughnessTexture", data, layers.metallicRoughness);
-    slot(m.occlusionTexture, "occlusionTexture", data, layers.occlusion);
-    slot(m.normalTexture, "normalTexture", data, layers.normal);
+    const auto paths = texturePaths(m);
+    for (int slot = 0; slot < kTextureSlots; ++slot) {
+      const auto [key, file] = paths[static_cast<std::size_t>(slot)];
+      const TextureSlot which = static_cast<TextureSlot>(slot);
+      if (!file->empty()) layers.of(which) = layerFor(scene, *file, where + key, isColorSlot(which) ? color : data, problems, sceneName);
+    }
   }
   if (!problems.empty()) throw SceneError(problems);
   assets.colorTextures = buildTextureArray(color.textures);

@@ -18,8 +18,8 @@ const char* jsonTypeName(const Json& j) {
 }
 
 
-void JsonFields::onlyKeys(const Json& object, const std::string& where, const char* what,
-                          std::initializer_list<const char*> allowed, std::initializer_list<KeyHint> elsewhere) {
+void JsonFields::onlyKeys(const Json& object, const std::string& where, const char* what, std::span<const char* const> allowed,
+                          std::span<const KeyHint> elsewhere) {
   for (const auto& item : object.items()) {
     const std::string& key = item.key();
     if (std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) continue;

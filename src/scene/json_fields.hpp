@@ -12,6 +12,7 @@
 
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -46,7 +47,12 @@ class JsonFields {
   /// kind of object, else with the closest allowed key ("did you mean outerAngle?"), else with the
   /// list of what `what` ("a point light") takes.
   void onlyKeys(const Json& object, const std::string& where, const char* what,
-                std::initializer_list<const char*> allowed, std::initializer_list<KeyHint> elsewhere = {});
+                std::initializer_list<const char*> allowed, std::initializer_list<KeyHint> elsewhere = {}) {
+    onlyKeys(object, where, what, std::span<const char* const>(allowed.begin(), allowed.size()),
+             std::span<const KeyHint>(elsewhere.begin(), elsewhere.size()));
+  }
+  void onlyKeys(const Json& object, const std::string& where, const char* what, std::span<const char* const> allowed,
+                std::span<const KeyHint> elsewhere);
 
   static std::string join(const std::string& where, const std::string& key) {
     return where.empty() ? key : where + "." + key;

@@ -67,17 +67,22 @@ glm::mat3 TextureMapping::matrix() const {
   return translation * rotate * scaling;
 }
 
-std::array<std::pair<const char*, std::string*>, 5> texturePaths(SceneMaterial& m) {
+std::array<std::pair<const char*, std::string*>, kTextureSlots> texturePaths(SceneMaterial& m) {
   return {{{"texture", &m.texture},
            {"metallicRoughnessTexture", &m.metallicRoughnessTexture},
            {"normalTexture", &m.normalTexture},
            {"emissiveTexture", &m.emissiveTexture},
-           {"occlusionTexture", &m.occlusionTexture}}};
+           {"occlusionTexture", &m.occlusionTexture},
+           {"specularTexture", &m.specularTexture},
+           {"specularColorTexture", &m.specularColorTexture},
+           {"clearcoatTexture", &m.clearcoatTexture},
+           {"clearcoatRoughnessTexture", &m.clearcoatRoughnessTexture},
+           {"clearcoatNormalTexture", &m.clearcoatNormalTexture}}};
 }
 
-std::array<std::pair<const char*, const std::string*>, 5> texturePaths(const SceneMaterial& m) {
+std::array<std::pair<const char*, const std::string*>, kTextureSlots> texturePaths(const SceneMaterial& m) {
   const auto paths = texturePaths(const_cast<SceneMaterial&>(m));
-  std::array<std::pair<const char*, const std::string*>, 5> out;
+  std::array<std::pair<const char*, const std::string*>, kTextureSlots> out;
   for (std::size_t i = 0; i < paths.size(); ++i) out[i] = {paths[i].first, paths[i].second};
   return out;
 }

@@ -17,34 +17,35 @@ constexpr const char* kBlinnPhongOnly =
 // glTF's magFilter takes only the first two filters.
 constexpr std::span<const EnumName<TextureFilter>> kMagFilters = std::span(kTextureFilterNames).first<2>();
 
-// The keys each model takes; the other model's keys get a hint.
+// The keys every model takes, and those only PBR materials take (their textures included).
+constexpr const char* kCommonKeys[] = {"model", "baseColor", "texture", "alpha", "alphaMode", "alphaCutoff", "doubleSided", "mappings"};
+constexpr const char* kPbrKeys[] = {
+    "metallic", "roughness", "metallicRoughnessTexture", "emissive", "emissiveTexture", "normalTexture", "normalScale",
+    "occlusionTexture", "occlusionStrength", "ior", "specularWeight", "specularColor", "specularTexture",
+    "specularColorTexture", "clearcoat", "clearcoatRoughness", "clearcoatTexture", "clearcoatRoughnessTexture",
+    "clearcoatNormalTexture", "clearcoatNormalScale"};
+
+// The keys each model takes; the other models' keys get a hint.
 void checkKeys(JsonFields& r, const Json& j, const std::string& where, ShadingModel model) {
+  std::vector<const char*> allowed(std::begin(kCommonKeys), std::end(kCommonKeys));
+  std::vector<KeyHint> hints;
+  const auto hintAll = [&](std::span<const char* const> keys, const char* hint) {
+    for (const char* key : keys) hints.push_back({key, hint});
+  };
+  constexpr const char* kLit = "an unlit material shows its base colour as it is, lit by nothing";
+  constexpr const char* kBlinnPhongKeys[] = {"specular", "shininess"};
   if (model == ShadingModel::Pbr) {
-    r.onlyKeys(j, where, "a pbr material", {"model", "baseColor", "texture", "metallic", "roughness",
-               "metallicRoughnessTexture", "emissive", "emissiveTexture", "normalTexture", "normalScale",
-               "occlusionTexture", "occlusionStrength", "ior", "specularWeight", "specularColor", "clearcoat",
-               "clearcoatRoughness", "alpha", "alphaMode",
-               "alphaCutoff", "doubleSided", "mappings"},
-               {{"specular", kBlinnPhongOnly}, {"shininess", kBlinnPhongOnly}});
-    return;
+    allowed.insert(allowed.end(), std::begin(kPbrKeys), std::end(kPbrKeys));
+    hintAll(kBlinnPhongKeys, kBlinnPhongOnly);
+  } else if (model == ShadingModel::Unlit) {
+    hintAll(kBlinnPhongKeys, kLit);
+    hintAll(kPbrKeys, kLit);
+  } else {
+    allowed.insert(allowed.end(), std::begin(kBlinnPhongKeys), std::end(kBlinnPhongKeys));
+    hintAll(kPbrKeys, kPbrOnly);
   }
-  if (model == ShadingModel::Unlit) {
-    constexpr const char* kLit = "an unlit material shows its base colour as it is, lit by nothing";
-    r.onlyKeys(j, where, "an unlit material", {"model", "baseColor", "texture", "alpha", "alphaMode", "alphaCutoff",
-               "doubleSided", "mappings"},
-               {{"specular", kLit}, {"shininess", kLit}, {"metallic", kLit}, {"roughness", kLit}, {"emissive", kLit},
-                {"metallicRoughnessTexture", kLit}, {"emissiveTexture", kLit}, {"normalTexture", kLit},
-                {"normalScale", kLit}, {"occlusionTexture", kLit}, {"occlusionStrength", kLit}, {"ior", kLit},
-                {"specularWeight", kLit}, {"specularColor", kLit}, {"clearcoat", kLit}, {"clearcoatRoughness", kLit}});
-    return;
-  }
-  r.onlyKeys(j, where, "a blinn-phong material", {"model", "baseColor", "texture", "specular", "shininess", "alpha",
-             "alphaMode", "alphaCutoff", "doubleSided", "mappings"},
-             {{"metallic", kPbrOnly}, {"roughness", kPbrOnly}, {"metallicRoughnessTexture", kPbrOnly},
-              {"emissive", kPbrOnly}, {"emissiveTexture", kPbrOnly}, {"normalTexture", kPbrOnly},
-              {"normalScale", kPbrOnly}, {"occlusionTexture", kPbrOnly}, {"occlusionStrength", kPbrOnly},
-              {"ior", kPbrOnly}, {"specularWeight", kPbrOnly}, {"specularColor", kPbrOnly},
-              {"clearcoat", kPbrOnly}, {"clearcoatRoughness", kPbrOnly}});
+  const char* what = model == ShadingModel::Pbr ? "a pbr material" : model == ShadingModel::Unlit ? "an unlit material" : "a blinn-phong material";
+  r.onlyKeys(j, where, what, allowed, hints);
 }
 
 void readAlpha(JsonFields& r, const Json& j, const std::string& where, Material& mat) {
@@ -103,6 +104,12 @@ void readMapping(JsonFields& r, const Json& o, const std::string& where, Texture
   readChoice(r, o, where, "minFilter", namesOf(TextureFilter{}), m.minFilter);
 }
 
+std::string slotList(const std::array<std::pair<const char*, std::string*>, kTextureSlots>& slots) {
+  std::string list;
+  for (const auto& slot : slots) list += (list.empty() ? "" : ", ") + std::string(slot.first);
+  return list;
+}
+
 // "mappings": { "<slot key>": {…} } for the slots the model has.
 void readMappings(JsonFields& r, const Json& j, const std::string& where, SceneMaterial& m) {
   const auto it = j.find("mappings");
@@ -114,7 +121,7 @@ void readMappings(JsonFields& r, const Json& j, const std::string& where, SceneM
     const bool allowed = slot < slots.size() && (slot == 0 || m.material.model == ShadingModel::Pbr);
     if (!allowed) {
       r.problem(where + ".mappings." + key, m.material.model == ShadingModel::Pbr
-                                                ? "is not a texture slot (texture, metallicRoughnessTexture, normalTexture, emissiveTexture, occlusionTexture)"
+                                                ? "is not a texture slot (" + slotList(slots) + ")"
                                                 : fmt::format("is not a texture slot of {} material (it has \"texture\")",
                                                               m.material.model == ShadingModel::Unlit ? "an unlit" : "a blinn-phong"));
       continue;
@@ -178,6 +185,7 @@ void readMaterial(JsonFields& r, const Json& j, const std::string& where, SceneM
   r.vec3(j, where, "specularColor", mat.specularTint);
   r.scalar(j, where, "clearcoat", mat.clearcoat);
   r.scalar(j, where, "clearcoatRoughness", mat.clearcoatRoughness);
+  r.scalar(j, where, "clearcoatNormalScale", mat.clearcoatNormalScale);
   for (const auto& [key, path] : texturePaths(m)) r.text(j, where, key, *path);
   readAlpha(r, j, where, mat);
   readMappings(r, j, where, m);
@@ -206,12 +214,18 @@ Json material(const SceneMaterial& m) {
       j["occlusionTexture"] = m.occlusionTexture;
       j["occlusionStrength"] = tidy(mat.occlusionStrength);
     }
-    const Material defaults;  // KHR_materials_ior and _specular: written where they are not the defaults
+    const Material defaults;  // the KHR material extensions: written where they are not the defaults
     if (mat.ior != defaults.ior) j["ior"] = tidy(mat.ior);
     if (mat.specularWeight != defaults.specularWeight) j["specularWeight"] = tidy(mat.specularWeight);
     if (mat.specularTint != defaults.specularTint) j["specularColor"] = array(mat.specularTint);
     if (mat.clearcoat != defaults.clearcoat) j["clearcoat"] = tidy(mat.clearcoat);
     if (mat.clearcoatRoughness != defaults.clearcoatRoughness) j["clearcoatRoughness"] = tidy(mat.clearcoatRoughness);
+    for (const TextureSlot slot : {TextureSlot::Specular, TextureSlot::SpecularColor, TextureSlot::Clearcoat,
+                                   TextureSlot::ClearcoatRoughness, TextureSlot::ClearcoatNormal}) {
+      const auto [key, path] = texturePaths(m)[static_cast<std::size_t>(slot)];
+      if (!path->empty()) j[key] = *path;
+    }
+    if (!m.clearcoatNormalTexture.empty()) j["clearcoatNormalScale"] = tidy(mat.clearcoatNormalScale);
   }
   writeCoverage(m, j);
   return j;

@@ -231,6 +231,50 @@ TEST_F(GLTest, CorpusClearcoatAddsItsOwnLobeOverTheBase) {
   expectFresnelRatio("clearcoat", coated, glm::vec3(0.96f + 0.04f * 0.25f / 0.0081f / 0.16f), 0.01f);
 }
 
+// KHR_materials_specular's textures (1 × 1, on the right only): the weight's alpha 128/255 and the
+// colour magenta, (1, 0, 1) (0 and 255 decode exactly whatever the GL's sRGB curve: llvmpipe's
+// gives 0.2166 for 128, 0.4 % above the curve): right / left = weight × tint head-on
+// (F0 = 0.04 w tint, F90 = w); the factors alone (left) are glTF's defaults.
+TEST_F(GLTest, CorpusSpecularTexturesScaleAndTintTheFresnel) {
+  Material textured = pbr(glm::vec3(0), 0, 0.5f);
+  textured.specularWeight = 128.0f / 255;
+  textured.specularTint = {1, 0, 1};
+  expectFresnelRatio("specular-textures", textured, textured.specularWeight * textured.specularTint);
+}
+
+// KHR_materials_clearcoat's factor and roughness textures: both quads coated (1, roughness 1: the
+// lobe 0.25 / π); the right one's textures make the coat c = 128/255 and its roughness r = 77/255.
+// Head-on: left (0.96 · 0.16 + 0.04 · 0.25) / π, right ((1 − 0.04 c) 0.16 + 0.04 c · 0.25 / r⁴) / π.
+TEST_F(GLTest, CorpusClearcoatTexturesScaleTheCoatAndItsRoughness) {
+  const float c = 128.0f / 255, r = 77.0f / 255;
+  Material right = pbr(glm::vec3(0), 0, 0.5f);
+  right.clearcoat = c;
+  right.clearcoatRoughness = r;
+  const float left = 0.96f * 0.16f + 0.04f * 0.25f, shown = (1 - 0.04f * c) * 0.16f + 0.04f * c * 0.25f / (r * r * r * r);
+  expectFresnelRatio("clearcoat-textures", right, glm::vec3(shown / left), 0.01f);
+}
+
+// KHR_materials_clearcoat's normal texture tilts the coat, not the base: the right quad's texel
+// (140, 128, 250) is (0.098, 0.004, 0.961) in the tangent frame, whose +X follows u (world +x
+// here) and +Y the image's up (world +y), as glTF's normal textures have it. Each side against the
+// CPU reference with that coat normal (and without a map on the left); the highlight moves: at
+// x = 0.99 the view's half vector leans 5.6° the other way, so the tilted coat shows less of it.
+TEST_F(GLTest, CorpusClearcoatNormalTextureTiltsTheCoatAlone) {
+  PbrSurface surface = untexturedSurface(pbr(glm::vec3(0), 0, 0.5f));
+  surface.clearcoat = 1;
+  surface.clearcoatRoughness = 0.5f;
+  PbrSurface tilted = surface;
+  tilted.clearcoatNormal = glm::normalize(glm::vec3(140, 128, 250) / 255.0f * 2.0f - 1.0f);
+  constexpr float x = 0.99f, y = -0.01f;
+  for (const Rendered& r : render("clearcoat-normal")) {
+    expectNear(r.at(-x, y), headOn(surface, -x, y), 2e-4f, r.renderer + " left: the interpolated normal");
+    expectNear(r.at(x, y), headOn(tilted, x, y), 2e-4f, r.renderer + " right: the coat's own normal");
+    EXPECT_LT(r.at(x, y).g, 0.9f * r.at(-x, y).g) << r.renderer << ": the tilted coat reflects less towards this view";
+  }
+  const Rendered plain = withoutExtensions("clearcoat-normal");
+  expectNear(plain.at(x, y) / plain.at(-x, y), glm::vec3(1), 1e-3f, "without its extension");
+}
+
 // A scene file that uses a glTF file as a mesh: with no material named, each piece keeps the
 // file's own (here its transformed stripes); with one named, the scene's wins for every piece.
 TEST_F(GLTest, GltfMeshesInSceneFilesKeepTheirMaterialsUnlessTheSceneNamesOne) {

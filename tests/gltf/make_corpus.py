@@ -215,4 +215,44 @@ doc.quad(0, -1, 2, 1, 0, doc.material(**pbr((0, 0, 0, 1), 0.0, 0.5), extensions=
 doc.use('KHR_materials_clearcoat')
 doc.write()
 
+# KHR_materials_specular's textures: the same black pair under one 1 x 1 specularTexture (alpha
+# 128: the weight 128/255) and one specularColorTexture (magenta: the tint (1, 0, 1), which every
+# sRGB decode gives exactly), on the right only: right / left = 128/255 x the tint.
+doc = Doc('specular-textures')
+weight = doc.texture(1, 1, [(255, 255, 255, 128)])
+tint = doc.texture(1, 1, [(255, 0, 255, 255)])
+doc.quad(-2, -1, 0, 1, 0, doc.material(**pbr((0, 0, 0, 1), 0.0, 0.5)))
+doc.quad(0, -1, 2, 1, 0, doc.material(**pbr((0, 0, 0, 1), 0.0, 0.5), extensions={
+    'KHR_materials_specular': {'specularTexture': {'index': weight}, 'specularColorTexture': {'index': tint}}}))
+doc.use('KHR_materials_specular')
+doc.write()
+
+# KHR_materials_clearcoat's factor and roughness textures: both quads coated (factor 1, roughness
+# 1); the right one's clearcoatTexture (R = 128: the coat 128/255) and clearcoatRoughnessTexture
+# (G = 77: roughness 77/255) make its coat thinner and smoother.
+doc = Doc('clearcoat-textures')
+coat = doc.texture(1, 1, [(128, 0, 0, 255)])
+smooth = doc.texture(1, 1, [(0, 77, 0, 255)])
+coated = {'clearcoatFactor': 1.0, 'clearcoatRoughnessFactor': 1.0}
+doc.quad(-2, -1, 0, 1, 0, doc.material(**pbr((0, 0, 0, 1), 0.0, 0.5), extensions={'KHR_materials_clearcoat': dict(coated)}))
+doc.quad(0, -1, 2, 1, 0, doc.material(**pbr((0, 0, 0, 1), 0.0, 0.5), extensions={'KHR_materials_clearcoat': dict(
+    coated, clearcoatTexture={'index': coat}, clearcoatRoughnessTexture={'index': smooth})}))
+doc.use('KHR_materials_clearcoat')
+doc.write()
+
+# KHR_materials_clearcoat's normal texture: both quads coated (roughness 0.5); the right one's coat
+# normal map (one texel (140, 128, 250): tangent-space (0.098, 0.004, 0.961), +X along u, +Y up the
+# image) tilts the coat, not the base, 5.8 degrees towards +x; its scale 1.
+doc = Doc('clearcoat-normal')
+tilt = doc.texture(1, 1, [(140, 128, 250, 255)])
+coated = {'clearcoatFactor': 1.0, 'clearcoatRoughnessFactor': 0.5}
+doc.quad(-2, -1, 0, 1, 0, doc.material(**pbr((0, 0, 0, 1), 0.0, 0.5), extensions={'KHR_materials_clearcoat': dict(coated)}))
+# A normal map needs a tangent space (the Khronos validator's MESH_PRIMITIVE_NO_TANGENT_SPACE when
+# only the coat has one): TANGENT +x, w 1, as the uvs run.
+tangents = {'TANGENT': doc.accessor('16f', (1, 0, 0, 1) * 4, 4, 'VEC4')}
+doc.quad(0, -1, 2, 1, 0, doc.material(**pbr((0, 0, 0, 1), 0.0, 0.5), extensions={'KHR_materials_clearcoat': dict(
+    coated, clearcoatNormalTexture={'index': tilt, 'scale': 1.0})}), extra=tangents)
+doc.use('KHR_materials_clearcoat')
+doc.write()
+
 print('corpus written to', out)

@@ -385,17 +385,15 @@ TEST(GltfImport, ATexCoordThatIsNoIndexIsSaidOrNamed) {
 }
 
 // KHR_materials_ior and _specular are read as the scene format reads its keys: a value out of
-// range is named at its path; the specular textures, not read yet, are said.
-TEST(GltfImport, IorAndSpecularAreCheckedAndTheirTexturesSaidToBeUnread) {
+// range is named at its path.
+TEST(GltfImport, IorAndSpecularAreReadAndChecked) {
   const LoadedScene read = corpusWith([](nlohmann::json& d) {
-    d["materials"][0]["extensions"] = {{"KHR_materials_ior", {{"ior", 1.33}}},
-                                       {"KHR_materials_specular", {{"specularFactor", 0.25}, {"specularColorTexture", {{"index", 0}}}}}};
+    d["materials"][0]["extensions"] = {{"KHR_materials_ior", {{"ior", 1.33}}}, {"KHR_materials_specular", {{"specularFactor", 0.25}}}};
   });
   ASSERT_FALSE(read.scene.materials.empty());
   const Material& m = read.scene.materials.begin()->second.material;
   EXPECT_FLOAT_EQ(m.ior, 1.33f);
   EXPECT_FLOAT_EQ(m.specularWeight, 0.25f);
-  EXPECT_TRUE(hasWarning(read, "materials[0].extensions.KHR_materials_specular.specularColorTexture is not read yet"));
   try {
     corpusWith([](nlohmann::json& d) { d["materials"][0]["extensions"] = {{"KHR_materials_ior", {{"ior", 0.5}}}}; });
     FAIL() << "ior 0.5 loaded";
@@ -485,13 +483,12 @@ TEST(GltfExport, ObjectAndCameraNamesGoBothWays) {
 TEST(GltfImport, ClearcoatIsReadCheckedAndWrittenBack) {
   const LoadedScene read = corpusWith([](nlohmann::json& d) {
     d["materials"][0]["extensions"] = {
-        {"KHR_materials_clearcoat", {{"clearcoatFactor", 0.75}, {"clearcoatRoughnessFactor", 0.2}, {"clearcoatNormalTexture", {{"index", 0}}}}}};
+        {"KHR_materials_clearcoat", {{"clearcoatFactor", 0.75}, {"clearcoatRoughnessFactor", 0.2}}}};
   });
   ASSERT_FALSE(read.scene.materials.empty());
   const Material& m = read.scene.materials.begin()->second.material;
   EXPECT_FLOAT_EQ(m.clearcoat, 0.75f);
   EXPECT_FLOAT_EQ(m.clearcoatRoughness, 0.2f);
-  EXPECT_TRUE(hasWarning(read, "materials[0].extensions.KHR_materials_clearcoat.clearcoatNormalTexture is not read yet"));
   try {
     corpusWith([](nlohmann::json& d) { d["materials"][0]["extensions"] = {{"KHR_materials_clearcoat", {{"clearcoatFactor", 1.5}}}}; });
     FAIL() << "clearcoatFactor 1.5 loaded";
@@ -511,6 +508,40 @@ TEST(GltfImport, ClearcoatIsReadCheckedAndWrittenBack) {
   const Material& again = back.scene.materials.at("lacquer").material;  // doubleSided comes back set: glTF says it
   EXPECT_EQ(again.clearcoat, 0.75f);
   EXPECT_EQ(again.clearcoatRoughness, 0.2f);
+}
+
+// The extensions' textures (which tinygltf does not read) are read from the file's JSON into their
+// slots: the image a layer of its array (the specular colour's the sRGB one), the texCoord and
+// transform the slot's mapping, the coat normal map's scale; a textureInfo that names no texture is
+// named at its path.
+TEST(GltfImport, ExtensionTexturesAreReadIntoTheirSlots) {
+  const LoadedScene read = corpusWith([](nlohmann::json& d) {
+    d["materials"][0]["extensions"] = {
+        {"KHR_materials_specular", {{"specularColorTexture", {{"index", 0}, {"texCoord", 1}}}}},
+        {"KHR_materials_clearcoat", {{"clearcoatFactor", 1}, {"clearcoatNormalTexture", {{"index", 0}, {"scale", 0.5}}}}}};
+  }, "texture-transform.gltf");
+  ASSERT_EQ(read.scene.materials.size(), 1u);
+  const auto& [name, m] = *read.scene.materials.begin();
+  const MaterialLayers& layers = read.assets.materialLayers.at(name);
+  EXPECT_EQ(m.specularColorTexture, m.texture) << "the base colour's image";
+  EXPECT_EQ(layers.specularColor, layers.baseColor) << "one image, one layer of the colour array";
+  EXPECT_EQ(m.mapping(TextureSlot::SpecularColor).texCoord, 1);
+  EXPECT_FALSE(m.clearcoatNormalTexture.empty());
+  EXPECT_GE(layers.clearcoatNormal, 1) << "a layer of the data array";
+  EXPECT_FLOAT_EQ(m.material.clearcoatNormalScale, 0.5f);
+  EXPECT_EQ(layers.specular, 0) << "no specularTexture: white";
+  for (const auto& [info, expected] : std::vector<std::pair<nlohmann::json, std::string>>{
+           {{{"index", 7}}, "KHR_materials_clearcoat.clearcoatTexture.index 7 names no texture (the file has 1)"},
+           {{{"index", "0"}}, "KHR_materials_clearcoat.clearcoatTexture.index must be a number"},
+           {3, "KHR_materials_clearcoat.clearcoatTexture must be a textureInfo object"}}) {
+    try {
+      corpusWith([&](nlohmann::json& d) { d["materials"][0]["extensions"] = {{"KHR_materials_clearcoat", {{"clearcoatTexture", info}}}}; },
+                 "texture-transform.gltf");
+      ADD_FAILURE() << info << " loaded";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(GltfMesh, SceneObjectsCanUseGltfFilesAsMeshes) {

@@ -31,9 +31,10 @@ std::vector<std::pair<std::string, std::string>> falloffDefines(LightFalloff fal
 int uniformArrayVectors(int capacity);
 
 /// Vec4 slots the renderers' shaders keep for their other uniforms (material, its texture slots'
-/// UV maps, coverage, eye, ambient, the environment light, …: at most 31 in the PBR program with
-/// the environment light, counted uniform by uniform; 40 leaves room for the material extensions).
-inline constexpr int kReservedUniformVectors = 40;
+/// UV maps and layers, coverage, eye, ambient, the environment light, …: at most 47 in the PBR
+/// program with the environment light and its ten texture slots, counted uniform by uniform; 56
+/// leaves room for the material extensions to come).
+inline constexpr int kReservedUniformVectors = 56;
 
 /// True when `capacity` lights and `reserved` other vec4 fit `budget` vec4 of fragment uniforms.
 bool fitsUniformBudget(int capacity, int budget, int reserved = kReservedUniformVectors);
