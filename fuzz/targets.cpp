@@ -115,7 +115,12 @@ void lights(const std::uint8_t* data, std::size_t size) {
   // (docs/lighting-model.md#no-nan-reaches-the-output).
   const PackedLight packed = pack(light, 0, falloff);
   const Material material = blinnPhong({0.8f, 0.8f, 0.8f}, {0.5f, 0.5f, 0.5f}, 32);
-  const PbrSurface surface{{0.8f, 0.5f, 0.3f}, in.unit(), in.unit(), 1.0f, {0, 0, 0}};
+  PbrSurface surface{{0.8f, 0.5f, 0.3f}, in.unit(), in.unit(), 1.0f, {0, 0, 0}};
+  if (data[0] & 32) {  // a clear coat, of any roughness (0 is its default), with a normal of its own or none
+    surface.clearcoat = in.unit();
+    surface.clearcoatRoughness = in.unit();
+    if (data[0] & 64) surface.clearcoatNormal = safeNormalize(in.vec());
+  }
   for (int k = 0; k < 4; ++k) {
     const SurfacePoint p{in.vec(), in.vec(), {1, 1, 1}};
     const glm::vec3 eye = in.vec();

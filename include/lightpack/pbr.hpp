@@ -22,7 +22,7 @@ struct PbrSurface {
   float metallic = 0;            ///< [0, 1]
   float roughness = 0.5f;        ///< perceptual, [0, 1]; α = roughness²
   float occlusion = 1;           ///< 1 + strength × (texel − 1); scales the ambient term only
-  glm::vec3 emissive{0, 0, 0};   ///< linear, added as it is
+  glm::vec3 emissive{0, 0, 0};   ///< linear, added as it is (seen through a clear coat)
   glm::vec3 f0Dielectric{0.04f}; ///< the dielectric's F0, ≤ 1: min(dielectricF0(material), 1)
   float specularWeight = 1;      ///< scales the dielectric's Fresnel (its F0 and F90)
   float clearcoat = 0;           ///< KHR_materials_clearcoat: the clear layer's factor, [0, 1]

@@ -11,7 +11,7 @@ struct LpPbrSurface {
   float metallic;   // [0, 1]
   float roughness;  // perceptual, [0, 1]; alpha = roughness²
   float occlusion;  // scales the ambient term only
-  vec3 emissive;    // added as it is
+  vec3 emissive;    // added as it is (seen through a clear coat)
   vec3 f0Dielectric;     // the dielectric's F0, <= 1 (KHR_materials_ior, _specular; 0.04 by default)
   float specularWeight;  // scales the dielectric's Fresnel, its F0 and F90 (KHR_materials_specular)
   float clearcoat;           // KHR_materials_clearcoat: the clear layer's factor, [0, 1]

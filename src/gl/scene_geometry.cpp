@@ -211,8 +211,21 @@ const Sampler& SceneGeometry::samplerFor(const TextureMapping& m) {
   return it->second;
 }
 
-// One object: its uniforms, its samplers (one per texture array: the base colour slot's for the
-// colour array, the first data slot with a texture's for the data array), its sides.
+namespace {
+// The slot whose sampler reads one texture array (one sampler a unit): the first of the array's
+// slots, in TextureSlot order, with a texture; the base colour's or occlusion's (glTF's defaults
+// where none has one) otherwise.
+TextureSlot samplerSlot(const SceneMaterial& sm, bool color) {
+  const auto paths = texturePaths(sm);
+  for (int slot = 0; slot < kTextureSlots; ++slot) {
+    const auto which = static_cast<TextureSlot>(slot);
+    if (isColorSlot(which) == color && !paths[static_cast<std::size_t>(slot)].second->empty()) return which;
+  }
+  return color ? TextureSlot::BaseColor : TextureSlot::Occlusion;
+}
+}  // namespace
+
+// One object: its uniforms, its samplers (one per texture array: samplerSlot's), its sides.
 void SceneGeometry::drawOne(const Draw& d, GeometryProgram& target) {
   Program& program = target.program;
   program.setUniform(target.colorTextures, texture_units::kColorTextures);
@@ -222,11 +235,8 @@ void SceneGeometry::drawOne(const Draw& d, GeometryProgram& target) {
   program.setUniform(target.normal, glm::inverseTranspose(glm::mat3(d.world)));
   program.updateUniforms();
   const SceneMaterial& sm = *d.material;
-  samplerFor(sm.mapping(TextureSlot::BaseColor)).bind(texture_units::kColorTextures);
-  const TextureSlot data = !sm.metallicRoughnessTexture.empty() ? TextureSlot::MetallicRoughness
-                           : !sm.normalTexture.empty()           ? TextureSlot::Normal
-                                                                 : TextureSlot::Occlusion;
-  samplerFor(sm.mapping(data)).bind(texture_units::kDataTextures);
+  samplerFor(sm.mapping(samplerSlot(sm, true))).bind(texture_units::kColorTextures);
+  samplerFor(sm.mapping(samplerSlot(sm, false))).bind(texture_units::kDataTextures);
   drawMesh(d);
 }
 

@@ -194,15 +194,17 @@ TEST_F(GLTest, AFileWithNoCameraIsFramedTightly) {
 // KHR_materials_ior and _specular: black dielectrics seen head-on show only F0 (V·H ≈ 1). Right
 // against left is what the F0 formula gives by hand (25/9 for ior 2; 0.5 × (1, 0.5, 0.25) for
 // the specular factors), and each side is the CPU reference; without the extensions, 1.
-// (±x, −0.01) are pixel centres (x = 0.01 + k / 50), mirror images of each other: the same V·H on both sides.
-void expectFresnelRatio(const std::string& name, const Material& right, glm::vec3 byHand, float x = 0.99f) {
+// (±x, −0.01) are pixel centres (x = 0.01 + k / 50), mirror images of each other: the same V·H on
+// both sides. `tolerance` is relative, for the ratio (a fifth of it for the CPU reference).
+void expectFresnelRatio(const std::string& name, const Material& right, glm::vec3 byHand, float x = 0.99f,
+                        float tolerance = 1e-3f) {
   PbrSurface surface = untexturedSurface(right);
   surface.baseColor = glm::vec3(0);
   constexpr float y = -0.01f;
   for (const Rendered& r : render(name)) {
     const glm::vec3 left = r.at(-x, y), shown = r.at(x, y);
-    expectNear(shown / left, byHand, 1e-3f, name + " " + r.renderer + ": right / left");
-    expectNear(shown, headOn(surface, x, y), 2e-4f, name + " " + r.renderer + ": the CPU reference");
+    expectNear(shown / left, byHand, tolerance, name + " " + r.renderer + ": right / left");
+    expectNear(shown, headOn(surface, x, y), tolerance / 5, name + " " + r.renderer + ": the CPU reference");
   }
   const Rendered plain = withoutExtensions(name);
   expectNear(plain.at(x, y) / plain.at(-x, y), glm::vec3(1), 1e-3f, name + " without its extension");
@@ -232,14 +234,15 @@ TEST_F(GLTest, CorpusClearcoatAddsItsOwnLobeOverTheBase) {
 }
 
 // KHR_materials_specular's textures (1 × 1, on the right only): the weight's alpha 128/255 and the
-// colour magenta, (1, 0, 1) (0 and 255 decode exactly whatever the GL's sRGB curve: llvmpipe's
-// gives 0.2166 for 128, 0.4 % above the curve): right / left = weight × tint head-on
-// (F0 = 0.04 w tint, F90 = w); the factors alone (left) are glTF's defaults.
+// colour sRGB (255, 188, 0), (1, 0.50289, 0) by the sRGB curve ((188/255 + 0.055) / 1.055)^2.4 (a
+// linear read: 0.737): right / left = weight × tint head-on (F0 = 0.04 w tint, F90 = w); the
+// factors alone (left) are glTF's defaults. Within 1 %: the GL's sRGB decode is its own
+// (llvmpipe's is 0.4 % above the curve at 128).
 TEST_F(GLTest, CorpusSpecularTexturesScaleAndTintTheFresnel) {
   Material textured = pbr(glm::vec3(0), 0, 0.5f);
   textured.specularWeight = 128.0f / 255;
-  textured.specularTint = {1, 0, 1};
-  expectFresnelRatio("specular-textures", textured, textured.specularWeight * textured.specularTint);
+  textured.specularTint = {1, 0.50289f, 0};
+  expectFresnelRatio("specular-textures", textured, textured.specularWeight * textured.specularTint, 0.99f, 1e-2f);
 }
 
 // KHR_materials_clearcoat's factor and roughness textures: both quads coated (1, roughness 1: the
@@ -255,7 +258,7 @@ TEST_F(GLTest, CorpusClearcoatTexturesScaleTheCoatAndItsRoughness) {
 }
 
 // KHR_materials_clearcoat's normal texture tilts the coat, not the base: the right quad's texel
-// (140, 128, 250) is (0.098, 0.004, 0.961) in the tangent frame, whose +X follows u (world +x
+// (140, 160, 245) is (0.098, 0.255, 0.922) in the tangent frame, whose +X follows u (world +x
 // here) and +Y the image's up (world +y), as glTF's normal textures have it. Each side against the
 // CPU reference with that coat normal (and without a map on the left); the highlight moves: at
 // x = 0.99 the view's half vector leans 5.6° the other way, so the tilted coat shows less of it.
@@ -264,7 +267,7 @@ TEST_F(GLTest, CorpusClearcoatNormalTextureTiltsTheCoatAlone) {
   surface.clearcoat = 1;
   surface.clearcoatRoughness = 0.5f;
   PbrSurface tilted = surface;
-  tilted.clearcoatNormal = glm::normalize(glm::vec3(140, 128, 250) / 255.0f * 2.0f - 1.0f);
+  tilted.clearcoatNormal = glm::normalize(glm::vec3(140, 160, 245) / 255.0f * 2.0f - 1.0f);
   constexpr float x = 0.99f, y = -0.01f;
   for (const Rendered& r : render("clearcoat-normal")) {
     expectNear(r.at(-x, y), headOn(surface, -x, y), 2e-4f, r.renderer + " left: the interpolated normal");

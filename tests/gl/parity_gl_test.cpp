@@ -116,12 +116,14 @@ Material randomMaterial(Rng& rng, ShadingModel model) {
   return m;
 }
 
-glm::vec3 cpuShade(const Variant& v, const SurfacePoint& p, glm::vec3 eye, const Material& m, glm::vec3 ambient,
-                   std::span<const PackedLight> lights) {
+// `coatNormal`: the clear coat's own normal (0: the fragment's).
+glm::vec3 cpuShade(const Variant& v, const SurfacePoint& p, glm::vec3 eye, const Material& m, glm::vec3 coatNormal,
+                   glm::vec3 ambient, std::span<const PackedLight> lights) {
   if (v.model == ShadingModel::BlinnPhong) return shade(p, eye, m, ambient, lights, v.falloff);
   PbrSurface s = untexturedSurface(m);
   s.baseColor *= p.texel;
   s.occlusion = m.occlusionStrength;
+  s.clearcoatNormal = coatNormal;
   return shadePbr(p.position, p.normal, eye, s, ambient, lights, v.falloff);
 }
 
@@ -194,6 +196,9 @@ TEST_P(ParityGLTest, GpuEqualsCpuReference) {
     program.setUniform("eyePos", eye);
     program.setUniform("ambient", ambient);
     setMaterial(program, material);
+    // Half the coats have a normal of their own (a clearcoat normal map's), anywhere on the sphere.
+    const glm::vec3 coatNormal = material.clearcoat > 0 && rng.integer(0, 1) == 1 ? rng.direction() : glm::vec3(0);
+    program.setUniform("clearcoatNormal", coatNormal);
     if (variant.buffer) {
       lightBuffer.upload(std::as_bytes(std::span(packed)));
       lightBuffer.bind(3);
@@ -216,7 +221,7 @@ TEST_P(ParityGLTest, GpuEqualsCpuReference) {
     // another compiler's draw of the random scenes).
     const double bound = variant.model == ShadingModel::Pbr ? 2e-4 : 1e-4;
     for (int i = 0; i < kSize * kSize; ++i) {
-      const glm::vec3 cpu = cpuShade(variant, points[static_cast<std::size_t>(i)], eye, material, ambient, packed);
+      const glm::vec3 cpu = cpuShade(variant, points[static_cast<std::size_t>(i)], eye, material, coatNormal, ambient, packed);
       for (int c = 0; c < 3; ++c) {
         const float g = gpu[static_cast<std::size_t>(i * 4 + c)];
         const double scale = std::max(1.0, std::abs(double(cpu[c])));

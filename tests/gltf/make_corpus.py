@@ -216,11 +216,12 @@ doc.use('KHR_materials_clearcoat')
 doc.write()
 
 # KHR_materials_specular's textures: the same black pair under one 1 x 1 specularTexture (alpha
-# 128: the weight 128/255) and one specularColorTexture (magenta: the tint (1, 0, 1), which every
-# sRGB decode gives exactly), on the right only: right / left = 128/255 x the tint.
+# 128: the weight 128/255) and one specularColorTexture (sRGB (255, 188, 0): the tint
+# (1, 0.50289, 0) in linear, where a linear read would give 0.737), on the right only:
+# right / left = 128/255 x the tint.
 doc = Doc('specular-textures')
 weight = doc.texture(1, 1, [(255, 255, 255, 128)])
-tint = doc.texture(1, 1, [(255, 0, 255, 255)])
+tint = doc.texture(1, 1, [(255, 188, 0, 255)])
 doc.quad(-2, -1, 0, 1, 0, doc.material(**pbr((0, 0, 0, 1), 0.0, 0.5)))
 doc.quad(0, -1, 2, 1, 0, doc.material(**pbr((0, 0, 0, 1), 0.0, 0.5), extensions={
     'KHR_materials_specular': {'specularTexture': {'index': weight}, 'specularColorTexture': {'index': tint}}}))
@@ -241,10 +242,10 @@ doc.use('KHR_materials_clearcoat')
 doc.write()
 
 # KHR_materials_clearcoat's normal texture: both quads coated (roughness 0.5); the right one's coat
-# normal map (one texel (140, 128, 250): tangent-space (0.098, 0.004, 0.961), +X along u, +Y up the
-# image) tilts the coat, not the base, 5.8 degrees towards +x; its scale 1.
+# normal map (one texel (140, 160, 245): tangent-space (0.098, 0.255, 0.922), +X along u, +Y up the
+# image) tilts the coat, not the base, towards +x and +y; its scale 1.
 doc = Doc('clearcoat-normal')
-tilt = doc.texture(1, 1, [(140, 128, 250, 255)])
+tilt = doc.texture(1, 1, [(140, 160, 245, 255)])
 coated = {'clearcoatFactor': 1.0, 'clearcoatRoughnessFactor': 0.5}
 doc.quad(-2, -1, 0, 1, 0, doc.material(**pbr((0, 0, 0, 1), 0.0, 0.5), extensions={'KHR_materials_clearcoat': dict(coated)}))
 # A normal map needs a tangent space (the Khronos validator's MESH_PRIMITIVE_NO_TANGENT_SPACE when

@@ -478,8 +478,8 @@ TEST(GltfExport, ObjectAndCameraNamesGoBothWays) {
   EXPECT_EQ(back.scene.camera.name, "front");
 }
 
-// KHR_materials_clearcoat: its factors read and checked at their paths, its textures said to be
-// unread; a coated material goes to glTF with the extension (declared used) and comes back the same.
+// KHR_materials_clearcoat: its factors read and checked at their paths; a coated material goes to
+// glTF with the extension (declared used) and comes back the same.
 TEST(GltfImport, ClearcoatIsReadCheckedAndWrittenBack) {
   const LoadedScene read = corpusWith([](nlohmann::json& d) {
     d["materials"][0]["extensions"] = {

@@ -209,6 +209,33 @@ TEST(SceneIo, ClearcoatKeysReadCheckAndRoundTrip) {
   }
 }
 
+// The extensions' texture keys: read into their slots with their mappings, the coat normal map's
+// scale with them, written back (a slot's mapping under its key), and PBR's alone.
+TEST(SceneIo, ExtensionTextureKeysReadAndRoundTrip) {
+  const Scene scene = parse(R"({ "materials": { "lacquer": { "model": "pbr", "clearcoat": 1,
+    "specularTexture": "w.png", "specularColorTexture": "tint.png", "clearcoatTexture": "coat.png",
+    "clearcoatRoughnessTexture": "rough.png", "clearcoatNormalTexture": "bumps.png", "clearcoatNormalScale": 0.5,
+    "mappings": { "clearcoatNormalTexture": { "scale": [2, 2], "texCoord": 1 } } } } })");
+  const SceneMaterial& m = scene.materials.at("lacquer");
+  EXPECT_EQ(m.specularTexture, "w.png");
+  EXPECT_EQ(m.specularColorTexture, "tint.png");
+  EXPECT_EQ(m.clearcoatTexture, "coat.png");
+  EXPECT_EQ(m.clearcoatRoughnessTexture, "rough.png");
+  EXPECT_EQ(m.clearcoatNormalTexture, "bumps.png");
+  EXPECT_FLOAT_EQ(m.material.clearcoatNormalScale, 0.5f);
+  EXPECT_EQ(m.mapping(TextureSlot::ClearcoatNormal).scale, glm::vec2(2));
+  EXPECT_EQ(m.mapping(TextureSlot::ClearcoatNormal).texCoord, 1);
+  const std::string written = toJson(scene);
+  EXPECT_EQ(parse(written), scene) << written;
+  const std::string problems = problemsOf(R"({ "materials": {
+    "a": { "clearcoatTexture": "coat.png" }, "b": { "model": "pbr", "clearcoatNormalScale": "big" },
+    "c": { "model": "pbr", "mappings": { "sheenTexture": {} } } } })");
+  for (const char* expected : {"materials.a.clearcoatTexture is an unknown key (it belongs to \"model\": \"pbr\" materials)",
+                               "materials.b.clearcoatNormalScale", "materials.c.mappings.sheenTexture is not a texture slot (texture, "}) {
+    EXPECT_NE(problems.find(expected), std::string::npos) << expected << "\n" << problems;
+  }
+}
+
 TEST(SceneIo, WriteSceneIsAtomicAndReadable) {
   const auto dir = std::filesystem::temp_directory_path() / "lightpack-scene-io-test";
   std::filesystem::create_directories(dir);

@@ -25,7 +25,8 @@ uniform float occlusion;
 uniform vec3 emissive;
 uniform vec3 f0Dielectric;
 uniform float specularWeight;
-uniform vec2 clearcoat;  // factor, roughness; its normal: the fragment's
+uniform vec2 clearcoat;        // factor, roughness
+uniform vec3 clearcoatNormal;  // the coat's own normal; 0: the fragment's
 
 out vec4 color;
 
@@ -56,7 +57,7 @@ void main() {
   vec3 base = baseColor * texelFetch(texels, pixel, 0).rgb;
   if (shadingModel == 1) {
     color = vec4(shadePbr(P, N, LpPbrSurface(base, metallic, roughness, occlusion, emissive, f0Dielectric, specularWeight,
-                                                   clearcoat.x, clearcoat.y, vec3(0.0))), 1.0);
+                                                   clearcoat.x, clearcoat.y, clearcoatNormal)), 1.0);
   } else {
     color = vec4(shadeBlinnPhong(P, N, base), 1.0);
   }
