@@ -75,11 +75,12 @@ mat3 lp_cotangentFrame(vec3 N, vec3 p, vec2 uv) {
   return mat3(T * scale, B * scale, N);
 }
 
-// The normal of a normal map in `layer` of dataTex at `uv`, in the interpolated normal's tangent
+// The normal of a normal map in `layer` of dataTex (its UV map uvX, uvY), in the interpolated normal's tangent
 // frame (glTF: n = normalize((texel * 2 - 1) * (scale, scale, 1))); the interpolated one where
 // there is no map (layer < 0).
-vec3 lp_mappedNormal(float layer, vec2 uv, float scale) {
+vec3 lp_mappedNormal(float layer, vec4 uvX, vec4 uvY, float scale) {
   if (layer < 0.0) return v_normal;
+  vec2 uv = lp_slotUv(uvX, uvY);
   vec3 N = lp_safeNormalize(v_normal);
   mat3 frame;
   if (dot(v_tangent.xyz, v_tangent.xyz) > 0.0) {
@@ -93,12 +94,9 @@ vec3 lp_mappedNormal(float layer, vec2 uv, float scale) {
 }
 
 // The shading normal of this side of the surface.
-vec3 lp_sceneNormal() { return lp_sideNormal(lp_mappedNormal(normalLayer, lp_slotUv(normalUvX, normalUvY), normalScale)); }
+vec3 lp_sceneNormal() { return lp_sideNormal(lp_mappedNormal(normalLayer, normalUvX, normalUvY, normalScale)); }
 
-// One channel of a data texture's texel; 1 (layer 0 is white) without a sample where the slot is empty.
-float lp_dataTexel(float layer, vec4 uvX, vec4 uvY, int channel) {
-  return layer > 0.5 ? texture(dataTex, vec3(lp_slotUv(uvX, uvY), layer))[channel] : 1.0;
-}
+float lp_dataTexel(float layer, vec4 uvX, vec4 uvY, int channel) { return texture(dataTex, vec3(lp_slotUv(uvX, uvY), layer))[channel]; }
 
 // The PBR material at this fragment: each factor times its texel (glTF: metallic in B,
 // roughness in G; occlusion in R, mixed in by its strength; the specular weight in A, its colour
@@ -107,17 +105,25 @@ LpPbrSurface lp_sceneSurface() {
   vec4 mr = texture(dataTex, vec3(lp_slotUv(metallicRoughnessUvX, metallicRoughnessUvY), metallicRoughnessLayer));
   float ao = lp_dataTexel(occlusionLayer, occlusionUvX, occlusionUvY, 0);
   vec3 e = emissive * texture(tex, vec3(lp_slotUv(emissiveUvX, emissiveUvY), emissiveLayer)).rgb;
-  vec3 tint = specularColorLayer > 0.5 ? texture(tex, vec3(lp_slotUv(specularColorUvX, specularColorUvY), specularColorLayer)).rgb
-                                       : vec3(1.0);
-  float weight = specularWeight * lp_dataTexel(specularLayer, specularUvX, specularUvY, 3);
+  LpPbrSurface s = LpPbrSurface(lp_sceneBaseColor(), metallic * mr.b, roughness * mr.g, 1.0 + occlusionStrength * (ao - 1.0),
+                                e, min(dielectricF0, vec3(1.0)), specularWeight, 0.0, 0.0, vec3(0.0));
+  // The extensions' textures and the coat are compiled in only for the programs whose materials
+  // have them (the renderers define LP_SPECULAR_TEXTURES, LP_CLEARCOAT then): llvmpipe samples a
+  // texture behind a branch on a uniform all the same, and two such samples took a PBR frame 9 %
+  // longer (bench --shading pbr).
+#ifdef LP_SPECULAR_TEXTURES
+  s.specularWeight *= lp_dataTexel(specularLayer, specularUvX, specularUvY, 3);
+  vec3 tint = texture(tex, vec3(lp_slotUv(specularColorUvX, specularColorUvY), specularColorLayer)).rgb;
+  s.f0Dielectric = min(dielectricF0 * tint, vec3(1.0));
+#endif
+#ifdef LP_CLEARCOAT
   // The clear coat lies over the geometry: its normal is the interpolated one, or its own normal
   // map's; never the base's (KHR_materials_clearcoat).
-  vec3 coatNormal = lp_sideNormal(lp_safeNormalize(
-      lp_mappedNormal(clearcoatNormalLayer, lp_slotUv(clearcoatNormalUvX, clearcoatNormalUvY), clearcoat.z)));
-  return LpPbrSurface(lp_sceneBaseColor(), metallic * mr.b, roughness * mr.g, 1.0 + occlusionStrength * (ao - 1.0), e,
-                      min(dielectricF0 * tint, vec3(1.0)), weight,
-                      clearcoat.x * lp_dataTexel(clearcoatLayer, clearcoatUvX, clearcoatUvY, 0),
-                      clearcoat.y * lp_dataTexel(clearcoatRoughnessLayer, clearcoatRoughnessUvX, clearcoatRoughnessUvY, 1),
-                      coatNormal);
+  s.clearcoat = clearcoat.x * lp_dataTexel(clearcoatLayer, clearcoatUvX, clearcoatUvY, 0);
+  s.clearcoatRoughness = clearcoat.y * lp_dataTexel(clearcoatRoughnessLayer, clearcoatRoughnessUvX, clearcoatRoughnessUvY, 1);
+  s.clearcoatNormal = lp_sideNormal(lp_safeNormalize(
+      lp_mappedNormal(clearcoatNormalLayer, clearcoatNormalUvX, clearcoatNormalUvY, clearcoat.z)));
+#endif
+  return s;
 }
 #endif

@@ -84,8 +84,13 @@ float lp_clearcoatWeight(LpPbrSurface s, float NcdotV) {
 
 // A light of unit radiance from L, towards V: the base's (N.L) f under the clear coat,
 // mix((N.L) f, (Nc.L) Vis_c D_c, lp_clearcoatWeight), GGX at alpha = clearcoatRoughness² about Nc.
+// Programs without LP_CLEARCOAT (no material of theirs has a coat) take the base alone: a branch
+// on the coat would not spare the lobe's cost where the coat's value comes from a texture.
 vec3 lp_pbrReflected(vec3 N, vec3 V, vec3 L, LpPbrSurface s) {
   vec3 base = clamp(dot(N, L), 0.0, 1.0) * lp_pbrBrdf(N, V, L, s);
+#ifndef LP_CLEARCOAT
+  return base;
+#else
   if (s.clearcoat <= 0.0) return base;
   vec3 Nc = lp_clearcoatNormal(s, N);
   vec3 H = lp_safeNormalize(L + V);
@@ -94,6 +99,7 @@ vec3 lp_pbrReflected(vec3 N, vec3 V, vec3 L, LpPbrSurface s) {
   float coat = NcdotL * lp_smithVisibility(NcdotL, NcdotV, alpha) *
                lp_ggxDistribution(clamp(dot(Nc, H), 0.0, 1.0), lp_sinSquared(Nc, H), alpha);
   return mix(base, vec3(coat), lp_clearcoatWeight(s, NcdotV));
+#endif
 }
 
 // Karis' analytic environment BRDF ("Physically Based Shading on Mobile", 2014): (A, B) with the
@@ -135,15 +141,22 @@ vec3 lp_pbrEnvironment(LpPbrSurface s, vec3 N, vec3 V, float NdotV) {
 // roughness, as the Khronos renderer), + `lit` (the sum over the lights). N and V are unit vectors.
 vec3 lp_pbrFinalColor(LpPbrSurface s, vec3 N, vec3 V, vec3 ambient, vec3 lit) {
   float NdotV = clamp(dot(N, V), 0.0, 1.0);
+  vec3 environment = lp_pbrAmbient(ambient, s, NdotV);
+#ifdef LP_ENVIRONMENT
+  environment += lp_pbrEnvironment(s, N, V, NdotV);
+#endif
+  vec3 emissive = s.emissive;
+#ifdef LP_CLEARCOAT
   vec3 Nc = lp_clearcoatNormal(s, N);
   float coat = lp_clearcoatWeight(s, dot(Nc, V));
-  vec3 environment = mix(lp_pbrAmbient(ambient, s, NdotV), ambient * s.occlusion, coat);
+  vec3 coatReflects = ambient * s.occlusion;
 #ifdef LP_ENVIRONMENT
-  vec3 image = lp_pbrEnvironment(s, N, V, NdotV);
-  if (coat > 0.0) image = mix(image, s.occlusion * lp_environmentSpecular(reflect(-V, Nc), s.clearcoatRoughness), coat);
-  environment += image;
+  if (coat > 0.0) coatReflects += s.occlusion * lp_environmentSpecular(reflect(-V, Nc), s.clearcoatRoughness);
 #endif
-  return s.emissive * (1.0 - coat) + environment + lit;
+  environment = mix(environment, coatReflects, coat);
+  emissive *= 1.0 - coat;
+#endif
+  return emissive + environment + lit;
 }
 
 // Adds one light: radiance × lp_pbrReflected, radiance = colour × intensity × falloff × spot factor
@@ -154,7 +167,10 @@ void lp_addShadowedLightPbr(inout vec3 color, vec3 P, vec3 N, vec3 V, LpPbrSurfa
   float k = lp_lightFactor(P, position, lightColor, spotDirection, attenuation, L);
 #ifdef LP_EARLY_OUT
   // Adds exactly 0 (lighting.glsl's lp_addLight says when) where neither the base nor the coat faces L.
-  float NdotL = max(dot(N, L), s.clearcoat > 0.0 ? dot(lp_clearcoatNormal(s, N), L) : 0.0);
+  float NdotL = dot(N, L);
+#ifdef LP_CLEARCOAT
+  NdotL = max(NdotL, s.clearcoat > 0.0 ? dot(lp_clearcoatNormal(s, N), L) : 0.0);
+#endif
   if (k * NdotL <= 0.0) return;
 #endif
 #ifdef LP_SHADOWS

@@ -68,7 +68,17 @@ std::vector<std::pair<std::string, std::string>> RendererBase::passDefines(Pass 
     for (auto& define : shadowDefines()) defines.push_back(std::move(define));
   }
   if (environment_ && isLit(pass)) defines.emplace_back("LP_ENVIRONMENT", "1");
+  if (pass == Pass::Pbr && pbrFeatures_.clearcoat) defines.emplace_back("LP_CLEARCOAT", "1");
+  if (pass == Pass::Pbr && pbrFeatures_.specularTextures) defines.emplace_back("LP_SPECULAR_TEXTURES", "1");
   return defines;
+}
+
+void RendererBase::setMaterials(const std::map<std::string, SceneMaterial>& materials) {
+  geometry_.setMaterials(materials);
+  if (geometry_.pbrFeatures() != pbrFeatures_) {  // the PBR program gains or loses a feature
+    pbrFeatures_ = geometry_.pbrFeatures();
+    programs_[static_cast<std::size_t>(Pass::Pbr)].reset();
+  }
 }
 
 void RendererBase::setEnvironment(std::shared_ptr<const EnvironmentMaps> maps, float intensity, float rotationDegrees,

@@ -34,7 +34,7 @@ class RendererBase : public Renderer {
   void setAmbient(glm::vec3 ambient) override { ambient_ = ambient; }
   void setEnvironment(std::shared_ptr<const EnvironmentMaps> maps, float intensity, float rotationDegrees,
                       Background background) override;
-  void setMaterials(const std::map<std::string, SceneMaterial>& materials) override { geometry_.setMaterials(materials); }
+  void setMaterials(const std::map<std::string, SceneMaterial>& materials) override;
   void draw(const FrameView& view, glm::ivec2 viewport) override { drawFrame(view, viewport, false); }
   void drawLightCounts(const FrameView& view, glm::ivec2 viewport) override;
   const FrameStats& stats() const override { return stats_; }
@@ -44,7 +44,7 @@ class RendererBase : public Renderer {
  protected:
   RendererBase(const Scene& scene, const SceneAssets& assets, const RendererOptions& options)
       : geometry_(scene, assets), ambient_(scene.ambient), falloff_(scene.lightFalloff), loop_(options.loop),
-        finishShadowPasses_(options.finishShadowPasses), lights_(scene.lightFalloff) {}
+        finishShadowPasses_(options.finishShadowPasses), pbrFeatures_(geometry_.pbrFeatures()), lights_(scene.lightFalloff) {}
   virtual void drawFrame(const FrameView& view, glm::ivec2 viewport, bool counts) = 0;
   /// Throws lightpack::Error when `lights` do not fit the renderer's layout (naming the limit).
   virtual void checkLights(std::span<const Light> lights) const = 0;
@@ -83,6 +83,10 @@ class RendererBase : public Renderer {
   // LP_SHADOWS a program is the lecture's exactly).
   void updateShadowState();
 
+  // What the PBR program compiles in (LP_CLEARCOAT, LP_SPECULAR_TEXTURES): only what a material
+  // uses, so that a scene without them draws with the program of before (a coat computed for
+  // every fragment took a PBR frame 1.3× as long on llvmpipe).
+  SceneGeometry::PbrFeatures pbrFeatures_;
   std::array<std::optional<GeometryProgram>, kPassCount> programs_;
   std::shared_ptr<const EnvironmentMaps> environment_;  // with LP_ENVIRONMENT in the colour passes
   float environmentIntensity_ = 1, environmentRotation_ = 0;

@@ -211,6 +211,18 @@ const Sampler& SceneGeometry::samplerFor(const TextureMapping& m) {
   return it->second;
 }
 
+SceneGeometry::PbrFeatures SceneGeometry::pbrFeatures() const {
+  PbrFeatures features;
+  for (const auto* materials : {&materials_, &meshMaterials_}) {
+    for (const auto& [name, sm] : *materials) {
+      if (sm.material.model != ShadingModel::Pbr) continue;
+      features.clearcoat |= sm.material.clearcoat > 0;
+      features.specularTextures |= !sm.specularTexture.empty() || !sm.specularColorTexture.empty();
+    }
+  }
+  return features;
+}
+
 namespace {
 // The slot whose sampler reads one texture array (one sampler a unit): the first of the array's
 // slots, in TextureSlot order, with a texture; the base colour's or occlusion's (glTF's defaults

@@ -56,6 +56,14 @@ class SceneGeometry {
   const Bounds& bounds() const { return bounds_; }
   /// Replaces the materials' factors (textures are kept: they are uploaded once).
   void setMaterials(const std::map<std::string, SceneMaterial>& materials) { materials_ = materials; }
+  /// What the PBR materials drawn use beyond glTF's core, each compiled into the PBR program
+  /// only when one does: a clear coat (clearcoat > 0), specular textures.
+  struct PbrFeatures {
+    bool clearcoat = false;         ///< LP_CLEARCOAT
+    bool specularTextures = false;  ///< LP_SPECULAR_TEXTURES
+    friend bool operator==(const PbrFeatures&, const PbrFeatures&) = default;
+  };
+  PbrFeatures pbrFeatures() const;
 
  private:
   struct GpuMesh {

@@ -147,6 +147,7 @@ TEST_P(ParityGLTest, GpuEqualsCpuReference) {
   LightManager manager(kDefaultMaxLights, variant.falloff);  // capacity 8: MAX_LIGHTS
   auto defines = gl::lightDefines(manager);
   if (variant.buffer) defines.emplace_back("LP_BUFFER_LAYOUT", "1");
+  defines.emplace_back("LP_CLEARCOAT", "1");  // the coat's code, for the half of the materials that have one
   gl::Program program(gl::ProgramSources{"fullscreen.vert", "parity.frag", defines, &testShaders(), false});
   gl::Framebuffer target({kSize, kSize});
   gl::TexelTable lightBuffer(GL_RGBA32F);
