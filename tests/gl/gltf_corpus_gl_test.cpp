@@ -233,6 +233,25 @@ TEST_F(GLTest, CorpusClearcoatAddsItsOwnLobeOverTheBase) {
   expectFresnelRatio("clearcoat", coated, glm::vec3(0.96f + 0.04f * 0.25f / 0.0081f / 0.16f), 0.01f);
 }
 
+// The renderers compile the coat in only while a material has one: an edit that takes it away
+// draws the quads alike, and one that brings it back draws it again (the PBR program made anew).
+TEST_F(GLTest, AnEditThatTakesAwayOrBringsBackTheCoatIsDrawn) {
+  const LoadedScene loaded = loadSceneFile(fs::path(LIGHTPACK_SOURCE_DIR) / "tests/gltf/corpus/clearcoat.gltf");
+  auto uncoated = loaded.scene.materials;
+  for (auto& [name, m] : uncoated) m.material.clearcoat = 0;
+  constexpr float x = 0.01f, y = -0.01f;
+  for (gl::RendererKind kind : {gl::RendererKind::Forward, gl::RendererKind::Clustered}) {
+    const auto renderer = gl::makeRenderer(kind, loaded.scene, loaded.assets);
+    renderer->setMaterials(uncoated);
+    const Rendered plain{renderer->render(loaded.scene.camera, kSize), gl::toString(kind)};
+    expectNear(plain.at(x, y) / plain.at(-x, y), glm::vec3(1), 1e-3f, plain.renderer + ": the coat taken away");
+    renderer->setMaterials(loaded.scene.materials);
+    const Rendered coated{renderer->render(loaded.scene.camera, kSize), gl::toString(kind)};
+    expectNear(coated.at(x, y) / coated.at(-x, y), glm::vec3(0.96f + 0.04f * 0.25f / 0.0081f / 0.16f), 1e-3f,
+               coated.renderer + ": the coat brought back");
+  }
+}
+
 // KHR_materials_specular's textures (1 × 1, on the right only): the weight's alpha 128/255 and the
 // colour sRGB (255, 188, 0), (1, 0.50289, 0) by the sRGB curve ((188/255 + 0.055) / 1.055)^2.4 (a
 // linear read: 0.737): right / left = weight × tint head-on (F0 = 0.04 w tint, F90 = w); the
