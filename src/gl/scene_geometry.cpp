@@ -9,6 +9,24 @@
 
 namespace lightpack::gl {
 
+namespace {
+// Whether `sources` compile the slot's code in: the extensions' slots exist only in PBR programs
+// with their feature's define (RendererBase::passDefines), every other slot always.
+bool compiledIn(const ProgramSources& sources, TextureSlot slot) {
+  const auto defined = [&](std::string_view name) {
+    return std::any_of(sources.defines.begin(), sources.defines.end(), [&](const auto& d) { return d.first == name; });
+  };
+  switch (slot) {
+    case TextureSlot::Specular:
+    case TextureSlot::SpecularColor: return defined("LP_SPECULAR_TEXTURES");
+    case TextureSlot::Clearcoat:
+    case TextureSlot::ClearcoatRoughness:
+    case TextureSlot::ClearcoatNormal: return defined("LP_CLEARCOAT");
+    default: return true;
+  }
+}
+}  // namespace
+
 GeometryProgram::GeometryProgram(const ProgramSources& sources, ShadingModel shading, bool countsOnly)
     : program(sources), model(shading), counts(countsOnly) {
   viewProj = program.slot("viewProjMatrix");
@@ -26,6 +44,7 @@ GeometryProgram::GeometryProgram(const ProgramSources& sources, ShadingModel sha
                                                     "occlusion", "specular",         "specularColor", "clearcoat",
                                                     "clearcoatRoughness", "clearcoatNormal"};
   for (int slot = 0; slot < (model == ShadingModel::Pbr ? kTextureSlots : 1); ++slot) {
+    if (!compiledIn(sources, static_cast<TextureSlot>(slot))) continue;  // its slots stay empty: set, they do nothing
     const std::string prefix = kPrefixes[slot];
     layer[static_cast<std::size_t>(slot)] = program.slot(slot == 0 ? "texLayer" : prefix + "Layer");
     uvX[static_cast<std::size_t>(slot)] = program.slot(prefix + "UvX");
@@ -44,7 +63,7 @@ GeometryProgram::GeometryProgram(const ProgramSources& sources, ShadingModel sha
   occlusionStrength = program.slot("occlusionStrength");
   dielectricF0 = program.slot("dielectricF0");
   specularWeight = program.slot("specularWeight");
-  clearcoat = program.slot("clearcoat");
+  if (compiledIn(sources, TextureSlot::Clearcoat)) clearcoat = program.slot("clearcoat");
   dataTextures = program.slot("dataTex");
 }
 

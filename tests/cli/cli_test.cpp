@@ -522,6 +522,8 @@ TEST(Cli, EveryExampleAndCorpusFileRoundTripsThroughConvert) {
     for (const fs::path& glb : {once, twice}) {
       const RunResult render = lightpack({"render", glb.string(), "-o", (dir / "out.png").string(), "--size", "48x27"});
       EXPECT_EQ(render.exitCode, 0) << glb << "\n" << render.output;
+      // A program sets only the uniforms it has: the extensions' are compiled in where a material uses them.
+      EXPECT_EQ(render.output.find("is declared but not used"), std::string::npos) << glb << "\n" << render.output;
     }
   }
 }
