@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <map>
 #include <memory>
 #include <optional>
@@ -48,6 +49,7 @@ struct BenchArgs {
   std::string shadows = "0";
   std::string samples = "1";
   std::string environment = "none";  // comma-separated: none, neutral or panorama files, alternating
+  std::string clearcoat = "0";        // comma-separated clear coats of the grid's PBR material, alternating
   std::string prefilterFaces;         // comma-separated face sizes: time the prefilter alone
   GridOptions grid() const {
     return {*enumNamed<ShadingModel>(shading), *enumNamed<LightFalloff>(falloff)};  // both checked by IsMember
@@ -98,17 +100,20 @@ struct BenchEnvironment {
 
 // One configuration of a run: the loop, (clustered, brute force) where the light tables live,
 // the samples per pixel (MSAA; above 1 a frame includes resolving them, tone-mapped, into one),
-// and the environment light.
+// the environment light and the clear coat of the grid's material (0: none, the program without
+// KHR_materials_clearcoat's code).
 struct Variant {
   gl::LightLoop loop;
   gl::TexelLayout tables;
   int samples = 1;
   const BenchEnvironment* environment = nullptr;
+  float clearcoat = 0;
 };
 
 RunResult runOne(gl::RendererKind kind, Variant variant, int lights, int shadowed, glm::ivec2 size,
                  const BenchArgs& args, const SceneAssets& assets) {
-  const Scene original = gridWithShadows(lights, shadowed, args);
+  Scene original = gridWithShadows(lights, shadowed, args);
+  for (auto& [name, material] : original.materials) material.material.clearcoat = variant.clearcoat;
   Scene scene = original;
   gl::RendererOptions options;
   options.clusters.tileSize = args.tileSize;
@@ -157,14 +162,17 @@ RunResult runOne(gl::RendererKind kind, Variant variant, int lights, int shadowe
   return r;
 }
 
-// Every layout × loop × sample count × environment, in that nesting order.
+// Every layout × loop × sample count × environment × clear coat, in that nesting order.
 std::vector<Variant> variantsOf(const std::vector<gl::TexelLayout>& layouts, const std::vector<gl::LightLoop>& loops,
-                                const std::vector<int>& sampleCounts, const std::vector<BenchEnvironment>& environments) {
+                                const std::vector<int>& sampleCounts, const std::vector<BenchEnvironment>& environments,
+                                const std::vector<float>& clearcoats) {
   std::vector<Variant> variants;
   for (const gl::TexelLayout layout : layouts) {
     for (const gl::LightLoop loop : loops) {
       for (const int samples : sampleCounts) {
-        for (const BenchEnvironment& environment : environments) variants.push_back({loop, layout, samples, &environment});
+        for (const BenchEnvironment& environment : environments) {
+          for (const float coat : clearcoats) variants.push_back({loop, layout, samples, &environment, coat});
+        }
       }
     }
   }
@@ -180,18 +188,38 @@ void printRun(const char* renderer, Variant variant, int lights, int shadowed, g
     std::printf("{\"renderer\": \"%s\", \"lights\": %d, \"shading\": \"%s\", \"falloff\": \"%s\", \"width\": %d, "
                 "\"height\": %d, \"frames\": %d, \"ms_median\": %.3f, \"ms_min\": %.3f, \"assign_ms_median\": %.3f, "
                 "\"depth_pass_ms_median\": %.3f, \"pairs_evaluated\": %.0f, \"pairs_affecting\": %.0f, \"ns_per_pair\": %.3f, "
-                "\"loop\": \"%s\", \"texel_layout\": \"%s\", \"samples\": %d, \"environment\": \"%s\", \"shadows\": %d, \"shadow_pass_ms_median\": %.3f}\n", renderer,
+                "\"loop\": \"%s\", \"texel_layout\": \"%s\", \"samples\": %d, \"environment\": \"%s\", \"clearcoat\": %g, \"shadows\": %d, "
+                "\"shadow_pass_ms_median\": %.3f}\n", renderer,
                 lights, args.shading.c_str(), args.falloff.c_str(), size.x, size.y, args.frames, r.msMedian, r.msMin,
                 r.assignMedian, r.depthPassMedian, r.evaluated, r.affecting, r.evaluated > 0 ? r.msMedian * 1e6 / r.evaluated : 0.0,
-                loopName(variant.loop), layoutName(variant.tables), variant.samples, variant.environment->name.c_str(), shadowed,
-                r.shadowPassMedian);
+                loopName(variant.loop), layoutName(variant.tables), variant.samples, variant.environment->name.c_str(),
+                static_cast<double>(variant.clearcoat), shadowed, r.shadowPassMedian);
   } else {
-    std::printf("| %s | %s | %s | %d | %s | %d | %.1f | %.1f | %.2f | %.2f | %.0f | %.0f | %.2f | %.2f | %d | %.2f |\n", renderer,
-                loopName(variant.loop), layoutName(variant.tables), variant.samples, variant.environment->name.c_str(), lights, r.msMedian, r.msMin, r.assignMedian, r.depthPassMedian, r.evaluated, r.affecting,
+    std::printf("| %s | %s | %s | %d | %s | %g | %d | %.1f | %.1f | %.2f | %.2f | %.0f | %.0f | %.2f | %.2f | %d | %.2f |\n", renderer,
+                loopName(variant.loop), layoutName(variant.tables), variant.samples, variant.environment->name.c_str(),
+                static_cast<double>(variant.clearcoat), lights, r.msMedian, r.msMin, r.assignMedian, r.depthPassMedian, r.evaluated, r.affecting,
                 r.affecting > 0 ? r.evaluated / r.affecting : 0.0, r.evaluated > 0 ? r.msMedian * 1e6 / r.evaluated : 0.0,
                 shadowed, r.shadowPassMedian);
   }
   std::fflush(stdout);
+}
+
+// --clearcoat: factors in [0, 1], for the PBR grid only (a Blinn-Phong material has no coat).
+std::vector<float> parseClearcoats(const BenchArgs& args) {
+  std::vector<float> coats;
+  for (const std::string& item : split(args.clearcoat)) {
+    char* end = nullptr;
+    const float coat = std::strtof(item.c_str(), &end);
+    if (item.empty() || end != item.c_str() + item.size() || !(coat >= 0 && coat <= 1)) {
+      throw ui::UsageError(fmt::format("--clearcoat: {} is not a number in [0, 1]", item));
+    }
+    if (coat > 0 && args.shading != toString(ShadingModel::Pbr)) {
+      throw ui::UsageError("--clearcoat above 0 needs --shading pbr: a blinn-phong material has no clear coat");
+    }
+    coats.push_back(coat);
+  }
+  if (coats.empty()) throw ui::UsageError("--clearcoat: give one factor or more, e.g. 0,1");
+  return coats;
 }
 
 // A comma-separated list of whole numbers in [lo, hi] for `option`; `what` says what they count.
@@ -337,6 +365,7 @@ int runBench(const BenchArgs& args) {
     environments.push_back({name, name == "none" ? nullptr : ui::environmentMaps({neutral ? name : std::filesystem::absolute(name).string()}, {})});
   }
   if (environments.empty()) throw ui::UsageError("--environment: name none, neutral or a panorama file");
+  const std::vector<float> clearcoats = parseClearcoats(args);
   GLint budget = 0;
   glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_VECTORS, &budget);
   if (!args.json) {
@@ -344,23 +373,23 @@ int runBench(const BenchArgs& args) {
                 context->info().renderer.c_str(), size.x, size.y, args.shading.c_str(), args.falloff.c_str(),
                 ("environment " + args.environment).c_str(), args.frames,
                 args.warmup);
-    std::printf("| renderer | loop | tables | samples | environment | lights | ms median | ms min | assign ms | pre-pass ms | pairs evaluated | "
-                "pairs affecting | evaluated / affecting | ns / pair | shadows | shadow ms |\n"
-                "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| renderer | loop | tables | samples | environment | clearcoat | lights | ms median | ms min | assign ms | pre-pass ms | "
+                "pairs evaluated | pairs affecting | evaluated / affecting | ns / pair | shadows | shadow ms |\n"
+                "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   }
   const SceneAssets assets = builtinAssets(makeGridScene(1, args.grid()));
   Results results;
   for (const int n : counts) {
     for (const gl::RendererKind kind : kinds) {
       if (kind == gl::RendererKind::Forward && !gl::fitsUniformBudget(n, budget)) {
-        if (!args.json) std::printf("| forward | — | — | — | — | %d | — | — | — | — | — | — | does not fit %d uniform vec4 | — |\n", n, budget);
+        if (!args.json) std::printf("| forward | — | — | — | — | — | %d | — | — | — | — | — | — | does not fit %d uniform vec4 | — |\n", n, budget);
         continue;
       }
       // Loops, table layouts and shadow counts alternate within a renderer and light count, so
       // that their ratios come from neighbouring frames. The forward renderer has no tables.
       const auto tables = kind == gl::RendererKind::Forward ? std::vector{gl::nativeTexelLayout()} : layouts;
       for (const int shadowed : shadowCounts) {
-        for (const Variant& variant : variantsOf(tables, loops, sampleCounts, environments)) {
+        for (const Variant& variant : variantsOf(tables, loops, sampleCounts, environments, clearcoats)) {
           const RunResult r = runOne(kind, variant, n, shadowed, size, args, assets);
           printRun(gl::toString(kind), variant, n, shadowed, size, args, r);
           results.try_emplace({gl::toString(kind), n}, r);
@@ -411,6 +440,9 @@ std::function<int()> addBench(CLI::App& app) {
   command->add_option("--prefilter-faces", args->prefilterFaces,
                       "Comma-separated cube face sizes: time only the prefilter of each --environment at each (no "
                       "cache), then stop");
+  command->add_option("--clearcoat", args->clearcoat,
+                      "Comma-separated clear coats (KHR_materials_clearcoat's factor, 0 to 1) of the grid's material to "
+                      "alternate; above 0 needs --shading pbr")->capture_default_str();
   command->add_option("--samples", args->samples,
                       "Comma-separated samples per pixel (MSAA; the counts this GL offers): a frame above 1 includes "
                       "the resolve")->capture_default_str();

@@ -279,6 +279,26 @@ TEST(Cli, BenchTimesEachShadowCount) {
   EXPECT_GT(lines[1]["shadow_pass_ms_median"].get<double>(), 0.0);
 }
 
+// --clearcoat: the grid's PBR material with each coat, one line each, over the same pairs (the coat
+// changes a pair's cost only); a coat on the Blinn-Phong grid, or one outside [0, 1], is a usage error.
+TEST(Cli, BenchTimesEachClearcoat) {
+  const RunResult run = lightpack({"bench", "--size", "64x36", "--lights", "8", "--renderers", "forward", "--frames", "1",
+                                   "--shading", "pbr", "--clearcoat", "0,1", "--json"});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const std::vector<nlohmann::json> lines = jsonLines(run.output);
+  ASSERT_EQ(lines.size(), 2u) << run.output;
+  EXPECT_EQ(lines[0]["clearcoat"], 0);
+  EXPECT_EQ(lines[1]["clearcoat"], 1);
+  EXPECT_EQ(lines[0]["pairs_evaluated"], lines[1]["pairs_evaluated"]);
+  for (const auto& [args, message] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"bench", "--clearcoat", "1"}, "--clearcoat above 0 needs --shading pbr"},
+           {{"bench", "--shading", "pbr", "--clearcoat", "0,2"}, "--clearcoat: 2 is not a number in [0, 1]"}}) {
+    const RunResult bad = lightpack(args);
+    EXPECT_EQ(bad.exitCode, 2) << bad.output;
+    EXPECT_NE(bad.output.find(message), std::string::npos) << bad.output;
+  }
+}
+
 // --prefilter-faces: one row per panorama and face size, the frames not run; "none" has no row.
 TEST(Cli, BenchTimesThePrefilterAtEachFaceSize) {
   const RunResult run = lightpack({"bench", "--environment", "none,neutral", "--prefilter-faces", "16,32"});

@@ -530,16 +530,17 @@ TEST(GltfImport, ExtensionTexturesAreReadIntoTheirSlots) {
   EXPECT_GE(layers.clearcoatNormal, 1) << "a layer of the data array";
   EXPECT_FLOAT_EQ(m.material.clearcoatNormalScale, 0.5f);
   EXPECT_EQ(layers.specular, 0) << "no specularTexture: white";
-  for (const auto& [info, expected] : std::vector<std::pair<nlohmann::json, std::string>>{
+  for (const auto& bad : std::vector<std::pair<nlohmann::json, std::string>>{
            {{{"index", 7}}, "KHR_materials_clearcoat.clearcoatTexture.index 7 names no texture (the file has 1)"},
            {{{"index", "0"}}, "KHR_materials_clearcoat.clearcoatTexture.index must be a number"},
            {3, "KHR_materials_clearcoat.clearcoatTexture must be a textureInfo object"}}) {
+    const nlohmann::json& info = bad.first;  // not a structured binding: clang 14 cannot capture one
     try {
       corpusWith([&](nlohmann::json& d) { d["materials"][0]["extensions"] = {{"KHR_materials_clearcoat", {{"clearcoatTexture", info}}}}; },
                  "texture-transform.gltf");
       ADD_FAILURE() << info << " loaded";
     } catch (const Error& e) {
-      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(bad.second), std::string::npos) << e.what();
     }
   }
 }
