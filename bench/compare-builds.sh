@@ -28,13 +28,20 @@ runs = collections.defaultdict(dict)
 for line in open(sys.argv[1]):
     who, rnd, text = line.split(" ", 2)
     d = json.loads(text)
-    runs[(d["renderer"], d["lights"], d["shadows"])][(who, rnd)] = d["ms_median"]
+    # The variant a line times (bench's alternating options; a field an older build does not print
+    # takes the value it had then)
+    defaults = {"loop": "", "texel_layout": "", "samples": 1, "environment": "none", "clearcoat": 0}
+    variant = " ".join(str(d.get(k, default)) for k, default in defaults.items())
+    runs[(d["renderer"], d["lights"], d["shadows"], variant)][(who, rnd)] = d["ms_median"]
 rounds = [str(r) for r in range(1, int(sys.argv[2]) + 1)]
-print("| renderer | lights | shadowed | " + " | ".join(f"before {r} | after {r}" for r in rounds) + " | after / before |")
-print("|---|---|---|" + "---|---|" * len(rounds) + "---|")
+print("| renderer | lights | shadowed | loop, tables, samples, environment, clearcoat | " +
+      " | ".join(f"before {r} | after {r}" for r in rounds) + " | after / before |")
+print("|---|---|---|---|" + "---|---|" * len(rounds) + "---|")
 for key in sorted(runs):
     r = runs[key]
+    if any((who, n) not in r for who in ("before", "after") for n in rounds):
+        continue  # a variant only one build has (an option the other lacks)
     cells = " | ".join(f"{r[('before', n)]:.1f} | {r[('after', n)]:.1f}" for n in rounds)
     ratio = sum(r[("after", n)] / r[("before", n)] for n in rounds) / len(rounds)
-    print(f"| {key[0]} | {key[1]} | {key[2]} | {cells} | {ratio:.3f} |")
+    print(f"| {key[0]} | {key[1]} | {key[2]} | {key[3]} | {cells} | {ratio:.3f} |")
 PY

@@ -210,7 +210,7 @@ std::vector<float> parseClearcoats(const BenchArgs& args) {
   for (const std::string& item : split(args.clearcoat)) {
     char* end = nullptr;
     const float coat = std::strtof(item.c_str(), &end);
-    if (item.empty() || end != item.c_str() + item.size() || !(coat >= 0 && coat <= 1)) {
+    if (end != item.c_str() + item.size() || !(coat >= 0 && coat <= 1)) {  // split() keeps no empty item
       throw ui::UsageError(fmt::format("--clearcoat: {} is not a number in [0, 1]", item));
     }
     if (coat > 0 && args.shading != toString(ShadingModel::Pbr)) {
@@ -356,6 +356,7 @@ int runBench(const BenchArgs& args) {
       parseCounts(args.shadows, "--shadows", 0, kMaxShadowedLights, " (a frame's budget of shadowed spot lights)");
   const std::map<int, double> filament = parseFilament(args.filament);
   const std::vector<int> sampleCounts = parseCounts(args.samples, "--samples", 1, 64, " (samples per pixel)");
+  const std::vector<float> clearcoats = parseClearcoats(args);
   const auto context = gl::createHeadlessContext();
   if (!args.prefilterFaces.empty()) return timePrefilter(args, context->info().renderer);
   for (const int count : sampleCounts) ui::checkSamples(count);
@@ -365,7 +366,6 @@ int runBench(const BenchArgs& args) {
     environments.push_back({name, name == "none" ? nullptr : ui::environmentMaps({neutral ? name : std::filesystem::absolute(name).string()}, {})});
   }
   if (environments.empty()) throw ui::UsageError("--environment: name none, neutral or a panorama file");
-  const std::vector<float> clearcoats = parseClearcoats(args);
   GLint budget = 0;
   glGetIntegerv(GL_MAX_FRAGMENT_UNIFORM_VECTORS, &budget);
   if (!args.json) {
@@ -382,7 +382,7 @@ int runBench(const BenchArgs& args) {
   for (const int n : counts) {
     for (const gl::RendererKind kind : kinds) {
       if (kind == gl::RendererKind::Forward && !gl::fitsUniformBudget(n, budget)) {
-        if (!args.json) std::printf("| forward | — | — | — | — | — | %d | — | — | — | — | — | — | does not fit %d uniform vec4 | — |\n", n, budget);
+        if (!args.json) std::printf("| forward | — | — | — | — | — | %d | — | — | — | — | — | — | does not fit %d uniform vec4 | — | — | — |\n", n, budget);
         continue;
       }
       // Loops, table layouts and shadow counts alternate within a renderer and light count, so

@@ -1,7 +1,8 @@
 // The physically based model (docs/lighting-model.md#the-pbr-model): glTF 2.0's
 // metallic-roughness BRDF (the specification's Appendix B, fresnel_mix form) for one packed
 // light, with the lecture's lights and factors. Include it from any shader after
-// lighting.glsl. The CPU reference (src/lights/pbr.cpp) mirrors it operation by operation.
+// lighting.glsl. The CPU reference (src/lights/pbr.cpp) mirrors it operation by operation (with
+// the environment light, lp_pbrFinalColor mixes the sums the CPU's pbrEnvironment mixes apart).
 
 const float LP_PI = 3.14159265358979;
 
@@ -135,6 +136,8 @@ vec3 lp_pbrEnvironment(LpPbrSurface s, vec3 N, vec3 V, float NdotV) {
 }
 #endif
 
+// (The coat is compiled in with LP_CLEARCOAT only: a shader of one's own that includes this file
+// defines it to draw coated materials.)
 // A PBR fragment's colour, in every layout: emissive + the constant ambient + the environment
 // light (with LP_ENVIRONMENT), each seen through the clear coat (weight w: the coat reflects the
 // constant ambient as it is, and the environment's prefiltered radiance about reflect(-V, Nc) at its

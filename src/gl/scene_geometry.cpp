@@ -236,7 +236,10 @@ SceneGeometry::PbrFeatures SceneGeometry::pbrFeatures() const {
     for (const auto& [name, sm] : *materials) {
       if (sm.material.model != ShadingModel::Pbr) continue;
       features.clearcoat |= sm.material.clearcoat > 0;
-      features.specularTextures |= !sm.specularTexture.empty() || !sm.specularColorTexture.empty();
+      // The layers decide (what is sampled); setMaterials keeps them whatever the paths say.
+      if (const auto layers = materialLayers_.find(name); layers != materialLayers_.end()) {
+        features.specularTextures |= layers->second.specular > 0 || layers->second.specularColor > 0;
+      }
     }
   }
   return features;

@@ -291,10 +291,11 @@ TEST_F(GLTest, EarlyOutLoopDrawsTheBranchlessPicture) {
   gl::RendererOptions branchless, earlyOut;
   branchless.loop = gl::LightLoop::Branchless;
   earlyOut.loop = gl::LightLoop::EarlyOut;
-  for (const char* name : {"four-lights", "stage", "materials", "showcase"}) {
-    const std::string path = std::string(LIGHTPACK_SOURCE_DIR) + "/examples/" + name + ".json";
-    const Scene scene = loadScene(path);
-    const SceneAssets assets = loadAssets(scene, path);
+  for (const char* name : {"examples/four-lights.json", "examples/stage.json", "examples/materials.json", "examples/showcase.json",
+                           "tests/gltf/corpus/clearcoat-normal.gltf"}) {  // a coat with a normal of its own: its own early-out test
+    const LoadedScene loaded = loadSceneFile(std::string(LIGHTPACK_SOURCE_DIR) + "/" + name);
+    const Scene& scene = loaded.scene;
+    const SceneAssets& assets = loaded.assets;
     for (auto kind : {gl::RendererKind::Forward, gl::RendererKind::Clustered, gl::RendererKind::BruteForce}) {
       const Image a = gl::makeRenderer(kind, scene, assets, branchless)->render(scene.camera, kSize);
       const Image b = gl::makeRenderer(kind, scene, assets, earlyOut)->render(scene.camera, kSize);

@@ -147,8 +147,10 @@ TEST_P(ParityGLTest, GpuEqualsCpuReference) {
   LightManager manager(kDefaultMaxLights, variant.falloff);  // capacity 8: MAX_LIGHTS
   auto defines = gl::lightDefines(manager);
   if (variant.buffer) defines.emplace_back("LP_BUFFER_LAYOUT", "1");
-  defines.emplace_back("LP_CLEARCOAT", "1");  // the coat's code, for the half of the materials that have one
-  gl::Program program(gl::ProgramSources{"fullscreen.vert", "parity.frag", defines, &testShaders(), false});
+  // Two programs: the one of every uncoated material, and (LP_CLEARCOAT) the coated materials' one.
+  gl::Program plainProgram(gl::ProgramSources{"fullscreen.vert", "parity.frag", defines, &testShaders(), false});
+  defines.emplace_back("LP_CLEARCOAT", "1");
+  gl::Program coatedProgram(gl::ProgramSources{"fullscreen.vert", "parity.frag", defines, &testShaders(), false});
   gl::Framebuffer target({kSize, kSize});
   gl::TexelTable lightBuffer(GL_RGBA32F);
   gl::VertexArray empty;
@@ -165,6 +167,7 @@ TEST_P(ParityGLTest, GpuEqualsCpuReference) {
     const std::vector<PackedLight> packed = pack(scene, variant.falloff);
     const glm::vec3 eye = rng.vec(-10, 10);
     const Material material = randomMaterial(rng, variant.model);
+    gl::Program& program = material.clearcoat > 0 ? coatedProgram : plainProgram;
     // The sharpest lobe decides which points sit too close to a highlight to compare.
     const float coatRoughness = material.clearcoat > 0 ? material.clearcoatRoughness : 1.0f;
     const float roughness = variant.model == ShadingModel::Pbr ? std::min(material.roughness, coatRoughness) : 1.0f;

@@ -26,8 +26,10 @@ std::vector<std::pair<std::string, Defines>> variants() {
           {"shadows", shadows},
           {"environment", {maxLights, {"LP_ENVIRONMENT", "1"}, {"LP_SHADING_PBR", "1"}}},
           {"environment_blinn_phong", {maxLights, {"LP_ENVIRONMENT", "1"}}},
-          {"clearcoat", {maxLights, {"LP_SHADING_PBR", "1"}, {"LP_CLEARCOAT", "1"}, {"LP_SPECULAR_TEXTURES", "1"}, {"LP_ENVIRONMENT", "1"},
-                         {"LP_EARLY_OUT", "1"}}},
+          {"clearcoat", {maxLights, {"LP_SHADING_PBR", "1"}, {"LP_CLEARCOAT", "1"}}},
+          {"specular_textures", {maxLights, {"LP_SHADING_PBR", "1"}, {"LP_SPECULAR_TEXTURES", "1"}}},
+          {"extensions_all", {maxLights, {"LP_SHADING_PBR", "1"}, {"LP_CLEARCOAT", "1"}, {"LP_SPECULAR_TEXTURES", "1"},
+                              {"LP_ENVIRONMENT", "1"}, {"LP_EARLY_OUT", "1"}}},
           {"multisample", {maxLights, {"LP_MULTISAMPLE", "1"}}},
           {"multisample_average", {maxLights, {"LP_MULTISAMPLE", "1"}, {"LP_RAW_AVERAGE", "1"}}}};
 }
