@@ -4,9 +4,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 lightpack=${1:-build/release/apps/lightpack/lightpack}
 run() { tests/tools/with_xvfb.sh Xvfb "$lightpack" "$@"; }
-run explore attenuation --frames 3 --set preset=13 --set A0=0.4 --set range=10 --set height=0.6 --set maxDistance=12 \
+run explore attenuation --frames 3 --set design=1,3,50 --set height=0.6 --set maxDistance=60 \
     --screenshot docs/images/attenuation-explorer.png
-run explore spotlight --frames 3 --set outerAngle=30 --set innerAngle=18 --screenshot docs/images/spotlight-explorer.png
+run explore spotlight --frames 3 --set design=25,30 --screenshot docs/images/spotlight-explorer.png
 run view examples/stage.json --frames 3 --select 1 --screenshot docs/images/viewer.png
 "$lightpack" render examples/stage.json -o docs/images/stage-light-count.png --size 640x360 --renderer clustered \
     --debug light-count --legend

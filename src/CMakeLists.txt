@@ -18,6 +18,7 @@ add_library(lightpack_core STATIC
   assets/texture.cpp
   assets/panorama.cpp
   lights/light.cpp
+  lights/light_design.cpp
   lights/packing.cpp
   lights/shading.cpp
   lights/material.cpp

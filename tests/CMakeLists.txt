@@ -22,6 +22,7 @@ endfunction()
 add_executable(lightpack_unit_tests
   unit/attenuation_test.cpp
   unit/spotlight_test.cpp
+  unit/light_design_test.cpp
   unit/shading_test.cpp
   unit/pbr_test.cpp
   unit/ibl_test.cpp

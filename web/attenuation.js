@@ -3,6 +3,8 @@
 import { runExplorer, shortest } from "./explorer.js";
 
 const controls = [
+  { name: "design", label: "design by distance (d3 optional: 1/256 there, and the range)", type: "design",
+    fields: ["full until d1", "half at d2", "dark by d3"], initial: "2,5" },
   { name: "A0", label: "A0 constant", type: "log", min: 0, max: 10 },
   { name: "A1", label: "A1 linear", type: "log", min: 0, max: 2 },
   { name: "A2", label: "A2 quadratic", type: "log", min: 0, max: 2 },
@@ -38,6 +40,7 @@ runExplorer({
     document.getElementById("readout").textContent =
       `f × max(color × intensity) < 1/256 beyond d = ${result.below256.toPrecision(4)}; ` +
       `< 1/1024 beyond d = ${result.below1024.toPrecision(4)}`;
-    return { yMax: 1.5, markers: [], xLabel: "distance" };
+    if (result.designChanged) document.getElementById("readout").textContent += " (the terms have changed since the design)";
+    return { yMax: 1.5, markers: result.designMarkers, xLabel: "distance" };
   },
 });

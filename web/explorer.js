@@ -72,12 +72,33 @@ function vec3Control(control, onChange) {
            write: (text) => text.split(",").forEach((v, i) => parts[i].write(v)) };
 }
 
-const MAKERS = { range: numberControl, log: numberControl, color: colorControl, checkbox: checkControl, vec3: vec3Control };
+// A design by distance (or by angle): number fields and a solve button that sends their values as
+// one setting. read() is the design the model last accepted, so other edits keep it (the model
+// shows its markers while the terms still meet it).
+function designControl(control, onChange, applyNow) {
+  const row = document.createElement("fieldset");
+  row.innerHTML = `<legend>${control.label}</legend>` + control.fields.map((label, i) =>
+    `<div class="control"><label for="c-${control.name}-${i}">${label}</label><input id="c-${control.name}-${i}"
+      type="number" step="any"></div>`).join("") + `<button type="button">solve</button>`;
+  const fields = [...row.querySelectorAll("input")];
+  const fill = (text) => text.split(",").forEach((v, i) => { fields[i].value = shortest(v); });
+  fill(control.initial);
+  let accepted = "";
+  row.querySelector("button").addEventListener("click", () =>
+    applyNow(control.name, fields.map((f) => f.value).filter((v) => v !== "").join(",")));
+  return { row, read: () => accepted, write: (text) => {
+    accepted = text;
+    if (text) { fields.forEach((f) => { f.value = ""; }); fill(text); }
+  } };
+}
+
+const MAKERS = { range: numberControl, log: numberControl, color: colorControl, checkbox: checkControl, vec3: vec3Control,
+                 design: designControl };
 
 /**
  * Runs an explorer page. `model`: the page class's name in lightpack.js; `formula`: the text
  * above the controls (HTML); `controls`: [{name,
- * label, type, min, max}] in the model's setting names; `view(result)`: the plot's {yMax,
+ * label, type, min, max}] in the model's setting names (a "design": {fields, initial}); `view(result)`: the plot's {yMax,
  * markers, xLabel} and the page's own readouts for a model answer; `extra(form, apply)`: controls
  * of the page's own (the attenuation presets).
  */
@@ -116,9 +137,11 @@ export async function runExplorer({ model, formula, controls, view, extra }) {
     pendingExtra = [];
   };
 
-  if (extra) extra(form, (name, value) => { pendingExtra = [[name, value]]; onChange(); });
+  // A one-off setting applied after the others (a preset, a design's solve).
+  const applyNow = (name, value) => { pendingExtra = [[name, value]]; onChange(); };
+  if (extra) extra(form, applyNow);
   for (const control of controls) {
-    const made = MAKERS[control.type](control, onChange);
+    const made = MAKERS[control.type](control, onChange, applyNow);
     inputs.set(control.name, made);
     form.appendChild(made.row);
   }

@@ -66,6 +66,12 @@ void showIfValid(const Light& candidate, Light& shown, std::string& error) {
   else if (error.empty()) error = describe(0, problems.front()) + " (not applied)";
 }
 
+json markersJson(const std::vector<ui::Marker>& markers) {
+  json out = json::array();
+  for (const ui::Marker& m : markers) out.push_back({{"x", m.x}, {"label", m.label}});
+  return out;
+}
+
 json settingsJson(const std::vector<std::pair<std::string, std::string>>& settings) {
   json out = json::array();
   for (const auto& [name, value] : settings) out.push_back({name, value});
@@ -118,6 +124,7 @@ class AttenuationPage : public ExplorerPage {
     const model::Preset* preset = model::currentPreset(state);
     out.update({{"error", error}, {"settings", settingsJson(model::settingsOf(state))},
                 {"preset", preset ? json(preset->range) : json()}, {"packed", packedJson(pack(shown_))},
+                {"designMarkers", markersJson(model::designMarkers(state))}, {"designChanged", state.design && !model::currentDesign(state)},
                 {"below256", model::fallsBelow(shown_, 1.0f / 256)}, {"below1024", model::fallsBelow(shown_, 1.0f / 1024)}});
     json presets = json::array();
     for (const model::Preset& p : model::presets()) presets.push_back({{"range", p.range}, {"terms", {p.a0, p.a1, p.a2}}});
@@ -143,7 +150,8 @@ class SpotlightPage : public ExplorerPage {
     const PackedLight packed = pack(shown_);
     out.update({{"error", error}, {"settings", settingsJson(model::settingsOf(state))}, {"packed", packedJson(packed)},
                 {"inner", shown_.effectiveInnerAngle()}, {"outer", shown_.outerAngle},
-                {"cosInner", packed.color.w}, {"cosOuter", packed.spotDirection.w}});
+                {"cosInner", packed.color.w}, {"cosOuter", packed.spotDirection.w},
+                {"designMarkers", markersJson(model::designMarkers(state))}, {"designChanged", state.design && !model::currentDesign(state)}});
     return out.dump();
   }
 };

@@ -102,9 +102,9 @@ TEST(Cli, ExplorerSetNamesTheClosestControlAndTakesJsonValues) {
   const RunResult values = lightpack({"explore", "spotlight", "--set", "hardEdge=true", "--set", "position=[1, 3, 0]",
                                       "--set", "zzz=1", "--frames", "1"});
   EXPECT_EQ(values.exitCode, 2) << values.output;
-  EXPECT_NE(values.output.find("--set zzz: unknown control (outerAngle, innerAngle, hardEdge"), std::string::npos) << values.output;
+  EXPECT_NE(values.output.find("--set zzz: unknown control (design, outerAngle, innerAngle, hardEdge"), std::string::npos) << values.output;
   const RunResult help = lightpack({"explore", "--help"});
-  EXPECT_NE(help.output.find("--set controls, attenuation: A0, A1, A2"), std::string::npos) << help.output;
+  EXPECT_NE(help.output.find("--set controls, attenuation: design, A0, A1, A2"), std::string::npos) << help.output;
 }
 
 // --exposure has the scene file's rule: finite, within ±64 EV.

@@ -182,6 +182,44 @@ TEST(Tools, SpotlightPlotEqualsTheCpuReferenceAtEverySample) {
   }
 }
 
+// Design by distance through --set: the plotted curves meet the goal (checked on the samples
+// that fall on d1, d2, d3), and a goal no terms can meet is a usage error naming the reason.
+TEST(Tools, AttenuationDesignByDistance) {
+  const fs::path csv = freshDir("tools-csv-design") / "design.csv";
+  const RunResult run = tool({"explore", "attenuation", "--frames", "1", "--plot-csv", csv.string(), "--set",
+                              "design=2,5,100", "--set", "maxDistance=128"});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const auto rows = readCsv(csv);  // a sample every 0.5: d = 2, 5, 100 are rows 5, 11, 201
+  ASSERT_EQ(rows[0][3], "rebased") << "d3 sets the range";
+  EXPECT_EQ(std::stof(rows[5][0]), 2.0f);
+  EXPECT_NEAR(std::stod(rows[5][3]), 1, 1e-6) << "full until d1";
+  EXPECT_LT(std::stod(rows[6][3]), 1) << "and no further";
+  EXPECT_NEAR(std::stod(rows[11][3]), 0.5, 1e-6) << "half at d2, after the range's rebase";
+  EXPECT_NEAR(std::stod(rows[201][1]), 1.0 / 256, 1e-8) << "f = 1/256 at d3";
+  EXPECT_EQ(std::stod(rows[201][3]), 0) << "where the range ends the light";
+
+  const RunResult tooSoon = tool({"explore", "attenuation", "--frames", "1", "--set", "design=2,2.5"});
+  EXPECT_EQ(tooSoon.exitCode, 2) << tooSoon.output;
+  EXPECT_NE(tooSoon.output.find("--set design=2,2.5: attenuation design: half at 2.5 comes too soon after full until 2"),
+            std::string::npos) << tooSoon.output;
+  const RunResult darkTooSoon = tool({"explore", "attenuation", "--frames", "1", "--set", "design=2,5,40"});
+  EXPECT_EQ(darkTooSoon.exitCode, 2) << darkTooSoon.output;
+  EXPECT_NE(darkTooSoon.output.find("f reaches 1/256 between 73.49 (A1 = 0) and 773"), std::string::npos) << darkTooSoon.output;
+}
+
+TEST(Tools, SpotlightDesignByAngle) {
+  const fs::path csv = freshDir("tools-csv-spot-design") / "design.csv";
+  const RunResult run = tool({"explore", "spotlight", "--frames", "1", "--plot-csv", csv.string(), "--set", "design=25,30"});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const auto rows = readCsv(csv);  // a sample every quarter degree: 25° and 30° are rows 101 and 121
+  EXPECT_NEAR(std::stod(rows[101][1]), 0.5, 1e-5) << "half at 25°";
+  EXPECT_NEAR(std::stod(rows[121][1]), 0, 1e-5) << "dark beyond 30°";
+  EXPECT_GT(std::stod(rows[120][1]), 0);
+  const RunResult narrow = tool({"explore", "spotlight", "--frames", "1", "--set", "design=20,30"});
+  EXPECT_EQ(narrow.exitCode, 2) << narrow.output;
+  EXPECT_NE(narrow.output.find("half at 20° is too close to the axis for dark beyond 30°"), std::string::npos) << narrow.output;
+}
+
 fs::path copyFourLights(const std::string& name) {
   const fs::path dir = freshDir(name);
   fs::copy(kSource / "examples/four-lights.json", dir / "scene.json");

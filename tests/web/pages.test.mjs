@@ -148,7 +148,33 @@ async function slidersChange(page, name, plotted) {
   }
 }
 
-async function explorerChecks(file, explorer, settings, plotted, errors) {
+// Fills the design fields, presses solve and reads the model's answer.
+async function solveDesign(page, values) {
+  const frames0 = await frames(page);
+  await page.evaluate((v) => {
+    const fieldset = document.querySelector("#c-design-0").closest("fieldset");
+    fieldset.querySelectorAll("input").forEach((input, i) => { input.value = v[i] ?? ""; });
+    fieldset.querySelector("button").click();
+  }, values);
+  await nextFrame(page, frames0);
+  return page.evaluate(() => window.lightpackPage.model);
+}
+
+// The design panel: a goal solved (terms checked against values solved by hand), its markers on
+// the plot, and a goal no terms can meet answered with the solver's reason.
+async function designChecks(page, file, { good, expected, markers, bad, reason }) {
+  const model = await solveDesign(page, good);
+  const settings = Object.fromEntries(model.settings);
+  const worst = Math.max(...Object.entries(expected).map(([name, value]) => Math.abs(+settings[name] - value)));
+  check(model.error === "" && worst < 1e-5, `${file}: design ${good.join(",")} solves to ${JSON.stringify(expected)} ` +
+        `(worst ${worst.toExponential(2)}${model.error ? "; " + model.error : ""})`);
+  check(model.designMarkers.length === markers, `${file}: the design's ${markers} distances are marked on the plot ` +
+        `(${model.designMarkers.length})`);
+  const refused = await solveDesign(page, bad);
+  check(refused.error.includes(reason), `${file}: design ${bad.join(",")} is refused with its reason (${refused.error})`);
+}
+
+async function explorerChecks(file, explorer, settings, plotted, errors, design) {
   const query = new URLSearchParams(settings).toString();
   const page = await open(`${file}?${query}`, errors);
   const model = await page.evaluate(() => window.lightpackPage.model);
@@ -164,6 +190,7 @@ async function explorerChecks(file, explorer, settings, plotted, errors) {
   await page.waitForFunction(() => window.lightpackPage?.frames > 0, null, { timeout: 120000 });
   check(state === (await page.evaluate(() => JSON.stringify(window.lightpackPage.model.settings))),
         `${file}: reloading its URL restores every setting`);
+  await designChecks(page, file, design);
   await page.close();
   return firstRender;
 }
@@ -364,10 +391,16 @@ try {
   await index.close();
   times.attenuation = await explorerChecks("attenuation.html", "attenuation",
     [["A0", "1"], ["A1", "0.35"], ["A2", "0.44"], ["color", "1,0.9,0.75"], ["intensity", "3"], ["height", "1.5"],
-     ["range", "12"], ["maxDistance", "20"]], ["A0", "A1", "A2", "range", "maxDistance"], errors);
+     ["range", "12"], ["maxDistance", "20"]], ["A0", "A1", "A2", "range", "maxDistance"], errors,
+    // Full until 1, half at 2, A1 = 0: A0 + A2 = 1, A0 + 4 A2 = 2 (by hand: A0 = 2/3, A2 = 1/3, no range).
+    { good: ["1", "2"], expected: { A0: 2 / 3, A1: 0, A2: 1 / 3, range: 0 }, markers: 2,
+      bad: ["2", "2.5"], reason: "half at 2.5 comes too soon after full until 2" });
   times.spotlight = await explorerChecks("spotlight.html", "spotlight",
     [["outerAngle", "35"], ["innerAngle", "25"], ["hardEdge", "0"], ["position", "0.5,4,0"], ["direction", "0.1,-1,0"],
-     ["color", "1,0.95,0.85"], ["intensity", "2"]], ["outerAngle", "innerAngle"], errors);
+     ["color", "1,0.95,0.85"], ["intensity", "2"]], ["outerAngle", "innerAngle"], errors,
+    // cos inner = 2 cos 25° − cos 30° = 0.9465902: 18.8105°.
+    { good: ["25", "30"], expected: { outerAngle: 30, innerAngle: 18.8105, hardEdge: 0 }, markers: 1,
+      bad: ["20", "30"], reason: "half at 20° is too close to the axis for dark beyond 30°" });
   times.viewer = await viewerChecks(errors);
 } catch (error) {
   check(false, `the browser tests ran to the end (${error.stack ?? error})`);

@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string>
 
 namespace lightpack::explore {
 
@@ -40,6 +41,33 @@ std::vector<ui::Curve> coloured(const std::vector<ui::Series>& series) {
   return curves;
 }
 
+// What the design panel's fields hold between frames.
+struct DesignInput {
+  float fullUntil = 2, halfAt = 5, darkBy = 0;  // darkBy 0: none
+  std::string error;
+};
+
+// "Full until d1, half at d2 [, dark by d3]" → the terms, with the solver's message when it cannot.
+void designPanel(State& state, DesignInput& input) {
+  if (!ImGui::CollapsingHeader("Design by distance", state.design ? ImGuiTreeNodeFlags_DefaultOpen : 0)) return;
+  ImGui::TextWrapped("f = 1 (the clamp) until d1 and 1/2 at d2; with d3 (0: none), 1/256 at d3 and the range there "
+                     "(the half point solved for the range's rebase); without it, A1 = 0.");
+  ImGui::InputFloat("full until d1", &input.fullUntil, 0, 0, "%.4g");
+  ImGui::InputFloat("half at d2", &input.halfAt, 0, 0, "%.4g");
+  ImGui::InputFloat("dark by d3", &input.darkBy, 0, 0, "%.4g");
+  if (ImGui::Button("solve")) {
+    AttenuationGoal goal{.fullUntil = input.fullUntil, .halfAt = input.halfAt};
+    if (input.darkBy > 0) goal.darkBy = input.darkBy;
+    try {
+      useDesign(state, goal);
+      input.error.clear();
+    } catch (const Error& e) {
+      input.error = e.what();
+    }
+  }
+  showDesignStatus(input.error, state.design && !currentDesign(state));
+}
+
 }  // namespace
 
 int runAttenuationExplorer(const ui::ScriptOptions& script) {
@@ -53,6 +81,8 @@ int runAttenuationExplorer(const ui::ScriptOptions& script) {
   ui::ToolWindow window("lightpack: attenuation explorer", {1280, 720}, script);
   ExplorerStage stage(planeScene(shown));
   constexpr float kPanel = 460;
+  DesignInput designInput;
+  if (state.design) designInput = {state.design->fullUntil, state.design->halfAt, state.design->darkBy.value_or(0), ""};
 
   while (window.beginFrame()) {
     const glm::ivec2 size = window.framebufferSize();
@@ -77,11 +107,12 @@ int runAttenuationExplorer(const ui::ScriptOptions& script) {
     ImGui::SliderFloat("height", &state.height, 0.05f, 10.0f, "%.3g");
     ImGui::SliderFloat("range (0 = none)", &state.range, 0.0f, 200.0f, "%.3g");
     ImGui::SliderFloat("plot to", &state.maxDistance, 1.0f, 500.0f, "%.3g", ImGuiSliderFlags_Logarithmic);
+    designPanel(state, designInput);
 
     showIfValid(lightOf(state), shown);
 
     const std::vector<float> xs = ui::samples(0, std::max(state.maxDistance, 1e-3f), 257);
-    ui::plot("f(d)", xs, coloured(curvesFor(shown, xs)), 1.5f, {}, {kPanel - 20, 220}, "distance");
+    ui::plot("f(d)", xs, coloured(curvesFor(shown, xs)), 1.5f, designMarkers(state), {kPanel - 20, 220}, "distance");
     const float below256 = fallsBelow(shown, 1.0f / 256), below1024 = fallsBelow(shown, 1.0f / 1024);
     ImGui::Text("f x max(color x intensity) < 1/256  beyond d = %.4g", below256);
     ImGui::Text("f x max(color x intensity) < 1/1024 beyond d = %.4g", below1024);

@@ -3,6 +3,7 @@
 #include "ui/exit_codes.hpp"
 
 #include "lightpack/clustering.hpp"
+#include "lightpack/error.hpp"
 #include "lightpack/material.hpp"
 #include "lightpack/packing.hpp"
 #include "lightpack/shading.hpp"
@@ -39,13 +40,59 @@ void usePreset(State& s, const Preset& p) {
   s.a0 = p.a0, s.a1 = p.a1, s.a2 = p.a2;
   s.maxDistance = std::stof(p.range);
 }
+void useDesign(State& s, const AttenuationGoal& goal) {
+  const AttenuationDesign design = designAttenuation(goal);
+  s.a0 = design.attenuation.constant, s.a1 = design.attenuation.linear, s.a2 = design.attenuation.quadratic;
+  s.range = design.range.value_or(0.0f);
+  s.design = goal;
+}
+const AttenuationGoal* currentDesign(const State& s) {
+  if (!s.design) return nullptr;
+  State solved = s;
+  useDesign(solved, *s.design);
+  return solved.a0 == s.a0 && solved.a1 == s.a1 && solved.a2 == s.a2 && solved.range == s.range ? &*s.design : nullptr;
+}
+std::vector<ui::Marker> designMarkers(const State& s) {
+  const AttenuationGoal* goal = currentDesign(s);
+  if (!goal) return {};
+  std::vector<ui::Marker> markers{{goal->fullUntil, fmt::format("full until {:g}", goal->fullUntil)},
+                                  {goal->halfAt, fmt::format("half at {:g}", goal->halfAt)}};
+  if (goal->darkBy) markers.push_back({*goal->darkBy, fmt::format("range {:g}", *goal->darkBy)});
+  return markers;
+}
+
+namespace {
+// "d1,d2[,d3]" to a goal; "" to none.
+void applyDesign(State& s, const std::string& value) {
+  if (value.empty()) {
+    s.design.reset();
+    return;
+  }
+  const std::vector<float> d = ui::parseFloatList("design", value, 2, 3, "2,5 (full until 2, half at 5) or 2,5,40");
+  AttenuationGoal goal{.fullUntil = d[0], .halfAt = d[1]};
+  if (d.size() == 3) goal.darkBy = d[2];
+  try {
+    useDesign(s, goal);
+  } catch (const Error& e) {
+    throw ui::UsageError(fmt::format("--set design={}: {}", value, e.what()));
+  }
+}
+std::string designText(const State& s) {
+  if (!s.design) return "";
+  const AttenuationGoal& g = *s.design;
+  std::string text = ui::formatFloat(g.fullUntil) + "," + ui::formatFloat(g.halfAt);
+  return g.darkBy ? text + "," + ui::formatFloat(*g.darkBy) : text;
+}
+}  // namespace
+
 const std::vector<std::string>& controlNames() {
-  static const std::vector<std::string> names{"A0", "A1", "A2", "color", "intensity", "height", "range", "maxDistance", "preset"};
+  static const std::vector<std::string> names{"design", "A0", "A1", "A2", "color", "intensity", "height", "range", "maxDistance", "preset"};
   return names;
 }
 
 void apply(State& s, const std::string& name, const std::string& value) {
-  if (name == "A0") s.a0 = ui::parseFloat(name, value);
+  if (name == "design") applyDesign(s, value);
+  else if (name == "A0") s.a0 = ui::parseFloat(name, value);
   else if (name == "A1") s.a1 = ui::parseFloat(name, value);
   else if (name == "A2") s.a2 = ui::parseFloat(name, value);
   else if (name == "color") s.color = ui::parseVec3(name, value);
@@ -69,7 +116,8 @@ void apply(State& s, const std::string& name, const std::string& value) {
 
 std::vector<std::pair<std::string, std::string>> settingsOf(const State& s) {
   using ui::formatFloat;
-  return {{"A0", formatFloat(s.a0)}, {"A1", formatFloat(s.a1)}, {"A2", formatFloat(s.a2)},
+  // The design first: read back, it solves, and the terms after it restore any edit made since.
+  return {{"design", designText(s)}, {"A0", formatFloat(s.a0)}, {"A1", formatFloat(s.a1)}, {"A2", formatFloat(s.a2)},
           {"color", ui::formatVec3(s.color)}, {"intensity", formatFloat(s.intensity)},
           {"height", formatFloat(s.height)}, {"range", formatFloat(s.range)},
           {"maxDistance", formatFloat(s.maxDistance)}};

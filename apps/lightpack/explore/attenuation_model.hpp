@@ -6,6 +6,7 @@
 #include "ui/settings.hpp"
 
 #include "lightpack/light.hpp"
+#include "lightpack/light_design.hpp"
 #include "lightpack/scene.hpp"
 
 #include <span>
@@ -31,6 +32,8 @@ struct State {
   float height = 1.0f;
   float range = 0;  // 0: no range
   float maxDistance = 60;
+  /// The last design by distance solved (useDesign); the terms may have moved on since.
+  std::optional<AttenuationGoal> design{};
 };
 
 /// The point light `state` describes (it may be invalid: validate() says why).
@@ -39,6 +42,13 @@ Light lightOf(const State& state);
 const Preset* currentPreset(const State& state);
 /// A preset's terms, and a plot that reaches its range (so the curve never hugs the axis).
 void usePreset(State& state, const Preset& preset);
+/// Sets A0, A1, A2 and the range from "full until d1, half at d2 [, 1/256 and the range at d3]"
+/// (designAttenuation, A1 = 0 without d3); throws lightpack::Error when no terms ≥ 0 can.
+void useDesign(State& state, const AttenuationGoal& goal);
+/// The state's design while its terms are still the design's solution, else nullptr.
+const AttenuationGoal* currentDesign(const State& state);
+/// The current design's distances, for the plot.
+std::vector<ui::Marker> designMarkers(const State& state);
 /// The controls' names, as --set and the web page's URL take them.
 const std::vector<std::string>& controlNames();
 /// Sets one control by name (controlNames()); throws ui::UsageError for an unknown name (naming

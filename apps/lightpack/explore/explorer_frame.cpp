@@ -39,4 +39,14 @@ void showIfValid(const Light& candidate, Light& shown) {
   else ImGui::TextColored({1, 0.4f, 0.4f, 1}, "%s (not applied)", describe(0, problems.front()).c_str());
 }
 
+void showDesignStatus(const std::string& error, bool changedSince) {
+  if (!error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4{1, 0.4f, 0.4f, 1});
+    ImGui::TextWrapped("%s", error.c_str());
+    ImGui::PopStyleColor();
+  } else if (changedSince) {
+    ImGui::TextUnformatted("(the sliders have moved since the design)");
+  }
+}
+
 }  // namespace lightpack::explore

@@ -35,6 +35,9 @@ const Light& requireValidStart(const Light& light);
 /// `candidate` replaces `shown` only when valid; otherwise the message shows under the controls.
 void showIfValid(const Light& candidate, Light& shown);
 
+/// Under a design panel: the solver's message in red, or a note that the sliders have moved since.
+void showDesignStatus(const std::string& error, bool changedSince);
+
 int runAttenuationExplorer(const ui::ScriptOptions& script);
 int runSpotlightExplorer(const ui::ScriptOptions& script);
 }  // namespace lightpack::explore

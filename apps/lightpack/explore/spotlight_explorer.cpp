@@ -35,6 +35,30 @@ std::vector<ui::Curve> coloured(const std::vector<ui::Series>& series) {
   return curves;
 }
 
+// What the design panel's fields hold between frames.
+struct DesignInput {
+  float halfAt = 25, darkBeyond = 30;
+  std::string error;
+};
+
+// "Half at Y°, dark beyond Z°" → the angles, with the solver's message when it cannot.
+void designPanel(State& state, DesignInput& input) {
+  if (!ImGui::CollapsingHeader("Design by angle", state.design ? ImGuiTreeNodeFlags_DefaultOpen : 0)) return;
+  ImGui::TextWrapped("spotF = 1/2 at Y and 0 beyond Z: outer = Z, and as the ramp is linear in the cosine, "
+                     "cos inner = 2 cos Y - cos Z.");
+  ImGui::InputFloat("half at Y (deg)", &input.halfAt, 0, 0, "%.4g");
+  ImGui::InputFloat("dark beyond Z (deg)", &input.darkBeyond, 0, 0, "%.4g");
+  if (ImGui::Button("solve")) {
+    try {
+      useDesign(state, {.halfAt = input.halfAt, .darkBeyond = input.darkBeyond});
+      input.error.clear();
+    } catch (const Error& e) {
+      input.error = e.what();
+    }
+  }
+  showDesignStatus(input.error, state.design && !currentDesign(state));
+}
+
 }  // namespace
 
 int runSpotlightExplorer(const ui::ScriptOptions& script) {
@@ -48,6 +72,8 @@ int runSpotlightExplorer(const ui::ScriptOptions& script) {
   ui::ToolWindow window("lightpack: spotlight explorer", {1280, 720}, script);
   ExplorerStage stage(stageScene(shown));
   constexpr float kPanel = 460;
+  DesignInput designInput;
+  if (state.design) designInput = {state.design->halfAt, state.design->darkBeyond, ""};
 
   while (window.beginFrame()) {
     const glm::ivec2 size = window.framebufferSize();
@@ -67,16 +93,17 @@ int runSpotlightExplorer(const ui::ScriptOptions& script) {
     ImGui::SliderFloat3("direction", &state.direction.x, -1, 1, "%.2f");
     ImGui::ColorEdit3("color", &state.color.x);
     ImGui::SliderFloat("intensity", &state.intensity, 0.0f, 10.0f, "%.3g");
+    designPanel(state, designInput);
     state.innerAngle = std::min(state.innerAngle, state.outerAngle);  // clamp, never crash
 
     showIfValid(lightOf(state), shown);
 
     const PackedLight packed = pack(shown);
     const float inner = shown.effectiveInnerAngle();
-    ui::plot("spotF", angles, coloured(curvesFor(shown, angles)), 1.1f,
-             {{inner, fmt::format("inner {:.3g} deg, cos {:.4f}", inner, packed.color.w)},
-              {shown.outerAngle, fmt::format("outer {:.3g} deg, cos {:.4f}", shown.outerAngle, packed.spotDirection.w)}},
-             {kPanel - 20, 200}, "deg from axis");
+    std::vector<ui::Marker> markers{{inner, fmt::format("inner {:.3g} deg, cos {:.4f}", inner, packed.color.w)},
+                                    {shown.outerAngle, fmt::format("outer {:.3g} deg, cos {:.4f}", shown.outerAngle, packed.spotDirection.w)}};
+    for (const ui::Marker& m : designMarkers(state)) markers.push_back(m);
+    ui::plot("spotF", angles, coloured(curvesFor(shown, angles)), 1.1f, markers, {kPanel - 20, 200}, "deg from axis");
     if (state.hardEdge) {
       ImGui::TextWrapped("Hard edge: the packer keeps cosInner - cosOuter = 1e-4, so the same clamp is a step at the "
                          "outer angle: the lecture's spotF = float(spotDot >= cosineMaxSpotAngle).");

@@ -2,6 +2,7 @@
 
 #include "ui/exit_codes.hpp"
 
+#include "lightpack/error.hpp"
 #include "lightpack/material.hpp"
 #include "lightpack/packing.hpp"
 #include "lightpack/shading.hpp"
@@ -20,13 +21,47 @@ Light lightOf(const State& s) {
   if (!s.hardEdge) light.innerAngle = s.innerAngle;  // hard edge: inner unset, i.e. = outer
   return light;
 }
+void useDesign(State& s, const SpotGoal& goal) {
+  const SpotAngles angles = designSpotAngles(goal);
+  s.innerAngle = angles.innerAngle, s.outerAngle = angles.outerAngle, s.hardEdge = false;
+  s.design = goal;
+}
+const SpotGoal* currentDesign(const State& s) {
+  if (!s.design) return nullptr;
+  State solved = s;
+  useDesign(solved, *s.design);
+  return solved.innerAngle == s.innerAngle && solved.outerAngle == s.outerAngle && !s.hardEdge ? &*s.design : nullptr;
+}
+std::vector<ui::Marker> designMarkers(const State& s) {
+  const SpotGoal* goal = currentDesign(s);
+  if (!goal) return {};
+  return {{goal->halfAt, fmt::format("half at {:g} deg", goal->halfAt)}};
+}
+
+namespace {
+// "Y,Z" to a goal; "" to none.
+void applyDesign(State& s, const std::string& value) {
+  if (value.empty()) {
+    s.design.reset();
+    return;
+  }
+  const std::vector<float> angles = ui::parseFloatList("design", value, 2, 2, "25,30 (half at 25°, dark beyond 30°)");
+  try {
+    useDesign(s, {.halfAt = angles[0], .darkBeyond = angles[1]});
+  } catch (const Error& e) {
+    throw ui::UsageError(fmt::format("--set design={}: {}", value, e.what()));
+  }
+}
+}  // namespace
+
 const std::vector<std::string>& controlNames() {
-  static const std::vector<std::string> names{"outerAngle", "innerAngle", "hardEdge", "position", "direction", "color", "intensity"};
+  static const std::vector<std::string> names{"design", "outerAngle", "innerAngle", "hardEdge", "position", "direction", "color", "intensity"};
   return names;
 }
 
 void apply(State& s, const std::string& name, const std::string& value) {
-  if (name == "outerAngle") s.outerAngle = ui::parseFloat(name, value);
+  if (name == "design") applyDesign(s, value);
+  else if (name == "outerAngle") s.outerAngle = ui::parseFloat(name, value);
   else if (name == "innerAngle") s.innerAngle = ui::parseFloat(name, value);
   else if (name == "hardEdge") s.hardEdge = ui::parseBool(name, value);
   else if (name == "position") s.position = ui::parseVec3(name, value);
@@ -40,7 +75,9 @@ void apply(State& s, const std::string& name, const std::string& value) {
 
 std::vector<std::pair<std::string, std::string>> settingsOf(const State& s) {
   using ui::formatFloat;
-  return {{"outerAngle", formatFloat(s.outerAngle)}, {"innerAngle", formatFloat(s.innerAngle)},
+  // The design first: read back, it solves, and the angles after it restore any edit made since.
+  const std::string design = s.design ? formatFloat(s.design->halfAt) + "," + formatFloat(s.design->darkBeyond) : "";
+  return {{"design", design}, {"outerAngle", formatFloat(s.outerAngle)}, {"innerAngle", formatFloat(s.innerAngle)},
           {"hardEdge", s.hardEdge ? "1" : "0"}, {"position", ui::formatVec3(s.position)},
           {"direction", ui::formatVec3(s.direction)}, {"color", ui::formatVec3(s.color)},
           {"intensity", formatFloat(s.intensity)}};

@@ -5,6 +5,7 @@
 #include "ui/settings.hpp"
 
 #include "lightpack/light.hpp"
+#include "lightpack/light_design.hpp"
 #include "lightpack/scene.hpp"
 
 #include <string>
@@ -21,10 +22,19 @@ struct State {
   glm::vec3 direction{0, -1, 0};
   glm::vec3 color{1, 0.95f, 0.85f};
   float intensity = 1;
+  /// The last design solved (useDesign); the angles may have moved on since.
+  std::optional<SpotGoal> design{};
 };
 
 /// The spot light `state` describes; a hard edge leaves innerAngle unset (= outerAngle).
 Light lightOf(const State& state);
+/// Sets the angles from "half at Y°, dark beyond Z°" (designSpotAngles, the lecture's linear
+/// ramp); throws lightpack::Error when no inner angle can.
+void useDesign(State& state, const SpotGoal& goal);
+/// The state's design while its angles are still the design's solution, else nullptr.
+const SpotGoal* currentDesign(const State& state);
+/// The current design's half angle, for the plot (beside the inner and outer angles).
+std::vector<ui::Marker> designMarkers(const State& state);
 /// The controls' names, as --set and the web page's URL take them.
 const std::vector<std::string>& controlNames();
 /// Sets one control by name (controlNames()); throws ui::UsageError for an unknown name (naming

@@ -17,11 +17,6 @@ struct Curve {
   bool dashed = false;
 };
 
-struct Marker {
-  float x;
-  std::string label;
-};
-
 /// The smallest of 1, 2, 2.5 and 5 times a power of ten that is at least `rough`: grid steps a
 /// reader can add up (0.25, 0.5, 1; never 0.375).
 float niceStep(float rough);

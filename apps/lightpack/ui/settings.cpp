@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -30,23 +31,30 @@ float parseFloat(const std::string& name, const std::string& value) {
   return v;
 }
 
-glm::vec3 parseVec3(const std::string& name, const std::string& written) {
+std::vector<float> parseFloatList(const std::string& name, const std::string& written, std::size_t fewest,
+                                  std::size_t most, const char* example) {
   // "[1, 3, 0]" reads as "1,3,0".
   std::string value;
   for (const char c : written) {
     if (c != ' ' && c != '[' && c != ']') value += c;
   }
-  glm::vec3 v;
-  std::size_t start = 0;
-  for (int i = 0; i < 3; ++i) {
-    const std::size_t comma = value.find(',', start);
-    if ((i < 2) != (comma != std::string::npos)) {
-      throw ui::UsageError(fmt::format("--set {}={}: expected three numbers like 1,0.5,0", name, value));
-    }
-    v[i] = parseFloat(name, value.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+  std::vector<float> numbers;
+  for (std::size_t start = 0; start <= value.size();) {
+    const std::size_t comma = std::min(value.find(',', start), value.size());
+    if (numbers.size() == most) numbers.push_back(0);  // one too many: reported below
+    else numbers.push_back(parseFloat(name, value.substr(start, comma - start)));
     start = comma + 1;
   }
-  return v;
+  if (numbers.size() < fewest || numbers.size() > most) {
+    const std::string count = fewest == most ? fmt::format("{}", fewest) : fmt::format("{} to {}", fewest, most);
+    throw ui::UsageError(fmt::format("--set {}={}: expected {} numbers like {}", name, value, count, example));
+  }
+  return numbers;
+}
+
+glm::vec3 parseVec3(const std::string& name, const std::string& value) {
+  const std::vector<float> v = parseFloatList(name, value, 3, 3, "1,0.5,0");
+  return {v[0], v[1], v[2]};
 }
 
 bool parseBool(const std::string& name, const std::string& value) {

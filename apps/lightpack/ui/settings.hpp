@@ -18,6 +18,9 @@ std::vector<std::pair<std::string, std::string>> parseSets(const std::vector<std
 /// naming `name` otherwise.
 float parseFloat(const std::string& name, const std::string& value);
 glm::vec3 parseVec3(const std::string& name, const std::string& value);
+/// "a,b[,c]": `fewest` to `most` floats (a usage error naming `name` and showing `example` else).
+std::vector<float> parseFloatList(const std::string& name, const std::string& value, std::size_t fewest,
+                                  std::size_t most, const char* example);
 /// true/false (or 1/0); a usage error naming `name` otherwise.
 bool parseBool(const std::string& name, const std::string& value);
 /// The usage error for a control a tool does not have: "--set NAME: unknown control; did you mean
@@ -35,6 +38,12 @@ struct Series {
   std::string name;  ///< legend and CSV header
   std::vector<float> values;
   bool dashed = false;
+};
+
+/// A vertical line on a plot, at `x`, with its label.
+struct Marker {
+  float x;
+  std::string label;
 };
 
 }  // namespace lightpack::ui
