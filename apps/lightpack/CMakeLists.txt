@@ -37,8 +37,13 @@ add_executable(lightpack
   explore_command.cpp
   view_command.cpp
   convert_command.cpp
+  assignment_command.cpp
+  assignment/checks.cpp
+  assignment/surfaces.cpp
 )
-target_link_libraries(lightpack PRIVATE lightpack_ui lightpack::gl lightpack_bench_scene CLI11::CLI11 fmt::fmt lightpack_warnings)
+find_package(nlohmann_json REQUIRED)
+target_link_libraries(lightpack PRIVATE lightpack_ui lightpack::gl lightpack_bench_scene CLI11::CLI11 fmt::fmt
+                      nlohmann_json::nlohmann_json lightpack_warnings)
 # --version says the project's version (CMakeLists.txt's project()), not a literal of its own.
 target_compile_definitions(lightpack PRIVATE LIGHTPACK_VERSION="${PROJECT_VERSION}")
 install(TARGETS lightpack RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -40,5 +40,6 @@ std::function<int()> addBench(CLI::App& app);
 std::function<int()> addExplore(CLI::App& app);
 std::function<int()> addView(CLI::App& app);
 std::function<int()> addConvert(CLI::App& app);
+std::function<int()> addAssignment(CLI::App& app);
 
 }  // namespace lightpack::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   add(addExplore);
   add(addView);
   add(addConvert);
+  add(addAssignment);
   const auto known = [&](const std::string& name) {
     for (const auto& [command, run] : commands) {
       if (command->get_name() == name) return true;
@@ -28,7 +29,7 @@ int main(int argc, char** argv) {
     return false;
   };
   if (argc > 1 && argv[1][0] != '-' && !known(argv[1])) {
-    std::fprintf(stderr, "lightpack: \"%s\" is not a command (render, validate, view, explore, convert, info, bench); see lightpack --help\n", argv[1]);
+    std::fprintf(stderr, "lightpack: \"%s\" is not a command (render, validate, view, explore, convert, info, bench, assignment); see lightpack --help\n", argv[1]);
     return kUsage;
   }
   try {

@@ -55,16 +55,9 @@ void designPanel(State& state, DesignInput& input) {
   ImGui::InputFloat("full until d1", &input.fullUntil, 0, 0, "%.4g");
   ImGui::InputFloat("half at d2", &input.halfAt, 0, 0, "%.4g");
   ImGui::InputFloat("dark by d3", &input.darkBy, 0, 0, "%.4g");
-  if (ImGui::Button("solve")) {
-    AttenuationGoal goal{.fullUntil = input.fullUntil, .halfAt = input.halfAt};
-    if (input.darkBy > 0) goal.darkBy = input.darkBy;
-    try {
-      useDesign(state, goal);
-      input.error.clear();
-    } catch (const Error& e) {
-      input.error = e.what();
-    }
-  }
+  AttenuationGoal goal{.fullUntil = input.fullUntil, .halfAt = input.halfAt};
+  if (input.darkBy > 0) goal.darkBy = input.darkBy;
+  solveButton([&] { useDesign(state, goal); }, input.error);
   showDesignStatus(input.error, state.design && !currentDesign(state));
 }
 

@@ -39,6 +39,16 @@ void showIfValid(const Light& candidate, Light& shown) {
   else ImGui::TextColored({1, 0.4f, 0.4f, 1}, "%s (not applied)", describe(0, problems.front()).c_str());
 }
 
+void solveButton(const std::function<void()>& solve, std::string& error) {
+  if (!ImGui::Button("solve")) return;
+  try {
+    solve();
+    error.clear();
+  } catch (const Error& e) {
+    error = e.what();
+  }
+}
+
 void showDesignStatus(const std::string& error, bool changedSince) {
   if (!error.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4{1, 0.4f, 0.4f, 1});

@@ -6,6 +6,7 @@
 #include "ui/show_options.hpp"
 #include "ui/tool_window.hpp"
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -35,6 +36,9 @@ const Light& requireValidStart(const Light& light);
 /// `candidate` replaces `shown` only when valid; otherwise the message shows under the controls.
 void showIfValid(const Light& candidate, Light& shown);
 
+/// A design panel's "solve" button: runs `solve` when pressed; its lightpack::Error's message
+/// (or "" when it succeeds) goes to `error`.
+void solveButton(const std::function<void()>& solve, std::string& error);
 /// Under a design panel: the solver's message in red, or a note that the sliders have moved since.
 void showDesignStatus(const std::string& error, bool changedSince);
 

@@ -48,14 +48,7 @@ void designPanel(State& state, DesignInput& input) {
                      "cos inner = 2 cos Y - cos Z.");
   ImGui::InputFloat("half at Y (deg)", &input.halfAt, 0, 0, "%.4g");
   ImGui::InputFloat("dark beyond Z (deg)", &input.darkBeyond, 0, 0, "%.4g");
-  if (ImGui::Button("solve")) {
-    try {
-      useDesign(state, {.halfAt = input.halfAt, .darkBeyond = input.darkBeyond});
-      input.error.clear();
-    } catch (const Error& e) {
-      input.error = e.what();
-    }
-  }
+  solveButton([&] { useDesign(state, {.halfAt = input.halfAt, .darkBeyond = input.darkBeyond}); }, input.error);
   showDesignStatus(input.error, state.design && !currentDesign(state));
 }
 
