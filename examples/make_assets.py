@@ -26,6 +26,11 @@ def bricks(x, y):  # 128 x 64 px: running-bond bricks with mortar
 
 write_png(here / 'textures' / 'checker.png', 256, 256, checker)
 write_png(here / 'textures' / 'bricks.png', 128, 64, bricks)
+# The tutorial's scenes (examples/tutorial/) keep their files in their own folder: a scene's
+# paths may not leave it.
+(here / 'tutorial' / 'textures').mkdir(parents=True, exist_ok=True)
+write_png(here / 'tutorial' / 'textures' / 'checker.png', 256, 256, checker)
+write_png(here / 'tutorial' / 'textures' / 'bricks.png', 128, 64, bricks)
 
 # Tangent-space normal maps (glTF's convention: +X right, +Y up the image, +Z out) from height
 # fields, by central differences; rows run down the image, so "up" is -y.

@@ -175,6 +175,18 @@ if(XVFB)
   add_test(NAME IdleWindowsUseUnderFivePercentOfACore
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/idle_cpu.sh $<TARGET_FILE:lightpack> ${XVFB} ${PROJECT_SOURCE_DIR})
   set_tests_properties(IdleWindowsUseUnderFivePercentOfACore PROPERTIES LABELS tools RESOURCE_LOCK xvfb TIMEOUT 120)
+  # docs/tutorial/ true to the code (scripts/tutorial): quotes, pictures, links, explorer settings,
+  # the chapters' order; and a self-test that it finds each kind of problem. Its pictures' pixels
+  # are the golden test's (Golden.TutorialPicturesMatch).
+  if(Python3_FOUND)
+    add_test(NAME TutorialIsCurrent COMMAND ${PROJECT_SOURCE_DIR}/scripts/tutorial check $<TARGET_FILE:lightpack>
+                                            --xvfb ${CMAKE_CURRENT_SOURCE_DIR}/tools/with_xvfb.sh ${XVFB})
+    add_test(NAME TutorialCheckFindsEachProblem
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/tutorial_selftest.sh ${PROJECT_SOURCE_DIR}
+                     ${CMAKE_CURRENT_BINARY_DIR}/tutorial_selftest $<TARGET_FILE:lightpack>
+                     ${CMAKE_CURRENT_SOURCE_DIR}/tools/with_xvfb.sh ${XVFB})
+    set_tests_properties(TutorialIsCurrent TutorialCheckFindsEachProblem PROPERTIES LABELS tools TIMEOUT 300)
+  endif()
 endif()
 
 # The Khronos glTF validator (from the npm registry, pinned in tests/gltf/validator) on the

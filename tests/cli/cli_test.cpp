@@ -623,19 +623,19 @@ constexpr const char* kExamples[] = {"four-lights", "sun", "spotlights", "stage"
 
 struct GoldenCase {
   std::string scene;   // from the source root
-  std::string golden;  // under tests/golden/
+  std::string golden;  // from the source root
   std::string size = "640x360";
 };
 
 std::vector<GoldenCase> goldenCases() {
   std::vector<GoldenCase> cases;
-  for (const char* name : kExamples) cases.push_back({"examples/" + std::string(name) + ".json", std::string(name) + ".png"});
+  for (const char* name : kExamples) cases.push_back({"examples/" + std::string(name) + ".json", "tests/golden/" + std::string(name) + ".png"});
   // The glTF written from showcase.json (tests/golden/update.sh) renders as the scene it came from.
-  cases.push_back({"examples/showcase.glb", "showcase.png"});
+  cases.push_back({"examples/showcase.glb", "tests/golden/showcase.png"});
   // The glTF material corpus (tests/gltf/make_corpus.py), at its camera's 2:1.
   for (const auto& entry : fs::directory_iterator(kSource / "tests/gltf/corpus")) {
     const std::string stem = entry.path().stem().string();
-    cases.push_back({"tests/gltf/corpus/" + stem + ".gltf", "corpus/" + stem + ".png", "200x100"});
+    cases.push_back({"tests/gltf/corpus/" + stem + ".gltf", "tests/golden/corpus/" + stem + ".png", "200x100"});
   }
   return cases;
 }
@@ -653,7 +653,7 @@ void expectGoldens(const std::vector<GoldenCase>& cases, const fs::path& dir, co
     const RunResult run = lightpack(args);
     ASSERT_EQ(run.exitCode, 0) << run.output;
     const Image actual = readPng8(out);
-    const Image golden = readPng8(kSource / "tests/golden" / example.golden);
+    const Image golden = readPng8(kSource / example.golden);
     ASSERT_EQ(actual.width, golden.width);
     ASSERT_EQ(actual.height, golden.height);
     Image diff{actual.width, actual.height, std::vector<float>(actual.rgba.size(), 1.0f)};
@@ -672,11 +672,23 @@ void expectGoldens(const std::vector<GoldenCase>& cases, const fs::path& dir, co
 
 TEST(Golden, ExamplesMatchTheirGoldenImages) { expectGoldens(goldenCases(), freshDir("golden")); }
 
+// The tutorial's pictures (scripts/tutorial update) are its scenes' renders.
+TEST(Golden, TutorialPicturesMatch) {
+  std::vector<GoldenCase> cases;
+  for (const auto& entry : fs::directory_iterator(kSource / "examples/tutorial")) {
+    if (entry.path().extension() != ".json") continue;
+    const std::string stem = entry.path().stem().string();
+    cases.push_back({"examples/tutorial/" + stem + ".json", "docs/tutorial/images/" + stem + ".png", "480x270"});
+  }
+  ASSERT_EQ(cases.size(), 14u) << "one scene per chapter";
+  expectGoldens(cases, freshDir("golden-tutorial"));
+}
+
 // tests/golden/single-sample holds two goldens as they were before anti-aliasing (the default
 // became 4 samples): --samples 1 still draws them.
 TEST(Golden, OneSamplePerPixelDrawsThePicturesOfBeforeAntiAliasing) {
-  expectGoldens({{"examples/shadows.json", "single-sample/shadows.png"},
-                 {"examples/four-lights.json", "single-sample/four-lights.png"}},
+  expectGoldens({{"examples/shadows.json", "tests/golden/single-sample/shadows.png"},
+                 {"examples/four-lights.json", "tests/golden/single-sample/four-lights.png"}},
                 freshDir("golden-single-sample"), {"--samples", "1"});
 }
 

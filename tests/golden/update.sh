@@ -15,3 +15,5 @@ mkdir -p tests/golden/corpus
 for file in tests/gltf/corpus/*.gltf; do
   "$lightpack" render "$file" -o "tests/golden/corpus/$(basename "$file" .gltf).png" --size 200x100
 done
+# The tutorial's pictures (and its quotes of the source): the golden test holds them too.
+scripts/tutorial update "$lightpack"
