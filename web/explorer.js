@@ -84,11 +84,18 @@ function designControl(control, onChange, applyNow) {
   const fill = (text) => text.split(",").forEach((v, i) => { fields[i].value = shortest(v); });
   fill(control.initial);
   let accepted = "";
-  row.querySelector("button").addEventListener("click", () =>
-    applyNow(control.name, fields.map((f) => f.value).filter((v) => v !== "").join(",")));
+  // Trailing empty fields are left out (an optional distance); an empty one inside stays, for the
+  // model to name.
+  const typed = () => {
+    const values = fields.map((f) => f.value);
+    while (values.length && values.at(-1) === "") values.pop();
+    return values.join(",");
+  };
+  row.querySelector("button").addEventListener("click", () => applyNow(control.name, typed()));
   return { row, read: () => accepted, write: (text) => {
+    // Only a newly accepted design refills the fields: after a refused one they keep what was typed.
+    if (text && text !== accepted) { fields.forEach((f) => { f.value = ""; }); fill(text); }
     accepted = text;
-    if (text) { fields.forEach((f) => { f.value = ""; }); fill(text); }
   } };
 }
 

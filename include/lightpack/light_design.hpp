@@ -51,7 +51,7 @@ AttenuationDesign designAttenuation(const AttenuationGoal& goal);
 
 /// What a spotlight's cone should do, in degrees from its axis.
 struct SpotGoal {
-  float halfAt = 20;      ///< Y in [0, Z): spotF = 1/2 here
+  float halfAt = 20;      ///< Y < Z: spotF = 1/2 here (and far enough from the axis: see designSpotAngles)
   float darkBeyond = 30;  ///< Z in (0, 90]: the outer angle
   LightFalloff falloff = LightFalloff::ConstantLinearQuadratic;  ///< glTF squares the ramp
   friend bool operator==(const SpotGoal&, const SpotGoal&) = default;

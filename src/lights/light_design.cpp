@@ -63,7 +63,8 @@ void requireOrdered(const AttenuationGoal& goal) {
 double linearForDarkBy(const SolutionLine& line, const AttenuationGoal& goal, double sMax) {
   const double d3 = *goal.darkBy, target = 1.0 / goal.darkFraction;
   const double s = (line.at(0).at(d3) - target) * (line.d1 + line.d2) / ((d3 - line.d1) * (d3 - line.d2));
-  if (s < -1e-9 * sMax || s > sMax * (1 + 1e-9)) {
+  const double tolerance = 1e-9 * std::max(sMax, 1.0);  // rounding, also where the line is one point (sMax = 0)
+  if (s < -tolerance || s > sMax + tolerance) {
     throw Error(fmt::format("attenuation design: dark (1/{:g}) by {:g} cannot follow full until {:g} and half at {:g} with terms ≥ 0: "
                             "for those, f reaches 1/{:g} between {:.4g} (A1 = 0) and {:.4g} (A1 = {:.4g}, the most that keeps A0 and A2 ≥ 0)",
                             target, d3, line.d1, line.d2, target, distanceWhere(line.at(0), target),

@@ -69,11 +69,13 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(BrokenRule{"three_lights.json", "lights", "3 lights (the assignment asks for at least 4)"},
                     // (1, 0.2, 0.15): hue 60° × 0.05 / 0.85 = 3.5°, 0.2° from light 0's 3.3°.
                     BrokenRule{"two_reds.json", "colours", "lights 0 and 2 are too alike: red (hue 3°) and red (hue 4°) are 0.2° apart"},
-                    BrokenRule{"two_whites.json", "colours", "lights 0 and 2 are both white or grey (neutral colours count as one)"},
+                    BrokenRule{"two_whites.json", "colours", "lights 0 and 2 both have no hue (white, grey and black count as one colour)"},
                     BrokenRule{"constant_attenuation.json", "falloff", "light 1 has constant attenuation (1, 0, 0"},
                     BrokenRule{"range_too_short.json", "falloff", "light 3: its range 1 ends before the nearest surface, 1.5 away"},
                     BrokenRule{"range_too_short.json", "visible", "too little of the picture lit: light 3 0.0 %"},
-                    BrokenRule{"light_in_box.json", "placement", "light 3 is inside objects[3] (cube), a closed mesh the camera is outside of"}),
+                    BrokenRule{"light_in_box.json", "placement", "light 3 is inside objects[3] (cube), a closed mesh the camera is outside of"},
+                    // The same box in a closed room around everything: the room is fine, the box is not.
+                    BrokenRule{"light_in_box_in_a_room.json", "placement", "light 3 is inside objects[4] (cube)"}),
     [](const testing::TestParamInfo<BrokenRule>& param) {
       std::string name = std::string(param.param.file) + "_" + param.param.check;
       for (char& c : name) c = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
@@ -85,7 +87,7 @@ TEST(Assignment, EveryOtherCheckPasses) {
   const std::pair<const char*, std::vector<const char*>> failing[] = {
       {"three_lights.json", {"lights"}}, {"two_reds.json", {"colours"}}, {"two_whites.json", {"colours"}},
       {"constant_attenuation.json", {"falloff"}}, {"range_too_short.json", {"falloff", "visible"}},
-      {"light_in_box.json", {"placement"}}};
+      {"light_in_box.json", {"placement"}}, {"light_in_box_in_a_room.json", {"placement"}}, {"in_a_room.json", {}}};
   for (const auto& [file, fails] : failing) {
     const RunResult run = lightpack({"assignment", std::string("tests/assignment/") + file});
     for (const char* check : {"lights", "colours", "falloff", "visible", "placement"}) {

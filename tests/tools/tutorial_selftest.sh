@@ -15,7 +15,6 @@ done
 
 chapter=$t/docs/tutorial/02-attenuation.md
 sed -i 's|Horner.s rule$|Horner rule|' "$t/src/lights/light.cpp"            # a quoted line changes
-sed -i 's|return std::min(1.0f, 1.0f / std::max(denominator|return std::min(1.0f, 2.0f / std::max(denominator|' "$t/src/lights/light.cpp"
 rm "$t/docs/tutorial/images/04-range.png"                                   # a picture goes
 sed -i 's|(../lighting-model.md#design-by-distance)|(../lighting-model.md#no-such-heading)|' "$chapter"
 sed -i 's|attenuation.html?A0=1&A1=0.35&A2=0.44&maxDistance=13)|attenuation.html?A0=1\&A1=0.35\&A3=0.44\&maxDistance=13)|' "$chapter"

@@ -69,6 +69,16 @@ TEST(AttenuationDesign, AnotherTermFixed) {
   EXPECT_NE(message.find("between 0.5 and 0.875"), std::string::npos) << message;
 }
 
+TEST(AttenuationDesign, WhereA0IsTheBoundOnA1) {
+  // d1 = 1, d2 = 1.8 (< 2 d1): A0 reaches 0 before A2 does. A0 = 0: A1 + A2 = 1, 1.8 A1 + 3.24 A2 = 2
+  // -> A2 = 0.2 / 1.44 = 5/36, A1 = 31/36; so A1 lies in [0, 31/36], not [0, 1/0.8] (where A2 = 0).
+  const Attenuation a = designAttenuation({.fullUntil = 1, .halfAt = 1.8f, .fixedTerm = AttenuationTerm::Constant}).attenuation;
+  EXPECT_FLOAT_EQ(a.linear, 31.0f / 36);
+  EXPECT_FLOAT_EQ(a.quadratic, 5.0f / 36);
+  const std::string message = messageOf({.fullUntil = 1, .halfAt = 1.8f, .fixedValue = 1});
+  EXPECT_NE(message.find("A1 lies between 0 and 0.8611"), std::string::npos) << message;
+}
+
 TEST(AttenuationDesign, HalfTooSoonAfterFull) {
   // Even A2 alone halves the light only at sqrt(2) d1 = 2.828 for d1 = 2.
   const std::string message = messageOf({.fullUntil = 2, .halfAt = 2.5f});

@@ -46,20 +46,22 @@ std::string falloffProblem(const Light& light, int index, const Scene& scene, co
     return fmt::format("light {} is directional: sunlight has no distance, so it cannot be attenuated", index);
   }
   const SurfaceReach reach = surfaceReach(scene, assets, light.position);
-  if (!std::isfinite(reach.nearest)) return "the scene has no surfaces to light";
+  if (!std::isfinite(reach.nearest)) return fmt::format("light {}: the scene has no surfaces to light", index);
   const PackedLight packed = pack(light, 0, scene.lightFalloff);
   const float nearF = distanceFactor(packed, reach.nearest, scene.lightFalloff);
   const float farF = distanceFactor(packed, reach.farthest, scene.lightFalloff);
   summary = fmt::format("light {}: f {} at its nearest surface ({} away), {} at its farthest ({})", index, number(nearF),
                         number(reach.nearest), number(farF), number(reach.farthest));
+  const Attenuation& a = light.attenuation;
+  if (scene.lightFalloff == LightFalloff::ConstantLinearQuadratic && a.linear == 0 && a.quadratic == 0) {
+    // With a range, the rebase subtracts f's own (constant) value: 0 everywhere.
+    return fmt::format("light {} has constant attenuation ({}, 0, 0: no linear or quadratic term): f = {} at every "
+                       "distance{}", index, number(a.constant), number(light.range ? 0.0f : std::min(1.0f, 1 / a.constant)),
+                       light.range ? " (its range's rebase subtracts that same value)" : "");
+  }
   if (nearF <= 0) {
     return fmt::format("light {}: its range {} ends before the nearest surface, {} away: it lights nothing", index,
                        number(light.range.value_or(0)), number(reach.nearest));
-  }
-  const Attenuation& a = light.attenuation;
-  if (scene.lightFalloff == LightFalloff::ConstantLinearQuadratic && a.linear == 0 && a.quadratic == 0 && !light.range) {
-    return fmt::format("light {} has constant attenuation ({}, 0, 0: no linear or quadratic term, no range): f = {} "
-                       "at every distance", index, number(a.constant), number(std::min(1.0f, 1 / a.constant)));
   }
   if (farF > limits.maxFalloffRatio * nearF) {
     return fmt::format("light {} hardly falls off over the scene: f {} at its nearest surface ({} away), {} at its farthest "
@@ -101,8 +103,7 @@ Check colourCheck(const Scene& scene, const Thresholds& limits) {
     for (std::size_t j = 0; j < i; ++j) {
       const std::optional<float> other = hueOf(lights[j].color, limits);
       if (!hue && !other) {
-        clashes.push_back(fmt::format("lights {} and {} are both {} (neutral colours count as one)", j, i,
-                                      colourName(lights[i].color, limits)));
+        clashes.push_back(fmt::format("lights {} and {} both have no hue (white, grey and black count as one colour)", j, i));
       } else if (hue && other) {
         const float apart = hueDistance(*hue, *other);
         if (!closest || apart < *closest) closest = apart, closestPair = fmt::format("lights {} and {}", j, i);
@@ -148,14 +149,15 @@ Check visibilityCheck(const std::vector<float>& litShares, const Thresholds& lim
 
 Check placementCheck(const Scene& scene, const SceneAssets& assets) {
   std::vector<std::string> hidden;
-  const int cameraIn = enclosingObject(scene, assets, scene.camera.position);
+  const std::vector<int> aroundCamera = enclosingObjects(scene, assets, scene.camera.position);
   for (std::size_t i = 0; i < scene.lights.size(); ++i) {
     if (!scene.lights[i].isPositional()) continue;
-    const int object = enclosingObject(scene, assets, scene.lights[i].position);
-    if (object < 0 || object == cameraIn) continue;
-    const SceneObject& o = scene.objects[static_cast<std::size_t>(object)];
-    hidden.push_back(fmt::format("light {} is inside objects[{}] ({}{}), a closed mesh the camera is outside of", i, object,
-                                 o.name.empty() ? "" : o.name + ", ", o.mesh));
+    for (const int object : enclosingObjects(scene, assets, scene.lights[i].position)) {
+      if (std::find(aroundCamera.begin(), aroundCamera.end(), object) != aroundCamera.end()) continue;  // a room
+      const SceneObject& o = scene.objects[static_cast<std::size_t>(object)];
+      hidden.push_back(fmt::format("light {} is inside objects[{}] ({}{}), a closed mesh the camera is outside of", i,
+                                   object, o.name.empty() ? "" : o.name + ", ", o.mesh));
+    }
   }
   if (!hidden.empty()) return {"placement", false, joined(hidden)};
   return {"placement", true, "no light is inside a closed object"};

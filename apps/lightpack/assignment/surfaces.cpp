@@ -81,10 +81,11 @@ SurfaceReach surfaceReach(const Scene& scene, const SceneAssets& assets, glm::ve
   return reach;
 }
 
-int enclosingObject(const Scene& scene, const SceneAssets& assets, glm::vec3 point) {
+std::vector<int> enclosingObjects(const Scene& scene, const SceneAssets& assets, glm::vec3 point) {
   // Directions off every axis and diagonal, so no ray runs along a built-in mesh's edges.
   constexpr std::array<glm::vec3, 3> kDirections{glm::vec3{0.5383f, 0.7012f, 0.4674f}, glm::vec3{-0.3120f, 0.8346f, -0.4541f},
                                                 glm::vec3{0.6931f, -0.2716f, -0.6679f}};
+  std::vector<int> enclosing;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const MeshData* mesh = meshOf(assets, scene.objects[i]);
     if (!mesh || !mesh->closed) continue;
@@ -100,9 +101,9 @@ int enclosingObject(const Scene& scene, const SceneAssets& assets, glm::vec3 poi
       forEachTriangle(*mesh, [&](glm::vec3 a, glm::vec3 b, glm::vec3 c) { crossings += crosses(origin, dir, a, b, c); });
       insideVotes += crossings % 2;
     }
-    if (insideVotes >= 2) return static_cast<int>(i);
+    if (insideVotes >= 2) enclosing.push_back(static_cast<int>(i));
   }
-  return -1;
+  return enclosing;
 }
 
 }  // namespace lightpack::assignment

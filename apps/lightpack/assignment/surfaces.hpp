@@ -7,6 +7,8 @@
 
 #include <glm/vec3.hpp>
 
+#include <vector>
+
 namespace lightpack::assignment {
 
 /// The nearest and the farthest any object's surface is from a point (world units); nearest is
@@ -17,9 +19,9 @@ struct SurfaceReach {
 };
 SurfaceReach surfaceReach(const Scene& scene, const SceneAssets& assets, glm::vec3 point);
 
-/// The index of an object whose closed mesh (MeshData::closed) encloses `point`, or -1. Inside
-/// is an odd number of crossings along a ray, asked along three directions (two of them must
-/// agree, so a ray through an edge cannot decide alone).
-int enclosingObject(const Scene& scene, const SceneAssets& assets, glm::vec3 point);
+/// The indices of the objects whose closed mesh (MeshData::closed) encloses `point`. Inside is
+/// an odd number of crossings along a ray, asked along three directions (two of them must agree,
+/// so a ray through an edge cannot decide alone).
+std::vector<int> enclosingObjects(const Scene& scene, const SceneAssets& assets, glm::vec3 point);
 
 }  // namespace lightpack::assignment

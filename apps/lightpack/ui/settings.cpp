@@ -38,16 +38,16 @@ std::vector<float> parseFloatList(const std::string& name, const std::string& wr
   for (const char c : written) {
     if (c != ' ' && c != '[' && c != ']') value += c;
   }
+  const std::size_t count = static_cast<std::size_t>(std::count(value.begin(), value.end(), ',')) + 1;
+  if (count < fewest || count > most) {
+    const std::string expected = fewest == most ? fmt::format("{}", fewest) : fmt::format("{} to {}", fewest, most);
+    throw ui::UsageError(fmt::format("--set {}={}: expected {} numbers like {}", name, value, expected, example));
+  }
   std::vector<float> numbers;
   for (std::size_t start = 0; start <= value.size();) {
     const std::size_t comma = std::min(value.find(',', start), value.size());
-    if (numbers.size() == most) numbers.push_back(0);  // one too many: reported below
-    else numbers.push_back(parseFloat(name, value.substr(start, comma - start)));
+    numbers.push_back(parseFloat(name, value.substr(start, comma - start)));
     start = comma + 1;
-  }
-  if (numbers.size() < fewest || numbers.size() > most) {
-    const std::string count = fewest == most ? fmt::format("{}", fewest) : fmt::format("{} to {}", fewest, most);
-    throw ui::UsageError(fmt::format("--set {}={}: expected {} numbers like {}", name, value, count, example));
   }
   return numbers;
 }
