@@ -6,6 +6,7 @@ if(NOT EMSCRIPTEN)  # the web build makes these targets in cmake/web_dependencie
   find_package(tinyobjloader REQUIRED)
   find_package(TinyGLTF REQUIRED)
 endif()
+find_package(Threads REQUIRED)  # the texture decoders' threads (base/parallel.cpp)
 
 # lightpack::core — lights, packing, the CPU reference, scenes. No OpenGL in here.
 add_library(lightpack_core STATIC
@@ -13,9 +14,12 @@ add_library(lightpack_core STATIC
   base/log.cpp
   base/slot_pool.cpp
   base/spelling.cpp
+  base/timings.cpp
+  base/parallel.cpp
   assets/image_io.cpp
   assets/mesh.cpp
   assets/texture.cpp
+  assets/mip_levels.cpp
   assets/panorama.cpp
   lights/light.cpp
   lights/light_design.cpp
@@ -57,7 +61,7 @@ target_include_directories(lightpack_core PUBLIC
 # program with only the README's two CMake lines).
 target_compile_features(lightpack_core PUBLIC cxx_std_20)
 target_link_libraries(lightpack_core PUBLIC glm::glm
-                      PRIVATE fmt::fmt PkgConfig::STB tinyexr::tinyexr $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+                      PRIVATE fmt::fmt PkgConfig::STB tinyexr::tinyexr Threads::Threads $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
                               tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF $<BUILD_INTERFACE:lightpack_warnings>)
 
 if(NOT LIGHTPACK_BUILD_GL)

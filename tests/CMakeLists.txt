@@ -23,6 +23,7 @@ add_executable(lightpack_unit_tests
   unit/attenuation_test.cpp
   unit/spotlight_test.cpp
   unit/light_design_test.cpp
+  unit/parallel_test.cpp
   unit/shading_test.cpp
   unit/pbr_test.cpp
   unit/ibl_test.cpp

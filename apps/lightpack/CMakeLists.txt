@@ -16,6 +16,8 @@ add_library(lightpack_ui STATIC
   ui/image_text.cpp
   ui/shadow_sheet.cpp
   ui/show_options.cpp
+  ui/timings_table.cpp
+  ui/timed_frame.cpp
   ui/environment_light.cpp
   explore/attenuation_explorer.cpp
   explore/spotlight_explorer.cpp
@@ -34,6 +36,7 @@ add_executable(lightpack
   validate_command.cpp
   info_command.cpp
   bench_command.cpp
+  bench_load.cpp
   explore_command.cpp
   view_command.cpp
   convert_command.cpp

@@ -1,6 +1,7 @@
 // lightpack bench: frame times over the grid scene (bench/grid_scene.hpp) for each
 // renderer and light count. Frame time is the median of --frames frames after --warmup frames,
 // each ended by glFinish; the lights move a little every frame so that assignment runs each time.
+#include "bench_load.hpp"
 #include "cli.hpp"
 #include "ui/environment_light.hpp"
 #include "ui/show_options.hpp"
@@ -51,6 +52,7 @@ struct BenchArgs {
   std::string environment = "none";  // comma-separated: none, neutral or panorama files, alternating
   std::string clearcoat = "0";        // comma-separated clear coats of the grid's PBR material, alternating
   std::string prefilterFaces;         // comma-separated face sizes: time the prefilter alone
+  std::string load;                   // a scene or glTF file: time its loading pipeline (bench_load.cpp)
   GridOptions grid() const {
     return {*enumNamed<ShadingModel>(shading), *enumNamed<LightFalloff>(falloff)};  // both checked by IsMember
   }
@@ -343,6 +345,7 @@ int timePrefilter(const BenchArgs& args, const std::string& renderer) {
 
 int runBench(const BenchArgs& args) {
   const glm::ivec2 size = parseSize(args.size);
+  if (!args.load.empty()) return timeLoads(args.load, args.frames, size, args.json);
   if (size.x > gl::kMaxTileSide || size.y > gl::kMaxTileSide) {
     // A benchmark frame is one framebuffer, not tiles: a tiled frame would time the stitching.
     throw UsageError(fmt::format("--size {}x{}: bench draws one framebuffer, at most {} on a side", size.x, size.y,
@@ -440,6 +443,10 @@ std::function<int()> addBench(CLI::App& app) {
   command->add_option("--prefilter-faces", args->prefilterFaces,
                       "Comma-separated cube face sizes: time only the prefilter of each --environment at each (no "
                       "cache), then stop");
+  command->add_option("--load", args->load,
+                      "A scene or glTF file: time its loading pipeline instead (read and parse, decode textures, "
+                      "build texture arrays, renderer, environment, compile and link, first frame), --frames times "
+                      "in one process (docs/loading.md)");
   command->add_option("--clearcoat", args->clearcoat,
                       "Comma-separated clear coats (KHR_materials_clearcoat's factor, 0 to 1) of the grid's material to "
                       "alternate; above 0 needs --shading pbr")->capture_default_str();

@@ -1,8 +1,11 @@
 // lightpack render SCENE -o OUT.png|OUT.exr|OUT.pfm [--size WxH] [--renderer ...] [--debug light-count|shadow-maps]
+//                  [--timings]
 #include "cli.hpp"
 #include "ui/legend.hpp"
 #include "ui/shadow_sheet.hpp"
 #include "ui/show_options.hpp"
+#include "ui/timed_frame.hpp"
+#include "ui/timings_table.hpp"
 #include "ui/wording.hpp"
 
 #include "lightpack/error.hpp"
@@ -21,6 +24,7 @@
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <utility>
 
 namespace lightpack::cli {
@@ -102,6 +106,7 @@ struct RenderArgs {
   std::string debug;
   int supersample = 1;
   bool legend = false;
+  bool timings = false;
   ui::ShowOptions show;
 };
 
@@ -129,6 +134,26 @@ Image picture(gl::Renderer& renderer, const Scene& scene, glm::ivec2 size, const
   Image image = renderer.render(scene.camera, size * args.supersample, sampling);
   return args.supersample > 1 ? boxDownsampled(image, args.supersample) : image;
 }
+// The picture, drawn in a context of its own, and the renderer that drew it; each phase goes to
+// `timings` when set.
+std::pair<Image, gl::RendererKind> drawTimed(const Scene& scene, const SceneAssets& assets, gl::RendererKind kind,
+                                             glm::ivec2 size, const RenderArgs& args, PhaseTimes* timings) {
+  std::optional<PhaseTimer> contextTimer(std::in_place, timings, "OpenGL context");
+  const auto context = gl::createHeadlessContext();
+  ui::checkSamples(args.show.samples);
+  contextTimer.reset();
+  std::unique_ptr<gl::Renderer> renderer;
+  try {
+    renderer = ui::makeTimedRenderer(kind, scene, assets, timings);
+  } catch (const Error& e) {
+    const bool forward = kind == gl::RendererKind::Forward;
+    throw Error(fmt::format("{}: {}{}", args.scene, e.what(), forward ? " (try --renderer clustered, or auto)" : ""));
+  }
+  ui::lightWithEnvironmentTimed(*renderer, scene, timings);
+  Image image = ui::timedFirstFrame(*renderer, [&] { return picture(*renderer, scene, size, args); }, timings);
+  return {std::move(image), renderer->kind()};
+}
+
 }  // namespace
 
 std::function<int()> addRender(CLI::App& app) {
@@ -150,6 +175,10 @@ std::function<int()> addRender(CLI::App& app) {
                       "offline pictures cleaner than MSAA alone; 1 to 8")
       ->check(CLI::Range(1, 8))
       ->capture_default_str();
+  command->add_flag("--timings", args->timings,
+                    "Print how long each phase took: read and parse, meshes, decode textures (on every core), "
+                    "build texture arrays, renderer (GPU upload and mipmaps), environment, compile and link "
+                    "programs, first frame, write (docs/loading.md)");
   command->add_flag("--legend", args->legend,
                     "With --debug light-count and a .png: a colour bar, 0 to the largest count, in the picture");
   ui::addShowOptions(*command, args->show);
@@ -166,7 +195,9 @@ std::function<int()> addRender(CLI::App& app) {
       throw UsageError(e.what());
     }
     const auto start = std::chrono::steady_clock::now();
-    LoadedScene loaded = ui::loadToShow(args->scene, args->show);
+    PhaseTimes phases;
+    PhaseTimes* timings = args->timings ? &phases : nullptr;
+    LoadedScene loaded = ui::loadToShow(args->scene, args->show, timings);
     if (args->debug.empty()) ui::lightWithDefaultRig(loaded.scene, args->show, args->scene, "lightpack render");
     const Scene& scene = loaded.scene;
     const SceneAssets& assets = loaded.assets;
@@ -179,23 +210,17 @@ std::function<int()> addRender(CLI::App& app) {
     if (args->supersample > 1 && !args->debug.empty()) throw UsageError("--supersample does not go with --debug");
     checkSize(size, imageFormatFor(args->output), {args->show.samples, args->supersample});
     checkFolderExists(args->output);
-    const auto context = gl::createHeadlessContext();
-    ui::checkSamples(args->show.samples);
-    std::unique_ptr<gl::Renderer> renderer;
-    try {
-      renderer = gl::makeRenderer(kind, scene, assets);
-    } catch (const Error& e) {
-      const bool forward = kind == gl::RendererKind::Forward;
-      throw Error(fmt::format("{}: {}{}", args->scene, e.what(), forward ? " (try --renderer clustered, or auto)" : ""));
+    const auto [image, drawnBy] = drawTimed(scene, assets, kind, size, *args, timings);
+    {
+      const PhaseTimer timer(timings, "write");
+      writeImage(args->output, image);
     }
-    ui::lightWithEnvironment(*renderer, scene);
-    const Image image = picture(*renderer, scene, size, *args);
-    writeImage(args->output, image);
     if (args->debug == "shadow-maps") size = {image.width, image.height};
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::printf("wrote %s (%dx%d, %s, %s, %s renderer, %.0f ms)\n", args->output.c_str(), size.x, size.y,
                 ui::count(scene.lights.size(), "light").c_str(), ui::count(scene.objects.size(), "object").c_str(),
-                gl::toString(renderer->kind()), ms);
+                gl::toString(drawnBy), ms);
+    if (timings) ui::printTimings(phases, ms);
     return kSuccess;
   };
 }

@@ -30,6 +30,8 @@
 
 namespace lightpack {
 
+class PhaseTimes;
+
 inline constexpr std::uintmax_t kMaxGltfFileBytes = 256u << 20;  ///< .gltf/.glb and each external buffer
 inline constexpr int kMaxGltfNodeDepth = 64;
 inline constexpr float kMaxGltfShininess = 4096;  ///< roughness 0 would make it infinite
@@ -42,13 +44,16 @@ using GltfScene [[deprecated("use LoadedScene")]] = LoadedScene;
 
 /// Loads a glTF file as a scene, its materials as `shading` ("pbr": exactly; Blinn-Phong: the
 /// lecture's model by the mapping above) and its lights with the glTF falloff. Throws SceneError
-/// listing the problems.
-LoadedScene loadGltf(const std::filesystem::path& path, ShadingModel shading = ShadingModel::Pbr);
+/// listing the problems. With `timings`: the phases "read and parse", "decode textures" (every
+/// image on all cores), "import" and "build texture arrays".
+LoadedScene loadGltf(const std::filesystem::path& path, ShadingModel shading = ShadingModel::Pbr,
+                     PhaseTimes* timings = nullptr);
 
 /// The same from bytes: a .glb container when `binary`, else .gltf JSON; relative URIs resolve
 /// (confined) against `baseDir`; `name` is used in messages.
 LoadedScene loadGltfFromMemory(const std::vector<unsigned char>& bytes, bool binary, const std::filesystem::path& baseDir,
-                             const std::string& name, ShadingModel shading = ShadingModel::Pbr);
+                             const std::string& name, ShadingModel shading = ShadingModel::Pbr,
+                             PhaseTimes* timings = nullptr);
 
 /// Loads a glTF file as one mesh: every triangle primitive of its default scene, in world space.
 MeshData loadGltfMesh(const std::filesystem::path& path);

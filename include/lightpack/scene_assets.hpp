@@ -14,6 +14,8 @@
 
 namespace lightpack {
 
+class PhaseTimes;
+
 /// Where a material's textures are in the scene's two texture arrays (the lecture's one array of
 /// colour textures, and one of linear data: GL gives an array a single format).
 struct MaterialLayers {
@@ -62,13 +64,17 @@ SceneAssets builtinAssets(const Scene& scene);
 
 /// Loads every mesh and texture the scene names. Throws SceneError listing every problem,
 /// each naming the JSON path that referenced the file ("objects[3].mesh: teapot.obj: ...").
-SceneAssets loadAssets(const Scene& scene, const std::string& sceneName);
+/// With `timings`, adds the phases "meshes", "decode textures" (every file read and decoded on
+/// all cores) and "build texture arrays".
+SceneAssets loadAssets(const Scene& scene, const std::string& sceneName, PhaseTimes* timings = nullptr);
 
 /// How glTF files are read as scenes.
 struct SceneLoadOptions {
   /// glTF materials import as "pbr", exactly; BlinnPhong maps them onto the lecture's model
   /// instead (docs/scene-format.md#gltf).
   ShadingModel gltfShading = ShadingModel::Pbr;
+  /// Set: the load's phases go here ("read and parse", "decode textures", ...; docs/loading.md).
+  PhaseTimes* timings = nullptr;
 };
 
 /// A scene file of any kind lightpack reads, with its assets: scene JSON, or glTF (.gltf, .glb;

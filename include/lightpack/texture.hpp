@@ -38,6 +38,15 @@ struct TextureArrayData {
   int layers = 1;
   std::vector<std::uint8_t> rgba;  ///< layers × height × width × 4
 };
+/// (The layers are resized on every core: lightpack/parallel.hpp.)
 TextureArrayData buildTextureArray(const std::vector<TextureData>& textures, bool srgb = true);
+
+/// The mip levels 1, 2, ... of every layer of `array`, down to 1×1: level l is
+/// max(1, width >> l) × max(1, height >> l) × layers × 4 bytes, each texel the mean of the 2×2
+/// texels of the level above it (an odd size's last row or column reaches no texel below; a side
+/// of 1 stays 1), in linear light for the colour
+/// channels of an sRGB array (`srgb`), as plain numbers otherwise; alpha always as is. Made on
+/// every core, for GLs that make them slowly themselves (docs/loading.md).
+std::vector<std::vector<std::uint8_t>> mipLevels(const TextureArrayData& array, bool srgb);
 
 }  // namespace lightpack

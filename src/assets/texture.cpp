@@ -2,6 +2,7 @@
 #include "lightpack/texture.hpp"
 
 #include "lightpack/error.hpp"
+#include "lightpack/parallel.hpp"
 #include "base/printable.hpp"
 
 #include <fmt/format.h>
@@ -95,7 +96,7 @@ TextureArrayData buildTextureArray(const std::vector<TextureData>& textures, boo
   array.layers = static_cast<int>(textures.size()) + 1;
   const std::size_t layerBytes = static_cast<std::size_t>(array.width) * array.height * 4;
   array.rgba.assign(layerBytes * static_cast<std::size_t>(array.layers), 255);  // layer 0: white
-  for (std::size_t i = 0; i < textures.size(); ++i) {
+  parallelFor(textures.size(), [&](std::size_t i) {  // stb_image_resize keeps no state between calls
     const TextureData& t = textures[i];
     std::uint8_t* layer = array.rgba.data() + layerBytes * (i + 1);
     if (t.width == array.width && t.height == array.height) {
@@ -106,7 +107,7 @@ TextureArrayData buildTextureArray(const std::vector<TextureData>& textures, boo
       throw Error(fmt::format("texture {}: could not resize {}x{} to {}x{}", i, t.width, t.height, array.width,
                               array.height));
     }
-  }
+  });
   return array;
 }
 

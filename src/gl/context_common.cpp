@@ -55,6 +55,15 @@ std::string glString(GLenum name) {
 }
 }  // namespace
 
+bool currentContextIsSoftware() {
+#ifdef __EMSCRIPTEN__
+  return false;
+#else
+  const std::string renderer = glString(GL_RENDERER);
+  return renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos;
+#endif
+}
+
 void Context::readInfo(std::string platform) {
   noteCurrent();
   info_.platform = std::move(platform);

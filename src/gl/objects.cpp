@@ -5,7 +5,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
+#include <bit>
 #include <cstring>
 #include <vector>
 
@@ -178,18 +180,46 @@ void TexelTable::bind(int unit) const {
   glBindTexture(target(), texture_.id());
 }
 
-Texture2DArray::Texture2DArray(glm::ivec2 size, int layers, std::span<const unsigned char> rgba, bool srgb)
+Texture2DArray::Texture2DArray(glm::ivec2 size, int layers, std::span<const unsigned char> rgba, bool srgb,
+                               std::span<const std::vector<std::uint8_t>> mips)
     : size_(size), layers_(layers) {
-  const std::size_t expected = static_cast<std::size_t>(size.x) * size.y * layers * 4;
-  if (size.x <= 0 || size.y <= 0 || layers <= 0 || rgba.size() != expected) {
+  const auto bytesAt = [&](std::size_t level) {
+    return static_cast<std::size_t>(std::max(1, size.x >> level)) * std::max(1, size.y >> level) * layers * 4;
+  };
+  if (size.x <= 0 || size.y <= 0 || layers <= 0 || rgba.size() != bytesAt(0)) {
     throw Error(fmt::format("Texture2DArray: {}x{}x{} layers needs {} bytes, got {}", size.x, size.y,
-                            layers, expected, rgba.size()));
+                            layers, bytesAt(0), rgba.size()));
+  }
+  const auto levels = static_cast<std::size_t>(std::bit_width(static_cast<unsigned>(std::max(size.x, size.y))));
+  if (!mips.empty() && mips.size() + 1 != levels) {
+    throw Error(fmt::format("Texture2DArray: {}x{} has {} mip levels below level 0, got {}", size.x, size.y, levels - 1, mips.size()));
+  }
+  for (std::size_t l = 0; l < mips.size(); ++l) {
+    if (mips[l].size() != bytesAt(l + 1)) throw Error(fmt::format("Texture2DArray: mip level {} needs {} bytes, got {}", l + 1, bytesAt(l + 1), mips[l].size()));
   }
   const TextureScope bound(GL_TEXTURE_2D_ARRAY, id());
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, size.x, size.y, layers, 0,
-               GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  glGenerateMipmap(GL_TEXTURE_2D_ARRAY);
+  const GLenum format = srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8;
+  if (mips.empty()) {
+    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, format, size.x, size.y, layers, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    glGenerateMipmap(GL_TEXTURE_2D_ARRAY);
+  } else {
+    // Every level's storage at once (GL 4.2, ARB_texture_storage, ES 3.0), then each level's
+    // texels: level by level with glTexImage3D, llvmpipe took twice as long.
+#if defined(__EMSCRIPTEN__)
+    const bool storage = true;
+#else
+    const bool storage = epoxy_gl_version() >= 42 || epoxy_has_gl_extension("GL_ARB_texture_storage");
+#endif
+    if (storage) glTexStorage3D(GL_TEXTURE_2D_ARRAY, static_cast<GLsizei>(levels), format, size.x, size.y, layers);
+    for (std::size_t l = 0; l < levels; ++l) {
+      const auto level = static_cast<GLint>(l);
+      const glm::ivec2 at{std::max(1, size.x >> level), std::max(1, size.y >> level)};
+      const unsigned char* texels = l == 0 ? rgba.data() : mips[l - 1].data();
+      if (storage) glTexSubImage3D(GL_TEXTURE_2D_ARRAY, level, 0, 0, 0, at.x, at.y, layers, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+      else glTexImage3D(GL_TEXTURE_2D_ARRAY, level, format, at.x, at.y, layers, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    }
+  }
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
   glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_WRAP_S, GL_REPEAT);

@@ -42,7 +42,9 @@ GeometryProgram& RendererBase::program(Pass pass) {
     const ShadingModel model = pass == Pass::Pbr ? ShadingModel::Pbr : pass == Pass::Unlit ? ShadingModel::Unlit : ShadingModel::BlinnPhong;
     ProgramSources passSources = sources(pass);
     passSources.warnUnused = isLit(pass);  // the unlit pass reads none of the lights it is given
+    const auto start = std::chrono::steady_clock::now();
     p.emplace(passSources, model, pass == Pass::Counts);
+    stats_.programBuildMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
   return *p;
 }

@@ -1,6 +1,9 @@
 #include "scene_geometry.hpp"
 #include "texture_units.hpp"
 
+#include "lightpack/gl/context.hpp"
+#include "lightpack/texture.hpp"
+
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include <algorithm>
@@ -75,8 +78,12 @@ void GeometryProgram::setFrame(const FrameView& frame, glm::vec3 ambientLight) {
 
 namespace {
 
+// On a GL that draws on the CPU the mip levels come from lightpack's threads: llvmpipe's
+// glGenerateMipmap ran 4-5× slower on one core (docs/loading.md). A GPU makes its own.
 Texture2DArray upload(const TextureArrayData& data, bool srgb) {
-  return Texture2DArray({data.width, data.height}, data.layers, data.rgba, srgb);
+  const std::vector<std::vector<std::uint8_t>> mips = currentContextIsSoftware() ? mipLevels(data, srgb)
+                                                                                 : std::vector<std::vector<std::uint8_t>>{};
+  return Texture2DArray({data.width, data.height}, data.layers, data.rgba, srgb, mips);
 }
 
 // The vertex stream, kAttributeSizes floats of each attribute a vertex: position, normal, uv,

@@ -1,6 +1,7 @@
 // glTF scenes and meshes from the checked model (gltf_model.hpp): node transforms, meshes,
 // materials, the first camera and KHR_lights_punctual lights.
 #include "lightpack/gltf.hpp"
+#include "lightpack/timings.hpp"
 
 #include "gltf_model.hpp"
 #include "scene/scene_json.hpp"
@@ -17,6 +18,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 
 namespace lightpack {
 
@@ -212,10 +214,14 @@ void appendTransformed(MeshData& into, const MeshData& part, const glm::mat4& wo
 
 }  // namespace
 
-LoadedScene loadGltf(const fs::path& path, ShadingModel shading) {
+LoadedScene loadGltf(const fs::path& path, ShadingModel shading, PhaseTimes* timings) {
   const std::string ext = lowercaseExtension(path);
-  return loadGltfFromMemory(gltf::readFile(path, path.string()), ext == ".glb", path.parent_path(), path.string(),
-                            shading);
+  std::vector<unsigned char> bytes;
+  {
+    const PhaseTimer timer(timings, "read and parse");
+    bytes = gltf::readFile(path, path.string());
+  }
+  return loadGltfFromMemory(bytes, ext == ".glb", path.parent_path(), path.string(), shading, timings);
 }
 
 namespace {
@@ -803,8 +809,9 @@ void noteUnsupported(const tinygltf::Model& m, LoadedScene& out, Problems& p) {
 
 namespace {
 LoadedScene importModel(const std::vector<unsigned char>& bytes, bool binary, const fs::path& baseDir,
-                      const std::string& name, ShadingModel shading) {
-  gltf::LoadedModel loaded = gltf::loadModel(bytes, binary, baseDir, name);
+                      const std::string& name, ShadingModel shading, PhaseTimes* timings) {
+  gltf::LoadedModel loaded = gltf::loadModel(bytes, binary, baseDir, name, timings);
+  std::optional<PhaseTimer> importing(std::in_place, timings, "import");
   const tinygltf::Model& m = loaded.model;
   Problems p(name);
   LoadedScene out;
@@ -832,6 +839,8 @@ LoadedScene importModel(const std::vector<unsigned char>& bytes, bool binary, co
   importSceneExtras(loaded, out.scene, p);
   p.throwIfAny();
   if (!haveCamera) frameBounds(out.scene, bounds);
+  importing.reset();
+  const PhaseTimer building(timings, "build texture arrays");
   out.assets.colorTextures = buildTextureArray(textures.color);
   out.assets.dataTextures = buildTextureArray(textures.data, /*srgb=*/false);
   return out;
@@ -839,11 +848,11 @@ LoadedScene importModel(const std::vector<unsigned char>& bytes, bool binary, co
 }  // namespace
 
 LoadedScene loadGltfFromMemory(const std::vector<unsigned char>& bytes, bool binary, const fs::path& baseDir,
-                             const std::string& name, ShadingModel shading) {
+                             const std::string& name, ShadingModel shading, PhaseTimes* timings) {
   // A value of the wrong JSON type where no check above looks (an extension's field, read with
   // nlohmann's value()) is bad input like any other: a message naming the file, not a crash.
   try {
-    return importModel(bytes, binary, baseDir, name, shading);
+    return importModel(bytes, binary, baseDir, name, shading, timings);
   } catch (const nlohmann::json::exception& e) {
     throw SceneError({fmt::format("{}: a value has the wrong JSON type ({})", name, e.what())});
   }

@@ -9,11 +9,15 @@
 #include "lightpack/gltf.hpp"
 #include "lightpack/scene_io.hpp"
 #include "lightpack/texture.hpp"
+#include "lightpack/timings.hpp"
+
+#include "lightpack/parallel.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <optional>
 #include <cstring>
 #include <fstream>
 #include <set>
@@ -281,31 +285,46 @@ bool writeWholeFile(std::string* err, const std::string&, const std::vector<unsi
   return false;
 }
 
-// Decodes glTF images with lightpack's checks (PNG and JPEG only, size caps).
-// The encoded bytes are kept (LoadedModel::encodedImages), so that converting the file writes its
-// images as they were.
-bool loadImage(tinygltf::Image* image, const int index, std::string* err, std::string*, int, int,
-               const unsigned char* bytes, int size, void* encoded) {
-  try {
-    (*static_cast<std::map<int, std::vector<unsigned char>>*>(encoded))[index].assign(bytes, bytes + size);
-    const TextureData t = decodeTexture(bytes, static_cast<std::size_t>(size), fmt::format("images[{}]", index));
-    image->width = t.width;
-    image->height = t.height;
-    image->component = 4;
-    image->bits = 8;
-    image->pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-    image->image = t.rgba;  // row 0 at v = 0 already (bottom)
-    return true;
-  } catch (const Error& e) {
-    if (err) *err += e.what();
-    return false;
+// Keeps each glTF image's bytes as the file stores them (LoadedModel::encodedImages), so that
+// converting the file writes its images as they were; decodeImages decodes them all after the
+// parse, on every core, rather than tinygltf one after another.
+bool keepImage(tinygltf::Image*, const int index, std::string*, std::string*, int, int, const unsigned char* bytes,
+               int size, void* encoded) {
+  (*static_cast<std::map<int, std::vector<unsigned char>>*>(encoded))[index].assign(bytes, bytes + size);
+  return true;
+}
+
+// Decodes every kept image with lightpack's checks (PNG and JPEG only, size caps) into the
+// model's images; a failing one adds its problem, in the images' order.
+void decodeImages(LoadedModel& loaded, Problems& p) {
+  std::vector<std::pair<int, const std::vector<unsigned char>*>> jobs;
+  for (const auto& [index, bytes] : loaded.encodedImages) jobs.emplace_back(index, &bytes);
+  std::vector<std::string> errors(jobs.size());
+  parallelFor(jobs.size(), [&](std::size_t i) {
+    const auto& [index, bytes] = jobs[i];
+    try {
+      TextureData t = decodeTexture(bytes->data(), bytes->size(), fmt::format("images[{}]", index));
+      tinygltf::Image& image = loaded.model.images.at(static_cast<std::size_t>(index));
+      image.width = t.width;
+      image.height = t.height;
+      image.component = 4;
+      image.bits = 8;
+      image.pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+      image.image = std::move(t.rgba);  // row 0 at v = 0 already (bottom)
+    } catch (const Error& e) {
+      errors[i] = e.what();
+    }
+  });
+  for (const std::string& error : errors) {
+    if (!error.empty()) p.add("", error);
   }
 }
 
-
 }  // namespace
 
-LoadedModel loadModel(const std::vector<unsigned char>& bytes, bool binary, const fs::path& baseDirIn, const std::string& name) {
+LoadedModel loadModel(const std::vector<unsigned char>& bytes, bool binary, const fs::path& baseDirIn, const std::string& name,
+                      PhaseTimes* timings) {
+  std::optional<PhaseTimer> parsing(std::in_place, timings, "read and parse");
   Problems p(name);
   const std::string text = jsonText(bytes, binary, p);
   Json root;
@@ -336,7 +355,7 @@ LoadedModel loadModel(const std::vector<unsigned char>& bytes, bool binary, cons
   tinygltf::TinyGLTF loader;
   loader.SetFsCallbacks({fileExists, expandFilePath, readWholeFile, writeWholeFile, &confinement});
   LoadedModel loaded;
-  loader.SetImageLoader(loadImage, &loaded.encodedImages);
+  loader.SetImageLoader(keepImage, &loaded.encodedImages);
   loaded.json = root;
   std::string err, warn;
   const bool ok = binary ? loader.LoadBinaryFromMemory(&loaded.model, &err, &warn, patchedBytes.data(),
@@ -350,6 +369,10 @@ LoadedModel loadModel(const std::vector<unsigned char>& bytes, bool binary, cons
     p.throwIfAny();
   }
   if (!warn.empty()) loaded.warnings.push_back(fmt::format("{}: {}", name, warn));
+  parsing.reset();
+  const PhaseTimer decoding(timings, "decode textures");
+  decodeImages(loaded, p);
+  p.throwIfAny();
   return loaded;
 }
 

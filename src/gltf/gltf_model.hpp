@@ -13,6 +13,10 @@
 #include <string>
 #include <vector>
 
+namespace lightpack {
+class PhaseTimes;
+}
+
 namespace lightpack::gltf {
 
 using Problems = ProblemList;
@@ -26,8 +30,10 @@ struct LoadedModel {
   std::map<int, std::vector<unsigned char>> encodedImages;  ///< images[i] as the file stores them (PNG, JPEG)
   nlohmann::ordered_json json;  ///< the document itself, checked: where lightpack's extras are read from
 };
+/// Parses the file (phase "read and parse") and decodes its images on every core ("decode
+/// textures"), each checked as decodeTexture checks it.
 LoadedModel loadModel(const std::vector<unsigned char>& bytes, bool binary, const std::filesystem::path& baseDir,
-                      const std::string& name);
+                      const std::string& name, PhaseTimes* timings = nullptr);
 
 /// The bytes of a file of at most kMaxGltfFileBytes; SceneError otherwise.
 std::vector<unsigned char> readFile(const std::filesystem::path& path, const std::string& name);

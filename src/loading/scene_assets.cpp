@@ -3,6 +3,9 @@
 
 #include "lightpack/gltf.hpp"
 #include "lightpack/scene_io.hpp"
+#include "lightpack/timings.hpp"
+
+#include "lightpack/parallel.hpp"
 
 #include <fmt/format.h>
 
@@ -14,19 +17,49 @@ namespace {
 struct LayerList {
   std::vector<TextureData> textures;
   std::map<std::string, int> layerOfFile;
+  struct Pending {
+    std::size_t texture;  // into `textures`
+    std::filesystem::path path;
+    std::string where;
+  };
+  std::vector<Pending> pending;  // files named but not yet read (readPending)
 };
 
-// Loads the texture of one slot into `list` (once per file) and returns its layer.
+// The layer of one slot's texture file: a new layer for a file not seen before, read later
+// (readPending) with every other.
 int layerFor(const Scene& scene, const std::string& file, const std::string& where, LayerList& list,
              std::vector<std::string>& problems, const std::string& sceneName) {
   if (const auto it = list.layerOfFile.find(file); it != list.layerOfFile.end()) return it->second;
   try {
-    list.textures.push_back(loadTexture(resolveInside(scene.baseDir, file, where)));
+    list.pending.push_back({list.textures.size(), resolveInside(scene.baseDir, file, where), where});
+    list.textures.emplace_back();
     return list.layerOfFile[file] = static_cast<int>(list.textures.size());
   } catch (const Error& e) {
     problems.push_back(fmt::format("{}: {}: {}", sceneName, where, e.what()));
     return 0;
   }
+}
+
+// Reads and decodes the pending files of both arrays on every core (base/parallel.hpp); a file
+// that fails adds its problem, in the order the files were named.
+void readPending(LayerList& color, LayerList& data, std::vector<std::string>& problems, const std::string& sceneName) {
+  std::vector<std::pair<LayerList*, const LayerList::Pending*>> jobs;
+  for (LayerList* list : {&color, &data}) {
+    for (const LayerList::Pending& p : list->pending) jobs.emplace_back(list, &p);
+  }
+  std::vector<std::string> errors(jobs.size());
+  parallelFor(jobs.size(), [&](std::size_t i) {
+    try {
+      jobs[i].first->textures[jobs[i].second->texture] = loadTexture(jobs[i].second->path);
+    } catch (const Error& e) {
+      errors[i] = e.what();
+    }
+  });
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    if (!errors[i].empty()) problems.push_back(fmt::format("{}: {}: {}", sceneName, jobs[i].second->where, errors[i]));
+  }
+  color.pending.clear();
+  data.pending.clear();
 }
 
 MeshData loadMesh(const Scene& scene, const std::string& mesh, std::size_t objectIndex) {
@@ -135,11 +168,14 @@ void loadMeshes(const Scene& scene, const std::string& sceneName, SceneAssets& a
 
 }  // namespace
 
-SceneAssets loadAssets(const Scene& scene, const std::string& sceneName) {
+SceneAssets loadAssets(const Scene& scene, const std::string& sceneName, PhaseTimes* timings) {
   SceneAssets assets;
   std::vector<std::string> problems;
   LayerList color, data;
-  loadMeshes(scene, sceneName, assets, color, data, problems);
+  {
+    const PhaseTimer timer(timings, "meshes");
+    loadMeshes(scene, sceneName, assets, color, data, problems);
+  }
   for (const auto& [name, m] : scene.materials) {
     const std::string where = "materials." + name + ".";
     MaterialLayers& layers = assets.materialLayers[name];
@@ -150,7 +186,12 @@ SceneAssets loadAssets(const Scene& scene, const std::string& sceneName) {
       if (!file->empty()) layers.of(which) = layerFor(scene, *file, where + key, isColorSlot(which) ? color : data, problems, sceneName);
     }
   }
+  {
+    const PhaseTimer timer(timings, "decode textures");
+    readPending(color, data, problems, sceneName);
+  }
   if (!problems.empty()) throw SceneError(problems);
+  const PhaseTimer timer(timings, "build texture arrays");
   assets.colorTextures = buildTextureArray(color.textures);
   assets.dataTextures = buildTextureArray(data.textures, /*srgb=*/false);
   return assets;
@@ -183,10 +224,13 @@ SceneCheck checkSceneFile(const std::filesystem::path& path, const SceneLoadOpti
 }
 
 LoadedScene loadSceneFile(const std::filesystem::path& path, const SceneLoadOptions& options) {
-  if (isGltfPath(path)) return loadGltf(path, options.gltfShading);
+  if (isGltfPath(path)) return loadGltf(path, options.gltfShading, options.timings);
   LoadedScene loaded;
-  loaded.scene = loadScene(path, &loaded.warnings);
-  loaded.assets = loadAssets(loaded.scene, path.string());
+  {
+    const PhaseTimer timer(options.timings, "read and parse");
+    loaded.scene = loadScene(path, &loaded.warnings);
+  }
+  loaded.assets = loadAssets(loaded.scene, path.string(), options.timings);
   return loaded;
 }
 

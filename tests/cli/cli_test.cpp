@@ -108,6 +108,35 @@ TEST(Cli, ExplorerSetNamesTheClosestControlAndTakesJsonValues) {
 }
 
 // --exposure has the scene file's rule: finite, within ±64 EV.
+// --timings: every phase of the load and the first frame, whatever the numbers (not checked:
+// CI tests do not depend on timing).
+TEST(Cli, RenderTimingsNameEveryPhase) {
+  const fs::path out = freshDir("timings") / "t.png";
+  const RunResult run = lightpack({"render", "examples/showcase.glb", "-o", out.string(), "--size", "64x36", "--timings"});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  for (const char* phase : {"read and parse", "decode textures", "import", "build texture arrays", "OpenGL context",
+                            "renderer (upload, mipmaps)", "environment", "compile and link programs",
+                            "first frame (draw, read back)", "write", "sum"}) {
+    EXPECT_NE(run.output.find(std::string("  ") + phase + " "), std::string::npos) << phase << "\n" << run.output;
+  }
+  const RunResult json = lightpack({"render", "examples/four-lights.json", "-o", out.string(), "--size", "64x36", "--timings"});
+  ASSERT_EQ(json.exitCode, 0) << json.output;
+  EXPECT_NE(json.output.find("  meshes "), std::string::npos) << json.output;
+  EXPECT_NE(json.output.find("textures decoded on"), std::string::npos) << json.output;
+}
+
+TEST(Cli, BenchLoadRepeatsThePipeline) {
+  const RunResult run = lightpack({"bench", "--load", "examples/showcase.glb", "--frames", "2", "--size", "32x32", "--json"});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const nlohmann::json result = nlohmann::json::parse(run.output.substr(run.output.find('{')));
+  EXPECT_EQ(result["repeats"], 2);
+  for (const char* phase : {"read and parse", "decode textures", "import", "build texture arrays", "renderer (upload, mipmaps)",
+                            "compile and link programs", "first frame (draw, read back)"}) {
+    EXPECT_TRUE(result["phases"].contains(phase)) << phase << "\n" << run.output;
+  }
+  EXPECT_EQ(lightpack({"bench", "--load", "no/such.glb", "--frames", "1"}).exitCode, 1);
+}
+
 TEST(Cli, ExposureFlagIsCheckedLikeTheSceneFilesExposure) {
   const fs::path dir = freshDir("exposure-flag");
   for (const char* bad : {"nan", "-inf", "1e9"}) {

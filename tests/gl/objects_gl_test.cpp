@@ -4,6 +4,7 @@
 #include "lightpack/gl/testing.hpp"
 
 #include "lightpack/error.hpp"
+#include "lightpack/texture.hpp"
 #include "lightpack/gl/objects.hpp"
 #include "lightpack/gl/program.hpp"
 #include "lightpack/gl/shader_library.hpp"
@@ -85,6 +86,23 @@ TEST_F(GLTest, BadSizesAreErrors) {
   EXPECT_THROW(gl::Framebuffer({1 << 20, 10}), Error);
   const unsigned char one[] = {0, 0, 0, 0};
   EXPECT_THROW(gl::Texture2DArray({2, 2}, 1, one, false), Error);
+}
+
+// Mip levels made on the CPU (software GLs: docs/loading.md) are the texture's levels.
+TEST_F(GLTest, ArrayTextureTakesItsMipLevels) {
+  TextureArrayData array{4, 2, 2, std::vector<std::uint8_t>(4 * 2 * 2 * 4)};
+  for (std::size_t i = 0; i < array.rgba.size(); ++i) array.rgba[i] = static_cast<std::uint8_t>(i * 7);
+  const auto mips = mipLevels(array, false);
+  ASSERT_EQ(mips.size(), 2u);  // 4x2 -> 2x1 -> 1x1
+  gl::Texture2DArray texture({4, 2}, 2, array.rgba, false, mips);
+  glBindTexture(GL_TEXTURE_2D_ARRAY, texture.id());
+  for (int level = 1; level <= 2; ++level) {
+    std::vector<std::uint8_t> read(mips[static_cast<std::size_t>(level - 1)].size());
+    glGetTexImage(GL_TEXTURE_2D_ARRAY, level, GL_RGBA, GL_UNSIGNED_BYTE, read.data());
+    EXPECT_EQ(read, mips[static_cast<std::size_t>(level - 1)]) << "level " << level;
+  }
+  glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
+  EXPECT_THROW(gl::Texture2DArray({4, 2}, 2, array.rgba, false, std::span(mips).first(1)), Error) << "a level short";
 }
 
 TEST_F(GLTest, HeadlessContextIsOpenGL33CoreOrNewer) {

@@ -122,6 +122,40 @@ TEST(Textures, ArrayHasAWhiteLayerZeroAndCommonSize) {
   EXPECT_EQ(none.width, 1);
 }
 
+// mipLevels, by hand: each texel the mean of the 2×2 above it (colour in linear light for sRGB).
+TEST(Textures, MipLevelsAverageTwoByTwo) {
+  TextureArrayData array{5, 3, 2, std::vector<std::uint8_t>(5 * 3 * 2 * 4, 0)};
+  const auto texel = [&](int layer, int x, int y) { return array.rgba.data() + ((layer * 3 + y) * 5 + x) * 4; };
+  // Layer 1, rows 0-1, columns 0-1: red 0, 255, 0, 255; alpha 10, 20, 30, 40; green 40 everywhere.
+  const std::uint8_t reds[4] = {0, 255, 0, 255}, alphas[4] = {10, 20, 30, 40};
+  for (int i = 0; i < 4; ++i) {
+    std::uint8_t* t = texel(1, i % 2, i / 2);
+    t[0] = reds[i], t[1] = 40, t[3] = alphas[i];
+  }
+  texel(1, 4, 0)[0] = 99;  // column 4 of an odd width reaches no texel of level 1 (5 -> 2)
+  const auto data = mipLevels(array, /*srgb=*/false);
+  ASSERT_EQ(data.size(), 2u);                 // 5x3 -> 2x1 -> 1x1
+  ASSERT_EQ(data[0].size(), 2u * 1u * 2u * 4u);
+  ASSERT_EQ(data[1].size(), 1u * 1u * 2u * 4u);
+  const std::uint8_t* l1 = data[0].data() + 2 * 4;  // layer 1, texel (0, 0)
+  EXPECT_EQ(l1[0], 128);   // (0 + 255 + 0 + 255 + 2) / 4
+  EXPECT_EQ(l1[1], 40);
+  EXPECT_EQ(l1[3], 25);    // (10 + 20 + 30 + 40 + 2) / 4
+  EXPECT_EQ(l1[4], 0) << "texel (1, 0) covers columns 2-3 only";
+  EXPECT_EQ(data[0][0], 0) << "layer 0 stays black";
+  // sRGB: red is averaged in linear light, 0.5, which encodes as 188 (1.055 · 0.5^(1/2.4) − 0.055
+  // = 0.7354, × 255 = 187.5); alpha (25) as it is.
+  const auto colour = mipLevels(array, /*srgb=*/true);
+  EXPECT_EQ(colour[0][2 * 4], 188);
+  EXPECT_EQ(colour[0][2 * 4 + 3], 25);
+  // A flat colour keeps its byte at every level, for every byte.
+  for (int b = 0; b < 256; ++b) {
+    const TextureArrayData flat{2, 2, 1, std::vector<std::uint8_t>(16, static_cast<std::uint8_t>(b))};
+    EXPECT_EQ(mipLevels(flat, true)[0][0], b);
+  }
+  EXPECT_TRUE(mipLevels(TextureArrayData{1, 1, 1, {1, 2, 3, 4}}, true).empty()) << "1x1 has no level below";
+}
+
 TEST(Images, BoxDownsamplingAveragesEachBlock) {
   // A 4x2 image, factor 2: the left block holds 0, 1, 2, 3 (mean 1.5), the right 10, 10, 10, 14 (11).
   Image image{4, 2, std::vector<float>(32, 1.0f)};

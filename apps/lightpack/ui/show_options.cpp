@@ -85,8 +85,9 @@ void lightWithEnvironment(gl::Renderer& renderer, const Scene& scene) {
                           scene.environment->rotation, scene.environment->background);
 }
 
-LoadedScene loadToShow(const std::string& path, const ShowOptions& options) {
+LoadedScene loadToShow(const std::string& path, const ShowOptions& options, PhaseTimes* timings) {
   SceneLoadOptions load;
+  load.timings = timings;
   // glTF's materials shade as PBR or as the lecture's Blinn-Phong; unlit is a material's own choice.
   const std::optional<ShadingModel> shading = enumNamed<ShadingModel>(options.shading);
   if (!shading || *shading == ShadingModel::Unlit) {

@@ -5,6 +5,7 @@
 
 #include "lightpack/gl/renderer.hpp"
 #include "lightpack/scene_assets.hpp"
+#include "lightpack/timings.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -30,8 +31,8 @@ struct ShowOptions {
 void addShowOptions(CLI::App& command, ShowOptions& options);
 
 /// Loads `path` (a scene or glTF file) as `options` say (glTF shading, exposure, tone mapper),
-/// printing its warnings.
-LoadedScene loadToShow(const std::string& path, const ShowOptions& options);
+/// printing its warnings; the load's phases go to `timings` when set.
+LoadedScene loadToShow(const std::string& path, const ShowOptions& options, PhaseTimes* timings = nullptr);
 
 /// Sets `renderer`'s environment light from `scene` (ui::environmentMaps; none: nothing).
 void lightWithEnvironment(gl::Renderer& renderer, const Scene& scene);

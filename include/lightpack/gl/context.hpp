@@ -25,6 +25,11 @@ struct ContextInfo {
   int major = 0, minor = 0;
 };
 
+/// Whether the current context draws on the CPU (Mesa's llvmpipe or softpipe), where work the
+/// GL would do on one core is better done on lightpack's threads (texture mipmaps). False in the
+/// web build, which has no threads.
+bool currentContextIsSoftware();
+
 struct ContextOptions {
   bool debug = false;  ///< request a debug context (KHR_debug messages)
 };

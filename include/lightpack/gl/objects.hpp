@@ -134,7 +134,10 @@ class Texture2DArray {
   Texture2DArray() = default;
   explicit Texture2DArray(NoCreateT) : name_(NoCreate) {}
   /// `rgba` holds layers × height × width texels, 4 bytes each; row 0 is sampled at v = 0.
-  Texture2DArray(glm::ivec2 size, int layers, std::span<const unsigned char> rgba, bool srgb);
+  /// `mips`: levels 1, 2, ... down to 1×1 as lightpack::mipLevels makes them; empty: the GL
+  /// makes them (glGenerateMipmap).
+  Texture2DArray(glm::ivec2 size, int layers, std::span<const unsigned char> rgba, bool srgb,
+                 std::span<const std::vector<std::uint8_t>> mips = {});
   GLuint id() const { return name_.id(); }
   void bind(int unit) const;
   glm::ivec2 size() const { return size_; }

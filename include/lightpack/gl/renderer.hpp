@@ -48,6 +48,9 @@ struct FrameStats {
                                 ///< RendererOptions::finishShadowPasses, until the GPU has drawn them
   std::size_t indexCount = 0;   ///< light index list entries (clustered)
   bool fellBack = false;        ///< the index list overflowed: every fragment looped over every light
+  /// Compiling and linking the scene's programs, summed over the renderer's life (they are made
+  /// on the first frame that needs each, and again when the materials' features change).
+  double programBuildMs = 0;
 };
 
 /// An 8-bit picture's mapping from the shader's linear values (docs/lighting-model.md#exposure-and-tone-mapping).
