@@ -43,6 +43,7 @@ add_library(lightpack_core STATIC
   gltf/gltf_model.cpp
   gltf/gltf_accessors.cpp
   gltf/gltf_export.cpp
+  gltf/gltf_variants.cpp
   loading/scene_assets.cpp
   clustering/frame_view.cpp
   clustering/clustering.cpp

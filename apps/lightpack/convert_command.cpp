@@ -1,6 +1,7 @@
-// lightpack convert SCENE.json OUT.gltf|OUT.glb [--embed]: a scene as glTF 2.0 with
+// lightpack convert SCENE.json OUT.gltf|OUT.glb [--embed] [--variant NAME]: a scene as glTF 2.0 with
 // KHR_lights_punctual, for other tools; warns about what glTF cannot express.
 #include "cli.hpp"
+#include "ui/show_options.hpp"
 #include "ui/wording.hpp"
 
 #include "lightpack/error.hpp"
@@ -9,6 +10,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 namespace lightpack::cli {
 
@@ -16,6 +18,7 @@ namespace {
 struct ConvertArgs {
   std::string scene, output;
   bool embed = false;
+  std::optional<std::string> variant;
 };
 }  // namespace
 
@@ -25,9 +28,12 @@ std::function<int()> addConvert(CLI::App& app) {
   command->add_option("scene", args->scene, "Scene file (.json, .gltf or .glb)")->required();
   command->add_option("output", args->output, "Output: .glb, or .gltf (with OUT.bin beside it unless --embed)")->required();
   command->add_flag("--embed", args->embed, ".gltf: put the buffer in a data URI instead of OUT.bin");
+  command->add_option("--variant", args->variant,
+                      "Make this material variant (KHR_materials_variants) the file's default; the variants stay");
   return [args]() {
     if (!isGltfPath(args->output)) throw UsageError("output \"" + args->output + "\" must end in .gltf or .glb");
-    const LoadedScene loaded = loadSceneFile(args->scene);
+    LoadedScene loaded = loadSceneFile(args->scene);
+    if (args->variant) ui::applyVariant(loaded.scene, *args->variant);
     for (const std::string& warning : writeGltf(loaded.scene, loaded.assets, args->output, args->embed)) {
       std::fprintf(stderr, "warning: %s\n", warning.c_str());
     }

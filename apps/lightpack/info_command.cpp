@@ -1,19 +1,47 @@
-// lightpack info: the GL context, its limits, and how many lights each path holds.
+// lightpack info: the GL context, its limits, and how many lights each path holds; lightpack info
+// FILE: what a scene or glTF file holds (lights, objects, materials, material variants).
 #include "cli.hpp"
+#include "ui/wording.hpp"
 
 #include "lightpack/gl/context.hpp"
 #include "lightpack/gl/light_uniforms.hpp"
 #include "lightpack/packing.hpp"
+#include "lightpack/scene_assets.hpp"
 
 #include <epoxy/gl.h>
 
 #include <cstdio>
+#include <memory>
 
 namespace lightpack::cli {
 
+namespace {
+
+// What `path` holds, one line each.
+int describeFile(const std::string& path) {
+  const LoadedScene loaded = loadSceneFile(path);
+  const Scene& scene = loaded.scene;
+  std::printf("%s: %s, %s, %s\n", path.c_str(), ui::count(scene.lights.size(), "light").c_str(),
+              ui::count(scene.objects.size(), "object").c_str(), ui::count(scene.materials.size(), "material").c_str());
+  if (scene.materialVariants.empty()) {
+    std::printf("material variants: none\n");
+  } else {
+    std::printf("material variants (--variant NAME): ");
+    for (std::size_t i = 0; i < scene.materialVariants.size(); ++i) std::printf("%s%s", i ? ", " : "", scene.materialVariants[i].c_str());
+    std::printf("\n");
+  }
+  return kSuccess;
+}
+
+}  // namespace
+
 std::function<int()> addInfo(CLI::App& app) {
-  app.add_subcommand("info", "Show the OpenGL context, its limits and the light capacity of each path");
-  return []() {
+  auto file = std::make_shared<std::string>();
+  CLI::App* command = app.add_subcommand("info", "Show the OpenGL context, its limits and the light capacity of each path; "
+                                                 "with FILE, what a scene or glTF file holds");
+  command->add_option("file", *file, "A scene or glTF file: its lights, objects, materials and material variants");
+  return [file]() -> int {
+    if (!file->empty()) return describeFile(*file);
     const auto context = gl::createHeadlessContext();
     const gl::ContextInfo& info = context->info();
     GLint fragmentVectors = 0, renderbuffer = 0, textureBuffer = 0, layers = 0;

@@ -137,6 +137,9 @@ struct SceneObject {
   glm::vec3 rotation{0, 0, 0};  ///< Euler angles, degrees: R = Rz * Ry * Rx
   glm::vec3 scale{1, 1, 1};
   std::optional<glm::mat4> matrix;  ///< replaces position / rotation / scale (column-major)
+  /// KHR_materials_variants (glTF files): the object's material under each of
+  /// Scene::materialVariants, "" where it keeps `material`; empty when the file has no variants.
+  std::vector<std::string> variantMaterials;
 
   /// T * Rz * Ry * Rx * S, or `matrix`.
   glm::mat4 worldMatrix() const;
@@ -189,15 +192,25 @@ struct Scene {
   std::map<std::string, SceneMaterial> materials;
   std::vector<SceneObject> objects;
   std::optional<SceneEnvironment> environment;  ///< none: the constant ambient light only
+  /// KHR_materials_variants (glTF files): the variants' names, in the file's order; each object
+  /// says its material under each (SceneObject::variantMaterials). selectVariant picks one.
+  std::vector<std::string> materialVariants;
   /// The folder relative paths resolve against (the scene file's folder).
   std::filesystem::path baseDir;
 
   friend bool operator==(const Scene& a, const Scene& b) {
     return a.camera == b.camera && a.ambient == b.ambient && a.lightFalloff == b.lightFalloff &&
            a.exposure == b.exposure && a.toneMap == b.toneMap && a.lights == b.lights &&
-           a.materials == b.materials && a.objects == b.objects && a.environment == b.environment;
+           a.materials == b.materials && a.objects == b.objects && a.environment == b.environment &&
+           a.materialVariants == b.materialVariants;
   }
 };
+
+/// Gives every object its material under the variant `name` (KHR_materials_variants; objects the
+/// variant does not map keep theirs): the variant's materials become the defaults, the mappings
+/// stay. Throws lightpack::Error when the scene has no such variant (naming the closest and its
+/// variants) or none at all.
+void selectVariant(Scene& scene, const std::string& name);
 
 /// True when the scene gives no light at all (no lights, no ambient, no environment): it would render black.
 bool isUnlit(const Scene& scene);

@@ -3,6 +3,8 @@
 #include "lightpack/texture.hpp"
 #include "lightpack/gltf.hpp"
 
+#include "gltf/gltf_variants.hpp"
+
 #include "lightpack/error.hpp"
 #include "lightpack/file_io.hpp"
 #include "lightpack/scene_io.hpp"
@@ -19,6 +21,7 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <tuple>
 #include <sstream>
 
 namespace lightpack {
@@ -87,6 +90,7 @@ struct Document {
   Writer w;
   Json nodes = Json::array(), meshes = Json::array(), materials = Json::array(), images = Json::array(),
        textures = Json::array(), samplers = Json::array(), lights = Json::array(), camera, sceneExtras = Json::object();
+  std::vector<std::string> variants;  // KHR_materials_variants' names (Scene::materialVariants)
   std::map<std::string, int> materialIndex;
   std::map<std::string, int> imageOfFile;
   std::map<std::pair<int, int>, int> textureOf;  // (image, sampler or -1) → texture
@@ -352,10 +356,14 @@ Json meshAccessors(Document& d, const MeshData& mesh) {
 
 // One glTF mesh with one primitive; objects that share a mesh with other materials share its
 // accessors (glTF keeps the material on the primitive).
-Json meshJson(Document& d, const std::string& name, const Json& accessors, const std::string& material) {
+Json meshJson(Document& d, const std::string& name, const Json& accessors, const std::string& material,
+              const std::vector<std::string>& variantMaterials) {
   Json primitive = accessors;
   primitive["mode"] = 4;
   if (const auto it = d.materialIndex.find(material); it != d.materialIndex.end()) primitive["material"] = it->second;
+  if (Json mappings = gltf::variantMappingsJson(variantMaterials, d.materialIndex); !mappings.is_null()) {
+    primitive["extensions"] = {{"KHR_materials_variants", mappings}};
+  }
   return {{"name", name}, {"primitives", Json::array({primitive})}};
 }
 
@@ -365,14 +373,16 @@ std::string nodeName(const SceneObject& object) { return object.name.empty() ? o
 // Meshes: one glTF mesh per (mesh, material) pair, its vertex data written once per mesh, and a
 // node per object.
 void writeObjects(Document& d, const Scene& scene, const SceneAssets& assets) {
-  std::map<std::pair<std::string, std::string>, int> meshIndex;
+  std::map<std::tuple<std::string, std::string, std::vector<std::string>>, int> meshIndex;
   std::map<std::string, Json> accessorsOf;
-  // A node for mesh `mesh` with `material` at `world`, the glTF mesh written once per pair.
-  auto node = [&](const std::string& mesh, const std::string& material, const glm::mat4& world, const std::string& name) {
-    const auto key = std::pair(mesh, material);
+  // A node for mesh `mesh` with `material` (and its variants) at `world`, the glTF mesh written
+  // once per such triple.
+  auto node = [&](const std::string& mesh, const std::string& material, const glm::mat4& world, const std::string& name,
+                  const std::vector<std::string>& variantMaterials = {}) {
+    const auto key = std::tuple(mesh, material, variantMaterials);
     if (!meshIndex.contains(key)) {
       if (!accessorsOf.contains(mesh)) accessorsOf[mesh] = meshAccessors(d, assets.meshes.at(mesh));
-      d.meshes.push_back(meshJson(d, name, accessorsOf[mesh], material));
+      d.meshes.push_back(meshJson(d, name, accessorsOf[mesh], material, variantMaterials));
       meshIndex[key] = static_cast<int>(d.meshes.size()) - 1;
     }
     Json matrix = Json::array();
@@ -384,7 +394,7 @@ void writeObjects(Document& d, const Scene& scene, const SceneAssets& assets) {
     if (parts != assets.meshParts.end() && object.material.empty()) {  // a glTF file's pieces, own materials
       for (const MeshPart& part : parts->second) node(part.mesh, part.material, object.worldMatrix() * part.matrix, nodeName(object));
     } else {
-      node(object.mesh, object.material, object.worldMatrix(), nodeName(object));
+      node(object.mesh, object.material, object.worldMatrix(), nodeName(object), object.variantMaterials);
     }
   }
 }
@@ -522,7 +532,11 @@ Json rootJson(const Document& d, const std::string& bufferUri) {
   std::set<std::string> used = d.extensionsUsed;
   if (!d.lights.empty()) {
     used.insert("KHR_lights_punctual");
-    root["extensions"] = {{"KHR_lights_punctual", {{"lights", d.lights}}}};
+    root["extensions"]["KHR_lights_punctual"] = {{"lights", d.lights}};
+  }
+  if (!d.variants.empty()) {
+    used.insert("KHR_materials_variants");
+    root["extensions"]["KHR_materials_variants"] = gltf::variantsJson(d.variants);
   }
   if (!used.empty()) root["extensionsUsed"] = Json(used);
   if (!d.w.buffer().empty()) {
@@ -564,6 +578,7 @@ std::vector<std::string> writeGltf(const Scene& scene, const SceneAssets& assets
   if (ext != ".gltf" && ext != ".glb") throw Error(fmt::format("{}: write .gltf or .glb", path.string()));
   Document d;
   writeMaterials(d, scene, assets);
+  d.variants = scene.materialVariants;
   writeObjects(d, scene, assets);
   writeLights(d, scene);
   writeCamera(d, scene.camera);

@@ -4,6 +4,7 @@
 #include "lightpack/timings.hpp"
 
 #include "gltf_model.hpp"
+#include "gltf_variants.hpp"
 #include "scene/scene_json.hpp"
 #include "lightpack/error.hpp"
 #include "lightpack/file_io.hpp"
@@ -578,8 +579,9 @@ struct Bounds {
 };
 
 // An object per triangle primitive of the node's mesh (primitives are loaded once, by key).
-void importMesh(const tinygltf::Model& m, const Visit& v, const std::string& name, const std::vector<std::string>& materials,
+void importMesh(const gltf::LoadedModel& loaded, const Visit& v, const std::string& name, const std::vector<std::string>& materials,
                 LoadedScene& out, Bounds& bounds, Problems& p) {
+  const tinygltf::Model& m = loaded.model;
   const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(v.node)];
   if (node.mesh >= static_cast<int>(m.meshes.size())) {
     p.add(fmt::format("nodes[{}].mesh", v.node), "is not a mesh index");
@@ -608,6 +610,9 @@ void importMesh(const tinygltf::Model& m, const Visit& v, const std::string& nam
       p.add(primWhere + ".material", "is not a material index");
     }
     object.matrix = v.world;
+    if (!out.scene.materialVariants.empty()) {
+      object.variantMaterials = gltf::importVariantMaterials(loaded.json, node.mesh, k, materials, out.scene.materialVariants.size(), p);
+    }
     out.scene.objects.push_back(object);
     bounds.add(out.assets.meshes[key], v.world);
   }
@@ -772,7 +777,7 @@ namespace {
 // The extensions lightpack reads; any other is drawn as if absent (docs/scene-format.md#gltf).
 constexpr const char* kReadExtensions[] = {"KHR_lights_punctual", "KHR_mesh_quantization", "KHR_texture_transform",
                                            "KHR_materials_emissive_strength", "KHR_materials_unlit", "KHR_materials_ior",
-                                           "KHR_materials_specular", "KHR_materials_clearcoat"};
+                                           "KHR_materials_specular", "KHR_materials_clearcoat", "KHR_materials_variants"};
 
 bool reads(const std::string& extension) {
   return std::any_of(std::begin(kReadExtensions), std::end(kReadExtensions), [&](const char* e) { return extension == e; });
@@ -823,12 +828,13 @@ LoadedScene importModel(const std::vector<unsigned char>& bytes, bool binary, co
   const std::vector<std::string> materials = materialKeys(m);
   for (std::size_t i = 0; i < m.materials.size(); ++i) importMaterial(loaded, i, materials[i], shading, textures, out, p);
 
+  out.scene.materialVariants = gltf::importVariantNames(loaded.json, p);
   Bounds bounds;
   bool haveCamera = false;
   std::vector<ImportedLight> lights;
   for (const Visit& v : traverse(m)) {
     const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(v.node)];
-    if (node.mesh >= 0) importMesh(m, v, name, materials, out, bounds, p);
+    if (node.mesh >= 0) importMesh(loaded, v, name, materials, out, bounds, p);
     if (node.camera >= 0 && !haveCamera && node.camera < static_cast<int>(m.cameras.size())) {
       importCamera(m, v, out.scene.camera, p);
       haveCamera = true;

@@ -1,6 +1,8 @@
 #include "lightpack/scene.hpp"
 
+#include "lightpack/error.hpp"
 #include "lightpack/panorama.hpp"
+#include "lightpack/spelling.hpp"
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -110,6 +112,25 @@ glm::mat4 SceneObject::worldMatrix() const {
   m = glm::rotate(m, glm::radians(rotation.y), {0, 1, 0});
   m = glm::rotate(m, glm::radians(rotation.x), {1, 0, 0});
   return glm::scale(m, scale);
+}
+
+void selectVariant(Scene& scene, const std::string& name) {
+  const auto& variants = scene.materialVariants;
+  const auto found = std::find(variants.begin(), variants.end(), name);
+  if (found == variants.end()) {
+    if (variants.empty()) throw Error(fmt::format("--variant {}: the scene has no material variants (KHR_materials_variants)", name));
+    std::string list;
+    for (const std::string& v : variants) list += (list.empty() ? "" : ", ") + v;
+    const std::string closest = closestName(name, variants);
+    throw Error(fmt::format("--variant {}: no such variant{} (the scene's: {})", name,
+                            closest.empty() ? "" : "; did you mean " + closest + "?", list));
+  }
+  const auto index = static_cast<std::size_t>(found - variants.begin());
+  for (SceneObject& object : scene.objects) {
+    if (index < object.variantMaterials.size() && !object.variantMaterials[index].empty()) {
+      object.material = object.variantMaterials[index];
+    }
+  }
 }
 
 std::string exposureProblem(float exposure) {

@@ -137,6 +137,35 @@ TEST(Cli, BenchLoadRepeatsThePipeline) {
   EXPECT_EQ(lightpack({"bench", "--load", "no/such.glb", "--frames", "1"}).exitCode, 1);
 }
 
+// KHR_materials_variants from the command line: info lists them, render and convert take one,
+// an unknown name is a usage error that names the closest.
+TEST(Cli, MaterialVariantsAreListedAndSelected) {
+  const std::string file = "tests/gltf/corpus/materials-variants.gltf";
+  const RunResult info = lightpack({"info", file});
+  ASSERT_EQ(info.exitCode, 0) << info.output;
+  EXPECT_NE(info.output.find("material variants (--variant NAME): blue, white"), std::string::npos) << info.output;
+  EXPECT_NE(lightpack({"info", "examples/showcase.glb"}).output.find("material variants: none"), std::string::npos);
+  const fs::path dir = freshDir("variants");
+  const RunResult render = lightpack({"render", file, "-o", (dir / "blue.png").string(), "--size", "200x100", "--variant", "blue"});
+  ASSERT_EQ(render.exitCode, 0) << render.output;
+  const Image blue = readPng8(dir / "blue.png");
+  EXPECT_GT(blue.pixel(50, 50)[2], 0.5f);  // the left quad
+  EXPECT_LT(blue.pixel(50, 50)[0], 0.1f);
+  const RunResult wrong = lightpack({"render", file, "-o", (dir / "x.png").string(), "--variant", "blu"});
+  EXPECT_EQ(wrong.exitCode, 2) << wrong.output;
+  EXPECT_NE(wrong.output.find("--variant blu: no such variant; did you mean blue? (the scene's: blue, white)"), std::string::npos)
+      << wrong.output;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+  // convert --variant: "white" becomes the default, and both variants stay in the file.
+  const RunResult convert = lightpack({"convert", file, (dir / "white.glb").string(), "--variant", "white"});
+  ASSERT_EQ(convert.exitCode, 0) << convert.output;
+  EXPECT_NE(lightpack({"info", (dir / "white.glb").string()}).output.find("blue, white"), std::string::npos);
+  ASSERT_EQ(lightpack({"render", (dir / "white.glb").string(), "-o", (dir / "white.png").string(), "--size", "200x100"}).exitCode, 0);
+  const Image white = readPng8(dir / "white.png");
+  EXPECT_NEAR(white.pixel(50, 50)[0], white.pixel(50, 50)[2], 2.0f / 255);
+  EXPECT_GT(white.pixel(50, 50)[0], 0.3f);
+}
+
 TEST(Cli, ExposureFlagIsCheckedLikeTheSceneFilesExposure) {
   const fs::path dir = freshDir("exposure-flag");
   for (const char* bad : {"nan", "-inf", "1e9"}) {

@@ -93,6 +93,26 @@ glm::vec3 expectedFloor(float outerAngle, float innerAngle, float thetaDegrees) 
                glm::vec3(0.02f), {&light, 1});
 }
 
+// view --variant shows a glTF file's material variant (the corpus file: left quad blue under
+// "blue", the right one green throughout); an unknown one is a usage error.
+TEST(Tools, ViewerShowsAMaterialVariant) {
+  const fs::path shot = freshDir("tools-variant") / "blue.png";
+  const RunResult run = tool({"view", "tests/gltf/corpus/materials-variants.gltf", "--variant", "blue", "--frames", "2",
+                              "--screenshot", shot.string(), "--print-view"});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const Json view = viewOf(run.output);
+  const Image image = readPng8(shot);
+  // The view's left and right quarters, halfway up (the file's orthographic camera shows x in [-2, 2]).
+  const int x = view["view"][0].get<int>(), w = view["view"][2].get<int>(), y = view["window"][1].get<int>() / 2;
+  const glm::ivec2 left{x + w / 4, y}, right{x + 3 * w / 4, y};
+  EXPECT_GT(image.pixel(left.x, left.y)[2], 0.5f) << "blue";
+  EXPECT_LT(image.pixel(left.x, left.y)[0], 0.1f);
+  EXPECT_GT(image.pixel(right.x, right.y)[1], 0.5f) << "green";
+  const RunResult wrong = tool({"view", "tests/gltf/corpus/materials-variants.gltf", "--variant", "red", "--frames", "1"});
+  EXPECT_EQ(wrong.exitCode, 2) << wrong.output;
+  EXPECT_NE(wrong.output.find("--variant red: no such variant"), std::string::npos) << wrong.output;
+}
+
 TEST(Tools, SetChangesWhatTheSpotlightExplorerDraws) {
   const fs::path dir = freshDir("tools-set");
   for (const float outer : {25.0f, 40.0f}) {

@@ -320,6 +320,31 @@ TEST_F(GLTest, GltfMeshesInSceneFilesKeepTheirMaterialsUnlessTheSceneNamesOne) {
   fs::remove_all(dir);
 }
 
+// KHR_materials_variants drawn: the left quad red by default, blue and white under the variants;
+// the right one green throughout. Written back by lightpack and read again, the variants stay.
+TEST_F(GLTest, CorpusMaterialVariantsSwitchTheLeftQuad) {
+  const LoadedScene loaded = loadSceneFile(fs::path(LIGHTPACK_SOURCE_DIR) / "tests/gltf/corpus/materials-variants.gltf");
+  const fs::path copy = fs::temp_directory_path() / "lightpack-variants.glb";
+  writeGltf(loaded.scene, loaded.assets, copy);
+  const LoadedScene back = loadSceneFile(copy);
+  fs::remove(copy);
+  EXPECT_EQ(back.scene.materialVariants, loaded.scene.materialVariants);
+  const auto drawn = [&](const LoadedScene& file, const char* variant) {
+    Scene scene = file.scene;
+    if (*variant) selectVariant(scene, variant);
+    return Rendered{gl::makeRenderer(gl::RendererKind::Forward, scene, file.assets)->render(scene.camera, kSize), variant};
+  };
+  for (const LoadedScene* file : {&loaded, &back}) {
+    const Rendered plain = drawn(*file, ""), blue = drawn(*file, "blue"), white = drawn(*file, "white");
+    const auto hue = [](glm::vec3 c) { return glm::normalize(c); };
+    EXPECT_GT(hue(plain.at(-1, 0)).r, 0.99f) << "red by default";
+    EXPECT_GT(hue(blue.at(-1, 0)).b, 0.99f) << "blue under \"blue\"";
+    EXPECT_NEAR(white.at(-1, 0).r, white.at(-1, 0).b, 1e-4f) << "white under \"white\"";
+    EXPECT_GT(white.at(-1, 0).r, 0.1f);
+    for (const Rendered* r : {&plain, &blue, &white}) EXPECT_GT(hue(r->at(1, 0)).g, 0.99f) << "green throughout";
+  }
+}
+
 // Each corpus file written back out by lightpack (samplers, KHR_texture_transform, TEXCOORD_1,
 // COLOR_0, alpha, sides, emissive strength) and read again draws the same picture.
 TEST_F(GLTest, CorpusFilesRoundTripThroughLightpacksExport) {

@@ -256,4 +256,17 @@ doc.quad(0, -1, 2, 1, 0, doc.material(**pbr((0, 0, 0, 1), 0.0, 0.5), extensions=
 doc.use('KHR_materials_clearcoat')
 doc.write()
 
+# KHR_materials_variants: the left quad is red, and blue under the variant "blue", white under
+# "white"; the right quad is green under every variant (no mapping).
+doc = Doc('materials-variants')
+red, green = doc.material(**pbr((1, 0, 0, 1)), name='red'), doc.material(**pbr((0, 1, 0, 1)), name='green')
+blue, white = doc.material(**pbr((0, 0, 1, 1)), name='blue'), doc.material(**pbr((1, 1, 1, 1)), name='white')
+doc.quad(-2, -1, 0, 1, 0, red)
+doc.d['meshes'][-1]['primitives'][0]['extensions'] = {'KHR_materials_variants': {'mappings': [
+    {'material': blue, 'variants': [0]}, {'material': white, 'variants': [1]}]}}
+doc.quad(0, -1, 2, 1, 0, green)
+doc.d['extensions']['KHR_materials_variants'] = {'variants': [{'name': 'blue'}, {'name': 'white'}]}
+doc.use('KHR_materials_variants')
+doc.write()
+
 print('corpus written to', out)

@@ -325,6 +325,56 @@ TEST(GltfImport, WhatIsNotDrawnIsSaidOnceAndARequiredExtensionItCannotReadIsAnEr
   }
 }
 
+// KHR_materials_variants (tests/gltf/corpus/materials-variants.gltf, by its construction in
+// make_corpus.py): variants "blue" and "white"; the left quad red, blue under "blue", white under
+// "white"; the right quad green under both.
+TEST(GltfImport, MaterialVariantsAreReadAndSelected) {
+  const auto none = [](nlohmann::json&) {};
+  LoadedScene loaded = corpusWith(none, "materials-variants.gltf");
+  Scene& scene = loaded.scene;
+  ASSERT_EQ(scene.materialVariants, (std::vector<std::string>{"blue", "white"}));
+  ASSERT_EQ(scene.objects.size(), 2u);
+  EXPECT_EQ(scene.objects[0].material, "red");
+  EXPECT_EQ(scene.objects[0].variantMaterials, (std::vector<std::string>{"blue", "white"}));
+  EXPECT_TRUE(scene.objects[1].variantMaterials.empty()) << "no mappings";
+  Scene white = scene;
+  selectVariant(white, "white");
+  EXPECT_EQ(white.objects[0].material, "white");
+  EXPECT_EQ(white.objects[1].material, "green");
+  try {
+    selectVariant(scene, "blu");
+    FAIL() << "an unknown variant was selected";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "--variant blu: no such variant; did you mean blue? (the scene's: blue, white)");
+  }
+  Scene plain = corpusWith([](nlohmann::json& d) { d["extensions"].erase("KHR_materials_variants"); }, "materials-variants.gltf").scene;
+  EXPECT_TRUE(plain.objects[0].variantMaterials.empty()) << "without the root's variants the mappings mean nothing";
+  EXPECT_THROW(selectVariant(plain, "blue"), Error);
+}
+
+TEST(GltfImport, MaterialVariantMappingsAreChecked) {
+  const auto mappings = [](nlohmann::json& d) -> nlohmann::json& {
+    return d["meshes"][0]["primitives"][0]["extensions"]["KHR_materials_variants"]["mappings"];
+  };
+  const std::pair<std::function<void(nlohmann::json&)>, std::string> cases[] = {
+      {[&](nlohmann::json& d) { mappings(d)[0]["material"] = 9; },
+       "meshes[0].primitives[0].extensions.KHR_materials_variants.mappings[0].material is not a material index (there are 4)"},
+      {[&](nlohmann::json& d) { mappings(d)[1]["variants"] = {0}; },
+       "mappings[1].variants[0] maps variant 0 a second time"},
+      {[&](nlohmann::json& d) { mappings(d)[0]["variants"] = {5}; },
+       "mappings[0].variants[0] is not a variant index (there are 2)"},
+      {[](nlohmann::json& d) { d["extensions"]["KHR_materials_variants"]["variants"][1].erase("name"); },
+       "extensions.KHR_materials_variants.variants[1].name is missing or not a string"}};
+  for (const auto& [change, message] : cases) {
+    try {
+      corpusWith(change, "materials-variants.gltf");
+      ADD_FAILURE() << "accepted: " << message;
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
+  }
+}
+
 // glTF lights get the help scene files get: a colour written 0-255 is warned about (an error
 // under validate --strict), and a cone angle written in degrees is named as such.
 TEST(GltfImport, LightsWithLikelyMistakesGetTheSceneReadersHints) {

@@ -13,7 +13,17 @@
 
 namespace lightpack::ui {
 
+void applyVariant(Scene& scene, const std::string& name) {
+  try {
+    selectVariant(scene, name);
+  } catch (const Error& e) {
+    throw UsageError(e.what());
+  }
+}
+
 void addShowOptions(CLI::App& command, ShowOptions& options) {
+  command.add_option("--variant", options.variant,
+                     "A material variant of a glTF file (KHR_materials_variants; lightpack info FILE lists them)");
   command.add_option("--exposure", options.exposure, "EV: 8-bit output is scaled by 2^EV (default: the scene's, 0)");
   command.add_option("--tone-map", options.toneMap, "none, pbr-neutral or aces, for 8-bit output (default: the scene's, none)")
       ->check(CLI::IsMember(enumNames<ToneMapper>()));
@@ -105,6 +115,7 @@ LoadedScene loadToShow(const std::string& path, const ShowOptions& options, Phas
   }
   if (options.toneMap) scene.toneMap = *toneMapperFor(*options.toneMap);
   applyEnvironmentOptions(scene, options, path);
+  if (options.variant) applyVariant(scene, *options.variant);
   return loaded;
 }
 

@@ -24,10 +24,14 @@ struct ShowOptions {
   std::optional<float> environmentIntensity;       ///< --environment-intensity
   std::optional<float> environmentRotation;        ///< --environment-rotation DEG
   std::optional<std::string> background;           ///< --background none|color|sharp|blurred
+  std::optional<std::string> variant;              ///< --variant NAME: a glTF file's material variant
 };
 
+/// Selects `name` (KHR_materials_variants) in `scene`; an unknown name is a usage error.
+void applyVariant(Scene& scene, const std::string& name);
+
 /// --exposure, --tone-map, --shading, --no-default-lights, --samples, --environment and its
-/// intensity and rotation.
+/// intensity and rotation, --variant.
 void addShowOptions(CLI::App& command, ShowOptions& options);
 
 /// Loads `path` (a scene or glTF file) as `options` say (glTF shading, exposure, tone mapper),

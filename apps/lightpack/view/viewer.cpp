@@ -75,6 +75,15 @@ void Viewer::save(const std::string& target) {
   }
 }
 
+void Viewer::showVariant(const std::string& name) {
+  for (Scene* s : {&scene, &saved}) {
+    for (std::size_t i = 0; i < s->objects.size() && i < fileMaterials.size(); ++i) s->objects[i].material = fileMaterials[i];
+    if (!name.empty()) ui::applyVariant(*s, name);
+  }
+  variant = name;
+  objectsChanged = true;
+}
+
 void Viewer::select(int index) {
   selected = index;
   if (index >= 0) draft = scene.lights[static_cast<std::size_t>(index)];
@@ -135,6 +144,7 @@ void drawView(Viewer& v, std::unique_ptr<gl::Renderer>& renderer, gl::SceneView&
   std::vector<Light> shown = v.scene.lights;
   if (v.solo && v.selected >= 0) shown = {v.scene.lights[static_cast<std::size_t>(v.selected)]};
   const bool rig = isUnlit(v.scene) && (!v.rigLights.empty() || v.rigEnvironment);
+  if (v.objectsChanged) renderer.reset(), v.objectsChanged = false;  // objects keep their materials in the renderer
   v.ensureRenderer(renderer);
   v.showEnvironment(*renderer, rig ? v.rigEnvironment : v.scene.environment);
   if (v.materialsChanged) renderer->setMaterials(v.scene.materials), v.materialsChanged = false;
@@ -171,11 +181,15 @@ Viewer loadViewer(const ViewerOptions& options, const ui::ScriptOptions& script)
   Viewer v;
   v.options = options;
   v.shadowMaps = options.shadowMaps;
-  LoadedScene loaded = ui::loadToShow(options.scene, options.show);
+  ui::ShowOptions show = options.show;
+  show.variant.reset();  // shown below, over the file's own materials, which the viewer keeps
+  LoadedScene loaded = ui::loadToShow(options.scene, show);
   v.saved = std::move(loaded.scene);
+  for (const SceneObject& object : v.saved.objects) v.fileMaterials.push_back(object.material);
   v.savedText = readFileCapped({options.scene, std::max(kMaxSceneFileBytes, kMaxGltfFileBytes), "scene file"});  // it just loaded
   v.assets = std::move(loaded.assets);
   v.scene = v.saved;
+  if (options.show.variant) v.showVariant(*options.show.variant);
   applySets(v, script);
   Scene rig = v.scene;
   if (ui::lightWithDefaultRig(rig, options.show, options.scene, "lightpack view")) {

@@ -134,6 +134,19 @@ void materialPanel(Viewer& v) {
   }
 }
 
+// KHR_materials_variants: which one is shown.
+void variantPanel(Viewer& v) {
+  if (v.scene.materialVariants.empty()) return;
+  ImGui::Separator();
+  if (ImGui::BeginCombo("material variant", v.variant.empty() ? "(the file's own)" : v.variant.c_str())) {
+    if (ImGui::Selectable("(the file's own)", v.variant.empty())) v.showVariant("");
+    for (const std::string& name : v.scene.materialVariants) {
+      if (ImGui::Selectable(name.c_str(), name == v.variant)) v.showVariant(name);
+    }
+    ImGui::EndCombo();
+  }
+}
+
 void lightPanel(Viewer& v) {
   ImGui::Text("%s%s", v.path().c_str(), v.dirty() ? " (unsaved changes)" : "");
   ImGui::Text("%s, %s renderer", ui::count(v.scene.lights.size(), "light").c_str(), gl::toString(v.kind));
@@ -286,6 +299,7 @@ void drawGizmos(const Viewer& v, const Camera& camera, glm::ivec4 rect, glm::ive
 
 void viewerPanel(Viewer& v) {
   lightPanel(v);
+  variantPanel(v);
   materialPanel(v);
   environmentPanel(v);
   savePanel(v);

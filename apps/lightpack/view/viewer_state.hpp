@@ -42,6 +42,9 @@ struct Viewer {
   bool shadowMaps = false;    // the debug view of the shadow maps instead of the scene
   std::string shadowSummary;  // what that view shows ("3 maps, 11 layers")
   bool materialsChanged = false;
+  std::vector<std::string> fileMaterials;  // each object's material as the file has it
+  std::string variant;                     // the material variant shown ("": the file's defaults)
+  bool objectsChanged = false;             // the objects' materials changed: the renderer is made again
   std::string saveAsPath;
   std::string status;
 
@@ -57,6 +60,9 @@ struct Viewer {
   /// relative paths rebased. Failures become the status line.
   void save(const std::string& target);
   void select(int index);
+  /// Shows the material variant `name` ("": the file's own materials), in `scene` and `saved`
+  /// alike (a view choice, not an edit); an unknown name is a usage error.
+  void showVariant(const std::string& name);
 };
 
 /// The side panel: the file, ambient, the light list and the selected light's editor, the
