@@ -311,6 +311,22 @@ bool SceneGeometry::drawOpaqueDepth(Program& program, UniformSlot world) {
   return leftOut;
 }
 
+void SceneGeometry::drawMaskedDepth(GeometryProgram& program) {
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glCullFace(GL_BACK);
+  colorTextures_.bind(texture_units::kColorTextures);
+  dataTextures_.bind(texture_units::kDataTextures);
+  for (const Draw& d : draws()) {
+    if (d.material->material.alphaMode == AlphaMode::Mask) drawOne(d, program);
+  }
+  for (int unit : {texture_units::kColorTextures, texture_units::kDataTextures}) glBindSampler(static_cast<GLuint>(unit), 0);
+  glBindVertexArray(0);
+  glFrontFace(GL_CCW);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_DEPTH_TEST);
+}
+
 void SceneGeometry::draw(const std::function<GeometryProgram&(ShadingModel)>& programFor, glm::vec3 eye) {
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);

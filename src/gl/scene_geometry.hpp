@@ -52,6 +52,10 @@ class SceneGeometry {
   /// takes each object's matrix, culled as draw() culls them: a depth-only pre-pass. Returns true
   /// when objects were left out (masked or blended: what they show depends on their alpha).
   bool drawOpaqueDepth(Program& program, UniformSlot world);
+  /// The depth of every alpha-masked object (alphaMode MASK) with `program` (shadow_mask.frag:
+  /// a GeometryProgram of the unlit model, whose viewProj the caller set): its material's base
+  /// alpha, texture and cutoff decide which fragments write depth. Restores GL state.
+  void drawMaskedDepth(GeometryProgram& program);
   /// The world-space box around every object (what casts and receives shadows).
   const Bounds& bounds() const { return bounds_; }
   /// Replaces the materials' factors (textures are kept: they are uploaded once).

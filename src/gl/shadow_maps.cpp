@@ -50,7 +50,8 @@ void checkShadowMemory(const ShadowPlan& plan, std::span<const Light> lights) {
 ShadowMaps::ShadowMaps()
     : depthProgram_(ProgramSources{"forward.vert", "depth.frag", {}, nullptr, false}),
       depthWorld_(depthProgram_.slot("worldMatrix")),
-      depthViewProj_(depthProgram_.slot("viewProjMatrix")) {}
+      depthViewProj_(depthProgram_.slot("viewProjMatrix")),
+      maskProgram_(ProgramSources{"forward.vert", "shadow_mask.frag", {}, nullptr, false}, ShadingModel::Unlit, false) {}
 
 void ShadowMaps::logRefused(std::span<const Light> lights) {
   for (int index : plan_.refused) {
@@ -84,7 +85,11 @@ void ShadowMaps::render(std::span<const Light> lights, LightFalloff falloff, con
     for (std::size_t layer = 0; layer < map.viewProjections.size(); ++layer) {
       maps_->drawInto(map.firstLayer + static_cast<int>(layer));
       depthProgram_.setUniform(depthViewProj_, map.viewProjections[layer]);
-      geometry.drawOpaqueDepth(depthProgram_, depthWorld_);
+      const bool leftOut = geometry.drawOpaqueDepth(depthProgram_, depthWorld_);
+      if (leftOut) {  // masked casters, through their mask (blended ones cast no shadow)
+        maskProgram_.program.setUniform(maskProgram_.viewProj, map.viewProjections[layer]);
+        geometry.drawMaskedDepth(maskProgram_);
+      }
     }
   }
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(framebuffer));

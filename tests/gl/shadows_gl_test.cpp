@@ -14,6 +14,7 @@
 #include "lightpack/packing.hpp"
 #include "lightpack/scene_io.hpp"
 #include "lightpack/shading.hpp"
+#include "lightpack/texture.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
@@ -378,6 +379,43 @@ TEST_F(ShadowsGL, ACubesShadowTouchesItsBaseWithinOneTexel) {
     const std::size_t middle = row + static_cast<std::size_t>(size.x / 2);  // x = 1: inside the shadow
     EXPECT_LT(luminance(shadowed, middle), 1e-3f * luminance(unshadowed, middle)) << toString(light.type);
     EXPECT_GT(luminance(unshadowed, middle), 1e-2f) << toString(light.type);
+  }
+}
+
+// An alpha-masked caster casts the shadow of what it shows: a quad at height 1 over a floor whose
+// texture's alpha is 0 on its left half (x < 0) and 1 on its right, cut off at 0.5, under a sun at
+// 45° from +x; its opaque half's shadow falls on the floor at x in [-1, 0] (seen from above
+// through the transparent half), its transparent half's would fall at x in [-2, -1]: lit.
+// A blended quad casts none (docs/shadows.md).
+TEST_F(ShadowsGL, AMaskedCasterCastsTheShadowOfWhatItShows) {
+  SceneAssets assets = builtinMeshAssets(16);
+  assets.colorTextures = buildTextureArray({TextureData{2, 1, {0, 0, 0, 0, 255, 255, 255, 255}}});
+  assets.materialLayers["leaf"].baseColor = 1;
+  Scene scene;
+  scene.objects.push_back(object("plane", {0, 0, 0}, {20, 1, 20}));
+  SceneObject leaf = object("plane", {0, 1, 0}, {2, 1, 2});
+  leaf.material = "leaf";
+  scene.objects.push_back(leaf);
+  Material mask;
+  mask.alphaMode = AlphaMode::Mask;
+  mask.alphaCutoff = 0.5f;
+  scene.materials["leaf"] = SceneMaterial{.material = mask};
+  scene.camera = topDown({-1, 0, 0}, 4);  // x in [-3, 1]
+  scene.lights = {Light::directional({-1, -1, 0}).withShadow()};
+  const glm::ivec2 size{400, 400};
+  const auto at = [&](const Image& image, float x) {  // the floor's (or the quad's) luminance at (x, 0)
+    const int px = static_cast<int>((x + 3) / 4 * static_cast<float>(size.x));
+    return luminance(image, static_cast<std::size_t>(size.y / 2) * static_cast<std::size_t>(size.x) + static_cast<std::size_t>(px));
+  };
+  for (const gl::RendererKind kind : {gl::RendererKind::Forward, gl::RendererKind::Clustered}) {
+    const Image masked = gl::makeRenderer(kind, scene, assets)->render(scene.camera, size);
+    EXPECT_LT(at(masked, -0.5f), 0.05f * at(masked, -1.5f)) << gl::toString(kind) << ": under the opaque half's shadow";
+    EXPECT_GT(at(masked, -1.5f), 0.3f) << gl::toString(kind) << ": where the transparent half's shadow would fall: lit";
+    Scene blended = scene;
+    blended.materials["leaf"].material.alphaMode = AlphaMode::Blend;
+    const Image through = gl::makeRenderer(kind, blended, assets)->render(blended.camera, size);
+    EXPECT_NEAR(at(through, -2.5f), at(masked, -2.5f), 1e-4f) << "far from both: the same floor";
+    EXPECT_GT(at(through, -1.5f), 0.3f) << gl::toString(kind) << ": a blended quad casts no shadow";
   }
 }
 
