@@ -33,6 +33,7 @@ add_executable(lightpack
   main.cpp
   cli.cpp
   render_command.cpp
+  render_batch.cpp
   validate_command.cpp
   info_command.cpp
   bench_command.cpp

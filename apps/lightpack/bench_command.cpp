@@ -444,9 +444,9 @@ std::function<int()> addBench(CLI::App& app) {
                       "Comma-separated cube face sizes: time only the prefilter of each --environment at each (no "
                       "cache), then stop");
   command->add_option("--load", args->load,
-                      "A scene or glTF file: time its loading pipeline instead (read and parse, decode textures, "
-                      "build texture arrays, renderer, environment, compile and link, first frame), --frames times "
-                      "in one process (docs/loading.md)");
+                      "A scene or glTF file: time its loading pipeline instead (read and parse, meshes, decode "
+                      "textures, import, build texture arrays, renderer, environment, compile and link, first frame "
+                      "at --size with 1 sample), --frames times in one process (docs/loading.md)");
   command->add_option("--clearcoat", args->clearcoat,
                       "Comma-separated clear coats (KHR_materials_clearcoat's factor, 0 to 1) of the grid's material to "
                       "alternate; above 0 needs --shading pbr")->capture_default_str();

@@ -8,6 +8,7 @@
 #include "lightpack/scene_assets.hpp"
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -52,13 +53,14 @@ int timeLoads(const std::string& file, int repeats, glm::ivec2 size, bool json) 
     totals.push_back(times.total());
   }
   if (json) {
-    std::string phases;
+    nlohmann::ordered_json phases = nlohmann::ordered_json::object();
     for (const std::string& name : order) {
-      phases += fmt::format("{}\"{}\": {{\"median_ms\": {:.3f}, \"min_ms\": {:.3f}}}", phases.empty() ? "" : ", ", name,
-                            medianOf(samples[name]), *std::min_element(samples[name].begin(), samples[name].end()));
+      phases[name] = {{"median_ms", medianOf(samples[name])},
+                      {"min_ms", *std::min_element(samples[name].begin(), samples[name].end())}};
     }
-    std::printf("{\"file\": \"%s\", \"repeats\": %d, \"threads\": %d, \"phases\": {%s}, \"total_median_ms\": %.3f}\n",
-                file.c_str(), repeats, workerCount(), phases.c_str(), medianOf(totals));
+    const nlohmann::ordered_json out{{"file", file}, {"repeats", repeats}, {"threads", workerCount()},
+                                     {"phases", phases}, {"total_median_ms", medianOf(totals)}};
+    std::printf("%s\n", out.dump().c_str());
     return kSuccess;
   }
   std::printf("%s: %d loads in one process, textures decoded on %d thread%s (ms)\n", file.c_str(), repeats, workerCount(),

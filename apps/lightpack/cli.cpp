@@ -37,6 +37,15 @@ void printError(const std::string& command, const std::string& message) {
   std::fprintf(stderr, "lightpack %s: %s\n", command.c_str(), message.c_str());
 }
 
+void printBadInput(const std::string& command, const Error& e) {
+  // A scene file's problems are printed one a line, each naming its file and place.
+  if (const auto* scene = dynamic_cast<const SceneError*>(&e)) {
+    for (const std::string& problem : scene->problems()) std::fprintf(stderr, "%s\n", problem.c_str());
+  } else {
+    printError(command, e.what());
+  }
+}
+
 int runGuarded(const std::string& command, const std::function<int()>& body) {
   try {
     return body();
@@ -47,12 +56,7 @@ int runGuarded(const std::string& command, const std::function<int()>& body) {
     printError(command, std::string("no usable OpenGL: ") + e.what());
     return kNoOpenGL;
   } catch (const Error& e) {
-    // A scene file's problems are printed one a line, each naming its file and place.
-    if (const auto* scene = dynamic_cast<const SceneError*>(&e)) {
-      for (const std::string& problem : scene->problems()) std::fprintf(stderr, "%s\n", problem.c_str());
-    } else {
-      printError(command, e.what());
-    }
+    printBadInput(command, e);
     return kBadInput;
   } catch (const std::bad_alloc&) {
     printError(command, "out of memory");

@@ -3,6 +3,8 @@
 
 #include "ui/exit_codes.hpp"
 
+#include "lightpack/error.hpp"
+
 #include <CLI/CLI.hpp>
 #include <glm/vec2.hpp>
 
@@ -28,6 +30,10 @@ void addRendererOption(CLI::App& command, std::string& renderer);
 
 /// Prints "lightpack <command>: <message>" on standard error.
 void printError(const std::string& command, const std::string& message);
+
+/// Prints a bad-input error as runGuarded does: a scene file's problems one a line, else
+/// "lightpack <command>: <message>".
+void printBadInput(const std::string& command, const Error& e);
 
 /// Runs a command body, turning lightpack's exceptions into exit codes (docs/command-line.md).
 int runGuarded(const std::string& command, const std::function<int()>& body);

@@ -1,6 +1,7 @@
-// lightpack render SCENE -o OUT.png|OUT.exr|OUT.pfm [--size WxH] [--renderer ...] [--debug light-count|shadow-maps]
-//                  [--timings]
+// lightpack render SCENE... -o OUT.png|OUT.exr|OUT.pfm [--size WxH] [--renderer ...] [--debug light-count|shadow-maps]
+//                  [--timings] [--skip-existing]: one render, or a batch in one process (render_batch.hpp)
 #include "cli.hpp"
+#include "render_batch.hpp"
 #include "ui/legend.hpp"
 #include "ui/shadow_sheet.hpp"
 #include "ui/show_options.hpp"
@@ -99,8 +100,9 @@ Image shadowMaps(gl::Renderer& renderer, const Scene& scene, glm::ivec2 size, co
 }
 
 struct RenderArgs {
-  std::string scene;
-  std::string output;
+  std::vector<std::string> scenes;
+  std::string output;  ///< a file, or with several scenes a pattern with {name} or {index}
+  bool skipExisting = false;
   std::string size = "1280x720";
   std::string renderer = "auto";
   std::string debug;
@@ -110,9 +112,11 @@ struct RenderArgs {
   ui::ShowOptions show;
 };
 
+using Job = BatchJob;
+
 // The picture `args` ask for: the scene, its light counts or its shadow maps.
-Image picture(gl::Renderer& renderer, const Scene& scene, glm::ivec2 size, const RenderArgs& args) {
-  const ImageFormat format = imageFormatFor(args.output);
+Image picture(gl::Renderer& renderer, const Scene& scene, glm::ivec2 size, const RenderArgs& args, const Job& job) {
+  const ImageFormat format = imageFormatFor(job.output);
   if (args.debug == "light-count") {
     float most = 0;
     Image image;
@@ -126,7 +130,7 @@ Image picture(gl::Renderer& renderer, const Scene& scene, glm::ivec2 size, const
     std::printf("light count: at most %g lights evaluated per pixel\n", static_cast<double>(most));
     return image;
   }
-  if (args.debug == "shadow-maps") return shadowMaps(renderer, scene, size, args.scene);
+  if (args.debug == "shadow-maps") return shadowMaps(renderer, scene, size, job.scene);
   // 8-bit output is exposed and tone-mapped (each sample, before their average); EXR and PFM
   // keep the shader's linear values.
   gl::Sampling sampling{args.show.samples, std::nullopt};
@@ -134,24 +138,54 @@ Image picture(gl::Renderer& renderer, const Scene& scene, glm::ivec2 size, const
   Image image = renderer.render(scene.camera, size * args.supersample, sampling);
   return args.supersample > 1 ? boxDownsampled(image, args.supersample) : image;
 }
-// The picture, drawn in a context of its own, and the renderer that drew it; each phase goes to
-// `timings` when set.
+// The picture and the renderer that drew it, in the batch's context (made for the first picture);
+// each phase goes to `timings` when set.
 std::pair<Image, gl::RendererKind> drawTimed(const Scene& scene, const SceneAssets& assets, gl::RendererKind kind,
-                                             glm::ivec2 size, const RenderArgs& args, PhaseTimes* timings) {
-  std::optional<PhaseTimer> contextTimer(std::in_place, timings, "OpenGL context");
-  const auto context = gl::createHeadlessContext();
-  ui::checkSamples(args.show.samples);
-  contextTimer.reset();
+                                             glm::ivec2 size, const RenderArgs& args, const Job& job,
+                                             std::unique_ptr<gl::Context>& context, PhaseTimes* timings) {
+  if (!context) {
+    const PhaseTimer timer(timings, "OpenGL context");
+    context = gl::createHeadlessContext();
+    ui::checkSamples(args.show.samples);
+  }
   std::unique_ptr<gl::Renderer> renderer;
   try {
     renderer = ui::makeTimedRenderer(kind, scene, assets, timings);
   } catch (const Error& e) {
     const bool forward = kind == gl::RendererKind::Forward;
-    throw Error(fmt::format("{}: {}{}", args.scene, e.what(), forward ? " (try --renderer clustered, or auto)" : ""));
+    throw Error(fmt::format("{}: {}{}", job.scene, e.what(), forward ? " (try --renderer clustered, or auto)" : ""));
   }
   ui::lightWithEnvironmentTimed(*renderer, scene, timings);
-  Image image = ui::timedFirstFrame(*renderer, [&] { return picture(*renderer, scene, size, args); }, timings);
+  Image image = ui::timedFirstFrame(*renderer, [&] { return picture(*renderer, scene, size, args, job); }, timings);
   return {std::move(image), renderer->kind()};
+}
+
+// Loads, draws and writes one job; prints what it wrote (and its phases with --timings).
+void renderOne(const RenderArgs& args, const Job& job, glm::ivec2 size, std::unique_ptr<gl::Context>& context) {
+  const auto start = std::chrono::steady_clock::now();
+  PhaseTimes phases;
+  PhaseTimes* timings = args.timings ? &phases : nullptr;
+  LoadedScene loaded = ui::loadToShow(job.scene, args.show, timings);
+  if (args.debug.empty()) ui::lightWithDefaultRig(loaded.scene, args.show, job.scene, "lightpack render");
+  const Scene& scene = loaded.scene;
+  // The light-count view of the forward renderer is one flat colour (every light everywhere):
+  // unless one is named, it shows what the clustered renderer evaluates per pixel.
+  const bool counts = args.debug == "light-count";
+  const gl::RendererKind kind = counts && args.renderer == "auto" ? gl::RendererKind::Clustered
+                                                                  : gl::rendererKindFor(args.renderer, scene.lights.size());
+  checkSize(size, imageFormatFor(job.output), {args.show.samples, args.supersample});
+  checkFolderExists(job.output);
+  const auto [image, drawnBy] = drawTimed(scene, loaded.assets, kind, size, args, job, context, timings);
+  {
+    const PhaseTimer timer(timings, "write");
+    writeImage(job.output, image);
+  }
+  if (args.debug == "shadow-maps") size = {image.width, image.height};
+  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  std::printf("wrote %s (%dx%d, %s, %s, %s renderer, %.0f ms)\n", job.output.c_str(), size.x, size.y,
+              ui::count(scene.lights.size(), "light").c_str(), ui::count(scene.objects.size(), "object").c_str(),
+              gl::toString(drawnBy), ms);
+  if (timings) ui::printTimings(phases, ms);
 }
 
 }  // namespace
@@ -159,9 +193,13 @@ std::pair<Image, gl::RendererKind> drawTimed(const Scene& scene, const SceneAsse
 std::function<int()> addRender(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* command = app.add_subcommand("render", "Render a scene file to an image, headless");
-  command->add_option("scene", args->scene, "Scene file (.json, .gltf or .glb)")->required();
-  command->add_option("-o,--output", args->output, "Output image: .png (8-bit sRGB), .exr or .pfm (linear float)")
+  command->add_option("scenes", args->scenes, "Scene files (.json, .gltf or .glb): one, or a batch rendered in one process")
       ->required();
+  command->add_option("-o,--output", args->output,
+                      "Output image: .png (8-bit sRGB), .exr or .pfm (linear float); for several scenes a pattern "
+                      "with {name} (the scene file's name without its extension) or {index} (0, 1, ...)")
+      ->required();
+  command->add_flag("--skip-existing", args->skipExisting, "Leave out the renders whose output exists (resume a batch)");
   command->add_option("--size", args->size, "Image size WxH, 1 to 32768 on a side; beyond the GL's framebuffer limit it is drawn in "
                   "tiles; refused if it needs over 16 GiB (16 B a pixel, PNG 28, EXR 48) or the memory free")->capture_default_str();
   addRendererOption(*command, args->renderer);
@@ -183,8 +221,8 @@ std::function<int()> addRender(CLI::App& app) {
                     "With --debug light-count and a .png: a colour bar, 0 to the largest count, in the picture");
   ui::addShowOptions(*command, args->show);
 
-  return [args]() {
-    glm::ivec2 size = parseSize(args->size);
+  return [args]() -> int {
+    const glm::ivec2 size = parseSize(args->size);
     if (args->legend && (args->debug.empty() || lowercaseExtension(args->output) != ".png")) {
       throw UsageError("--legend goes with --debug light-count and a .png output");
     }
@@ -194,34 +232,14 @@ std::function<int()> addRender(CLI::App& app) {
     } catch (const Error& e) {
       throw UsageError(e.what());
     }
-    const auto start = std::chrono::steady_clock::now();
-    PhaseTimes phases;
-    PhaseTimes* timings = args->timings ? &phases : nullptr;
-    LoadedScene loaded = ui::loadToShow(args->scene, args->show, timings);
-    if (args->debug.empty()) ui::lightWithDefaultRig(loaded.scene, args->show, args->scene, "lightpack render");
-    const Scene& scene = loaded.scene;
-    const SceneAssets& assets = loaded.assets;
-    // The light-count view of the forward renderer is one flat colour (every light everywhere):
-    // unless one is named, it shows what the clustered renderer evaluates per pixel.
-    const bool counts = args->debug == "light-count";
-    const gl::RendererKind kind = counts && args->renderer == "auto" ? gl::RendererKind::Clustered
-                                                                     : gl::rendererKindFor(args->renderer, scene.lights.size());
-
     if (args->supersample > 1 && !args->debug.empty()) throw UsageError("--supersample does not go with --debug");
-    checkSize(size, imageFormatFor(args->output), {args->show.samples, args->supersample});
-    checkFolderExists(args->output);
-    const auto [image, drawnBy] = drawTimed(scene, assets, kind, size, *args, timings);
-    {
-      const PhaseTimer timer(timings, "write");
-      writeImage(args->output, image);
+    const std::vector<BatchJob> jobs = batchJobs(args->scenes, args->output);
+    std::unique_ptr<gl::Context> context;
+    if (jobs.size() == 1 && !args->skipExisting) {  // one render: its errors are the command's
+      renderOne(*args, jobs[0], size, context);
+      return kSuccess;
     }
-    if (args->debug == "shadow-maps") size = {image.width, image.height};
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    std::printf("wrote %s (%dx%d, %s, %s, %s renderer, %.0f ms)\n", args->output.c_str(), size.x, size.y,
-                ui::count(scene.lights.size(), "light").c_str(), ui::count(scene.objects.size(), "object").c_str(),
-                gl::toString(drawnBy), ms);
-    if (timings) ui::printTimings(phases, ms);
-    return kSuccess;
+    return runBatch(jobs, args->skipExisting, [&](const BatchJob& job) { renderOne(*args, job, size, context); });
   };
 }
 

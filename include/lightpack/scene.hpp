@@ -207,9 +207,10 @@ struct Scene {
 };
 
 /// Gives every object its material under the variant `name` (KHR_materials_variants; objects the
-/// variant does not map keep theirs): the variant's materials become the defaults, the mappings
-/// stay. Throws lightpack::Error when the scene has no such variant (naming the closest and its
-/// variants) or none at all.
+/// variant does not map keep theirs): the variant's materials become the defaults, and every
+/// other variant keeps its materials (a variant that kept the old default now names it), so
+/// selecting again, or writing the scene back, means what the file meant. Throws lightpack::Error
+/// when the scene has no such variant (naming the closest and its variants) or none at all.
 void selectVariant(Scene& scene, const std::string& name);
 
 /// True when the scene gives no light at all (no lights, no ambient, no environment): it would render black.

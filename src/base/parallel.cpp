@@ -4,7 +4,6 @@
 #include <atomic>
 #include <cstdlib>
 #include <exception>
-#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -36,10 +35,11 @@ void parallelFor(std::size_t count, const std::function<void(std::size_t)>& work
   };
   const std::size_t threads = std::min<std::size_t>(count, static_cast<std::size_t>(workerCount()));
   std::vector<std::thread> pool;
+  pool.reserve(threads);  // so that adding a thread cannot throw with others running
   for (std::size_t t = 1; t < threads; ++t) {
     try {
       pool.emplace_back(worker);
-    } catch (const std::system_error&) {  // no more threads to be had: the ones made do the work
+    } catch (...) {  // no more threads to be had: the ones made do the work
       break;
     }
   }

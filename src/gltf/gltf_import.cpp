@@ -596,7 +596,8 @@ void importMesh(const gltf::LoadedModel& loaded, const Visit& v, const std::stri
       out.warnings.push_back(fmt::format("{}: {} has mode {}; only triangles are drawn", name, primWhere, prim.mode));
       continue;
     }
-    if (!out.assets.meshes.contains(key)) {
+    const bool firstUse = !out.assets.meshes.contains(key);  // a mesh's problems are said once, not per node
+    if (firstUse) {
       MeshData data = primitiveMesh(m, prim, primWhere, p);
       if (data.indices.empty()) continue;
       out.assets.meshes[key] = std::move(data);
@@ -611,7 +612,9 @@ void importMesh(const gltf::LoadedModel& loaded, const Visit& v, const std::stri
     }
     object.matrix = v.world;
     if (!out.scene.materialVariants.empty()) {
-      object.variantMaterials = gltf::importVariantMaterials(loaded.json, node.mesh, k, materials, out.scene.materialVariants.size(), p);
+      Problems again(p.file());
+      object.variantMaterials = gltf::importVariantMaterials(loaded.json, node.mesh, k, materials,
+                                                             out.scene.materialVariants.size(), firstUse ? p : again);
     }
     out.scene.objects.push_back(object);
     bounds.add(out.assets.meshes[key], v.world);

@@ -20,7 +20,7 @@ struct LayerList {
   struct Pending {
     std::size_t texture;  // into `textures`
     std::filesystem::path path;
-    std::string where;
+    std::vector<std::string> wheres;  // every slot that names the file: each is told if it fails
   };
   std::vector<Pending> pending;  // files named but not yet read (readPending)
 };
@@ -29,9 +29,14 @@ struct LayerList {
 // (readPending) with every other.
 int layerFor(const Scene& scene, const std::string& file, const std::string& where, LayerList& list,
              std::vector<std::string>& problems, const std::string& sceneName) {
-  if (const auto it = list.layerOfFile.find(file); it != list.layerOfFile.end()) return it->second;
+  if (const auto it = list.layerOfFile.find(file); it != list.layerOfFile.end()) {
+    for (LayerList::Pending& p : list.pending) {
+      if (static_cast<int>(p.texture) + 1 == it->second) p.wheres.push_back(where);
+    }
+    return it->second;
+  }
   try {
-    list.pending.push_back({list.textures.size(), resolveInside(scene.baseDir, file, where), where});
+    list.pending.push_back({list.textures.size(), resolveInside(scene.baseDir, file, where), {where}});
     list.textures.emplace_back();
     return list.layerOfFile[file] = static_cast<int>(list.textures.size());
   } catch (const Error& e) {
@@ -40,8 +45,10 @@ int layerFor(const Scene& scene, const std::string& file, const std::string& whe
   }
 }
 
-// Reads and decodes the pending files of both arrays on every core (base/parallel.hpp); a file
-// that fails adds its problem, in the order the files were named.
+// Reads and decodes the pending files of both arrays on every core (lightpack/parallel.hpp); a
+// file that fails adds a problem for each slot that names it (the colour array's files first,
+// then the data array's, each in the order they were named; paths that lead nowhere were said
+// when they were named).
 void readPending(LayerList& color, LayerList& data, std::vector<std::string>& problems, const std::string& sceneName) {
   std::vector<std::pair<LayerList*, const LayerList::Pending*>> jobs;
   for (LayerList* list : {&color, &data}) {
@@ -56,7 +63,8 @@ void readPending(LayerList& color, LayerList& data, std::vector<std::string>& pr
     }
   });
   for (std::size_t i = 0; i < jobs.size(); ++i) {
-    if (!errors[i].empty()) problems.push_back(fmt::format("{}: {}: {}", sceneName, jobs[i].second->where, errors[i]));
+    if (errors[i].empty()) continue;
+    for (const std::string& where : jobs[i].second->wheres) problems.push_back(fmt::format("{}: {}: {}", sceneName, where, errors[i]));
   }
   color.pending.clear();
   data.pending.clear();

@@ -127,9 +127,14 @@ void selectVariant(Scene& scene, const std::string& name) {
   }
   const auto index = static_cast<std::size_t>(found - variants.begin());
   for (SceneObject& object : scene.objects) {
-    if (index < object.variantMaterials.size() && !object.variantMaterials[index].empty()) {
-      object.material = object.variantMaterials[index];
+    if (object.variantMaterials.empty()) continue;  // no variant maps it
+    object.variantMaterials.resize(variants.size());
+    // The variants that kept the default keep it by name, so that the default can change and
+    // every other variant still means what the file said (and says so when written back).
+    for (std::string& material : object.variantMaterials) {
+      if (material.empty()) material = object.material;
     }
+    object.material = object.variantMaterials[index];
   }
 }
 

@@ -166,6 +166,40 @@ TEST(Cli, MaterialVariantsAreListedAndSelected) {
   EXPECT_GT(white.pixel(50, 50)[0], 0.3f);
 }
 
+// Several scenes in one process: an output pattern, a bad file that fails alone, resuming.
+TEST(Cli, RenderBatchGoesOnPastABadFileAndResumes) {
+  const fs::path dir = freshDir("batch");
+  const std::string pattern = (dir / "{name}.png").string();
+  const std::vector<std::string> scenes{"examples/four-lights.json", "tests/bad_scenes/negative_color.json", "examples/sun.json"};
+  std::vector<std::string> args{"render"};
+  args.insert(args.end(), scenes.begin(), scenes.end());
+  for (const char* more : {"-o", "", "--size", "64x36"}) args.emplace_back(more);
+  args[scenes.size() + 2] = pattern;
+  const RunResult run = lightpack(args);
+  EXPECT_EQ(run.exitCode, 1) << "one bad file fails the batch\n" << run.output;
+  EXPECT_TRUE(fs::exists(dir / "four-lights.png") && fs::exists(dir / "sun.png")) << run.output;
+  EXPECT_FALSE(fs::exists(dir / "negative_color.png"));
+  EXPECT_NE(run.output.find("negative_color.json: lights[0].color (1, -1, 0) has a negative component"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("rendered 2 of 3 scenes"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("; 1 failed"), std::string::npos) << run.output;
+  // Again with --skip-existing: the two written are left out, the bad one fails again.
+  args.emplace_back("--skip-existing");
+  const RunResult again = lightpack(args);
+  EXPECT_NE(again.output.find("rendered 0 of 3 scenes"), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find("2 left out (their output exists)"), std::string::npos) << again.output;
+  // {index}, and the usage errors.
+  const RunResult indexed = lightpack({"render", "examples/sun.json", "examples/sun.json", "-o", (dir / "sun-{index}.png").string(),
+                                       "--size", "32x18"});
+  EXPECT_EQ(indexed.exitCode, 0) << indexed.output;
+  EXPECT_TRUE(fs::exists(dir / "sun-0.png") && fs::exists(dir / "sun-1.png"));
+  const RunResult noPattern = lightpack({"render", "examples/sun.json", "examples/four-lights.json", "-o", (dir / "x.png").string()});
+  EXPECT_EQ(noPattern.exitCode, 2) << noPattern.output;
+  EXPECT_NE(noPattern.output.find("with 2 scenes the output needs {name} or {index}"), std::string::npos) << noPattern.output;
+  const RunResult clash = lightpack({"render", "examples/sun.json", "examples/sun.json", "-o", pattern});
+  EXPECT_EQ(clash.exitCode, 2) << clash.output;
+  EXPECT_NE(clash.output.find("would both write"), std::string::npos) << clash.output;
+}
+
 TEST(Cli, ExposureFlagIsCheckedLikeTheSceneFilesExposure) {
   const fs::path dir = freshDir("exposure-flag");
   for (const char* bad : {"nan", "-inf", "1e9"}) {

@@ -3,6 +3,7 @@
 // tests/bad_scenes/; tests/cli keeps a few of them end to end (exit code, nothing written).
 #include "test_support.hpp"
 
+#include "lightpack/file_io.hpp"
 #include "lightpack/scene_assets.hpp"
 #include "lightpack/scene_io.hpp"
 
@@ -120,6 +121,23 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"absurd_png_size.json", "assets/huge.png: 100000x100000 is larger than 8192 on a side"},
         BadScene{"truncated_obj.json", "assets/truncated.obj: face 3 refers to vertex 5 but the file has 4"}),
     [](const testing::TestParamInfo<BadScene>& p) { return test_support::testNameOfFile(p.param.file); });
+
+// A texture file that cannot be read is named for every slot that uses it (the files are read
+// together, after the slots are known).
+TEST(BadScenes, AMissingTextureIsNamedForEverySlotThatUsesIt) {
+  const fs::path dir = fs::temp_directory_path() / "lightpack-two-slots";
+  fs::create_directories(dir);
+  writeText(dir / "scene.json", R"({"lights": [{"type": "point", "position": [0, 2, 0]}],
+    "materials": {"m": {"model": "pbr", "texture": "gone.png", "emissiveTexture": "gone.png"}},
+    "objects": [{"mesh": "cube", "material": "m"}]})");
+  const SceneCheck check = checkSceneFile(dir / "scene.json");
+  fs::remove_all(dir);
+  std::string problems;
+  for (const std::string& p : check.problems) problems += p + "\n";
+  EXPECT_EQ(check.problems.size(), 2u) << problems;
+  EXPECT_NE(problems.find("materials.m.texture: " + (dir / "gone.png").string() + ": no such texture file"), std::string::npos) << problems;
+  EXPECT_NE(problems.find("materials.m.emissiveTexture: " + (dir / "gone.png").string() + ": no such texture file"), std::string::npos) << problems;
+}
 
 }  // namespace
 }  // namespace lightpack

@@ -347,6 +347,22 @@ TEST(GltfImport, MaterialVariantsAreReadAndSelected) {
   } catch (const Error& e) {
     EXPECT_STREQ(e.what(), "--variant blu: no such variant; did you mean blue? (the scene's: blue, white)");
   }
+  // A variant that does not map the quad keeps the file's default, whichever variant was picked
+  // before, and after a round trip through convert's writer.
+  LoadedScene blueOnly = corpusWith([](nlohmann::json& d) {
+    d["meshes"][0]["primitives"][0]["extensions"]["KHR_materials_variants"]["mappings"].erase(1);
+  }, "materials-variants.gltf");
+  selectVariant(blueOnly.scene, "blue");
+  EXPECT_EQ(blueOnly.scene.objects[0].material, "blue");
+  const fs::path written = fs::temp_directory_path() / "lightpack-blue-default.gltf";
+  writeGltf(blueOnly.scene, blueOnly.assets, written, /*embed=*/true);
+  Scene reread = loadGltf(written).scene;
+  fs::remove(written);
+  EXPECT_EQ(reread.objects[0].material, "blue") << "written with blue as the default";
+  for (Scene* s : {&blueOnly.scene, &reread}) {
+    selectVariant(*s, "white");
+    EXPECT_EQ(s->objects[0].material, "red") << "white never mapped the quad: the file's own red";
+  }
   Scene plain = corpusWith([](nlohmann::json& d) { d["extensions"].erase("KHR_materials_variants"); }, "materials-variants.gltf").scene;
   EXPECT_TRUE(plain.objects[0].variantMaterials.empty()) << "without the root's variants the mappings mean nothing";
   EXPECT_THROW(selectVariant(plain, "blue"), Error);

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <cstdlib>
@@ -47,7 +48,8 @@ TEST(Parallel, UsesSeveralThreadsAndTheCountItIsGiven) {
   EXPECT_EQ(threads.size(), 1u);
   EXPECT_EQ(*threads.begin(), std::this_thread::get_id()) << "one thread: the caller's";
   setenv("LIGHTPACK_THREADS", "none", 1);
-  EXPECT_GE(workerCount(), 1) << "a value that is not a count falls back to the hardware's";
+  EXPECT_EQ(workerCount(), static_cast<int>(std::max(1u, std::thread::hardware_concurrency())))
+      << "a value that is not a count falls back to the hardware's";
   unsetenv("LIGHTPACK_THREADS");
 }
 

@@ -1,0 +1,84 @@
+#include "render_batch.hpp"
+
+#include "cli.hpp"
+
+#include "lightpack/gl/context.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+#include <unistd.h>
+
+namespace lightpack::cli {
+
+namespace {
+
+std::string replaced(std::string text, const std::string& key, const std::string& value) {
+  for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size())) text.replace(at, key.size(), value);
+  return text;
+}
+
+// "[12/100] 2.3 images/s, 38 s left" over the last line of a terminal.
+void showProgress(std::size_t done, std::size_t total, double seconds) {
+  if (!isatty(fileno(stderr))) return;
+  const double rate = seconds > 0 ? static_cast<double>(done) / seconds : 0;
+  const double left = rate > 0 ? static_cast<double>(total - done) / rate : 0;
+  std::fprintf(stderr, "\r[%zu/%zu] %.1f images/s, %.0f s left   %s", done, total, rate, left, done == total ? "\n" : "");
+}
+
+}  // namespace
+
+std::vector<BatchJob> batchJobs(const std::vector<std::string>& scenes, const std::string& pattern) {
+  const bool patterned = pattern.find("{name}") != std::string::npos || pattern.find("{index}") != std::string::npos;
+  if (scenes.size() > 1 && !patterned) {
+    throw UsageError(fmt::format("-o {}: with {} scenes the output needs {{name}} or {{index}} (-o 'out/{{name}}.png')",
+                                 pattern, scenes.size()));
+  }
+  std::vector<BatchJob> jobs;
+  std::set<std::string> outputs;
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    const std::string name = std::filesystem::path(scenes[i]).stem().string();
+    BatchJob job{scenes[i], replaced(replaced(pattern, "{name}", name), "{index}", std::to_string(i))};
+    if (!outputs.insert(job.output).second) {
+      throw UsageError(fmt::format("-o {}: {} and an earlier scene would both write {} (use {{index}})", pattern,
+                                   scenes[i], job.output));
+    }
+    jobs.push_back(std::move(job));
+  }
+  return jobs;
+}
+
+int runBatch(const std::vector<BatchJob>& jobs, bool skipExisting, const std::function<void(const BatchJob&)>& render) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  std::size_t failed = 0, skipped = 0;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    if (skipExisting && std::filesystem::exists(jobs[i].output)) {
+      ++skipped;
+    } else {
+      try {
+        render(jobs[i]);
+      } catch (const UsageError&) {
+        throw;
+      } catch (const gl::ContextError&) {
+        throw;
+      } catch (const Error& e) {  // this scene's problem: said, and the batch goes on
+        printBadInput("render", e);
+        ++failed;
+      }
+    }
+    showProgress(i + 1, jobs.size(), elapsed());
+  }
+  const std::size_t rendered = jobs.size() - failed - skipped;
+  std::printf("rendered %zu of %zu scenes in %.1f s (%.2f images/s)%s%s\n", rendered, jobs.size(), elapsed(),
+              static_cast<double>(rendered) / std::max(elapsed(), 1e-9),
+              failed ? fmt::format("; {} failed", failed).c_str() : "",
+              skipped ? fmt::format("; {} left out (their output exists)", skipped).c_str() : "");
+  return failed ? kBadInput : kSuccess;
+}
+
+}  // namespace lightpack::cli
