@@ -138,19 +138,29 @@ Image picture(gl::Renderer& renderer, const Scene& scene, glm::ivec2 size, const
   Image image = renderer.render(scene.camera, size * args.supersample, sampling);
   return args.supersample > 1 ? boxDownsampled(image, args.supersample) : image;
 }
-// The picture and the renderer that drew it, in the batch's context (made for the first picture);
-// each phase goes to `timings` when set.
+// What the renders of one command share: the context (made for the first picture) and the
+// programs its renderers compiled (destroyed first: members go in reverse order).
+struct GlSession {
+  std::unique_ptr<gl::Context> context;
+  std::shared_ptr<gl::ProgramCache> programs;
+};
+
+// The picture and the renderer that drew it, in the session's context; each phase goes to
+// `timings` when set.
 std::pair<Image, gl::RendererKind> drawTimed(const Scene& scene, const SceneAssets& assets, gl::RendererKind kind,
-                                             glm::ivec2 size, const RenderArgs& args, const Job& job,
-                                             std::unique_ptr<gl::Context>& context, PhaseTimes* timings) {
-  if (!context) {
+                                             glm::ivec2 size, const RenderArgs& args, const Job& job, GlSession& gl,
+                                             PhaseTimes* timings) {
+  if (!gl.context) {
     const PhaseTimer timer(timings, "OpenGL context");
-    context = gl::createHeadlessContext();
+    gl.context = gl::createHeadlessContext();
     ui::checkSamples(args.show.samples);
+    gl.programs = std::make_shared<gl::ProgramCache>();
   }
   std::unique_ptr<gl::Renderer> renderer;
   try {
-    renderer = ui::makeTimedRenderer(kind, scene, assets, timings);
+    gl::RendererOptions options;
+    options.programs = gl.programs;
+    renderer = ui::makeTimedRenderer(kind, scene, assets, timings, options);
   } catch (const Error& e) {
     const bool forward = kind == gl::RendererKind::Forward;
     throw Error(fmt::format("{}: {}{}", job.scene, e.what(), forward ? " (try --renderer clustered, or auto)" : ""));
@@ -161,7 +171,7 @@ std::pair<Image, gl::RendererKind> drawTimed(const Scene& scene, const SceneAsse
 }
 
 // Loads, draws and writes one job; prints what it wrote (and its phases with --timings).
-void renderOne(const RenderArgs& args, const Job& job, glm::ivec2 size, std::unique_ptr<gl::Context>& context) {
+void renderOne(const RenderArgs& args, const Job& job, glm::ivec2 size, GlSession& gl) {
   const auto start = std::chrono::steady_clock::now();
   PhaseTimes phases;
   PhaseTimes* timings = args.timings ? &phases : nullptr;
@@ -175,7 +185,7 @@ void renderOne(const RenderArgs& args, const Job& job, glm::ivec2 size, std::uni
                                                                   : gl::rendererKindFor(args.renderer, scene.lights.size());
   checkSize(size, imageFormatFor(job.output), {args.show.samples, args.supersample});
   checkFolderExists(job.output);
-  const auto [image, drawnBy] = drawTimed(scene, loaded.assets, kind, size, args, job, context, timings);
+  const auto [image, drawnBy] = drawTimed(scene, loaded.assets, kind, size, args, job, gl, timings);
   {
     const PhaseTimer timer(timings, "write");
     writeImage(job.output, image);
@@ -234,12 +244,12 @@ std::function<int()> addRender(CLI::App& app) {
     }
     if (args->supersample > 1 && !args->debug.empty()) throw UsageError("--supersample does not go with --debug");
     const std::vector<BatchJob> jobs = batchJobs(args->scenes, args->output);
-    std::unique_ptr<gl::Context> context;
+    GlSession gl;
     if (jobs.size() == 1 && !args->skipExisting) {  // one render: its errors are the command's
-      renderOne(*args, jobs[0], size, context);
+      renderOne(*args, jobs[0], size, gl);
       return kSuccess;
     }
-    return runBatch(jobs, args->skipExisting, [&](const BatchJob& job) { renderOne(*args, job, size, context); });
+    return runBatch(jobs, args->skipExisting, [&](const BatchJob& job) { renderOne(*args, job, size, gl); });
   };
 }
 

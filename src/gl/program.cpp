@@ -178,6 +178,7 @@ Program& Program::operator=(Program&& other) noexcept {
     fragmentVectors_ = other.fragmentVectors_;
     warnUnused_ = other.warnUnused_;
     uploadCalls_ = other.uploadCalls_;
+    lightFeeder_ = other.lightFeeder_;
   }
   return *this;
 }

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <cstring>
 #include <functional>
 #include <glm/matrix.hpp>
@@ -36,15 +37,39 @@ std::unique_ptr<Renderer> makeRenderer(RendererKind kind, const Scene& scene, co
   return makeClusteredRenderer(scene, assets, kind == RendererKind::BruteForce, options);
 }
 
+struct ProgramCache::Entries {
+  std::map<std::string, std::shared_ptr<GeometryProgram>> byKey;
+};
+ProgramCache::ProgramCache() : entries_(std::make_unique<Entries>()) {}
+ProgramCache::~ProgramCache() = default;
+std::size_t ProgramCache::size() const { return entries_->byKey.size(); }
+
+namespace {
+// What makes two passes' programs the same: their stages, defines and model.
+std::string cacheKey(const ProgramSources& sources, ShadingModel model, bool counts) {
+  std::string key = fmt::format("{}|{}|{}|{}|{}", sources.vertex, sources.fragment, toString(model), counts, sources.warnUnused);
+  for (const auto& [name, value] : sources.defines) key += "|" + name + "=" + value;
+  return key;
+}
+}  // namespace
+
 GeometryProgram& RendererBase::program(Pass pass) {
-  std::optional<GeometryProgram>& p = programs_[static_cast<std::size_t>(pass)];
+  std::shared_ptr<GeometryProgram>& p = programs_[static_cast<std::size_t>(pass)];
   if (!p) {
     const ShadingModel model = pass == Pass::Pbr ? ShadingModel::Pbr : pass == Pass::Unlit ? ShadingModel::Unlit : ShadingModel::BlinnPhong;
     ProgramSources passSources = sources(pass);
     passSources.warnUnused = isLit(pass);  // the unlit pass reads none of the lights it is given
-    const auto start = std::chrono::steady_clock::now();
-    p.emplace(passSources, model, pass == Pass::Counts);
-    stats_.programBuildMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const bool shareable = programCache_ && !passSources.library;  // the built-in shaders only
+    const std::string key = shareable ? cacheKey(passSources, model, pass == Pass::Counts) : "";
+    if (shareable) {
+      if (const auto it = programCache_->entries().byKey.find(key); it != programCache_->entries().byKey.end()) p = it->second;
+    }
+    if (!p) {
+      const auto start = std::chrono::steady_clock::now();
+      p = std::make_shared<GeometryProgram>(passSources, model, pass == Pass::Counts);
+      stats_.programBuildMs += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      if (shareable) programCache_->entries().byKey[key] = p;
+    }
   }
   return *p;
 }

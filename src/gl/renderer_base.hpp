@@ -44,7 +44,8 @@ class RendererBase : public Renderer {
  protected:
   RendererBase(const Scene& scene, const SceneAssets& assets, const RendererOptions& options)
       : geometry_(scene, assets), ambient_(scene.ambient), falloff_(scene.lightFalloff), loop_(options.loop),
-        finishShadowPasses_(options.finishShadowPasses), pbrFeatures_(geometry_.pbrFeatures()), lights_(scene.lightFalloff) {}
+        finishShadowPasses_(options.finishShadowPasses), pbrFeatures_(geometry_.pbrFeatures()), programCache_(options.programs),
+        lights_(scene.lightFalloff) {}
   virtual void drawFrame(const FrameView& view, glm::ivec2 viewport, bool counts) = 0;
   /// Throws lightpack::Error when `lights` do not fit the renderer's layout (naming the limit).
   virtual void checkLights(std::span<const Light> lights) const = 0;
@@ -87,7 +88,8 @@ class RendererBase : public Renderer {
   // uses, so that a scene without them draws with the program of before (a coat computed for
   // every fragment took a PBR frame 1.3× as long on llvmpipe).
   SceneGeometry::PbrFeatures pbrFeatures_;
-  std::array<std::optional<GeometryProgram>, kPassCount> programs_;
+  std::array<std::shared_ptr<GeometryProgram>, kPassCount> programs_;  // shared with programCache_'s other renderers
+  std::shared_ptr<ProgramCache> programCache_;  // RendererOptions::programs
   std::shared_ptr<const EnvironmentMaps> environment_;  // with LP_ENVIRONMENT in the colour passes
   float environmentIntensity_ = 1, environmentRotation_ = 0;
   Background background_ = Background::Blurred;

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 
 namespace lightpack::gl {
 
@@ -38,7 +39,11 @@ void checkUniformBudget(int capacity, int reserved) {
   }
 }
 
-UniformArrayLights::UniformArrayLights(int capacity) : capacity_(capacity) {
+namespace {
+std::atomic<std::uint64_t> nextReader{1};
+}  // namespace
+
+UniformArrayLights::UniformArrayLights(int capacity) : capacity_(capacity), serial_(nextReader++) {
   if (capacity < 1) throw Error(fmt::format("UniformArrayLights capacity {} must be at least 1", capacity));
 }
 
@@ -65,7 +70,8 @@ void UniformArrayLights::setUniforms(const LightTable& table, Program& program) 
                             "(gl::ClusteredLights, the clustered renderer) take thousands", count, capacity_));
   }
   Fed& fed = fedFor(program);
-  const bool sameTable = fed.table == table.id();
+  // Another reader fed the program since (renderers sharing a ProgramCache): give everything.
+  const bool sameTable = fed.table == table.id() && program.lightFeeder() == serial_;
   const std::uint64_t since = sameTable ? fed.version : 0;
   // Slots at or past the count last given were not sent when they changed (the shader did not
   // read them), so they go up whole: a field equal to the dark light's never gets a new version.
@@ -86,6 +92,7 @@ void UniformArrayLights::setUniforms(const LightTable& table, Program& program) 
   }
   program.setUniform(uniform_names::kCount, count);  // Program's cache drops an unchanged value
   fed = Fed{program.serial(), table.id(), table.version(), count};
+  program.setLightFeeder(serial_);
 }
 
 }  // namespace lightpack::gl

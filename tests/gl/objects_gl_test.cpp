@@ -6,12 +6,15 @@
 #include "lightpack/error.hpp"
 #include "lightpack/texture.hpp"
 #include "lightpack/gl/objects.hpp"
+#include "lightpack/scene_assets.hpp"
+#include "lightpack/gl/renderer.hpp"
 #include "lightpack/gl/program.hpp"
 #include "lightpack/gl/shader_library.hpp"
 
 #include <glm/vec4.hpp>
 
 #include <cstdint>
+#include <filesystem>
 #include <span>
 #include <vector>
 
@@ -19,6 +22,8 @@
 
 namespace lightpack::testing {
 namespace {
+
+namespace fs = std::filesystem;
 
 template <class T>
 constexpr bool kMoveOnly = !std::is_copy_constructible_v<T> && !std::is_copy_assignable_v<T> &&
@@ -103,6 +108,29 @@ TEST_F(GLTest, ArrayTextureTakesItsMipLevels) {
   }
   glBindTexture(GL_TEXTURE_2D_ARRAY, 0);
   EXPECT_THROW(gl::Texture2DArray({4, 2}, 2, array.rgba, false, std::span(mips).first(1)), Error) << "a level short";
+}
+
+// Renderers given one ProgramCache share their programs (a batch of renders compiles once), and
+// drawn in turn each keeps its own lights: a renderer whose program another fed gives it its
+// lights again.
+TEST_F(GLTest, RenderersSharingAProgramCacheKeepTheirOwnLights) {
+  const LoadedScene loaded = loadSceneFile(fs::path(LIGHTPACK_SOURCE_DIR) / "examples/four-lights.json");
+  Scene other = loaded.scene;
+  for (Light& light : other.lights) light.color = {1, 1, 1};  // same programs, other lights
+  const glm::ivec2 size{96, 54};
+  const Image alone = gl::makeRenderer(gl::RendererKind::Forward, loaded.scene, loaded.assets)->render(loaded.scene.camera, size);
+  const Image otherAlone = gl::makeRenderer(gl::RendererKind::Forward, other, loaded.assets)->render(other.camera, size);
+  gl::RendererOptions options;
+  options.programs = std::make_shared<gl::ProgramCache>();
+  const auto a = gl::makeRenderer(gl::RendererKind::Forward, loaded.scene, loaded.assets, options);
+  const auto b = gl::makeRenderer(gl::RendererKind::Forward, other, loaded.assets, options);
+  EXPECT_EQ(a->render(loaded.scene.camera, size).rgba, alone.rgba);
+  const std::size_t programs = options.programs->size();
+  EXPECT_GT(programs, 0u);
+  EXPECT_EQ(b->render(other.camera, size).rgba, otherAlone.rgba);
+  EXPECT_EQ(options.programs->size(), programs) << "the second renderer compiled nothing";
+  EXPECT_EQ(b->stats().programBuildMs, 0.0);
+  EXPECT_EQ(a->render(loaded.scene.camera, size).rgba, alone.rgba) << "a's lights, after b fed the same program";
 }
 
 TEST_F(GLTest, HeadlessContextIsOpenGL33CoreOrNewer) {

@@ -7,9 +7,9 @@
 namespace lightpack::ui {
 
 std::unique_ptr<gl::Renderer> makeTimedRenderer(gl::RendererKind kind, const Scene& scene, const SceneAssets& assets,
-                                                PhaseTimes* timings) {
+                                                PhaseTimes* timings, const gl::RendererOptions& options) {
   const PhaseTimer timer(timings, "renderer (upload, mipmaps)");
-  return gl::makeRenderer(kind, scene, assets);
+  return gl::makeRenderer(kind, scene, assets, options);
 }
 
 void lightWithEnvironmentTimed(gl::Renderer& renderer, const Scene& scene, PhaseTimes* timings) {

@@ -15,7 +15,7 @@ namespace lightpack::ui {
 /// The renderer for `scene` (phase "renderer (upload, mipmaps)"; a current context is needed;
 /// `timings` may be null).
 std::unique_ptr<gl::Renderer> makeTimedRenderer(gl::RendererKind kind, const Scene& scene, const SceneAssets& assets,
-                                                PhaseTimes* timings);
+                                                PhaseTimes* timings, const gl::RendererOptions& options = {});
 /// Lights `renderer` with the scene's environment (phase "environment": prefiltered, or read
 /// from the cache).
 void lightWithEnvironmentTimed(gl::Renderer& renderer, const Scene& scene, PhaseTimes* timings);

@@ -147,6 +147,11 @@ class Program {
   /// glUniform* calls it made.
   int updateUniforms();
 
+  /// Which light reader (gl::UniformArrayLights) gave the program its light arrays last: a
+  /// reader that finds another's mark gives them all again (programs shared by renderers).
+  std::uint64_t lightFeeder() const { return lightFeeder_; }
+  void setLightFeeder(std::uint64_t reader) { lightFeeder_ = reader; }
+
  private:
   friend long testing::uploadCalls(const Program& program);
 
@@ -174,6 +179,7 @@ class Program {
   int fragmentVectors_ = 0;
   bool warnUnused_ = true;
   long uploadCalls_ = 0;
+  std::uint64_t lightFeeder_ = 0;
 };
 
 }  // namespace lightpack::gl

@@ -131,6 +131,26 @@ inline constexpr int kMaxMultisampleTileSide = 2048;
 /// everywhere it was measured (docs/lighting-model.md#the-per-light-loop).
 enum class LightLoop { Branchless, EarlyOut };
 
+/// The scene programs a batch of renderers share (RendererOptions::programs): a renderer whose
+/// passes compile the same sources and defines as an earlier one's reuses those programs instead
+/// of compiling and linking them again (on llvmpipe also the code it makes at a program's first
+/// draw). Give it to renderers of one context; destroy it before that context.
+class ProgramCache {
+ public:
+  ProgramCache();
+  ~ProgramCache();
+  ProgramCache(const ProgramCache&) = delete;
+  ProgramCache& operator=(const ProgramCache&) = delete;
+  /// Programs held.
+  std::size_t size() const;
+
+  struct Entries;  ///< (the renderers' own)
+  Entries& entries() { return *entries_; }
+
+ private:
+  std::unique_ptr<Entries> entries_;
+};
+
 struct RendererOptions {
   int maxLights = 0;        ///< forward: MAX_LIGHTS; 0 = max(kDefaultMaxLights, the scene's lights)
   ClusterConfig clusters;   ///< clustered
@@ -140,6 +160,9 @@ struct RendererOptions {
   bool finishShadowPasses = false;
   /// clustered and bruteforce: where the light tables live (benchmarks compare the two).
   TexelLayout texelLayout = nativeTexelLayout();
+  /// Set: the renderer's programs come from (and go to) this cache, shared with the other
+  /// renderers given it. Unset: the renderer compiles its own.
+  std::shared_ptr<ProgramCache> programs;
 };
 
 /// Makes a renderer for `scene` (needs a current context for its whole life).

@@ -82,6 +82,7 @@ class UniformArrayLights {
   Fed& fedFor(const Program& program);
 
   int capacity_;
+  std::uint64_t serial_;  // this reader, as Program::lightFeeder() names the last one
   std::vector<Fed> fed_;  // the programs fed lately, most recent last
 };
 
