@@ -9,7 +9,9 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <new>
 #include <set>
+#include <system_error>
 
 #include <unistd.h>
 
@@ -22,12 +24,18 @@ std::string replaced(std::string text, const std::string& key, const std::string
   return text;
 }
 
-// "[12/100] 2.3 images/s, 38 s left" over the last line of a terminal.
-void showProgress(std::size_t done, std::size_t total, double seconds) {
-  if (!isatty(fileno(stderr))) return;
-  const double rate = seconds > 0 ? static_cast<double>(done) / seconds : 0;
+bool onTerminal() { return isatty(fileno(stderr)) != 0; }
+
+// "[12/100] 2.3 images/s, 38 s left" on the terminal's last line (cleared before the next job
+// prints anything); the rate counts the renders drawn, not those left out.
+void showProgress(std::size_t done, std::size_t total, std::size_t drawn, double seconds) {
+  if (!onTerminal()) return;
+  const double rate = seconds > 0 ? static_cast<double>(drawn) / seconds : 0;
   const double left = rate > 0 ? static_cast<double>(total - done) / rate : 0;
-  std::fprintf(stderr, "\r[%zu/%zu] %.1f images/s, %.0f s left   %s", done, total, rate, left, done == total ? "\n" : "");
+  std::fprintf(stderr, "\r\033[K[%zu/%zu] %.1f images/s, %.0f s left%s", done, total, rate, left, done == total ? "\n" : "");
+}
+void clearProgress() {
+  if (onTerminal()) std::fprintf(stderr, "\r\033[K");
 }
 
 }  // namespace
@@ -57,21 +65,24 @@ int runBatch(const std::vector<BatchJob>& jobs, bool skipExisting, const std::fu
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   std::size_t failed = 0, skipped = 0;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
-    if (skipExisting && std::filesystem::exists(jobs[i].output)) {
+    std::error_code unreadable;
+    if (skipExisting && std::filesystem::exists(jobs[i].output, unreadable)) {
       ++skipped;
     } else {
+      clearProgress();
       try {
         render(jobs[i]);
-      } catch (const UsageError&) {
-        throw;
       } catch (const gl::ContextError&) {
-        throw;
-      } catch (const Error& e) {  // this scene's problem: said, and the batch goes on
+        throw;  // no OpenGL: no scene can be drawn
+      } catch (const Error& e) {  // this scene's problem (a --variant it lacks, say): said, and the batch goes on
         printBadInput("render", e);
+        ++failed;
+      } catch (const std::bad_alloc&) {
+        printError("render", jobs[i].scene + ": out of memory");
         ++failed;
       }
     }
-    showProgress(i + 1, jobs.size(), elapsed());
+    showProgress(i + 1, jobs.size(), i + 1 - skipped - failed, elapsed());
   }
   const std::size_t rendered = jobs.size() - failed - skipped;
   std::printf("rendered %zu of %zu scenes in %.1f s (%.2f images/s)%s%s\n", rendered, jobs.size(), elapsed(),

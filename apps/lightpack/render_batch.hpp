@@ -20,8 +20,8 @@ struct BatchJob {
 std::vector<BatchJob> batchJobs(const std::vector<std::string>& scenes, const std::string& pattern);
 
 /// Runs `render` for each job, leaving out those whose output exists when `skipExisting`. A job
-/// that fails on bad input prints its error and the batch goes on; a usage error or no OpenGL
-/// stops it. A progress line on a terminal, a summary at the end. kSuccess when every job
+/// that fails (bad input, an option its scene cannot take, out of memory) prints its error and
+/// the batch goes on; no OpenGL stops it. A progress line on a terminal, a summary at the end. kSuccess when every job
 /// rendered or was left out, else kBadInput.
 int runBatch(const std::vector<BatchJob>& jobs, bool skipExisting, const std::function<void(const BatchJob&)>& render);
 

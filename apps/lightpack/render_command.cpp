@@ -173,6 +173,8 @@ std::pair<Image, gl::RendererKind> drawTimed(const Scene& scene, const SceneAsse
 // Loads, draws and writes one job; prints what it wrote (and its phases with --timings).
 void renderOne(const RenderArgs& args, const Job& job, glm::ivec2 size, GlSession& gl) {
   const auto start = std::chrono::steady_clock::now();
+  checkSize(size, imageFormatFor(job.output), {args.show.samples, args.supersample});  // before the scene loads
+  checkFolderExists(job.output);
   PhaseTimes phases;
   PhaseTimes* timings = args.timings ? &phases : nullptr;
   LoadedScene loaded = ui::loadToShow(job.scene, args.show, timings);
@@ -183,8 +185,6 @@ void renderOne(const RenderArgs& args, const Job& job, glm::ivec2 size, GlSessio
   const bool counts = args.debug == "light-count";
   const gl::RendererKind kind = counts && args.renderer == "auto" ? gl::RendererKind::Clustered
                                                                   : gl::rendererKindFor(args.renderer, scene.lights.size());
-  checkSize(size, imageFormatFor(job.output), {args.show.samples, args.supersample});
-  checkFolderExists(job.output);
   const auto [image, drawnBy] = drawTimed(scene, loaded.assets, kind, size, args, job, gl, timings);
   {
     const PhaseTimer timer(timings, "write");

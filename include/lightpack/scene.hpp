@@ -129,6 +129,10 @@ struct SceneMaterial {
 std::array<std::pair<const char*, const std::string*>, kTextureSlots> texturePaths(const SceneMaterial& material);
 std::array<std::pair<const char*, std::string*>, kTextureSlots> texturePaths(SceneMaterial& material);
 
+/// In SceneObject::variantMaterials: the variant gives the object no material of its own (the
+/// renderer's default), which glTF cannot map (written back, such a variant keeps the default).
+inline constexpr const char* kUnsetMaterial = "(unset)";
+
 struct SceneObject {
   std::string mesh;      ///< "plane", "cube", "sphere" or a path relative to the scene file
   std::string material;  ///< a key of Scene::materials; empty: the default material
@@ -138,7 +142,8 @@ struct SceneObject {
   glm::vec3 scale{1, 1, 1};
   std::optional<glm::mat4> matrix;  ///< replaces position / rotation / scale (column-major)
   /// KHR_materials_variants (glTF files): the object's material under each of
-  /// Scene::materialVariants, "" where it keeps `material`; empty when the file has no variants.
+  /// Scene::materialVariants, "" where it keeps `material` (kUnsetMaterial where that is unset:
+  /// selectVariant writes it); empty when the file has no variants.
   std::vector<std::string> variantMaterials;
 
   /// T * Rz * Ry * Rx * S, or `matrix`.

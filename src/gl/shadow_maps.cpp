@@ -50,8 +50,7 @@ void checkShadowMemory(const ShadowPlan& plan, std::span<const Light> lights) {
 ShadowMaps::ShadowMaps()
     : depthProgram_(ProgramSources{"forward.vert", "depth.frag", {}, nullptr, false}),
       depthWorld_(depthProgram_.slot("worldMatrix")),
-      depthViewProj_(depthProgram_.slot("viewProjMatrix")),
-      maskProgram_(ProgramSources{"forward.vert", "shadow_mask.frag", {}, nullptr, false}, ShadingModel::Unlit, false) {}
+      depthViewProj_(depthProgram_.slot("viewProjMatrix")) {}
 
 void ShadowMaps::logRefused(std::span<const Light> lights) {
   for (int index : plan_.refused) {
@@ -87,8 +86,9 @@ void ShadowMaps::render(std::span<const Light> lights, LightFalloff falloff, con
       depthProgram_.setUniform(depthViewProj_, map.viewProjections[layer]);
       const bool leftOut = geometry.drawOpaqueDepth(depthProgram_, depthWorld_);
       if (leftOut) {  // masked casters, through their mask (blended ones cast no shadow)
-        maskProgram_.program.setUniform(maskProgram_.viewProj, map.viewProjections[layer]);
-        geometry.drawMaskedDepth(maskProgram_);
+        if (!maskProgram_) maskProgram_.emplace(ProgramSources{"forward.vert", "shadow_mask.frag", {}, nullptr, false}, ShadingModel::Unlit, false);
+        maskProgram_->program.setUniform(maskProgram_->viewProj, map.viewProjections[layer]);
+        geometry.drawMaskedDepth(*maskProgram_);
       }
     }
   }

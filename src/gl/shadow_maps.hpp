@@ -61,7 +61,7 @@ class ShadowMaps {
   std::optional<DepthArray> maps_;
   Program depthProgram_;
   UniformSlot depthWorld_, depthViewProj_;
-  GeometryProgram maskProgram_;  // alpha-masked casters (shadow_mask.frag)
+  std::optional<GeometryProgram> maskProgram_;  // alpha-masked casters (shadow_mask.frag), made when first needed
   std::set<int> logged_;
 };
 

@@ -132,9 +132,9 @@ void selectVariant(Scene& scene, const std::string& name) {
     // The variants that kept the default keep it by name, so that the default can change and
     // every other variant still means what the file said (and says so when written back).
     for (std::string& material : object.variantMaterials) {
-      if (material.empty()) material = object.material;
+      if (material.empty()) material = object.material.empty() ? kUnsetMaterial : object.material;
     }
-    object.material = object.variantMaterials[index];
+    object.material = object.variantMaterials[index] == kUnsetMaterial ? "" : object.variantMaterials[index];
   }
 }
 

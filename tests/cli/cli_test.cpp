@@ -195,6 +195,13 @@ TEST(Cli, RenderBatchGoesOnPastABadFileAndResumes) {
   const RunResult noPattern = lightpack({"render", "examples/sun.json", "examples/four-lights.json", "-o", (dir / "x.png").string()});
   EXPECT_EQ(noPattern.exitCode, 2) << noPattern.output;
   EXPECT_NE(noPattern.output.find("with 2 scenes the output needs {name} or {index}"), std::string::npos) << noPattern.output;
+  // An option one scene cannot take fails that scene alone.
+  const RunResult variant = lightpack({"render", "tests/gltf/corpus/materials-variants.gltf", "examples/sun.json", "-o", pattern,
+                                       "--size", "32x18", "--variant", "blue"});
+  EXPECT_EQ(variant.exitCode, 1) << variant.output;
+  EXPECT_TRUE(fs::exists(dir / "materials-variants.png")) << variant.output;
+  EXPECT_NE(variant.output.find("--variant blue: the scene has no material variants"), std::string::npos) << variant.output;
+  EXPECT_NE(variant.output.find("rendered 1 of 2 scenes"), std::string::npos) << variant.output;
   const RunResult clash = lightpack({"render", "examples/sun.json", "examples/sun.json", "-o", pattern});
   EXPECT_EQ(clash.exitCode, 2) << clash.output;
   EXPECT_NE(clash.output.find("would both write"), std::string::npos) << clash.output;

@@ -363,6 +363,16 @@ TEST(GltfImport, MaterialVariantsAreReadAndSelected) {
     selectVariant(*s, "white");
     EXPECT_EQ(s->objects[0].material, "red") << "white never mapped the quad: the file's own red";
   }
+  // The same for a quad with no material of its own: back to none, not to the last variant's.
+  Scene unset = corpusWith([](nlohmann::json& d) {
+    d["meshes"][0]["primitives"][0].erase("material");
+    d["meshes"][0]["primitives"][0]["extensions"]["KHR_materials_variants"]["mappings"].erase(1);
+  }, "materials-variants.gltf").scene;
+  ASSERT_EQ(unset.objects[0].material, "");
+  selectVariant(unset, "blue");
+  EXPECT_EQ(unset.objects[0].material, "blue");
+  selectVariant(unset, "white");
+  EXPECT_EQ(unset.objects[0].material, "") << "white gives it no material, as the file does";
   Scene plain = corpusWith([](nlohmann::json& d) { d["extensions"].erase("KHR_materials_variants"); }, "materials-variants.gltf").scene;
   EXPECT_TRUE(plain.objects[0].variantMaterials.empty()) << "without the root's variants the mappings mean nothing";
   EXPECT_THROW(selectVariant(plain, "blue"), Error);
