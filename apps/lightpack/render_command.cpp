@@ -202,7 +202,7 @@ void renderOne(const RenderArgs& args, const Job& job, glm::ivec2 size, GlSessio
 
 std::function<int()> addRender(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* command = app.add_subcommand("render", "Render a scene file to an image, headless");
+  CLI::App* command = app.add_subcommand("render", "Render scene files to images, headless: one, or a batch in one process (-o with {name} or {index})");
   command->add_option("scenes", args->scenes, "Scene files (.json, .gltf or .glb): one, or a batch rendered in one process")
       ->required();
   command->add_option("-o,--output", args->output,
