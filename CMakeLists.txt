@@ -12,6 +12,7 @@ option(LIGHTPACK_BUILD_TESTS "Build the test suite" ON)
 option(LIGHTPACK_WERROR "Treat compiler warnings as errors" OFF)
 option(LIGHTPACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LIGHTPACK_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+option(LIGHTPACK_PYTHON "Build the Python module (apps/python; needs pybind11 and numpy, docs/python.md)" OFF)
 option(LIGHTPACK_REQUIRE_TEST_TOOLS "Fail to configure when a tool some test needs is missing (scripts/test, CI)" OFF)
 
 # Warnings apply to lightpack's own targets only (third-party headers are included as SYSTEM).
@@ -49,6 +50,9 @@ add_subdirectory(src)
 add_subdirectory(bench)
 if(LIGHTPACK_BUILD_GL)
   add_subdirectory(apps/lightpack)
+  if(LIGHTPACK_PYTHON)
+    add_subdirectory(apps/python)
+  endif()
 endif()
 
 if(LIGHTPACK_BUILD_TESTS)

@@ -3,6 +3,18 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
+# How render, view and the Python module show a scene beyond what its file says (the default
+# rig, the environment light and its cache, the timed first frame): no window, no ImGui, and
+# position-independent, since the Python module is a shared library.
+add_library(lightpack_show STATIC
+  ui/show_options.cpp
+  ui/environment_light.cpp
+  ui/timed_frame.cpp
+)
+target_include_directories(lightpack_show PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lightpack_show PUBLIC lightpack::gl CLI11::CLI11 PRIVATE fmt::fmt lightpack_warnings)
+set_target_properties(lightpack_show PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # The windowed tools' shared layer: a GLFW window with Dear ImGui, scripting options, 3D view.
 add_library(lightpack_ui STATIC
   ui/tool_window.cpp
@@ -15,10 +27,7 @@ add_library(lightpack_ui STATIC
   ui/legend.cpp
   ui/image_text.cpp
   ui/shadow_sheet.cpp
-  ui/show_options.cpp
   ui/timings_table.cpp
-  ui/timed_frame.cpp
-  ui/environment_light.cpp
   explore/attenuation_explorer.cpp
   explore/spotlight_explorer.cpp
   explore/explorer_frame.cpp
@@ -26,7 +35,7 @@ add_library(lightpack_ui STATIC
   view/viewer_panels.cpp
 )
 target_include_directories(lightpack_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lightpack_ui PUBLIC lightpack::gl CLI11::CLI11 PkgConfig::IMGUI glfw
+target_link_libraries(lightpack_ui PUBLIC lightpack_show lightpack::gl CLI11::CLI11 PkgConfig::IMGUI glfw
                       PRIVATE fmt::fmt PkgConfig::STB lightpack_warnings)
 
 add_executable(lightpack

@@ -1,0 +1,86 @@
+// The Python module's parts (docs/python.md): each file adds its classes and functions to the
+// module; this header holds what they share.
+#pragma once
+
+#include "lightpack/enum_names.hpp"
+#include "lightpack/error.hpp"
+#include "lightpack/scene.hpp"
+#include "lightpack/scene_assets.hpp"
+
+#include <glm/vec3.hpp>
+#include <pybind11/pybind11.h>
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace lightpack::python {
+
+namespace py = pybind11;
+
+/// Python writes a vector as any sequence of three numbers (a tuple, a list, a numpy array) and
+/// reads it back as a tuple.
+using Vec3 = std::array<float, 3>;
+inline glm::vec3 toGlm(const Vec3& v) { return {v[0], v[1], v[2]}; }
+inline Vec3 toVec3(glm::vec3 v) { return {v.x, v.y, v.z}; }
+
+/// A vector member of a class Python holds by shared pointer, as a property.
+template <class Owner>
+void vectorProperty(py::class_<Owner, std::shared_ptr<Owner>>& owner, const char* name, glm::vec3 Owner::*member,
+                    const char* doc = "") {
+  owner.def_property(name, [member](const Owner& o) { return toVec3(o.*member); },
+                     [member](Owner& o, const Vec3& v) { o.*member = toGlm(v); }, doc);
+}
+
+/// A scene as Python edits it. Lights, materials and the camera are held by shared pointers, so
+/// that `scene.lights[0].intensity = 2` changes the scene's light (the Python object *is* that
+/// light) and a light kept after the list changed stays valid. `rest` holds everything else;
+/// assembled() puts the parts together for the renderer and the writers.
+struct EditableScene {
+  Scene rest;
+  SceneAssets assets;
+  std::vector<std::shared_ptr<Light>> lights;
+  std::map<std::string, std::shared_ptr<SceneMaterial>> materials;
+  std::shared_ptr<Camera> camera;
+  std::string path;                   ///< the file it was read from ("" when made from text)
+  std::string savedText;              ///< a scene file's text as last read or saved (the minimal-diff save)
+  Scene saved;                        ///< ... and the scene it held
+  std::vector<std::string> warnings;  ///< the load's warnings
+  /// Changes when what a renderer cannot update in place changes (objects, their materials'
+  /// choice by variant, the falloff): a renderer made for another serial is made again.
+  std::uint64_t serial = 0;
+
+  EditableScene(LoadedScene loaded, std::string fromPath);
+  Scene assembled() const;
+  void renewSerial();
+};
+
+/// The module's error classes are Python's (lightpack/__init__.py): InputError for lightpack::Error,
+/// ContextError for gl::ContextError.
+void addErrorTranslation();
+void addLights(py::module_& module);
+void addReference(py::module_& module);
+void addMaterials(py::module_& module);  ///< and cameras
+/// LightList and MaterialMap: the scene's lights and materials as Python containers.
+void addCollections(py::module_& module);
+/// Scene.lights and Scene.materials.
+void addSceneCollections(py::class_<EditableScene, std::shared_ptr<EditableScene>>& scene);
+void addScenes(py::module_& module);
+void addRendering(py::module_& module);
+
+/// The enum value Python names as the scene format does ("gltf", "pbr-neutral"); an InputError
+/// naming `what` and the names there are otherwise.
+template <class Enum>
+Enum named(const std::string& name, const char* what) {
+  if (const std::optional<Enum> value = enumNamed<Enum>(name)) return *value;
+  throw Error(std::string(what) + " \"" + name + "\" is not one of " + quotedEnumNames<Enum>());
+}
+
+/// Emits `message` as a Python UserWarning (shown once per place by default, filterable).
+void warn(const std::string& message);
+
+}  // namespace lightpack::python

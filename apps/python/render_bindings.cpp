@@ -1,0 +1,172 @@
+// lightpack.Renderer: one headless OpenGL context that renders scenes into numpy arrays, with
+// `lightpack render`'s defaults (4 samples, the default rig or studio environment for an unlit
+// scene) and its batch's reuse: the programs compiled once, and the last scene's renderer (its
+// meshes and textures on the GPU) kept while that scene's objects stay the same
+// (docs/python.md#rendering).
+#include "bindings.hpp"
+
+#include "ui/environment_light.hpp"
+#include "ui/show_options.hpp"
+
+#include "lightpack/gl/context.hpp"
+#include "lightpack/gl/multisample.hpp"
+#include "lightpack/gl/renderer.hpp"
+#include "lightpack/image_io.hpp"
+
+#include <fmt/format.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <mutex>
+
+namespace lightpack::python {
+
+namespace {
+
+// The largest side Renderer takes: lightpack render's --size limit.
+constexpr int kMaxSide = 32768;
+
+// The pixels of `image` as H × W × C: float32 linear, or uint8 with the PNG writer's encoding
+// (sRGB colour, linear alpha).
+py::array imageArray(const Image& image, bool alpha, bool srgb8) {
+  const py::ssize_t h = image.height, w = image.width, channels = alpha ? 4 : 3;
+  const auto copy = [&](auto* out, auto convert) {
+    for (py::ssize_t p = 0; p < h * w; ++p) {
+      for (py::ssize_t c = 0; c < channels; ++c) out[p * channels + c] = convert(image.rgba[static_cast<std::size_t>(p * 4 + c)], c);
+    }
+  };
+  if (!srgb8) {
+    py::array_t<float> out({h, w, channels});
+    copy(out.mutable_data(), [](float v, py::ssize_t) { return v; });
+    return out;
+  }
+  py::array_t<std::uint8_t> out({h, w, channels});
+  copy(out.mutable_data(), [](float v, py::ssize_t c) {
+    return c == 3 ? static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255)) : linearToSrgb8(v);
+  });
+  return out;
+}
+
+class Renderer {
+ public:
+  Renderer(int width, int height, std::string rendererName, int samples)
+      : size_(width, height), rendererName_(std::move(rendererName)), samples_(samples) {
+    if (width < 1 || height < 1 || width > kMaxSide || height > kMaxSide) {
+      throw Error(fmt::format("size {}x{}: each side must be 1 to {}", width, height, kMaxSide));
+    }
+    gl::rendererKindFor(rendererName_, 0);  // an unknown name fails here, not at the first render
+    context_ = gl::createHeadlessContext();
+    gl::checkSampleCount(samples_);
+    programs_ = std::make_shared<gl::ProgramCache>();
+  }
+
+  py::array render(const EditableScene& scene, const std::shared_ptr<Camera>& camera, const std::string& dtype, bool alpha,
+                   bool defaultLights);
+
+  py::dict info() const {
+    const gl::ContextInfo& i = context_->info();
+    return py::dict(py::arg("platform") = i.platform, py::arg("vendor") = i.vendor, py::arg("renderer") = i.renderer,
+                    py::arg("version") = i.version, py::arg("programs") = programs_->size());
+  }
+  std::string repr() const {
+    return fmt::format("<lightpack.Renderer {}x{} {} samples={} on {}>", size_.x, size_.y, rendererName_, samples_, context_->info().renderer);
+  }
+
+ private:
+  gl::Renderer& rendererFor(const EditableScene& source, const Scene& scene);
+  void lightWithEnvironment(const Scene& scene);
+
+  glm::ivec2 size_;
+  std::string rendererName_;
+  int samples_;
+  std::mutex drawing_;  // one render at a time: the context is current on one thread
+  // Destroyed in reverse order: the renderer and the programs before their context.
+  std::unique_ptr<gl::Context> context_;
+  std::shared_ptr<gl::ProgramCache> programs_;
+  std::unique_ptr<gl::Renderer> renderer_;
+  std::uint64_t rendererSerial_ = 0;
+  std::shared_ptr<const gl::EnvironmentMaps> environment_;
+  std::optional<std::pair<SceneEnvironment, std::filesystem::path>> environmentShown_;
+};
+
+// The renderer of the last scene when it is this one (same objects, same kind): its lights,
+// ambient light and materials replaced; else a new one (the programs come from the cache).
+gl::Renderer& Renderer::rendererFor(const EditableScene& source, const Scene& scene) {
+  const gl::RendererKind kind = gl::rendererKindFor(rendererName_, scene.lights.size());
+  if (renderer_ && rendererSerial_ == source.serial && renderer_->kind() == kind) {
+    renderer_->setLights(scene.lights);
+    renderer_->setAmbient(scene.ambient);
+    renderer_->setMaterials(scene.materials);
+    return *renderer_;
+  }
+  renderer_.reset();
+  environmentShown_.reset();
+  gl::RendererOptions options;
+  options.programs = programs_;
+  renderer_ = gl::makeRenderer(kind, scene, source.assets, options);
+  rendererSerial_ = source.serial;
+  return *renderer_;
+}
+
+// The scene's environment light, prefiltered when it changed (ui::environmentMaps keeps the
+// disk cache `lightpack render` uses).
+void Renderer::lightWithEnvironment(const Scene& scene) {
+  if (!scene.environment) {
+    if (environmentShown_) renderer_->setEnvironment(nullptr);
+    environmentShown_.reset();
+    return;
+  }
+  const auto wanted = std::make_pair(*scene.environment, scene.baseDir);
+  if (environmentShown_ && environmentShown_->first.file == wanted.first.file && environmentShown_->second == wanted.second) {
+    if (environmentShown_ == wanted) return;
+  } else {
+    environment_ = ui::environmentMaps(wanted.first, wanted.second);
+  }
+  renderer_->setEnvironment(environment_, wanted.first.intensity, wanted.first.rotation, wanted.first.background);
+  environmentShown_ = wanted;
+}
+
+py::array Renderer::render(const EditableScene& source, const std::shared_ptr<Camera>& camera, const std::string& dtype,
+                           bool alpha, bool defaultLights) {
+  if (dtype != "float32" && dtype != "uint8") throw Error(fmt::format("dtype \"{}\" must be \"float32\" or \"uint8\"", dtype));
+  Scene scene = source.assembled();
+  if (camera) scene.camera = *camera;
+  for (const Problem& problem : validate(scene.camera)) throw Error("camera: " + problem.field + " " + problem.detail);
+  ui::ShowOptions show;
+  show.noDefaultLights = !defaultLights;
+  if (defaultLights) ui::lightWithDefaultRig(scene, show, source.path.empty() ? "<json>" : source.path, "lightpack");
+  Image image;
+  {
+    const py::gil_scoped_release unlocked;  // other Python threads run while this one draws
+    const std::lock_guard<std::mutex> one(drawing_);
+    context_->makeCurrent();
+    gl::Renderer& renderer = rendererFor(source, scene);
+    lightWithEnvironment(scene);
+    gl::Sampling sampling{samples_, std::nullopt};
+    if (dtype == "uint8") sampling.display = gl::DisplayMapping{scene.exposure, scene.toneMap};
+    image = renderer.render(scene.camera, size_, sampling);
+  }
+  return imageArray(image, alpha, dtype == "uint8");
+}
+
+}  // namespace
+
+void addRendering(py::module_& module) {
+  py::class_<Renderer> renderer(module, "Renderer",
+                                "One headless OpenGL context that renders scenes into numpy arrays (docs/python.md#rendering)");
+  renderer.def(py::init<int, int, std::string, int>(), py::arg("width"), py::arg("height"), py::kw_only(),
+               py::arg("renderer") = "auto", py::arg("samples") = 4,
+               "renderer: \"auto\" (forward while the lights fit, else clustered), \"forward\", \"clustered\" or "
+               "\"bruteforce\"; samples: MSAA samples per pixel (llvmpipe offers 1 and 4). Raises ContextError "
+               "without OpenGL 3.3.");
+  renderer.def("render", &Renderer::render, py::arg("scene"), py::arg("camera") = nullptr, py::kw_only(),
+               py::arg("dtype") = "float32", py::arg("alpha") = false, py::arg("default_lights") = true,
+               "The scene as H × W × 3 (× 4 with alpha) pixels, top row first: float32 linear (as lightpack render "
+               "writes .exr/.pfm), or dtype=\"uint8\": exposed, tone-mapped and sRGB-encoded (as it writes .png). "
+               "An unlit scene gets lightpack render's default lights unless default_lights=False.");
+  renderer.def_property_readonly("info", &Renderer::info, "The OpenGL context: platform, vendor, renderer, version; programs compiled");
+  renderer.def("__repr__", &Renderer::repr);
+}
+
+}  // namespace lightpack::python
