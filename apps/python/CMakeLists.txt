@@ -10,6 +10,8 @@ endif()
 find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 CONFIG REQUIRED)
+# The tests run the package with this interpreter (tests/CMakeLists.txt).
+set(LIGHTPACK_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "the Python the module is built for")
 
 set(LIGHTPACK_PYTHON_PACKAGE ${PROJECT_BINARY_DIR}/python/lightpack)
 pybind11_add_module(lightpack_python MODULE

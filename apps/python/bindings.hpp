@@ -23,16 +23,16 @@ namespace lightpack::python {
 namespace py = pybind11;
 
 /// Python writes a vector as any sequence of three numbers (a tuple, a list, a numpy array) and
-/// reads it back as a tuple.
+/// reads it back as a tuple (toTuple).
 using Vec3 = std::array<float, 3>;
 inline glm::vec3 toGlm(const Vec3& v) { return {v[0], v[1], v[2]}; }
-inline Vec3 toVec3(glm::vec3 v) { return {v.x, v.y, v.z}; }
+inline py::tuple toTuple(glm::vec3 v) { return py::make_tuple(v.x, v.y, v.z); }
 
 /// A vector member of a class Python holds by shared pointer, as a property.
 template <class Owner>
 void vectorProperty(py::class_<Owner, std::shared_ptr<Owner>>& owner, const char* name, glm::vec3 Owner::*member,
                     const char* doc = "") {
-  owner.def_property(name, [member](const Owner& o) { return toVec3(o.*member); },
+  owner.def_property(name, [member](const Owner& o) { return toTuple(o.*member); },
                      [member](Owner& o, const Vec3& v) { o.*member = toGlm(v); }, doc);
 }
 

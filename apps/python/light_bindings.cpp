@@ -109,7 +109,7 @@ void addProperties(py::class_<Light, std::shared_ptr<Light>>& light) {
   vectorProperty(light, "direction", &Light::direction, "The way the light travels (spot, directional)");
   vectorProperty(light, "color", &Light::color, "Linear RGB, each ≥ 0");
   light.def_readwrite("intensity", &Light::intensity, "Scales color; ≥ 0");
-  light.def_property("attenuation", [](const Light& l) { return Attenuation3{l.attenuation.constant, l.attenuation.linear, l.attenuation.quadratic}; },
+  light.def_property("attenuation", [](const Light& l) { return py::make_tuple(l.attenuation.constant, l.attenuation.linear, l.attenuation.quadratic); },
                      [](Light& l, const Attenuation3& a) { l.attenuation = {a[0], a[1], a[2]}; },
                      "(A0, A1, A2) of f = min(1, 1 / (A2 d² + A1 d + A0))");
   light.def_readwrite("range", &Light::range, "Where a positional light reaches 0 (None: no range)");

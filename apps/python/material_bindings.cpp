@@ -67,7 +67,7 @@ void addFactors(py::class_<SceneMaterial, std::shared_ptr<SceneMaterial>>& mater
   scalar("clearcoat", &Material::clearcoat, "KHR_materials_clearcoat's factor, in [0, 1]");
   scalar("clearcoat_roughness", &Material::clearcoatRoughness, "KHR_materials_clearcoat's roughness, in [0, 1]");
   const auto vector = [&](const char* name, glm::vec3 Material::*member, const char* doc) {
-    material.def_property(name, [member](const SceneMaterial& m) { return toVec3(m.material.*member); },
+    material.def_property(name, [member](const SceneMaterial& m) { return toTuple(m.material.*member); },
                           [member](SceneMaterial& m, const Vec3& v) { m.material.*member = toGlm(v); }, doc);
   };
   vector("base_color", &Material::baseColor, "Linear RGB; multiplies the base colour texture");

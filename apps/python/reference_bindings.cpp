@@ -32,7 +32,7 @@ Shape pointsShape(const FloatArray& points, const char* what) {
 
 glm::vec3 pointAt(const float* data, py::ssize_t i) { return {data[3 * i], data[3 * i + 1], data[3 * i + 2]}; }
 
-// f(d) of one light at each distance (docs/lighting-model.md#attenuation).
+// f(d) of one light at each distance (docs/lighting-model.md#one-loop-for-every-light).
 FloatArray distanceFactors(const Light& light, const FloatArray& distances, const std::string& falloff) {
   const LightFalloff chosen = named<LightFalloff>(falloff, "falloff");
   const PackedLight packed = pack(light, 0, chosen);

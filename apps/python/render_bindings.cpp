@@ -11,14 +11,17 @@
 #include "lightpack/gl/context.hpp"
 #include "lightpack/gl/multisample.hpp"
 #include "lightpack/gl/renderer.hpp"
+#include "lightpack/file_io.hpp"
 #include "lightpack/image_io.hpp"
 
 #include <fmt/format.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <algorithm>
-#include <mutex>
+#include <chrono>
+#include <thread>
 
 namespace lightpack::python {
 
@@ -60,9 +63,33 @@ class Renderer {
     gl::checkSampleCount(samples_);
     programs_ = std::make_shared<gl::ProgramCache>();
   }
+  // Its GL objects go while its context is current (else they would be reported as leaked).
+  ~Renderer() {
+    try {
+      if (std::this_thread::get_id() == thread_) context_->makeCurrent();
+    } catch (const Error&) {  // the context is gone: nothing to make current
+    }
+  }
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
 
   py::array render(const EditableScene& scene, const std::shared_ptr<Camera>& camera, const std::string& dtype, bool alpha,
-                   bool defaultLights);
+                   bool defaultLights) {
+    if (dtype != "float32" && dtype != "uint8") throw Error(fmt::format("dtype \"{}\" must be \"float32\" or \"uint8\"", dtype));
+    return imageArray(draw(scene, camera, dtype == "uint8", defaultLights), alpha, dtype == "uint8");
+  }
+  // What `lightpack render SCENE -o PATH` writes: PNG exposed, tone-mapped and sRGB-encoded, EXR and PFM linear.
+  void renderFile(const EditableScene& scene, const std::filesystem::path& path, const std::shared_ptr<Camera>& camera,
+                  bool defaultLights) {
+    const ImageFormat format = imageFormatFor(path);
+    if (const std::string problem = imageSizeProblem(format, size_.x, size_.y); !problem.empty()) throw Error(path.string() + ": " + problem);
+    checkFolderExists(path);
+    const Image image = draw(scene, camera, format == ImageFormat::Png, defaultLights);
+    const py::gil_scoped_release unlocked;
+    writeImage(path, image);
+  }
+
+  py::dict bench(const EditableScene& scene, int frames, int warmup);
 
   py::dict info() const {
     const gl::ContextInfo& i = context_->info();
@@ -74,13 +101,14 @@ class Renderer {
   }
 
  private:
+  Image draw(const EditableScene& source, const std::shared_ptr<Camera>& camera, bool display, bool defaultLights);
   gl::Renderer& rendererFor(const EditableScene& source, const Scene& scene);
   void lightWithEnvironment(const Scene& scene);
 
   glm::ivec2 size_;
   std::string rendererName_;
   int samples_;
-  std::mutex drawing_;  // one render at a time: the context is current on one thread
+  std::thread::id thread_ = std::this_thread::get_id();  // an EGL context is current on one thread
   // Destroyed in reverse order: the renderer and the programs before their context.
   std::unique_ptr<gl::Context> context_;
   std::shared_ptr<gl::ProgramCache> programs_;
@@ -127,27 +155,44 @@ void Renderer::lightWithEnvironment(const Scene& scene) {
   environmentShown_ = wanted;
 }
 
-py::array Renderer::render(const EditableScene& source, const std::shared_ptr<Camera>& camera, const std::string& dtype,
-                           bool alpha, bool defaultLights) {
-  if (dtype != "float32" && dtype != "uint8") throw Error(fmt::format("dtype \"{}\" must be \"float32\" or \"uint8\"", dtype));
+// The scene's picture at the renderer's size: linear, or with `display` exposed and tone-mapped
+// for 8-bit output (gl::Sampling::display).
+Image Renderer::draw(const EditableScene& source, const std::shared_ptr<Camera>& camera, bool display, bool defaultLights) {
   Scene scene = source.assembled();
   if (camera) scene.camera = *camera;
   for (const Problem& problem : validate(scene.camera)) throw Error("camera: " + problem.field + " " + problem.detail);
   ui::ShowOptions show;
   show.noDefaultLights = !defaultLights;
   if (defaultLights) ui::lightWithDefaultRig(scene, show, source.path.empty() ? "<json>" : source.path, "lightpack");
-  Image image;
-  {
-    const py::gil_scoped_release unlocked;  // other Python threads run while this one draws
-    const std::lock_guard<std::mutex> one(drawing_);
-    context_->makeCurrent();
-    gl::Renderer& renderer = rendererFor(source, scene);
-    lightWithEnvironment(scene);
-    gl::Sampling sampling{samples_, std::nullopt};
-    if (dtype == "uint8") sampling.display = gl::DisplayMapping{scene.exposure, scene.toneMap};
-    image = renderer.render(scene.camera, size_, sampling);
+  if (std::this_thread::get_id() != thread_) {
+    throw Error("this Renderer was made on another thread: make one per thread (an OpenGL context is current on one)");
   }
-  return imageArray(image, alpha, dtype == "uint8");
+  const py::gil_scoped_release unlocked;  // other Python threads run while this one draws
+  context_->makeCurrent();
+  gl::Renderer& renderer = rendererFor(source, scene);
+  lightWithEnvironment(scene);
+  gl::Sampling sampling{samples_, std::nullopt};
+  if (display) sampling.display = gl::DisplayMapping{scene.exposure, scene.toneMap};
+  return renderer.render(scene.camera, size_, sampling);
+}
+
+// Frame times of `scene` at the renderer's size: `warmup` renders, then the median, least and
+// most of `frames` (each drawn and read back, as render() does), and the last frame's FrameStats.
+py::dict Renderer::bench(const EditableScene& scene, int frames, int warmup) {
+  if (frames < 1 || warmup < 0) throw Error(fmt::format("frames {} must be ≥ 1 and warmup {} ≥ 0", frames, warmup));
+  std::vector<double> ms;
+  for (int i = 0; i < warmup + frames; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    draw(scene, nullptr, false, true);
+    if (i >= warmup) ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  const gl::FrameStats& stats = renderer_->stats();
+  return py::dict(py::arg("renderer") = gl::toString(renderer_->kind()), py::arg("width") = size_.x, py::arg("height") = size_.y,
+                  py::arg("samples") = samples_, py::arg("frames") = frames, py::arg("median_ms") = ms[ms.size() / 2],
+                  py::arg("min_ms") = ms.front(), py::arg("max_ms") = ms.back(), py::arg("assign_ms") = stats.assignMs,
+                  py::arg("depth_pass_ms") = stats.depthPassMs, py::arg("shadow_pass_ms") = stats.shadowPassMs,
+                  py::arg("program_build_ms") = stats.programBuildMs, py::arg("light_indices") = stats.indexCount);
 }
 
 }  // namespace
@@ -165,6 +210,13 @@ void addRendering(py::module_& module) {
                "The scene as H × W × 3 (× 4 with alpha) pixels, top row first: float32 linear (as lightpack render "
                "writes .exr/.pfm), or dtype=\"uint8\": exposed, tone-mapped and sRGB-encoded (as it writes .png). "
                "An unlit scene gets lightpack render's default lights unless default_lights=False.");
+  renderer.def("render_file", &Renderer::renderFile, py::arg("scene"), py::arg("path"), py::arg("camera") = nullptr, py::kw_only(),
+               py::arg("default_lights") = true,
+               "Writes what lightpack render SCENE -o PATH writes (.png 8-bit sRGB, .exr or .pfm linear), byte for byte.");
+  renderer.def("bench", &Renderer::bench, py::arg("scene"), py::kw_only(), py::arg("frames") = 10, py::arg("warmup") = 2,
+               "Frame times as a dict: median_ms, min_ms, max_ms of `frames` renders (drawn and read back) after "
+               "`warmup`, with the renderer's kind and the last frame's assign_ms, depth_pass_ms, shadow_pass_ms, "
+               "program_build_ms and light_indices.");
   renderer.def_property_readonly("info", &Renderer::info, "The OpenGL context: platform, vendor, renderer, version; programs compiled");
   renderer.def("__repr__", &Renderer::repr);
 }

@@ -133,7 +133,7 @@ void addEnvironment(py::class_<EditableScene, Handle>& scene) {
 void addScalars(py::class_<EditableScene, Handle>& scene) {
   scene.def_property("camera", [](const EditableScene& s) { return s.camera; },
                      [](EditableScene& s, const std::shared_ptr<Camera>& camera) { s.camera = camera; });
-  scene.def_property("ambient", [](const EditableScene& s) { return toVec3(s.rest.ambient); },
+  scene.def_property("ambient", [](const EditableScene& s) { return toTuple(s.rest.ambient); },
                      [](EditableScene& s, const Vec3& v) { s.rest.ambient = toGlm(v); }, "The constant ambient light, linear RGB");
   scene.def_property("exposure", [](const EditableScene& s) { return s.rest.exposure; },
                      [](EditableScene& s, float ev) {

@@ -8,6 +8,8 @@
 #include <fmt/format.h>
 
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <vector>
 
 namespace lightpack::gl {
@@ -21,6 +23,44 @@ bool hasExtension(const char* list, const char* name) {
   }
   return false;
 }
+
+// EGL gives one EGLDisplay per platform and device, however often it is asked, and
+// eglTerminate on it ends every context made on it (EGL 1.5, section 3.2) — a second context's
+// destructor would end the first (seen as eglMakeCurrent failing with EGL_BAD_DISPLAY). So the
+// contexts count their uses of each display, and the last one terminates it.
+class DisplayUses {
+ public:
+  static bool initialize(EGLDisplay display) {
+    const std::lock_guard<std::mutex> lock(mutex());
+    int& uses = counts()[display];
+    EGLint major = 0, minor = 0;
+    if (uses == 0 && !eglInitialize(display, &major, &minor)) {
+      counts().erase(display);
+      return false;
+    }
+    ++uses;
+    return true;
+  }
+  static void terminate(EGLDisplay display) {
+    const std::lock_guard<std::mutex> lock(mutex());
+    const auto found = counts().find(display);
+    if (found == counts().end() || --found->second > 0) return;
+    counts().erase(found);
+    eglTerminate(display);
+  }
+
+ private:
+  // Never destroyed: a context held by a static (a test fixture's) goes after every static
+  // destructor has run, and still counts its display.
+  static std::map<EGLDisplay, int>& counts() {
+    static auto* uses = new std::map<EGLDisplay, int>;
+    return *uses;
+  }
+  static std::mutex& mutex() {
+    static auto* m = new std::mutex;
+    return *m;
+  }
+};
 
 class EglContext final : public Context {
  public:
@@ -61,7 +101,7 @@ class EglContext final : public Context {
   void release() {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display_, context_);
-    eglTerminate(display_);
+    DisplayUses::terminate(display_);
   }
 
   // The first EGL device that is not a software renderer, as a display; EGL_NO_DISPLAY if none.
@@ -84,12 +124,11 @@ class EglContext final : public Context {
   }
 
   bool tryCreate(EGLDisplay display, const ContextOptions& options) {
-    EGLint major = 0, minor = 0;
-    if (!eglInitialize(display, &major, &minor)) return false;
+    if (!DisplayUses::initialize(display)) return false;
     const char* extensions = eglQueryString(display, EGL_EXTENSIONS);
     if (!hasExtension(extensions, "EGL_KHR_no_config_context") ||
         !hasExtension(extensions, "EGL_KHR_surfaceless_context") || !eglBindAPI(EGL_OPENGL_API)) {
-      eglTerminate(display);
+      DisplayUses::terminate(display);
       return false;
     }
     const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3,
@@ -99,12 +138,12 @@ class EglContext final : public Context {
                                  EGL_NONE};
     EGLContext context = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
     if (context == EGL_NO_CONTEXT) {
-      eglTerminate(display);
+      DisplayUses::terminate(display);
       return false;
     }
     if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
       eglDestroyContext(display, context);
-      eglTerminate(display);
+      DisplayUses::terminate(display);
       return false;
     }
     display_ = display;

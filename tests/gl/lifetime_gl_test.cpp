@@ -91,5 +91,18 @@ TEST(GlLifetime, ObjectsDestroyedWhileTheirContextIsCurrentAreDeletedSilently) {
   EXPECT_EQ(gl::testing::liveObjectCount(), 0);
 }
 
+// Two contexts of one process share EGL's one display: the second going must not end the first
+// (before, its eglTerminate did, and the first's next makeCurrent failed with EGL_BAD_DISPLAY;
+// the Python module's renderers hit it).
+TEST(GlLifetime, AContextOutlivesAnotherOneDestroyedBeforeIt) {
+  const auto first = gl::createHeadlessContext();
+  gl::createHeadlessContext().reset();
+  ASSERT_NO_THROW(first->makeCurrent());
+  gl::Program program(presentSources());  // compiles and links: the first context still works
+  EXPECT_NE(program.id(), 0u);
+  gl::createHeadlessContext();  // and a third after that
+  ASSERT_NO_THROW(first->makeCurrent());
+}
+
 }  // namespace
 }  // namespace lightpack

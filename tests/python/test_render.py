@@ -1,0 +1,115 @@
+"""Renders through Python equal lightpack render's of the same scene (its PFM within 1e-6 here,
+its PNG within 1/255), edits show, and a renderer reused across scenes draws each as a fresh one."""
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import lightpack as lp
+from conftest import EXAMPLES, run_cli
+from test_scene import copy_example
+
+SIZE = (160, 120)
+
+
+def cli_render(exe, scene, out, *extra):
+    done = run_cli(exe, "render", scene, "-o", out, "--size", f"{SIZE[0]}x{SIZE[1]}", *extra)
+    assert done.returncode == 0, done.stderr
+    return lp.read_image(out)
+
+
+@pytest.mark.parametrize("name", ["four-lights.json", "spotlights.json", "materials.json", "showcase.glb"])
+def test_a_render_equals_lightpack_renders(name, renderer, lightpack_exe, tmp_path):
+    scene = lp.Scene.load(EXAMPLES / name)
+    linear = renderer.render(scene)
+    assert linear.shape == (SIZE[1], SIZE[0], 3) and linear.dtype == np.float32
+    expected = cli_render(lightpack_exe, EXAMPLES / name, tmp_path / "cli.pfm")[..., :3]
+    np.testing.assert_allclose(linear, expected, atol=1e-6)
+    srgb = renderer.render(scene, dtype="uint8")
+    assert srgb.dtype == np.uint8
+    png = cli_render(lightpack_exe, EXAMPLES / name, tmp_path / "cli.png")[..., :3]
+    assert np.abs(srgb / 255.0 - png).max() <= 1 / 255 + 1e-6
+
+
+def test_edits_render_as_the_saved_file_does(renderer, lightpack_exe, tmp_path):
+    scene = lp.Scene.load(copy_example(tmp_path / "in"))
+    before = renderer.render(scene)
+    scene.lights[0].intensity = 8
+    scene.lights.append(lp.Light.spot((0, 4, 0), (0, -1, 0), outer_angle=25, inner_angle=15, color=(1, 1, 0.8)))
+    scene.materials["white"].base_color = (0.2, 0.6, 0.9)
+    scene.camera.fov_y = 35
+    after = renderer.render(scene)  # the same renderer, its lights and materials replaced
+    assert np.abs(after - before).max() > 0.1
+    scene.save(tmp_path / "edited.json")  # the folder above: its texture paths are rebased
+    expected = cli_render(lightpack_exe, tmp_path / "edited.json", tmp_path / "edited.pfm")[..., :3]
+    np.testing.assert_allclose(after, expected, atol=1e-6)
+    np.testing.assert_allclose(lp.Renderer(*SIZE).render(scene), after, atol=1e-6)  # a fresh renderer agrees
+
+
+def test_one_renderer_across_scenes_draws_each_as_new(renderer):
+    four = lp.Scene.load(EXAMPLES / "four-lights.json")
+    spots = lp.Scene.load(EXAMPLES / "spotlights.json")
+    first = renderer.render(four)
+    other = renderer.render(spots)
+    again = renderer.render(four)
+    assert np.abs(first - other).max() > 0.1
+    np.testing.assert_array_equal(first, again)
+
+
+def test_camera_alpha_and_options(renderer):
+    scene = lp.Scene.load(EXAMPLES / "four-lights.json")
+    top = lp.Camera(position=(0, 12, 0.01), target=(0, 0, 0), fov_y=60)
+    assert np.abs(renderer.render(scene, top) - renderer.render(scene)).max() > 0.1
+    rgba = renderer.render(scene, alpha=True, dtype="uint8")
+    assert rgba.shape == (SIZE[1], SIZE[0], 4) and (rgba[..., 3] == 255).all()
+    dark = lp.Scene.from_json('{"objects": [{"mesh": "sphere"}]}')
+    assert renderer.render(dark, default_lights=False).max() == 0
+    assert renderer.render(dark).max() > 0.1  # lightpack render's default rig
+    with pytest.raises(lp.InputError, match='dtype "float64"'):
+        renderer.render(scene, dtype="float64")
+    with pytest.raises(lp.InputError, match="camera: "):
+        renderer.render(scene, lp.Camera(position=(0, 0, 0), target=(0, 0, 0)))
+    with pytest.raises(lp.InputError, match="each side must be 1 to 32768"):
+        lp.Renderer(0, 10)
+    with pytest.raises(lp.InputError, match="sample"):
+        lp.Renderer(8, 8, samples=3)
+    assert "llvmpipe" in renderer.info["renderer"] or renderer.info["renderer"]
+
+
+def test_no_opengl_is_a_context_error():
+    code = "import lightpack\ntry:\n    lightpack.Renderer(8, 8)\nexcept lightpack.ContextError as e:\n" \
+           "    assert isinstance(e, RuntimeError); print('ContextError:', e)\n"
+    env = dict(os.environ, MESA_GL_VERSION_OVERRIDE="3.1")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert "ContextError:" in done.stdout and "3.3" in done.stdout
+
+
+def test_bench_is_a_dict_of_frame_times(renderer):
+    result = lp.Renderer(64, 48, renderer="clustered").bench(lp.Scene.load(EXAMPLES / "four-lights.json"), frames=3, warmup=1)
+    assert result["renderer"] == "clustered" and result["frames"] == 3 and (result["width"], result["height"]) == (64, 48)
+    assert 0 < result["min_ms"] <= result["median_ms"] <= result["max_ms"]
+    assert result["light_indices"] > 0  # the clustered renderer assigned the four lights to clusters
+    with pytest.raises(lp.InputError, match="frames 0 must be"):
+        renderer.bench(lp.Scene.load(EXAMPLES / "four-lights.json"), frames=0)
+
+
+def test_a_renderer_draws_on_the_thread_that_made_it(renderer):
+    import threading
+    scene = lp.Scene.load(EXAMPLES / "four-lights.json")
+    caught = []
+
+    def other():
+        try:
+            renderer.render(scene)
+        except lp.InputError as e:
+            caught.append(str(e))
+        own = lp.Renderer(32, 24)  # one of its own draws there
+        caught.append(own.render(scene).shape)
+
+    thread = threading.Thread(target=other)
+    thread.start()
+    thread.join()
+    assert "made on another thread" in caught[0] and caught[1] == (24, 32, 3)
