@@ -43,6 +43,8 @@ add_executable(lightpack
   cli.cpp
   render_command.cpp
   render_batch.cpp
+  render_views.cpp
+  render_manifest.cpp
   validate_command.cpp
   info_command.cpp
   bench_command.cpp

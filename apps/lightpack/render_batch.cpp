@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <new>
 #include <set>
+#include <sstream>
 #include <system_error>
 
 #include <unistd.h>
@@ -27,7 +28,8 @@ std::string replaced(std::string text, const std::string& key, const std::string
 bool onTerminal() { return isatty(fileno(stderr)) != 0; }
 
 // "[12/100] 2.3 images/s, 38 s left" on the terminal's last line (cleared before the next job
-// prints anything); the rate counts the renders drawn, not those left out.
+// prints anything); the rate counts the images drawn, not those left out, and the time left
+// assumes one image a job.
 void showProgress(std::size_t done, std::size_t total, std::size_t drawn, double seconds) {
   if (!onTerminal()) return;
   const double rate = seconds > 0 ? static_cast<double>(drawn) / seconds : 0;
@@ -50,7 +52,9 @@ std::vector<BatchJob> batchJobs(const std::vector<std::string>& scenes, const st
   std::set<std::string> outputs;
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const std::string name = std::filesystem::path(scenes[i]).stem().string();
-    BatchJob job{scenes[i], replaced(replaced(pattern, "{name}", name), "{index}", std::to_string(i))};
+    BatchJob job;
+    job.scene = scenes[i];
+    job.output = replaced(replaced(pattern, "{name}", name), "{index}", std::to_string(i));
     if (!outputs.insert(job.output).second) {
       throw UsageError(fmt::format("-o {}: {} and an earlier scene would both write {} (use {{index}})", pattern,
                                    scenes[i], job.output));
@@ -60,18 +64,35 @@ std::vector<BatchJob> batchJobs(const std::vector<std::string>& scenes, const st
   return jobs;
 }
 
-int runBatch(const std::vector<BatchJob>& jobs, bool skipExisting, const std::function<void(const BatchJob&)>& render) {
+std::vector<BatchJob> shardOf(const std::vector<BatchJob>& jobs, const std::string& shard) {
+  unsigned long index = 0, count = 0;
+  char slash = 0, rest = 0;
+  std::istringstream in(shard);
+  if (!(in >> index >> slash >> count) || slash != '/' || (in >> rest) || shard.find('-') != std::string::npos || count == 0 ||
+      index >= count) {
+    throw UsageError(fmt::format("--shard {}: must be I/N with 0 <= I < N (the first of 4 shards is 0/4; "
+                                 "a 1-based array index K is (K-1)/N)", shard));
+  }
+  std::vector<BatchJob> out;
+  for (std::size_t i = index; i < jobs.size(); i += count) out.push_back(jobs[i]);
+  return out;
+}
+
+int runBatch(const std::vector<BatchJob>& jobs, bool skipExisting, const std::function<int(const BatchJob&)>& render) {
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  std::size_t failed = 0, skipped = 0;
+  std::size_t failed = 0, skipped = 0, images = 0;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     std::error_code unreadable;
-    if (skipExisting && std::filesystem::exists(jobs[i].output, unreadable)) {
+    // A job of several views leaves out each view that exists (render does), not the whole job.
+    if (skipExisting && !namesViews(jobs[i].output) && std::filesystem::exists(jobs[i].output, unreadable)) {
       ++skipped;
     } else {
       clearProgress();
       try {
-        render(jobs[i]);
+        const int written = render(jobs[i]);
+        images += static_cast<std::size_t>(written);
+        skipped += written == 0 ? 1 : 0;  // every view it has was there already
       } catch (const gl::ContextError&) {
         throw;  // no OpenGL: no scene can be drawn
       } catch (const Error& e) {  // this scene's problem (a --variant it lacks, say): said, and the batch goes on
@@ -82,11 +103,12 @@ int runBatch(const std::vector<BatchJob>& jobs, bool skipExisting, const std::fu
         ++failed;
       }
     }
-    showProgress(i + 1, jobs.size(), i + 1 - skipped - failed, elapsed());
+    showProgress(i + 1, jobs.size(), images, elapsed());
   }
   const std::size_t rendered = jobs.size() - failed - skipped;
-  std::printf("rendered %zu of %zu scenes in %.1f s (%.2f images/s)%s%s\n", rendered, jobs.size(), elapsed(),
-              static_cast<double>(rendered) / std::max(elapsed(), 1e-9),
+  std::printf("rendered %zu of %zu scenes%s in %.1f s (%.2f images/s)%s%s\n", rendered, jobs.size(),
+              images != rendered ? fmt::format(" ({} images)", images).c_str() : "", elapsed(),
+              static_cast<double>(images) / std::max(elapsed(), 1e-9),
               failed ? fmt::format("; {} failed", failed).c_str() : "",
               skipped ? fmt::format("; {} left out (their output exists)", skipped).c_str() : "");
   return failed ? kBadInput : kSuccess;

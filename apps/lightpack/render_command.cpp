@@ -1,7 +1,10 @@
 // lightpack render SCENE... -o OUT.png|OUT.exr|OUT.pfm [--size WxH] [--renderer ...] [--debug light-count|shadow-maps]
-//                  [--timings] [--skip-existing]: one render, or a batch in one process (render_batch.hpp)
+//                  [--camera all|N|NAME] [--turntable N] [--manifest FILE] [--shard I/N] [--timings] [--skip-existing]:
+// one render, or a batch in one process (render_batch.hpp, render_views.hpp, render_manifest.hpp)
 #include "cli.hpp"
 #include "render_batch.hpp"
+#include "render_manifest.hpp"
+#include "render_views.hpp"
 #include "ui/legend.hpp"
 #include "ui/shadow_sheet.hpp"
 #include "ui/show_options.hpp"
@@ -101,6 +104,9 @@ Image shadowMaps(gl::Renderer& renderer, const Scene& scene, glm::ivec2 size, co
 
 struct RenderArgs {
   std::vector<std::string> scenes;
+  std::string manifest;   ///< --manifest: the jobs instead of `scenes` and `output`
+  std::string shard;      ///< --shard I/N
+  ViewRequest views;      ///< --camera, --turntable
   std::string output;  ///< a file, or with several scenes a pattern with {name} or {index}
   bool skipExisting = false;
   std::string size = "1280x720";
@@ -115,8 +121,9 @@ struct RenderArgs {
 using Job = BatchJob;
 
 // The picture `args` ask for: the scene, its light counts or its shadow maps.
-Image picture(gl::Renderer& renderer, const Scene& scene, glm::ivec2 size, const RenderArgs& args, const Job& job) {
-  const ImageFormat format = imageFormatFor(job.output);
+Image picture(gl::Renderer& renderer, const Scene& scene, glm::ivec2 size, const RenderArgs& args, const Job& job,
+              const std::string& output) {
+  const ImageFormat format = imageFormatFor(output);
   if (args.debug == "light-count") {
     float most = 0;
     Image image;
@@ -145,11 +152,10 @@ struct GlSession {
   std::shared_ptr<gl::ProgramCache> programs;
 };
 
-// The picture and the renderer that drew it, in the session's context; each phase goes to
-// `timings` when set.
-std::pair<Image, gl::RendererKind> drawTimed(const Scene& scene, const SceneAssets& assets, gl::RendererKind kind,
-                                             glm::ivec2 size, const RenderArgs& args, const Job& job, GlSession& gl,
-                                             PhaseTimes* timings) {
+// The scene's renderer in the session's context (made for the first picture), lit by the
+// scene's environment; each phase goes to `timings` when set.
+std::unique_ptr<gl::Renderer> sessionRenderer(const LoadedScene& loaded, gl::RendererKind kind, const RenderArgs& args,
+                                              const Job& job, GlSession& gl, PhaseTimes* timings) {
   if (!gl.context) {
     const PhaseTimer timer(timings, "OpenGL context");
     gl.context = gl::createHeadlessContext();
@@ -160,42 +166,86 @@ std::pair<Image, gl::RendererKind> drawTimed(const Scene& scene, const SceneAsse
   try {
     gl::RendererOptions options;
     options.programs = gl.programs;
-    renderer = ui::makeTimedRenderer(kind, scene, assets, timings, options);
+    renderer = ui::makeTimedRenderer(kind, loaded.scene, loaded.assets, timings, options);
   } catch (const Error& e) {
     const bool forward = kind == gl::RendererKind::Forward;
     throw Error(fmt::format("{}: {}{}", job.scene, e.what(), forward ? " (try --renderer clustered, or auto)" : ""));
   }
-  ui::lightWithEnvironmentTimed(*renderer, scene, timings);
-  Image image = ui::timedFirstFrame(*renderer, [&] { return picture(*renderer, scene, size, args, job); }, timings);
-  return {std::move(image), renderer->kind()};
+  ui::lightWithEnvironmentTimed(*renderer, loaded.scene, timings);
+  return renderer;
 }
 
-// Loads, draws and writes one job; prints what it wrote (and its phases with --timings).
-void renderOne(const RenderArgs& args, const Job& job, glm::ivec2 size, GlSession& gl) {
+// `args` with what a manifest line sets for its job.
+RenderArgs withOverrides(const RenderArgs& args, const Job& job) {
+  RenderArgs out = args;
+  if (job.size) out.size = *job.size;
+  if (job.exposure) out.show.exposure = job.exposure;
+  if (job.toneMap) out.show.toneMap = job.toneMap;
+  if (job.environment) out.show.environment = job.environment;
+  if (job.variant) out.show.variant = job.variant;
+  return out;
+}
+
+// Loads one job's scene and draws and writes each of its views (those whose file exists are
+// left out with --skip-existing); prints what it wrote (and the first's phases with --timings).
+// Returns the images written.
+int renderOne(const RenderArgs& base, const Job& job, GlSession& gl) {
   const auto start = std::chrono::steady_clock::now();
+  const RenderArgs args = withOverrides(base, job);
+  glm::ivec2 size = parseSize(args.size);
   checkSize(size, imageFormatFor(job.output), {args.show.samples, args.supersample});  // before the scene loads
   checkFolderExists(job.output);
   PhaseTimes phases;
   PhaseTimes* timings = args.timings ? &phases : nullptr;
   LoadedScene loaded = ui::loadToShow(job.scene, args.show, timings);
   if (args.debug.empty()) ui::lightWithDefaultRig(loaded.scene, args.show, job.scene, "lightpack render");
-  const Scene& scene = loaded.scene;
+  const std::vector<View> views = viewsOf(loaded.scene, job.views);
   // The light-count view of the forward renderer is one flat colour (every light everywhere):
   // unless one is named, it shows what the clustered renderer evaluates per pixel.
   const bool counts = args.debug == "light-count";
   const gl::RendererKind kind = counts && args.renderer == "auto" ? gl::RendererKind::Clustered
-                                                                  : gl::rendererKindFor(args.renderer, scene.lights.size());
-  const auto [image, drawnBy] = drawTimed(scene, loaded.assets, kind, size, args, job, gl, timings);
-  {
-    const PhaseTimer timer(timings, "write");
-    writeImage(job.output, image);
+                                                                  : gl::rendererKindFor(args.renderer, loaded.scene.lights.size());
+  std::unique_ptr<gl::Renderer> renderer;
+  int written = 0;
+  for (const View& view : views) {
+    const std::string output = withView(job.output, view);
+    std::error_code unreadable;
+    if (args.skipExisting && views.size() > 1 && std::filesystem::exists(output, unreadable)) continue;
+    if (!renderer) renderer = sessionRenderer(loaded, kind, args, job, gl, timings);
+    loaded.scene.camera = view.camera;
+    const auto draw = [&] { return picture(*renderer, loaded.scene, size, args, job, output); };
+    const Image image = written == 0 ? ui::timedFirstFrame(*renderer, draw, timings) : draw();
+    {
+      const PhaseTimer timer(written == 0 ? timings : nullptr, "write");
+      writeImage(output, image);
+    }
+    if (args.debug == "shadow-maps") size = {image.width, image.height};
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    std::printf("wrote %s (%dx%d, %s, %s, %s renderer, %.0f ms)\n", output.c_str(), size.x, size.y,
+                ui::count(loaded.scene.lights.size(), "light").c_str(), ui::count(loaded.scene.objects.size(), "object").c_str(),
+                gl::toString(renderer->kind()), ms);
+    if (timings && written == 0) ui::printTimings(phases, ms);
+    ++written;
   }
-  if (args.debug == "shadow-maps") size = {image.width, image.height};
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  std::printf("wrote %s (%dx%d, %s, %s, %s renderer, %.0f ms)\n", job.output.c_str(), size.x, size.y,
-              ui::count(scene.lights.size(), "light").c_str(), ui::count(scene.objects.size(), "object").c_str(),
-              gl::toString(drawnBy), ms);
-  if (timings) ui::printTimings(phases, ms);
+  return written;
+}
+
+// The command's jobs: the manifest's lines, or a job per scene (usage errors for what goes together).
+std::vector<BatchJob> jobsOf(const RenderArgs& args) {
+  if (!args.manifest.empty()) {
+    if (!args.scenes.empty() || !args.output.empty() || !args.views.camera.empty() || args.views.turntable) {
+      throw UsageError("--manifest gives the scenes, outputs and views: no scene, -o, --camera or --turntable beside it");
+    }
+    return readManifest(args.manifest);
+  }
+  if (args.scenes.empty() || args.output.empty()) throw UsageError("give scenes and -o OUTPUT, or --manifest FILE");
+  if (args.views.many() && !namesViews(args.output)) {
+    throw UsageError(fmt::format("-o {}: several views of a scene need {{view}} or {{camera}} in it (-o 'out/{{name}}-{{view}}.png')",
+                                 args.output));
+  }
+  std::vector<BatchJob> jobs = batchJobs(args.scenes, args.output);
+  for (BatchJob& job : jobs) job.views = args.views;
+  return jobs;
 }
 
 }  // namespace
@@ -203,12 +253,21 @@ void renderOne(const RenderArgs& args, const Job& job, glm::ivec2 size, GlSessio
 std::function<int()> addRender(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* command = app.add_subcommand("render", "Render scene files to images, headless: one, or a batch in one process (-o with {name} or {index})");
-  command->add_option("scenes", args->scenes, "Scene files (.json, .gltf or .glb): one, or a batch rendered in one process")
-      ->required();
+  command->add_option("scenes", args->scenes, "Scene files (.json, .gltf or .glb): one, or a batch rendered in one process");
   command->add_option("-o,--output", args->output,
                       "Output image: .png (8-bit sRGB), .exr or .pfm (linear float); for several scenes a pattern "
-                      "with {name} (the scene file's name without its extension) or {index} (0, 1, ...)")
-      ->required();
+                      "with {name} (the scene file's name without its extension) or {index} (0, 1, ...); for several "
+                      "views of a scene {view} (0, 1, ...) or {camera} (the camera's name, else its index)");
+  command->add_option("--camera", args->views.camera,
+                      "Which of a glTF file's cameras: all, an index N (0 is the first) or a name (default: the first)");
+  command->add_option("--turntable", args->views.turntable,
+                      "N views of each camera, turned by 1/N of a circle more each, about the vertical through its target")
+      ->check(CLI::Range(2, 3600));
+  command->add_option("--manifest", args->manifest,
+                      "A batch as JSON lines, one render a line: {\"scene\": ..., \"output\": ...} with optional camera, "
+                      "turntable [K, N], size, exposure, toneMap, environment, variant; paths relative to the manifest");
+  command->add_option("--shard", args->shard,
+                      "I/N: only every N-th job from the I-th (0 <= I < N), so N machines split a batch with no coordination");
   command->add_flag("--skip-existing", args->skipExisting, "Leave out the renders whose output exists (resume a batch)");
   command->add_option("--size", args->size, "Image size WxH, 1 to 32768 on a side; beyond the GL's framebuffer limit it is drawn in "
                   "tiles; refused if it needs over 16 GiB (16 B a pixel, PNG 28, EXR 48) or the memory free")->capture_default_str();
@@ -232,24 +291,25 @@ std::function<int()> addRender(CLI::App& app) {
   ui::addShowOptions(*command, args->show);
 
   return [args]() -> int {
-    const glm::ivec2 size = parseSize(args->size);
+    const glm::ivec2 size = parseSize(args->size);  // checked before anything loads
     if (args->legend && (args->debug.empty() || lowercaseExtension(args->output) != ".png")) {
       throw UsageError("--legend goes with --debug light-count and a .png output");
     }
     if (args->legend) ui::checkLegendFits(size.x, size.y);
     try {
-      imageFormatFor(args->output);
+      if (!args->output.empty()) imageFormatFor(args->output);
     } catch (const Error& e) {
       throw UsageError(e.what());
     }
     if (args->supersample > 1 && !args->debug.empty()) throw UsageError("--supersample does not go with --debug");
-    const std::vector<BatchJob> jobs = batchJobs(args->scenes, args->output);
+    std::vector<BatchJob> jobs = jobsOf(*args);
+    if (!args->shard.empty()) jobs = shardOf(jobs, args->shard);
     GlSession gl;
-    if (jobs.size() == 1 && !args->skipExisting) {  // one render: its errors are the command's
-      renderOne(*args, jobs[0], size, gl);
+    if (jobs.size() == 1 && !args->skipExisting && args->manifest.empty()) {  // one render: its errors are the command's
+      renderOne(*args, jobs[0], gl);
       return kSuccess;
     }
-    return runBatch(jobs, args->skipExisting, [&](const BatchJob& job) { renderOne(*args, job, size, gl); });
+    return runBatch(jobs, args->skipExisting, [&](const BatchJob& job) { return renderOne(*args, job, gl); });
   };
 }
 

@@ -189,6 +189,10 @@ Image environmentPanorama(const SceneEnvironment& environment, const std::filesy
 
 struct Scene {
   Camera camera;
+  /// glTF files: every camera the file's nodes place, in the order they are visited (`camera` is
+  /// the first, or the framing camera when there is none: then this is empty); scene files: empty.
+  /// `lightpack render --camera all|N|NAME` picks from them.
+  std::vector<Camera> cameras;
   glm::vec3 ambient{0, 0, 0};
   LightFalloff lightFalloff = LightFalloff::ConstantLinearQuadratic;  ///< how every positional light falls off
   float exposure = 0;                                 ///< EV: 8-bit output is scaled by 2^exposure, |EV| ≤ kMaxExposure
@@ -204,7 +208,7 @@ struct Scene {
   std::filesystem::path baseDir;
 
   friend bool operator==(const Scene& a, const Scene& b) {
-    return a.camera == b.camera && a.ambient == b.ambient && a.lightFalloff == b.lightFalloff &&
+    return a.camera == b.camera && a.cameras == b.cameras && a.ambient == b.ambient && a.lightFalloff == b.lightFalloff &&
            a.exposure == b.exposure && a.toneMap == b.toneMap && a.lights == b.lights &&
            a.materials == b.materials && a.objects == b.objects && a.environment == b.environment &&
            a.materialVariants == b.materialVariants;

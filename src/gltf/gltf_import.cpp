@@ -1,5 +1,5 @@
 // glTF scenes and meshes from the checked model (gltf_model.hpp): node transforms, meshes,
-// materials, the first camera and KHR_lights_punctual lights.
+// materials, every camera (the first is the scene's) and KHR_lights_punctual lights.
 #include "lightpack/gltf.hpp"
 #include "lightpack/timings.hpp"
 
@@ -838,8 +838,9 @@ LoadedScene importModel(const std::vector<unsigned char>& bytes, bool binary, co
   for (const Visit& v : traverse(m)) {
     const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(v.node)];
     if (node.mesh >= 0) importMesh(loaded, v, name, materials, out, bounds, p);
-    if (node.camera >= 0 && !haveCamera && node.camera < static_cast<int>(m.cameras.size())) {
-      importCamera(m, v, out.scene.camera, p);
+    if (node.camera >= 0 && node.camera < static_cast<int>(m.cameras.size())) {
+      importCamera(m, v, out.scene.cameras.emplace_back(), p);
+      if (!haveCamera) out.scene.camera = out.scene.cameras.front();
       haveCamera = true;
     }
     if (node.extensions.contains("KHR_lights_punctual")) importLight(loaded, v, lights, p);
