@@ -28,13 +28,17 @@ set_target_properties(lightpack_python PROPERTIES OUTPUT_NAME _lightpack
 target_link_libraries(lightpack_python PRIVATE lightpack_show lightpack::gl fmt::fmt lightpack_warnings)
 target_compile_definitions(lightpack_python PRIVATE LIGHTPACK_VERSION="${PROJECT_VERSION}")
 
-# The package's Python files beside the module, copied at build time so an edit reaches the tests.
+# The package's Python files beside the module, copied whenever one changes (the tests import
+# the package from the build).
 set(package_files __init__.py _lightpack.pyi py.typed)
+set(copied)
 foreach(file IN LISTS package_files)
-  add_custom_command(TARGET lightpack_python POST_BUILD
-                     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_CURRENT_SOURCE_DIR}/lightpack/${file}
-                             ${LIGHTPACK_PYTHON_PACKAGE}/${file})
+  add_custom_command(OUTPUT ${LIGHTPACK_PYTHON_PACKAGE}/${file}
+                     COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/lightpack/${file} ${LIGHTPACK_PYTHON_PACKAGE}/${file}
+                     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lightpack/${file})
+  list(APPEND copied ${LIGHTPACK_PYTHON_PACKAGE}/${file})
 endforeach()
+add_custom_target(lightpack_python_package ALL DEPENDS ${copied})
 
 # Where Debian's python3 looks under a prefix: /usr/local/lib/python3.11/dist-packages for the
 # default prefix /usr/local (docs/python.md#installing).

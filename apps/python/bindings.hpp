@@ -15,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,10 @@ namespace py = pybind11;
 /// reads it back as a tuple (toTuple).
 using Vec3 = std::array<float, 3>;
 inline glm::vec3 toGlm(const Vec3& v) { return {v[0], v[1], v[2]}; }
-inline py::tuple toTuple(glm::vec3 v) { return py::make_tuple(v.x, v.y, v.z); }
+/// A float as Python shows it: the shortest decimal that reads back as the same float (0.03, not
+/// 0.029999999329447746).
+double tidy(float value);
+inline py::tuple toTuple(glm::vec3 v) { return py::make_tuple(tidy(v.x), tidy(v.y), tidy(v.z)); }
 
 /// A vector member of a class Python holds by shared pointer, as a property.
 template <class Owner>
@@ -36,13 +40,46 @@ void vectorProperty(py::class_<Owner, std::shared_ptr<Owner>>& owner, const char
                      [member](Owner& o, const Vec3& v) { o.*member = toGlm(v); }, doc);
 }
 
+/// A float member (or an optional one: None when unset) of a class Python holds by shared pointer, as a property.
+template <class Owner, class Value>
+void floatProperty(py::class_<Owner, std::shared_ptr<Owner>>& owner, const char* name, Value Owner::*member, const char* doc = "") {
+  if constexpr (std::is_same_v<Value, float>) {
+    owner.def_property(name, [member](const Owner& o) { return tidy(o.*member); }, [member](Owner& o, float v) { o.*member = v; }, doc);
+  } else {
+    owner.def_property(name, [member](const Owner& o) { return (o.*member) ? py::cast(tidy(*(o.*member))) : py::none(); },
+                       [member](Owner& o, std::optional<float> v) { o.*member = v; }, doc);
+  }
+}
+
+/// Sets the attributes `kwargs` names on `object` (a constructor's keywords); TypeError for a
+/// name the class lacks.
+template <class T>
+std::shared_ptr<T> withAttributes(std::shared_ptr<T> object, const py::kwargs& kwargs, const char* className) {
+  py::object self = py::cast(object);
+  for (const auto& item : kwargs) {
+    const std::string key = py::str(item.first);
+    if (key.empty() || key[0] == '_' || !py::hasattr(self, key.c_str())) {
+      throw py::type_error(std::string(className) + "() got an unexpected keyword argument '" + key + "'");
+    }
+    self.attr(key.c_str()) = item.second;
+  }
+  return object;
+}
+
+/// TypeError when an item of `lights` is None (pybind11 makes it an empty pointer).
+inline void requireLights(const std::vector<std::shared_ptr<Light>>& lights) {
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    if (!lights[i]) throw py::type_error("lights[" + std::to_string(i) + "] is None, not a lightpack.Light");
+  }
+}
+
 /// A scene as Python edits it. Lights, materials and the camera are held by shared pointers, so
 /// that `scene.lights[0].intensity = 2` changes the scene's light (the Python object *is* that
 /// light) and a light kept after the list changed stays valid. `rest` holds everything else;
 /// assembled() puts the parts together for the renderer and the writers.
 struct EditableScene {
   Scene rest;
-  SceneAssets assets;
+  std::shared_ptr<const SceneAssets> assets;  ///< shared by its copies
   std::vector<std::shared_ptr<Light>> lights;
   std::map<std::string, std::shared_ptr<SceneMaterial>> materials;
   std::shared_ptr<Camera> camera;
@@ -55,9 +92,15 @@ struct EditableScene {
   std::uint64_t serial = 0;
 
   EditableScene(LoadedScene loaded, std::string fromPath);
+  /// A copy whose lights, materials and camera are its own (its assets and renderer serial are shared).
+  std::shared_ptr<EditableScene> copy() const;
   Scene assembled() const;
   void renewSerial();
 };
+
+/// What a scene file may not hold, checked before a save or a render (Python's setters take any
+/// value): every problem of the lights, materials, camera and ambient light, in one InputError.
+void requireValid(const Scene& scene);
 
 /// The module's error classes are Python's (lightpack/__init__.py): InputError for lightpack::Error,
 /// ContextError for gl::ContextError.

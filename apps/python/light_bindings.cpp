@@ -70,6 +70,7 @@ std::vector<std::string> problemsOf(const Light& light, const std::string& fallo
 // The lights' vec4s as the shader receives them: N × 4 × 4, rows position, color,
 // spotDirection, attenuation (docs/light-layouts.md).
 py::array_t<float> packed(const std::vector<std::shared_ptr<Light>>& lights, const std::string& falloff) {
+  requireLights(lights);
   const LightFalloff chosen = named<LightFalloff>(falloff, "falloff");
   py::array_t<float> out({static_cast<py::ssize_t>(lights.size()), py::ssize_t{4}, py::ssize_t{4}});
   auto cells = out.mutable_unchecked<3>();
@@ -108,13 +109,13 @@ void addProperties(py::class_<Light, std::shared_ptr<Light>>& light) {
   vectorProperty(light, "position", &Light::position, "World position (positional lights)");
   vectorProperty(light, "direction", &Light::direction, "The way the light travels (spot, directional)");
   vectorProperty(light, "color", &Light::color, "Linear RGB, each ≥ 0");
-  light.def_readwrite("intensity", &Light::intensity, "Scales color; ≥ 0");
-  light.def_property("attenuation", [](const Light& l) { return py::make_tuple(l.attenuation.constant, l.attenuation.linear, l.attenuation.quadratic); },
+  floatProperty(light, "intensity", &Light::intensity, "Scales color; ≥ 0");
+  light.def_property("attenuation", [](const Light& l) { return py::make_tuple(tidy(l.attenuation.constant), tidy(l.attenuation.linear), tidy(l.attenuation.quadratic)); },
                      [](Light& l, const Attenuation3& a) { l.attenuation = {a[0], a[1], a[2]}; },
                      "(A0, A1, A2) of f = min(1, 1 / (A2 d² + A1 d + A0))");
-  light.def_readwrite("range", &Light::range, "Where a positional light reaches 0 (None: no range)");
-  light.def_readwrite("outer_angle", &Light::outerAngle, "Spot half-angle, degrees, in (0, 90]");
-  light.def_readwrite("inner_angle", &Light::innerAngle, "Where the spot's fade begins, degrees (None: a hard edge)");
+  floatProperty(light, "range", &Light::range, "Where a positional light reaches 0 (None: no range)");
+  floatProperty(light, "outer_angle", &Light::outerAngle, "Spot half-angle, degrees, in (0, 90]");
+  floatProperty(light, "inner_angle", &Light::innerAngle, "Where the spot's fade begins, degrees (None: a hard edge)");
   light.def_property("shadow", [](const Light& l) { return l.shadow.has_value(); },
                      [](Light& l, bool on) {
                        if (!on) l.shadow.reset();
@@ -135,7 +136,9 @@ void addLights(py::module_& module) {
   light.def("copy", [](const Light& l) { return std::make_shared<Light>(l); }, "An independent copy");
   light.def("__repr__", &reprOf);
   light.def("__eq__", [](const Light& a, const Light& b) { return a == b; }, py::is_operator());
-  module.def("validate", &problemsOf, py::arg("light"), py::kw_only(), py::arg("falloff") = "constant-linear-quadratic",
+  light.def("__copy__", [](const Light& l) { return std::make_shared<Light>(l); });
+  light.def("__deepcopy__", [](const Light& l, const py::object&) { return std::make_shared<Light>(l); });
+  module.def("validate", &problemsOf, py::arg("light").none(false), py::kw_only(), py::arg("falloff") = "constant-linear-quadratic",
              "Every rule of docs/lighting-model.md#validation the light breaks, as sentences; [] when it is valid.");
   module.def("pack", &packed, py::arg("lights"), py::kw_only(), py::arg("falloff") = "constant-linear-quadratic",
              "The lights as the shader receives them: an N × 4 × 4 float32 array, rows position, color, "

@@ -12,50 +12,38 @@ namespace lightpack::python {
 
 namespace {
 
-std::shared_ptr<Camera> makeCamera(const Vec3& position, const Vec3& target, const Vec3& up, float fovY, float nearPlane,
-                                   float farPlane) {
-  auto camera = std::make_shared<Camera>();
-  camera->position = toGlm(position), camera->target = toGlm(target), camera->up = toGlm(up);
-  camera->fovY = fovY, camera->near = nearPlane, camera->far = farPlane;
-  return camera;
-}
 
 void addCamera(py::module_& module) {
   py::class_<Camera, std::shared_ptr<Camera>> camera(module, "Camera", "A perspective or orthographic camera (docs/scene-format.md#camera)");
-  camera.def(py::init(&makeCamera), py::kw_only(), py::arg("position") = Vec3{0, 4, 8}, py::arg("target") = Vec3{0, 0, 0},
-             py::arg("up") = Vec3{0, 1, 0}, py::arg("fov_y") = 45.0f, py::arg("near") = 0.1f, py::arg("far") = 100.0f);
+  camera.def(py::init([](const py::kwargs& attributes) { return withAttributes(std::make_shared<Camera>(), attributes, "Camera"); }),
+             "Camera(**attributes): the scene format's defaults (position (0, 4, 8), target (0, 0, 0), fov_y 45, "
+             "near 0.1, far 100), then any attribute by keyword");
   camera.def_property("type", [](const Camera& c) { return std::string(toString(c.type)); },
                       [](Camera& c, const std::string& type) { c.type = named<Camera::Type>(type, "camera type"); },
                       "\"perspective\" or \"orthographic\"");
   vectorProperty(camera, "position", &Camera::position);
   vectorProperty(camera, "target", &Camera::target);
   vectorProperty(camera, "up", &Camera::up);
-  camera.def_readwrite("fov_y", &Camera::fovY, "Perspective: the full vertical field of view, degrees");
-  camera.def_readwrite("height", &Camera::height, "Orthographic: the visible height, world units");
-  camera.def_readwrite("near", &Camera::near);
-  camera.def_readwrite("far", &Camera::far);
+  floatProperty(camera, "fov_y", &Camera::fovY, "Perspective: the full vertical field of view, degrees");
+  floatProperty(camera, "height", &Camera::height, "Orthographic: the visible height, world units");
+  floatProperty(camera, "near", &Camera::near);
+  floatProperty(camera, "far", &Camera::far);
   camera.def_readwrite("name", &Camera::name);
   camera.def("copy", [](const Camera& c) { return std::make_shared<Camera>(c); }, "An independent copy");
+  camera.def("__copy__", [](const Camera& c) { return std::make_shared<Camera>(c); });
+  camera.def("__deepcopy__", [](const Camera& c, const py::object&) { return std::make_shared<Camera>(c); });
+  camera.def("__eq__", [](const Camera& a, const Camera& b) { return a == b; }, py::is_operator());
   camera.def("__repr__", [](const Camera& c) {
     return fmt::format("<lightpack.Camera {} at ({:g}, {:g}, {:g}) looking at ({:g}, {:g}, {:g})>", toString(c.type), c.position.x,
                        c.position.y, c.position.z, c.target.x, c.target.y, c.target.z);
   });
 }
 
-std::shared_ptr<SceneMaterial> makeMaterial(const std::string& model, const Vec3& baseColor, float metallic, float roughness,
-                                            const Vec3& specularColor, float shininess) {
-  auto material = std::make_shared<SceneMaterial>();
-  Material& m = material->material;
-  m.model = named<ShadingModel>(model, "model");
-  m.baseColor = toGlm(baseColor), m.metallic = metallic, m.roughness = roughness;
-  m.specularColor = toGlm(specularColor), m.shininess = shininess;
-  return material;
-}
 
 // Material's scalar factors, by their Python name.
 void addFactors(py::class_<SceneMaterial, std::shared_ptr<SceneMaterial>>& material) {
   const auto scalar = [&](const char* name, float Material::*member, const char* doc) {
-    material.def_property(name, [member](const SceneMaterial& m) { return m.material.*member; },
+    material.def_property(name, [member](const SceneMaterial& m) { return tidy(m.material.*member); },
                           [member](SceneMaterial& m, float value) { m.material.*member = value; }, doc);
   };
   scalar("shininess", &Material::shininess, "Blinn-Phong's exponent, > 0");
@@ -79,15 +67,18 @@ void addFactors(py::class_<SceneMaterial, std::shared_ptr<SceneMaterial>>& mater
 void addMaterial(py::module_& module) {
   py::class_<SceneMaterial, std::shared_ptr<SceneMaterial>> material(
       module, "Material", "One material's factors (docs/scene-format.md#materials); its textures stay as the file gave them");
-  material.def(py::init(&makeMaterial), py::kw_only(), py::arg("model") = "blinn-phong", py::arg("base_color") = Vec3{1, 1, 1},
-               py::arg("metallic") = 0.0f, py::arg("roughness") = 0.5f, py::arg("specular_color") = Vec3{0, 0, 0},
-               py::arg("shininess") = 32.0f);
+  material.def(py::init([](const py::kwargs& attributes) { return withAttributes(std::make_shared<SceneMaterial>(), attributes, "Material"); }),
+               "Material(**attributes): the scene format's defaults (blinn-phong, base_color (1, 1, 1), shininess 32, "
+               "roughness 0.5), then any attribute by keyword");
   material.def_property("model", [](const SceneMaterial& m) { return std::string(toString(m.material.model)); },
                         [](SceneMaterial& m, const std::string& model) { m.material.model = named<ShadingModel>(model, "model"); },
                         "\"blinn-phong\", \"pbr\" or \"unlit\"");
   addFactors(material);
   material.def_property_readonly("texture", [](const SceneMaterial& m) { return m.texture; }, "The base colour texture (\"\": none)");
   material.def("copy", [](const SceneMaterial& m) { return std::make_shared<SceneMaterial>(m); }, "An independent copy");
+  material.def("__copy__", [](const SceneMaterial& m) { return std::make_shared<SceneMaterial>(m); });
+  material.def("__deepcopy__", [](const SceneMaterial& m, const py::object&) { return std::make_shared<SceneMaterial>(m); });
+  material.def("__eq__", [](const SceneMaterial& a, const SceneMaterial& b) { return a == b; }, py::is_operator());
   material.def("__repr__", [](const SceneMaterial& m) {
     const glm::vec3 c = m.material.baseColor;
     return fmt::format("<lightpack.Material {} base_color ({:g}, {:g}, {:g})>", toString(m.material.model), c.r, c.g, c.b);

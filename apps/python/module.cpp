@@ -7,6 +7,7 @@
 
 #include <pybind11/pybind11.h>
 
+#include <cstring>
 #include <exception>
 #include <string>
 
@@ -39,6 +40,13 @@ void addErrorClasses(py::module_& module) {
                                    py::make_tuple(error, runtimeError));
 }
 
+// Messages may quote bytes of a file that are not UTF-8 ("last read: '\x89'"): kept as escapes.
+void raise(PyObject* type, const char* message) {
+  PyObject* text = PyUnicode_DecodeUTF8(message, static_cast<Py_ssize_t>(std::strlen(message)), "backslashreplace");
+  PyErr_SetObject(type, text);
+  Py_XDECREF(text);
+}
+
 }  // namespace
 
 void addErrorTranslation() {
@@ -46,9 +54,9 @@ void addErrorTranslation() {
     try {
       if (thrown) std::rethrow_exception(thrown);
     } catch (const gl::ContextError& e) {
-      PyErr_SetString(contextErrorClass, e.what());
+      raise(contextErrorClass, e.what());
     } catch (const Error& e) {
-      PyErr_SetString(inputErrorClass, e.what());
+      raise(inputErrorClass, e.what());
     }
   });
 }

@@ -12,6 +12,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <vector>
 
 namespace lightpack::python {
@@ -39,7 +40,10 @@ FloatArray distanceFactors(const Light& light, const FloatArray& distances, cons
   FloatArray out(shapeOf(distances));
   const float* d = distances.data();
   float* f = out.mutable_data();
-  for (py::ssize_t i = 0; i < distances.size(); ++i) f[i] = distanceFactor(packed, d[i], chosen);
+  for (py::ssize_t i = 0; i < distances.size(); ++i) {
+    if (!(d[i] >= 0) || !std::isfinite(d[i])) throw Error(fmt::format("distances[{}] is {}: distances are finite and ≥ 0", i, d[i]));
+    f[i] = distanceFactor(packed, d[i], chosen);
+  }
   return out;
 }
 
@@ -82,6 +86,8 @@ FloatArray shadedColors(const FloatArray& points, const FloatArray& normals, con
   if (pointsShape(normals, "normals") != shape && !oneNormal) {
     throw Error("normals must have the shape of points, or be one normal (3,)");
   }
+  requireLights(lights);
+  for (const Problem& problem : validate(material.material)) throw Error("material: " + problem.field + " " + problem.detail);
   const LightFalloff chosen = named<LightFalloff>(falloff, "falloff");
   const std::vector<PackedLight> packed = packAll(lights, chosen);
   FloatArray out(shapeOf(points));
@@ -99,18 +105,18 @@ FloatArray shadedColors(const FloatArray& points, const FloatArray& normals, con
 
 void addReference(py::module_& module) {
   const char* lecture = "constant-linear-quadratic";
-  module.def("distance_factor", &distanceFactors, py::arg("light"), py::arg("distances"), py::kw_only(),
+  module.def("distance_factor", &distanceFactors, py::arg("light").none(false), py::arg("distances"), py::kw_only(),
              py::arg("falloff") = lecture,
              "The light's distance factor at each distance (any shape): the lecture's min(1, 1 / (d (d A2 + A1) + A0)) "
              "rebased to 0 at its range, or glTF's 1 / d² windowed by it.");
   module.def("spot_factor", [](const Light& l, const FloatArray& p, const std::string& f) { return pointFactors(l, p, f, true); },
-             py::arg("light"), py::arg("points"), py::kw_only(), py::arg("falloff") = lecture,
+             py::arg("light").none(false), py::arg("points"), py::kw_only(), py::arg("falloff") = lecture,
              "The spot factor at each point (points: ... × 3; the result: ...): 1 inside the inner cone, 0 outside "
              "the outer, linear in cosine between (squared for glTF); 1 for a light that is not a spot.");
   module.def("light_factor", [](const Light& l, const FloatArray& p, const std::string& f) { return pointFactors(l, p, f, false); },
-             py::arg("light"), py::arg("points"), py::kw_only(), py::arg("falloff") = lecture,
+             py::arg("light").none(false), py::arg("points"), py::kw_only(), py::arg("falloff") = lecture,
              "The weight k = distance factor × spot factor of the light at each point.");
-  module.def("shade", &shadedColors, py::arg("points"), py::arg("normals"), py::arg("eye"), py::arg("material"), py::arg("lights"),
+  module.def("shade", &shadedColors, py::arg("points"), py::arg("normals"), py::arg("eye"), py::arg("material").none(false), py::arg("lights"),
              py::kw_only(), py::arg("ambient") = Vec3{0, 0, 0}, py::arg("falloff") = lecture,
              "The linear colour (... × 3) of an untextured surface at each point, seen from `eye`, under `lights` and "
              "a constant `ambient`: Blinn-Phong, PBR or unlit as the material says (docs/lighting-model.md).");

@@ -13,6 +13,7 @@
 #include "lightpack/gl/renderer.hpp"
 #include "lightpack/file_io.hpp"
 #include "lightpack/image_io.hpp"
+#include "lightpack/packing.hpp"
 
 #include <fmt/format.h>
 #include <pybind11/numpy.h>
@@ -21,11 +22,23 @@
 
 #include <algorithm>
 #include <chrono>
-#include <thread>
+#include <mutex>
 
 namespace lightpack::python {
 
 namespace {
+
+// Whether render's dtype (a name or a numpy dtype) asks for uint8; float32 is the other choice.
+bool isUint8(const py::object& dtype) {
+  std::string name;
+  try {
+    name = py::str(py::dtype::from_args(dtype));
+  } catch (const py::error_already_set&) {
+    name = py::str(dtype);
+  }
+  if (name != "float32" && name != "uint8") throw Error(fmt::format("dtype \"{}\" must be \"float32\" or \"uint8\"", name));
+  return name == "uint8";
+}
 
 // The largest side Renderer takes: lightpack render's --size limit.
 constexpr int kMaxSide = 32768;
@@ -63,20 +76,30 @@ class Renderer {
     gl::checkSampleCount(samples_);
     programs_ = std::make_shared<gl::ProgramCache>();
   }
-  // Its GL objects go while its context is current (else they would be reported as leaked).
-  ~Renderer() {
-    try {
-      if (std::this_thread::get_id() == thread_) context_->makeCurrent();
-    } catch (const Error&) {  // the context is gone: nothing to make current
-    }
-  }
+  ~Renderer() { close(); }
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  py::array render(const EditableScene& scene, const std::shared_ptr<Camera>& camera, const std::string& dtype, bool alpha,
+  // Frees the GL objects (while their context is current, on whichever thread) and the context.
+  void close() {
+    const std::lock_guard<std::mutex> one(drawing_);
+    if (!context_) return;
+    try {
+      context_->makeCurrent();
+    } catch (const Error&) {  // no longer possible: the objects say they could not be deleted
+    }
+    renderer_.reset();
+    rendererAssets_.reset();
+    environment_.reset();
+    environmentShown_.reset();
+    programs_.reset();
+    context_.reset();
+  }
+
+  py::array render(const EditableScene& scene, const std::shared_ptr<Camera>& camera, const py::object& dtype, bool alpha,
                    bool defaultLights) {
-    if (dtype != "float32" && dtype != "uint8") throw Error(fmt::format("dtype \"{}\" must be \"float32\" or \"uint8\"", dtype));
-    return imageArray(draw(scene, camera, dtype == "uint8", defaultLights), alpha, dtype == "uint8");
+    const bool srgb8 = isUint8(dtype);
+    return imageArray(draw(scene, camera, srgb8, defaultLights), alpha, srgb8);
   }
   // What `lightpack render SCENE -o PATH` writes: PNG exposed, tone-mapped and sRGB-encoded, EXR and PFM linear.
   void renderFile(const EditableScene& scene, const std::filesystem::path& path, const std::shared_ptr<Camera>& camera,
@@ -91,16 +114,22 @@ class Renderer {
 
   py::dict bench(const EditableScene& scene, int frames, int warmup);
 
-  py::dict info() const {
-    const gl::ContextInfo& i = context_->info();
+  glm::ivec2 size() const { return size_; }
+  py::dict info() {
+    const gl::ContextInfo& i = open().info();
     return py::dict(py::arg("platform") = i.platform, py::arg("vendor") = i.vendor, py::arg("renderer") = i.renderer,
                     py::arg("version") = i.version, py::arg("programs") = programs_->size());
   }
   std::string repr() const {
-    return fmt::format("<lightpack.Renderer {}x{} {} samples={} on {}>", size_.x, size_.y, rendererName_, samples_, context_->info().renderer);
+    return fmt::format("<lightpack.Renderer {}x{} {} samples={} {}>", size_.x, size_.y, rendererName_, samples_,
+                       context_ ? "on " + context_->info().renderer : "(closed)");
   }
 
  private:
+  gl::Context& open() const {
+    if (!context_) throw Error("the Renderer is closed");
+    return *context_;
+  }
   Image draw(const EditableScene& source, const std::shared_ptr<Camera>& camera, bool display, bool defaultLights);
   gl::Renderer& rendererFor(const EditableScene& source, const Scene& scene);
   void lightWithEnvironment(const Scene& scene);
@@ -108,12 +137,15 @@ class Renderer {
   glm::ivec2 size_;
   std::string rendererName_;
   int samples_;
-  std::thread::id thread_ = std::this_thread::get_id();  // an EGL context is current on one thread
+  // One picture at a time: the context is made current for it, on the calling thread, and released after.
+  std::mutex drawing_;
   // Destroyed in reverse order: the renderer and the programs before their context.
   std::unique_ptr<gl::Context> context_;
   std::shared_ptr<gl::ProgramCache> programs_;
   std::unique_ptr<gl::Renderer> renderer_;
   std::uint64_t rendererSerial_ = 0;
+  std::size_t forwardCapacity_ = 0;
+  std::shared_ptr<const SceneAssets> rendererAssets_;  // what it was made from, kept while it lives
   std::shared_ptr<const gl::EnvironmentMaps> environment_;
   std::optional<std::pair<SceneEnvironment, std::filesystem::path>> environmentShown_;
 };
@@ -122,7 +154,9 @@ class Renderer {
 // ambient light and materials replaced; else a new one (the programs come from the cache).
 gl::Renderer& Renderer::rendererFor(const EditableScene& source, const Scene& scene) {
   const gl::RendererKind kind = gl::rendererKindFor(rendererName_, scene.lights.size());
-  if (renderer_ && rendererSerial_ == source.serial && renderer_->kind() == kind) {
+  // A forward renderer's uniform arrays hold the lights it was made for (at least kDefaultMaxLights).
+  const bool fits = kind != gl::RendererKind::Forward || scene.lights.size() <= forwardCapacity_;
+  if (renderer_ && rendererSerial_ == source.serial && renderer_->kind() == kind && fits) {
     renderer_->setLights(scene.lights);
     renderer_->setAmbient(scene.ambient);
     renderer_->setMaterials(scene.materials);
@@ -132,8 +166,10 @@ gl::Renderer& Renderer::rendererFor(const EditableScene& source, const Scene& sc
   environmentShown_.reset();
   gl::RendererOptions options;
   options.programs = programs_;
-  renderer_ = gl::makeRenderer(kind, scene, source.assets, options);
+  renderer_ = gl::makeRenderer(kind, scene, *source.assets, options);
+  rendererAssets_ = source.assets;
   rendererSerial_ = source.serial;
+  forwardCapacity_ = std::max<std::size_t>(kDefaultMaxLights, scene.lights.size());
   return *renderer_;
 }
 
@@ -160,15 +196,19 @@ void Renderer::lightWithEnvironment(const Scene& scene) {
 Image Renderer::draw(const EditableScene& source, const std::shared_ptr<Camera>& camera, bool display, bool defaultLights) {
   Scene scene = source.assembled();
   if (camera) scene.camera = *camera;
-  for (const Problem& problem : validate(scene.camera)) throw Error("camera: " + problem.field + " " + problem.detail);
-  ui::ShowOptions show;
-  show.noDefaultLights = !defaultLights;
-  if (defaultLights) ui::lightWithDefaultRig(scene, show, source.path.empty() ? "<json>" : source.path, "lightpack");
-  if (std::this_thread::get_id() != thread_) {
-    throw Error("this Renderer was made on another thread: make one per thread (an OpenGL context is current on one)");
+  requireValid(scene);
+  if (defaultLights) {
+    const std::string added = ui::addDefaultLighting(scene, source.path);
+    if (!added.empty()) warn(fmt::format("{} has no lights and no ambient light; lit by {} (default_lights=False keeps it dark)",
+                                         source.path.empty() ? "the scene" : source.path, added));
   }
   const py::gil_scoped_release unlocked;  // other Python threads run while this one draws
-  context_->makeCurrent();
+  const std::lock_guard<std::mutex> one(drawing_);
+  open().makeCurrent();
+  struct Released {  // so that the next picture may be drawn from another thread
+    gl::Context& context;
+    ~Released() { context.release(); }
+  } released{*context_};
   gl::Renderer& renderer = rendererFor(source, scene);
   lightWithEnvironment(scene);
   gl::Sampling sampling{samples_, std::nullopt};
@@ -179,11 +219,14 @@ Image Renderer::draw(const EditableScene& source, const std::shared_ptr<Camera>&
 // Frame times of `scene` at the renderer's size: `warmup` renders, then the median, least and
 // most of `frames` (each drawn and read back, as render() does), and the last frame's FrameStats.
 py::dict Renderer::bench(const EditableScene& scene, int frames, int warmup) {
-  if (frames < 1 || warmup < 0) throw Error(fmt::format("frames {} must be ≥ 1 and warmup {} ≥ 0", frames, warmup));
+  if (frames < 1 || frames > 100000 || warmup < 0 || warmup > 100000) {
+    throw Error(fmt::format("frames {} must be 1 to 100000 and warmup {} 0 to 100000", frames, warmup));
+  }
   std::vector<double> ms;
   for (int i = 0; i < warmup + frames; ++i) {
     const auto start = std::chrono::steady_clock::now();
     draw(scene, nullptr, false, true);
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();  // Ctrl-C stops a long run
     if (i >= warmup) ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
   }
   std::sort(ms.begin(), ms.end());
@@ -206,7 +249,7 @@ void addRendering(py::module_& module) {
                "\"bruteforce\"; samples: MSAA samples per pixel (llvmpipe offers 1 and 4). Raises ContextError "
                "without OpenGL 3.3.");
   renderer.def("render", &Renderer::render, py::arg("scene"), py::arg("camera") = nullptr, py::kw_only(),
-               py::arg("dtype") = "float32", py::arg("alpha") = false, py::arg("default_lights") = true,
+               py::arg("dtype") = py::str("float32"), py::arg("alpha") = false, py::arg("default_lights") = true,
                "The scene as H × W × 3 (× 4 with alpha) pixels, top row first: float32 linear (as lightpack render "
                "writes .exr/.pfm), or dtype=\"uint8\": exposed, tone-mapped and sRGB-encoded (as it writes .png). "
                "An unlit scene gets lightpack render's default lights unless default_lights=False.");
@@ -218,6 +261,11 @@ void addRendering(py::module_& module) {
                "`warmup`, with the renderer's kind and the last frame's assign_ms, depth_pass_ms, shadow_pass_ms, "
                "program_build_ms and light_indices.");
   renderer.def_property_readonly("info", &Renderer::info, "The OpenGL context: platform, vendor, renderer, version; programs compiled");
+  renderer.def_property_readonly("width", [](const Renderer& r) { return r.size().x; });
+  renderer.def_property_readonly("height", [](const Renderer& r) { return r.size().y; });
+  renderer.def("close", &Renderer::close, "Frees the context and what it holds now (rendering after raises InputError)");
+  renderer.def("__enter__", [](py::object self) { return self; });
+  renderer.def("__exit__", [](Renderer& r, const py::args&) { r.close(); });
   renderer.def("__repr__", &Renderer::repr);
 }
 

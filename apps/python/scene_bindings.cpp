@@ -6,23 +6,26 @@
 #include "lightpack/file_io.hpp"
 #include "lightpack/gltf.hpp"
 #include "lightpack/image_io.hpp"
+#include "lightpack/panorama.hpp"
 #include "lightpack/scene_io.hpp"
 #include "lightpack/spelling.hpp"
 #include "lightpack/tone_mapping.hpp"
 
 #include <fmt/format.h>
+#include <glm/vector_relational.hpp>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 
 namespace lightpack::python {
 
 EditableScene::EditableScene(LoadedScene loaded, std::string fromPath)
-    : rest(std::move(loaded.scene)), assets(std::move(loaded.assets)), path(std::move(fromPath)), warnings(std::move(loaded.warnings)) {
+    : rest(std::move(loaded.scene)), assets(std::make_shared<const SceneAssets>(std::move(loaded.assets))), path(std::move(fromPath)), warnings(std::move(loaded.warnings)) {
   for (const Light& light : rest.lights) lights.push_back(std::make_shared<Light>(light));
   for (const auto& [name, material] : rest.materials) materials[name] = std::make_shared<SceneMaterial>(material);
   camera = std::make_shared<Camera>(rest.camera);
@@ -30,6 +33,34 @@ EditableScene::EditableScene(LoadedScene loaded, std::string fromPath)
   rest.materials.clear();
   renewSerial();
 }
+
+std::shared_ptr<EditableScene> EditableScene::copy() const {
+  auto out = std::make_shared<EditableScene>(*this);
+  for (auto& light : out->lights) light = std::make_shared<Light>(*light);
+  for (auto& entry : out->materials) entry.second = std::make_shared<SceneMaterial>(*entry.second);
+  out->camera = std::make_shared<Camera>(*camera);
+  return out;
+}
+
+void requireValid(const Scene& scene) {
+  std::vector<std::string> problems;
+  for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+    for (const Problem& problem : validate(scene.lights[i], scene.lightFalloff)) problems.push_back(describe(static_cast<int>(i), problem));
+  }
+  for (const auto& [name, material] : scene.materials) {
+    for (const Problem& problem : validate(material.material)) {
+      problems.push_back(fmt::format("materials[\"{}\"]: {} {}", name, problem.field, problem.detail));
+    }
+  }
+  for (const Problem& problem : validate(scene.camera)) problems.push_back("camera: " + problem.field + " " + problem.detail);
+  const glm::vec3 a = scene.ambient;
+  if (!(glm::all(glm::greaterThanEqual(a, glm::vec3(0))) && std::isfinite(a.x + a.y + a.z))) {
+    problems.push_back(fmt::format("ambient ({}, {}, {}) must be finite and ≥ 0", a.x, a.y, a.z));
+  }
+  if (!problems.empty()) throw SceneError(problems);
+}
+
+double tidy(float value) { return std::stod(fmt::format("{}", value)); }
 
 Scene EditableScene::assembled() const {
   Scene scene = rest;
@@ -55,6 +86,7 @@ std::string readSceneText(const std::filesystem::path& path) {
 Handle loadScene(const std::filesystem::path& path, const std::string& shading, const std::optional<std::string>& variant) {
   SceneLoadOptions options;
   options.gltfShading = named<ShadingModel>(shading, "shading");
+  if (options.gltfShading == ShadingModel::Unlit) throw Error("shading \"unlit\" must be \"pbr\" or \"blinn-phong\" (unlit is a material's own choice)");
   auto scene = std::make_shared<EditableScene>(loadSceneFile(path, options), path.string());
   for (const std::string& warning : scene->warnings) warn(warning);
   if (variant) selectVariant(scene->rest, *variant);
@@ -80,9 +112,13 @@ Handle sceneFromJson(const std::string& json, const std::filesystem::path& baseD
 // the text it was read from (updateSceneJson), its paths rebased for another folder.
 void saveScene(EditableScene& s, const std::filesystem::path& target, bool embed) {
   const Scene scene = s.assembled();
+  requireValid(scene);  // a file lightpack would refuse to read is not written
   if (isGltfPath(target)) {
-    for (const std::string& warning : writeGltf(scene, s.assets, target, embed)) warn(warning);
+    for (const std::string& warning : writeGltf(scene, *s.assets, target, embed)) warn(warning);
     return;
+  }
+  if (lowercaseExtension(target) != ".json") {
+    throw Error(fmt::format("{}: a scene saves as .json (a scene file), .gltf or .glb", target.string()));
   }
   if (isGltfPath(s.path)) {
     throw Error(fmt::format("{}: a glTF scene saves as .gltf or .glb (its meshes live in the glTF file)", target.string()));
@@ -121,21 +157,34 @@ void addEnvironment(py::class_<EditableScene, Handle>& scene) {
         s.rest.environment->file = *file;
       },
       "The environment light: \"neutral\" (the built-in studio), a .hdr/.exr panorama relative to the scene's folder, or None");
-  scene.def_property("environment_intensity", [](EditableScene& s) { return environmentOf(s).intensity; },
-                     [](EditableScene& s, float value) { environmentOf(s).intensity = value; });
-  scene.def_property("environment_rotation", [](EditableScene& s) { return environmentOf(s).rotation; },
-                     [](EditableScene& s, float degrees) { environmentOf(s).rotation = degrees; }, "Degrees about +Y");
-  scene.def_property("background", [](EditableScene& s) { return std::string(nameOf(environmentOf(s).background)); },
+  // Without an environment these read None; setting one then is an InputError.
+  const auto read = [](const EditableScene& s, auto field) { return s.rest.environment ? py::cast(field(*s.rest.environment)) : py::none(); };
+  scene.def_property("environment_intensity", [read](const EditableScene& s) { return read(s, [](auto& e) { return tidy(e.intensity); }); },
+                     [](EditableScene& s, float value) {
+                       if (!(value >= 0) || !std::isfinite(value)) throw Error(fmt::format("environment_intensity {} must be a number ≥ 0", value));
+                       environmentOf(s).intensity = value;
+                     }, "Scales the environment's radiance, ≥ 0 (None without an environment)");
+  scene.def_property("environment_rotation", [read](const EditableScene& s) { return read(s, [](auto& e) { return tidy(e.rotation); }); },
+                     [](EditableScene& s, float degrees) { environmentOf(s).rotation = degrees; }, "Degrees about +Y (None without an environment)");
+  scene.def_property("background", [read](const EditableScene& s) { return read(s, [](auto& e) { return std::string(nameOf(e.background)); }); },
                      [](EditableScene& s, const std::string& name) { environmentOf(s).background = named<Background>(name, "background"); },
-                     "\"none\", \"color\", \"sharp\" or \"blurred\"");
+                     "\"none\", \"color\", \"sharp\" or \"blurred\" (None without an environment)");
 }
 
 void addScalars(py::class_<EditableScene, Handle>& scene) {
   scene.def_property("camera", [](const EditableScene& s) { return s.camera; },
-                     [](EditableScene& s, const std::shared_ptr<Camera>& camera) { s.camera = camera; });
+                     [](EditableScene& s, const std::shared_ptr<Camera>& camera) {
+                       if (!camera) throw py::type_error("camera is None, not a lightpack.Camera");
+                       s.camera = camera;
+                     });
   scene.def_property("ambient", [](const EditableScene& s) { return toTuple(s.rest.ambient); },
-                     [](EditableScene& s, const Vec3& v) { s.rest.ambient = toGlm(v); }, "The constant ambient light, linear RGB");
-  scene.def_property("exposure", [](const EditableScene& s) { return s.rest.exposure; },
+                     [](EditableScene& s, const Vec3& v) {
+                       for (const float c : v) {
+                         if (!(c >= 0) || !std::isfinite(c)) throw Error(fmt::format("ambient ({}, {}, {}) must be finite and ≥ 0", v[0], v[1], v[2]));
+                       }
+                       s.rest.ambient = toGlm(v);
+                     }, "The constant ambient light, linear RGB, each ≥ 0");
+  scene.def_property("exposure", [](const EditableScene& s) { return tidy(s.rest.exposure); },
                      [](EditableScene& s, float ev) {
                        if (const std::string problem = exposureProblem(ev); !problem.empty()) throw Error("exposure " + problem);
                        s.rest.exposure = ev;
@@ -163,7 +212,13 @@ void addMethods(py::class_<EditableScene, Handle>& scene) {
                    "A scene from scene-file text; its files are relative to base_dir.");
   scene.def("save", &saveScene, py::arg("path"), py::kw_only(), py::arg("embed") = false,
             "Writes the scene: .json keeps every line it did not change as the file had it; .gltf/.glb as convert writes them.");
-  scene.def("to_json", [](const EditableScene& s) { return toJson(s.assembled()); }, "The scene as scene-file text");
+  scene.def("to_json", [](const EditableScene& s) {
+    if (isGltfPath(s.path)) throw Error(s.path + ": a glTF scene has no scene-file text (its meshes live in the glTF file)");
+    return toJson(s.assembled());
+  }, "The scene as scene-file text (the writer's layout; save() keeps the file's own)");
+  scene.def("copy", &EditableScene::copy, "A copy with lights, materials and a camera of its own");
+  scene.def("__copy__", &EditableScene::copy);
+  scene.def("__deepcopy__", [](const EditableScene& s, const py::object&) { return s.copy(); });
   scene.def("select_variant", [](EditableScene& s, const std::string& name) {
     selectVariant(s.rest, name);
     s.renewSerial();
@@ -188,11 +243,15 @@ void addScenes(py::module_& module) {
   }, py::arg("source"), py::arg("output"), py::kw_only(), py::arg("variant") = py::none(), py::arg("embed") = false,
   "lightpack convert: a scene as glTF 2.0; returns the warnings (what glTF cannot express).");
   module.def("read_image", [](const std::filesystem::path& path) {
-    const Image image = lowercaseExtension(path) == ".png" ? readPng8(path) : readPfm(path);
+    const std::string extension = lowercaseExtension(path);
+    if (extension != ".png" && extension != ".pfm" && extension != ".exr" && extension != ".hdr") {
+      throw Error(fmt::format("{}: read_image reads .png, .pfm, .exr and .hdr", path.string()));
+    }
+    const Image image = extension == ".png" ? readPng8(path) : extension == ".pfm" ? readPfm(path) : loadPanorama(path);
     py::array_t<float> out({image.height, image.width, 4});
     std::copy(image.rgba.begin(), image.rgba.end(), out.mutable_data());
     return out;
-  }, py::arg("path"), "A .png (its 8-bit values / 255, still sRGB) or .pfm (linear) as H × W × 4 float32, top row first.");
+  }, py::arg("path"), "A .png (its 8-bit values / 255, still sRGB), or a .pfm, .exr or .hdr (linear), as H × W × 4 float32, top row first.");
 }
 
 }  // namespace lightpack::python

@@ -27,6 +27,14 @@ Context::~Context() {
 
 void Context::noteCurrent() { currentSerial = serial_; }
 
+void Context::release() {
+  if (currentSerial != serial_) return;
+  releasePlatform();
+  currentSerial = 0;
+}
+
+std::uint64_t currentContextSerial() { return currentSerial; }
+
 std::uint64_t detail::requireContext(const char* what) {
   if (currentSerial == 0) {
     throw Error(fmt::format("making {} needs a current OpenGL context: create a lightpack::gl::Context "

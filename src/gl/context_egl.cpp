@@ -83,12 +83,12 @@ class EglContext final : public Context {
     try {
       readInfo(platform);
     } catch (...) {
-      release();
+      destroy();
       throw;
     }
   }
 
-  ~EglContext() override { release(); }
+  ~EglContext() override { destroy(); }
 
   void makeCurrent() override {
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
@@ -98,7 +98,9 @@ class EglContext final : public Context {
   }
 
  private:
-  void release() {
+  void releasePlatform() override { eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT); }
+
+  void destroy() {
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display_, context_);
     DisplayUses::terminate(display_);

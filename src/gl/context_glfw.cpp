@@ -45,4 +45,6 @@ void WindowContext::makeCurrent() {
   noteCurrent();
 }
 
+void WindowContext::releasePlatform() { glfwMakeContextCurrent(nullptr); }
+
 }  // namespace lightpack::gl

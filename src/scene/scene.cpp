@@ -118,11 +118,11 @@ void selectVariant(Scene& scene, const std::string& name) {
   const auto& variants = scene.materialVariants;
   const auto found = std::find(variants.begin(), variants.end(), name);
   if (found == variants.end()) {
-    if (variants.empty()) throw Error(fmt::format("--variant {}: the scene has no material variants (KHR_materials_variants)", name));
+    if (variants.empty()) throw Error(fmt::format("variant {}: the scene has no material variants (KHR_materials_variants)", name));
     std::string list;
     for (const std::string& v : variants) list += (list.empty() ? "" : ", ") + v;
     const std::string closest = closestName(name, variants);
-    throw Error(fmt::format("--variant {}: no such variant{} (the scene's: {})", name,
+    throw Error(fmt::format("variant {}: no such variant{} (the scene's: {})", name,
                             closest.empty() ? "" : "; did you mean " + closest + "?", list));
   }
   const auto index = static_cast<std::size_t>(found - variants.begin());

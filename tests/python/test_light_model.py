@@ -83,10 +83,13 @@ def test_spot_factor_fades_linearly_in_cosine():
 
 def test_light_factor_is_distance_times_spot():
     spot = lp.Light.spot((0, 2, 0), (0, -1, 0), outer_angle=60, inner_angle=30, attenuation=(1, 0.5, 0))
-    points = np.array([[0.0, 0, 0], [1.5, 0, 0]])
+    points = np.array([[0.0, 0, 0], [1.5, 0, 0], [5, 0, 0]])
     d = np.linalg.norm(points - [0, 2, 0], axis=1)
-    expected = lp.distance_factor(spot, d) * lp.spot_factor(spot, points)
-    np.testing.assert_allclose(lp.light_factor(spot, points), expected, rtol=1e-6)
+    cosine = 2 / d  # the angle from the axis, straight down
+    t = np.clip((cosine - math.cos(math.radians(60))) / (math.cos(math.radians(30)) - math.cos(math.radians(60))), 0, 1)
+    np.testing.assert_allclose(lp.light_factor(spot, points), np.minimum(1, 1 / (1 + 0.5 * d)) * t, rtol=1e-5)
+    with pytest.raises(lp.InputError, match=r"distances\[1\] is -1: distances are finite and ≥ 0"):
+        lp.distance_factor(spot, [0.0, -1.0])
 
 
 def test_shade_is_blinn_phong_as_the_lecture_writes_it():
@@ -111,6 +114,16 @@ def test_shade_is_blinn_phong_as_the_lecture_writes_it():
     reference = 0.1 * 0.8 + diffuse * 0.8 + specular * 0.5
     np.testing.assert_allclose(lp.shade(xs, [0, 1, 0], (0, 5, 0), material, [light], ambient=(0.1, 0.1, 0.1)), reference,
                                rtol=1e-4, atol=1e-6)
+
+
+def test_shade_is_gltfs_brdf_at_normal_incidence():
+    # L = V = N = H, roughness 1 (α = 1): D = 1/π, Vis = 0.5 / (1 + 1) = 1/4, F = F0 = 0.04 (ior 1.5);
+    # f = (1 − F) base / π + F Vis D = (0.96 · 0.5 + 0.04 · 0.25) / π; a sun of intensity π: 0.49.
+    grey = lp.Material(model="pbr", base_color=(0.5, 0.5, 0.5), metallic=0, roughness=1)
+    sun = lp.Light.directional((0, -1, 0), intensity=math.pi)
+    np.testing.assert_allclose(lp.shade([[0, 0, 0]], [0, 1, 0], (0, 3, 0), grey, [sun]), [[0.49] * 3], rtol=1e-5)
+    metal = lp.Material(model="pbr", base_color=(0.5, 0.5, 0.5), metallic=1, roughness=1)  # f = F_metal Vis D = 0.5 / (4π)
+    np.testing.assert_allclose(lp.shade([[0, 0, 0]], [0, 1, 0], (0, 3, 0), metal, [sun]), [[0.125] * 3], rtol=1e-5)
 
 
 def test_shade_takes_pbr_and_unlit_materials():

@@ -66,16 +66,21 @@ def test_camera_alpha_and_options(renderer):
     assert rgba.shape == (SIZE[1], SIZE[0], 4) and (rgba[..., 3] == 255).all()
     dark = lp.Scene.from_json('{"objects": [{"mesh": "sphere"}]}')
     assert renderer.render(dark, default_lights=False).max() == 0
-    assert renderer.render(dark).max() > 0.1  # lightpack render's default rig
+    with pytest.warns(UserWarning, match="no lights and no ambient light; lit by the default rig"):
+        assert renderer.render(dark).max() > 0.1  # lightpack render's default rig
     with pytest.raises(lp.InputError, match='dtype "float64"'):
         renderer.render(scene, dtype="float64")
     with pytest.raises(lp.InputError, match="camera: "):
         renderer.render(scene, lp.Camera(position=(0, 0, 0), target=(0, 0, 0)))
+    scene.lights[0].intensity = -2
+    scene.materials["white"].shininess = -1
+    with pytest.raises(lp.InputError, match=r'light 0: intensity(.|\n)*materials\["white"\]: shininess'):
+        renderer.render(scene)  # every problem at once, in the scene file's words
     with pytest.raises(lp.InputError, match="each side must be 1 to 32768"):
         lp.Renderer(0, 10)
     with pytest.raises(lp.InputError, match="sample"):
         lp.Renderer(8, 8, samples=3)
-    assert "llvmpipe" in renderer.info["renderer"] or renderer.info["renderer"]
+    assert renderer.info["renderer"] and renderer.info["programs"] > 0
 
 
 def test_no_opengl_is_a_context_error():
@@ -96,20 +101,53 @@ def test_bench_is_a_dict_of_frame_times(renderer):
         renderer.bench(lp.Scene.load(EXAMPLES / "four-lights.json"), frames=0)
 
 
-def test_a_renderer_draws_on_the_thread_that_made_it(renderer):
+def test_renderers_on_other_threads_and_side_by_side_each_draw_the_environment(lightpack_exe, tmp_path):
     import threading
+    scene = lp.Scene.load(EXAMPLES / "materials.json")  # lit by the neutral studio environment
+    assert scene.environment == "neutral"
+    expected = cli_render(lightpack_exe, EXAMPLES / "materials.json", tmp_path / "cli.pfm")[..., :3]
+    first, second = lp.Renderer(*SIZE), lp.Renderer(*SIZE)  # two contexts: the maps of each are its own
+    np.testing.assert_allclose(first.render(scene), expected, atol=1e-6)
+    np.testing.assert_allclose(second.render(scene), expected, atol=1e-6)
+    results = []
+    threads = [threading.Thread(target=lambda: results.append(first.render(scene))) for _ in range(2)]
+    threads.append(threading.Thread(target=lambda: results.append(lp.Renderer(*SIZE).render(scene))))
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    assert len(results) == 3
+    for image in results:  # one renderer used from two threads in turn, and one made on a thread
+        np.testing.assert_allclose(image, expected, atol=1e-6)
+
+
+def test_render_file_writes_the_tools_bytes(lightpack_exe, tmp_path):
+    renderer = lp.Renderer(*SIZE)
+    for name in ("four-lights.json", "showcase.glb"):
+        for extension in (".png", ".pfm"):
+            renderer.render_file(lp.Scene.load(EXAMPLES / name), tmp_path / f"py{extension}")
+            cli_render(lightpack_exe, EXAMPLES / name, tmp_path / f"cli{extension}")
+            assert (tmp_path / f"py{extension}").read_bytes() == (tmp_path / f"cli{extension}").read_bytes(), name
+
+
+def test_a_kept_forward_renderer_takes_more_lights(lightpack_exe, tmp_path):
+    scene = lp.Scene.load(copy_example(tmp_path / "in"))
+    renderer = lp.Renderer(*SIZE, renderer="forward")
+    renderer.render(scene)
+    for i in range(8):
+        scene.lights.append(lp.Light.point((i - 4, 1, 0), intensity=0.5, attenuation=(1, 0, 1)))
+    twelve = renderer.render(scene)  # more than the 8 its arrays held: it is made again
+    scene.save(tmp_path / "twelve.json")
+    expected = cli_render(lightpack_exe, tmp_path / "twelve.json", tmp_path / "twelve.pfm", "--renderer", "forward")[..., :3]
+    np.testing.assert_allclose(twelve, expected, atol=1e-6)
+
+
+def test_close_and_the_context_manager():
     scene = lp.Scene.load(EXAMPLES / "four-lights.json")
-    caught = []
-
-    def other():
-        try:
-            renderer.render(scene)
-        except lp.InputError as e:
-            caught.append(str(e))
-        own = lp.Renderer(32, 24)  # one of its own draws there
-        caught.append(own.render(scene).shape)
-
-    thread = threading.Thread(target=other)
-    thread.start()
-    thread.join()
-    assert "made on another thread" in caught[0] and caught[1] == (24, 32, 3)
+    with lp.Renderer(32, 24) as renderer:
+        assert (renderer.width, renderer.height) == (32, 24)
+        assert renderer.render(scene, dtype=np.uint8).dtype == np.uint8  # numpy dtypes too
+    assert "(closed)" in repr(renderer)
+    with pytest.raises(lp.InputError, match="the Renderer is closed"):
+        renderer.render(scene)
+    renderer.close()  # twice is harmless

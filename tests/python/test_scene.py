@@ -49,7 +49,11 @@ def test_items_are_the_scenes_own(four_lights):
     kept.intensity = 4  # a light held after the list changed stays a valid object
     assert kept.intensity == 4 and len(scene.lights) == 0
     scene.lights = [kept]
-    assert scene.lights[0] is kept or scene.lights[0] == kept
+    assert scene.lights[0] is kept  # the same object, not a copy
+    other = lp.Scene.load(four_lights)
+    other.lights = [kept]
+    kept.intensity = 5  # one light in two scenes
+    assert scene.lights[0].intensity == other.lights[0].intensity == 5
     with pytest.raises(IndexError):
         scene.lights[3]
     with pytest.raises(KeyError, match='no material "flor" \\(did you mean "floor"\\?\\)'):
@@ -122,3 +126,69 @@ def test_errors_carry_the_tools_messages(tmp_path, lightpack_exe):
         scene.tone_map = "filmic"
     with pytest.raises(lp.InputError, match="has no environment"):
         scene.environment_intensity = 2
+
+
+def test_light_list_behaves_as_a_list(four_lights):
+    scene = lp.Scene.load(four_lights)
+    first, last = scene.lights[0], scene.lights[-1]
+    assert scene.lights[1:3] == list(scene.lights)[1:3] and len(scene.lights[::2]) == 2
+    assert scene.lights == list(scene.lights) and first in scene.lights
+    assert scene.lights.pop() is last and len(scene.lights) == 3
+    scene.lights.extend([last, lp.Light.point((0, 1, 0))])
+    assert scene.lights.index(last) == 3
+    scene.lights.remove(last)
+    scene.lights.insert(100, last)  # clamped, as list.insert does
+    assert scene.lights[-1] is last
+    with pytest.raises(IndexError, match="light index -9 is out of range for 5 lights"):
+        scene.lights[-9]
+    with pytest.raises(ValueError):
+        scene.lights.remove(lp.Light.directional((1, -1, 0)))
+    for bad in (lambda: scene.lights.append(None), lambda: setattr(scene, "lights", [None]),
+                lambda: lp.pack([None]), lambda: setattr(scene, "camera", None)):
+        with pytest.raises(TypeError):  # None is refused, never a crash
+            bad()
+    assert scene.materials.get("nope") is None and len(scene.materials.values()) == 3 and 1 not in scene.materials
+
+
+def test_values_read_back_as_written_and_copies_are_their_own(four_lights):
+    import copy
+    import pickle
+    scene = lp.Scene.load(four_lights)
+    assert scene.ambient == (0.03, 0.03, 0.03)  # not 0.029999999329447746
+    assert scene.environment is None and scene.environment_intensity is None and scene.background is None
+    twin = copy.deepcopy(scene)
+    twin.lights[0].intensity = 11
+    twin.materials["white"].roughness = 0.9
+    twin.camera.fov_y = 20
+    assert scene.lights[0].intensity == 3 and scene.materials["white"].roughness == 0.5 and scene.camera.fov_y == 45
+    light = lp.Light.spot((1, 2, 3), (0, -1, 0), outer_angle=30, inner_angle=20, range=9, name="key")
+    camera = lp.Camera(type="orthographic", height=4, position=(0, 5, 5), name="top")
+    assert pickle.loads(pickle.dumps(light)) == light and pickle.loads(pickle.dumps(camera)) == camera
+    material = lp.Material(model="pbr", emissive=(1, 0, 0), clearcoat=0.5)
+    assert material.emissive == (1, 0, 0) and material.clearcoat == 0.5 and material == material.copy()
+    with pytest.raises(TypeError, match="unexpected keyword argument 'roughnes'"):
+        lp.Material(roughnes=0.2)
+
+
+def test_what_a_save_refuses_leaves_no_file(four_lights, tmp_path):
+    scene = lp.Scene.load(four_lights)
+    scene.lights[0].intensity = -2
+    scene.materials["white"].shininess = -1
+    with pytest.raises(lp.InputError, match=r'light 0: intensity(.|\n)*materials\["white"\]: shininess'):
+        scene.save(tmp_path / "bad.json")
+    scene.lights[0].intensity = 1
+    scene.materials["white"].shininess = 8
+    with pytest.raises(lp.InputError, match="a scene saves as .json"):
+        scene.save(tmp_path / "scene.yaml")
+    with pytest.raises(lp.InputError, match="must be finite and ≥ 0"):
+        scene.ambient = (-1, 0, 0)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["in"]  # nothing written beside it
+    glb = lp.Scene.load(EXAMPLES / "showcase.glb")
+    with pytest.raises(lp.InputError, match="a glTF scene has no scene-file text"):
+        glb.to_json()
+    with pytest.raises(lp.InputError, match='shading "unlit" must be'):
+        lp.Scene.load(EXAMPLES / "showcase.glb", shading="unlit")
+    png_as_json = tmp_path / "in" / "png.json"
+    png_as_json.write_bytes((tmp_path / "in" / "textures" / "checker.png").read_bytes())
+    with pytest.raises(lp.InputError, match=r"png\.json:1:1: syntax error.*last read: '\\x89'"):  # bytes that are not UTF-8, escaped
+        lp.Scene.load(png_as_json)

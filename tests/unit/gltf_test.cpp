@@ -345,7 +345,7 @@ TEST(GltfImport, MaterialVariantsAreReadAndSelected) {
     selectVariant(scene, "blu");
     FAIL() << "an unknown variant was selected";
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "--variant blu: no such variant; did you mean blue? (the scene's: blue, white)");
+    EXPECT_STREQ(e.what(), "variant blu: no such variant; did you mean blue? (the scene's: blue, white)");
   }
   // A variant that does not map the quad keeps the file's default, whichever variant was picked
   // before, and after a round trip through convert's writer.

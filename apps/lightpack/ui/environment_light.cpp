@@ -2,6 +2,7 @@
 
 #include "lightpack/error.hpp"
 #include "lightpack/file_io.hpp"
+#include "lightpack/gl/context.hpp"
 #include "lightpack/gl/shader_library.hpp"
 #include "lightpack/panorama.hpp"
 
@@ -14,6 +15,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <mutex>
 
 namespace lightpack::ui {
 
@@ -114,12 +116,20 @@ fs::path cacheFolder() {
 
 std::shared_ptr<const gl::EnvironmentMaps> environmentMaps(const SceneEnvironment& environment, const fs::path& baseDir,
                                                            const gl::EnvironmentFilter& filter) {
-  // The maps this process made, while something still holds them (they live in its one context).
-  static std::map<std::uint64_t, std::weak_ptr<const gl::EnvironmentMaps>> made;
+  // The maps this process made, while something still holds them, by the context they live in
+  // (one in the tools; the Python module's renderers have one each) and the panorama's key.
+  // Renderers on several threads (the Python module's) ask at once: the map has a lock.
+  static std::map<std::pair<std::uint64_t, std::uint64_t>, std::weak_ptr<const gl::EnvironmentMaps>> made;
+  static std::mutex madeLock;
   const auto start = Clock::now();
   const Image panorama = environmentPanorama(environment, baseDir);
   const std::uint64_t key = keyOf(panorama, filter);
-  if (auto maps = made[key].lock()) return maps;
+  const auto madeKey = std::make_pair(gl::currentContextSerial(), key);
+  {
+    const std::lock_guard<std::mutex> lock(madeLock);
+    std::erase_if(made, [](const auto& entry) { return entry.second.expired(); });
+    if (auto maps = made[madeKey].lock()) return maps;
+  }
   const fs::path folder = cacheFolder();
   const fs::path file = folder.empty() ? fs::path() : folder / "environments" / fmt::format("{:016x}.bin", key);
   std::shared_ptr<const gl::EnvironmentMaps> maps;
@@ -134,7 +144,8 @@ std::shared_ptr<const gl::EnvironmentMaps> environmentMaps(const SceneEnvironmen
     std::printf("environment %s prefiltered in %.0f ms\n", environment.file.c_str(), maps->prefilterMs());
     if (!file.empty()) writeCached(file, key, maps->download());
   }
-  made[key] = maps;
+  const std::lock_guard<std::mutex> lock(madeLock);
+  made[madeKey] = maps;
   return maps;
 }
 

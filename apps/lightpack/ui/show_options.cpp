@@ -17,7 +17,7 @@ void applyVariant(Scene& scene, const std::string& name) {
   try {
     selectVariant(scene, name);
   } catch (const Error& e) {
-    throw UsageError(e.what());
+    throw UsageError(std::string("--") + e.what());  // the option's name: "--variant blue: ..."
   }
 }
 
@@ -119,6 +119,16 @@ LoadedScene loadToShow(const std::string& path, const ShowOptions& options, Phas
   return loaded;
 }
 
+std::string addDefaultLighting(Scene& scene, const std::string& path, bool environmentNone) {
+  if (!isUnlit(scene)) return "";
+  if (isGltf(path) && !environmentNone) {  // --environment none: the rig, as before environments
+    scene.environment = SceneEnvironment{kNeutralEnvironment};
+    return "the neutral studio environment, as glTF viewers light it";
+  }
+  addDefaultLights(scene);
+  return "the default rig, a key and a fill light";
+}
+
 bool lightWithDefaultRig(Scene& scene, const ShowOptions& options, const std::string& path, const std::string& who) {
   if (!isUnlit(scene)) return false;
   if (options.noDefaultLights) {
@@ -126,15 +136,10 @@ bool lightWithDefaultRig(Scene& scene, const ShowOptions& options, const std::st
                  path.c_str());
     return false;
   }
-  if (isGltf(path) && options.environment != "none") {  // --environment none: the rig, as before environments
-    scene.environment = SceneEnvironment{kNeutralEnvironment};
-    std::fprintf(stderr, "%s: %s has no lights; lit by the neutral studio environment, as glTF viewers light it "
-                 "(--environment FILE picks another, --no-default-lights keeps it dark)\n", who.c_str(), path.c_str());
-    return true;
-  }
-  addDefaultLights(scene);
-  std::fprintf(stderr, "%s: %s has no lights; lit by the default rig, a key and a fill light "
-               "(--no-default-lights keeps it dark)\n", who.c_str(), path.c_str());
+  const bool studio = isGltf(path) && options.environment != "none";
+  const std::string added = addDefaultLighting(scene, path, options.environment == "none");
+  std::fprintf(stderr, "%s: %s has no lights; lit by %s (%s--no-default-lights keeps it dark)\n", who.c_str(), path.c_str(),
+               added.c_str(), studio ? "--environment FILE picks another, " : "");
   return true;
 }
 

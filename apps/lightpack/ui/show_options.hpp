@@ -44,6 +44,12 @@ void lightWithEnvironment(gl::Renderer& renderer, const Scene& scene);
 /// Throws UsageError when `samples` (--samples) is not a count this GL offers (a context must be current).
 void checkSamples(int samples);
 
+/// For a scene with no lights and no ambient light (isUnlit): a glTF file (`path`) gets the
+/// neutral studio environment (unless `environmentNone`: then the rig), a scene file the default
+/// rig (docs/scene-format.md#default-lights). Returns what it added ("the default rig, ..."),
+/// "" when the scene has light of its own.
+std::string addDefaultLighting(Scene& scene, const std::string& path, bool environmentNone = false);
+
 /// For an unlit scene, unless --no-default-lights: a glTF file gets the neutral studio
 /// environment (as glTF viewers light one; with --environment none the rig), a scene file the default rig
 /// (docs/scene-format.md#default-lights); says so in one line on standard error ("<who>: <file>

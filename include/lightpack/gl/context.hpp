@@ -44,7 +44,12 @@ class Context {
   Context& operator=(const Context&) = delete;
 
   virtual void makeCurrent() = 0;
+  /// Makes no context current on this thread if this one is, so that another thread may make it
+  /// current (a context is current on one thread at a time).
+  void release();
   const ContextInfo& info() const { return info_; }
+  /// Tells this context from every other one of the process (GL objects remember it).
+  std::uint64_t serial() const { return serial_; }
 
  protected:
   Context();
@@ -52,11 +57,16 @@ class Context {
   void readInfo(std::string platform);
   /// Records that this context is now current on this thread (makeCurrent and construction).
   void noteCurrent();
+  /// The platform's part of release(): unbinds this context from the calling thread.
+  virtual void releasePlatform() {}
   ContextInfo info_;
 
  private:
   std::uint64_t serial_;
 };
+
+/// The serial of the lightpack context current on this thread; 0 when none is.
+std::uint64_t currentContextSerial();
 
 /// A context with no window. Prefers the EGL device platform of a hardware driver, falls back
 /// to Mesa's surfaceless platform (llvmpipe). Render into a Framebuffer.
@@ -73,6 +83,9 @@ class WindowContext final : public Context {
   ~WindowContext() override;
   void makeCurrent() override;
   GLFWwindow* window() const { return window_; }
+
+ protected:
+  void releasePlatform() override;
 
  private:
   GLFWwindow* window_ = nullptr;
