@@ -1,5 +1,5 @@
 // lightpack info: the GL context, its limits, and how many lights each path holds; lightpack info
-// FILE: what a scene or glTF file holds (lights, objects, materials, material variants).
+// FILE: what a scene or glTF file holds (lights, objects, materials, material variants, cameras).
 #include "cli.hpp"
 #include "ui/wording.hpp"
 
@@ -30,6 +30,14 @@ int describeFile(const std::string& path) {
     for (std::size_t i = 0; i < scene.materialVariants.size(); ++i) std::printf("%s%s", i ? ", " : "", scene.materialVariants[i].c_str());
     std::printf("\n");
   }
+  if (!scene.cameras.empty()) {
+    std::printf("cameras (--camera N|NAME|all): ");
+    for (std::size_t i = 0; i < scene.cameras.size(); ++i) {
+      const std::string& name = scene.cameras[i].name;
+      std::printf("%s%zu%s", i ? ", " : "", i, name.empty() ? "" : (" \"" + name + "\"").c_str());
+    }
+    std::printf("\n");
+  }
   return kSuccess;
 }
 
@@ -39,7 +47,7 @@ std::function<int()> addInfo(CLI::App& app) {
   auto file = std::make_shared<std::string>();
   CLI::App* command = app.add_subcommand("info", "Show the OpenGL context, its limits and the light capacity of each path; "
                                                  "with FILE, what a scene or glTF file holds");
-  command->add_option("file", *file, "A scene or glTF file: its lights, objects, materials and material variants");
+  command->add_option("file", *file, "A scene or glTF file: its lights, objects, materials, material variants and cameras");
   return [file]() -> int {
     if (!file->empty()) return describeFile(*file);
     const auto context = gl::createHeadlessContext();

@@ -238,7 +238,8 @@ std::vector<BatchJob> jobsOf(const RenderArgs& args) {
     }
     return readManifest(args.manifest);
   }
-  if (args.scenes.empty() || args.output.empty()) throw UsageError("give scenes and -o OUTPUT, or --manifest FILE");
+  if (args.scenes.empty()) throw UsageError("no scene given: lightpack render SCENE... -o OUT.png (or --manifest FILE)");
+  if (args.output.empty()) throw UsageError("--output is required: -o OUT.png (or --manifest FILE)");
   if (args.views.many() && !namesViews(args.output)) {
     throw UsageError(fmt::format("-o {}: several views of a scene need {{view}} or {{camera}} in it (-o 'out/{{name}}-{{view}}.png')",
                                  args.output));

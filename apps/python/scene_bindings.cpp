@@ -195,6 +195,11 @@ void addScalars(py::class_<EditableScene, Handle>& scene) {
   scene.def_property_readonly("light_falloff", [](const EditableScene& s) { return std::string(toString(s.rest.lightFalloff)); });
   scene.def_property_readonly("path", [](const EditableScene& s) { return s.path; });
   scene.def_property_readonly("warnings", [](const EditableScene& s) { return s.warnings; }, "What the load warned about");
+  scene.def_property_readonly("cameras", [](const EditableScene& s) {
+    std::vector<std::shared_ptr<Camera>> out;
+    for (const Camera& camera : s.rest.cameras) out.push_back(std::make_shared<Camera>(camera));
+    return out;
+  }, "A glTF file's cameras, in node order, as copies (scene.camera = scene.cameras[1] renders from another); [] for a scene file");
   scene.def_property_readonly("variants", [](const EditableScene& s) { return s.rest.materialVariants; },
                               "KHR_materials_variants: the variants' names");
   scene.def_property_readonly("objects", [](const EditableScene& s) {

@@ -15,6 +15,7 @@ import math
 import os
 import pathlib
 import sys
+import threading
 import time
 
 import lightpack
@@ -33,24 +34,30 @@ def turned(camera, view, views):
 def worker_state(size):
     """This worker's renderer (its context and compiled programs) and the scenes it loaded, kept on
     the Dask worker so a scene's meshes and textures are read and uploaded once per worker, not
-    once per view (a global of this script would not do: Dask sends the task function by value)."""
+    once per view (a global of this script would not do: Dask sends the task function by value).
+    A worker with several threads shares them: the Renderer draws one picture at a time."""
     from distributed import get_worker
     worker = get_worker()
-    if not hasattr(worker, "lightpack_state"):
-        worker.lightpack_state = (lightpack.Renderer(*size), {})
-    return worker.lightpack_state
+    with worker.__dict__.setdefault("lightpack_lock", threading.Lock()):  # setdefault is atomic
+        if not hasattr(worker, "lightpack_state"):
+            worker.lightpack_state = (lightpack.Renderer(*size), {})
+        return worker.lightpack_state
 
 
 def render_view(scene_path, view, views, output, size):
-    """One task: renders view `view` of the scene into `output`; returns its manifest line."""
+    """One task: renders view `view` of the scene into `output`; returns its manifest line (with
+    "error" instead of "ms" when lightpack refused the scene: the batch goes on)."""
     start = time.perf_counter()
-    renderer, scenes = worker_state(size)
-    if scene_path not in scenes:
-        scenes[scene_path] = lightpack.Scene.load(scene_path)
-    scene = scenes[scene_path]
-    renderer.render_file(scene, output, turned(scene.camera, view, views))
-    return {"scene": scene_path, "view": view, "output": output, "ms": round(1000 * (time.perf_counter() - start), 1),
-            "worker": os.getpid()}
+    line = {"scene": scene_path, "view": view, "output": output, "worker": os.getpid()}
+    try:
+        renderer, scenes = worker_state(size)
+        if scene_path not in scenes:
+            scenes[scene_path] = lightpack.Scene.load(scene_path)
+        scene = scenes[scene_path]
+        renderer.render_file(scene, output, turned(scene.camera, view, views))
+    except lightpack.Error as error:
+        return {**line, "error": str(error)}
+    return {**line, "ms": round(1000 * (time.perf_counter() - start), 1)}
 
 
 def jobs(scenes, views, out):
@@ -71,16 +78,30 @@ def client_for(args):
     return Client(cluster), cluster
 
 
+def size_of(text):
+    """"320x240" -> (320, 240), for argparse."""
+    try:
+        width, height = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not WxH (320x240)") from None
+    if not (0 < width <= 32768 and 0 < height <= 32768):
+        raise argparse.ArgumentTypeError(f"{text}: each side must be 1 to 32768")
+    return width, height
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("scenes", nargs="+", help="scene files (.json, .gltf, .glb)")
     parser.add_argument("--out", required=True, help="folder for the PNGs and manifest.jsonl")
     parser.add_argument("--views", type=int, default=1, help="views per scene on a turntable (default 1: the scene's camera)")
-    parser.add_argument("--size", default="320x240", help="WxH (default 320x240)")
+    parser.add_argument("--size", type=size_of, default=(320, 240), help="WxH (default 320x240)")
     parser.add_argument("--workers", type=int, default=2, help="local worker processes (default 2)")
     parser.add_argument("--scheduler", help="a running Dask scheduler's address instead of a local cluster")
     args = parser.parse_args(argv)
-    size = tuple(int(v) for v in args.size.lower().split("x"))
+    missing = [s for s in args.scenes if not os.path.isfile(s)]
+    if missing:
+        parser.error(f"no such scene file: {', '.join(missing)}")
+    size = args.size
     pathlib.Path(args.out).mkdir(parents=True, exist_ok=True)
     scenes = [str(pathlib.Path(s).resolve()) for s in args.scenes]  # workers may run elsewhere
 
@@ -98,8 +119,13 @@ def main(argv=None):
     with open(pathlib.Path(args.out) / "manifest.jsonl", "w") as manifest:
         manifest.writelines(json.dumps(line) + "\n" for line in lines)
     workers = len({line["worker"] for line in lines})
-    print(f"rendered {len(lines)} images in {seconds:.2f} s ({len(lines) / seconds:.2f} images/s) on {workers} worker(s)")
-    return 0
+    failed = [line for line in lines if "error" in line]
+    for line in failed:
+        print(f"{line['output']}: {line['error']}", file=sys.stderr)
+    done = len(lines) - len(failed)
+    print(f"rendered {done} images in {seconds:.2f} s ({done / seconds:.2f} images/s) on {workers} worker(s)"
+          + (f"; {len(failed)} failed" if failed else ""))
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":

@@ -103,6 +103,17 @@ js += b' ' * (-len(js) % 4)
 (good / 'lights.glb').write_bytes(struct.pack('<III', 0x46546C67, 2, 12 + 8 + len(js) + 8 + len(buf))
                                   + struct.pack('<II', len(js), 0x4E4F534A) + js + struct.pack('<II', len(buf), 0x004E4942) + buf)
 
+# Two cameras, named: a perspective one in front (the file's first, the scene's camera) and an
+# orthographic one at a corner, turned 45° about +Y (lightpack render --camera all|N|NAME).
+cameras = copy.deepcopy(embedded)
+cameras['cameras'] = [{'name': 'front', 'type': 'perspective', 'perspective': {'yfov': 0.8, 'znear': 0.1, 'zfar': 100}},
+                      {'name': 'corner', 'type': 'orthographic',
+                       'orthographic': {'xmag': 4, 'ymag': 3, 'znear': 0.1, 'zfar': 50}}]
+cameras['nodes'].append({'name': 'corner camera', 'camera': 1, 'translation': [5, 1, 3],
+                         'rotation': [0, math.sin(math.pi / 8), 0, math.cos(math.pi / 8)]})  # its -Z: (-0.71, 0, -0.71)
+cameras['scenes'][0]['nodes'].append(len(cameras['nodes']) - 1)
+write(good / 'cameras.gltf', cameras)
+
 # Lenient: a spot light without its "spot" object (the extension's text allows it; the Khronos
 # validator and tinygltf 2.7 do not). lightpack reads it with the default cone angles.
 lenient = here / 'lenient'

@@ -28,3 +28,18 @@ def test_the_dask_example_renders_its_images(tmp_path, lightpack_exe):
     np.testing.assert_array_equal(lp.read_image(tmp_path / "out" / "four-lights-000.png"), lp.read_image(tmp_path / "cli.png"))
     turned = lp.read_image(tmp_path / "out" / "four-lights-001.png")
     assert np.abs(turned - lp.read_image(tmp_path / "cli.png")).max() > 0.1
+
+
+def test_a_bad_scene_fails_its_own_lines_and_the_rest_render(tmp_path):
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"lights": [{"type": "point", "position": [0, 1, 0], "intensity": -1}]}')
+    done = subprocess.run([sys.executable, SOURCE / "examples/python/dask_batch.py", EXAMPLES / "sun.json", bad,
+                           "--size", "40x30", "--workers", "1", "--out", tmp_path / "out"],
+                          capture_output=True, text=True, timeout=300, env=dict(os.environ))
+    assert done.returncode == 1 and "rendered 1 images" in done.stdout and "; 1 failed" in done.stdout, done.stdout + done.stderr
+    assert "intensity" in done.stderr
+    lines = [json.loads(line) for line in (tmp_path / "out" / "manifest.jsonl").read_text().splitlines()]
+    assert ["error" in line for line in lines] == [False, True]
+    usage = subprocess.run([sys.executable, SOURCE / "examples/python/dask_batch.py", EXAMPLES / "sun.json", "--size", "320",
+                            "--out", tmp_path / "o"], capture_output=True, text=True, timeout=60)
+    assert usage.returncode == 2 and "is not WxH" in usage.stderr

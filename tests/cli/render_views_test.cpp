@@ -1,0 +1,186 @@
+// lightpack render's views and batches as a user runs them: a glTF file's cameras (--camera),
+// turntables, manifests and shards (docs/command-line.md#views, #manifests, #shards).
+#include "run_lightpack.hpp"
+
+#include "lightpack/gltf.hpp"
+#include "lightpack/image_io.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
+
+namespace lightpack {
+namespace {
+
+using clitest::freshDir;
+using clitest::lightpack;
+using clitest::readBytes;
+using clitest::RunResult;
+namespace fs = std::filesystem;
+
+const char* kCameras = "tests/gltf/good/cameras.gltf";  // "front" (perspective) and "corner" (orthographic)
+
+double meanDifference(const Image& a, const Image& b) {
+  double sum = 0;
+  for (std::size_t i = 0; i < a.rgba.size(); ++i) sum += std::abs(a.rgba[i] - b.rgba[i]);
+  return sum / static_cast<double>(a.rgba.size());
+}
+
+TEST(RenderViews, AGltfFilesCamerasAreImportedInNodeOrder) {
+  const LoadedScene loaded = loadGltf(std::string(LIGHTPACK_SOURCE_DIR) + "/" + kCameras);
+  ASSERT_EQ(loaded.scene.cameras.size(), 2u);
+  EXPECT_EQ(loaded.scene.cameras[0].name, "front");
+  EXPECT_EQ(loaded.scene.cameras[1].name, "corner");
+  EXPECT_EQ(loaded.scene.cameras[1].type, Camera::Type::Orthographic);
+  EXPECT_FLOAT_EQ(loaded.scene.cameras[1].height, 6);  // 2 × ymag
+  EXPECT_EQ(loaded.scene.camera, loaded.scene.cameras[0]);  // the scene's camera is the first
+}
+
+TEST(RenderViews, CameraAllWritesOnePicturePerCameraAndPicksByIndexOrName) {
+  const fs::path dir = freshDir("views-cameras");
+  const RunResult all = lightpack({"render", kCameras, "-o", (dir / "{name}-{camera}-{view}.png").string(), "--camera", "all",
+                                   "--size", "64x48"});
+  ASSERT_EQ(all.exitCode, 0) << all.output;
+  EXPECT_TRUE(fs::exists(dir / "cameras-front-0.png") && fs::exists(dir / "cameras-corner-1.png")) << all.output;
+  EXPECT_NE(all.output.find("wrote " + (dir / "cameras-corner-1.png").string() + " (64x48"), std::string::npos) << all.output;
+  const RunResult batch = lightpack({"render", kCameras, "examples/sun.json", "-o", (dir / "{name}-{view}.png").string(), "--camera",
+                                     "all", "--size", "32x24"});
+  EXPECT_NE(batch.output.find("rendered 2 of 2 scenes (3 images)"), std::string::npos) << batch.output;
+  const RunResult byName = lightpack({"render", kCameras, "-o", (dir / "named.png").string(), "--camera", "corner", "--size", "64x48"});
+  const RunResult byIndex = lightpack({"render", kCameras, "-o", (dir / "indexed.png").string(), "--camera", "1", "--size", "64x48"});
+  const RunResult plain = lightpack({"render", kCameras, "-o", (dir / "plain.png").string(), "--size", "64x48"});
+  ASSERT_EQ(byName.exitCode + byIndex.exitCode + plain.exitCode, 0) << byName.output << byIndex.output << plain.output;
+  EXPECT_EQ(readBytes(dir / "named.png"), readBytes(dir / "cameras-corner-1.png"));
+  EXPECT_EQ(readBytes(dir / "indexed.png"), readBytes(dir / "cameras-corner-1.png"));
+  EXPECT_EQ(readBytes(dir / "plain.png"), readBytes(dir / "cameras-front-0.png"));
+  EXPECT_GT(meanDifference(readPng8(dir / "named.png"), readPng8(dir / "plain.png")), 0.01);  // another view indeed
+  // What is not there names what is.
+  const RunResult three = lightpack({"render", kCameras, "-o", (dir / "x.png").string(), "--camera", "3"});
+  EXPECT_EQ(three.exitCode, 1) << three.output;
+  EXPECT_NE(three.output.find("--camera 3: the scene has 2 cameras: 0 \"front\", 1 \"corner\""), std::string::npos) << three.output;
+  const RunResult typo = lightpack({"render", kCameras, "-o", (dir / "x.png").string(), "--camera", "cornr"});
+  EXPECT_NE(typo.output.find("no camera has that name (did you mean \"corner\"?)"), std::string::npos) << typo.output;
+  const RunResult unnamed = lightpack({"render", kCameras, "-o", (dir / "x.png").string(), "--camera", "all"});
+  EXPECT_EQ(unnamed.exitCode, 2) << unnamed.output;
+  EXPECT_NE(unnamed.output.find("several views of a scene need {view} or {camera}"), std::string::npos) << unnamed.output;
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+  const RunResult info = lightpack({"info", kCameras});
+  EXPECT_NE(info.output.find("cameras (--camera N|NAME|all): 0 \"front\", 1 \"corner\""), std::string::npos) << info.output;
+}
+
+TEST(RenderViews, ATurntableTurnsTheCameraAboutItsTarget) {
+  const fs::path dir = freshDir("views-turntable");
+  const RunResult run = lightpack({"render", "examples/four-lights.json", "-o", (dir / "t-{view}.png").string(), "--turntable", "4",
+                                   "--size", "64x36"});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  const RunResult plain = lightpack({"render", "examples/four-lights.json", "-o", (dir / "plain.png").string(), "--size", "64x36"});
+  ASSERT_EQ(plain.exitCode, 0) << plain.output;
+  EXPECT_EQ(readBytes(dir / "t-0.png"), readBytes(dir / "plain.png"));  // view 0 is the camera itself
+  const Image quarter = readPng8(dir / "t-1.png"), half = readPng8(dir / "t-2.png");
+  EXPECT_GT(meanDifference(quarter, readPng8(dir / "plain.png")), 0.01);
+  // Half a turn about the vertical through the target mirrors the symmetric floor's checker but
+  // not the coloured lights: red (back left) seen from behind is on the right, in front.
+  const auto redness = [](const Image& image, int x0, int x1) {
+    double sum = 0;
+    for (int y = 0; y < image.height; ++y) {
+      for (int x = x0; x < x1; ++x) sum += image.pixel(x, y)[0] - image.pixel(x, y)[2];
+    }
+    return sum;
+  };
+  const Image front = readPng8(dir / "plain.png");
+  EXPECT_GT(redness(front, 0, 32), redness(front, 32, 64));
+  EXPECT_GT(redness(half, 32, 64), redness(half, 0, 32));
+  // Resuming skips the views already written, one by one.
+  fs::remove(dir / "t-3.png");
+  const RunResult again = lightpack({"render", "examples/four-lights.json", "-o", (dir / "t-{view}.png").string(), "--turntable",
+                                     "4", "--size", "64x36", "--skip-existing"});
+  EXPECT_NE(again.output.find("rendered 1 of 1 scenes in"), std::string::npos) << again.output;
+  EXPECT_NE(again.output.find("wrote " + (dir / "t-3.png").string()), std::string::npos) << again.output;
+  EXPECT_EQ(again.output.find("t-1.png"), std::string::npos) << again.output;
+}
+
+// A manifest of `lines` in `dir`.
+fs::path manifest(const fs::path& dir, const std::vector<std::string>& lines) {
+  const fs::path path = dir / "jobs.jsonl";
+  std::ofstream out(path);
+  for (const std::string& line : lines) out << line << "\n";
+  return path;
+}
+
+TEST(RenderViews, AManifestRendersALineEachWithItsOwnViewSizeAndOptions) {
+  const fs::path dir = freshDir("views-manifest");
+  const std::string source = LIGHTPACK_SOURCE_DIR;
+  const fs::path jobs = manifest(dir, {
+      R"({"scene": ")" + source + R"(/examples/four-lights.json", "output": "a.png", "size": "64x36"})",
+      "",
+      R"({"scene": ")" + source + R"(/examples/four-lights.json", "output": "b.png", "size": "64x36", "turntable": [2, 4]})",
+      R"({"scene": ")" + source + "/" + kCameras + R"(", "output": "c.png", "size": "48x32", "camera": "corner", "exposure": 1})",
+  });
+  const RunResult run = lightpack({"render", "--manifest", jobs.string()});
+  ASSERT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("rendered 3 of 3 scenes"), std::string::npos) << run.output;
+  // Each line is what the same options on the command line draw; outputs are relative to the manifest.
+  const RunResult turned = lightpack({"render", "examples/four-lights.json", "-o", (dir / "t{view}.png").string(), "--turntable", "4",
+                                      "--size", "64x36"});
+  const RunResult corner = lightpack({"render", kCameras, "-o", (dir / "corner.png").string(), "--camera", "corner", "--size", "48x32",
+                                      "--exposure", "1"});
+  ASSERT_EQ(turned.exitCode + corner.exitCode, 0) << turned.output << corner.output;
+  EXPECT_EQ(readBytes(dir / "a.png"), readBytes(dir / "t0.png"));
+  EXPECT_EQ(readBytes(dir / "b.png"), readBytes(dir / "t2.png"));
+  EXPECT_EQ(readBytes(dir / "c.png"), readBytes(dir / "corner.png"));
+}
+
+TEST(RenderViews, AManifestsProblemsAreListedWithTheirLinesBeforeAnythingRenders) {
+  const fs::path dir = freshDir("views-manifest-bad");
+  const fs::path jobs = manifest(dir, {
+      R"({"scene": "examples/sun.json", "output": "a.png"})",
+      R"({"scene": "examples/sun.json", "output": "b.png", "exposur": 1})",
+      R"({"scene": "examples/sun.json"})",
+      R"({"scene": "examples/sun.json", "output": "a.png"})",
+      R"({"scene": "examples/sun.json", "output": "d.png", "turntable": [4, 4]})",
+      R"({"scene": "examples/sun.json", "output": "e.png",)",
+  });
+  const RunResult run = lightpack({"render", "--manifest", jobs.string()});
+  EXPECT_EQ(run.exitCode, 1) << run.output;
+  const std::string at = jobs.string() + ":";
+  EXPECT_NE(run.output.find(at + "2: unknown key \"exposur\" (did you mean \"exposure\"?)"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find(at + "3: \"output\" is missing"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find(at + "4: \"output\" " + (dir / "a.png").string() + " is written by an earlier line too"), std::string::npos)
+      << run.output;
+  EXPECT_NE(run.output.find(at + "5: \"turntable\" must be [K, N]"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find(at + "6: not a JSON object"), std::string::npos) << run.output;
+  EXPECT_FALSE(fs::exists(dir / "a.png"));
+  const RunResult both = lightpack({"render", "examples/sun.json", "--manifest", jobs.string()});
+  EXPECT_EQ(both.exitCode, 2) << both.output;
+}
+
+TEST(RenderViews, ShardsOfABatchPartitionIt) {
+  const fs::path dir = freshDir("views-shards");
+  std::vector<std::string> lines;
+  for (int i = 0; i < 7; ++i) {
+    lines.push_back(R"({"scene": ")" + std::string(LIGHTPACK_SOURCE_DIR) + R"(/examples/sun.json", "output": "out-)" +
+                    std::to_string(i) + R"(.png", "size": "16x9"})");
+  }
+  const fs::path jobs = manifest(dir, lines);
+  std::set<std::string> seen;
+  for (int shard = 0; shard < 3; ++shard) {
+    const std::set<fs::path> before{fs::directory_iterator(dir), fs::directory_iterator()};
+    const RunResult run = lightpack({"render", "--manifest", jobs.string(), "--shard", std::to_string(shard) + "/3"});
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+      if (before.count(entry.path())) continue;
+      EXPECT_TRUE(seen.insert(entry.path().filename().string()).second) << entry.path() << " written by two shards";
+    }
+  }
+  EXPECT_EQ(seen, (std::set<std::string>{"out-0.png", "out-1.png", "out-2.png", "out-3.png", "out-4.png", "out-5.png", "out-6.png"}));
+  EXPECT_TRUE(fs::exists(dir / "out-3.png"));
+  for (const char* bad : {"3/3", "1", "-1/3", "1/0", "a/b", "1/3x"}) {
+    const RunResult run = lightpack({"render", "--manifest", jobs.string(), "--shard", bad});
+    EXPECT_EQ(run.exitCode, 2) << bad << "\n" << run.output;
+    EXPECT_NE(run.output.find("must be I/N with 0 <= I < N"), std::string::npos) << run.output;
+  }
+}
+
+}  // namespace
+}  // namespace lightpack
