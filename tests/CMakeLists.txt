@@ -224,7 +224,7 @@ endif()
 # The Python module (apps/python, docs/python.md) with Debian's pytest: one test per file of
 # tests/python. No bytecode or pytest cache is written into the source tree.
 if(LIGHTPACK_PYTHON)
-  foreach(name light_model scene render stubs dask readme)
+  foreach(name light_model scene render stubs dask readme curves)
     add_test(NAME Python.${name}
              COMMAND ${LIGHTPACK_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)
     set_tests_properties(Python.${name} PROPERTIES LABELS "python;gl" TIMEOUT 600
