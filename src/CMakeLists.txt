@@ -5,6 +5,10 @@ if(NOT EMSCRIPTEN)  # the web build makes these targets in cmake/web_dependencie
   find_package(nlohmann_json REQUIRED)
   find_package(tinyobjloader REQUIRED)
   find_package(TinyGLTF REQUIRED)
+  # JPEG and WebP output (thumbnails): libjpeg-turbo's TurboJPEG and libwebp.
+  pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET GLOBAL libturbojpeg)  # GLOBAL: the tests decode with them
+  pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET GLOBAL libwebp)
+  set(LIGHTPACK_IMAGE_ENCODERS PkgConfig::TURBOJPEG PkgConfig::WEBP)
 endif()
 find_package(Threads REQUIRED)  # the texture decoders' threads (base/parallel.cpp)
 
@@ -17,6 +21,7 @@ add_library(lightpack_core STATIC
   base/timings.cpp
   base/parallel.cpp
   assets/image_io.cpp
+  assets/image_encoders.cpp
   assets/mesh.cpp
   assets/texture.cpp
   assets/mip_levels.cpp
@@ -51,7 +56,7 @@ add_library(lightpack_core STATIC
 )
 add_library(lightpack::core ALIAS lightpack_core)
 target_compile_definitions(lightpack_core PRIVATE LIGHTPACK_VERSION="${PROJECT_VERSION}"
-                           $<$<NOT:$<BOOL:${EMSCRIPTEN}>>:LIGHTPACK_HAS_EXR=1>)
+                           $<$<NOT:$<BOOL:${EMSCRIPTEN}>>:LIGHTPACK_HAS_EXR=1 LIGHTPACK_HAS_JPEG_WEBP=1>)
 set_target_properties(lightpack_core PROPERTIES EXPORT_NAME core OUTPUT_NAME lightpack_core
                       POSITION_INDEPENDENT_CODE ON)
 target_include_directories(lightpack_core PUBLIC
@@ -62,7 +67,7 @@ target_include_directories(lightpack_core PUBLIC
 # program with only the README's two CMake lines).
 target_compile_features(lightpack_core PUBLIC cxx_std_20)
 target_link_libraries(lightpack_core PUBLIC glm::glm
-                      PRIVATE fmt::fmt PkgConfig::STB tinyexr::tinyexr Threads::Threads $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+                      PRIVATE fmt::fmt PkgConfig::STB ${LIGHTPACK_IMAGE_ENCODERS} tinyexr::tinyexr Threads::Threads $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
                               tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF $<BUILD_INTERFACE:lightpack_warnings>)
 
 if(NOT LIGHTPACK_BUILD_GL)

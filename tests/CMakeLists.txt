@@ -149,9 +149,10 @@ target_link_libraries(run_lightpack PRIVATE lightpack_warnings)
 add_dependencies(run_lightpack lightpack)
 
 add_executable(lightpack_cli_tests cli/cli_test.cpp cli/anti_aliasing_test.cpp cli/environment_test.cpp
-               cli/assignment_test.cpp cli/render_views_test.cpp)
+               cli/assignment_test.cpp cli/render_views_test.cpp cli/thumbnails_test.cpp)
 find_package(tinyexr REQUIRED)
 target_link_libraries(lightpack_cli_tests PRIVATE run_lightpack lightpack::core tinyexr::tinyexr nlohmann_json::nlohmann_json GTest::gtest_main
+                      PkgConfig::TURBOJPEG PkgConfig::WEBP
                       lightpack_warnings)
 gtest_discover_tests(lightpack_cli_tests DISCOVERY_MODE PRE_TEST PROPERTIES LABELS cli)
 

@@ -53,7 +53,7 @@ struct PixelSampling {
 double bytesNeeded(glm::ivec2 size, ImageFormat format, PixelSampling sampling) {
   const double pixels = static_cast<double>(size.x) * size.y;
   const double drawn = sampling.supersample > 1 ? pixels * sampling.supersample * sampling.supersample * 16 : 0;
-  const double encoder = format == ImageFormat::Png ? 12 : format == ImageFormat::Exr ? 32 : 0;
+  const double encoder = format == ImageFormat::Png ? 12 : format == ImageFormat::Exr ? 32 : isEightBit(format) ? 8 : 0;
   const glm::ivec2 big = size * sampling.supersample;
   const auto tileOf = [&](int side) { return static_cast<double>(std::min(big.x, side)) * std::min(big.y, side); };
   const double multisample = sampling.samples > 1 ? tileOf(gl::kMaxMultisampleTileSide) * sampling.samples * 20 : 0;
@@ -127,7 +127,7 @@ Image picture(gl::Renderer& renderer, const Scene& scene, glm::ivec2 size, const
   if (args.debug == "light-count") {
     float most = 0;
     Image image;
-    if (format == ImageFormat::Png) {
+    if (isEightBit(format)) {
       image = renderer.renderHeatMap(scene.camera, size, 0, &most);
       if (args.legend) ui::addHeatMapLegend(image, most);
     } else {
@@ -141,7 +141,7 @@ Image picture(gl::Renderer& renderer, const Scene& scene, glm::ivec2 size, const
   // 8-bit output is exposed and tone-mapped (each sample, before their average); EXR and PFM
   // keep the shader's linear values.
   gl::Sampling sampling{args.show.samples, std::nullopt};
-  if (format == ImageFormat::Png) sampling.display = gl::DisplayMapping{scene.exposure, scene.toneMap};
+  if (isEightBit(format)) sampling.display = gl::DisplayMapping{scene.exposure, scene.toneMap};
   Image image = renderer.render(scene.camera, size * args.supersample, sampling);
   return args.supersample > 1 ? boxDownsampled(image, args.supersample) : image;
 }
@@ -171,7 +171,7 @@ std::unique_ptr<gl::Renderer> sessionRenderer(const LoadedScene& loaded, gl::Ren
     const bool forward = kind == gl::RendererKind::Forward;
     throw Error(fmt::format("{}: {}{}", job.scene, e.what(), forward ? " (try --renderer clustered, or auto)" : ""));
   }
-  ui::lightWithEnvironmentTimed(*renderer, loaded.scene, timings);
+  ui::lightWithEnvironmentTimed(*renderer, loaded.scene, timings, args.show);
   return renderer;
 }
 
@@ -256,7 +256,8 @@ std::function<int()> addRender(CLI::App& app) {
   CLI::App* command = app.add_subcommand("render", "Render scene files to images, headless: one, or a batch in one process (-o with {name} or {index})");
   command->add_option("scenes", args->scenes, "Scene files (.json, .gltf or .glb): one, or a batch rendered in one process");
   command->add_option("-o,--output", args->output,
-                      "Output image: .png (8-bit sRGB), .exr or .pfm (linear float); for several scenes a pattern "
+                      "Output image: .png (8-bit sRGB, with alpha), .jpg or .webp (8-bit, lossy at quality 90; WebP with alpha), "
+                      ".exr or .pfm (linear float); for several scenes a pattern "
                       "with {name} (the scene file's name without its extension) or {index} (0, 1, ...); for several "
                       "views of a scene {view} (0, 1, ...) or {camera} (the camera's name, else its index)");
   command->add_option("--camera", args->views.camera,
@@ -271,7 +272,7 @@ std::function<int()> addRender(CLI::App& app) {
                       "I/N: only every N-th job from the I-th (0 <= I < N), so N machines split a batch with no coordination");
   command->add_flag("--skip-existing", args->skipExisting, "Leave out the renders whose output exists (resume a batch)");
   command->add_option("--size", args->size, "Image size WxH, 1 to 32768 on a side; beyond the GL's framebuffer limit it is drawn in "
-                  "tiles; refused if it needs over 16 GiB (16 B a pixel, PNG 28, EXR 48) or the memory free")->capture_default_str();
+                  "tiles; refused if it needs over 16 GiB (16 B a pixel, PNG 28, JPEG and WebP 24, EXR 48) or the memory free")->capture_default_str();
   addRendererOption(*command, args->renderer);
   command->add_option("--debug", args->debug,
                       "light-count: a heat map of the lights each pixel evaluates (.pfm/.exr: R = evaluated, "

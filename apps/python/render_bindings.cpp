@@ -107,7 +107,7 @@ class Renderer {
     const ImageFormat format = imageFormatFor(path);
     if (const std::string problem = imageSizeProblem(format, size_.x, size_.y); !problem.empty()) throw Error(path.string() + ": " + problem);
     checkFolderExists(path);
-    const Image image = draw(scene, camera, format == ImageFormat::Png, defaultLights);
+    const Image image = draw(scene, camera, isEightBit(format), defaultLights);
     const py::gil_scoped_release unlocked;
     writeImage(path, image);
   }

@@ -1,5 +1,5 @@
-// Images the renderer writes: PNG (8-bit sRGB-encoded), EXR and PFM (the linear float values
-// the shader computed, no tone mapping). Writes are atomic: a temporary file in the target's
+// Images the renderer writes: PNG, JPEG and WebP (8-bit sRGB-encoded; JPEG and WebP lossy, at
+// quality 90), EXR and PFM (the linear float values the shader computed, no tone mapping). Writes are atomic: a temporary file in the target's
 // folder is renamed over the target, so a failed write leaves no file behind.
 #pragma once
 
@@ -23,9 +23,15 @@ struct Image {
 /// covers (a box filter: render --supersample). Sides must be multiples of `factor` (≥ 1).
 Image boxDownsampled(const Image& image, int factor);
 
-enum class ImageFormat { Png, Exr, Pfm };
+enum class ImageFormat { Png, Exr, Pfm, Jpeg, WebP };
 
-/// From the extension (.png, .exr, .pfm, any case); throws lightpack::Error for anything else.
+/// PNG, JPEG and WebP hold 8-bit display values (exposed, tone-mapped, sRGB); EXR and PFM the
+/// shader's linear floats.
+constexpr bool isEightBit(ImageFormat format) {
+  return format == ImageFormat::Png || format == ImageFormat::Jpeg || format == ImageFormat::WebP;
+}
+
+/// From the extension (.png, .jpg/.jpeg, .webp, .exr, .pfm, any case); throws lightpack::Error for anything else.
 ImageFormat imageFormatFor(const std::filesystem::path& path);
 
 /// The sRGB transfer function (IEC 61966-2-1) of a linear value, clamped to [0, 1], as 0..255.

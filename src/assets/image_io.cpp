@@ -1,5 +1,7 @@
 #include "lightpack/image_io.hpp"
 
+#include "assets/image_encoders.hpp"
+
 #include "lightpack/error.hpp"
 #include "lightpack/file_io.hpp"
 
@@ -42,7 +44,9 @@ ImageFormat imageFormatFor(const std::filesystem::path& path) {
   if (ext == ".png") return ImageFormat::Png;
   if (ext == ".exr") return ImageFormat::Exr;
   if (ext == ".pfm") return ImageFormat::Pfm;
-  throw Error(fmt::format("{}: unknown image format \"{}\" (use .png, .exr or .pfm)", path.string(), ext));
+  if (ext == ".jpg" || ext == ".jpeg") return ImageFormat::Jpeg;
+  if (ext == ".webp") return ImageFormat::WebP;
+  throw Error(fmt::format("{}: unknown image format \"{}\" (use .png, .jpg, .webp, .exr or .pfm)", path.string(), ext));
 }
 
 std::uint8_t linearToSrgb8(float linear) {
@@ -52,6 +56,12 @@ std::uint8_t linearToSrgb8(float linear) {
 }
 
 std::string imageSizeProblem(ImageFormat format, int width, int height) {
+  // The formats' own limits: JPEG's 16-bit sides, WebP's 14-bit ones.
+  const int largest = format == ImageFormat::Jpeg ? 65535 : format == ImageFormat::WebP ? 16383 : 0;
+  if (largest && (width > largest || height > largest)) {
+    return fmt::format("a {} is at most {} pixels on a side; {}x{} is not (use .png, .exr or .pfm)",
+                       format == ImageFormat::Jpeg ? "JPEG" : "WebP", largest, width, height);
+  }
   const double pngBytes = (4.0 * width + 1) * height;
   if (format == ImageFormat::Png && pngBytes > kMaxPngBytes) {
     return fmt::format("a {}x{} PNG would hold {:.2f} GiB of pixels; lightpack writes PNGs up to {:.1f} GiB "
@@ -63,12 +73,7 @@ std::string imageSizeProblem(ImageFormat format, int width, int height) {
 namespace {
 
 void writePng(const std::filesystem::path& path, const Image& image) {
-  std::vector<std::uint8_t> bytes(image.rgba.size());
-  for (std::size_t i = 0; i < image.rgba.size(); ++i) {
-    // Alpha is coverage, not a colour: it is stored linearly.
-    bytes[i] = i % 4 == 3 ? static_cast<std::uint8_t>(std::lround(std::clamp(image.rgba[i], 0.0f, 1.0f) * 255))
-                          : linearToSrgb8(image.rgba[i]);
-  }
+  const std::vector<std::uint8_t> bytes = encoders::srgb8(image);
   if (!stbi_write_png(path.c_str(), image.width, image.height, 4, bytes.data(), image.width * 4)) {
     throw Error(fmt::format("{}: could not write PNG", path.string()));
   }
@@ -116,6 +121,8 @@ void writeImage(const std::filesystem::path& path, const Image& image) {
       case ImageFormat::Png: writePng(temporary, image); break;
       case ImageFormat::Exr: writeExr(temporary, image); break;
       case ImageFormat::Pfm: writePfm(temporary, image); break;
+      case ImageFormat::Jpeg: encoders::writeJpeg(temporary, image); break;
+      case ImageFormat::WebP: encoders::writeWebp(temporary, image); break;
     }
     return true;
   });

@@ -180,7 +180,8 @@ void RendererBase::drawLightCounts(const FrameView& view, glm::ivec2 viewport) {
 }
 
 void RendererBase::drawBackground(const FrameView& view) {
-  const bool none = environment_ && background_ == Background::None;
+  // "none" is transparent with or without an environment (thumbnails): alpha 0 where nothing is drawn.
+  const bool none = background_ == Background::None;
   const glm::vec3 flat = environment_ && background_ == Background::Color ? environment_->meanRadiance() * environmentIntensity_ : glm::vec3(0);
   glClearColor(flat.r, flat.g, flat.b, none ? 0.0f : 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

@@ -6,8 +6,10 @@ set -euo pipefail
 build_dir=$1 work=$2
 rm -rf "$work" && mkdir -p "$work/core" "$work/gl" "$work/pkgconfig"
 cmake --install "$build_dir" --prefix "$work/prefix" >/dev/null
-# A pkg-config path holding stb alone: epoxy (and everything else) is not there.
-cp "$(pkg-config --variable=pcfiledir stb)/stb.pc" "$work/pkgconfig/"
+# A pkg-config path holding core's pkg-config libraries alone: epoxy (and everything else) is not there.
+for module in stb libturbojpeg libwebp; do
+  cp "$(pkg-config --variable=pcfiledir "$module")/$module.pc" "$work/pkgconfig/"
+done
 hidden=(-DCMAKE_DISABLE_FIND_PACKAGE_glfw3=ON -DCMAKE_PREFIX_PATH="$work/prefix")
 
 cat > "$work/core/CMakeLists.txt" <<'CMAKE'

@@ -41,8 +41,9 @@ void addShowOptions(CLI::App& command, ShowOptions& options) {
   command.add_option("--environment-rotation", options.environmentRotation,
                      "Turns the environment about +Y, degrees counter-clockwise seen from above (default: the scene's, 0)");
   command.add_option("--background", options.background,
-                     "Behind the scene while an environment lights it: none (black, alpha 0 in PNG), color (its mean), "
-                     "sharp or blurred (the environment itself; default: the scene's, blurred)")
+                     "Behind the scene: none (transparent, alpha 0 in PNG and WebP: thumbnails; with or without an "
+                     "environment), and while an environment lights it color (its mean), sharp or blurred (the environment "
+                     "itself; default: the scene's, blurred)")
       ->check(CLI::IsMember(enumNames<Background>()));
   command.add_option("--samples", options.samples,
                      "Anti-aliasing: samples per pixel (MSAA), 1 for none; the counts this GL offers (llvmpipe: 1, 4)")
@@ -78,10 +79,12 @@ void applyEnvironmentOptions(Scene& scene, const ShowOptions& options, const std
   if (tuned && !scene.environment && isGltf(path) && isUnlit(scene) && !options.noDefaultLights && options.environment != "none") {
     scene.environment = SceneEnvironment{kNeutralEnvironment};  // the default it gets (lightWithDefaultRig), tuned
   }
-  if (tuned && !scene.environment) {
-    throw UsageError("--environment-intensity, --environment-rotation and --background need an environment "
+  const bool transparentOnly = options.background == "none" && !options.environmentIntensity && !options.environmentRotation;
+  if (tuned && !scene.environment && !transparentOnly) {
+    throw UsageError("--environment-intensity, --environment-rotation and --background (but none) need an environment "
                      "(--environment FILE|neutral, or the scene's)");
   }
+  if (!scene.environment) return;  // --background none alone: lightWithEnvironment makes it transparent
   if (options.environmentIntensity) scene.environment->intensity = *options.environmentIntensity;
   if (options.environmentRotation) scene.environment->rotation = *options.environmentRotation;
   if (options.background) scene.environment->background = *enumNamed<Background>(*options.background);
@@ -89,8 +92,11 @@ void applyEnvironmentOptions(Scene& scene, const ShowOptions& options, const std
 
 }  // namespace
 
-void lightWithEnvironment(gl::Renderer& renderer, const Scene& scene) {
-  if (!scene.environment) return;
+void lightWithEnvironment(gl::Renderer& renderer, const Scene& scene, const ShowOptions& options) {
+  if (!scene.environment) {
+    if (options.background == "none") renderer.setEnvironment(nullptr, 1, 0, Background::None);  // transparent
+    return;
+  }
   renderer.setEnvironment(environmentMaps(*scene.environment, scene.baseDir), scene.environment->intensity,
                           scene.environment->rotation, scene.environment->background);
 }

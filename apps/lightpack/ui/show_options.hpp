@@ -38,8 +38,9 @@ void addShowOptions(CLI::App& command, ShowOptions& options);
 /// printing its warnings; the load's phases go to `timings` when set.
 LoadedScene loadToShow(const std::string& path, const ShowOptions& options, PhaseTimes* timings = nullptr);
 
-/// Sets `renderer`'s environment light from `scene` (ui::environmentMaps; none: nothing).
-void lightWithEnvironment(gl::Renderer& renderer, const Scene& scene);
+/// Sets `renderer`'s environment light from `scene` (ui::environmentMaps; none: nothing, but a
+/// transparent background with --background none).
+void lightWithEnvironment(gl::Renderer& renderer, const Scene& scene, const ShowOptions& options = {});
 
 /// Throws UsageError when `samples` (--samples) is not a count this GL offers (a context must be current).
 void checkSamples(int samples);

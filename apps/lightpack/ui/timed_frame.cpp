@@ -12,9 +12,9 @@ std::unique_ptr<gl::Renderer> makeTimedRenderer(gl::RendererKind kind, const Sce
   return gl::makeRenderer(kind, scene, assets, options);
 }
 
-void lightWithEnvironmentTimed(gl::Renderer& renderer, const Scene& scene, PhaseTimes* timings) {
+void lightWithEnvironmentTimed(gl::Renderer& renderer, const Scene& scene, PhaseTimes* timings, const ShowOptions& options) {
   const PhaseTimer timer(timings, "environment");
-  lightWithEnvironment(renderer, scene);
+  lightWithEnvironment(renderer, scene, options);
 }
 
 Image timedFirstFrame(gl::Renderer& renderer, const std::function<Image()>& draw, PhaseTimes* timings) {

@@ -2,6 +2,8 @@
 // `bench --load` report (docs/loading.md).
 #pragma once
 
+#include "ui/show_options.hpp"
+
 #include "lightpack/gl/renderer.hpp"
 #include "lightpack/image_io.hpp"
 #include "lightpack/scene_assets.hpp"
@@ -17,8 +19,8 @@ namespace lightpack::ui {
 std::unique_ptr<gl::Renderer> makeTimedRenderer(gl::RendererKind kind, const Scene& scene, const SceneAssets& assets,
                                                 PhaseTimes* timings, const gl::RendererOptions& options = {});
 /// Lights `renderer` with the scene's environment (phase "environment": prefiltered, or read
-/// from the cache).
-void lightWithEnvironmentTimed(gl::Renderer& renderer, const Scene& scene, PhaseTimes* timings);
+/// from the cache); `options` as ui::lightWithEnvironment takes them.
+void lightWithEnvironmentTimed(gl::Renderer& renderer, const Scene& scene, PhaseTimes* timings, const ShowOptions& options = {});
 
 /// The picture `draw` makes with `renderer`: phases "compile and link programs" (the programs
 /// it made on the way, FrameStats::programBuildMs) and "first frame (draw, read back)" (the rest).

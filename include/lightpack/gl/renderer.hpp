@@ -81,7 +81,9 @@ class Renderer {
   /// Lights the scene with an environment (docs/environment.md): `maps` prefiltered from a
   /// panorama (nullptr: none), scaled by `intensity` and turned by `rotationDegrees` about +Y,
   /// and shown behind it as `background` says. It adds to the constant ambient light; the maps
-  /// may be shared by any number of renderers.
+  /// may be shared by any number of renderers. With no maps, Background::None still makes the
+  /// background transparent (alpha 0 where nothing is drawn; the colour is then premultiplied by
+  /// alpha, as blending over it makes it); any other background is then opaque black.
   virtual void setEnvironment(std::shared_ptr<const EnvironmentMaps> maps, float intensity = 1, float rotationDegrees = 0,
                               Background background = Background::Blurred) = 0;
   /// Replaces the factors of the scene's materials (by name); their textures stay as loaded.
