@@ -1,6 +1,7 @@
 // lightpack info: the GL context, its limits, and how many lights each path holds; lightpack info
 // FILE: what a scene or glTF file holds (lights, objects, materials, material variants, cameras).
 #include "cli.hpp"
+#include "render_views.hpp"
 #include "ui/wording.hpp"
 
 #include "lightpack/gl/context.hpp"
@@ -30,14 +31,7 @@ int describeFile(const std::string& path) {
     for (std::size_t i = 0; i < scene.materialVariants.size(); ++i) std::printf("%s%s", i ? ", " : "", scene.materialVariants[i].c_str());
     std::printf("\n");
   }
-  if (!scene.cameras.empty()) {
-    std::printf("cameras (--camera N|NAME|all): ");
-    for (std::size_t i = 0; i < scene.cameras.size(); ++i) {
-      const std::string& name = scene.cameras[i].name;
-      std::printf("%s%zu%s", i ? ", " : "", i, name.empty() ? "" : (" \"" + name + "\"").c_str());
-    }
-    std::printf("\n");
-  }
+  if (!scene.cameras.empty()) std::printf("cameras (--camera N|NAME|all): %s\n", cameraList(scene.cameras).c_str());
   return kSuccess;
 }
 

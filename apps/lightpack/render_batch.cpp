@@ -20,11 +20,6 @@ namespace lightpack::cli {
 
 namespace {
 
-std::string replaced(std::string text, const std::string& key, const std::string& value) {
-  for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size())) text.replace(at, key.size(), value);
-  return text;
-}
-
 bool onTerminal() { return isatty(fileno(stderr)) != 0; }
 
 // "[12/100] 2.3 images/s, 38 s left" on the terminal's last line (cleared before the next job
@@ -54,7 +49,7 @@ std::vector<BatchJob> batchJobs(const std::vector<std::string>& scenes, const st
     const std::string name = std::filesystem::path(scenes[i]).stem().string();
     BatchJob job;
     job.scene = scenes[i];
-    job.output = replaced(replaced(pattern, "{name}", name), "{index}", std::to_string(i));
+    job.output = replacedAll(replacedAll(pattern, "{name}", name), "{index}", std::to_string(i));
     if (!outputs.insert(job.output).second) {
       throw UsageError(fmt::format("-o {}: {} and an earlier scene would both write {} (use {{index}})", pattern,
                                    scenes[i], job.output));
@@ -74,7 +69,9 @@ std::vector<BatchJob> shardOf(const std::vector<BatchJob>& jobs, const std::stri
                                  "a 1-based array index K is (K-1)/N)", shard));
   }
   std::vector<BatchJob> out;
-  for (std::size_t i = index; i < jobs.size(); i += count) out.push_back(jobs[i]);
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    if (i % count == index) out.push_back(jobs[i]);  // no i += count: a huge N would wrap around
+  }
   return out;
 }
 

@@ -29,6 +29,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <set>
 #include <utility>
 
 namespace lightpack::cli {
@@ -186,20 +187,36 @@ RenderArgs withOverrides(const RenderArgs& args, const Job& job) {
   return out;
 }
 
+// Each view's file; an error when two views would write the same one (a turntable with only
+// {camera}, two cameras of one name).
+std::vector<std::string> viewOutputs(const Job& job, const std::vector<View>& views) {
+  std::vector<std::string> outputs;
+  std::set<std::string> places;
+  for (const View& view : views) {
+    outputs.push_back(withView(job.output, view));
+    if (!places.insert(std::filesystem::absolute(outputs.back()).lexically_normal().string()).second) {
+      throw Error(fmt::format("{}: two of its views would both write {} (name them by {{view}})", job.scene, outputs.back()));
+    }
+    if (namesViews(job.output)) checkFolderExists(outputs.back());
+  }
+  return outputs;
+}
+
 // Loads one job's scene and draws and writes each of its views (those whose file exists are
 // left out with --skip-existing); prints what it wrote (and the first's phases with --timings).
 // Returns the images written.
 int renderOne(const RenderArgs& base, const Job& job, GlSession& gl) {
   const auto start = std::chrono::steady_clock::now();
   const RenderArgs args = withOverrides(base, job);
-  glm::ivec2 size = parseSize(args.size);
+  const glm::ivec2 size = parseSize(args.size);
   checkSize(size, imageFormatFor(job.output), {args.show.samples, args.supersample});  // before the scene loads
-  checkFolderExists(job.output);
+  if (!namesViews(job.output)) checkFolderExists(job.output);
   PhaseTimes phases;
   PhaseTimes* timings = args.timings ? &phases : nullptr;
   LoadedScene loaded = ui::loadToShow(job.scene, args.show, timings);
   if (args.debug.empty()) ui::lightWithDefaultRig(loaded.scene, args.show, job.scene, "lightpack render");
   const std::vector<View> views = viewsOf(loaded.scene, job.views);
+  const std::vector<std::string> outputs = viewOutputs(job, views);
   // The light-count view of the forward renderer is one flat colour (every light everywhere):
   // unless one is named, it shows what the clustered renderer evaluates per pixel.
   const bool counts = args.debug == "light-count";
@@ -207,21 +224,19 @@ int renderOne(const RenderArgs& base, const Job& job, GlSession& gl) {
                                                                   : gl::rendererKindFor(args.renderer, loaded.scene.lights.size());
   std::unique_ptr<gl::Renderer> renderer;
   int written = 0;
-  for (const View& view : views) {
-    const std::string output = withView(job.output, view);
+  for (std::size_t v = 0; v < views.size(); ++v) {
     std::error_code unreadable;
-    if (args.skipExisting && views.size() > 1 && std::filesystem::exists(output, unreadable)) continue;
+    if (args.skipExisting && namesViews(job.output) && std::filesystem::exists(outputs[v], unreadable)) continue;
     if (!renderer) renderer = sessionRenderer(loaded, kind, args, job, gl, timings);
-    loaded.scene.camera = view.camera;
-    const auto draw = [&] { return picture(*renderer, loaded.scene, size, args, job, output); };
+    loaded.scene.camera = views[v].camera;
+    const auto draw = [&] { return picture(*renderer, loaded.scene, size, args, job, outputs[v]); };
     const Image image = written == 0 ? ui::timedFirstFrame(*renderer, draw, timings) : draw();
     {
       const PhaseTimer timer(written == 0 ? timings : nullptr, "write");
-      writeImage(output, image);
+      writeImage(outputs[v], image);
     }
-    if (args.debug == "shadow-maps") size = {image.width, image.height};
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    std::printf("wrote %s (%dx%d, %s, %s, %s renderer, %.0f ms)\n", output.c_str(), size.x, size.y,
+    std::printf("wrote %s (%dx%d, %s, %s, %s renderer, %.0f ms)\n", outputs[v].c_str(), image.width, image.height,
                 ui::count(loaded.scene.lights.size(), "light").c_str(), ui::count(loaded.scene.objects.size(), "object").c_str(),
                 gl::toString(renderer->kind()), ms);
     if (timings && written == 0) ui::printTimings(phases, ms);
@@ -294,7 +309,7 @@ std::function<int()> addRender(CLI::App& app) {
 
   return [args]() -> int {
     const glm::ivec2 size = parseSize(args->size);  // checked before anything loads
-    if (args->legend && (args->debug.empty() || lowercaseExtension(args->output) != ".png")) {
+    if (args->legend && (args->debug.empty() || (args->manifest.empty() && lowercaseExtension(args->output) != ".png"))) {
       throw UsageError("--legend goes with --debug light-count and a .png output");
     }
     if (args->legend) ui::checkLegendFits(size.x, size.y);

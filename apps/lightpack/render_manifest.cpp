@@ -3,7 +3,10 @@
 #include "lightpack/error.hpp"
 #include "lightpack/file_io.hpp"
 #include "lightpack/scene_io.hpp"
+#include "lightpack/image_io.hpp"
+#include "lightpack/scene.hpp"
 #include "lightpack/spelling.hpp"
+#include "lightpack/tone_mapping.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -35,21 +38,61 @@ std::string fromManifest(const fs::path& folder, const std::string& path) {
   return fs::path(path).is_absolute() || folder.empty() ? path : (folder / path).string();
 }
 
+// A whole number in [low, high] (not a float, not beyond an int), for `what`.
+int wholeIn(const json& value, int low, int high, const std::string& what) {
+  if (!value.is_number_integer() || value.get<long long>() < low || value.get<long long>() > high) {
+    throw Error(fmt::format("{} must be a whole number from {} to {}", what, low, high));
+  }
+  return value.get<int>();
+}
+
 void readViews(const json& line, BatchJob& job) {
   if (line.contains("camera")) {
     const json& camera = line["camera"];
-    if (camera.is_number_unsigned()) job.views.camera = std::to_string(camera.get<unsigned>());
-    else if (camera.is_string() && camera != "all") job.views.camera = camera.get<std::string>();
+    if (camera.is_string() && camera != "all") job.views.camera = camera.get<std::string>();
+    else if (camera.is_number()) job.views.camera = std::to_string(wholeIn(camera, 0, 1 << 20, "\"camera\" (an index)"));
     else throw Error("\"camera\" must be a camera's index or name (one render a line: not \"all\")");
   }
   if (line.contains("turntable")) {
     const json& t = line["turntable"];
-    if (!t.is_array() || t.size() != 2 || !t[0].is_number_unsigned() || !t[1].is_number_unsigned() || t[1] < 2 || t[0] >= t[1]) {
-      throw Error("\"turntable\" must be [K, N]: view K (0 to N-1) of N (at least 2)");
-    }
-    job.views.turntable = t[1].get<int>();
-    job.views.step = t[0].get<int>();
+    if (!t.is_array() || t.size() != 2) throw Error("\"turntable\" must be [K, N]: view K (0 to N-1) of N (2 to 3600)");
+    job.views.turntable = wholeIn(t[1], 2, 3600, "\"turntable\"'s N");
+    job.views.step = wholeIn(t[0], 0, job.views.turntable - 1, "\"turntable\"'s K");
   }
+}
+
+// The show options a line sets, each checked as the command line checks its option.
+void readOptions(const json& line, const fs::path& folder, BatchJob& job) {
+  if (line.contains("size")) {
+    const std::string size = text(line, "size");
+    int w = 0, h = 0;
+    char x = 0, rest = 0;
+    std::istringstream in(size);
+    if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> rest) || w < 1 || h < 1 || w > 32768 || h > 32768) {
+      throw Error(fmt::format("\"size\" \"{}\" must be WxH, 1 to 32768 on a side (\"320x240\")", size));
+    }
+    job.size = size;
+  }
+  if (line.contains("exposure")) {
+    if (!line["exposure"].is_number()) throw Error("\"exposure\" must be a number (EV)");
+    const float ev = line["exposure"].get<float>();
+    if (const std::string problem = exposureProblem(ev); !problem.empty()) throw Error("\"exposure\" " + problem);
+    job.exposure = ev;
+  }
+  if (line.contains("toneMap")) {
+    job.toneMap = text(line, "toneMap");
+    if (!toneMapperFor(*job.toneMap)) throw Error(fmt::format("\"toneMap\" \"{}\" must be {}", *job.toneMap, quotedEnumNames<ToneMapper>()));
+  }
+  if (line.contains("environment")) {
+    const std::string environment = text(line, "environment");
+    const bool builtIn = environment == kNeutralEnvironment || environment == "none";
+    job.environment = builtIn ? environment : fromManifest(folder, environment);
+    std::error_code unreadable;
+    if (!builtIn && !fs::is_regular_file(*job.environment, unreadable)) {
+      throw Error(fmt::format("\"environment\" {}: no such file", *job.environment));
+    }
+  }
+  if (line.contains("variant")) job.variant = text(line, "variant");
 }
 
 // One line's job; throws Error for its first problem.
@@ -66,19 +109,18 @@ BatchJob jobOf(const json& line, const fs::path& folder) {
   BatchJob job;
   job.scene = fromManifest(folder, text(line, "scene"));
   job.output = fromManifest(folder, text(line, "output"));
+  imageFormatFor(job.output);  // an extension lightpack does not write is the line's problem
   readViews(line, job);
-  if (line.contains("size")) job.size = text(line, "size");
-  if (line.contains("exposure")) {
-    if (!line["exposure"].is_number()) throw Error("\"exposure\" must be a number (EV)");
-    job.exposure = line["exposure"].get<float>();
-  }
-  if (line.contains("toneMap")) job.toneMap = text(line, "toneMap");
-  if (line.contains("environment")) {
-    const std::string environment = text(line, "environment");
-    job.environment = environment == "neutral" || environment == "none" ? environment : fromManifest(folder, environment);
-  }
-  if (line.contains("variant")) job.variant = text(line, "variant");
+  readOptions(line, folder, job);
   return job;
+}
+
+// Where a line's picture goes, as a file system compares it: its {view} is the turntable's K.
+std::string placeOf(const BatchJob& job) {
+  View view;
+  view.index = job.views.step.value_or(0);
+  view.cameraName = "{camera}";
+  return fs::absolute(withView(job.output, view)).lexically_normal().string();
 }
 
 }  // namespace
@@ -97,7 +139,7 @@ std::vector<BatchJob> readManifest(const std::string& path) {
       const json parsed = json::parse(line);
       BatchJob job = jobOf(parsed, folder);
       job.where = where;
-      if (!outputs.insert(job.output).second) throw Error(fmt::format("\"output\" {} is written by an earlier line too", job.output));
+      if (!outputs.insert(placeOf(job)).second) throw Error(fmt::format("\"output\" {} is written by an earlier line too", job.output));
       jobs.push_back(std::move(job));
     } catch (const json::parse_error& e) {
       problems.push_back(fmt::format("{}: not a JSON object (a syntax error at column {})", where, e.byte));

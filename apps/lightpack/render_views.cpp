@@ -12,17 +12,12 @@
 
 namespace lightpack::cli {
 
-namespace {
-
 std::string replacedAll(std::string text, const std::string& key, const std::string& value) {
   for (std::size_t at = text.find(key); at != std::string::npos; at = text.find(key, at + value.size())) text.replace(at, key.size(), value);
   return text;
 }
 
-// The file's cameras, or the scene's one (a scene file, a glTF file framed for want of one).
-std::vector<Camera> camerasOf(const Scene& scene) { return scene.cameras.empty() ? std::vector<Camera>{scene.camera} : scene.cameras; }
-
-std::string listed(const std::vector<Camera>& cameras) {
+std::string cameraList(const std::vector<Camera>& cameras) {
   std::string out;
   for (std::size_t i = 0; i < cameras.size(); ++i) {
     out += fmt::format("{}{}{}", i ? ", " : "", i, cameras[i].name.empty() ? "" : " \"" + cameras[i].name + "\"");
@@ -30,8 +25,23 @@ std::string listed(const std::vector<Camera>& cameras) {
   return out;
 }
 
+namespace {
+
+// A camera's name as part of a file name: what a path would read as a folder or more ("/",
+// "..") becomes "_"; no name, or nothing left, is its index.
+std::string fileNameOf(const Camera& camera, std::size_t index) {
+  std::string name = camera.name;
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.' && c != ' ') c = '_';
+  }
+  return name.empty() || name.find_first_not_of('.') == std::string::npos ? std::to_string(index) : name;
+}
+
+// The file's cameras, or the scene's one (a scene file, a glTF file framed for want of one).
+std::vector<Camera> camerasOf(const Scene& scene) { return scene.cameras.empty() ? std::vector<Camera>{scene.camera} : scene.cameras; }
+
 bool isIndex(const std::string& text) {
-  return !text.empty() && text.size() < 10 && std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); });
+  return !text.empty() && std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); });
 }
 
 // The cameras --camera names, by their index in the file.
@@ -40,9 +50,9 @@ std::vector<std::size_t> chosenCameras(const std::vector<Camera>& cameras, const
   std::vector<std::size_t> all(cameras.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
   if (wanted == "all") return all;
-  const auto count = [&] { return fmt::format("the scene has {} camera{}: {}", cameras.size(), cameras.size() == 1 ? "" : "s", listed(cameras)); };
+  const auto count = [&] { return fmt::format("the scene has {} camera{}: {}", cameras.size(), cameras.size() == 1 ? "" : "s", cameraList(cameras)); };
   if (isIndex(wanted)) {
-    const std::size_t index = std::stoul(wanted);
+    const std::size_t index = wanted.size() < 10 ? std::stoul(wanted) : cameras.size();  // 10 digits: beyond any file
     if (index >= cameras.size()) throw Error(fmt::format("--camera {}: {}", wanted, count()));
     return {index};
   }
@@ -70,7 +80,7 @@ std::vector<View> viewsOf(const Scene& scene, const ViewRequest& request) {
   const std::vector<Camera> cameras = camerasOf(scene);
   std::vector<View> views;
   for (const std::size_t i : chosenCameras(cameras, request.camera)) {
-    const std::string name = cameras[i].name.empty() ? std::to_string(i) : cameras[i].name;
+    const std::string name = fileNameOf(cameras[i], i);
     if (request.turntable <= 1) {
       views.push_back({cameras[i], static_cast<int>(views.size()), name});
       continue;

@@ -22,7 +22,7 @@ struct ViewRequest {
 struct View {
   Camera camera;
   int index = 0;           ///< {view} in an output pattern: 0, 1, ... over the scene's views
-  std::string cameraName;  ///< {camera}: the glTF camera's name, else its index
+  std::string cameraName;  ///< {camera}: the glTF camera's name (what a file name cannot hold as "_"), else its index
 };
 
 /// The views `request` picks from `scene`; throws lightpack::Error naming the cameras there are
@@ -32,6 +32,12 @@ std::vector<View> viewsOf(const Scene& scene, const ViewRequest& request);
 /// `camera` turned by `step` / `steps` of a circle about the vertical (+Y) axis through its
 /// target, counter-clockwise seen from above; its up vector turns with it.
 Camera turned(const Camera& camera, int step, int steps);
+
+/// `cameras` as messages and `lightpack info` list them: `0 "front", 1 "corner"`.
+std::string cameraList(const std::vector<Camera>& cameras);
+
+/// `text` with every `key` replaced by `value` (the output patterns' placeholders).
+std::string replacedAll(std::string text, const std::string& key, const std::string& value);
 
 /// Whether `pattern` names the view ({view} or {camera}), as several views of a scene need.
 bool namesViews(const std::string& pattern);

@@ -90,7 +90,10 @@ class EglContext final : public Context {
 
   ~EglContext() override { destroy(); }
 
+  // EGL binds a context for the thread's current API, which is OpenGL ES until the thread says
+  // otherwise: each thread that makes or releases this context says OpenGL first.
   void makeCurrent() override {
+    eglBindAPI(EGL_OPENGL_API);
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
       throw ContextError(fmt::format("eglMakeCurrent failed (0x{:x})", eglGetError()));
     }
@@ -98,10 +101,15 @@ class EglContext final : public Context {
   }
 
  private:
-  void releasePlatform() override { eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT); }
-
-  void destroy() {
+  void releasePlatform() override {
+    eglBindAPI(EGL_OPENGL_API);
     eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+  }
+
+  // Unbinds this context only if it is this thread's (another one current here stays so).
+  void destroy() {
+    eglBindAPI(EGL_OPENGL_API);
+    if (eglGetCurrentContext() == context_) eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display_, context_);
     DisplayUses::terminate(display_);
   }

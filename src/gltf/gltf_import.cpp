@@ -621,7 +621,7 @@ void importMesh(const gltf::LoadedModel& loaded, const Visit& v, const std::stri
   }
 }
 
-// The node's camera: it looks down its own -Z with +Y up (glTF §3.10).
+// The node's camera: it looks down its own -Z with +Y up (glTF §3.10); its problems go to `p`.
 void importCamera(const tinygltf::Model& m, const Visit& v, Camera& cam, Problems& p) {
   const int index = m.nodes[static_cast<std::size_t>(v.node)].camera;
   const tinygltf::Camera& c = m.cameras[static_cast<std::size_t>(index)];
@@ -641,6 +641,38 @@ void importCamera(const tinygltf::Model& m, const Visit& v, Camera& cam, Problem
     cam.far = c.perspective.zfar > 0 ? static_cast<float>(c.perspective.zfar) : cam.near * 1e5f;  // 0: infinite
   }
   for (const Problem& problem : validate(cam)) p.add(fmt::format("cameras[{}]", index), problem.field + " " + problem.detail);
+}
+
+// The first camera is the scene's, and its problems are the file's; a later one with a problem
+// is left out with a warning (a file's unused camera does not stop it from loading).
+void importCameras(const tinygltf::Model& m, const Visit& v, LoadedScene& out, bool& haveCamera, Problems& p) {
+  if (!haveCamera) {
+    importCamera(m, v, out.scene.camera, p);
+    out.scene.cameras.push_back(out.scene.camera);
+    haveCamera = true;
+    return;
+  }
+  Problems own(p.file());
+  Camera camera;
+  importCamera(m, v, camera, own);
+  if (own.empty()) {
+    out.scene.cameras.push_back(camera);
+  } else {
+    out.warnings.push_back(fmt::format("{} (left out: only the first camera must be valid)", own.all().front()));
+  }
+}
+
+// A glTF camera has a direction, not a target: lightpack's target (what a turntable turns
+// about) is the point on its view axis nearest the bounds' centre, or 1 ahead when that is behind.
+void aimAtBounds(Scene& scene, const Bounds& bounds) {
+  if (bounds.lo.x > bounds.hi.x) return;  // nothing drawn
+  const glm::vec3 centre = (bounds.lo + bounds.hi) * 0.5f;
+  for (Camera& camera : scene.cameras) {
+    const glm::vec3 forward = glm::normalize(camera.target - camera.position);
+    const float along = glm::dot(centre - camera.position, forward);
+    if (along > 1) camera.target = camera.position + forward * along;
+  }
+  if (!scene.cameras.empty()) scene.camera = scene.cameras.front();
 }
 
 // A light as KHR_lights_punctual defines it, and what a lightpack export kept in its extras.
@@ -838,17 +870,14 @@ LoadedScene importModel(const std::vector<unsigned char>& bytes, bool binary, co
   for (const Visit& v : traverse(m)) {
     const tinygltf::Node& node = m.nodes[static_cast<std::size_t>(v.node)];
     if (node.mesh >= 0) importMesh(loaded, v, name, materials, out, bounds, p);
-    if (node.camera >= 0 && node.camera < static_cast<int>(m.cameras.size())) {
-      importCamera(m, v, out.scene.cameras.emplace_back(), p);
-      if (!haveCamera) out.scene.camera = out.scene.cameras.front();
-      haveCamera = true;
-    }
+    if (node.camera >= 0 && node.camera < static_cast<int>(m.cameras.size())) importCameras(m, v, out, haveCamera, p);
     if (node.extensions.contains("KHR_lights_punctual")) importLight(loaded, v, lights, p);
   }
   addLights(lights, out.scene, p, out.warnings);
   importSceneExtras(loaded, out.scene, p);
   p.throwIfAny();
   if (!haveCamera) frameBounds(out.scene, bounds);
+  aimAtBounds(out.scene, bounds);
   importing.reset();
   const PhaseTimer building(timings, "build texture arrays");
   out.assets.colorTextures = buildTextureArray(textures.color);

@@ -100,6 +100,54 @@ TEST(RenderViews, ATurntableTurnsTheCameraAboutItsTarget) {
   EXPECT_EQ(again.output.find("t-1.png"), std::string::npos) << again.output;
 }
 
+// A quarter turn is counter-clockwise seen from above: four-lights' camera at (0, 5.5, 9) looking
+// at (0, 0.4, 0) goes to (9, 5.5, 0), as a copy of the scene with its camera put there draws it.
+TEST(RenderViews, AQuarterTurnIsCounterClockwiseSeenFromAbove) {
+  const fs::path dir = freshDir("views-quarter");
+  for (const char* item : {"textures", "models"}) fs::copy(fs::path(LIGHTPACK_SOURCE_DIR) / "examples" / item, dir / item, fs::copy_options::recursive);
+  std::string scene = readBytes(fs::path(LIGHTPACK_SOURCE_DIR) / "examples/four-lights.json");
+  const std::string from = "\"position\": [0, 5.5, 9]";
+  ASSERT_NE(scene.find(from), std::string::npos);
+  scene.replace(scene.find(from), from.size(), "\"position\": [9, 5.5, 0]");
+  std::ofstream(dir / "east.json") << scene;
+  const RunResult turned = lightpack({"render", "examples/four-lights.json", "-o", (dir / "t{view}.png").string(), "--turntable", "4",
+                                      "--size", "64x36"});
+  const RunResult east = lightpack({"render", (dir / "east.json").string(), "-o", (dir / "east.png").string(), "--size", "64x36"});
+  ASSERT_EQ(turned.exitCode + east.exitCode, 0) << turned.output << east.output;
+  EXPECT_LT(meanDifference(readPng8(dir / "t1.png"), readPng8(dir / "east.png")), 0.5 / 255);  // the same view (but rounding)
+  EXPECT_GT(meanDifference(readPng8(dir / "t3.png"), readPng8(dir / "east.png")), 0.01);      // not the other way round
+}
+
+TEST(RenderViews, ViewsThatWouldShareAFileFailAndResumingSkipsEachViewThatExists) {
+  const fs::path dir = freshDir("views-clash");
+  const RunResult clash = lightpack({"render", kCameras, "-o", (dir / "{camera}.png").string(), "--turntable", "3", "--size", "32x24"});
+  EXPECT_EQ(clash.exitCode, 1) << clash.output;
+  EXPECT_NE(clash.output.find("two of its views would both write " + (dir / "front.png").string()), std::string::npos) << clash.output;
+  EXPECT_TRUE(fs::is_empty(dir));
+  const std::vector<std::string> single{"render", "examples/sun.json", "-o", (dir / "s-{view}.png").string(), "--size", "32x18",
+                                        "--skip-existing"};
+  ASSERT_EQ(lightpack(single).exitCode, 0);
+  const RunResult again = lightpack(single);
+  EXPECT_EQ(again.exitCode, 0) << again.output;
+  EXPECT_EQ(again.output.find("wrote"), std::string::npos) << "its one view exists: left out\n" << again.output;
+}
+
+// Only the first camera must be valid: a later one with a problem is left out with a warning.
+TEST(RenderViews, AnInvalidLaterCameraIsLeftOutNotFatal) {
+  const fs::path dir = freshDir("views-bad-camera");
+  std::string gltf = readBytes(fs::path(LIGHTPACK_SOURCE_DIR) / kCameras);
+  const std::string ymag = "\"ymag\": 3";
+  ASSERT_NE(gltf.find(ymag), std::string::npos);
+  gltf.replace(gltf.find(ymag), ymag.size(), "\"ymag\": 0");
+  std::ofstream(dir / "bad.gltf") << gltf;
+  const RunResult run = lightpack({"render", (dir / "bad.gltf").string(), "-o", (dir / "a.png").string(), "--size", "32x24"});
+  EXPECT_EQ(run.exitCode, 0) << run.output;
+  EXPECT_NE(run.output.find("cameras[1] height 0 must be greater than 0 (left out: only the first camera must be valid)"), std::string::npos)
+      << run.output;
+  const RunResult corner = lightpack({"render", (dir / "bad.gltf").string(), "-o", (dir / "b.png").string(), "--camera", "corner"});
+  EXPECT_NE(corner.output.find("the scene has 1 camera: 0 \"front\""), std::string::npos) << corner.output;
+}
+
 // A manifest of `lines` in `dir`.
 fs::path manifest(const fs::path& dir, const std::vector<std::string>& lines) {
   const fs::path path = dir / "jobs.jsonl";
@@ -133,23 +181,34 @@ TEST(RenderViews, AManifestRendersALineEachWithItsOwnViewSizeAndOptions) {
 
 TEST(RenderViews, AManifestsProblemsAreListedWithTheirLinesBeforeAnythingRenders) {
   const fs::path dir = freshDir("views-manifest-bad");
+  const std::string sun = R"("scene": ")" + std::string(LIGHTPACK_SOURCE_DIR) + R"(/examples/sun.json", )";
   const fs::path jobs = manifest(dir, {
-      R"({"scene": "examples/sun.json", "output": "a.png"})",
-      R"({"scene": "examples/sun.json", "output": "b.png", "exposur": 1})",
-      R"({"scene": "examples/sun.json"})",
-      R"({"scene": "examples/sun.json", "output": "a.png"})",
-      R"({"scene": "examples/sun.json", "output": "d.png", "turntable": [4, 4]})",
-      R"({"scene": "examples/sun.json", "output": "e.png",)",
+      "{" + sun + R"("output": "a.png"})",  // good: it must not render while others are bad
+      "{" + sun + R"("output": "b.png", "exposur": 1})",
+      "{" + sun.substr(0, sun.size() - 2) + "}",
+      "{" + sun + R"("output": "./a.png"})",
+      "{" + sun + R"("output": "d.png", "turntable": [4, 4]})",
+      "{" + sun + R"("output": "e.png",)",
+      "{" + sun + R"("output": "f.png", "toneMap": "bogus"})",
+      "{" + sun + R"("output": "g.png", "size": "0x0"})",
+      "{" + sun + R"("output": "h.gif"})",
+      "{" + sun + R"("output": "i.png", "camera": 4294967296})",
+      "{" + sun + R"("output": "j.png", "turntable": [3, 4294967297]})",
   });
   const RunResult run = lightpack({"render", "--manifest", jobs.string()});
   EXPECT_EQ(run.exitCode, 1) << run.output;
   const std::string at = jobs.string() + ":";
   EXPECT_NE(run.output.find(at + "2: unknown key \"exposur\" (did you mean \"exposure\"?)"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find(at + "3: \"output\" is missing"), std::string::npos) << run.output;
-  EXPECT_NE(run.output.find(at + "4: \"output\" " + (dir / "a.png").string() + " is written by an earlier line too"), std::string::npos)
+  EXPECT_NE(run.output.find(at + "4: \"output\" " + (dir / "./a.png").string() + " is written by an earlier line too"), std::string::npos)
       << run.output;
-  EXPECT_NE(run.output.find(at + "5: \"turntable\" must be [K, N]"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find(at + "5: \"turntable\"'s K must be a whole number from 0 to 3"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find(at + "6: not a JSON object"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find(at + "7: \"toneMap\" \"bogus\" must be"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find(at + "8: \"size\" \"0x0\" must be WxH"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find(at + "9: " + (dir / "h.gif").string() + ": unknown image format"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find(at + "10: \"camera\" (an index) must be a whole number"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find(at + "11: \"turntable\"'s N must be a whole number from 2 to 3600"), std::string::npos) << run.output;
   EXPECT_FALSE(fs::exists(dir / "a.png"));
   const RunResult both = lightpack({"render", "examples/sun.json", "--manifest", jobs.string()});
   EXPECT_EQ(both.exitCode, 2) << both.output;
@@ -164,17 +223,21 @@ TEST(RenderViews, ShardsOfABatchPartitionIt) {
   }
   const fs::path jobs = manifest(dir, lines);
   std::set<std::string> seen;
-  for (int shard = 0; shard < 3; ++shard) {
-    const std::set<fs::path> before{fs::directory_iterator(dir), fs::directory_iterator()};
-    const RunResult run = lightpack({"render", "--manifest", jobs.string(), "--shard", std::to_string(shard) + "/3"});
-    ASSERT_EQ(run.exitCode, 0) << run.output;
-    for (const auto& entry : fs::directory_iterator(dir)) {
-      if (before.count(entry.path())) continue;
-      EXPECT_TRUE(seen.insert(entry.path().filename().string()).second) << entry.path() << " written by two shards";
+  const auto written = [&](const std::string& shard) {  // the files a shard says it wrote
+    const RunResult run = lightpack({"render", "--manifest", jobs.string(), "--shard", shard});
+    EXPECT_EQ(run.exitCode, 0) << run.output;
+    std::vector<std::string> files;
+    for (std::size_t at = run.output.find("wrote "); at != std::string::npos; at = run.output.find("wrote ", at + 1)) {
+      files.push_back(fs::path(run.output.substr(at + 6, run.output.find(' ', at + 6) - at - 6)).filename().string());
     }
+    return files;
+  };
+  for (int shard = 0; shard < 3; ++shard) {
+    for (const std::string& file : written(std::to_string(shard) + "/3")) EXPECT_TRUE(seen.insert(file).second) << file << " written twice";
   }
   EXPECT_EQ(seen, (std::set<std::string>{"out-0.png", "out-1.png", "out-2.png", "out-3.png", "out-4.png", "out-5.png", "out-6.png"}));
-  EXPECT_TRUE(fs::exists(dir / "out-3.png"));
+  // A shard count beyond the lines: the I-th line alone, however large N is.
+  EXPECT_EQ(written("5/18446744073709551615"), std::vector<std::string>{"out-5.png"});
   for (const char* bad : {"3/3", "1", "-1/3", "1/0", "a/b", "1/3x"}) {
     const RunResult run = lightpack({"render", "--manifest", jobs.string(), "--shard", bad});
     EXPECT_EQ(run.exitCode, 2) << bad << "\n" << run.output;

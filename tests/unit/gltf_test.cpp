@@ -96,7 +96,9 @@ TEST_P(GoodFixture, MeshesMaterialsAndCamera) {
   EXPECT_NEAR(b.shininess, 30, 1e-4);
   // Camera on a node at (0, 1, 6) looking down its -Z, yfov 0.8 rad = 45.8366°.
   expectNear(g.scene.camera.position, {0, 1, 6}, "camera position");
-  expectNear(g.scene.camera.target, {0, 1, 5}, "camera target");
+  // Its target is on that axis, as far as the centre of what is drawn: the quads and triangle
+  // span z = -2 (the bounds' centre is at z = -2), so 8 ahead.
+  expectNear(g.scene.camera.target, {0, 1, -2}, "camera target");
   EXPECT_NEAR(g.scene.camera.fovY, 45.836624f, 1e-4);
 }
 
