@@ -27,6 +27,8 @@ std::vector<std::uint8_t> srgb8(const Image& image) {
   return bytes;
 }
 
+#if LIGHTPACK_HAS_JPEG_WEBP
+
 namespace {
 
 void writeBytes(const std::filesystem::path& path, const unsigned char* data, std::size_t size, const char* what) {
@@ -36,8 +38,6 @@ void writeBytes(const std::filesystem::path& path, const unsigned char* data, st
 }
 
 }  // namespace
-
-#if LIGHTPACK_HAS_JPEG_WEBP
 
 void writeJpeg(const std::filesystem::path& path, const Image& image) {
   std::vector<std::uint8_t> rgb(image.rgba.size() / 4 * 3);  // over black, as drawn (the alpha is dropped)
