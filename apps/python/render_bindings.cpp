@@ -43,24 +43,27 @@ bool isUint8(const py::object& dtype) {
 // The largest side Renderer takes: lightpack render's --size limit.
 constexpr int kMaxSide = 32768;
 
-// The pixels of `image` as H × W × C: float32 linear, or uint8 with the PNG writer's encoding
-// (sRGB colour, linear alpha).
+// The pixels of `image` as H × W × C: float32 linear, or uint8 as the PNG writer encodes them
+// (sRGB colour, linear alpha, straight: a partly covered pixel's colour divided by its alpha).
 py::array imageArray(const Image& image, bool alpha, bool srgb8) {
   const py::ssize_t h = image.height, w = image.width, channels = alpha ? 4 : 3;
-  const auto copy = [&](auto* out, auto convert) {
-    for (py::ssize_t p = 0; p < h * w; ++p) {
-      for (py::ssize_t c = 0; c < channels; ++c) out[p * channels + c] = convert(image.rgba[static_cast<std::size_t>(p * 4 + c)], c);
-    }
-  };
   if (!srgb8) {
     py::array_t<float> out({h, w, channels});
-    copy(out.mutable_data(), [](float v, py::ssize_t) { return v; });
+    float* data = out.mutable_data();
+    for (py::ssize_t p = 0; p < h * w; ++p) {
+      for (py::ssize_t c = 0; c < channels; ++c) data[p * channels + c] = image.rgba[static_cast<std::size_t>(p * 4 + c)];
+    }
     return out;
   }
   py::array_t<std::uint8_t> out({h, w, channels});
-  copy(out.mutable_data(), [](float v, py::ssize_t c) {
-    return c == 3 ? static_cast<std::uint8_t>(std::lround(std::clamp(v, 0.0f, 1.0f) * 255)) : linearToSrgb8(v);
-  });
+  std::uint8_t* data = out.mutable_data();
+  for (py::ssize_t p = 0; p < h * w; ++p) {
+    const float* pixel = &image.rgba[static_cast<std::size_t>(p * 4)];
+    const float a = std::clamp(pixel[3], 0.0f, 1.0f);
+    const float straight = a > 0 && a < 1 ? 1 / a : 1;
+    for (py::ssize_t c = 0; c < 3; ++c) data[p * channels + c] = linearToSrgb8(pixel[c] * straight);
+    if (alpha) data[p * channels + 3] = static_cast<std::uint8_t>(std::lround(a * 255));
+  }
   return out;
 }
 

@@ -151,3 +151,12 @@ def test_close_and_the_context_manager():
     with pytest.raises(lp.InputError, match="the Renderer is closed"):
         renderer.render(scene)
     renderer.close()  # twice is harmless
+
+
+def test_a_transparent_background_is_the_pngs_straight_alpha(renderer, lightpack_exe, tmp_path):
+    scene = lp.Scene.load(EXAMPLES / "environment.json")
+    scene.background = "none"
+    rgba = renderer.render(scene, dtype="uint8", alpha=True)
+    png = cli_render(lightpack_exe, EXAMPLES / "environment.json", tmp_path / "cli.png", "--background", "none")
+    assert (rgba[..., 3] == 0).any() and (rgba[..., 3] == 255).any()
+    assert np.abs(rgba / 255.0 - png).max() <= 1 / 255 + 1e-6  # edge pixels included
