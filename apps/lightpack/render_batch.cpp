@@ -93,6 +93,7 @@ int runBatch(const std::vector<BatchJob>& jobs, bool skipExisting, const std::fu
       } catch (const gl::ContextError&) {
         throw;  // no OpenGL: no scene can be drawn
       } catch (const Error& e) {  // this scene's problem (a --variant it lacks, say): said, and the batch goes on
+        if (!jobs[i].where.empty()) printError("render", jobs[i].where + ": this line failed:");  // its manifest line
         printBadInput("render", e);
         ++failed;
       } catch (const std::bad_alloc&) {

@@ -149,8 +149,8 @@ TEST(RenderViews, AnInvalidLaterCameraIsLeftOutNotFatal) {
 }
 
 // A manifest of `lines` in `dir`.
-fs::path manifest(const fs::path& dir, const std::vector<std::string>& lines) {
-  const fs::path path = dir / "jobs.jsonl";
+fs::path manifest(const fs::path& dir, const std::vector<std::string>& lines, const std::string& name = "jobs.jsonl") {
+  const fs::path path = dir / name;
   std::ofstream out(path);
   for (const std::string& line : lines) out << line << "\n";
   return path;
@@ -210,6 +210,14 @@ TEST(RenderViews, AManifestsProblemsAreListedWithTheirLinesBeforeAnythingRenders
   EXPECT_NE(run.output.find(at + "10: \"camera\" (an index) must be a whole number"), std::string::npos) << run.output;
   EXPECT_NE(run.output.find(at + "11: \"turntable\"'s N must be a whole number from 2 to 3600"), std::string::npos) << run.output;
   EXPECT_FALSE(fs::exists(dir / "a.png"));
+  // What only the scene can tell fails its line, named, and the others render.
+  const fs::path late = manifest(dir, {"{" + sun + R"("output": "ok.png", "size": "16x9"})", "{" + sun + R"("output": "v.png", "variant": "blue"})"},
+                                 "late.jsonl");
+  const RunResult lateRun = lightpack({"render", "--manifest", late.string()});
+  EXPECT_EQ(lateRun.exitCode, 1) << lateRun.output;
+  EXPECT_NE(lateRun.output.find(late.string() + ":2: this line failed:"), std::string::npos) << lateRun.output;
+  EXPECT_NE(lateRun.output.find("--variant blue: the scene has no material variants"), std::string::npos) << lateRun.output;
+  EXPECT_TRUE(fs::exists(dir / "ok.png"));
   const RunResult both = lightpack({"render", "examples/sun.json", "--manifest", jobs.string()});
   EXPECT_EQ(both.exitCode, 2) << both.output;
 }
