@@ -194,7 +194,7 @@ std::vector<std::string> viewOutputs(const Job& job, const std::vector<View>& vi
   std::set<std::string> places;
   for (const View& view : views) {
     outputs.push_back(withView(job.output, view));
-    if (!places.insert(std::filesystem::absolute(outputs.back()).lexically_normal().string()).second) {
+    if (!places.insert(placeOf(outputs.back())).second) {
       throw Error(fmt::format("{}: two of its views would both write {} (name them by {{view}})", job.scene, outputs.back()));
     }
     if (namesViews(job.output)) checkFolderExists(outputs.back());

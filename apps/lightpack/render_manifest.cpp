@@ -1,5 +1,7 @@
 #include "render_manifest.hpp"
 
+#include "cli.hpp"
+
 #include "lightpack/error.hpp"
 #include "lightpack/file_io.hpp"
 #include "lightpack/scene_io.hpp"
@@ -64,14 +66,12 @@ void readViews(const json& line, BatchJob& job) {
 // The show options a line sets, each checked as the command line checks its option.
 void readOptions(const json& line, const fs::path& folder, BatchJob& job) {
   if (line.contains("size")) {
-    const std::string size = text(line, "size");
-    int w = 0, h = 0;
-    char x = 0, rest = 0;
-    std::istringstream in(size);
-    if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> rest) || w < 1 || h < 1 || w > 32768 || h > 32768) {
-      throw Error(fmt::format("\"size\" \"{}\" must be WxH, 1 to 32768 on a side (\"320x240\")", size));
+    job.size = text(line, "size");
+    try {
+      parseSize(*job.size);  // the rule --size has
+    } catch (const UsageError&) {
+      throw Error(fmt::format("\"size\" \"{}\" must be WxH, 1 to {} on a side (\"320x240\")", *job.size, kMaxImageSide));
     }
-    job.size = size;
   }
   if (line.contains("exposure")) {
     if (!line["exposure"].is_number()) throw Error("\"exposure\" must be a number (EV)");
@@ -115,12 +115,12 @@ BatchJob jobOf(const json& line, const fs::path& folder) {
   return job;
 }
 
-// Where a line's picture goes, as a file system compares it: its {view} is the turntable's K.
-std::string placeOf(const BatchJob& job) {
+// Where a line's picture goes: its {view} is the turntable's K.
+std::string placeOfLine(const BatchJob& job) {
   View view;
   view.index = job.views.step.value_or(0);
   view.cameraName = "{camera}";
-  return fs::absolute(withView(job.output, view)).lexically_normal().string();
+  return placeOf(withView(job.output, view));
 }
 
 }  // namespace
@@ -139,7 +139,7 @@ std::vector<BatchJob> readManifest(const std::string& path) {
       const json parsed = json::parse(line);
       BatchJob job = jobOf(parsed, folder);
       job.where = where;
-      if (!outputs.insert(placeOf(job)).second) throw Error(fmt::format("\"output\" {} is written by an earlier line too", job.output));
+      if (!outputs.insert(placeOfLine(job)).second) throw Error(fmt::format("\"output\" {} is written by an earlier line too", job.output));
       jobs.push_back(std::move(job));
     } catch (const json::parse_error& e) {
       problems.push_back(fmt::format("{}: not a JSON object (a syntax error at column {})", where, e.byte));

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 
 namespace lightpack::cli {
 
@@ -93,6 +94,8 @@ std::vector<View> viewsOf(const Scene& scene, const ViewRequest& request) {
   }
   return views;
 }
+
+std::string placeOf(const std::string& path) { return std::filesystem::absolute(path).lexically_normal().string(); }
 
 bool namesViews(const std::string& pattern) {
   return pattern.find("{view}") != std::string::npos || pattern.find("{camera}") != std::string::npos;

@@ -39,6 +39,10 @@ std::string cameraList(const std::vector<Camera>& cameras);
 /// `text` with every `key` replaced by `value` (the output patterns' placeholders).
 std::string replacedAll(std::string text, const std::string& key, const std::string& value);
 
+/// A file's path as the file system compares it (absolute, "." and ".." resolved): two outputs
+/// with one place are one file.
+std::string placeOf(const std::string& path);
+
 /// Whether `pattern` names the view ({view} or {camera}), as several views of a scene need.
 bool namesViews(const std::string& pattern);
 /// `pattern` with {view} and {camera} replaced.
