@@ -23,6 +23,7 @@ add_library(lightpack_core STATIC
   assets/image_io.cpp
   assets/image_encoders.cpp
   assets/mesh.cpp
+  assets/tangents.cpp
   assets/texture.cpp
   assets/mip_levels.cpp
   assets/panorama.cpp

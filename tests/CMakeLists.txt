@@ -42,6 +42,7 @@ add_executable(lightpack_unit_tests
   unit/gltf_test.cpp
   unit/fuzz_regression_test.cpp
   unit/shadows_test.cpp
+  unit/tangents_test.cpp
   ${PROJECT_SOURCE_DIR}/fuzz/targets.cpp
 )
 target_compile_definitions(lightpack_unit_tests PRIVATE LIGHTPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
