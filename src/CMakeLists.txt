@@ -39,6 +39,7 @@ add_library(lightpack_core STATIC
   lights/light_table.cpp
   lights/light_manager.cpp
   scene/scene.cpp
+  scene/normal_map_tangents.cpp
   scene/orbit.cpp
   scene/scene_reader.cpp
   scene/scene_writer.cpp

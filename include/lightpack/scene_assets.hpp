@@ -58,6 +58,13 @@ struct SceneAssets {
   std::map<std::string, SceneMaterial> meshMaterials;
 };
 
+/// MikkTSpace tangents (tangents.hpp) for each mesh without tangents that an object draws with a
+/// normal map (its material's or a variant's normalTexture, else clearcoatNormalTexture), from
+/// that map's UV set. glTF asks for them where a file has no TANGENT; scene files get the same,
+/// so that a scene and its glTF export shade alike (docs/scene-format.md#tangents). The glTF reader,
+/// loadAssets and builtinAssets call it.
+void addNormalMapTangents(const Scene& scene, SceneAssets& assets);
+
 /// Assets with the built-in meshes the scene uses and empty texture arrays (a white layer each):
 /// what a scene made in code, with no files, needs.
 SceneAssets builtinAssets(const Scene& scene);

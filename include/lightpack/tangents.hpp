@@ -1,6 +1,7 @@
 // MikkTSpace vertex tangents (Morten S. Mikkelsen, "Simulation of Wrinkled Surfaces Revisited",
-// 2008), what glTF asks for where a file has a normal map and no TANGENT (glTF 2.0 §3.7.2.1)
-// and what normal-map bakers encode with. docs/gltf.md#tangents says how it is built.
+// 2008): "when tangents are not specified, client implementations SHOULD calculate tangents using
+// default MikkTSpace algorithms" (glTF 2.0, Meshes),
+// and what normal-map bakers encode with. docs/scene-format.md#tangents says how it is built.
 #pragma once
 
 #include "lightpack/mesh.hpp"

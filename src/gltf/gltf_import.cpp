@@ -8,7 +8,6 @@
 #include "scene/scene_json.hpp"
 #include "lightpack/error.hpp"
 #include "lightpack/file_io.hpp"
-#include "lightpack/tangents.hpp"
 
 #include <fmt/format.h>
 #include <glm/geometric.hpp>
@@ -243,34 +242,6 @@ const gltf::Json& element(const gltf::Json& object, const char* key, std::size_t
   static const gltf::Json none;
   if (!object.is_object() || !object.contains(key) || !object[key].is_array() || index >= object[key].size()) return none;
   return object[key][index];
-}
-
-// object[key], or a null JSON value.
-const gltf::Json& member(const gltf::Json& object, const char* key) {
-  static const gltf::Json none;
-  return object.is_object() && object.contains(key) ? object[key] : none;
-}
-
-// The UV set (texCoord) of the normal map of the primitive's material, of a material a variant
-// gives it, or of their coat's normal map; -1 when none has one. Where the file has no TANGENT,
-// MikkTSpace tangents are made from that set (glTF 2.0 §3.7.2.1; docs/gltf.md#tangents).
-int normalMapUvSet(const gltf::Json& root, int mesh, std::size_t primitive) {
-  const gltf::Json& prim = element(element(root, "meshes", static_cast<std::size_t>(mesh)), "primitives", primitive);
-  std::vector<const gltf::Json*> used{&member(prim, "material")};
-  for (const gltf::Json& mapping : member(member(member(prim, "extensions"), "KHR_materials_variants"), "mappings")) {
-    used.push_back(&member(mapping, "material"));
-  }
-  for (const gltf::Json* index : used) {
-    if (!index->is_number_unsigned()) continue;
-    const gltf::Json& material = element(root, "materials", index->get<std::size_t>());
-    const gltf::Json& coat = member(member(material, "extensions"), "KHR_materials_clearcoat");
-    for (const gltf::Json* texture : {&member(material, "normalTexture"), &member(coat, "clearcoatNormalTexture")}) {
-      if (!texture->is_object()) continue;
-      const gltf::Json& set = member(*texture, "texCoord");
-      return set.is_number_unsigned() ? set.get<int>() : 0;
-    }
-  }
-  return -1;
 }
 
 // The texture arrays being filled: colour (sRGB) and data (linear); each image gets one layer
@@ -629,8 +600,6 @@ void importMesh(const gltf::LoadedModel& loaded, const Visit& v, const std::stri
     if (firstUse) {
       MeshData data = primitiveMesh(m, prim, primWhere, p);
       if (data.indices.empty()) continue;
-      const int uvSet = normalMapUvSet(loaded.json, node.mesh, k);
-      if (data.tangents.empty() && (uvSet == 0 || uvSet == 1)) generateTangents(data, uvSet);
       out.assets.meshes[key] = std::move(data);
     }
     SceneObject object;
@@ -907,6 +876,7 @@ LoadedScene importModel(const std::vector<unsigned char>& bytes, bool binary, co
   addLights(lights, out.scene, p, out.warnings);
   importSceneExtras(loaded, out.scene, p);
   p.throwIfAny();
+  addNormalMapTangents(out.scene, out.assets);
   if (!haveCamera) frameBounds(out.scene, bounds);
   aimAtBounds(out.scene, bounds);
   importing.reset();

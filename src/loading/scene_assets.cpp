@@ -101,6 +101,7 @@ SceneAssets builtinAssets(const Scene& scene) {
       assets.meshes[object.mesh] = makeBuiltinMesh(object.mesh);
     }
   }
+  addNormalMapTangents(scene, assets);
   assets.colorTextures = buildTextureArray({});
   assets.dataTextures = buildTextureArray({}, /*srgb=*/false);
   return assets;
@@ -183,6 +184,7 @@ SceneAssets loadAssets(const Scene& scene, const std::string& sceneName, PhaseTi
   {
     const PhaseTimer timer(timings, "meshes");
     loadMeshes(scene, sceneName, assets, color, data, problems);
+    addNormalMapTangents(scene, assets);
   }
   for (const auto& [name, m] : scene.materials) {
     const std::string where = "materials." + name + ".";

@@ -1,16 +1,21 @@
 // MikkTSpace tangents (src/assets/tangents.cpp) against tangents worked out by hand: each face's
 // dP/du, the handedness of mirrored UVs, the angle weights at a shared vertex, projection onto the
-// vertex normal, split vertices, welding and degenerate faces. The same code against an
-// independent implementation: tests/tools/mikktspace_reference.sh; against tangents Blender
-// exported: gltf_test.cpp.
+// vertex normal, split vertices, welding and degenerate faces; and against the tangents Blender's
+// glTF exporter wrote (tests/gltf/make_blender_tangents.py), stripped from the file and made again.
+#include "lightpack/gltf.hpp"
 #include "lightpack/mesh.hpp"
 #include "lightpack/tangents.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 namespace lightpack {
 namespace {
@@ -154,6 +159,37 @@ TEST(Tangents, TheSecondUvSetWhenAskedAndNothingWithoutIt) {
   for (const glm::vec3& p : m.positions) m.uvs1.push_back({p.y, 1 - p.x});
   generateTangents(m, 1);
   for (const glm::vec4& t : m.tangents) expectNear(t, {0, 1, 0, 1});
+}
+
+// Blender computes MikkTSpace with its own (C++) implementation and exports it as TANGENT; the
+// same file with TANGENT taken out gets lightpack's. Compared corner by corner (lightpack may
+// split vertices differently): the same sign everywhere, directions within 1e-4 (measured:
+// 4.3e-5 on Suzanne, 1e-6 on the torus; the file's UVs are Blender's v-flipped twice in float).
+TEST(Tangents, WithTheFilesTangentsTakenOutLightpackMakesWhatBlenderExported) {
+  const std::filesystem::path file = std::filesystem::path(LIGHTPACK_SOURCE_DIR) / "tests/gltf/blender/tangents.gltf";
+  std::ifstream in(file);
+  nlohmann::json json = nlohmann::json::parse(in);
+  const LoadedScene withTangents = loadGltf(file);
+  for (auto& mesh : json["meshes"]) mesh["primitives"][0]["attributes"].erase("TANGENT");
+  const std::string stripped = json.dump();
+  const LoadedScene recomputed = loadGltfFromMemory({stripped.begin(), stripped.end()}, false, file.parent_path(), "stripped");
+  for (const char* key : {"#mesh0.0", "#mesh1.0"}) {
+    const MeshData &want = withTangents.assets.meshes.at(key), &got = recomputed.assets.meshes.at(key);
+    ASSERT_EQ(got.indices.size(), want.indices.size()) << key;
+    ASSERT_EQ(got.tangents.size(), got.positions.size()) << key << ": no tangents made";
+    int mirrored = 0;
+    float worst = 0;
+    for (std::size_t c = 0; c < want.indices.size(); ++c) {
+      const glm::vec4 a = want.tangents[want.indices[c]], b = got.tangents[got.indices[c]];
+      ASSERT_EQ(a.w, b.w) << key << " corner " << c;
+      worst = std::max(worst, glm::length(glm::vec3(a) - glm::vec3(b)));
+      mirrored += a.w < 0;
+    }
+    EXPECT_LT(worst, 1e-4f) << key;
+    if (std::string(key) == "#mesh0.0") {
+      EXPECT_GT(mirrored, 1000) << "Suzanne's mirrored half";
+    }
+  }
 }
 
 }  // namespace
