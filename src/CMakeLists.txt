@@ -51,6 +51,7 @@ add_library(lightpack_core STATIC
   gltf/gltf_accessors.cpp
   gltf/gltf_export.cpp
   gltf/gltf_variants.cpp
+  gltf/gltf_kept_extensions.cpp
   loading/scene_assets.cpp
   clustering/frame_view.cpp
   clustering/clustering.cpp

@@ -119,6 +119,11 @@ struct SceneMaterial {
   std::string clearcoatNormalTexture{};    ///< pbr: the coat's tangent-space normals (clearcoatNormalScale)
   /// How each slot is sampled, by TextureSlot.
   std::array<TextureMapping, kTextureSlots> mappings{};
+  /// glTF files: the material's extensions lightpack does not read (KHR_materials_transmission,
+  /// _sheen, …) as JSON text, each texture they use named by its image ("#image3"), so that
+  /// convert writes them back unchanged (docs/scene-format.md#kept-extensions). Not drawn, and
+  /// not written to scene files. Empty: none.
+  std::string keptExtensions{};
   TextureMapping& mapping(TextureSlot slot) { return mappings[static_cast<std::size_t>(slot)]; }
   const TextureMapping& mapping(TextureSlot slot) const { return mappings[static_cast<std::size_t>(slot)]; }
   friend bool operator==(const SceneMaterial&, const SceneMaterial&) = default;

@@ -4,6 +4,7 @@
 #include "lightpack/gltf.hpp"
 
 #include "gltf/gltf_variants.hpp"
+#include "gltf/gltf_kept_extensions.hpp"
 
 #include "lightpack/error.hpp"
 #include "lightpack/file_io.hpp"
@@ -124,15 +125,8 @@ constexpr int glFilter(TextureFilter filter) {
   return kEnums[static_cast<int>(filter)];
 }
 
-// The sampler of `mapping` (written once per distinct one); -1 for glTF's defaults.
-int samplerFor(Document& d, const TextureMapping& mapping) {
-  const TextureMapping defaults;
-  if (mapping.wrapS == defaults.wrapS && mapping.wrapT == defaults.wrapT && mapping.magFilter == defaults.magFilter &&
-      mapping.minFilter == defaults.minFilter) {
-    return -1;
-  }
-  const Json sampler{{"magFilter", glFilter(mapping.magFilter)}, {"minFilter", glFilter(mapping.minFilter)},
-                     {"wrapS", glWrap(mapping.wrapS)}, {"wrapT", glWrap(mapping.wrapT)}};
+// The index of `sampler` (a sampler object), written once per distinct one.
+int samplerIndex(Document& d, const Json& sampler) {
   for (std::size_t i = 0; i < d.samplers.size(); ++i) {
     if (d.samplers[i] == sampler) return static_cast<int>(i);
   }
@@ -140,24 +134,41 @@ int samplerFor(Document& d, const TextureMapping& mapping) {
   return static_cast<int>(d.samplers.size()) - 1;
 }
 
+// The sampler of `mapping` (written once per distinct one); -1 for glTF's defaults.
+int samplerFor(Document& d, const TextureMapping& mapping) {
+  const TextureMapping defaults;
+  if (mapping.wrapS == defaults.wrapS && mapping.wrapT == defaults.wrapT && mapping.magFilter == defaults.magFilter &&
+      mapping.minFilter == defaults.minFilter) {
+    return -1;
+  }
+  return samplerIndex(d, {{"magFilter", glFilter(mapping.magFilter)}, {"minFilter", glFilter(mapping.minFilter)},
+                          {"wrapS", glWrap(mapping.wrapS)}, {"wrapT", glWrap(mapping.wrapT)}});
+}
+
 // A texture info object for `file` sampled as `mapping`: {"index": i}, with texCoord and
 // KHR_texture_transform where they are not the defaults. Each image is written once per file.
-Json textureInfo(Document& d, const Scene& scene, const SceneAssets& assets, const std::string& file,
-                 const std::string& where, const TextureMapping& mapping) {
+// The texture of `file`'s image (written once) with `sampler` (-1: none), written once per pair.
+int textureIndex(Document& d, const Scene& scene, const SceneAssets& assets, const std::string& file, const std::string& where,
+                 int sampler) {
   if (!d.imageOfFile.contains(file)) {
     const std::string data = textureBytes(scene, assets, file, where);
     const bool png = data.size() >= 4 && data.compare(1, 3, "PNG") == 0;
     d.images.push_back({{"bufferView", d.w.view(data.data(), data.size(), 0)}, {"mimeType", png ? "image/png" : "image/jpeg"}});
     d.imageOfFile[file] = static_cast<int>(d.images.size()) - 1;
   }
-  const auto key = std::pair(d.imageOfFile[file], samplerFor(d, mapping));
+  const auto key = std::pair(d.imageOfFile[file], sampler);
   if (!d.textureOf.contains(key)) {
     Json texture{{"source", key.first}};
     if (key.second >= 0) texture["sampler"] = key.second;
     d.textures.push_back(texture);
     d.textureOf[key] = static_cast<int>(d.textures.size()) - 1;
   }
-  Json info{{"index", d.textureOf[key]}};
+  return d.textureOf[key];
+}
+
+Json textureInfo(Document& d, const Scene& scene, const SceneAssets& assets, const std::string& file,
+                 const std::string& where, const TextureMapping& mapping) {
+  Json info{{"index", textureIndex(d, scene, assets, file, where, samplerFor(d, mapping))}};
   if (mapping.texCoord != 0) info["texCoord"] = mapping.texCoord;
   if (!mapping.isIdentityTransform()) {
     info["extensions"]["KHR_texture_transform"] = {{"offset", Json::array({mapping.offset.x, mapping.offset.y})},
@@ -287,12 +298,18 @@ Json unlitMaterial(Document& d, const Scene& scene, const SceneAssets& assets, c
 
 Json materialJson(Document& d, const Scene& scene, const SceneAssets& assets, const std::string& name,
                   const SceneMaterial& m) {
+  Json out;
   switch (m.material.model) {
-    case ShadingModel::Pbr: return pbrMaterial(d, scene, assets, name, m);
-    case ShadingModel::Unlit: return unlitMaterial(d, scene, assets, name, m);
-    case ShadingModel::BlinnPhong: break;
+    case ShadingModel::Pbr: out = pbrMaterial(d, scene, assets, name, m); break;
+    case ShadingModel::Unlit: out = unlitMaterial(d, scene, assets, name, m); break;
+    case ShadingModel::BlinnPhong: out = blinnPhongMaterial(d, scene, assets, name, m); break;
   }
-  return blinnPhongMaterial(d, scene, assets, name, m);
+  // What the file had that lightpack does not read, as it was, with its textures.
+  const auto keptTexture = [&](const std::string& image, const Json& sampler) {
+    return textureIndex(d, scene, assets, image, "materials." + name + ".keptExtensions", sampler.is_null() ? -1 : samplerIndex(d, sampler));
+  };
+  gltf::writeKeptExtensions(m.keptExtensions, out, keptTexture, d.extensionsUsed);
+  return out;
 }
 
 // A PBR material with unset sides on an open mesh: glTF has no "unset", and its default (false)

@@ -5,6 +5,7 @@
 
 #include "gltf_model.hpp"
 #include "gltf_variants.hpp"
+#include "gltf_kept_extensions.hpp"
 #include "scene/scene_json.hpp"
 #include "lightpack/error.hpp"
 #include "lightpack/file_io.hpp"
@@ -20,6 +21,7 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <set>
 
 namespace lightpack {
 
@@ -548,6 +550,9 @@ void importMaterial(const gltf::LoadedModel& loaded, std::size_t i, const std::s
     layers.occlusion = slot(g.occlusionTexture, false, 0, TextureSlot::Occlusion, material.occlusionTexture);
     layers.emissive = slot(g.emissiveTexture, true, 0, TextureSlot::Emissive, material.emissiveTexture);
   }
+  if (!lightpackExtras(json)) {
+    material.keptExtensions = gltf::keepMaterialExtensions(m, json, where, loaded.encodedImages, out.assets.embeddedImages, out.warnings);
+  }
   out.scene.materials[sceneName] = material;
   out.assets.materialLayers[sceneName] = layers;
 }
@@ -809,26 +814,19 @@ void frameBounds(Scene& scene, const Bounds& bounds) {
 
 namespace {
 
-// The extensions lightpack reads; any other is drawn as if absent (docs/scene-format.md#gltf).
-constexpr const char* kReadExtensions[] = {"KHR_lights_punctual", "KHR_mesh_quantization", "KHR_texture_transform",
-                                           "KHR_materials_emissive_strength", "KHR_materials_unlit", "KHR_materials_ior",
-                                           "KHR_materials_specular", "KHR_materials_clearcoat", "KHR_materials_variants"};
-
-bool reads(const std::string& extension) {
-  return std::any_of(std::begin(kReadExtensions), std::end(kReadExtensions), [&](const char* e) { return extension == e; });
-}
-
 // What the file has that lightpack does not draw, each said once: extensions it does not read
 // (an error where the file requires one), animations, skins, morph targets, sparse accessors.
-void noteUnsupported(const tinygltf::Model& m, LoadedScene& out, Problems& p) {
+void noteUnsupported(const tinygltf::Model& m, const gltf::Json& root, LoadedScene& out, Problems& p) {
   const std::string& file = p.file();
+  const std::set<std::string> kept = gltf::keptExtensionNames(root);
   for (const std::string& e : m.extensionsRequired) {
-    if (!reads(e)) p.add("extensionsRequired", fmt::format("\"{}\" is required, and lightpack cannot read it", e));
+    if (!gltf::readsExtension(e)) p.add("extensionsRequired", fmt::format("\"{}\" is required, and lightpack cannot read it", e));
   }
   for (const std::string& e : m.extensionsUsed) {
     const bool required = std::find(m.extensionsRequired.begin(), m.extensionsRequired.end(), e) != m.extensionsRequired.end();
-    if (!reads(e) && !required) {
-      out.warnings.push_back(fmt::format("{}: extension {} is not supported: lightpack draws the file as if it were absent", file, e));
+    if (!gltf::readsExtension(e) && !required) {
+      out.warnings.push_back(fmt::format("{}: extension {} is not supported: lightpack draws the file as if it were absent ({})", file,
+                                         e, kept.contains(e) ? "convert writes it back unchanged" : "convert leaves it out"));
     }
   }
   if (!m.animations.empty()) {
@@ -857,7 +855,7 @@ LoadedScene importModel(const std::vector<unsigned char>& bytes, bool binary, co
   LoadedScene out;
   out.warnings = loaded.warnings;
   out.scene.baseDir = baseDir;
-  noteUnsupported(m, out, p);
+  noteUnsupported(m, loaded.json, out, p);
   ImportedTextures textures;
   textures.encoded = &loaded.encodedImages;
   const std::vector<std::string> materials = materialKeys(m);

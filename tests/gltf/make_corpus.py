@@ -269,4 +269,22 @@ doc.d['extensions']['KHR_materials_variants'] = {'variants': [{'name': 'blue'}, 
 doc.use('KHR_materials_variants')
 doc.write()
 
+# Extensions lightpack does not read (transmission, volume, sheen): drawn as if absent (the right
+# quad is the left one's plain red), and written back unchanged by convert, with their textures:
+# one only they use (a clamped sampler of its own), one the base colour shares.
+doc = Doc('kept-extensions')
+shared = doc.texture(1, 1, [(255, 255, 255, 255)])
+only = doc.texture(2, 1, [(255, 0, 0, 255), (0, 255, 0, 255)], {'wrapS': 33071, 'wrapT': 33071})
+doc.quad(-2, -1, 0, 1, 0, doc.material(**pbr((1, 0, 0, 1))))
+doc.quad(0, -1, 2, 1, 0, doc.material(**pbr((1, 0, 0, 1)), extensions={
+    'KHR_materials_transmission': {'transmissionFactor': 0.5, 'transmissionTexture': {'index': only}},
+    'KHR_materials_volume': {'thicknessFactor': 0.1, 'thicknessTexture': {'index': only, 'texCoord': 0},
+                             'attenuationDistance': 2.0, 'attenuationColor': [1.0, 0.5, 0.25]},
+    'KHR_materials_sheen': {'sheenColorFactor': [1.0, 1.0, 1.0], 'sheenColorTexture': {'index': shared},
+                            'sheenRoughnessFactor': 0.5}}))
+doc.d['materials'][-1]['pbrMetallicRoughness']['baseColorTexture'] = {'index': shared}
+for extension in ('KHR_materials_transmission', 'KHR_materials_volume', 'KHR_materials_sheen'):
+    doc.use(extension)
+doc.write()
+
 print('corpus written to', out)

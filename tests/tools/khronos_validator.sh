@@ -8,7 +8,7 @@ mkdir -p "$work"
 cp "$source/tests/gltf/validator/package.json" "$source/tests/gltf/validator/package-lock.json" \
    "$source/tests/gltf/validator/validate.mjs" "$work/"
 (cd "$work" && npm ci --no-audit --no-fund --loglevel=error >/dev/null)
-files=("$source"/tests/gltf/good/*.gltf "$source"/tests/gltf/good/*.glb "$source"/tests/gltf/corpus/*.gltf)
+files=("$source"/tests/gltf/good/*.gltf "$source"/tests/gltf/good/*.glb "$source"/tests/gltf/corpus/*.gltf "$source"/tests/gltf/blender/*.gltf)
 for scene in four-lights sun spotlights stage; do
   "$lightpack" convert "$source/examples/$scene.json" "$work/$scene.gltf" 2>/dev/null
   "$lightpack" convert "$source/examples/$scene.json" "$work/$scene.glb" 2>/dev/null

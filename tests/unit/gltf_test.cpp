@@ -3,6 +3,7 @@
 #include "lightpack/gltf.hpp"
 #include "lightpack/scene_io.hpp"
 
+#include <fmt/format.h>
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -325,6 +326,45 @@ TEST(GltfImport, WhatIsNotDrawnIsSaidOnceAndARequiredExtensionItCannotReadIsAnEr
     EXPECT_NE(std::string(e.what()).find("extensionsRequired \"KHR_draco_mesh_compression\" is required, and lightpack cannot read it"),
               std::string::npos) << e.what();
   }
+}
+
+// The material extensions lightpack does not read (tests/gltf/corpus/kept-extensions.gltf:
+// transmission, volume, sheen, with a texture only they use and one the base colour shares) come
+// back from convert as the file had them: the same values, the same image bytes and sampler
+// behind each texture reference, listed in extensionsUsed; the import says so.
+TEST(GltfExport, ExtensionsLightpackDoesNotReadAreWrittenBackUnchangedWithTheirTextures) {
+  const LoadedScene original = loadGltf(kFixtures / "corpus" / "kept-extensions.gltf");
+  for (const char* e : {"KHR_materials_transmission", "KHR_materials_volume", "KHR_materials_sheen"}) {
+    EXPECT_TRUE(hasWarning(original, fmt::format("extension {} is not supported: lightpack draws the file as if it were absent "
+                                                 "(convert writes it back unchanged)", e))) << e;
+  }
+  const fs::path out = fs::temp_directory_path() / "lightpack-kept-extensions.gltf";
+  writeGltf(original.scene, original.assets, out);
+  std::ifstream written(out);
+  const nlohmann::json doc = nlohmann::json::parse(written);
+  const LoadedScene back = loadGltf(out);
+  fs::remove(out), fs::remove(fs::path(out).replace_extension(".bin"));
+  for (const char* e : {"KHR_materials_transmission", "KHR_materials_volume", "KHR_materials_sheen"}) {
+    EXPECT_NE(std::find(doc["extensionsUsed"].begin(), doc["extensionsUsed"].end(), e), doc["extensionsUsed"].end()) << e;
+  }
+  EXPECT_EQ(doc.dump().find("lightpack.image"), std::string::npos) << "texture references are indices again";
+  const std::string key = "#material1";
+  ASSERT_FALSE(original.scene.materials.at(key).keptExtensions.empty());
+  nlohmann::json was = nlohmann::json::parse(original.scene.materials.at(key).keptExtensions);
+  nlohmann::json is = nlohmann::json::parse(back.scene.materials.at(key).keptExtensions);
+  // Each reference's image by its bytes (the new file numbers its images its own way).
+  const auto bytesOf = [](nlohmann::json& info, const LoadedScene& scene) {
+    const std::string image = info["lightpack.image"].get<std::string>();
+    info.erase("lightpack.image");
+    return scene.assets.embeddedImages.at(image);
+  };
+  for (const auto& [extension, textureKey] : {std::pair("KHR_materials_transmission", "transmissionTexture"),
+                                              {"KHR_materials_volume", "thicknessTexture"},
+                                              {"KHR_materials_sheen", "sheenColorTexture"}}) {
+    EXPECT_EQ(bytesOf(was[extension][textureKey], original), bytesOf(is[extension][textureKey], back)) << textureKey;
+  }
+  EXPECT_EQ(is, was);  // factors, texCoord and each texture's sampler (the clamped one) as they were
+  EXPECT_EQ(was["KHR_materials_transmission"]["transmissionTexture"]["lightpack.sampler"]["wrapS"], 33071);
 }
 
 // KHR_materials_variants (tests/gltf/corpus/materials-variants.gltf, by its construction in
