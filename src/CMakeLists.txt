@@ -9,6 +9,13 @@ if(NOT EMSCRIPTEN)  # the web build makes these targets in cmake/web_dependencie
   pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET GLOBAL libturbojpeg)  # GLOBAL: the tests decode with them
   pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET GLOBAL libwebp)
   set(LIGHTPACK_IMAGE_ENCODERS PkgConfig::TURBOJPEG PkgConfig::WEBP)
+  # Compressed glTF meshes (EXT_meshopt_compression, KHR_draco_mesh_compression); not in the web build.
+  # Draco from its static archive: Debian's libdraco.so also exports a tinygltf of its own, whose
+  # symbols would stand in for libtinygltf's in the process (every glTF load then crashes); from
+  # the archive only the mesh decoder is linked. (The tests encode with it too.)
+  find_package(meshoptimizer REQUIRED)
+  find_library(LIGHTPACK_DRACO_ARCHIVE NAMES libdraco.a REQUIRED)
+  set(LIGHTPACK_MESH_DECODERS meshoptimizer::meshoptimizer ${LIGHTPACK_DRACO_ARCHIVE})
 endif()
 find_package(Threads REQUIRED)  # the texture decoders' threads (base/parallel.cpp)
 
@@ -52,6 +59,7 @@ add_library(lightpack_core STATIC
   gltf/gltf_export.cpp
   gltf/gltf_variants.cpp
   gltf/gltf_kept_extensions.cpp
+  gltf/gltf_compression.cpp
   loading/scene_assets.cpp
   clustering/frame_view.cpp
   clustering/clustering.cpp
@@ -59,7 +67,7 @@ add_library(lightpack_core STATIC
 )
 add_library(lightpack::core ALIAS lightpack_core)
 target_compile_definitions(lightpack_core PRIVATE LIGHTPACK_VERSION="${PROJECT_VERSION}"
-                           $<$<NOT:$<BOOL:${EMSCRIPTEN}>>:LIGHTPACK_HAS_EXR=1 LIGHTPACK_HAS_JPEG_WEBP=1>)
+                           $<$<NOT:$<BOOL:${EMSCRIPTEN}>>:LIGHTPACK_HAS_EXR=1 LIGHTPACK_HAS_JPEG_WEBP=1 LIGHTPACK_HAS_MESH_DECODERS=1>)
 set_target_properties(lightpack_core PROPERTIES EXPORT_NAME core OUTPUT_NAME lightpack_core
                       POSITION_INDEPENDENT_CODE ON)
 target_include_directories(lightpack_core PUBLIC
@@ -71,7 +79,8 @@ target_include_directories(lightpack_core PUBLIC
 target_compile_features(lightpack_core PUBLIC cxx_std_20)
 target_link_libraries(lightpack_core PUBLIC glm::glm
                       PRIVATE fmt::fmt PkgConfig::STB ${LIGHTPACK_IMAGE_ENCODERS} tinyexr::tinyexr Threads::Threads $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
-                              tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF $<BUILD_INTERFACE:lightpack_warnings>)
+                              tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
+                              ${LIGHTPACK_MESH_DECODERS} $<BUILD_INTERFACE:lightpack_warnings>)  # after TinyGLTF: see above
 
 if(NOT LIGHTPACK_BUILD_GL)
   return()

@@ -1,4 +1,5 @@
 #include "gltf/gltf_kept_extensions.hpp"
+#include "gltf/gltf_compression.hpp"
 
 #include <fmt/format.h>
 
@@ -10,9 +11,11 @@ namespace lightpack::gltf {
 namespace {
 
 // The extensions lightpack reads; any other is drawn as if absent (docs/scene-format.md#gltf).
+// The compressed meshes' two only where this build decodes them (not the web build).
 constexpr const char* kReadExtensions[] = {"KHR_lights_punctual", "KHR_mesh_quantization", "KHR_texture_transform",
                                            "KHR_materials_emissive_strength", "KHR_materials_unlit", "KHR_materials_ior",
                                            "KHR_materials_specular", "KHR_materials_clearcoat", "KHR_materials_variants"};
+constexpr const char* kDecodedExtensions[] = {"EXT_meshopt_compression", "KHR_draco_mesh_compression"};
 
 constexpr const char* kImageKey = "lightpack.image";
 constexpr const char* kSamplerKey = "lightpack.sampler";
@@ -82,7 +85,9 @@ const Json* extensionsOf(const Json& object) {
 }  // namespace
 
 bool readsExtension(const std::string& extension) {
-  return std::any_of(std::begin(kReadExtensions), std::end(kReadExtensions), [&](const char* e) { return extension == e; });
+  const auto named = [&](const char* e) { return extension == e; };
+  return std::any_of(std::begin(kReadExtensions), std::end(kReadExtensions), named) ||
+         (decodesCompressedMeshes() && std::any_of(std::begin(kDecodedExtensions), std::end(kDecodedExtensions), named));
 }
 
 std::string keepMaterialExtensions(const tinygltf::Model& m, const Json& material, const std::string& where,

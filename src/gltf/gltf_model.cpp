@@ -2,6 +2,7 @@
 // graph, numbers, lights), then tinygltf with file access confined to the file's folder and
 // lightpack's own image decoder.
 #include "gltf_model.hpp"
+#include "gltf_compression.hpp"
 #include "scene/scene_json.hpp"
 
 #include "lightpack/file_io.hpp"
@@ -344,10 +345,13 @@ LoadedModel loadModel(const std::vector<unsigned char>& bytes, bool binary, cons
 
   // KHR_lights_punctual lets a spot light omit "spot" (defaults apply); tinygltf 2.7 refuses
   // such a light ("Spot light description not found"), so the defaults are written in.
+  // A meshopt fallback buffer may have no data, which tinygltf refuses: it reads an empty one.
   std::string patchedText = text;
   std::vector<unsigned char> patchedBytes = bytes;
-  if (addSpotDefaults(root)) {
-    patchedText = root.dump();
+  const bool spotsChanged = addSpotDefaults(root);
+  Json forParser = root;
+  if (emptyFallbackBuffers(forParser) || spotsChanged) {
+    patchedText = forParser.dump();
     if (binary) patchedBytes = replaceGlbJson(bytes, patchedText);
   }
 
@@ -369,6 +373,8 @@ LoadedModel loadModel(const std::vector<unsigned char>& bytes, bool binary, cons
     p.throwIfAny();
   }
   if (!warn.empty()) loaded.warnings.push_back(fmt::format("{}: {}", name, warn));
+  decompressMeshes(loaded, p);
+  p.throwIfAny();
   parsing.reset();
   const PhaseTimer decoding(timings, "decode textures");
   decodeImages(loaded, p);

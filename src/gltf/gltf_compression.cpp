@@ -1,0 +1,238 @@
+#include "gltf/gltf_compression.hpp"
+
+#include <fmt/format.h>
+
+#ifdef LIGHTPACK_HAS_MESH_DECODERS
+#include <draco/compression/decode.h>
+#include <meshoptimizer.h>
+#endif
+
+#include <cstring>
+
+namespace lightpack::gltf {
+
+namespace {
+
+// An EXT_meshopt_compression fallback buffer that carries no data (no uri).
+bool isEmptyFallback(const Json& buffer) {
+  return buffer.is_object() && !buffer.contains("uri") && buffer.contains("extensions") && buffer["extensions"].is_object() &&
+         buffer["extensions"].contains("EXT_meshopt_compression") && buffer["extensions"]["EXT_meshopt_compression"].is_object() &&
+         buffer["extensions"]["EXT_meshopt_compression"].value("fallback", false);
+}
+
+}  // namespace
+
+bool emptyFallbackBuffers(Json& root) {
+  if (!root.contains("buffers") || !root["buffers"].is_array()) return false;
+  bool changed = false;
+  for (Json& buffer : root["buffers"]) {
+    if (!isEmptyFallback(buffer)) continue;
+    buffer["uri"] = "data:application/octet-stream;base64,AAAAAA==";  // 4 zero bytes: tinygltf decodes no empty URI
+    buffer["byteLength"] = 4;
+    changed = true;
+  }
+  return changed;
+}
+
+#ifndef LIGHTPACK_HAS_MESH_DECODERS
+
+bool decodesCompressedMeshes() { return false; }
+void decompressMeshes(LoadedModel&, Problems&) {}  // the extensions are not read: a file needing them is refused
+
+#else
+
+bool decodesCompressedMeshes() { return true; }
+
+namespace {
+
+// A non-negative integer member of `object` (or `fallback` where absent); -1 where it is not one.
+std::int64_t uintMember(const Json& object, const char* key, std::int64_t fallback = -1) {
+  if (!object.contains(key)) return fallback;
+  const Json& v = object[key];
+  return v.is_number_unsigned() ? static_cast<std::int64_t>(std::min<std::uint64_t>(v.get<std::uint64_t>(), 1ull << 62)) : -1;
+}
+
+// The bytes [offset, offset + length) of buffer `index`, or nullptr (reported) where they are not all there.
+const unsigned char* bytesOf(const tinygltf::Model& m, std::int64_t index, std::int64_t offset, std::int64_t length,
+                             const std::string& where, Problems& p) {
+  if (index < 0 || index >= static_cast<std::int64_t>(m.buffers.size())) {
+    p.add(where + ".buffer", "is not a buffer index");
+    return nullptr;
+  }
+  const std::vector<unsigned char>& data = m.buffers[static_cast<std::size_t>(index)].data;
+  if (offset < 0 || length < 0 || static_cast<std::uint64_t>(offset) + static_cast<std::uint64_t>(length) > data.size()) {
+    p.add(where, fmt::format("reads bytes {}..{} of buffers[{}], which has {}", offset, offset + length, index, data.size()));
+    return nullptr;
+  }
+  return data.data() + offset;
+}
+
+// Room for `size` bytes at `offset` of buffer `index`; an empty fallback buffer first gets
+// the byteLength its JSON gives it. nullptr (reported) where that is not possible.
+unsigned char* roomIn(LoadedModel& loaded, std::size_t index, std::uint64_t offset, std::uint64_t size, const std::string& where,
+                      Problems& p) {
+  std::vector<unsigned char>& data = loaded.model.buffers[index].data;
+  if (isEmptyFallback(loaded.json["buffers"][index]) && data.size() == 4) {  // as emptyFallbackBuffers left it
+    const std::int64_t declared = uintMember(loaded.json["buffers"][index], "byteLength");
+    if (declared < 0 || static_cast<std::uint64_t>(declared) > kMaxDecodedBufferBytes) {
+      p.add(fmt::format("buffers[{}].byteLength", index), fmt::format("must be at most {} MiB to decode into", kMaxDecodedBufferBytes >> 20));
+      return nullptr;
+    }
+    data.resize(static_cast<std::size_t>(declared));
+  }
+  if (offset + size > data.size()) {
+    p.add(where, fmt::format("decodes {} bytes at {} of buffers[{}], which has {}", size, offset, index, data.size()));
+    return nullptr;
+  }
+  return data.data() + offset;
+}
+
+// Decodes bufferViews[v]'s EXT_meshopt_compression `ext` into the view's own bytes.
+void decodeMeshoptView(LoadedModel& loaded, std::size_t v, const Json& ext, Problems& p) {
+  const std::string where = fmt::format("bufferViews[{}].extensions.EXT_meshopt_compression", v);
+  const std::int64_t stride = uintMember(ext, "byteStride"), n = uintMember(ext, "count"), length = uintMember(ext, "byteLength");
+  const std::string mode = ext.value("mode", ""), filter = ext.value("filter", "NONE");
+  if (stride <= 0 || stride > 256 || n < 0 || n > (1 << 28) || length < 0) {
+    return p.add(where, "needs byteLength, byteStride (1 to 256) and count (at most 2^28)");
+  }
+  const bool indices = mode == "TRIANGLES" || mode == "INDICES";
+  if ((mode == "ATTRIBUTES" && stride % 4 != 0) || (indices && stride != 2 && stride != 4) || (mode == "TRIANGLES" && n % 3 != 0) ||
+      (!indices && mode != "ATTRIBUTES")) {
+    return p.add(where, fmt::format("mode \"{}\" with byteStride {} and count {} is not one the extension allows", mode, stride, n));
+  }
+  const unsigned char* source = bytesOf(loaded.model, uintMember(ext, "buffer"), uintMember(ext, "byteOffset", 0), length, where, p);
+  const tinygltf::BufferView& view = loaded.model.bufferViews[v];
+  const auto size = static_cast<std::uint64_t>(stride * n);
+  if (!source || view.buffer < 0 || view.buffer >= static_cast<int>(loaded.model.buffers.size())) return;
+  if (size > view.byteLength) return p.add(where, fmt::format("decodes {} bytes into a view of {}", size, view.byteLength));
+  unsigned char* out = roomIn(loaded, static_cast<std::size_t>(view.buffer), view.byteOffset, size, where, p);
+  if (!out) return;
+  const auto count_ = static_cast<std::size_t>(n), stride_ = static_cast<std::size_t>(stride), length_ = static_cast<std::size_t>(length);
+  const int status = mode == "ATTRIBUTES" ? meshopt_decodeVertexBuffer(out, count_, stride_, source, length_)
+                     : mode == "TRIANGLES" ? meshopt_decodeIndexBuffer(out, count_, stride_, source, length_)
+                                           : meshopt_decodeIndexSequence(out, count_, stride_, source, length_);
+  if (status != 0) return p.add(where, fmt::format("is corrupt (meshoptimizer's decoder says {})", status));
+  if (filter == "OCTAHEDRAL" && !indices && (stride == 4 || stride == 8)) {
+    meshopt_decodeFilterOct(out, count_, stride_);
+  } else if (filter == "QUATERNION" && !indices && stride == 8) {
+    meshopt_decodeFilterQuat(out, count_, stride_);
+  } else if (filter == "EXPONENTIAL" && !indices) {
+    meshopt_decodeFilterExp(out, count_, stride_);
+  } else if (filter != "NONE") {
+    p.add(where, fmt::format("filter \"{}\" does not go with mode \"{}\" and byteStride {}", filter, mode, stride));
+  }
+}
+
+// The decoded Draco mesh of a primitive's extension, or nullptr (reported).
+std::unique_ptr<draco::Mesh> dracoMesh(const tinygltf::Model& m, const Json& ext, const std::string& where, Problems& p) {
+  const std::int64_t v = uintMember(ext, "bufferView");
+  if (v < 0 || v >= static_cast<std::int64_t>(m.bufferViews.size())) {
+    p.add(where + ".bufferView", "is not a bufferView index");
+    return nullptr;
+  }
+  const tinygltf::BufferView& view = m.bufferViews[static_cast<std::size_t>(v)];
+  const unsigned char* bytes = bytesOf(m, view.buffer, static_cast<std::int64_t>(view.byteOffset), static_cast<std::int64_t>(view.byteLength),
+                                       fmt::format("bufferViews[{}]", v), p);
+  if (!bytes) return nullptr;
+  draco::DecoderBuffer buffer;
+  buffer.Init(reinterpret_cast<const char*>(bytes), view.byteLength);
+  draco::Decoder decoder;
+  auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
+  if (!decoded.ok()) {
+    p.add(where, fmt::format("is not a Draco mesh ({})", decoded.status().error_msg_string()));
+    return nullptr;
+  }
+  return std::move(decoded).value();
+}
+
+// Appends `bytes` to the model as a buffer and view of their own; the view's index.
+int appendView(tinygltf::Model& m, std::vector<unsigned char> bytes) {
+  tinygltf::BufferView view;
+  view.buffer = static_cast<int>(m.buffers.size());
+  view.byteLength = bytes.size();
+  m.buffers.emplace_back().data = std::move(bytes);
+  m.bufferViews.push_back(view);
+  return static_cast<int>(m.bufferViews.size()) - 1;
+}
+
+// Points accessor `a` at `values` (floats or uint32s), after checking it expects `count` of them.
+template <class T>
+void pointAccessor(tinygltf::Model& m, int a, const std::vector<T>& values, std::size_t count, int componentType,
+                   const std::string& where, Problems& p) {
+  tinygltf::Accessor& accessor = m.accessors[static_cast<std::size_t>(a)];
+  if (accessor.count != count) {
+    return p.add(where, fmt::format("accessors[{}] has count {}, the Draco mesh {}", a, accessor.count, count));
+  }
+  std::vector<unsigned char> bytes(values.size() * sizeof(T));
+  std::memcpy(bytes.data(), values.data(), bytes.size());
+  accessor.bufferView = appendView(m, std::move(bytes));
+  accessor.byteOffset = 0;
+  accessor.componentType = componentType;
+  accessor.normalized = false;
+  accessor.sparse.isSparse = false;
+}
+
+// Decodes meshes[mesh].primitives[k]'s KHR_draco_mesh_compression `ext` and points the
+// primitive's compressed accessors at the decoded values.
+void decodeDracoPrimitive(tinygltf::Model& m, std::size_t mesh, std::size_t k, const Json& ext, Problems& p) {
+  const std::string where = fmt::format("meshes[{}].primitives[{}].extensions.KHR_draco_mesh_compression", mesh, k);
+  const std::unique_ptr<draco::Mesh> decoded = dracoMesh(m, ext, where, p);
+  if (!decoded) return;
+  const tinygltf::Primitive& prim = m.meshes[mesh].primitives[k];
+  const auto points = static_cast<std::size_t>(decoded->num_points());
+  if (!ext.contains("attributes") || !ext["attributes"].is_object()) return p.add(where + ".attributes", "is missing");
+  for (const auto& [name, id] : ext["attributes"].items()) {
+    const auto accessor = prim.attributes.find(name);
+    const draco::PointAttribute* attribute = id.is_number_unsigned() ? decoded->GetAttributeByUniqueId(id.get<std::uint32_t>()) : nullptr;
+    if (accessor == prim.attributes.end() || accessor->second < 0 || accessor->second >= static_cast<int>(m.accessors.size()) || !attribute) {
+      p.add(where + ".attributes." + name, "names no attribute of both the primitive and the Draco mesh");
+      continue;
+    }
+    const int components = tinygltf::GetNumComponentsInType(static_cast<std::uint32_t>(m.accessors[static_cast<std::size_t>(accessor->second)].type));
+    if (components <= 0 || components > 4 || attribute->num_components() != components) {
+      p.add(where + ".attributes." + name, fmt::format("has {} components, its accessor {}", attribute->num_components(), components));
+      continue;
+    }
+    std::vector<float> values(points * static_cast<std::size_t>(components));
+    for (draco::PointIndex i(0); i < decoded->num_points(); ++i) {
+      attribute->ConvertValue<float>(attribute->mapped_index(i), static_cast<std::int8_t>(components), &values[i.value() * static_cast<std::size_t>(components)]);
+    }
+    pointAccessor(m, accessor->second, values, points, TINYGLTF_COMPONENT_TYPE_FLOAT, where + ".attributes." + name, p);
+  }
+  if (prim.indices < 0 || prim.indices >= static_cast<int>(m.accessors.size())) return p.add(where, "needs the primitive's indices accessor");
+  std::vector<std::uint32_t> indices;
+  for (draco::FaceIndex f(0); f < decoded->num_faces(); ++f) {
+    for (int c = 0; c < 3; ++c) indices.push_back(decoded->face(f)[c].value());
+  }
+  pointAccessor(m, prim.indices, indices, indices.size(), TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, where, p);
+}
+
+const Json& extensionOf(const Json& object, const char* name) {
+  static const Json none;
+  if (!object.is_object() || !object.contains("extensions") || !object["extensions"].is_object()) return none;
+  return object["extensions"].contains(name) ? object["extensions"][name] : none;
+}
+
+}  // namespace
+
+void decompressMeshes(LoadedModel& loaded, Problems& p) {
+  const Json& root = loaded.json;
+  if (root.contains("bufferViews") && root["bufferViews"].is_array()) {
+    for (std::size_t v = 0; v < root["bufferViews"].size() && v < loaded.model.bufferViews.size(); ++v) {
+      const Json& ext = extensionOf(root["bufferViews"][v], "EXT_meshopt_compression");
+      if (ext.is_object()) decodeMeshoptView(loaded, v, ext, p);
+    }
+  }
+  if (!root.contains("meshes") || !root["meshes"].is_array()) return;
+  for (std::size_t mesh = 0; mesh < root["meshes"].size() && mesh < loaded.model.meshes.size(); ++mesh) {
+    const Json& prims = root["meshes"][mesh].contains("primitives") ? root["meshes"][mesh]["primitives"] : Json();
+    for (std::size_t k = 0; prims.is_array() && k < prims.size() && k < loaded.model.meshes[mesh].primitives.size(); ++k) {
+      const Json& ext = extensionOf(prims[k], "KHR_draco_mesh_compression");
+      if (ext.is_object()) decodeDracoPrimitive(loaded.model, mesh, k, ext, p);
+    }
+  }
+}
+
+#endif
+
+}  // namespace lightpack::gltf

@@ -1,0 +1,27 @@
+// Compressed glTF geometry (private to lightpack::core): EXT_meshopt_compression buffer views and
+// KHR_draco_mesh_compression primitives, decoded into the model so that the accessor readers
+// see plain data (docs/scene-format.md#compressed-meshes). Not in the web build.
+#pragma once
+
+#include "gltf/gltf_model.hpp"
+
+namespace lightpack::gltf {
+
+/// Largest buffer a compressed file may decode into (a fallback buffer's byteLength, a Draco
+/// mesh's attributes): stated here, checked before anything is allocated.
+inline constexpr std::uint64_t kMaxDecodedBufferBytes = 1ull << 30;
+
+/// True where this build reads the two extensions (not the web build).
+bool decodesCompressedMeshes();
+
+/// Gives each EXT_meshopt_compression fallback buffer (`"fallback": true`, no uri) a data URI of
+/// 4 zero bytes: tinygltf refuses a buffer without data, which the extension allows.
+/// True when it changed `root`.
+bool emptyFallbackBuffers(Json& root);
+
+/// Decodes every compressed buffer view into its buffer (a fallback buffer gets the byteLength
+/// `loaded.json` gives it) and every Draco primitive into a buffer of its own (its accessors then
+/// read floats and 32-bit indices from it). Each problem names the view or primitive.
+void decompressMeshes(LoadedModel& loaded, Problems& p);
+
+}  // namespace lightpack::gltf
