@@ -10,9 +10,10 @@ if(NOT EMSCRIPTEN)  # the web build makes these targets in cmake/web_dependencie
   pkg_check_modules(WEBP REQUIRED IMPORTED_TARGET GLOBAL libwebp)
   set(LIGHTPACK_IMAGE_ENCODERS PkgConfig::TURBOJPEG PkgConfig::WEBP)
   # Compressed glTF meshes (EXT_meshopt_compression, KHR_draco_mesh_compression); not in the web build.
-  # Draco from its static archive: Debian's libdraco.so also exports a tinygltf of its own, whose
-  # symbols would stand in for libtinygltf's in the process (every glTF load then crashes); from
-  # the archive only the mesh decoder is linked. (The tests encode with it too.)
+  # Draco from its static archive: Debian's libdraco.so also exports a tinygltf and an stb_image
+  # of its own, whose symbols would stand in for libtinygltf's and libstb's in the process (every
+  # glTF load then crashes). From the archive only what is still undefined is linked, so it must
+  # come after stb and tinygltf on the link line (below), or it brings its copies of both.
   find_package(meshoptimizer REQUIRED)
   find_library(LIGHTPACK_DRACO_ARCHIVE NAMES libdraco.a REQUIRED)
   set(LIGHTPACK_MESH_DECODERS meshoptimizer::meshoptimizer ${LIGHTPACK_DRACO_ARCHIVE})

@@ -43,6 +43,7 @@ add_executable(lightpack_unit_tests
   unit/fuzz_regression_test.cpp
   unit/shadows_test.cpp
   unit/tangents_test.cpp
+  unit/gltf_compression_test.cpp
   ${PROJECT_SOURCE_DIR}/fuzz/targets.cpp
 )
 target_compile_definitions(lightpack_unit_tests PRIVATE LIGHTPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -51,6 +52,8 @@ if(GLTFPACK)
   target_compile_definitions(lightpack_unit_tests PRIVATE GLTFPACK="${GLTFPACK}")
 endif()
 target_include_directories(lightpack_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+# (The Draco tests encode with the archive lightpack::core links, after stb and tinygltf: linked
+# again here, before them, it would bring its own copies of both; src/CMakeLists.txt says why.)
 target_link_libraries(lightpack_unit_tests PRIVATE lightpack::core lightpack_bench_scene GTest::gtest_main lightpack_warnings)
 gtest_discover_tests(lightpack_unit_tests DISCOVERY_MODE PRE_TEST)
 add_test(NAME CoreHasNoOpenGLDependency

@@ -20,16 +20,44 @@ bool isEmptyFallback(const Json& buffer) {
          buffer["extensions"]["EXT_meshopt_compression"].value("fallback", false);
 }
 
+// The accessors of a Draco primitive's `prim` (its indices and compressed attributes) that have
+// no bufferView get the extension's: tinygltf refuses an indices accessor without one.
+bool pointDracoAccessorsAtTheirView(Json& root, const Json& prim) {
+  const Json& ext = prim["extensions"]["KHR_draco_mesh_compression"];
+  if (!ext.is_object() || !ext.contains("bufferView") || !root.contains("accessors") || !root["accessors"].is_array()) return false;
+  std::vector<Json> used{prim.contains("indices") ? prim["indices"] : Json()};
+  if (ext.contains("attributes") && ext["attributes"].is_object() && prim.contains("attributes") && prim["attributes"].is_object()) {
+    for (const auto& [name, id] : ext["attributes"].items()) used.push_back(prim["attributes"].contains(name) ? prim["attributes"][name] : Json());
+  }
+  bool changed = false;
+  for (const Json& index : used) {
+    if (!index.is_number_unsigned() || index.get<std::size_t>() >= root["accessors"].size()) continue;
+    Json& accessor = root["accessors"][index.get<std::size_t>()];
+    if (accessor.is_object() && !accessor.contains("bufferView")) accessor["bufferView"] = ext["bufferView"], changed = true;
+  }
+  return changed;
+}
+
 }  // namespace
 
-bool emptyFallbackBuffers(Json& root) {
-  if (!root.contains("buffers") || !root["buffers"].is_array()) return false;
+bool patchForTinygltf(Json& root) {
   bool changed = false;
-  for (Json& buffer : root["buffers"]) {
-    if (!isEmptyFallback(buffer)) continue;
-    buffer["uri"] = "data:application/octet-stream;base64,AAAAAA==";  // 4 zero bytes: tinygltf decodes no empty URI
-    buffer["byteLength"] = 4;
-    changed = true;
+  if (root.contains("buffers") && root["buffers"].is_array()) {
+    for (Json& buffer : root["buffers"]) {
+      if (!isEmptyFallback(buffer)) continue;
+      buffer["uri"] = "data:application/octet-stream;base64,AAAAAA==";  // 4 zero bytes: tinygltf decodes no empty URI
+      buffer["byteLength"] = 4;
+      changed = true;
+    }
+  }
+  if (!root.contains("meshes") || !root["meshes"].is_array()) return changed;
+  for (const Json& mesh : root["meshes"]) {
+    if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
+    for (const Json& prim : mesh["primitives"]) {
+      const bool draco = prim.is_object() && prim.contains("extensions") && prim["extensions"].is_object() &&
+                         prim["extensions"].contains("KHR_draco_mesh_compression");
+      if (draco) changed = pointDracoAccessorsAtTheirView(root, prim) || changed;
+    }
   }
   return changed;
 }

@@ -14,10 +14,11 @@ inline constexpr std::uint64_t kMaxDecodedBufferBytes = 1ull << 30;
 /// True where this build reads the two extensions (not the web build).
 bool decodesCompressedMeshes();
 
-/// Gives each EXT_meshopt_compression fallback buffer (`"fallback": true`, no uri) a data URI of
-/// 4 zero bytes: tinygltf refuses a buffer without data, which the extension allows.
-/// True when it changed `root`.
-bool emptyFallbackBuffers(Json& root);
+/// What tinygltf 2.7 refuses and the extensions allow, patched in the document it parses: each
+/// EXT_meshopt_compression fallback buffer (`"fallback": true`, no uri) gets a data URI of 4 zero
+/// bytes, and a Draco primitive's accessors without a bufferView get the extension's. True when
+/// it changed `root`.
+bool patchForTinygltf(Json& root);
 
 /// Decodes every compressed buffer view into its buffer (a fallback buffer gets the byteLength
 /// `loaded.json` gives it) and every Draco primitive into a buffer of its own (its accessors then

@@ -820,7 +820,11 @@ void noteUnsupported(const tinygltf::Model& m, const gltf::Json& root, LoadedSce
   const std::string& file = p.file();
   const std::set<std::string> kept = gltf::keptExtensionNames(root);
   for (const std::string& e : m.extensionsRequired) {
-    if (!gltf::readsExtension(e)) p.add("extensionsRequired", fmt::format("\"{}\" is required, and lightpack cannot read it", e));
+    const bool compressed = e == "EXT_meshopt_compression" || e == "KHR_draco_mesh_compression";
+    if (!gltf::readsExtension(e)) {
+      p.add("extensionsRequired", fmt::format("\"{}\" is required, and lightpack cannot read it{}", e,
+                                              compressed ? " (the web build decodes no compressed meshes: use the desktop tools)" : ""));
+    }
   }
   for (const std::string& e : m.extensionsUsed) {
     const bool required = std::find(m.extensionsRequired.begin(), m.extensionsRequired.end(), e) != m.extensionsRequired.end();

@@ -345,12 +345,12 @@ LoadedModel loadModel(const std::vector<unsigned char>& bytes, bool binary, cons
 
   // KHR_lights_punctual lets a spot light omit "spot" (defaults apply); tinygltf 2.7 refuses
   // such a light ("Spot light description not found"), so the defaults are written in.
-  // A meshopt fallback buffer may have no data, which tinygltf refuses: it reads an empty one.
+  // Compressed meshes: what tinygltf refuses and the extensions allow (patchForTinygltf).
   std::string patchedText = text;
   std::vector<unsigned char> patchedBytes = bytes;
   const bool spotsChanged = addSpotDefaults(root);
   Json forParser = root;
-  if (emptyFallbackBuffers(forParser) || spotsChanged) {
+  if (patchForTinygltf(forParser) || spotsChanged) {
     patchedText = forParser.dump();
     if (binary) patchedBytes = replaceGlbJson(bytes, patchedText);
   }
