@@ -1,4 +1,5 @@
-// Textures on the CPU: PNG and JPEG files (only those), decoded by stb_image with a size cap,
+// Textures on the CPU: PNG, JPEG and WebP files (only those), decoded by stb_image and libwebp (not
+// in the web build) with a size cap,
 // and the scene's texture array: every texture a layer, all at one size.
 #pragma once
 
@@ -21,11 +22,11 @@ inline constexpr std::uintmax_t kMaxTextureFileBytes = 64u << 20;
 /// Layers of the texture array are at most this large on a side (bigger ones are scaled down).
 inline constexpr int kMaxLayerSide = 2048;
 
-/// Decodes a PNG or JPEG file. Throws lightpack::Error naming the file and the problem (not
-/// PNG/JPEG, corrupt, larger than kMaxTextureSide or kMaxTextureFileBytes).
+/// Decodes a PNG, JPEG or WebP file. Throws lightpack::Error naming the file and the problem (not
+/// PNG/JPEG/WebP, corrupt, larger than kMaxTextureSide or kMaxTextureFileBytes).
 TextureData loadTexture(const std::filesystem::path& path);
 
-/// Decodes PNG or JPEG bytes (a glTF image, say); `name` is used in messages. Same checks and
+/// Decodes PNG, JPEG or WebP bytes (a glTF image, say); `name` is used in messages. Same checks and
 /// orientation as loadTexture.
 TextureData decodeTexture(const unsigned char* bytes, std::size_t size, const std::string& name);
 

@@ -8,6 +8,9 @@
 #include <fmt/format.h>
 #include <stb_image.h>
 #include <stb_image_resize.h>
+#if LIGHTPACK_HAS_JPEG_WEBP
+#include <webp/decode.h>
+#endif
 
 #include <algorithm>
 #include <cstring>
@@ -45,15 +48,50 @@ TextureData loadTexture(const std::filesystem::path& path) {
   return decodeTexture(bytes.data(), bytes.size(), path.string());
 }
 
+namespace {
+
+// RGBA rows as files store them, top first, as a texture: v = 0 is the bottom.
+TextureData flippedRows(const std::uint8_t* top, int w, int h) {
+  TextureData texture{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h * 4)};
+  const std::size_t row = static_cast<std::size_t>(w) * 4;
+  for (int y = 0; y < h; ++y) std::memcpy(&texture.rgba[static_cast<std::size_t>(h - 1 - y) * row], top + static_cast<std::size_t>(y) * row, row);
+  return texture;
+}
+
+// A RIFF file of form "WEBP" (RFC 9649 §2.5).
+bool isWebP(std::span<const unsigned char> bytes) {
+  return bytes.size() >= 12 && std::memcmp(bytes.data(), "RIFF", 4) == 0 && std::memcmp(bytes.data() + 8, "WEBP", 4) == 0;
+}
+
+// A WebP image through libwebp (glTF's EXT_texture_webp), its size checked from its header first.
+TextureData decodeWebP(std::span<const unsigned char> bytes, const std::string& name) {
+#if LIGHTPACK_HAS_JPEG_WEBP
+  int w = 0, h = 0;
+  if (!WebPGetInfo(bytes.data(), bytes.size(), &w, &h)) throw Error(fmt::format("{}: corrupt WebP", name));
+  if (w > kMaxTextureSide || h > kMaxTextureSide) {
+    throw Error(fmt::format("{}: {}x{} is larger than {} on a side", name, w, h, kMaxTextureSide));
+  }
+  const std::unique_ptr<std::uint8_t, void (*)(void*)> pixels(WebPDecodeRGBA(bytes.data(), bytes.size(), &w, &h), WebPFree);
+  if (!pixels) throw Error(fmt::format("{}: corrupt WebP", name));
+  return flippedRows(pixels.get(), w, h);
+#else
+  (void)bytes;
+  throw Error(fmt::format("{}: a WebP image, which the web build does not decode (use PNG or JPEG)", name));
+#endif
+}
+
+}  // namespace
+
 TextureData decodeTexture(const unsigned char* data, std::size_t size, const std::string& name) {
   if (size > kMaxTextureFileBytes) throw Error(fmt::format("{}: larger than {} MiB", name, kMaxTextureFileBytes >> 20));
   const std::span<const unsigned char> bytes(data, size);
 
-  // Only PNG and JPEG, by their signatures (stb_image would also take BMP, GIF, PSD, ...).
+  // Only PNG, JPEG and WebP, by their signatures (stb_image would also take BMP, GIF, PSD, ...).
   const unsigned char png[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   const bool isPng = bytes.size() >= 8 && std::memcmp(bytes.data(), png, 8) == 0;
   const bool isJpeg = bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF;
-  if (!isPng && !isJpeg) throw Error(fmt::format("{}: not a PNG or JPEG file", name));
+  if (isWebP(bytes)) return decodeWebP(bytes, name);
+  if (!isPng && !isJpeg) throw Error(fmt::format("{}: not a PNG, JPEG or WebP file", name));
 
   const int length = static_cast<int>(bytes.size());
   int w = 0, h = 0, channels = 0;
@@ -79,12 +117,7 @@ TextureData decodeTexture(const unsigned char* data, std::size_t size, const std
   std::unique_ptr<stbi_uc, void (*)(void*)> pixels(stbi_load_from_memory(data, length, &w, &h, &channels, 4),
                                                   stbi_image_free);
   if (!pixels) throw Error(fmt::format("{}: corrupt {} ({})", name, isPng ? "PNG" : "JPEG", stbi_failure_reason()));
-  TextureData texture{w, h, std::vector<std::uint8_t>(static_cast<std::size_t>(w) * h * 4)};
-  const std::size_t row = static_cast<std::size_t>(w) * 4;
-  for (int y = 0; y < h; ++y) {  // files start at the top; v = 0 is the bottom
-    std::memcpy(&texture.rgba[static_cast<std::size_t>(h - 1 - y) * row], pixels.get() + static_cast<std::size_t>(y) * row, row);
-  }
-  return texture;
+  return flippedRows(pixels.get(), w, h);
 }
 
 TextureArrayData buildTextureArray(const std::vector<TextureData>& textures, bool srgb) {

@@ -95,7 +95,7 @@ struct Document {
   std::map<std::string, int> materialIndex;
   std::map<std::string, int> imageOfFile;
   std::map<std::pair<int, int>, int> textureOf;  // (image, sampler or -1) → texture
-  std::set<std::string> extensionsUsed;
+  std::set<std::string> extensionsUsed, extensionsRequired;
   std::vector<std::string> warnings;
 };
 
@@ -153,12 +153,17 @@ int textureIndex(Document& d, const Scene& scene, const SceneAssets& assets, con
   if (!d.imageOfFile.contains(file)) {
     const std::string data = textureBytes(scene, assets, file, where);
     const bool png = data.size() >= 4 && data.compare(1, 3, "PNG") == 0;
-    d.images.push_back({{"bufferView", d.w.view(data.data(), data.size(), 0)}, {"mimeType", png ? "image/png" : "image/jpeg"}});
+    const bool webp = data.size() >= 12 && data.compare(0, 4, "RIFF") == 0 && data.compare(8, 4, "WEBP") == 0;
+    d.images.push_back({{"bufferView", d.w.view(data.data(), data.size(), 0)},
+                        {"mimeType", png ? "image/png" : webp ? "image/webp" : "image/jpeg"}});
     d.imageOfFile[file] = static_cast<int>(d.images.size()) - 1;
   }
   const auto key = std::pair(d.imageOfFile[file], sampler);
   if (!d.textureOf.contains(key)) {
-    Json texture{{"source", key.first}};
+    // A WebP image is EXT_texture_webp's (core glTF has PNG and JPEG), required: it has no fallback.
+    const bool webp = d.images[static_cast<std::size_t>(key.first)]["mimeType"] == "image/webp";
+    Json texture = webp ? Json{{"extensions", {{"EXT_texture_webp", {{"source", key.first}}}}}} : Json{{"source", key.first}};
+    if (webp) d.extensionsUsed.insert("EXT_texture_webp"), d.extensionsRequired.insert("EXT_texture_webp");
     if (key.second >= 0) texture["sampler"] = key.second;
     d.textures.push_back(texture);
     d.textureOf[key] = static_cast<int>(d.textures.size()) - 1;
@@ -556,6 +561,7 @@ Json rootJson(const Document& d, const std::string& bufferUri) {
     root["extensions"]["KHR_materials_variants"] = gltf::variantsJson(d.variants);
   }
   if (!used.empty()) root["extensionsUsed"] = Json(used);
+  if (!d.extensionsRequired.empty()) root["extensionsRequired"] = Json(d.extensionsRequired);
   if (!d.w.buffer().empty()) {
     root["bufferViews"] = d.w.views();
     root["accessors"] = d.w.accessors();

@@ -260,8 +260,7 @@ struct ImportedTextures {
 int layerFor(const tinygltf::Model& m, int textureIndex, bool color, int fallback, const std::string& where,
              ImportedTextures& t, LoadedScene& out, Problems& p, std::string& name) {
   if (textureIndex < 0) return fallback;
-  const int source =
-      textureIndex < static_cast<int>(m.textures.size()) ? m.textures[static_cast<std::size_t>(textureIndex)].source : -1;
+  const int source = gltf::textureSource(m, textureIndex);
   if (source < 0 || source >= static_cast<int>(m.images.size())) {
     p.add(where, "names no image");
     return fallback;

@@ -11,11 +11,11 @@ namespace lightpack::gltf {
 namespace {
 
 // The extensions lightpack reads; any other is drawn as if absent (docs/scene-format.md#gltf).
-// The compressed meshes' two only where this build decodes them (not the web build).
+// The compressed meshes' two and WebP only where this build decodes them (not the web build).
 constexpr const char* kReadExtensions[] = {"KHR_lights_punctual", "KHR_mesh_quantization", "KHR_texture_transform",
                                            "KHR_materials_emissive_strength", "KHR_materials_unlit", "KHR_materials_ior",
                                            "KHR_materials_specular", "KHR_materials_clearcoat", "KHR_materials_variants"};
-constexpr const char* kDecodedExtensions[] = {"EXT_meshopt_compression", "KHR_draco_mesh_compression"};
+constexpr const char* kDecodedExtensions[] = {"EXT_meshopt_compression", "KHR_draco_mesh_compression", "EXT_texture_webp"};
 
 constexpr const char* kImageKey = "lightpack.image";
 constexpr const char* kSamplerKey = "lightpack.sampler";
@@ -38,7 +38,7 @@ bool nameImages(Json& value, const tinygltf::Model& m, const std::map<int, std::
     Json& info = *it;
     const Json& index = info["index"];
     const bool valid = index.is_number_unsigned() && index.get<std::size_t>() < m.textures.size();
-    const int source = valid ? m.textures[index.get<std::size_t>()].source : -1;
+    const int source = valid ? textureSource(m, index.get<int>()) : -1;
     const auto bytes = encoded.find(source);
     if (bytes == encoded.end()) {
       problem = fmt::format("{}.index names no texture with a stored image", at);

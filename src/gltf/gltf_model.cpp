@@ -15,6 +15,8 @@
 #include "lightpack/parallel.hpp"
 
 #include <fmt/format.h>
+
+#include <string_view>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -229,6 +231,23 @@ bool addSpotDefaults(Json& root) {
   return changed;
 }
 
+// tinygltf 2.7 knows no "data:image/webp" URI (it would look for a file of that name): such an
+// image's URI is given the generic type, which it decodes; the bytes are the same. True when it
+// changed anything.
+bool genericWebPDataUris(Json& root) {
+  constexpr std::string_view webp = "data:image/webp;base64,";
+  if (!root.contains("images") || !root["images"].is_array()) return false;
+  bool changed = false;
+  for (Json& image : root["images"]) {
+    if (!image.is_object() || !image.contains("uri") || !image["uri"].is_string()) continue;
+    const std::string uri = image["uri"].get<std::string>();
+    if (!uri.starts_with(webp)) continue;
+    image["uri"] = "data:application/octet-stream;base64," + uri.substr(webp.size());
+    changed = true;
+  }
+  return changed;
+}
+
 // A GLB with its JSON chunk replaced by `json` (padded with spaces, glTF §4.4.3.1).
 std::vector<unsigned char> replaceGlbJson(const std::vector<unsigned char>& glb, std::string json) {
   while (json.size() % 4) json += ' ';
@@ -323,6 +342,18 @@ void decodeImages(LoadedModel& loaded, Problems& p) {
 
 }  // namespace
 
+int textureSource(const tinygltf::Model& m, int texture) {
+  if (texture < 0 || texture >= static_cast<int>(m.textures.size())) return -1;
+  const tinygltf::Texture& t = m.textures[static_cast<std::size_t>(texture)];
+#if LIGHTPACK_HAS_JPEG_WEBP
+  if (const auto webp = t.extensions.find("EXT_texture_webp"); webp != t.extensions.end() && webp->second.Has("source")) {
+    const tinygltf::Value& source = webp->second.Get("source");
+    return source.IsInt() ? source.GetNumberAsInt() : -1;
+  }
+#endif
+  return t.source;
+}
+
 LoadedModel loadModel(const std::vector<unsigned char>& bytes, bool binary, const fs::path& baseDirIn, const std::string& name,
                       PhaseTimes* timings) {
   std::optional<PhaseTimer> parsing(std::in_place, timings, "read and parse");
@@ -345,12 +376,13 @@ LoadedModel loadModel(const std::vector<unsigned char>& bytes, bool binary, cons
 
   // KHR_lights_punctual lets a spot light omit "spot" (defaults apply); tinygltf 2.7 refuses
   // such a light ("Spot light description not found"), so the defaults are written in.
-  // Compressed meshes: what tinygltf refuses and the extensions allow (patchForTinygltf).
+  // Compressed meshes and WebP data URIs: what tinygltf refuses and the extensions allow.
   std::string patchedText = text;
   std::vector<unsigned char> patchedBytes = bytes;
   const bool spotsChanged = addSpotDefaults(root);
   Json forParser = root;
-  if (patchForTinygltf(forParser) || spotsChanged) {
+  const bool patched = patchForTinygltf(forParser);
+  if (genericWebPDataUris(forParser) || patched || spotsChanged) {
     patchedText = forParser.dump();
     if (binary) patchedBytes = replaceGlbJson(bytes, patchedText);
   }

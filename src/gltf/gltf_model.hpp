@@ -35,6 +35,11 @@ struct LoadedModel {
 LoadedModel loadModel(const std::vector<unsigned char>& bytes, bool binary, const std::filesystem::path& baseDir,
                       const std::string& name, PhaseTimes* timings = nullptr);
 
+/// The image textures[`texture`] shows: its EXT_texture_webp source where it has one (and this
+/// build decodes WebP: not the web build, which takes the fallback `source`), else its source;
+/// -1 for no texture or no image.
+int textureSource(const tinygltf::Model& m, int texture);
+
 /// The bytes of a file of at most kMaxGltfFileBytes; SceneError otherwise.
 std::vector<unsigned char> readFile(const std::filesystem::path& path, const std::string& name);
 

@@ -117,7 +117,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"missing_mesh_file.json", "objects[0].mesh: assets/nothere.obj: no such mesh file"},
         BadScene{"missing_texture_file.json", "materials.m.texture: assets/nothere.png: no such texture file"},
         BadScene{"corrupt_png.json", "materials.m.texture: assets/corrupt.png: corrupt PNG"},
-        BadScene{"text_named_png.json", "assets/not_an_image.png: not a PNG or JPEG file"},
+        BadScene{"text_named_png.json", "assets/not_an_image.png: not a PNG, JPEG or WebP file"},
         BadScene{"absurd_png_size.json", "assets/huge.png: 100000x100000 is larger than 8192 on a side"},
         BadScene{"truncated_obj.json", "assets/truncated.obj: face 3 refers to vertex 5 but the file has 4"}),
     [](const testing::TestParamInfo<BadScene>& p) { return test_support::testNameOfFile(p.param.file); });

@@ -2,6 +2,7 @@
 // own encoder (Debian's libdraco; gltfpack writes no Draco) from the built-in sphere load as the
 // sphere; a corrupt one is refused with a message naming the primitive. (EXT_meshopt_compression
 // is checked on gltfpack's own files: tests/tools/gltfpack_file.sh.)
+#include "test_support.hpp"
 #include "lightpack/error.hpp"
 #include "lightpack/gltf.hpp"
 #include "lightpack/mesh.hpp"
@@ -12,26 +13,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <algorithm>
 #include <string>
 
 namespace lightpack {
 namespace {
 
 using nlohmann::json;
-
-// RFC 4648 base64, for the document's data URI.
-std::string base64(const std::string& bytes) {
-  static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
-    std::uint32_t v = 0;
-    for (std::size_t k = 0; k < 3; ++k) v = (v << 8) | (k < n ? std::uint8_t(bytes[i + k]) : 0u);
-    for (std::size_t k = 0; k < 4; ++k) out += k <= n ? digits[(v >> (18 - 6 * k)) & 63] : '=';
-  }
-  return out;
-}
+using test_support::base64;
 
 // `mesh` as Draco bytes (positions, normals and glTF's v-down UVs per corner), with the unique
 // ids of the three attributes and the decoded point and face counts.

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <webp/encode.h>
 
 #include <algorithm>
 #include <cmath>
@@ -365,6 +366,42 @@ TEST(GltfExport, ExtensionsLightpackDoesNotReadAreWrittenBackUnchangedWithTheirT
   }
   EXPECT_EQ(is, was);  // factors, texCoord and each texture's sampler (the clamped one) as they were
   EXPECT_EQ(was["KHR_materials_transmission"]["transmissionTexture"]["lightpack.sampler"]["wrapS"], 33071);
+}
+
+// EXT_texture_webp: a lossless WebP (made with libwebp's own encoder) as a texture with no PNG
+// fallback loads pixel for pixel (rows flipped: v = 0 is the bottom), and convert writes it back
+// as the same WebP bytes under the extension, required (nothing else holds the image).
+TEST(GltfImport, AWebPTextureLoadsPixelForPixelAndConvertKeepsItAsWebP) {
+  const std::uint8_t rgba[] = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 128};  // red green / blue white
+  std::uint8_t* encoded = nullptr;
+  const std::size_t size = WebPEncodeLosslessRGBA(rgba, 2, 2, 8, &encoded);
+  ASSERT_GT(size, 0u);
+  const std::string webp(reinterpret_cast<const char*>(encoded), size);
+  WebPFree(encoded);
+  const LoadedScene scene = corpusWith([&](nlohmann::json& d) {
+    d["images"][0]["uri"] = "data:image/webp;base64," + test_support::base64(webp);
+    d["textures"][0] = {{"sampler", 0}, {"extensions", {{"EXT_texture_webp", {{"source", 0}}}}}};
+    d["extensionsUsed"].push_back("EXT_texture_webp");
+    d["extensionsRequired"] = {"EXT_texture_webp"};
+  }, "texture-transform.gltf");
+  const TextureArrayData& colors = scene.assets.colorTextures;
+  ASSERT_EQ(colors.width, 2);
+  ASSERT_EQ(colors.height, 2);
+  const std::uint8_t* layer = colors.rgba.data() + 16 * scene.assets.materialLayers.begin()->second.baseColor;
+  EXPECT_TRUE(std::equal(rgba + 8, rgba + 16, layer)) << "the bottom row (blue, white) first";
+  EXPECT_TRUE(std::equal(rgba, rgba + 8, layer + 8));
+  const fs::path out = fs::temp_directory_path() / "lightpack-webp.gltf";
+  writeGltf(scene.scene, scene.assets, out);
+  std::ifstream written(out);
+  const nlohmann::json doc = nlohmann::json::parse(written);
+  const LoadedScene back = loadGltf(out);
+  fs::remove(out), fs::remove(fs::path(out).replace_extension(".bin"));
+  EXPECT_EQ(doc["extensionsRequired"], nlohmann::json({"EXT_texture_webp"}));
+  EXPECT_EQ(doc["images"][0]["mimeType"], "image/webp");
+  EXPECT_FALSE(doc["textures"][0].contains("source"));
+  EXPECT_EQ(doc["textures"][0]["extensions"]["EXT_texture_webp"]["source"], 0);
+  const std::vector<unsigned char>& kept = back.assets.embeddedImages.at("#image0");
+  EXPECT_EQ(std::string(kept.begin(), kept.end()), webp);
 }
 
 // KHR_materials_variants (tests/gltf/corpus/materials-variants.gltf, by its construction in
