@@ -319,12 +319,12 @@ TEST(GltfImport, WhatIsNotDrawnIsSaidOnceAndARequiredExtensionItCannotReadIsAnEr
   EXPECT_TRUE(hasWarning(animated, "1 animation is not played: lightpack draws the scene as it stands"));
   try {
     corpusWith([](nlohmann::json& d) {
-      d["extensionsUsed"].push_back("KHR_draco_mesh_compression");
-      d["extensionsRequired"] = nlohmann::json::array({"KHR_draco_mesh_compression"});
+      d["extensionsUsed"].push_back("KHR_texture_basisu");
+      d["extensionsRequired"] = nlohmann::json::array({"KHR_texture_basisu"});
     });
     FAIL() << "a file requiring an unread extension loaded";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("extensionsRequired \"KHR_draco_mesh_compression\" is required, and lightpack cannot read it"),
+    EXPECT_NE(std::string(e.what()).find("extensionsRequired \"KHR_texture_basisu\" is required, and lightpack cannot read it"),
               std::string::npos) << e.what();
   }
 }
