@@ -26,6 +26,11 @@ inline constexpr int kMaxLayerSide = 2048;
 /// PNG/JPEG/WebP, corrupt, larger than kMaxTextureSide or kMaxTextureFileBytes).
 TextureData loadTexture(const std::filesystem::path& path);
 
+/// True where this build decodes WebP (not the web build).
+bool decodesWebP();
+/// True for the bytes of a WebP file (a RIFF file of form "WEBP").
+bool isWebP(const unsigned char* bytes, std::size_t size);
+
 /// Decodes PNG, JPEG or WebP bytes (a glTF image, say); `name` is used in messages. Same checks and
 /// orientation as loadTexture.
 TextureData decodeTexture(const unsigned char* bytes, std::size_t size, const std::string& name);

@@ -48,6 +48,7 @@ std::vector<std::uint32_t> weldedIds(const MeshData& mesh, const std::vector<glm
     }
   };
   std::unordered_map<Key, std::uint32_t, Hash> ids;
+  ids.reserve(mesh.positions.size());
   std::vector<std::uint32_t> out(mesh.positions.size());
   for (std::size_t v = 0; v < out.size(); ++v) {
     const glm::vec3 &p = mesh.positions[v], &n = mesh.normals[v];
@@ -61,8 +62,8 @@ std::vector<std::uint32_t> weldedIds(const MeshData& mesh, const std::vector<glm
 struct Face {
   glm::vec3 tangent{0};       // unit dP/du; 0 where the UV triangle has no area
   bool preserving = false;    // the UV triangle winds as the 3D one does: w = +1
-  bool groupWithAny = false;  // no UV area: takes the orientation of the first group it joins
-  bool degenerate = false;    // two of its corners are one welded vertex
+  bool groupWithAny = false;  // no UV area, or no dP/du or dP/dv: joins groups, starts none
+  bool degenerate = false;    // two of its corners share a position
   std::array<int, 3> neighbour{-1, -1, -1};  // the face across edge (k, k+1)
   std::array<int, 3> group{-1, -1, -1};      // each corner's group
 };
@@ -75,34 +76,44 @@ Face faceOf(const std::array<glm::vec3, 3>& p, const std::array<glm::vec2, 3>& t
   const glm::vec2 t21 = t[1] - t[0], t31 = t[2] - t[0];
   const float signedArea = t21.x * t31.y - t21.y * t31.x;
   face.preserving = signedArea > 0;
-  face.groupWithAny = !notZero(signedArea);
-  const glm::vec3 unscaled = t31.y * d1 - t21.y * d2;  // dP/du × signedArea
-  if (!face.groupWithAny && notZero(unscaled)) face.tangent = glm::normalize(unscaled) * (face.preserving ? 1.0f : -1.0f);
+  const glm::vec3 alongU = t31.y * d1 - t21.y * d2;   // dP/du × signedArea
+  const glm::vec3 alongV = -t31.x * d1 + t21.x * d2;  // dP/dv × signedArea (eq. 19)
+  if (!notZero(signedArea)) {
+    face.groupWithAny = true;
+    return face;
+  }
+  const float area = std::fabs(signedArea);
+  face.groupWithAny = !notZero(glm::length(alongU) / area) || !notZero(glm::length(alongV) / area);
+  if (notZero(alongU)) face.tangent = glm::normalize(alongU) * (face.preserving ? 1.0f : -1.0f);
   return face;
 }
 
-// Step 3: faces sharing an edge with opposite winding are neighbours (each edge pairs once).
+// Step 3: faces sharing an edge with opposite winding are neighbours (each edge pairs once, with
+// the first face in the mesh's order that has it). Directed edges sorted by (from, to), then
+// corner: a binary search finds an edge's twin.
 void findNeighbours(const std::vector<std::uint32_t>& welded, std::vector<Face>& faces) {
-  std::unordered_map<std::uint64_t, std::vector<std::pair<int, int>>> edges;  // (from, to) → (face, k)
-  auto key = [](std::uint32_t a, std::uint32_t b) { return (std::uint64_t{a} << 32) | b; };
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    if (faces[f].degenerate) continue;
-    for (int k = 0; k < 3; ++k) {
-      edges[key(welded[3 * f + k], welded[3 * f + (k + 1) % 3])].push_back({static_cast<int>(f), k});
-    }
+  struct Edge {
+    std::uint64_t key;  // from << 32 | to
+    std::uint32_t corner;
+    bool operator<(const Edge& o) const { return key != o.key ? key < o.key : corner < o.corner; }
+  };
+  auto key = [](std::uint32_t from, std::uint32_t to) { return (std::uint64_t{from} << 32) | to; };
+  std::vector<Edge> edges;
+  edges.reserve(welded.size());
+  for (std::size_t c = 0; c < welded.size(); ++c) {
+    if (!faces[c / 3].degenerate) edges.push_back({key(welded[c], welded[c - c % 3 + (c + 1) % 3]), static_cast<std::uint32_t>(c)});
   }
-  for (std::size_t f = 0; f < faces.size(); ++f) {
-    if (faces[f].degenerate) continue;
-    for (int k = 0; k < 3; ++k) {
-      if (faces[f].neighbour[k] >= 0) continue;
-      const auto found = edges.find(key(welded[3 * f + (k + 1) % 3], welded[3 * f + k]));
-      if (found == edges.end()) continue;
-      for (const auto& [g, j] : found->second) {
-        if (g == static_cast<int>(f) || faces[static_cast<std::size_t>(g)].neighbour[j] >= 0) continue;
-        faces[f].neighbour[k] = g;
-        faces[static_cast<std::size_t>(g)].neighbour[j] = static_cast<int>(f);
-        break;
-      }
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t c = 0; c < welded.size(); ++c) {
+    Face& face = faces[c / 3];
+    if (face.degenerate || face.neighbour[c % 3] >= 0) continue;
+    const std::uint64_t twin = key(welded[c - c % 3 + (c + 1) % 3], welded[c]);
+    for (auto e = std::lower_bound(edges.begin(), edges.end(), Edge{twin, 0}); e != edges.end() && e->key == twin; ++e) {
+      Face& other = faces[e->corner / 3];
+      if (e->corner / 3 == c / 3 || other.neighbour[e->corner % 3] >= 0) continue;
+      face.neighbour[c % 3] = static_cast<int>(e->corner / 3);
+      other.neighbour[e->corner % 3] = static_cast<int>(c / 3);
+      break;
     }
   }
 }
@@ -116,8 +127,9 @@ struct Group {
 // Step 4: a group is the faces around one vertex reached across edges through that vertex
 // without a change of UV orientation. A group-with-any face takes the first group's orientation
 // (the one order dependency, as in Mikkelsen's reference).
-void growGroup(int start, int groupIndex, std::vector<Group>& groups, const std::vector<std::uint32_t>& welded, std::vector<Face>& faces) {
-  std::vector<int> pending{start};
+void growGroup(int start, int groupIndex, std::vector<Group>& groups, const std::vector<std::uint32_t>& welded, std::vector<Face>& faces,
+               std::vector<int>& pending) {
+  pending.assign(1, start);
   while (!pending.empty()) {
     const auto f = static_cast<std::size_t>(pending.back());
     pending.pop_back();
@@ -138,12 +150,14 @@ void growGroup(int start, int groupIndex, std::vector<Group>& groups, const std:
 
 std::vector<Group> buildGroups(const std::vector<std::uint32_t>& welded, std::vector<Face>& faces) {
   std::vector<Group> groups;
+  std::vector<int> pending;  // growGroup's work list, kept between groups
   for (std::size_t f = 0; f < faces.size(); ++f) {
     if (faces[f].degenerate) continue;
+    if (faces[f].groupWithAny) continue;  // joins a group that reaches it; starts none (as the reference)
     for (int k = 0; k < 3; ++k) {
       if (faces[f].group[k] >= 0) continue;
       groups.push_back({welded[3 * f + k], faces[f].preserving, {}});
-      growGroup(static_cast<int>(f), static_cast<int>(groups.size() - 1), groups, welded, faces);
+      growGroup(static_cast<int>(f), static_cast<int>(groups.size() - 1), groups, welded, faces, pending);
     }
   }
   return groups;
@@ -167,22 +181,22 @@ glm::vec3 groupTangent(const Group& group, const MeshData& mesh, const std::vect
   return normalizedOrZero(sum);
 }
 
-// Step 6 for one corner: its group's tangent; a degenerate face's corner borrows one of the same
-// welded vertex (`byVertex`), and a corner nothing gives a tangent to gets any perpendicular.
+// Step 6, each corner's tangent: its group's; a corner in no group (of a degenerate or
+// group-with-any face no group reached) borrows one of the same welded vertex, and a corner
+// nothing gives a tangent to gets any perpendicular (w = +1: glTF needs a unit tangent).
 std::vector<glm::vec4> cornerTangents(const MeshData& mesh, const std::vector<std::uint32_t>& welded, const std::vector<Face>& faces,
                                       const std::vector<Group>& groups) {
   std::vector<glm::vec4> groupResult;
   for (const Group& g : groups) groupResult.push_back(glm::vec4(groupTangent(g, mesh, welded, faces), g.preserving ? 1.0f : -1.0f));
-  std::unordered_map<std::uint32_t, glm::vec4> byVertex;
+  std::vector<int> groupOfVertex(mesh.positions.size(), -1);  // by welded id: the first group of a corner on it
   for (std::size_t c = 0; c < mesh.indices.size(); ++c) {
     const int g = faces[c / 3].group[c % 3];
-    if (g >= 0) byVertex.try_emplace(welded[c], groupResult[static_cast<std::size_t>(g)]);
+    if (g >= 0 && groupOfVertex[welded[c]] < 0) groupOfVertex[welded[c]] = g;
   }
   std::vector<glm::vec4> out(mesh.indices.size());
   for (std::size_t c = 0; c < out.size(); ++c) {
-    const int g = faces[c / 3].group[c % 3];
-    const auto borrowed = byVertex.find(welded[c]);
-    out[c] = g >= 0 ? groupResult[static_cast<std::size_t>(g)] : borrowed != byVertex.end() ? borrowed->second : glm::vec4(0);
+    const int own = faces[c / 3].group[c % 3], g = own >= 0 ? own : groupOfVertex[welded[c]];
+    out[c] = g >= 0 ? groupResult[static_cast<std::size_t>(g)] : glm::vec4(0);
     const glm::vec3 n = mesh.normals[mesh.indices[c]];
     if (!notZero(glm::vec3(out[c]))) out[c] = glm::vec4(anyPerpendicular(n), 1);
   }
@@ -193,7 +207,7 @@ std::vector<glm::vec4> cornerTangents(const MeshData& mesh, const std::vector<st
 std::uint32_t copyVertex(MeshData& mesh, std::uint32_t v) {
   mesh.positions.push_back(mesh.positions[v]);
   mesh.normals.push_back(mesh.normals[v]);
-  mesh.uvs.push_back(mesh.uvs[v]);
+  if (!mesh.uvs.empty()) mesh.uvs.push_back(mesh.uvs[v]);
   if (!mesh.uvs1.empty()) mesh.uvs1.push_back(mesh.uvs1[v]);
   if (!mesh.colors.empty()) mesh.colors.push_back(mesh.colors[v]);
   mesh.tangents.emplace_back(0);
@@ -236,10 +250,12 @@ void generateTangents(MeshData& mesh, int uvSet) {
   std::vector<std::uint32_t> cornerIds(mesh.indices.size());
   for (std::size_t c = 0; c < cornerIds.size(); ++c) cornerIds[c] = welded[mesh.indices[c]];
   std::vector<Face> faces;
+  faces.reserve(mesh.indices.size() / 3);
   for (std::size_t f = 0; f * 3 < mesh.indices.size(); ++f) {
-    const std::uint32_t *i = &mesh.indices[3 * f], *w = &cornerIds[3 * f];
+    const std::uint32_t* i = &mesh.indices[3 * f];
     faces.push_back(faceOf({mesh.positions[i[0]], mesh.positions[i[1]], mesh.positions[i[2]]}, {uv[i[0]], uv[i[1]], uv[i[2]]}));
-    faces.back().degenerate = w[0] == w[1] || w[0] == w[2] || w[1] == w[2];
+    const glm::vec3 &p0 = mesh.positions[i[0]], &p1 = mesh.positions[i[1]], &p2 = mesh.positions[i[2]];
+    faces.back().degenerate = p0 == p1 || p0 == p2 || p1 == p2;  // (welded corners share a position too)
   }
   findNeighbours(cornerIds, faces);
   const std::vector<Group> groups = buildGroups(cornerIds, faces);

@@ -58,11 +58,6 @@ TextureData flippedRows(const std::uint8_t* top, int w, int h) {
   return texture;
 }
 
-// A RIFF file of form "WEBP" (RFC 9649 §2.5).
-bool isWebP(std::span<const unsigned char> bytes) {
-  return bytes.size() >= 12 && std::memcmp(bytes.data(), "RIFF", 4) == 0 && std::memcmp(bytes.data() + 8, "WEBP", 4) == 0;
-}
-
 // A WebP image through libwebp (glTF's EXT_texture_webp), its size checked from its header first.
 TextureData decodeWebP(std::span<const unsigned char> bytes, const std::string& name) {
 #if LIGHTPACK_HAS_JPEG_WEBP
@@ -82,6 +77,17 @@ TextureData decodeWebP(std::span<const unsigned char> bytes, const std::string& 
 
 }  // namespace
 
+#if LIGHTPACK_HAS_JPEG_WEBP
+bool decodesWebP() { return true; }
+#else
+bool decodesWebP() { return false; }
+#endif
+
+// A RIFF file of form "WEBP" (RFC 9649 §2.5).
+bool isWebP(const unsigned char* bytes, std::size_t size) {
+  return size >= 12 && std::memcmp(bytes, "RIFF", 4) == 0 && std::memcmp(bytes + 8, "WEBP", 4) == 0;
+}
+
 TextureData decodeTexture(const unsigned char* data, std::size_t size, const std::string& name) {
   if (size > kMaxTextureFileBytes) throw Error(fmt::format("{}: larger than {} MiB", name, kMaxTextureFileBytes >> 20));
   const std::span<const unsigned char> bytes(data, size);
@@ -90,7 +96,7 @@ TextureData decodeTexture(const unsigned char* data, std::size_t size, const std
   const unsigned char png[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
   const bool isPng = bytes.size() >= 8 && std::memcmp(bytes.data(), png, 8) == 0;
   const bool isJpeg = bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF;
-  if (isWebP(bytes)) return decodeWebP(bytes, name);
+  if (isWebP(data, size)) return decodeWebP(bytes, name);
   if (!isPng && !isJpeg) throw Error(fmt::format("{}: not a PNG, JPEG or WebP file", name));
 
   const int length = static_cast<int>(bytes.size());

@@ -8,6 +8,7 @@
 #endif
 
 #include <cstring>
+#include <limits>
 
 namespace lightpack::gltf {
 
@@ -15,16 +16,15 @@ namespace {
 
 // An EXT_meshopt_compression fallback buffer that carries no data (no uri).
 bool isEmptyFallback(const Json& buffer) {
-  return buffer.is_object() && !buffer.contains("uri") && buffer.contains("extensions") && buffer["extensions"].is_object() &&
-         buffer["extensions"].contains("EXT_meshopt_compression") && buffer["extensions"]["EXT_meshopt_compression"].is_object() &&
-         buffer["extensions"]["EXT_meshopt_compression"].value("fallback", false);
+  const Json& ext = extensionOf(buffer, "EXT_meshopt_compression");
+  return !buffer.contains("uri") && ext.is_object() && ext.value("fallback", false);
 }
 
 // The accessors of a Draco primitive's `prim` (its indices and compressed attributes) that have
 // no bufferView get the extension's: tinygltf refuses an indices accessor without one.
 bool pointDracoAccessorsAtTheirView(Json& root, const Json& prim) {
-  const Json& ext = prim["extensions"]["KHR_draco_mesh_compression"];
-  if (!ext.is_object() || !ext.contains("bufferView") || !root.contains("accessors") || !root["accessors"].is_array()) return false;
+  const Json& ext = extensionOf(prim, "KHR_draco_mesh_compression");
+  if (!ext.contains("bufferView") || !root.contains("accessors") || !root["accessors"].is_array()) return false;
   std::vector<Json> used{prim.contains("indices") ? prim["indices"] : Json()};
   if (ext.contains("attributes") && ext["attributes"].is_object() && prim.contains("attributes") && prim["attributes"].is_object()) {
     for (const auto& [name, id] : ext["attributes"].items()) used.push_back(prim["attributes"].contains(name) ? prim["attributes"][name] : Json());
@@ -54,9 +54,7 @@ bool patchForTinygltf(Json& root) {
   for (const Json& mesh : root["meshes"]) {
     if (!mesh.is_object() || !mesh.contains("primitives") || !mesh["primitives"].is_array()) continue;
     for (const Json& prim : mesh["primitives"]) {
-      const bool draco = prim.is_object() && prim.contains("extensions") && prim["extensions"].is_object() &&
-                         prim["extensions"].contains("KHR_draco_mesh_compression");
-      if (draco) changed = pointDracoAccessorsAtTheirView(root, prim) || changed;
+      if (extensionOf(prim, "KHR_draco_mesh_compression").is_object()) changed = pointDracoAccessorsAtTheirView(root, prim) || changed;
     }
   }
   return changed;
@@ -95,20 +93,32 @@ const unsigned char* bytesOf(const tinygltf::Model& m, std::int64_t index, std::
   return data.data() + offset;
 }
 
-// Room for `size` bytes at `offset` of buffer `index`; an empty fallback buffer first gets
-// the byteLength its JSON gives it. nullptr (reported) where that is not possible.
-unsigned char* roomIn(LoadedModel& loaded, std::size_t index, std::uint64_t offset, std::uint64_t size, const std::string& where,
-                      Problems& p) {
-  std::vector<unsigned char>& data = loaded.model.buffers[index].data;
-  if (isEmptyFallback(loaded.json["buffers"][index]) && data.size() == 4) {  // as emptyFallbackBuffers left it
-    const std::int64_t declared = uintMember(loaded.json["buffers"][index], "byteLength");
-    if (declared < 0 || static_cast<std::uint64_t>(declared) > kMaxDecodedBufferBytes) {
-      p.add(fmt::format("buffers[{}].byteLength", index), fmt::format("must be at most {} MiB to decode into", kMaxDecodedBufferBytes >> 20));
-      return nullptr;
+// What a file may still decode into (kMaxDecodedBufferBytes in all: fallback buffers and Draco's
+// attributes and indices together), taken before each allocation.
+struct Budget {
+  std::uint64_t left = kMaxDecodedBufferBytes;
+  bool take(std::uint64_t bytes, const std::string& where, Problems& p) {
+    if (bytes > left) {
+      p.add(where, fmt::format("would decode past the {} MiB a file may decode into", kMaxDecodedBufferBytes >> 20));
+      return false;
     }
-    data.resize(static_cast<std::size_t>(declared));
+    left -= bytes;
+    return true;
   }
-  if (offset + size > data.size()) {
+};
+
+// Room for `size` bytes at `offset` of buffer `index`; an empty fallback buffer first gets the
+// byteLength its JSON gives it (from `budget`). nullptr (reported) where that is not possible.
+unsigned char* roomIn(LoadedModel& loaded, std::size_t index, std::uint64_t offset, std::uint64_t size, const std::string& where,
+                      Budget& budget, Problems& p) {
+  std::vector<unsigned char>& data = loaded.model.buffers[index].data;
+  const Json& declaredBuffer = loaded.json["buffers"][index];
+  if (isEmptyFallback(declaredBuffer) && data.size() == 4) {  // as patchForTinygltf left it
+    const std::int64_t declared = uintMember(declaredBuffer, "byteLength");
+    if (declared < 0 || !budget.take(static_cast<std::uint64_t>(declared), fmt::format("buffers[{}].byteLength", index), p)) return nullptr;
+    data.assign(static_cast<std::size_t>(declared), 0);
+  }
+  if (offset > data.size() || size > data.size() - offset) {
     p.add(where, fmt::format("decodes {} bytes at {} of buffers[{}], which has {}", size, offset, index, data.size()));
     return nullptr;
   }
@@ -116,7 +126,7 @@ unsigned char* roomIn(LoadedModel& loaded, std::size_t index, std::uint64_t offs
 }
 
 // Decodes bufferViews[v]'s EXT_meshopt_compression `ext` into the view's own bytes.
-void decodeMeshoptView(LoadedModel& loaded, std::size_t v, const Json& ext, Problems& p) {
+void decodeMeshoptView(LoadedModel& loaded, std::size_t v, const Json& ext, Budget& budget, Problems& p) {
   const std::string where = fmt::format("bufferViews[{}].extensions.EXT_meshopt_compression", v);
   const std::int64_t stride = uintMember(ext, "byteStride"), n = uintMember(ext, "count"), length = uintMember(ext, "byteLength");
   const std::string mode = ext.value("mode", ""), filter = ext.value("filter", "NONE");
@@ -128,13 +138,18 @@ void decodeMeshoptView(LoadedModel& loaded, std::size_t v, const Json& ext, Prob
       (!indices && mode != "ATTRIBUTES")) {
     return p.add(where, fmt::format("mode \"{}\" with byteStride {} and count {} is not one the extension allows", mode, stride, n));
   }
-  const unsigned char* source = bytesOf(loaded.model, uintMember(ext, "buffer"), uintMember(ext, "byteOffset", 0), length, where, p);
+  const std::int64_t from = uintMember(ext, "buffer");
+  if (from >= 0 && from < static_cast<std::int64_t>(loaded.json["buffers"].size()) && isEmptyFallback(loaded.json["buffers"][static_cast<std::size_t>(from)])) {
+    return p.add(where + ".buffer", "names a fallback buffer, which holds no compressed data");
+  }
   const tinygltf::BufferView& view = loaded.model.bufferViews[v];
   const auto size = static_cast<std::uint64_t>(stride * n);
-  if (!source || view.buffer < 0 || view.buffer >= static_cast<int>(loaded.model.buffers.size())) return;
+  if (view.buffer < 0 || view.buffer >= static_cast<int>(loaded.model.buffers.size())) return;  // tinygltf checked it
   if (size > view.byteLength) return p.add(where, fmt::format("decodes {} bytes into a view of {}", size, view.byteLength));
-  unsigned char* out = roomIn(loaded, static_cast<std::size_t>(view.buffer), view.byteOffset, size, where, p);
-  if (!out) return;
+  // The room first: sizing a fallback buffer reallocates it, so no pointer into it is taken before.
+  unsigned char* out = roomIn(loaded, static_cast<std::size_t>(view.buffer), view.byteOffset, size, where, budget, p);
+  const unsigned char* source = out ? bytesOf(loaded.model, from, uintMember(ext, "byteOffset", 0), length, where, p) : nullptr;
+  if (!source) return;
   const auto count_ = static_cast<std::size_t>(n), stride_ = static_cast<std::size_t>(stride), length_ = static_cast<std::size_t>(length);
   const int status = mode == "ATTRIBUTES" ? meshopt_decodeVertexBuffer(out, count_, stride_, source, length_)
                      : mode == "TRIANGLES" ? meshopt_decodeIndexBuffer(out, count_, stride_, source, length_)
@@ -183,14 +198,20 @@ int appendView(tinygltf::Model& m, std::vector<unsigned char> bytes) {
   return static_cast<int>(m.bufferViews.size()) - 1;
 }
 
-// Points accessor `a` at `values` (floats or uint32s), after checking it expects `count` of them.
-template <class T>
-void pointAccessor(tinygltf::Model& m, int a, const std::vector<T>& values, std::size_t count, int componentType,
-                   const std::string& where, Problems& p) {
-  tinygltf::Accessor& accessor = m.accessors[static_cast<std::size_t>(a)];
+// True (with room taken from `budget`) where accessor `a` expects `count` elements of `bytes` in all.
+bool fits(const tinygltf::Model& m, int a, std::size_t count, std::uint64_t bytes, const std::string& where, Budget& budget, Problems& p) {
+  const tinygltf::Accessor& accessor = m.accessors[static_cast<std::size_t>(a)];
   if (accessor.count != count) {
-    return p.add(where, fmt::format("accessors[{}] has count {}, the Draco mesh {}", a, accessor.count, count));
+    p.add(where, fmt::format("accessors[{}] has count {}, the Draco mesh {}", a, accessor.count, count));
+    return false;
   }
+  return budget.take(bytes, where, p);
+}
+
+// Points accessor `a` at `values` (floats or uint32s).
+template <class T>
+void pointAccessor(tinygltf::Model& m, int a, const std::vector<T>& values, int componentType) {
+  tinygltf::Accessor& accessor = m.accessors[static_cast<std::size_t>(a)];
   std::vector<unsigned char> bytes(values.size() * sizeof(T));
   std::memcpy(bytes.data(), values.data(), bytes.size());
   accessor.bufferView = appendView(m, std::move(bytes));
@@ -202,7 +223,7 @@ void pointAccessor(tinygltf::Model& m, int a, const std::vector<T>& values, std:
 
 // Decodes meshes[mesh].primitives[k]'s KHR_draco_mesh_compression `ext` and points the
 // primitive's compressed accessors at the decoded values.
-void decodeDracoPrimitive(tinygltf::Model& m, std::size_t mesh, std::size_t k, const Json& ext, Problems& p) {
+void decodeDracoPrimitive(tinygltf::Model& m, std::size_t mesh, std::size_t k, const Json& ext, Budget& budget, Problems& p) {
   const std::string where = fmt::format("meshes[{}].primitives[{}].extensions.KHR_draco_mesh_compression", mesh, k);
   const std::unique_ptr<draco::Mesh> decoded = dracoMesh(m, ext, where, p);
   if (!decoded) return;
@@ -211,7 +232,8 @@ void decodeDracoPrimitive(tinygltf::Model& m, std::size_t mesh, std::size_t k, c
   if (!ext.contains("attributes") || !ext["attributes"].is_object()) return p.add(where + ".attributes", "is missing");
   for (const auto& [name, id] : ext["attributes"].items()) {
     const auto accessor = prim.attributes.find(name);
-    const draco::PointAttribute* attribute = id.is_number_unsigned() ? decoded->GetAttributeByUniqueId(id.get<std::uint32_t>()) : nullptr;
+    const bool validId = id.is_number_unsigned() && id.get<std::uint64_t>() <= std::numeric_limits<std::uint32_t>::max();
+    const draco::PointAttribute* attribute = validId ? decoded->GetAttributeByUniqueId(id.get<std::uint32_t>()) : nullptr;
     if (accessor == prim.attributes.end() || accessor->second < 0 || accessor->second >= static_cast<int>(m.accessors.size()) || !attribute) {
       p.add(where + ".attributes." + name, "names no attribute of both the primitive and the Draco mesh");
       continue;
@@ -221,42 +243,49 @@ void decodeDracoPrimitive(tinygltf::Model& m, std::size_t mesh, std::size_t k, c
       p.add(where + ".attributes." + name, fmt::format("has {} components, its accessor {}", attribute->num_components(), components));
       continue;
     }
-    std::vector<float> values(points * static_cast<std::size_t>(components));
+    const std::string at = where + ".attributes." + name;
+    const std::size_t floats = points * static_cast<std::size_t>(components);
+    if (!fits(m, accessor->second, points, floats * sizeof(float), at, budget, p)) continue;
+    std::vector<float> values(floats);
+    bool converted = true;
     for (draco::PointIndex i(0); i < decoded->num_points(); ++i) {
-      attribute->ConvertValue<float>(attribute->mapped_index(i), static_cast<std::int8_t>(components), &values[i.value() * static_cast<std::size_t>(components)]);
+      converted = converted && attribute->ConvertValue<float>(attribute->mapped_index(i), static_cast<std::int8_t>(components),
+                                                              &values[i.value() * static_cast<std::size_t>(components)]);
     }
-    pointAccessor(m, accessor->second, values, points, TINYGLTF_COMPONENT_TYPE_FLOAT, where + ".attributes." + name, p);
+    if (!converted) {
+      p.add(at, "has values Draco cannot convert to floats");
+      continue;
+    }
+    pointAccessor(m, accessor->second, values, TINYGLTF_COMPONENT_TYPE_FLOAT);
   }
   if (prim.indices < 0 || prim.indices >= static_cast<int>(m.accessors.size())) return p.add(where, "needs the primitive's indices accessor");
+  const auto corners = 3 * static_cast<std::size_t>(decoded->num_faces());
+  if (!fits(m, prim.indices, corners, corners * sizeof(std::uint32_t), where, budget, p)) return;
   std::vector<std::uint32_t> indices;
+  indices.reserve(corners);
   for (draco::FaceIndex f(0); f < decoded->num_faces(); ++f) {
     for (int c = 0; c < 3; ++c) indices.push_back(decoded->face(f)[c].value());
   }
-  pointAccessor(m, prim.indices, indices, indices.size(), TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, where, p);
-}
-
-const Json& extensionOf(const Json& object, const char* name) {
-  static const Json none;
-  if (!object.is_object() || !object.contains("extensions") || !object["extensions"].is_object()) return none;
-  return object["extensions"].contains(name) ? object["extensions"][name] : none;
+  pointAccessor(m, prim.indices, indices, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT);
 }
 
 }  // namespace
 
 void decompressMeshes(LoadedModel& loaded, Problems& p) {
   const Json& root = loaded.json;
+  Budget budget;
   if (root.contains("bufferViews") && root["bufferViews"].is_array()) {
     for (std::size_t v = 0; v < root["bufferViews"].size() && v < loaded.model.bufferViews.size(); ++v) {
-      const Json& ext = extensionOf(root["bufferViews"][v], "EXT_meshopt_compression");
-      if (ext.is_object()) decodeMeshoptView(loaded, v, ext, p);
+      const Json& ext = gltf::extensionOf(root["bufferViews"][v], "EXT_meshopt_compression");
+      if (ext.is_object()) decodeMeshoptView(loaded, v, ext, budget, p);
     }
   }
   if (!root.contains("meshes") || !root["meshes"].is_array()) return;
   for (std::size_t mesh = 0; mesh < root["meshes"].size() && mesh < loaded.model.meshes.size(); ++mesh) {
     const Json& prims = root["meshes"][mesh].contains("primitives") ? root["meshes"][mesh]["primitives"] : Json();
     for (std::size_t k = 0; prims.is_array() && k < prims.size() && k < loaded.model.meshes[mesh].primitives.size(); ++k) {
-      const Json& ext = extensionOf(prims[k], "KHR_draco_mesh_compression");
-      if (ext.is_object()) decodeDracoPrimitive(loaded.model, mesh, k, ext, p);
+      const Json& ext = gltf::extensionOf(prims[k], "KHR_draco_mesh_compression");
+      if (ext.is_object()) decodeDracoPrimitive(loaded.model, mesh, k, ext, budget, p);
     }
   }
 }

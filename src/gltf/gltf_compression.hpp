@@ -7,12 +7,17 @@
 
 namespace lightpack::gltf {
 
-/// Largest buffer a compressed file may decode into (a fallback buffer's byteLength, a Draco
-/// mesh's attributes): stated here, checked before anything is allocated.
+/// The most a compressed file may decode into, all its fallback buffers and Draco meshes'
+/// attributes and indices together: checked before each is allocated.
 inline constexpr std::uint64_t kMaxDecodedBufferBytes = 1ull << 30;
 
 /// True where this build reads the two extensions (not the web build).
 bool decodesCompressedMeshes();
+
+/// EXT_meshopt_compression or KHR_draco_mesh_compression.
+inline bool isCompressedMeshExtension(const std::string& name) {
+  return name == "EXT_meshopt_compression" || name == "KHR_draco_mesh_compression";
+}
 
 /// What tinygltf 2.7 refuses and the extensions allow, patched in the document it parses: each
 /// EXT_meshopt_compression fallback buffer (`"fallback": true`, no uri) gets a data URI of 4 zero

@@ -145,9 +145,8 @@ int samplerFor(Document& d, const TextureMapping& mapping) {
                           {"wrapS", glWrap(mapping.wrapS)}, {"wrapT", glWrap(mapping.wrapT)}});
 }
 
-// A texture info object for `file` sampled as `mapping`: {"index": i}, with texCoord and
-// KHR_texture_transform where they are not the defaults. Each image is written once per file.
-// The texture of `file`'s image (written once) with `sampler` (-1: none), written once per pair.
+// The texture of `file`'s image (each image written once per file) with `sampler` (-1: none),
+// written once per pair.
 int textureIndex(Document& d, const Scene& scene, const SceneAssets& assets, const std::string& file, const std::string& where,
                  int sampler) {
   if (!d.imageOfFile.contains(file)) {
@@ -171,6 +170,8 @@ int textureIndex(Document& d, const Scene& scene, const SceneAssets& assets, con
   return d.textureOf[key];
 }
 
+// A texture info object for `file` sampled as `mapping`: {"index": i}, with texCoord and
+// KHR_texture_transform where they are not the defaults.
 Json textureInfo(Document& d, const Scene& scene, const SceneAssets& assets, const std::string& file,
                  const std::string& where, const TextureMapping& mapping) {
   Json info{{"index", textureIndex(d, scene, assets, file, where, samplerFor(d, mapping))}};

@@ -6,6 +6,7 @@
 #include "gltf_model.hpp"
 #include "gltf_variants.hpp"
 #include "gltf_kept_extensions.hpp"
+#include "gltf_compression.hpp"
 #include "scene/scene_json.hpp"
 #include "lightpack/error.hpp"
 #include "lightpack/file_io.hpp"
@@ -813,23 +814,28 @@ void frameBounds(Scene& scene, const Bounds& bounds) {
 
 namespace {
 
-// What the file has that lightpack does not draw, each said once: extensions it does not read
-// (an error where the file requires one), animations, skins, morph targets, sparse accessors.
-void noteUnsupported(const tinygltf::Model& m, const gltf::Json& root, LoadedScene& out, Problems& p) {
-  const std::string& file = p.file();
-  const std::set<std::string> kept = gltf::keptExtensionNames(root);
-  for (const std::string& e : m.extensionsRequired) {
-    const bool compressed = e == "EXT_meshopt_compression" || e == "KHR_draco_mesh_compression";
-    if (!gltf::readsExtension(e)) {
-      p.add("extensionsRequired", fmt::format("\"{}\" is required, and lightpack cannot read it{}", e,
-                                              compressed ? " (the web build decodes no compressed meshes: use the desktop tools)" : ""));
-    }
-  }
+// Each extension the file uses that lightpack does not read (and the file does not require), said
+// once, after the materials: with whether convert writes it back (keepMaterialExtensions kept it).
+void noteUnreadExtensions(const tinygltf::Model& m, LoadedScene& out, const std::string& file) {
+  const std::set<std::string> kept = gltf::keptExtensionNames(out.scene.materials);
   for (const std::string& e : m.extensionsUsed) {
     const bool required = std::find(m.extensionsRequired.begin(), m.extensionsRequired.end(), e) != m.extensionsRequired.end();
     if (!gltf::readsExtension(e) && !required) {
       out.warnings.push_back(fmt::format("{}: extension {} is not supported: lightpack draws the file as if it were absent ({})", file,
                                          e, kept.contains(e) ? "convert writes it back unchanged" : "convert leaves it out"));
+    }
+  }
+}
+
+// What the file has that lightpack does not draw, each said once: extensions it does not read
+// (an error where the file requires one), animations, skins, morph targets, sparse accessors.
+void noteUnsupported(const tinygltf::Model& m, LoadedScene& out, Problems& p) {
+  const std::string& file = p.file();
+  for (const std::string& e : m.extensionsRequired) {
+    const bool compressed = gltf::isCompressedMeshExtension(e);
+    if (!gltf::readsExtension(e)) {
+      p.add("extensionsRequired", fmt::format("\"{}\" is required, and lightpack cannot read it{}", e,
+                                              compressed ? " (the web build decodes no compressed meshes: use the desktop tools)" : ""));
     }
   }
   if (!m.animations.empty()) {
@@ -858,11 +864,12 @@ LoadedScene importModel(const std::vector<unsigned char>& bytes, bool binary, co
   LoadedScene out;
   out.warnings = loaded.warnings;
   out.scene.baseDir = baseDir;
-  noteUnsupported(m, loaded.json, out, p);
+  noteUnsupported(m, out, p);
   ImportedTextures textures;
   textures.encoded = &loaded.encodedImages;
   const std::vector<std::string> materials = materialKeys(m);
   for (std::size_t i = 0; i < m.materials.size(); ++i) importMaterial(loaded, i, materials[i], shading, textures, out, p);
+  noteUnreadExtensions(m, out, name);
 
   out.scene.materialVariants = gltf::importVariantNames(loaded.json, p);
   Bounds bounds;

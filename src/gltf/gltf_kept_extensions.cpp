@@ -1,5 +1,6 @@
 #include "gltf/gltf_kept_extensions.hpp"
 #include "gltf/gltf_compression.hpp"
+#include "lightpack/texture.hpp"
 
 #include <fmt/format.h>
 
@@ -11,11 +12,11 @@ namespace lightpack::gltf {
 namespace {
 
 // The extensions lightpack reads; any other is drawn as if absent (docs/scene-format.md#gltf).
-// The compressed meshes' two and WebP only where this build decodes them (not the web build).
+// And, where this build decodes them (not the web build), the compressed meshes' and WebP.
 constexpr const char* kReadExtensions[] = {"KHR_lights_punctual", "KHR_mesh_quantization", "KHR_texture_transform",
                                            "KHR_materials_emissive_strength", "KHR_materials_unlit", "KHR_materials_ior",
                                            "KHR_materials_specular", "KHR_materials_clearcoat", "KHR_materials_variants"};
-constexpr const char* kDecodedExtensions[] = {"EXT_meshopt_compression", "KHR_draco_mesh_compression", "EXT_texture_webp"};
+
 
 constexpr const char* kImageKey = "lightpack.image";
 constexpr const char* kSamplerKey = "lightpack.sampler";
@@ -78,22 +79,19 @@ void indexImages(Json& value, const TextureIndexOf& textureIndex) {
   }
 }
 
-const Json* extensionsOf(const Json& object) {
-  return object.is_object() && object.contains("extensions") && object["extensions"].is_object() ? &object["extensions"] : nullptr;
-}
-
 }  // namespace
 
 bool readsExtension(const std::string& extension) {
   const auto named = [&](const char* e) { return extension == e; };
   return std::any_of(std::begin(kReadExtensions), std::end(kReadExtensions), named) ||
-         (decodesCompressedMeshes() && std::any_of(std::begin(kDecodedExtensions), std::end(kDecodedExtensions), named));
+         (decodesCompressedMeshes() && isCompressedMeshExtension(extension)) || (decodesWebP() && extension == "EXT_texture_webp");
 }
 
 std::string keepMaterialExtensions(const tinygltf::Model& m, const Json& material, const std::string& where,
                                    const std::map<int, std::vector<unsigned char>>& encoded,
                                    std::map<std::string, std::vector<unsigned char>>& images, std::vector<std::string>& warnings) {
-  const Json* extensions = extensionsOf(material);
+  const Json& all = material.is_object() && material.contains("extensions") ? material["extensions"] : Json();
+  const Json* extensions = all.is_object() ? &all : nullptr;
   if (!extensions) return "";
   Json kept = Json::object();
   for (const auto& [name, value] : extensions->items()) {
@@ -109,15 +107,12 @@ std::string keepMaterialExtensions(const tinygltf::Model& m, const Json& materia
   return kept.empty() ? "" : kept.dump();
 }
 
-std::set<std::string> keptExtensionNames(const Json& root) {
+std::set<std::string> keptExtensionNames(const std::map<std::string, SceneMaterial>& materials) {
   std::set<std::string> names;
-  if (!root.is_object() || !root.contains("materials") || !root["materials"].is_array()) return names;
-  for (const Json& material : root["materials"]) {
-    if (const Json* extensions = extensionsOf(material)) {
-      for (const auto& [name, value] : extensions->items()) {
-        if (!readsExtension(name)) names.insert(name);
-      }
-    }
+  for (const auto& [key, material] : materials) {
+    if (material.keptExtensions.empty()) continue;
+    const Json kept = Json::parse(material.keptExtensions);
+    for (const auto& [name, value] : kept.items()) names.insert(name);
   }
   return names;
 }

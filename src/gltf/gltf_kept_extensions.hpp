@@ -4,6 +4,7 @@
 #pragma once
 
 #include "gltf/gltf_model.hpp"
+#include "lightpack/scene.hpp"
 
 #include <functional>
 #include <set>
@@ -25,9 +26,8 @@ std::string keepMaterialExtensions(const tinygltf::Model& m, const Json& materia
                                    const std::map<int, std::vector<unsigned char>>& encoded,
                                    std::map<std::string, std::vector<unsigned char>>& images, std::vector<std::string>& warnings);
 
-/// The names of the extensions some material of `root` (the document) has and lightpack does not
-/// read: those convert writes back.
-std::set<std::string> keptExtensionNames(const Json& root);
+/// The names of the extensions kept on `materials` (their keptExtensions): those convert writes back.
+std::set<std::string> keptExtensionNames(const std::map<std::string, SceneMaterial>& materials);
 
 /// The texture index of an image ("#image3") with a sampler object (null: none) in the document
 /// being written.

@@ -318,7 +318,12 @@ bool keepImage(tinygltf::Image*, const int index, std::string*, std::string*, in
 // model's images; a failing one adds its problem, in the images' order.
 void decodeImages(LoadedModel& loaded, Problems& p) {
   std::vector<std::pair<int, const std::vector<unsigned char>*>> jobs;
-  for (const auto& [index, bytes] : loaded.encodedImages) jobs.emplace_back(index, &bytes);
+  for (const auto& [index, bytes] : loaded.encodedImages) {
+    // Without a WebP decoder (the web build) an EXT_texture_webp image is left undecoded: its
+    // textures show their fallback source (textureSource), and a file that requires it is refused.
+    if (!decodesWebP() && isWebP(bytes.data(), bytes.size())) continue;
+    jobs.emplace_back(index, &bytes);
+  }
   std::vector<std::string> errors(jobs.size());
   parallelFor(jobs.size(), [&](std::size_t i) {
     const auto& [index, bytes] = jobs[i];
@@ -342,15 +347,21 @@ void decodeImages(LoadedModel& loaded, Problems& p) {
 
 }  // namespace
 
+const Json& extensionOf(const Json& object, const char* name) {
+  static const Json none;
+  if (!object.is_object() || !object.contains("extensions") || !object["extensions"].is_object()) return none;
+  const Json& extensions = object["extensions"];
+  return extensions.contains(name) ? extensions[name] : none;
+}
+
 int textureSource(const tinygltf::Model& m, int texture) {
   if (texture < 0 || texture >= static_cast<int>(m.textures.size())) return -1;
   const tinygltf::Texture& t = m.textures[static_cast<std::size_t>(texture)];
-#if LIGHTPACK_HAS_JPEG_WEBP
+  if (!decodesWebP()) return t.source;
   if (const auto webp = t.extensions.find("EXT_texture_webp"); webp != t.extensions.end() && webp->second.Has("source")) {
     const tinygltf::Value& source = webp->second.Get("source");
     return source.IsInt() ? source.GetNumberAsInt() : -1;
   }
-#endif
   return t.source;
 }
 

@@ -35,6 +35,9 @@ struct LoadedModel {
 LoadedModel loadModel(const std::vector<unsigned char>& bytes, bool binary, const std::filesystem::path& baseDir,
                       const std::string& name, PhaseTimes* timings = nullptr);
 
+/// object.extensions[name], or a null value (an object that is no object has none).
+const Json& extensionOf(const Json& object, const char* name);
+
 /// The image textures[`texture`] shows: its EXT_texture_webp source where it has one (and this
 /// build decodes WebP: not the web build, which takes the fallback `source`), else its source;
 /// -1 for no texture or no image.
