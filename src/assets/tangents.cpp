@@ -37,14 +37,14 @@ glm::vec3 anyPerpendicular(const glm::vec3& n) {
 std::vector<std::uint32_t> weldedIds(const MeshData& mesh, const std::vector<glm::vec2>& uv) {
   using Key = std::array<float, 8>;
   struct Hash {
-    std::size_t operator()(const Key& k) const {
-      std::size_t h = 1469598103934665603ull;
+    std::size_t operator()(const Key& k) const {  // FNV-1a over the floats' bits, 64-bit (size_t is 32 on the web)
+      std::uint64_t h = 1469598103934665603ull;
       for (float f : k) {
         std::uint32_t bits = 0;
         std::memcpy(&bits, &f, sizeof bits);
         h = (h ^ bits) * 1099511628211ull;
       }
-      return h;
+      return static_cast<std::size_t>(h ^ (h >> 32));
     }
   };
   std::unordered_map<Key, std::uint32_t, Hash> ids;
