@@ -34,6 +34,9 @@ std::function<int()> addConvert(CLI::App& app) {
     if (!isGltfPath(args->output)) throw UsageError("output \"" + args->output + "\" must end in .gltf or .glb");
     LoadedScene loaded = loadSceneFile(args->scene);
     if (args->variant) ui::applyVariant(loaded.scene, *args->variant);
+    // What the input has that lightpack does not read (and whether it is written back), then what
+    // glTF cannot say.
+    for (const std::string& warning : loaded.warnings) std::fprintf(stderr, "warning: %s\n", warning.c_str());
     for (const std::string& warning : writeGltf(loaded.scene, loaded.assets, args->output, args->embed)) {
       std::fprintf(stderr, "warning: %s\n", warning.c_str());
     }

@@ -7,8 +7,10 @@
 #include <meshoptimizer.h>
 #endif
 
+#include <cmath>
 #include <cstring>
 #include <limits>
+#include <set>
 
 namespace lightpack::gltf {
 
@@ -17,7 +19,8 @@ namespace {
 // An EXT_meshopt_compression fallback buffer that carries no data (no uri).
 bool isEmptyFallback(const Json& buffer) {
   const Json& ext = extensionOf(buffer, "EXT_meshopt_compression");
-  return !buffer.contains("uri") && ext.is_object() && ext.value("fallback", false);
+  return !buffer.contains("uri") && ext.is_object() && ext.contains("fallback") && ext["fallback"].is_boolean() &&
+         ext["fallback"].get<bool>();
 }
 
 // The accessors of a Draco primitive's `prim` (its indices and compressed attributes) that have
@@ -71,11 +74,21 @@ bool decodesCompressedMeshes() { return true; }
 
 namespace {
 
-// A non-negative integer member of `object` (or `fallback` where absent); -1 where it is not one.
+// A non-negative whole-number member of `object` (10240 or 10240.0; or `fallback` where absent),
+// at most 2^62; -1 where it is not one.
 std::int64_t uintMember(const Json& object, const char* key, std::int64_t fallback = -1) {
   if (!object.contains(key)) return fallback;
   const Json& v = object[key];
-  return v.is_number_unsigned() ? static_cast<std::int64_t>(std::min<std::uint64_t>(v.get<std::uint64_t>(), 1ull << 62)) : -1;
+  if (v.is_number_unsigned()) return static_cast<std::int64_t>(std::min<std::uint64_t>(v.get<std::uint64_t>(), 1ull << 62));
+  if (!v.is_number_float()) return -1;
+  const double d = v.get<double>();
+  return d >= 0 && d == std::floor(d) ? static_cast<std::int64_t>(std::min(d, 0x1p62)) : -1;
+}
+
+// A string member of `object`, `fallback` where absent, "" where it is not a string.
+std::string stringMember(const Json& object, const char* key, const char* fallback) {
+  if (!object.contains(key)) return fallback;
+  return object[key].is_string() ? object[key].get<std::string>() : "";
 }
 
 // The bytes [offset, offset + length) of buffer `index`, or nullptr (reported) where they are not all there.
@@ -97,6 +110,7 @@ const unsigned char* bytesOf(const tinygltf::Model& m, std::int64_t index, std::
 // attributes and indices together), taken before each allocation.
 struct Budget {
   std::uint64_t left = kMaxDecodedBufferBytes;
+  std::set<std::size_t> refused;  // fallback buffers refused their bytes (said once)
   bool take(std::uint64_t bytes, const std::string& where, Problems& p) {
     if (bytes > left) {
       p.add(where, fmt::format("would decode past the {} MiB a file may decode into", kMaxDecodedBufferBytes >> 20));
@@ -114,8 +128,14 @@ unsigned char* roomIn(LoadedModel& loaded, std::size_t index, std::uint64_t offs
   std::vector<unsigned char>& data = loaded.model.buffers[index].data;
   const Json& declaredBuffer = loaded.json["buffers"][index];
   if (isEmptyFallback(declaredBuffer) && data.size() == 4) {  // as patchForTinygltf left it
+    if (budget.refused.contains(index)) return nullptr;  // said once
     const std::int64_t declared = uintMember(declaredBuffer, "byteLength");
-    if (declared < 0 || !budget.take(static_cast<std::uint64_t>(declared), fmt::format("buffers[{}].byteLength", index), p)) return nullptr;
+    const std::string at = fmt::format("buffers[{}].byteLength", index);
+    if (declared < 0) p.add(at, "is not a whole number of bytes");
+    if (declared < 0 || !budget.take(static_cast<std::uint64_t>(declared), at, p)) {
+      budget.refused.insert(index);
+      return nullptr;
+    }
     data.assign(static_cast<std::size_t>(declared), 0);
   }
   if (offset > data.size() || size > data.size() - offset) {
@@ -129,9 +149,12 @@ unsigned char* roomIn(LoadedModel& loaded, std::size_t index, std::uint64_t offs
 void decodeMeshoptView(LoadedModel& loaded, std::size_t v, const Json& ext, Budget& budget, Problems& p) {
   const std::string where = fmt::format("bufferViews[{}].extensions.EXT_meshopt_compression", v);
   const std::int64_t stride = uintMember(ext, "byteStride"), n = uintMember(ext, "count"), length = uintMember(ext, "byteLength");
-  const std::string mode = ext.value("mode", ""), filter = ext.value("filter", "NONE");
-  if (stride <= 0 || stride > 256 || n < 0 || n > (1 << 28) || length < 0) {
-    return p.add(where, "needs byteLength, byteStride (1 to 256) and count (at most 2^28)");
+  const std::string mode = stringMember(ext, "mode", ""), filter = stringMember(ext, "filter", "NONE");
+  if (stride <= 0 || stride > 256 || n < 0 || n > (1 << 28) || length < 0 || uintMember(ext, "byteOffset", 0) < 0) {
+    return p.add(where, "needs whole numbers: byteLength, byteStride (1 to 256), count (at most 2^28), byteOffset (0 or more)");
+  }
+  if (filter != "NONE" && filter != "OCTAHEDRAL" && filter != "QUATERNION" && filter != "EXPONENTIAL") {
+    return p.add(where + ".filter", fmt::format("\"{}\" is not NONE, OCTAHEDRAL, QUATERNION or EXPONENTIAL", filter));
   }
   const bool indices = mode == "TRIANGLES" || mode == "INDICES";
   if ((mode == "ATTRIBUTES" && stride % 4 != 0) || (indices && stride != 2 && stride != 4) || (mode == "TRIANGLES" && n % 3 != 0) ||
@@ -139,7 +162,8 @@ void decodeMeshoptView(LoadedModel& loaded, std::size_t v, const Json& ext, Budg
     return p.add(where, fmt::format("mode \"{}\" with byteStride {} and count {} is not one the extension allows", mode, stride, n));
   }
   const std::int64_t from = uintMember(ext, "buffer");
-  if (from >= 0 && from < static_cast<std::int64_t>(loaded.json["buffers"].size()) && isEmptyFallback(loaded.json["buffers"][static_cast<std::size_t>(from)])) {
+  const Json& buffers = loaded.json.contains("buffers") ? loaded.json["buffers"] : Json();
+  if (from >= 0 && from < static_cast<std::int64_t>(buffers.size()) && isEmptyFallback(buffers[static_cast<std::size_t>(from)])) {
     return p.add(where + ".buffer", "names a fallback buffer, which holds no compressed data");
   }
   const tinygltf::BufferView& view = loaded.model.bufferViews[v];
@@ -277,7 +301,16 @@ void decompressMeshes(LoadedModel& loaded, Problems& p) {
   if (root.contains("bufferViews") && root["bufferViews"].is_array()) {
     for (std::size_t v = 0; v < root["bufferViews"].size() && v < loaded.model.bufferViews.size(); ++v) {
       const Json& ext = gltf::extensionOf(root["bufferViews"][v], "EXT_meshopt_compression");
-      if (ext.is_object()) decodeMeshoptView(loaded, v, ext, budget, p);
+      if (ext.is_object()) {
+        decodeMeshoptView(loaded, v, ext, budget, p);
+        continue;
+      }
+      // A view of a fallback buffer with no data must be decoded: else it would read zeros.
+      const auto b = static_cast<std::size_t>(loaded.model.bufferViews[v].buffer);
+      if (root.contains("buffers") && b < root["buffers"].size() && isEmptyFallback(root["buffers"][b])) {
+        p.add(fmt::format("bufferViews[{}]", v), fmt::format("lies in buffers[{}], a fallback buffer with no data, and has no "
+                                                             "EXT_meshopt_compression object to decode it from", b));
+      }
     }
   }
   if (!root.contains("meshes") || !root["meshes"].is_array()) return;

@@ -1,7 +1,9 @@
 // KHR_draco_mesh_compression (src/gltf/gltf_compression.cpp): glTF files made here with Draco's
 // own encoder (Debian's libdraco; gltfpack writes no Draco) from the built-in sphere load as the
-// sphere; a corrupt one is refused with a message naming the primitive. (EXT_meshopt_compression
-// is checked on gltfpack's own files: tests/tools/gltfpack_file.sh.)
+// sphere; a corrupt one is refused with a message naming the primitive. EXT_meshopt_compression:
+// gltfpack's own files render like the uncompressed one (tests/tools/gltfpack_file.sh); here,
+// tests/gltf/compressed/torus-meshopt.glb (gltfpack -cc of examples/models/torus.obj) damaged one
+// way at a time is refused with a message naming the problem.
 #include "test_support.hpp"
 #include "lightpack/error.hpp"
 #include "lightpack/gltf.hpp"
@@ -13,6 +15,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
 #include <string>
 
 namespace lightpack {
@@ -136,6 +143,55 @@ TEST(GltfDraco, CorruptBytesAndMismatchedCountsAreRefusedByName) {
   miscounted.points += 1;
   EXPECT_NE(messageOf(miscounted).find("has count " + std::to_string(miscounted.points) + ", the Draco mesh " + std::to_string(e.points)),
             std::string::npos) << messageOf(miscounted);
+}
+
+// tests/gltf/compressed/torus-meshopt.glb with `change` made to its JSON chunk, loaded; the
+// error's message ("(loaded)" when it loads).
+std::string meshoptWith(const std::function<void(json&)>& change) {
+  std::ifstream in(std::filesystem::path(LIGHTPACK_SOURCE_DIR) / "tests/gltf/compressed/torus-meshopt.glb", std::ios::binary);
+  const std::vector<unsigned char> glb{std::istreambuf_iterator<char>(in), {}};
+  auto u32 = [&](std::size_t at) { std::uint32_t v; std::memcpy(&v, &glb[at], 4); return v; };
+  const std::uint32_t jsonLength = u32(12);
+  json doc = json::parse(glb.begin() + 20, glb.begin() + 20 + jsonLength);
+  change(doc);
+  std::string text = doc.dump();
+  while (text.size() % 4) text += ' ';
+  std::vector<unsigned char> out(glb.begin(), glb.begin() + 12);
+  auto put = [&](std::uint32_t v) { out.insert(out.end(), reinterpret_cast<unsigned char*>(&v), reinterpret_cast<unsigned char*>(&v) + 4); };
+  put(static_cast<std::uint32_t>(text.size()));
+  put(0x4E4F534Au);
+  out.insert(out.end(), text.begin(), text.end());
+  out.insert(out.end(), glb.begin() + 20 + jsonLength, glb.end());
+  const auto total = static_cast<std::uint32_t>(out.size());
+  std::memcpy(&out[8], &total, 4);
+  try {
+    loadGltfFromMemory(out, true, ".", "meshopt.glb");
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(loaded)";
+}
+
+TEST(GltfMeshopt, TheFileLoadsAndEachDamageIsNamed) {
+  EXPECT_EQ(meshoptWith([](json&) {}), "(loaded)");
+  const std::pair<std::function<void(json&)>, std::string> cases[] = {
+      {[](json& d) { d["bufferViews"][0].erase("extensions"); },
+       "bufferViews[0] lies in buffers[1], a fallback buffer with no data, and has no EXT_meshopt_compression object"},
+      {[](json& d) { d["buffers"][1]["byteLength"] = 1e12; }, "buffers[1].byteLength would decode past the 1024 MiB"},
+      {[](json& d) { d["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["buffer"] = 1; },
+       "EXT_meshopt_compression.buffer names a fallback buffer, which holds no compressed data"},
+      {[](json& d) { d["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["filter"] = "BOGUS"; },
+       "filter \"BOGUS\" is not NONE, OCTAHEDRAL, QUATERNION or EXPONENTIAL"},
+      {[](json& d) { d["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["count"] = 1e9; }, "needs whole numbers"},
+      {[](json& d) { d["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["byteLength"] = 10; }, "is corrupt (meshoptimizer's decoder says"},
+      {[](json& d) { d["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["byteOffset"] = 1u << 30; }, "reads bytes 1073741824.."},
+      {[](json& d) { d["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["mode"] = 3; }, "mode \"\" with byteStride"},
+  };
+  for (const auto& [change, want] : cases) {
+    const std::string message = meshoptWith(change);
+    EXPECT_NE(message.find(want), std::string::npos) << message;
+    EXPECT_NE(message.find("meshopt.glb: "), std::string::npos) << message;
+  }
 }
 
 }  // namespace
