@@ -329,6 +329,20 @@ TEST(GltfImport, WhatIsNotDrawnIsSaidOnceAndARequiredExtensionItCannotReadIsAnEr
   }
 }
 
+// `scene` written as .gltf (and .bin) by lightpack's export: the document, and the file read back.
+struct ReadBack {
+  nlohmann::json doc;
+  LoadedScene back;
+};
+ReadBack exportedAndReadBack(const LoadedScene& scene, const std::string& stem) {
+  const fs::path out = fs::temp_directory_path() / ("lightpack-" + stem + ".gltf");
+  writeGltf(scene.scene, scene.assets, out);
+  std::ifstream written(out);
+  ReadBack result{nlohmann::json::parse(written), loadGltf(out)};
+  fs::remove(out), fs::remove(fs::path(out).replace_extension(".bin"));
+  return result;
+}
+
 // The material extensions lightpack does not read (tests/gltf/corpus/kept-extensions.gltf:
 // transmission, volume, sheen, with a texture only they use and one the base colour shares) come
 // back from convert as the file had them: the same values, the same image bytes and sampler
@@ -339,12 +353,7 @@ TEST(GltfExport, ExtensionsLightpackDoesNotReadAreWrittenBackUnchangedWithTheirT
     EXPECT_TRUE(hasWarning(original, fmt::format("extension {} is not supported: lightpack draws the file as if it were absent "
                                                  "(convert writes it back unchanged)", e))) << e;
   }
-  const fs::path out = fs::temp_directory_path() / "lightpack-kept-extensions.gltf";
-  writeGltf(original.scene, original.assets, out);
-  std::ifstream written(out);
-  const nlohmann::json doc = nlohmann::json::parse(written);
-  const LoadedScene back = loadGltf(out);
-  fs::remove(out), fs::remove(fs::path(out).replace_extension(".bin"));
+  const auto [doc, back] = exportedAndReadBack(original, "kept-extensions");
   for (const char* e : {"KHR_materials_transmission", "KHR_materials_volume", "KHR_materials_sheen"}) {
     EXPECT_NE(std::find(doc["extensionsUsed"].begin(), doc["extensionsUsed"].end(), e), doc["extensionsUsed"].end()) << e;
   }
@@ -390,12 +399,7 @@ TEST(GltfImport, AWebPTextureLoadsPixelForPixelAndConvertKeepsItAsWebP) {
   const std::uint8_t* layer = colors.rgba.data() + 16 * scene.assets.materialLayers.begin()->second.baseColor;
   EXPECT_TRUE(std::equal(rgba + 8, rgba + 16, layer)) << "the bottom row (blue, white) first";
   EXPECT_TRUE(std::equal(rgba, rgba + 8, layer + 8));
-  const fs::path out = fs::temp_directory_path() / "lightpack-webp.gltf";
-  writeGltf(scene.scene, scene.assets, out);
-  std::ifstream written(out);
-  const nlohmann::json doc = nlohmann::json::parse(written);
-  const LoadedScene back = loadGltf(out);
-  fs::remove(out), fs::remove(fs::path(out).replace_extension(".bin"));
+  const auto [doc, back] = exportedAndReadBack(scene, "webp");
   EXPECT_EQ(doc["extensionsRequired"], nlohmann::json({"EXT_texture_webp"}));
   EXPECT_EQ(doc["images"][0]["mimeType"], "image/webp");
   EXPECT_FALSE(doc["textures"][0].contains("source"));
