@@ -61,8 +61,10 @@ TextureData flippedRows(const std::uint8_t* top, int w, int h) {
 // A WebP image through libwebp (glTF's EXT_texture_webp), its size checked from its header first.
 TextureData decodeWebP(std::span<const unsigned char> bytes, const std::string& name) {
 #if LIGHTPACK_HAS_JPEG_WEBP
-  int w = 0, h = 0;
-  if (!WebPGetInfo(bytes.data(), bytes.size(), &w, &h)) throw Error(fmt::format("{}: corrupt WebP", name));
+  WebPBitstreamFeatures features;
+  if (WebPGetFeatures(bytes.data(), bytes.size(), &features) != VP8_STATUS_OK) throw Error(fmt::format("{}: corrupt WebP", name));
+  if (features.has_animation) throw Error(fmt::format("{}: an animated WebP, which lightpack does not read", name));
+  int w = features.width, h = features.height;
   if (w > kMaxTextureSide || h > kMaxTextureSide) {
     throw Error(fmt::format("{}: {}x{} is larger than {} on a side", name, w, h, kMaxTextureSide));
   }

@@ -14,14 +14,13 @@
 
 namespace lightpack::gltf {
 
-namespace {
-
-// An EXT_meshopt_compression fallback buffer that carries no data (no uri).
-bool isEmptyFallback(const Json& buffer) {
+bool isEmptyFallbackBuffer(const Json& buffer) {
   const Json& ext = extensionOf(buffer, "EXT_meshopt_compression");
   return !buffer.contains("uri") && ext.is_object() && ext.contains("fallback") && ext["fallback"].is_boolean() &&
          ext["fallback"].get<bool>();
 }
+
+namespace {
 
 // The accessors of a Draco primitive's `prim` (its indices and compressed attributes) that have
 // no bufferView get the extension's: tinygltf refuses an indices accessor without one.
@@ -47,7 +46,7 @@ bool patchForTinygltf(Json& root) {
   bool changed = false;
   if (root.contains("buffers") && root["buffers"].is_array()) {
     for (Json& buffer : root["buffers"]) {
-      if (!isEmptyFallback(buffer)) continue;
+      if (!isEmptyFallbackBuffer(buffer)) continue;
       buffer["uri"] = "data:application/octet-stream;base64,AAAAAA==";  // 4 zero bytes: tinygltf decodes no empty URI
       buffer["byteLength"] = 4;
       changed = true;
@@ -110,7 +109,7 @@ const unsigned char* bytesOf(const tinygltf::Model& m, std::int64_t index, std::
 // attributes and indices together), taken before each allocation.
 struct Budget {
   std::uint64_t left = kMaxDecodedBufferBytes;
-  std::set<std::size_t> refused;  // fallback buffers refused their bytes (said once)
+  std::set<std::size_t> sized, refused;  // fallback buffers given their bytes, and refused them (said once)
   bool take(std::uint64_t bytes, const std::string& where, Problems& p) {
     if (bytes > left) {
       p.add(where, fmt::format("would decode past the {} MiB a file may decode into", kMaxDecodedBufferBytes >> 20));
@@ -126,8 +125,9 @@ struct Budget {
 unsigned char* roomIn(LoadedModel& loaded, std::size_t index, std::uint64_t offset, std::uint64_t size, const std::string& where,
                       Budget& budget, Problems& p) {
   std::vector<unsigned char>& data = loaded.model.buffers[index].data;
-  const Json& declaredBuffer = loaded.json["buffers"][index];
-  if (isEmptyFallback(declaredBuffer) && data.size() == 4) {  // as patchForTinygltf left it
+  const Json& buffers = loaded.json["buffers"];  // an array: tinygltf made buffers[index] from it
+  const Json& declaredBuffer = buffers.is_array() && index < buffers.size() ? buffers[index] : buffers;
+  if (isEmptyFallbackBuffer(declaredBuffer) && !budget.sized.contains(index)) {  // still as patchForTinygltf left it
     if (budget.refused.contains(index)) return nullptr;  // said once
     const std::int64_t declared = uintMember(declaredBuffer, "byteLength");
     const std::string at = fmt::format("buffers[{}].byteLength", index);
@@ -137,6 +137,7 @@ unsigned char* roomIn(LoadedModel& loaded, std::size_t index, std::uint64_t offs
       return nullptr;
     }
     data.assign(static_cast<std::size_t>(declared), 0);
+    budget.sized.insert(index);
   }
   if (offset > data.size() || size > data.size() - offset) {
     p.add(where, fmt::format("decodes {} bytes at {} of buffers[{}], which has {}", size, offset, index, data.size()));
@@ -162,13 +163,16 @@ void decodeMeshoptView(LoadedModel& loaded, std::size_t v, const Json& ext, Budg
     return p.add(where, fmt::format("mode \"{}\" with byteStride {} and count {} is not one the extension allows", mode, stride, n));
   }
   const std::int64_t from = uintMember(ext, "buffer");
-  const Json& buffers = loaded.json.contains("buffers") ? loaded.json["buffers"] : Json();
-  if (from >= 0 && from < static_cast<std::int64_t>(buffers.size()) && isEmptyFallback(buffers[static_cast<std::size_t>(from)])) {
+  static const Json none = Json::array();
+  const Json& buffers = loaded.json.contains("buffers") && loaded.json["buffers"].is_array() ? loaded.json["buffers"] : none;
+  if (from >= 0 && from < static_cast<std::int64_t>(buffers.size()) && isEmptyFallbackBuffer(buffers[static_cast<std::size_t>(from)])) {
     return p.add(where + ".buffer", "names a fallback buffer, which holds no compressed data");
   }
   const tinygltf::BufferView& view = loaded.model.bufferViews[v];
   const auto size = static_cast<std::uint64_t>(stride * n);
-  if (view.buffer < 0 || view.buffer >= static_cast<int>(loaded.model.buffers.size())) return;  // tinygltf checked it
+  if (view.buffer < 0 || view.buffer >= static_cast<int>(loaded.model.buffers.size())) {
+    return p.add(fmt::format("bufferViews[{}].buffer", v), "is not a buffer index");
+  }
   if (size > view.byteLength) return p.add(where, fmt::format("decodes {} bytes into a view of {}", size, view.byteLength));
   // The room first: sizing a fallback buffer reallocates it, so no pointer into it is taken before.
   unsigned char* out = roomIn(loaded, static_cast<std::size_t>(view.buffer), view.byteOffset, size, where, budget, p);
@@ -307,7 +311,7 @@ void decompressMeshes(LoadedModel& loaded, Problems& p) {
       }
       // A view of a fallback buffer with no data must be decoded: else it would read zeros.
       const auto b = static_cast<std::size_t>(loaded.model.bufferViews[v].buffer);
-      if (root.contains("buffers") && b < root["buffers"].size() && isEmptyFallback(root["buffers"][b])) {
+      if (root.contains("buffers") && root["buffers"].is_array() && b < root["buffers"].size() && isEmptyFallbackBuffer(root["buffers"][b])) {
         p.add(fmt::format("bufferViews[{}]", v), fmt::format("lies in buffers[{}], a fallback buffer with no data, and has no "
                                                              "EXT_meshopt_compression object to decode it from", b));
       }

@@ -19,6 +19,9 @@ inline bool isCompressedMeshExtension(const std::string& name) {
   return name == "EXT_meshopt_compression" || name == "KHR_draco_mesh_compression";
 }
 
+/// An EXT_meshopt_compression fallback buffer that carries no data (`"fallback": true`, no uri).
+bool isEmptyFallbackBuffer(const Json& buffer);
+
 /// What tinygltf 2.7 refuses and the extensions allow, patched in the document it parses: each
 /// EXT_meshopt_compression fallback buffer (`"fallback": true`, no uri) gets a data URI of 4 zero
 /// bytes, and a Draco primitive's accessors without a bufferView get the extension's. True when

@@ -401,11 +401,9 @@ void coverageFromGltf(const tinygltf::Material& g, const gltf::Json& json, Mater
   material.alphaMode = g.alphaMode == "MASK" ? AlphaMode::Mask : g.alphaMode == "BLEND" ? AlphaMode::Blend : AlphaMode::Opaque;
   material.alphaCutoff = std::max(0.0f, static_cast<float>(g.alphaCutoff));
   material.doubleSided = g.doubleSided;
-  const gltf::Json none;
-  const gltf::Json& ext = json.contains("extensions") ? json["extensions"] : none;
-  if (ext.is_object() && ext.contains("KHR_materials_emissive_strength")) {
-    material.emissive *= std::max(0.0f, ext["KHR_materials_emissive_strength"].value("emissiveStrength", 1.0f));
-  }
+  const gltf::Json& strength = gltf::extensionOf(json, "KHR_materials_emissive_strength");
+  const gltf::Json factor = strength.is_object() ? strength.value("emissiveStrength", gltf::Json(1.0)) : gltf::Json(1.0);
+  material.emissive *= std::max(0.0f, factor.is_number() ? factor.get<float>() : 1.0f);  // (a wrong type: as absent)
 }
 
 // What an extension's reader fills: the material and its layers, from the model's textures.
@@ -551,7 +549,8 @@ void importMaterial(const gltf::LoadedModel& loaded, std::size_t i, const std::s
     layers.emissive = slot(g.emissiveTexture, true, 0, TextureSlot::Emissive, material.emissiveTexture);
   }
   if (!lightpackExtras(json)) {
-    material.keptExtensions = gltf::keepMaterialExtensions(m, json, where, loaded.encodedImages, out.assets.embeddedImages, out.warnings);
+    material.keptExtensions =
+        gltf::keepMaterialExtensions(m, json, p.file(), where, loaded.encodedImages, out.assets.embeddedImages, out.warnings);
   }
   out.scene.materials[sceneName] = material;
   out.assets.materialLayers[sceneName] = layers;

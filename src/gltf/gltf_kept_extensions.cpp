@@ -30,8 +30,13 @@ bool isTextureReference(const std::string& key, const Json& value) {
 bool nameImages(Json& value, const tinygltf::Model& m, const std::map<int, std::vector<unsigned char>>& encoded,
                 std::map<std::string, std::vector<unsigned char>>& images, std::string& problem, const std::string& where) {
   if (!value.is_object() && !value.is_array()) return true;
-  for (auto it = value.begin(); it != value.end(); ++it) {
-    const std::string at = value.is_object() ? where + "." + it.key() : where;
+  if (value.is_object() && (value.contains(kImageKey) || value.contains(kSamplerKey))) {  // lightpack's own keys
+    problem = fmt::format("{} has a key lightpack keeps for itself (\"{}\")", where, kImageKey);
+    return false;
+  }
+  std::size_t element = 0;
+  for (auto it = value.begin(); it != value.end(); ++it, ++element) {
+    const std::string at = value.is_object() ? where + "." + it.key() : fmt::format("{}[{}]", where, element);
     if (!value.is_object() || !isTextureReference(it.key(), *it)) {
       if (!nameImages(*it, m, encoded, images, problem, at)) return false;
       continue;
@@ -67,7 +72,7 @@ bool nameImages(Json& value, const tinygltf::Model& m, const std::map<int, std::
 void indexImages(Json& value, const TextureIndexOf& textureIndex) {
   if (!value.is_object() && !value.is_array()) return;
   for (auto it = value.begin(); it != value.end(); ++it) {
-    if (!it->is_object() || !it->contains(kImageKey)) {
+    if (!it->is_object() || !it->contains(kImageKey) || !(*it)[kImageKey].is_string()) {  // (nameImages wrote each)
       indexImages(*it, textureIndex);
       continue;
     }
@@ -87,7 +92,7 @@ bool readsExtension(const std::string& extension) {
          (decodesCompressedMeshes() && isCompressedMeshExtension(extension)) || (decodesWebP() && extension == "EXT_texture_webp");
 }
 
-std::string keepMaterialExtensions(const tinygltf::Model& m, const Json& material, const std::string& where,
+std::string keepMaterialExtensions(const tinygltf::Model& m, const Json& material, const std::string& file, const std::string& where,
                                    const std::map<int, std::vector<unsigned char>>& encoded,
                                    std::map<std::string, std::vector<unsigned char>>& images, std::vector<std::string>& warnings) {
   const Json& all = material.is_object() && material.contains("extensions") ? material["extensions"] : Json();
@@ -101,7 +106,7 @@ std::string keepMaterialExtensions(const tinygltf::Model& m, const Json& materia
     if (nameImages(copy, m, encoded, images, problem, where + ".extensions." + name)) {
       kept[name] = std::move(copy);
     } else {
-      warnings.push_back(fmt::format("{}: convert leaves {} out", problem, name));
+      warnings.push_back(fmt::format("{}: {}: convert leaves {} out", file, problem, name));
     }
   }
   return kept.empty() ? "" : kept.dump();

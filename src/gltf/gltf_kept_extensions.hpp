@@ -21,8 +21,9 @@ bool readsExtension(const std::string& extension);
 /// with an "index", under a key ending in "Texture", glTF's naming) names its image instead of
 /// the file's texture: "index" becomes "lightpack.image": "#image3" (its bytes are added to
 /// `images` from `encoded`) and "lightpack.sampler": the texture's sampler object, if any. An
-/// extension whose reference names no texture or no stored image is not kept (said in `warnings`).
-std::string keepMaterialExtensions(const tinygltf::Model& m, const Json& material, const std::string& where,
+/// extension whose reference names no texture or no stored image, or that uses those two keys
+/// itself, is not kept (said in `warnings`, after `file`'s name).
+std::string keepMaterialExtensions(const tinygltf::Model& m, const Json& material, const std::string& file, const std::string& where,
                                    const std::map<int, std::vector<unsigned char>>& encoded,
                                    std::map<std::string, std::vector<unsigned char>>& images, std::vector<std::string>& warnings);
 

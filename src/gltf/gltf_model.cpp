@@ -156,6 +156,37 @@ void checkNodeGraph(const Json& root, Problems& p) {
   }
 }
 
+// Each image stored in a buffer view names a view that lies inside a buffer with data: tinygltf
+// copies the view's bytes without checking them against the buffer.
+void checkImageViews(const Json& root, Problems& p) {
+  if (!root.contains("images") || !root["images"].is_array()) return;
+  const Json none = Json::array();
+  const Json& views = root.contains("bufferViews") && root["bufferViews"].is_array() ? root["bufferViews"] : none;
+  const Json& buffers = root.contains("buffers") && root["buffers"].is_array() ? root["buffers"] : none;
+  for (std::size_t i = 0; i < root["images"].size(); ++i) {
+    const Json& image = root["images"][i];
+    if (!image.is_object() || !image.contains("bufferView")) continue;
+    const std::string where = fmt::format("images[{}].bufferView", i);
+    const Json& index = image["bufferView"];
+    if (!index.is_number_unsigned() || index.get<std::size_t>() >= views.size() || !views[index.get<std::size_t>()].is_object()) {
+      p.add(where, "is not a bufferView index");
+      continue;
+    }
+    const Json view = views[index.get<std::size_t>()];
+    const Json b = view.value("buffer", Json());
+    const bool inBuffers = b.is_number_unsigned() && b.get<std::size_t>() < buffers.size() && buffers[b.get<std::size_t>()].is_object();
+    const Json buffer = inBuffers ? buffers[b.get<std::size_t>()] : Json::object();
+    const Json declared = buffer.value("byteLength", Json()), offset = view.value("byteOffset", Json(0)),
+               length = view.value("byteLength", Json());
+    const bool numbers = declared.is_number_unsigned() && offset.is_number_unsigned() && length.is_number_unsigned();
+    const bool inside = numbers && offset.get<std::uint64_t>() <= declared.get<std::uint64_t>() &&
+                        length.get<std::uint64_t>() <= declared.get<std::uint64_t>() - offset.get<std::uint64_t>();
+    if (!inBuffers || !inside || isEmptyFallbackBuffer(buffer)) {
+      p.add(where, fmt::format("names bufferViews[{}], which does not lie inside a buffer with data", index.get<std::size_t>()));
+    }
+  }
+}
+
 void checkLights(const Json& root, Problems& p) {
   const Json* lights = nullptr;
   if (root.contains("extensions") && root["extensions"].is_object() && root["extensions"].contains("KHR_lights_punctual")) {
@@ -383,6 +414,7 @@ LoadedModel loadModel(const std::vector<unsigned char>& bytes, bool binary, cons
   checkUris(root, baseDir, p);
   checkNodeGraph(root, p);
   checkLights(root, p);
+  checkImageViews(root, p);
   p.throwIfAny();
 
   // KHR_lights_punctual lets a spot light omit "spot" (defaults apply); tinygltf 2.7 refuses
@@ -405,10 +437,15 @@ LoadedModel loadModel(const std::vector<unsigned char>& bytes, bool binary, cons
   loader.SetImageLoader(keepImage, &loaded.encodedImages);
   loaded.json = root;
   std::string err, warn;
-  const bool ok = binary ? loader.LoadBinaryFromMemory(&loaded.model, &err, &warn, patchedBytes.data(),
-                                                       static_cast<unsigned int>(patchedBytes.size()), baseDir.string())
-                         : loader.LoadASCIIFromString(&loaded.model, &err, &warn, patchedText.c_str(),
-                                                      static_cast<unsigned int>(patchedText.size()), baseDir.string());
+  bool ok = false;
+  try {  // tinygltf 2.7 throws on some files (std::out_of_range for a GLB buffer of byteLength 0)
+    ok = binary ? loader.LoadBinaryFromMemory(&loaded.model, &err, &warn, patchedBytes.data(),
+                                              static_cast<unsigned int>(patchedBytes.size()), baseDir.string())
+                : loader.LoadASCIIFromString(&loaded.model, &err, &warn, patchedText.c_str(),
+                                             static_cast<unsigned int>(patchedText.size()), baseDir.string());
+  } catch (const std::exception& e) {
+    err = fmt::format("tinygltf could not read it ({})", e.what());
+  }
   if (!ok || !err.empty()) {
     std::string why = err.empty() ? "tinygltf could not load it" : err;
     while (!why.empty() && why.back() == '\n') why.pop_back();

@@ -146,6 +146,7 @@ void importMeshFile(const Scene& scene, const std::string& mesh, std::size_t obj
     for (const auto& slot : texturePaths(own)) {  // "#image3" → "barrel.glb#image3", as export finds it
       if (!slot.second->empty()) *slot.second = mesh + *slot.second;
     }
+    own.keptExtensions.clear();  // not kept through a scene file (docs/scene-format.md#kept-extensions)
     assets.meshMaterials[meshFileMaterialKey(mesh, name)] = own;
     assets.materialLayers[meshFileMaterialKey(mesh, name)] = layers;
   }

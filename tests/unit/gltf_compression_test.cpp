@@ -186,6 +186,7 @@ TEST(GltfMeshopt, TheFileLoadsAndEachDamageIsNamed) {
       {[](json& d) { d["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["byteLength"] = 10; }, "is corrupt (meshoptimizer's decoder says"},
       {[](json& d) { d["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["byteOffset"] = 1u << 30; }, "reads bytes 1073741824.."},
       {[](json& d) { d["bufferViews"][0]["extensions"]["EXT_meshopt_compression"]["mode"] = 3; }, "mode \"\" with byteStride"},
+      {[](json& d) { d["buffers"][0]["byteLength"] = 0; }, "tinygltf could not read it"},  // it throws std::out_of_range
   };
   for (const auto& [change, want] : cases) {
     const std::string message = meshoptWith(change);

@@ -408,6 +408,32 @@ TEST(GltfImport, AWebPTextureLoadsPixelForPixelAndConvertKeepsItAsWebP) {
   EXPECT_EQ(std::string(kept.begin(), kept.end()), webp);
 }
 
+// Found by review: an image in a buffer view outside its buffer (tinygltf copies it unchecked),
+// a GLB buffer of byteLength 0 (tinygltf throws std::out_of_range), an unread extension that
+// uses lightpack's own key for kept textures, and a glTF mesh file's kept extensions converted
+// through a scene file: each a message or a clean convert, never a crash.
+TEST(GltfImport, HostileImageViewsBuffersAndKeptKeysAreNamed) {
+  const std::string outside = test_support::errorOf([] {
+    corpusWith([](nlohmann::json& d) {
+      d["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 8}, {"byteLength", 1u << 30}});
+      d["images"][0] = {{"bufferView", d["bufferViews"].size() - 1}, {"mimeType", "image/png"}};
+    }, "texture-transform.gltf");
+  });
+  EXPECT_NE(outside.find("images[0].bufferView names bufferViews[4], which does not lie inside a buffer with data"), std::string::npos)
+      << outside;
+  const LoadedScene forged = corpusWith([](nlohmann::json& d) {
+    d["materials"][1]["extensions"]["KHR_materials_sheen"]["sheenColorTexture"] = {{"lightpack.image", 5}};
+  }, "kept-extensions.gltf");
+  EXPECT_TRUE(hasWarning(forged, "has a key lightpack keeps for itself (\"lightpack.image\"): convert leaves KHR_materials_sheen out"));
+  const fs::path dir = fs::temp_directory_path() / "lightpack-kept-mesh-file";
+  fs::create_directories(dir);
+  fs::copy_file(kFixtures / "corpus" / "kept-extensions.gltf", dir / "part.gltf", fs::copy_options::overwrite_existing);
+  std::ofstream(dir / "scene.json") << R"({"objects": [{"mesh": "part.gltf"}]})";
+  const LoadedScene scene = loadSceneFile(dir / "scene.json");
+  EXPECT_NO_THROW(writeGltf(scene.scene, scene.assets, dir / "out.glb"));
+  fs::remove_all(dir);
+}
+
 // KHR_materials_variants (tests/gltf/corpus/materials-variants.gltf, by its construction in
 // make_corpus.py): variants "blue" and "white"; the left quad red, blue under "blue", white under
 // "white"; the right quad green under both.
