@@ -16,6 +16,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include <string_view>
 #include <nlohmann/json.hpp>
 
@@ -422,10 +424,15 @@ LoadedModel loadModel(const std::vector<unsigned char>& bytes, bool binary, cons
   // Compressed meshes and WebP data URIs: what tinygltf refuses and the extensions allow.
   std::string patchedText = text;
   std::vector<unsigned char> patchedBytes = bytes;
-  const bool spotsChanged = addSpotDefaults(root);
-  Json forParser = root;
-  const bool patched = patchForTinygltf(forParser);
-  if (genericWebPDataUris(forParser) || patched || spotsChanged) {
+  // Only a fallback buffer's patch hides what the file declared (decompressMeshes reads it back):
+  // the document is copied for tinygltf only then; the other patches are safe in `root` itself.
+  const bool spotsChanged = addSpotDefaults(root), urisChanged = genericWebPDataUris(root);
+  const bool fallbacks = root.contains("buffers") && root["buffers"].is_array() &&
+                         std::any_of(root["buffers"].begin(), root["buffers"].end(), isEmptyFallbackBuffer);
+  Json copy;
+  if (fallbacks) copy = root;
+  Json& forParser = fallbacks ? copy : root;
+  if (patchForTinygltf(forParser) || urisChanged || spotsChanged) {
     patchedText = forParser.dump();
     if (binary) patchedBytes = replaceGlbJson(bytes, patchedText);
   }
